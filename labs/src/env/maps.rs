@@ -1,0 +1,62 @@
+//! The gridworld maps that ship with policylab.
+
+use super::gridworld::GridMap;
+
+pub const NAMES: [&str; 4] = ["small", "cliff", "maze", "two_goals"];
+
+const SMALL: &str = "\
+// A 5x5 room: reach the goal, avoid the pit beside it.
+S....
+.#.#.
+.#...
+...#X
+.#..G
+";
+
+/// Sutton & Barto's cliff walk (Example 6.6), with the fall ending the episode.
+const CLIFF: &str = "\
+step_reward = -1
+goal_reward = 0
+pit_reward = -100
+time_limit = 200
+............
+............
+............
+SXXXXXXXXXXG
+";
+
+const MAZE: &str = "\
+time_limit = 200
+S.#.......#..
+#.#.#####.#.#
+..#.#...#...#
+.##.#.#.###.#
+....#.#.....#
+.####.#####.#
+......#...#..
+.######.#.##.
+........#...G
+";
+
+/// The near goal is worth less than the far one: gamma decides which the optimal policy takes.
+const TWO_GOALS: &str = "\
+reward 2,2 = 0.3
+time_limit = 60
+.........
+.........
+..G.S....
+.........
+........G
+";
+
+/// A shipped map by name.
+pub fn named(name: &str) -> Option<GridMap> {
+    let text = match name {
+        "small" => SMALL,
+        "cliff" => CLIFF,
+        "maze" => MAZE,
+        "two_goals" => TWO_GOALS,
+        _ => return None,
+    };
+    Some(GridMap::parse(text).expect("shipped maps parse"))
+}

@@ -1,0 +1,188 @@
+//! The categorical policy head pi(a|s) = softmax(z(s))_a over a network's logits, and the
+//! derivatives of its log-probability, entropy and KL divergence with respect to the logits.
+//! Logits, log-probabilities and their gradients are column-major `n_actions x batch`.
+
+use super::Float;
+use crate::Rng;
+use rand::Rng as _;
+
+/// log softmax, column by column, shifted by the maximum for stability.
+pub fn log_softmax<T: Float>(logits: &[T], n_actions: usize, out: &mut [T]) {
+    for (z, lp) in logits.chunks(n_actions).zip(out.chunks_mut(n_actions)) {
+        let max = z.iter().copied().fold(T::min_value().unwrap(), T::max);
+        let log_norm = max + z.iter().map(|&v| (v - max).exp()).sum::<T>().ln();
+        lp.iter_mut().zip(z).for_each(|(o, &v)| *o = v - log_norm);
+    }
+}
+
+/// H(pi) = -sum_a pi(a) log pi(a) of one distribution given by its log-probabilities.
+pub fn entropy<T: Float>(log_probs: &[T]) -> T {
+    -log_probs.iter().map(|&lp| lp.exp() * lp).sum::<T>()
+}
+
+/// KL(old || new) = sum_a old(a) (log old(a) - log new(a)) of one state's distributions.
+pub fn kl<T: Float>(old_log_probs: &[T], new_log_probs: &[T]) -> T {
+    old_log_probs
+        .iter()
+        .zip(new_log_probs)
+        .map(|(&o, &n)| o.exp() * (o - n))
+        .sum()
+}
+
+/// Draws an action from one distribution given by its log-probabilities.
+pub fn sample<T: Float>(log_probs: &[T], rng: &mut Rng) -> usize {
+    let u: f64 = rng.random();
+    let mut cumulative = 0.0;
+    for (a, &lp) in log_probs.iter().enumerate() {
+        cumulative += lp.as_f64().exp();
+        if u < cumulative {
+            return a;
+        }
+    }
+    log_probs.len() - 1
+}
+
+/// The most probable action (the first of equals).
+pub fn argmax<T: Float>(log_probs: &[T]) -> usize {
+    (0..log_probs.len()).fold(0, |best, a| {
+        if log_probs[a] > log_probs[best] {
+            a
+        } else {
+            best
+        }
+    })
+}
+
+/// Adds to `d_logits` (one state's column) the gradient of
+/// `d_log_prob * log pi(action) + d_entropy * H(pi)` with respect to the logits:
+/// d log pi(a) / dz_j = 1[j = a] - pi_j, and dH / dz_j = -pi_j (log pi_j + H).
+pub fn accumulate_grad<T: Float>(
+    log_probs: &[T],
+    action: usize,
+    d_log_prob: T,
+    d_entropy: T,
+    d_logits: &mut [T],
+) {
+    let h = entropy(log_probs);
+    for (j, (d, &lp)) in d_logits.iter_mut().zip(log_probs).enumerate() {
+        let p = lp.exp();
+        let indicator = if j == action { T::one() } else { T::zero() };
+        *d += d_log_prob * (indicator - p) - d_entropy * p * (lp + h);
+    }
+}
+
+/// Adds to `d_logits` the gradient of `weight * KL(old || new)` with respect to the new logits:
+/// d KL / dz_j = pi_new(j) - pi_old(j).
+pub fn accumulate_kl_grad<T: Float>(
+    old_log_probs: &[T],
+    new_log_probs: &[T],
+    weight: T,
+    d_logits: &mut [T],
+) {
+    for ((d, &o), &n) in d_logits.iter_mut().zip(old_log_probs).zip(new_log_probs) {
+        *d += weight * (n.exp() - o.exp());
+    }
+}
+
+/// The Fisher information of a categorical in logit space applied to a vector:
+/// F u = diag(pi) u - pi (pi . u). Writes into `out`.
+pub fn fisher_times<T: Float>(log_probs: &[T], u: &[T], out: &mut [T]) {
+    let mean: T = log_probs.iter().zip(u).map(|(&lp, &x)| lp.exp() * x).sum();
+    for ((o, &lp), &x) in out.iter_mut().zip(log_probs).zip(u) {
+        *o = lp.exp() * (x - mean);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::seeded_rng;
+
+    fn numeric_grad(f: impl Fn(&[f64]) -> f64, z: &[f64]) -> Vec<f64> {
+        (0..z.len())
+            .map(|j| {
+                let h = 1e-6;
+                let (mut plus, mut minus) = (z.to_vec(), z.to_vec());
+                plus[j] += h;
+                minus[j] -= h;
+                (f(&plus) - f(&minus)) / (2.0 * h)
+            })
+            .collect()
+    }
+
+    fn log_probs(z: &[f64]) -> Vec<f64> {
+        let mut out = vec![0.0; z.len()];
+        log_softmax(z, z.len(), &mut out);
+        out
+    }
+
+    fn assert_close(analytic: &[f64], numeric: &[f64]) {
+        for (a, n) in analytic.iter().zip(numeric) {
+            let rel = (a - n).abs() / (a.abs() + n.abs()).max(1e-8);
+            assert!(rel < 1e-4 || (a - n).abs() < 1e-9, "{a} vs {n}");
+        }
+    }
+
+    #[test]
+    fn log_prob_and_entropy_gradients_match_finite_differences() {
+        let z = [0.3, -1.2, 2.0, 0.1];
+        let (action, d_lp, d_h) = (2, -0.7, 0.05);
+        let loss = |z: &[f64]| {
+            let lp = log_probs(z);
+            d_lp * lp[action] + d_h * entropy(&lp)
+        };
+        let mut analytic = vec![0.0; 4];
+        accumulate_grad(&log_probs(&z), action, d_lp, d_h, &mut analytic);
+        assert_close(&analytic, &numeric_grad(loss, &z));
+    }
+
+    #[test]
+    fn kl_gradient_matches_finite_differences_and_kl_is_zero_at_equality() {
+        let old = log_probs(&[0.5, 0.1, -0.3]);
+        let z = [1.0, -0.4, 0.2];
+        let mut analytic = vec![0.0; 3];
+        accumulate_kl_grad(&old, &log_probs(&z), 2.5, &mut analytic);
+        assert_close(
+            &analytic,
+            &numeric_grad(|z| 2.5 * kl(&old, &log_probs(z)), &z),
+        );
+        assert!(kl(&old, &old).abs() < 1e-15);
+        assert!(kl(&old, &log_probs(&z)) > 0.0);
+    }
+
+    #[test]
+    fn fisher_is_the_hessian_of_kl_at_equality() {
+        let z = [0.2, -0.9, 0.6];
+        let old = log_probs(&z);
+        let u = [0.3, 1.0, -0.5];
+        let mut fu = vec![0.0; 3];
+        fisher_times(&old, &u, &mut fu);
+        // d/dz of the KL gradient (pi_new - pi_old) along u, by finite differences.
+        let h = 1e-6;
+        let moved = |s: f64| -> Vec<f64> {
+            let shifted: Vec<f64> = z.iter().zip(&u).map(|(a, b)| a + s * h * b).collect();
+            let mut g = vec![0.0; 3];
+            accumulate_kl_grad(&old, &log_probs(&shifted), 1.0, &mut g);
+            g
+        };
+        let (plus, minus) = (moved(1.0), moved(-1.0));
+        let numeric: Vec<f64> = plus
+            .iter()
+            .zip(&minus)
+            .map(|(p, m)| (p - m) / (2.0 * h))
+            .collect();
+        assert_close(&fu, &numeric);
+    }
+
+    #[test]
+    fn log_softmax_is_stable_and_sampling_follows_the_probabilities() {
+        let lp = log_probs(&[1000.0, 1000.0 + 2f64.ln()]);
+        assert!((lp[0].exp() - 1.0 / 3.0).abs() < 1e-12 && (lp[1].exp() - 2.0 / 3.0).abs() < 1e-12);
+        let mut rng = seeded_rng(0);
+        let n = 30_000;
+        let ones = (0..n).filter(|_| sample(&lp, &mut rng) == 1).count() as f64 / n as f64;
+        assert!((ones - 2.0 / 3.0).abs() < 4.0 * (2.0 / 9.0 / n as f64).sqrt());
+        assert_eq!(argmax(&lp), 1);
+        assert!((entropy(&log_probs(&[0.0; 4])) - 4f64.ln()).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,456 @@
+//! A multilayer perceptron h_{l} = act(W_l h_{l-1} + b_l), with a linear output layer.
+//!
+//! Batches are column-major `features x batch`, one sample a column. All weights and biases
+//! live in one flat vector (layer by layer, W column-major then b), so Adam, gradient clipping
+//! and TRPO's conjugate gradient all work on plain slices.
+
+use super::Float;
+use super::linalg::{MatRef, gemm};
+use crate::Rng;
+use nalgebra::DMatrix;
+use rand_distr::{Distribution, StandardNormal};
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Activation {
+    Tanh,
+    Relu,
+}
+
+impl Activation {
+    fn apply<T: Float>(self, z: T) -> T {
+        match self {
+            Activation::Tanh => z.tanh(),
+            Activation::Relu => z.max(T::zero()),
+        }
+    }
+
+    /// The derivative, from the activation's output h = act(z).
+    fn derivative_from_output<T: Float>(self, h: T) -> T {
+        match self {
+            Activation::Tanh => T::one() - h * h,
+            Activation::Relu => {
+                if h > T::zero() {
+                    T::one()
+                } else {
+                    T::zero()
+                }
+            }
+        }
+    }
+}
+
+impl std::str::FromStr for Activation {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "tanh" => Ok(Activation::Tanh),
+            "relu" => Ok(Activation::Relu),
+            other => Err(format!("unknown activation '{other}' (tanh, relu)")),
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct MlpConfig {
+    /// Input size, hidden sizes..., output size.
+    pub sizes: Vec<usize>,
+    pub activation: Activation,
+    /// Orthogonal-initialisation gain of hidden layers (sqrt 2 in the PPO implementations).
+    pub hidden_gain: f64,
+    /// Gain of the output layer: 0.01 for a policy (near-uniform start), 1 for a value head.
+    pub output_gain: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Layer {
+    inputs: usize,
+    outputs: usize,
+    /// Offset of W in the flat parameters; b follows it.
+    offset: usize,
+}
+
+impl Layer {
+    fn weights_len(&self) -> usize {
+        self.inputs * self.outputs
+    }
+    fn bias_offset(&self) -> usize {
+        self.offset + self.weights_len()
+    }
+    fn end(&self) -> usize {
+        self.bias_offset() + self.outputs
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mlp<T: Float> {
+    layers: Vec<Layer>,
+    activation: Activation,
+    pub params: Vec<T>,
+}
+
+/// What the forward pass keeps for the backward pass: every layer's output for a batch.
+#[derive(Debug, Clone, Default)]
+pub struct Tape<T> {
+    batch: usize,
+    /// `outputs[0]` is the input; `outputs[l + 1]` is layer l's output (activated for hidden
+    /// layers, linear for the last).
+    outputs: Vec<Vec<T>>,
+    /// Scratch for backpropagated and forward-mode derivatives.
+    delta: Vec<T>,
+    delta_next: Vec<T>,
+}
+
+impl<T: Float> Tape<T> {
+    pub fn output(&self) -> &[T] {
+        self.outputs.last().expect("forward has run")
+    }
+    pub fn batch(&self) -> usize {
+        self.batch
+    }
+}
+
+impl<T: Float> Mlp<T> {
+    /// A network with orthogonal weights (Saxe et al. 2014) scaled by the gains, zero biases.
+    pub fn new(config: &MlpConfig, rng: &mut Rng) -> Self {
+        assert!(
+            config.sizes.len() >= 2,
+            "an MLP needs an input and an output size"
+        );
+        let mut layers = Vec::new();
+        let mut offset = 0;
+        for pair in config.sizes.windows(2) {
+            let layer = Layer {
+                inputs: pair[0],
+                outputs: pair[1],
+                offset,
+            };
+            offset = layer.end();
+            layers.push(layer);
+        }
+        let mut params = vec![T::zero(); offset];
+        let last = layers.len() - 1;
+        for (l, layer) in layers.iter().enumerate() {
+            let gain = if l == last {
+                config.output_gain
+            } else {
+                config.hidden_gain
+            };
+            let weights = orthogonal(layer.outputs, layer.inputs, gain, rng);
+            for (p, &w) in params[layer.offset..layer.bias_offset()]
+                .iter_mut()
+                .zip(weights.as_slice())
+            {
+                *p = T::of_f64(w);
+            }
+        }
+        Mlp {
+            layers,
+            activation: config.activation,
+            params,
+        }
+    }
+
+    pub fn input_size(&self) -> usize {
+        self.layers[0].inputs
+    }
+
+    pub fn output_size(&self) -> usize {
+        self.layers.last().unwrap().outputs
+    }
+
+    pub fn num_params(&self) -> usize {
+        self.params.len()
+    }
+
+    /// Runs a batch (`input_size x batch`, column-major) forward; the output is `tape.output()`.
+    pub fn forward(&self, input: &[T], batch: usize, tape: &mut Tape<T>) {
+        assert_eq!(
+            input.len(),
+            self.input_size() * batch,
+            "input is not input_size x batch"
+        );
+        tape.batch = batch;
+        tape.outputs.resize_with(self.layers.len() + 1, Vec::new);
+        tape.outputs[0].clear();
+        tape.outputs[0].extend_from_slice(input);
+        let last = self.layers.len() - 1;
+        for (l, layer) in self.layers.iter().enumerate() {
+            let (done, rest) = tape.outputs.split_at_mut(l + 1);
+            let (h_in, z) = (&done[l], &mut rest[0]);
+            z.resize(layer.outputs * batch, T::zero());
+            let bias = &self.params[layer.bias_offset()..layer.end()];
+            for column in z.chunks_mut(layer.outputs) {
+                column.copy_from_slice(bias);
+            }
+            gemm(
+                T::one(),
+                self.weights(layer),
+                MatRef::new(h_in, layer.inputs, batch),
+                T::one(),
+                z,
+                layer.outputs,
+                batch,
+            );
+            if l != last {
+                z.iter_mut().for_each(|v| *v = self.activation.apply(*v));
+            }
+        }
+    }
+
+    /// Backpropagation: given dL/d(output) for the taped batch, writes dL/d(params) into
+    /// `grad` (overwriting it).
+    pub fn backward(&self, tape: &mut Tape<T>, d_output: &[T], grad: &mut [T]) {
+        let batch = tape.batch;
+        assert_eq!(d_output.len(), self.output_size() * batch);
+        assert_eq!(grad.len(), self.params.len());
+        tape.delta.clear();
+        tape.delta.extend_from_slice(d_output);
+        for (l, layer) in self.layers.iter().enumerate().rev() {
+            let h_in = &tape.outputs[l];
+            let dz = MatRef::new(&tape.delta, layer.outputs, batch);
+            // dL/dW = dZ h_in^T, dL/db = dZ 1.
+            let (dw, db) = grad[layer.offset..layer.end()].split_at_mut(layer.weights_len());
+            gemm(
+                T::one(),
+                dz,
+                MatRef::new(h_in, layer.inputs, batch).t(),
+                T::zero(),
+                dw,
+                layer.outputs,
+                layer.inputs,
+            );
+            db.fill(T::zero());
+            for column in tape.delta.chunks(layer.outputs) {
+                db.iter_mut().zip(column).for_each(|(b, &d)| *b += d);
+            }
+            if l == 0 {
+                break;
+            }
+            // dL/dh_in = W^T dZ, then through the previous layer's activation.
+            tape.delta_next.resize(layer.inputs * batch, T::zero());
+            gemm(
+                T::one(),
+                self.weights(layer).t(),
+                dz,
+                T::zero(),
+                &mut tape.delta_next,
+                layer.inputs,
+                batch,
+            );
+            for (d, &h) in tape.delta_next.iter_mut().zip(h_in) {
+                *d *= self.activation.derivative_from_output(h);
+            }
+            std::mem::swap(&mut tape.delta, &mut tape.delta_next);
+        }
+    }
+
+    /// Forward-mode derivative: how the taped batch's output moves along a parameter direction
+    /// (the Jacobian-vector product J v that TRPO's Fisher-vector product needs).
+    pub fn jvp(&self, tape: &mut Tape<T>, direction: &[T], out: &mut Vec<T>) {
+        assert_eq!(direction.len(), self.params.len());
+        let batch = tape.batch;
+        let last = self.layers.len() - 1;
+        // The input does not move with the parameters.
+        tape.delta.clear();
+        tape.delta.resize(self.input_size() * batch, T::zero());
+        for (l, layer) in self.layers.iter().enumerate() {
+            let h_in = MatRef::new(&tape.outputs[l], layer.inputs, batch);
+            let dh_in = MatRef::new(&tape.delta, layer.inputs, batch);
+            // dz = dW h_in + W dh_in + db.
+            tape.delta_next.resize(layer.outputs * batch, T::zero());
+            let db = &direction[layer.bias_offset()..layer.end()];
+            for column in tape.delta_next.chunks_mut(layer.outputs) {
+                column.copy_from_slice(db);
+            }
+            let dw = MatRef::new(
+                &direction[layer.offset..layer.bias_offset()],
+                layer.outputs,
+                layer.inputs,
+            );
+            gemm(
+                T::one(),
+                dw,
+                h_in,
+                T::one(),
+                &mut tape.delta_next,
+                layer.outputs,
+                batch,
+            );
+            gemm(
+                T::one(),
+                self.weights(layer),
+                dh_in,
+                T::one(),
+                &mut tape.delta_next,
+                layer.outputs,
+                batch,
+            );
+            if l != last {
+                for (d, &h) in tape.delta_next.iter_mut().zip(&tape.outputs[l + 1]) {
+                    *d *= self.activation.derivative_from_output(h);
+                }
+            }
+            std::mem::swap(&mut tape.delta, &mut tape.delta_next);
+        }
+        out.clear();
+        out.extend_from_slice(&tape.delta);
+    }
+
+    fn weights(&self, layer: &Layer) -> MatRef<'_, T> {
+        MatRef::new(
+            &self.params[layer.offset..layer.bias_offset()],
+            layer.outputs,
+            layer.inputs,
+        )
+    }
+}
+
+/// A `rows x cols` matrix with orthonormal rows or columns (whichever are fewer), times `gain`:
+/// the QR factor of a Gaussian matrix with the signs fixed so the draw is uniform (Haar).
+fn orthogonal(rows: usize, cols: usize, gain: f64, rng: &mut Rng) -> DMatrix<f64> {
+    let (tall_rows, tall_cols) = (rows.max(cols), rows.min(cols));
+    let gaussian = DMatrix::from_fn(tall_rows, tall_cols, |_, _| StandardNormal.sample(rng));
+    let qr = gaussian.qr();
+    let (mut q, r) = (qr.q(), qr.r());
+    for j in 0..tall_cols {
+        if r[(j, j)] < 0.0 {
+            q.column_mut(j).neg_mut();
+        }
+    }
+    let q = if rows >= cols { q } else { q.transpose() };
+    q * gain
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::seeded_rng;
+
+    fn config(sizes: &[usize], activation: Activation) -> MlpConfig {
+        MlpConfig {
+            sizes: sizes.to_vec(),
+            activation,
+            hidden_gain: 1.3,
+            output_gain: 0.7,
+        }
+    }
+
+    fn relative_error(a: f64, b: f64) -> f64 {
+        (a - b).abs() / (a.abs() + b.abs()).max(1e-8)
+    }
+
+    /// A scalar loss of the output with a known gradient: L = sum_ij c_ij * y_ij.
+    fn loss(net: &Mlp<f64>, x: &[f64], batch: usize, c: &[f64]) -> f64 {
+        let mut tape = Tape::default();
+        net.forward(x, batch, &mut tape);
+        tape.output().iter().zip(c).map(|(y, c)| y * c).sum()
+    }
+
+    fn random_vec(n: usize, rng: &mut Rng) -> Vec<f64> {
+        (0..n).map(|_| StandardNormal.sample(rng)).collect()
+    }
+
+    #[test]
+    fn backward_matches_finite_differences_for_every_parameter() {
+        let mut rng = seeded_rng(1);
+        for (sizes, activation) in [
+            (vec![3, 5, 4, 2], Activation::Tanh),
+            (vec![4, 6, 1], Activation::Relu),
+            (vec![5, 3], Activation::Tanh),
+        ] {
+            let mut net = Mlp::<f64>::new(&config(&sizes, activation), &mut rng);
+            // Non-zero biases, so their gradients are exercised away from the initial point.
+            net.params.iter_mut().for_each(|p| *p += 0.1);
+            let batch = 7;
+            let x = random_vec(sizes[0] * batch, &mut rng);
+            let c = random_vec(sizes.last().unwrap() * batch, &mut rng);
+            let mut tape = Tape::default();
+            net.forward(&x, batch, &mut tape);
+            let mut grad = vec![0.0; net.num_params()];
+            net.backward(&mut tape, &c, &mut grad);
+            for i in 0..net.num_params() {
+                let h = 1e-6;
+                let mut plus = net.clone();
+                plus.params[i] += h;
+                let mut minus = net.clone();
+                minus.params[i] -= h;
+                let numeric =
+                    (loss(&plus, &x, batch, &c) - loss(&minus, &x, batch, &c)) / (2.0 * h);
+                let err = relative_error(grad[i], numeric);
+                assert!(
+                    err < 1e-4 || (grad[i] - numeric).abs() < 1e-9,
+                    "{sizes:?} param {i}: {} vs {numeric}",
+                    grad[i]
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn jvp_matches_finite_differences_along_a_direction() {
+        let mut rng = seeded_rng(2);
+        let net = Mlp::<f64>::new(&config(&[3, 8, 8, 2], Activation::Tanh), &mut rng);
+        let batch = 5;
+        let x = random_vec(3 * batch, &mut rng);
+        let v = random_vec(net.num_params(), &mut rng);
+        let mut tape = Tape::default();
+        net.forward(&x, batch, &mut tape);
+        let mut jv = Vec::new();
+        net.jvp(&mut tape, &v, &mut jv);
+        let h = 1e-6;
+        let shifted = |sign: f64| {
+            let mut moved = net.clone();
+            moved
+                .params
+                .iter_mut()
+                .zip(&v)
+                .for_each(|(p, d)| *p += sign * h * d);
+            let mut t = Tape::default();
+            moved.forward(&x, batch, &mut t);
+            t.output().to_vec()
+        };
+        let (plus, minus) = (shifted(1.0), shifted(-1.0));
+        for i in 0..jv.len() {
+            let numeric = (plus[i] - minus[i]) / (2.0 * h);
+            assert!(
+                relative_error(jv[i], numeric) < 1e-4,
+                "output {i}: {} vs {numeric}",
+                jv[i]
+            );
+        }
+    }
+
+    #[test]
+    fn orthogonal_init_has_orthonormal_rows_or_columns_times_the_gain() {
+        let mut rng = seeded_rng(3);
+        for (rows, cols) in [(64, 4), (2, 64), (16, 16)] {
+            let w = orthogonal(rows, cols, 2.0, &mut rng);
+            let gram = if rows >= cols {
+                w.transpose() * &w
+            } else {
+                &w * w.transpose()
+            };
+            let n = rows.min(cols);
+            assert!(
+                (gram - DMatrix::identity(n, n) * 4.0).amax() < 1e-10,
+                "{rows}x{cols}"
+            );
+        }
+    }
+
+    #[test]
+    fn f32_and_f64_networks_agree() {
+        let cfg = config(&[4, 64, 64, 2], Activation::Tanh);
+        let net64 = Mlp::<f64>::new(&cfg, &mut seeded_rng(4));
+        let net32 = Mlp::<f32>::new(&cfg, &mut seeded_rng(4));
+        let x64 = random_vec(4 * 3, &mut seeded_rng(5));
+        let x32: Vec<f32> = x64.iter().map(|&v| v as f32).collect();
+        let (mut t64, mut t32) = (Tape::default(), Tape::default());
+        net64.forward(&x64, 3, &mut t64);
+        net32.forward(&x32, 3, &mut t32);
+        for (a, b) in t64.output().iter().zip(t32.output()) {
+            assert!((a - f64::from(*b)).abs() < 1e-5);
+        }
+    }
+}

@@ -1,0 +1,103 @@
+//! The command line: `serve` (the default), `simulate` and `bench`.
+
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+
+pub const DEFAULT_HOST: &str = "127.0.0.1";
+pub const DEFAULT_PORT: u16 = 8642;
+
+#[derive(Debug, Parser)]
+#[command(
+    name = "policylab",
+    version,
+    about = "Interactive labs for trust regions, PPO, GAE and imitation learning"
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Serve the labs on a local address (the default command).
+    Serve(ServeArgs),
+    /// Roll out a fixed action sequence and print every step.
+    Simulate(SimulateArgs),
+    /// Measure the engine's speed and print the figures.
+    Bench(BenchArgs),
+}
+
+#[derive(Debug, clap::Args)]
+pub struct ServeArgs {
+    #[arg(long, default_value = DEFAULT_HOST)]
+    pub host: String,
+    #[arg(long, default_value_t = DEFAULT_PORT)]
+    pub port: u16,
+    /// Where runs, demonstrations and recordings are kept.
+    #[arg(long, default_value = "data")]
+    pub data_dir: PathBuf,
+}
+
+impl Default for ServeArgs {
+    fn default() -> Self {
+        ServeArgs {
+            host: DEFAULT_HOST.into(),
+            port: DEFAULT_PORT,
+            data_dir: "data".into(),
+        }
+    }
+}
+
+#[derive(Debug, clap::Args)]
+pub struct SimulateArgs {
+    /// `cartpole` or `gridworld`.
+    #[arg(long)]
+    pub env: String,
+    /// CartPole only: the internal state `x,x_dot,theta,theta_dot` to start from (otherwise a
+    /// seeded reset).
+    #[arg(long, allow_hyphen_values = true)]
+    pub state: Option<String>,
+    /// Gridworld only: a shipped map name (small, cliff, maze, two_goals) or a map file.
+    #[arg(long)]
+    pub map: Option<String>,
+    /// Gridworld only: the start cell `row,col` (otherwise drawn from the map's starts).
+    #[arg(long)]
+    pub start: Option<String>,
+    /// Comma-separated actions (CartPole: 0 left, 1 right; gridworld: 0 up, 1 right, 2 down, 3 left).
+    #[arg(long)]
+    pub actions: String,
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Print one JSON object instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Debug, clap::Args)]
+pub struct BenchArgs {
+    /// Run only one group of benchmarks (`nn`).
+    #[arg(long)]
+    pub only: Option<String>,
+    /// Print JSON figures instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+pub fn run(cli: Cli) -> Result<(), String> {
+    match cli.command.unwrap_or(Command::Serve(ServeArgs::default())) {
+        Command::Serve(args) => crate::web::serve(args),
+        Command::Simulate(args) => {
+            let report = crate::simulate::simulate(&args)?;
+            println!(
+                "{}",
+                if args.json {
+                    crate::simulate::to_json(&report)
+                } else {
+                    crate::simulate::to_table(&report)
+                }
+            );
+            Ok(())
+        }
+        Command::Bench(args) => crate::bench::run(&args),
+    }
+}

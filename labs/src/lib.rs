@@ -6,6 +6,8 @@
 
 pub mod env;
 pub mod nn;
+pub mod params;
+pub mod pg;
 pub mod tabular;
 
 /// The one random generator of the engine: seeded, portable and reproducible across platforms.

@@ -23,7 +23,7 @@ impl StepOutcome {
     }
 }
 
-#[derive(Debug, thiserror::Error, PartialEq)]
+#[derive(Debug, Clone, thiserror::Error, PartialEq)]
 pub enum EnvError {
     #[error("action {action} is out of range: this environment has actions 0..{n_actions}")]
     ActionOutOfRange { action: usize, n_actions: usize },

@@ -1,0 +1,12 @@
+//! Policy-gradient methods: advantage estimation and the trainers of the lecture.
+
+pub mod gae;
+pub mod learner;
+pub mod losses;
+pub mod minibatch;
+pub mod ppo;
+pub mod rollout;
+pub mod schema;
+pub mod trainer;
+pub mod trpo;
+pub mod vpg;

@@ -1,0 +1,249 @@
+//! The parameters of each policy-gradient algorithm: one list that the command line, the web
+//! forms and validation share. Live parameters may change between updates.
+
+use crate::params::{ParamSpec, ParamValues};
+use serde::Serialize;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Algorithm {
+    /// REINFORCE with a learned baseline: one gradient step per batch.
+    Vpg,
+    /// PPO with the clipped surrogate objective.
+    PpoClip,
+    /// PPO with a KL penalty, fixed or adapted between updates.
+    PpoKl,
+    /// Natural gradient by conjugate gradient, a KL-limited step and a line search.
+    Trpo,
+}
+
+impl Algorithm {
+    pub const ALL: [Algorithm; 4] = [
+        Algorithm::Vpg,
+        Algorithm::PpoClip,
+        Algorithm::PpoKl,
+        Algorithm::Trpo,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Algorithm::Vpg => "vpg",
+            Algorithm::PpoClip => "ppo-clip",
+            Algorithm::PpoKl => "ppo-kl",
+            Algorithm::Trpo => "trpo",
+        }
+    }
+
+    pub fn schema(self) -> Vec<ParamSpec> {
+        let mut schema = common();
+        schema.extend(match self {
+            Algorithm::Vpg => vec![],
+            Algorithm::PpoClip => vec![
+                ParamSpec::float(
+                    "clip_eps",
+                    0.2,
+                    0.0,
+                    1.0,
+                    "clip range epsilon: how far the ratio may move from 1",
+                )
+                .live(),
+                ParamSpec::flag("anneal_clip", false, "anneal the clip range linearly to 0"),
+                ParamSpec::flag(
+                    "clip_vloss",
+                    false,
+                    "clip the value update around the old value with the same epsilon",
+                ),
+                ParamSpec::float(
+                    "target_kl",
+                    0.0,
+                    0.0,
+                    1.0,
+                    "stop an update's epochs early when approx. KL exceeds 1.5x this (0 = off)",
+                )
+                .live(),
+            ],
+            Algorithm::PpoKl => vec![
+                ParamSpec::float("beta", 1.0, 0.0, 100.0, "KL penalty coefficient beta").live(),
+                ParamSpec::flag(
+                    "adaptive_beta",
+                    true,
+                    "halve beta if KL < d_targ/1.5, double it if KL > 1.5 d_targ",
+                )
+                .live(),
+                ParamSpec::float(
+                    "d_targ",
+                    0.01,
+                    1e-5,
+                    1.0,
+                    "target KL per update for adaptive beta",
+                )
+                .live(),
+            ],
+            Algorithm::Trpo => vec![
+                ParamSpec::float(
+                    "max_kl",
+                    0.01,
+                    1e-5,
+                    1.0,
+                    "trust region size delta: the KL limit of one step",
+                )
+                .live(),
+                ParamSpec::integer(
+                    "cg_iters",
+                    10.0,
+                    1.0,
+                    100.0,
+                    "conjugate gradient iterations",
+                ),
+                ParamSpec::float(
+                    "cg_damping",
+                    0.1,
+                    0.0,
+                    10.0,
+                    "damping added to the Fisher matrix",
+                ),
+                ParamSpec::float(
+                    "line_search_shrink",
+                    0.8,
+                    0.1,
+                    0.99,
+                    "backtracking factor of the line search",
+                ),
+                ParamSpec::integer(
+                    "line_search_steps",
+                    10.0,
+                    1.0,
+                    50.0,
+                    "backtracking steps before the step is rejected",
+                ),
+            ],
+        });
+        if matches!(self, Algorithm::Vpg | Algorithm::Trpo) {
+            // One policy step per batch: the epochs and minibatches only fit the value function.
+            for spec in schema.iter_mut() {
+                if spec.name == "epochs" {
+                    spec.help = "value-function epochs per update";
+                }
+            }
+        }
+        schema
+    }
+
+    pub fn default_params(self) -> ParamValues {
+        ParamValues::defaults(self.schema())
+    }
+}
+
+impl std::str::FromStr for Algorithm {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        Algorithm::ALL
+            .into_iter()
+            .find(|a| a.name() == s)
+            .ok_or_else(|| {
+                format!(
+                    "unknown algorithm '{s}' ({})",
+                    Algorithm::ALL.map(|a| a.name()).join(", ")
+                )
+            })
+    }
+}
+
+fn common() -> Vec<ParamSpec> {
+    vec![
+        ParamSpec::integer(
+            "num_envs",
+            8.0,
+            1.0,
+            256.0,
+            "environments stepped in parallel",
+        ),
+        ParamSpec::integer(
+            "num_steps",
+            32.0,
+            1.0,
+            4096.0,
+            "steps per environment in each rollout",
+        ),
+        ParamSpec::integer(
+            "total_steps",
+            100_000.0,
+            1.0,
+            1e9,
+            "environment steps of the whole run (for annealing)",
+        ),
+        ParamSpec::float("gamma", 0.98, 0.0, 1.0, "discount factor gamma").live(),
+        ParamSpec::float(
+            "gae_lambda",
+            0.8,
+            0.0,
+            1.0,
+            "GAE lambda: 0 is the TD residual, 1 the Monte Carlo advantage",
+        )
+        .live(),
+        ParamSpec::float("learning_rate", 1e-3, 0.0, 1.0, "Adam learning rate").live(),
+        ParamSpec::flag("anneal_lr", true, "anneal the learning rate linearly to 0"),
+        ParamSpec::float("adam_eps", 1e-5, 1e-10, 1e-2, "Adam epsilon"),
+        ParamSpec::integer("epochs", 20.0, 1.0, 100.0, "passes over each rollout").live(),
+        ParamSpec::integer(
+            "minibatch_size",
+            256.0,
+            1.0,
+            65_536.0,
+            "samples per gradient step",
+        ),
+        ParamSpec::float("ent_coef", 0.0, 0.0, 1.0, "entropy bonus coefficient").live(),
+        ParamSpec::float("vf_coef", 0.5, 0.0, 10.0, "value loss coefficient"),
+        ParamSpec::float(
+            "max_grad_norm",
+            0.5,
+            0.0,
+            100.0,
+            "global gradient-norm clip (0 = off)",
+        )
+        .live(),
+        ParamSpec::flag("norm_adv", true, "normalise advantages in each minibatch"),
+        ParamSpec::integer(
+            "hidden_layers",
+            2.0,
+            0.0,
+            4.0,
+            "hidden layers of the policy and value MLPs (0 = linear)",
+        ),
+        ParamSpec::integer("hidden_size", 64.0, 1.0, 1024.0, "units per hidden layer"),
+        ParamSpec::flag("relu", false, "ReLU instead of tanh activations"),
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_algorithm_has_a_valid_schema_with_unique_names() {
+        for algorithm in Algorithm::ALL {
+            let schema = algorithm.schema();
+            for spec in &schema {
+                assert!(
+                    spec.check(spec.default).is_ok(),
+                    "{} default of {}",
+                    algorithm.name(),
+                    spec.name
+                );
+                assert_eq!(
+                    schema.iter().filter(|s| s.name == spec.name).count(),
+                    1,
+                    "{}",
+                    spec.name
+                );
+            }
+            assert_eq!(algorithm.name().parse::<Algorithm>(), Ok(algorithm));
+        }
+        assert!(
+            "ppo"
+                .parse::<Algorithm>()
+                .unwrap_err()
+                .contains("vpg, ppo-clip, ppo-kl, trpo")
+        );
+    }
+}

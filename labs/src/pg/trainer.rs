@@ -1,0 +1,367 @@
+//! A policy-gradient run as a state machine: each `step()` collects one rollout, estimates
+//! advantages with GAE, applies the algorithm's update and reports what happened. Parameters
+//! may change between steps. The trainer owns no thread, clock, socket or file.
+
+use super::learner::Learner;
+use super::losses::{PolicyStats, Surrogate};
+use super::minibatch::Minibatch;
+use super::rollout::Rollout;
+use super::schema::Algorithm;
+use super::{ppo, trpo, vpg};
+use crate::env::vec_env::{FinishedEpisode, VecEnv};
+use crate::env::{Env, EnvError};
+use crate::nn::categorical;
+use crate::params::{ParamError, ParamValues};
+use crate::{Rng, seeded_rng};
+use serde::Serialize;
+use std::collections::VecDeque;
+
+/// Episodes that the reported mean return and length average over.
+pub const RETURN_WINDOW: usize = 20;
+
+/// What an update function is given besides the networks and the data.
+pub struct UpdateContext<'a> {
+    pub params: &'a ParamValues,
+    pub learning_rate: f64,
+    pub rng: &'a mut Rng,
+}
+
+/// What an update function measured, averaged over its gradient steps.
+#[derive(Debug, Clone, Default)]
+pub struct UpdateStats {
+    pub policy_loss: f64,
+    pub value_loss: f64,
+    pub entropy: f64,
+    pub approx_kl: f64,
+    pub clip_fraction: f64,
+    pub grad_norm: f64,
+    pub epochs_run: usize,
+    pub stopped_early: bool,
+    pub step_size: Option<f64>,
+    pub line_search_accepted: Option<bool>,
+}
+
+impl UpdateStats {
+    pub fn add_policy(&mut self, policy: &PolicyStats) {
+        self.policy_loss += policy.loss;
+        self.entropy += policy.entropy;
+        self.approx_kl += policy.approx_kl;
+        self.clip_fraction += policy.clip_fraction;
+    }
+
+    pub fn average_over(&mut self, steps: usize) {
+        let n = steps.max(1) as f64;
+        for field in [
+            &mut self.policy_loss,
+            &mut self.value_loss,
+            &mut self.entropy,
+            &mut self.approx_kl,
+            &mut self.clip_fraction,
+            &mut self.grad_norm,
+        ] {
+            *field /= n;
+        }
+    }
+}
+
+/// Everything one update reports.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct UpdateReport {
+    pub update: u64,
+    pub env_steps: u64,
+    pub episodes: u64,
+    /// Mean return and length of the last `RETURN_WINDOW` finished episodes (None before any).
+    pub mean_return: Option<f64>,
+    pub mean_length: Option<f64>,
+    pub policy_loss: f64,
+    pub value_loss: f64,
+    pub entropy: f64,
+    pub approx_kl: f64,
+    /// Exact mean KL(pi_old || pi_new) over the rollout's states, after the update.
+    pub kl: f64,
+    pub clip_fraction: f64,
+    pub explained_variance: f64,
+    pub grad_norm: f64,
+    pub learning_rate: f64,
+    pub clip_eps: Option<f64>,
+    pub beta: Option<f64>,
+    pub step_size: Option<f64>,
+    pub line_search_accepted: Option<bool>,
+    pub epochs_run: usize,
+    /// Episodes that ended during this update's rollout.
+    pub finished: Vec<EpisodeSummary>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct EpisodeSummary {
+    pub episode_return: f64,
+    pub length: u32,
+}
+
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum TrainError {
+    #[error("training diverged at update {update}: {what} is not finite")]
+    Diverged { update: u64, what: &'static str },
+    #[error(transparent)]
+    Env(#[from] EnvError),
+    #[error(transparent)]
+    Param(#[from] ParamError),
+}
+
+pub struct PolicyGradient<E: Env> {
+    algorithm: Algorithm,
+    params: ParamValues,
+    venv: VecEnv<E>,
+    learner: Learner,
+    rollout: Rollout,
+    minibatch: Minibatch,
+    rng: Rng,
+    /// The KL variant's running penalty coefficient.
+    beta: f64,
+    env_steps: u64,
+    updates: u64,
+    episodes: u64,
+    recent: VecDeque<EpisodeSummary>,
+    finished: Vec<FinishedEpisode>,
+}
+
+impl<E: Env> PolicyGradient<E> {
+    pub fn new(algorithm: Algorithm, params: ParamValues, prototype: E, seed: u64) -> Self {
+        let mut rng = seeded_rng(seed);
+        let venv = VecEnv::new(prototype, params.usize("num_envs"), seed);
+        let learner = Learner::new(venv.obs_dim(), venv.n_actions(), &params, &mut rng);
+        let beta = params.find("beta").unwrap_or(0.0);
+        PolicyGradient {
+            algorithm,
+            params,
+            venv,
+            learner,
+            rollout: Rollout::default(),
+            minibatch: Minibatch::default(),
+            rng,
+            beta,
+            env_steps: 0,
+            updates: 0,
+            episodes: 0,
+            recent: VecDeque::with_capacity(RETURN_WINDOW),
+            finished: Vec::new(),
+        }
+    }
+
+    pub fn algorithm(&self) -> Algorithm {
+        self.algorithm
+    }
+
+    pub fn params(&self) -> &ParamValues {
+        &self.params
+    }
+
+    pub fn env_steps(&self) -> u64 {
+        self.env_steps
+    }
+
+    pub fn learner(&mut self) -> &mut Learner {
+        &mut self.learner
+    }
+
+    /// Changes a live parameter; it takes effect at the next update.
+    pub fn set_param(&mut self, name: &str, value: f64) -> Result<(), ParamError> {
+        self.params.set_live(name, value)?;
+        if name == "beta" {
+            self.beta = value;
+        }
+        Ok(())
+    }
+
+    /// Fraction of the run's `total_steps` done, for the linear schedules.
+    fn progress(&self) -> f64 {
+        self.env_steps as f64 / self.params.get("total_steps")
+    }
+
+    fn clip_eps(&self) -> f64 {
+        let eps = self.params.get("clip_eps");
+        if self.params.flag("anneal_clip") {
+            eps * (1.0 - self.progress()).max(0.0)
+        } else {
+            eps
+        }
+    }
+
+    /// One rollout and one update.
+    pub fn step(&mut self) -> Result<UpdateReport, TrainError> {
+        let params = &self.params;
+        let learning_rate = if params.flag("anneal_lr") {
+            params.get("learning_rate") * (1.0 - self.progress()).max(0.0)
+        } else {
+            params.get("learning_rate")
+        };
+        let num_envs = self.venv.num_envs();
+        self.finished.clear();
+        self.rollout.collect(
+            &mut self.venv,
+            &mut self.learner,
+            params.usize("num_steps"),
+            &mut self.rng,
+            &mut self.finished,
+        )?;
+        self.rollout.compute_advantages(
+            num_envs,
+            params.get("gamma") as f32,
+            params.get("gae_lambda") as f32,
+        );
+        let explained_variance = self.rollout.explained_variance();
+        let clip_eps = (self.algorithm == Algorithm::PpoClip).then(|| self.clip_eps());
+        let beta = (self.algorithm == Algorithm::PpoKl).then_some(self.beta);
+        let mut context = UpdateContext {
+            params: &self.params,
+            learning_rate,
+            rng: &mut self.rng,
+        };
+        let (learner, rollout, minibatch) = (&mut self.learner, &self.rollout, &mut self.minibatch);
+        let stats = match self.algorithm {
+            Algorithm::Vpg => vpg::update(learner, rollout, minibatch, &mut context),
+            Algorithm::PpoClip => ppo::update(
+                learner,
+                rollout,
+                minibatch,
+                &mut context,
+                Surrogate::Clipped {
+                    eps: clip_eps.unwrap(),
+                },
+            ),
+            Algorithm::PpoKl => ppo::update(
+                learner,
+                rollout,
+                minibatch,
+                &mut context,
+                Surrogate::KlPenalty { beta: self.beta },
+            ),
+            Algorithm::Trpo => trpo::update(learner, rollout, minibatch, &mut context),
+        };
+        let kl = self.kl_to_behaviour_policy();
+        if let Some(current) = beta {
+            if self.params.flag("adaptive_beta") {
+                self.beta = ppo::adapt_beta(current, kl, self.params.get("d_targ"));
+            }
+        }
+        self.env_steps += self.rollout.len() as u64;
+        self.updates += 1;
+        let finished = self.record_episodes();
+        let report = UpdateReport {
+            update: self.updates,
+            env_steps: self.env_steps,
+            episodes: self.episodes,
+            mean_return: self.mean_recent(|e| e.episode_return),
+            mean_length: self.mean_recent(|e| f64::from(e.length)),
+            policy_loss: stats.policy_loss,
+            value_loss: stats.value_loss,
+            entropy: stats.entropy,
+            approx_kl: stats.approx_kl,
+            kl,
+            clip_fraction: stats.clip_fraction,
+            explained_variance,
+            grad_norm: stats.grad_norm,
+            learning_rate,
+            clip_eps,
+            beta,
+            step_size: stats.step_size,
+            line_search_accepted: stats.line_search_accepted,
+            epochs_run: stats.epochs_run,
+            finished,
+        };
+        self.check_finite(&report)?;
+        Ok(report)
+    }
+
+    fn record_episodes(&mut self) -> Vec<EpisodeSummary> {
+        let finished: Vec<EpisodeSummary> = self
+            .finished
+            .iter()
+            .map(|e| EpisodeSummary {
+                episode_return: e.episode_return,
+                length: e.length,
+            })
+            .collect();
+        for &episode in &finished {
+            if self.recent.len() == RETURN_WINDOW {
+                self.recent.pop_front();
+            }
+            self.recent.push_back(episode);
+        }
+        self.episodes += finished.len() as u64;
+        finished
+    }
+
+    fn mean_recent(&self, field: impl Fn(&EpisodeSummary) -> f64) -> Option<f64> {
+        (!self.recent.is_empty())
+            .then(|| self.recent.iter().map(field).sum::<f64>() / self.recent.len() as f64)
+    }
+
+    /// Exact mean KL(pi_old || pi_new) over the rollout's states.
+    fn kl_to_behaviour_policy(&mut self) -> f64 {
+        let (n, a) = (self.rollout.len(), self.rollout.n_actions);
+        let mut new_log_probs = vec![0.0; n * a];
+        self.learner
+            .log_probs(&self.rollout.obs, n, &mut new_log_probs);
+        let total: f64 = (0..n)
+            .map(|i| {
+                f64::from(categorical::kl(
+                    &self.rollout.log_probs[i * a..(i + 1) * a],
+                    &new_log_probs[i * a..(i + 1) * a],
+                ))
+            })
+            .sum();
+        total / n as f64
+    }
+
+    fn check_finite(&self, report: &UpdateReport) -> Result<(), TrainError> {
+        let update = report.update;
+        let checks = [
+            ("the policy loss", report.policy_loss),
+            ("the value loss", report.value_loss),
+            ("the entropy", report.entropy),
+            ("the KL divergence", report.kl),
+        ];
+        for (what, value) in checks {
+            if !value.is_finite() {
+                return Err(TrainError::Diverged { update, what });
+            }
+        }
+        if self
+            .learner
+            .policy
+            .params
+            .iter()
+            .chain(&self.learner.value.params)
+            .any(|p| !p.is_finite())
+        {
+            return Err(TrainError::Diverged {
+                update,
+                what: "a network parameter",
+            });
+        }
+        Ok(())
+    }
+
+    /// Mean return of `episodes` episodes with the greedy (most probable) action, on fresh
+    /// environments seeded by `seed`; training state is untouched.
+    pub fn evaluate(&mut self, prototype: &E, episodes: usize, seed: u64) -> Result<f64, EnvError> {
+        let mut rng = seeded_rng(seed);
+        let mut env = prototype.clone();
+        let (mut obs, mut log_probs) = (vec![0.0; env.obs_dim()], vec![0.0; env.n_actions()]);
+        let mut total = 0.0;
+        for _ in 0..episodes {
+            env.reset(&mut rng);
+            loop {
+                env.write_obs(&mut obs);
+                self.learner.log_probs(&obs, 1, &mut log_probs);
+                let outcome = env.step(categorical::argmax(&log_probs), &mut rng)?;
+                total += outcome.reward;
+                if outcome.episode_ended() {
+                    break;
+                }
+            }
+        }
+        Ok(total / episodes as f64)
+    }
+}

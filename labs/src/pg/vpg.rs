@@ -1,0 +1,41 @@
+//! Vanilla policy gradient (REINFORCE with a learned baseline, Williams 1992):
+//! one step along g = E[grad log pi(a|s) A(s, a)] per rollout, then the baseline V is
+//! regressed on the returns. Nothing keeps the new policy near the old one.
+
+use super::learner::Learner;
+use super::losses::{Surrogate, policy_loss_and_grad};
+use super::minibatch::{Minibatch, fit_value};
+use super::rollout::Rollout;
+use super::trainer::{UpdateContext, UpdateStats};
+
+pub fn update(
+    learner: &mut Learner,
+    rollout: &Rollout,
+    minibatch: &mut Minibatch,
+    context: &mut UpdateContext,
+) -> UpdateStats {
+    let params = context.params;
+    let all: Vec<usize> = (0..rollout.len()).collect();
+    minibatch.gather(rollout, &all, params.flag("norm_adv"));
+    let policy = policy_loss_and_grad(learner, minibatch, Surrogate::Plain, params.get("ent_coef"));
+    let mut stats = UpdateStats::default();
+    stats.grad_norm = learner.apply_gradients(
+        context.learning_rate,
+        params.get("max_grad_norm"),
+        true,
+        false,
+    );
+    stats.add_policy(&policy);
+    stats.value_loss = fit_value(
+        learner,
+        rollout,
+        minibatch,
+        params.usize("epochs"),
+        params.usize("minibatch_size"),
+        context.learning_rate,
+        params.get("max_grad_norm"),
+        context.rng,
+    );
+    stats.epochs_run = 1;
+    stats
+}

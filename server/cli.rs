@@ -23,8 +23,52 @@ pub enum Command {
     Serve(ServeArgs),
     /// Roll out a fixed action sequence and print every step.
     Simulate(SimulateArgs),
+    /// Train a policy-gradient agent headless, printing metrics per update.
+    Train(TrainArgs),
+    /// Compute GAE advantages, returns and TD residuals of one rollout read as JSON on stdin.
+    Gae(GaeArgs),
     /// Measure the engine's speed and print the figures.
     Bench(BenchArgs),
+}
+
+#[derive(Debug, clap::Args)]
+pub struct TrainArgs {
+    /// `cartpole` or `gridworld`.
+    #[arg(long, default_value = "cartpole")]
+    pub env: String,
+    /// Gridworld only: a shipped map name or a map file.
+    #[arg(long)]
+    pub map: Option<String>,
+    /// vpg, ppo-clip, ppo-kl or trpo.
+    #[arg(long, default_value = "ppo-clip")]
+    pub algo: String,
+    /// A parameter as name=value (repeatable); `policylab train --algo A --list` shows them.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// A range of seeds, as 0-7, trained on parallel threads and summarised.
+    #[arg(long)]
+    pub seeds: Option<String>,
+    /// Environment steps to train for.
+    #[arg(long, default_value_t = 100_000)]
+    pub steps: u64,
+    /// One JSON line per update and a JSON summary, no progress bar.
+    #[arg(long)]
+    pub json: bool,
+    /// Write each seed's metrics as CSV into this folder.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Print the algorithm's parameters (name, default, range, meaning) and exit.
+    #[arg(long)]
+    pub list: bool,
+}
+
+#[derive(Debug, clap::Args)]
+pub struct GaeArgs {
+    /// Print JSON (the only output format; kept for symmetry with the other commands).
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(Debug, clap::Args)]
@@ -98,6 +142,9 @@ pub fn run(cli: Cli) -> Result<(), String> {
             );
             Ok(())
         }
+        Command::Train(args) if args.list => crate::train::list_params(&args),
+        Command::Train(args) => crate::train::run(&args),
+        Command::Gae(_) => crate::gae::run(std::io::stdin().lock()),
         Command::Bench(args) => crate::bench::run(&args),
     }
 }

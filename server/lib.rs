@@ -3,5 +3,7 @@
 
 pub mod bench;
 pub mod cli;
+pub mod gae;
 pub mod simulate;
+pub mod train;
 pub mod web;

@@ -1,13 +1,31 @@
 //! The `policylab` binary from the outside: its commands, their JSON and their errors.
 
 use serde_json::Value;
-use std::process::{Command, Output};
+use std::io::Write;
+use std::process::{Command, Output, Stdio};
 
 fn policylab(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_policylab"))
         .args(args)
         .output()
         .expect("the binary runs")
+}
+
+fn policylab_with_stdin(args: &[&str], input: &str) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_policylab"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the binary runs");
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(input.as_bytes())
+        .unwrap();
+    child.wait_with_output().unwrap()
 }
 
 fn stdout_json(output: &Output) -> Value {
@@ -195,4 +213,183 @@ fn bench_rejects_an_unknown_group_by_name() {
     let unknown = policylab(&["bench", "--only", "gpu"]);
     assert_eq!(unknown.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&unknown.stderr).contains("unknown benchmark group 'gpu'"));
+}
+
+#[test]
+fn gae_reproduces_a_stable_baselines3_case_from_stdin() {
+    let reference: Value =
+        serde_json::from_str(include_str!("../labs/testdata/gae_sb3.json")).unwrap();
+    // A case with terminations, truncations and a cut rollout at once.
+    let case = reference["cases"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["lambda"] == 0.95 && c["gamma"] == 0.99)
+        .unwrap();
+    let estimate = stdout_json(&policylab_with_stdin(&["gae", "--json"], &case.to_string()));
+    for field in ["advantages", "returns"] {
+        let (got, want) = (
+            estimate[field].as_array().unwrap(),
+            case[field].as_array().unwrap(),
+        );
+        assert_eq!(got.len(), want.len());
+        for (g, w) in got.iter().zip(want) {
+            assert!(
+                (g.as_f64().unwrap() - w.as_f64().unwrap()).abs() < 1e-4,
+                "{field}"
+            );
+        }
+    }
+    // delta_t + V(s_t) - r_t is gamma times the bootstrap value, which is 0 after termination.
+    let deltas = estimate["deltas"].as_array().unwrap();
+    for (t, terminated) in case["terminated"].as_array().unwrap().iter().enumerate() {
+        if terminated == true {
+            let bootstrap = deltas[t].as_f64().unwrap() + case["values"][t].as_f64().unwrap()
+                - case["rewards"][t].as_f64().unwrap();
+            assert!(bootstrap.abs() < 1e-12);
+        }
+    }
+}
+
+#[test]
+fn gae_names_what_is_wrong_with_a_rollout() {
+    let base = serde_json::json!({
+        "rewards": [1.0, 0.5], "values": [0.2, 0.1], "terminated": [false, true], "truncated": [false, false],
+        "final_value": [0.0, 0.0], "last_value": 0.0, "gamma": 0.99, "lambda": 0.95
+    });
+    let with = |field: &str, value: Value| {
+        let mut v = base.clone();
+        v[field] = value;
+        let output = policylab_with_stdin(&["gae", "--json"], &v.to_string());
+        assert_eq!(output.status.code(), Some(2));
+        String::from_utf8_lossy(&output.stderr).to_string()
+    };
+    assert!(with("lambda", serde_json::json!(1.2)).contains("lambda must be in [0, 1], got 1.2"));
+    assert!(
+        with("values", serde_json::json!([0.2]))
+            .contains("values has 1 entries, but rewards has 2")
+    );
+    assert!(with("gamma", serde_json::json!("high")).contains("not valid"));
+    assert!(
+        stdout_json(&policylab_with_stdin(&["gae", "--json"], &base.to_string()))["advantages"]
+            .is_array()
+    );
+}
+
+fn train_lines(args: &[&str]) -> Vec<Value> {
+    let output = policylab(args);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    String::from_utf8_lossy(&output.stdout)
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("each line is JSON"))
+        .collect()
+}
+
+fn without_timings(mut line: Value) -> Value {
+    line.as_object_mut().unwrap().remove("wall_seconds");
+    line
+}
+
+#[test]
+fn train_prints_a_line_per_update_and_repeats_itself_for_a_seed() {
+    let args = [
+        "train",
+        "--env",
+        "cartpole",
+        "--algo",
+        "ppo-clip",
+        "--set",
+        "clip_eps=0.1",
+        "--set",
+        "gae_lambda=0.9",
+        "--seed",
+        "3",
+        "--steps",
+        "2048",
+        "--json",
+    ];
+    let lines = train_lines(&args);
+    let (updates, summary) = lines.split_at(lines.len() - 1);
+    assert_eq!(updates.len(), 8, "2048 steps of 8 envs x 32 steps");
+    assert!(
+        updates
+            .iter()
+            .all(|u| u["clip_eps"] == 0.1 && u["seed"] == 3)
+    );
+    assert_eq!(updates.last().unwrap()["env_steps"], 2048);
+    let summary = &summary[0]["summary"];
+    assert_eq!(summary["params"]["gae_lambda"], 0.9);
+    assert_eq!(
+        summary["seeds"][0]["steps_to_solve"],
+        Value::Null,
+        "2048 steps cannot solve CartPole"
+    );
+    let again = train_lines(&args);
+    let strip = |lines: &[Value]| {
+        lines[..8]
+            .iter()
+            .cloned()
+            .map(without_timings)
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(strip(&lines), strip(&again));
+}
+
+#[test]
+fn train_runs_a_seed_range_and_writes_csv() {
+    let dir = std::env::temp_dir().join(format!("policylab-train-{}", std::process::id()));
+    let lines = train_lines(&[
+        "train",
+        "--algo",
+        "vpg",
+        "--seeds",
+        "0-2",
+        "--steps",
+        "512",
+        "--json",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    let summary = &lines.last().unwrap()["summary"];
+    assert_eq!(summary["seeds"].as_array().unwrap().len(), 3);
+    assert_eq!(summary["steps_to_solve"]["missing"], 3);
+    for seed in 0..3 {
+        let csv = std::fs::read_to_string(dir.join(format!("metrics_seed{seed}.csv"))).unwrap();
+        let rows: Vec<&str> = csv.lines().collect();
+        assert!(rows[0].starts_with("update,env_steps,"));
+        assert_eq!(rows.len(), 3, "a header and two updates");
+    }
+}
+
+#[test]
+fn train_rejects_bad_parameters_by_name_and_range() {
+    let cases: [(&[&str], &str); 4] = [
+        (
+            &["train", "--set", "clip_eps=3"],
+            "clip_eps = 3 is out of range: allowed 0 to 1",
+        ),
+        (&["train", "--set", "clip=0.1"], "unknown parameter 'clip'"),
+        (&["train", "--algo", "ppo"], "unknown algorithm 'ppo'"),
+        (&["train", "--seeds", "5-2"], "must go upwards"),
+    ];
+    for (args, message) in cases {
+        let output = policylab(args);
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(2), "{stderr}");
+        assert!(stderr.contains(message), "{args:?}: {stderr}");
+    }
+    let schema: Value =
+        serde_json::from_slice(&policylab(&["train", "--algo", "ppo-kl", "--list"]).stdout)
+            .unwrap();
+    assert!(
+        schema
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|p| p["name"] == "d_targ" && p["live"] == true)
+    );
 }

@@ -20,7 +20,7 @@ pub enum Activation {
 impl Activation {
     fn apply<T: Float>(self, z: T) -> T {
         match self {
-            Activation::Tanh => z.tanh(),
+            Activation::Tanh => z.fast_tanh(),
             Activation::Relu => z.max(T::zero()),
         }
     }

@@ -118,12 +118,14 @@ impl Algorithm {
                 ),
             ],
         });
-        if matches!(self, Algorithm::Vpg | Algorithm::Trpo) {
-            // One policy step per batch: the epochs and minibatches only fit the value function.
-            for spec in schema.iter_mut() {
-                if spec.name == "epochs" {
-                    spec.help = "value-function epochs per update";
-                }
+        for spec in schema.iter_mut() {
+            if spec.name == "epochs" && matches!(self, Algorithm::Vpg | Algorithm::Trpo) {
+                // One policy step per batch: the epochs and minibatches only fit the value function.
+                spec.help = "value-function epochs per update";
+            }
+            if spec.name == "num_steps" && self == Algorithm::Trpo {
+                // One natural-gradient step per rollout wants a larger batch than PPO's epochs do.
+                *spec = spec.with_default(128.0);
             }
         }
         schema

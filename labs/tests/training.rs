@@ -1,0 +1,236 @@
+//! The trainers learn what the lecture says they learn, within fixed step budgets.
+
+use labs::env::cartpole::CartPole;
+use labs::env::gridworld::{Features, Gridworld};
+use labs::env::maps;
+use labs::params::ParamValues;
+use labs::pg::schema::Algorithm;
+use labs::pg::trainer::{PolicyGradient, UpdateReport};
+use labs::tabular::policy_evaluation::evaluate;
+use labs::tabular::value_iteration::value_iteration;
+use nalgebra::DMatrix;
+
+fn params(algorithm: Algorithm, assignments: &[&str]) -> ParamValues {
+    let mut params = algorithm.default_params();
+    for a in assignments {
+        params.assign(a).unwrap();
+    }
+    params
+}
+
+/// Trains until the last 20 episodes average 475 or the budget runs out; returns the steps used.
+fn steps_to_solve_cartpole(algorithm: Algorithm, seed: u64, budget: u64) -> Option<u64> {
+    let params = params(algorithm, &[&format!("total_steps={budget}")]);
+    let mut trainer = PolicyGradient::new(algorithm, params, CartPole::default(), seed);
+    while trainer.env_steps() < budget {
+        let report = trainer.step().unwrap();
+        if report.episodes >= 20 && report.mean_return.unwrap() >= 475.0 {
+            let greedy = trainer.evaluate(&CartPole::default(), 20, 99).unwrap();
+            assert!(
+                greedy >= 475.0,
+                "{} solved by its window but evaluates at {greedy}",
+                algorithm.name()
+            );
+            return Some(report.env_steps);
+        }
+    }
+    None
+}
+
+#[test]
+fn ppo_clip_solves_cartpole_within_100k_steps() {
+    assert!(steps_to_solve_cartpole(Algorithm::PpoClip, 1, 100_000).is_some());
+}
+
+#[test]
+fn ppo_kl_solves_cartpole_within_100k_steps() {
+    assert!(steps_to_solve_cartpole(Algorithm::PpoKl, 1, 100_000).is_some());
+}
+
+#[test]
+fn trpo_solves_cartpole_within_100k_steps() {
+    assert!(steps_to_solve_cartpole(Algorithm::Trpo, 1, 100_000).is_some());
+}
+
+/// The exact value, from the start distribution, of the trainer's current policy.
+fn exact_value(trainer: &mut PolicyGradient<Gridworld>, grid: &Gridworld, gamma: f64) -> f64 {
+    let layout = grid.layout();
+    let n = layout.n_states();
+    let mut features = vec![0.0f32; n * n];
+    for s in 0..n {
+        layout.write_features(s, Features::OneHot, &mut features[s * n..(s + 1) * n]);
+    }
+    let mut log_probs = vec![0.0f32; n * 4];
+    trainer.learner().log_probs(&features, n, &mut log_probs);
+    let policy = DMatrix::from_fn(n, 4, |s, a| f64::from(log_probs[s * 4 + a]).exp());
+    let policy = DMatrix::from_fn(n, 4, |s, a| policy[(s, a)] / policy.row(s).sum());
+    let mdp = layout.model();
+    mdp.start.dot(&evaluate(&mdp, &policy, gamma).unwrap())
+}
+
+#[test]
+fn every_trust_region_method_reaches_the_optimal_gridworld_value_within_2_percent() {
+    let grid = Gridworld::new(maps::named("small").unwrap(), Features::OneHot);
+    let gamma = 0.98;
+    let mdp = grid.layout().model();
+    let optimal = mdp
+        .start
+        .dot(&value_iteration(&mdp, gamma, 1e-12, 100_000).unwrap().values);
+    for algorithm in [Algorithm::PpoClip, Algorithm::PpoKl, Algorithm::Trpo] {
+        // A tabular softmax policy: a linear layer over one-hot states.
+        let params = params(
+            algorithm,
+            &["hidden_layers=0", "learning_rate=0.05", "total_steps=50000"],
+        );
+        let mut trainer = PolicyGradient::new(algorithm, params, grid.clone(), 3);
+        let start = exact_value(&mut trainer, &grid, gamma);
+        while trainer.env_steps() < 50_000 {
+            trainer.step().unwrap();
+        }
+        let learned = exact_value(&mut trainer, &grid, gamma);
+        assert!(
+            start < 0.5 * optimal,
+            "the uniform start should be far from optimal"
+        );
+        assert!(
+            learned >= 0.98 * optimal,
+            "{}: {learned} vs optimal {optimal}",
+            algorithm.name()
+        );
+    }
+}
+
+fn run(trainer: &mut PolicyGradient<CartPole>, updates: usize) -> Vec<UpdateReport> {
+    (0..updates).map(|_| trainer.step().unwrap()).collect()
+}
+
+#[test]
+fn clip_fraction_is_zero_on_the_first_minibatch_of_every_update() {
+    // One epoch of one minibatch: the only gradient step sees the ratio at exactly 1.
+    let first_only = params(Algorithm::PpoClip, &["epochs=1", "minibatch_size=256"]);
+    let mut trainer = PolicyGradient::new(Algorithm::PpoClip, first_only, CartPole::default(), 0);
+    assert!(
+        run(&mut trainer, 15)
+            .iter()
+            .all(|r| r.clip_fraction == 0.0 && r.approx_kl.abs() < 1e-6)
+    );
+    // With more epochs, later minibatches do clip: the zero above is not a broken counter.
+    let mut trainer = PolicyGradient::new(
+        Algorithm::PpoClip,
+        params(Algorithm::PpoClip, &[]),
+        CartPole::default(),
+        0,
+    );
+    assert!(run(&mut trainer, 15).iter().any(|r| r.clip_fraction > 0.0));
+}
+
+#[test]
+fn a_live_epsilon_change_shows_at_the_next_update() {
+    let mut trainer = PolicyGradient::new(
+        Algorithm::PpoClip,
+        params(Algorithm::PpoClip, &[]),
+        CartPole::default(),
+        0,
+    );
+    let before = run(&mut trainer, 3);
+    assert!(before.iter().all(|r| r.clip_eps == Some(0.2)));
+    trainer.set_param("clip_eps", 0.35).unwrap();
+    assert_eq!(trainer.step().unwrap().clip_eps, Some(0.35));
+    assert!(
+        trainer
+            .set_param("clip_eps", 2.0)
+            .unwrap_err()
+            .to_string()
+            .contains("allowed 0 to 1")
+    );
+    assert!(
+        trainer
+            .set_param("num_envs", 4.0)
+            .unwrap_err()
+            .to_string()
+            .contains("cannot change during")
+    );
+}
+
+#[test]
+fn adaptive_beta_follows_the_measured_kl() {
+    let mut trainer = PolicyGradient::new(
+        Algorithm::PpoKl,
+        params(Algorithm::PpoKl, &[]),
+        CartPole::default(),
+        0,
+    );
+    let reports = run(&mut trainer, 12);
+    for pair in reports.windows(2) {
+        let (beta, kl, next) = (pair[0].beta.unwrap(), pair[0].kl, pair[1].beta.unwrap());
+        let expected = if kl < 0.01 / 1.5 {
+            beta / 2.0
+        } else if kl > 0.015 {
+            beta * 2.0
+        } else {
+            beta
+        };
+        assert_eq!(next, expected, "kl {kl}");
+    }
+    assert!(
+        reports.windows(2).any(|p| p[0].beta != p[1].beta),
+        "beta should move at some update"
+    );
+}
+
+#[test]
+fn trpo_steps_stay_inside_the_trust_region() {
+    let mut trainer = PolicyGradient::new(
+        Algorithm::Trpo,
+        params(Algorithm::Trpo, &[]),
+        CartPole::default(),
+        2,
+    );
+    let reports = run(&mut trainer, 10);
+    for r in &reports {
+        assert!(r.kl <= 0.01 + 1e-6, "KL {} exceeds max_kl", r.kl);
+        assert_eq!(r.line_search_accepted.unwrap(), r.step_size.unwrap() > 0.0);
+    }
+    assert!(
+        reports
+            .iter()
+            .filter(|r| r.line_search_accepted == Some(true))
+            .count()
+            >= 5
+    );
+}
+
+#[test]
+fn same_seed_same_run() {
+    let reports = |seed| {
+        let mut trainer = PolicyGradient::new(
+            Algorithm::PpoClip,
+            params(Algorithm::PpoClip, &[]),
+            CartPole::default(),
+            seed,
+        );
+        run(&mut trainer, 8)
+    };
+    assert_eq!(reports(4), reports(4));
+    assert_ne!(reports(4), reports(5));
+}
+
+#[test]
+fn episode_statistics_count_what_the_environment_did() {
+    let mut trainer = PolicyGradient::new(
+        Algorithm::Vpg,
+        params(Algorithm::Vpg, &[]),
+        CartPole::default(),
+        1,
+    );
+    let reports = run(&mut trainer, 10);
+    let finished: Vec<_> = reports.iter().flat_map(|r| r.finished.clone()).collect();
+    assert_eq!(reports.last().unwrap().episodes as usize, finished.len());
+    assert!(
+        finished
+            .iter()
+            .all(|e| e.episode_return == f64::from(e.length)),
+        "CartPole pays 1 per step"
+    );
+    assert_eq!(reports.last().unwrap().env_steps, 10 * 256);
+}

@@ -2,11 +2,18 @@
 //! pass/fail: compare them over time on the same machine.
 
 use crate::cli::BenchArgs;
+use crate::train::{LabEnv, RunPlan, build_params, quartiles, run_seed};
+use labs::env::cartpole::CartPole;
+use labs::env::vec_env::VecEnv;
 use labs::nn::mlp::{Activation, Mlp, MlpConfig, Tape};
+use labs::pg::gae::gae_in_place;
+use labs::pg::schema::Algorithm;
 use serde_json::{Value, json};
 use std::time::{Duration, Instant};
 
-const GROUPS: [&str; 1] = ["nn"];
+const GROUPS: [&str; 4] = ["ppo", "gae", "env", "nn"];
+const SEEDS: u64 = 10;
+const BUDGET: u64 = 100_000;
 
 pub fn run(args: &BenchArgs) -> Result<(), String> {
     let groups: Vec<&str> = match args.only.as_deref() {
@@ -21,8 +28,27 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
     };
     let mut figures = serde_json::Map::new();
     for group in groups {
-        if group == "nn" {
-            figures.insert("nn_forward_backward".into(), nn_forward_backward());
+        match group {
+            "ppo" => {
+                figures.insert(
+                    "cartpole_ppo_zoo".into(),
+                    solve_figures(Algorithm::PpoClip, &["anneal_clip=1"])?,
+                );
+                figures.insert(
+                    "cartpole_ppo_kl".into(),
+                    solve_figures(Algorithm::PpoKl, &[])?,
+                );
+                figures.insert("cartpole_trpo".into(), solve_figures(Algorithm::Trpo, &[])?);
+            }
+            "gae" => {
+                figures.insert("gae".into(), gae_throughput());
+            }
+            "env" => {
+                figures.insert("cartpole_vec_env".into(), cartpole_vec_env());
+            }
+            _ => {
+                figures.insert("nn_forward_backward".into(), nn_forward_backward());
+            }
         }
     }
     let figures = Value::Object(figures);
@@ -74,4 +100,78 @@ fn nn_forward_backward() -> Value {
         "batch": batch,
         "samples_per_second": (passes_per_second * batch as f64).round(),
     })
+}
+
+/// Steps and seconds to solve CartPole-v1 for 10 seeds on one thread, then the training speed
+/// of one fixed 100k-step run. rl-zoo's PPO configuration is the schema's default.
+fn solve_figures(algorithm: Algorithm, extra: &[&str]) -> Result<Value, String> {
+    let assignments: Vec<String> = extra.iter().map(|s| s.to_string()).collect();
+    let params = build_params(algorithm, &assignments, BUDGET)?;
+    let mut seeds = Vec::new();
+    for seed in 0..SEEDS {
+        let plan = RunPlan {
+            max_steps: BUDGET,
+            stop_when_solved: true,
+            on_update: &mut |_, _| {},
+        };
+        seeds.push(run_seed(&LabEnv::CartPole, algorithm, &params, seed, plan)?);
+    }
+    let plan = RunPlan {
+        max_steps: BUDGET,
+        stop_when_solved: false,
+        on_update: &mut |_, _| {},
+    };
+    let fixed = run_seed(&LabEnv::CartPole, algorithm, &params, 0, plan)?;
+    let solved_steps = quartiles(seeds.iter().map(|s| s.steps_to_solve.map(|v| v as f64)));
+    let solved_seconds = quartiles(seeds.iter().map(|s| s.seconds_to_solve));
+    Ok(json!({
+        "algorithm": algorithm.name(),
+        "seeds": seeds.iter().map(|s| json!({
+            "seed": s.seed, "steps_to_solve": s.steps_to_solve, "seconds_to_solve": s.seconds_to_solve, "eval_return": s.eval_return,
+        })).collect::<Vec<_>>(),
+        "unsolved_seeds": solved_steps["missing"],
+        "median_seconds_to_solve": solved_seconds["median"],
+        "max_seconds_to_solve": solved_seconds["max"],
+        "median_steps_to_solve": solved_steps["median"],
+        "max_steps_to_solve": if solved_steps["missing"] == 0 { solved_steps["max"].clone() } else { Value::Null },
+        "steps_per_second": (fixed.env_steps as f64 / fixed.seconds).round(),
+    }))
+}
+
+/// GAE over a 2048-step x 8-environment buffer with episode ends sprinkled in.
+fn gae_throughput() -> Value {
+    let (num_envs, steps) = (8, 2048);
+    let n = num_envs * steps;
+    let rewards: Vec<f32> = (0..n).map(|i| (i % 7) as f32 * 0.1).collect();
+    let values: Vec<f32> = (0..n).map(|i| (i % 5) as f32 * 0.2).collect();
+    let next_values: Vec<f32> = (0..n).map(|i| (i % 3) as f32 * 0.3).collect();
+    let ended: Vec<bool> = (0..n).map(|i| i % 97 == 0).collect();
+    let (mut advantages, mut returns) = (vec![0.0; n], vec![0.0; n]);
+    let per_second = rate(Duration::from_secs(1), || {
+        gae_in_place(
+            num_envs,
+            &rewards,
+            &values,
+            &next_values,
+            &ended,
+            0.99,
+            0.95,
+            &mut advantages,
+            &mut returns,
+        );
+    });
+    json!({ "buffer": format!("{steps} steps x {num_envs} envs"), "samples_per_second": (per_second * n as f64).round() })
+}
+
+/// Vectorized CartPole stepping with auto-reset, 8 environments, fixed actions.
+fn cartpole_vec_env() -> Value {
+    let mut venv = VecEnv::new(CartPole::default(), 8, 0);
+    let (mut outcomes, mut finished) = (Vec::new(), Vec::new());
+    let actions = [0, 1, 1, 0, 1, 0, 0, 1];
+    let per_second = rate(Duration::from_secs(1), || {
+        venv.step(&actions, &mut outcomes, &mut finished)
+            .expect("valid actions");
+        finished.clear();
+    });
+    json!({ "num_envs": 8, "env_steps_per_second": (per_second * 8.0).round() })
 }

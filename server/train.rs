@@ -11,7 +11,6 @@ use labs::pg::schema::Algorithm;
 use labs::pg::trainer::{PolicyGradient, UpdateReport};
 use labs::tabular::policy_evaluation::evaluate;
 use labs::tabular::value_iteration::value_iteration;
-use nalgebra::DMatrix;
 use serde::Serialize;
 use serde_json::{Value, json};
 use std::io::{IsTerminal, Write};
@@ -149,36 +148,14 @@ pub fn exact_and_optimal_value(
     grid: &Gridworld,
     gamma: f64,
 ) -> (f64, f64) {
-    let layout = grid.layout();
-    let mdp = layout.model();
-    let mut features = DMatrix::<f32>::zeros(grid.obs_dim(), layout.n_states());
-    for s in 0..layout.n_states() {
-        layout.write_features(s, Features::OneHot, features.column_mut(s).as_mut_slice());
-    }
-    let n_actions = grid.n_actions();
-    let mut log_probs = vec![0.0f32; layout.n_states() * n_actions];
-    trainer
-        .learner()
-        .log_probs(features.as_slice(), layout.n_states(), &mut log_probs);
-    let policy = DMatrix::from_fn(layout.n_states(), n_actions, |s, a| {
-        f64::from(log_probs[s * n_actions + a]).exp()
-    });
-    let policy = normalise_rows(policy);
+    let mdp = grid.layout().model();
+    let policy = trainer.policy_table();
     let exact = mdp.start.dot(
         &evaluate(&mdp, &policy, gamma).expect("a softmax policy with gamma < 1 is evaluable"),
     );
     let optimal = value_iteration(&mdp, gamma, 1e-12, 1_000_000)
         .expect("value iteration converges for gamma < 1");
     (exact, mdp.start.dot(&optimal.values))
-}
-
-/// float32 probabilities sum to 1 only to float32 precision.
-fn normalise_rows(mut policy: DMatrix<f64>) -> DMatrix<f64> {
-    for mut row in policy.row_iter_mut() {
-        let sum = row.sum();
-        row /= sum;
-    }
-    policy
 }
 
 pub fn parse_seeds(text: &str) -> Result<Vec<u64>, String> {

@@ -8,7 +8,6 @@ use labs::pg::schema::Algorithm;
 use labs::pg::trainer::{PolicyGradient, UpdateReport};
 use labs::tabular::policy_evaluation::evaluate;
 use labs::tabular::value_iteration::value_iteration;
-use nalgebra::DMatrix;
 
 fn params(algorithm: Algorithm, assignments: &[&str]) -> ParamValues {
     let mut params = algorithm.default_params();
@@ -54,18 +53,9 @@ fn trpo_solves_cartpole_within_100k_steps() {
 
 /// The exact value, from the start distribution, of the trainer's current policy.
 fn exact_value(trainer: &mut PolicyGradient<Gridworld>, grid: &Gridworld, gamma: f64) -> f64 {
-    let layout = grid.layout();
-    let n = layout.n_states();
-    let mut features = vec![0.0f32; n * n];
-    for s in 0..n {
-        layout.write_features(s, Features::OneHot, &mut features[s * n..(s + 1) * n]);
-    }
-    let mut log_probs = vec![0.0f32; n * 4];
-    trainer.learner().log_probs(&features, n, &mut log_probs);
-    let policy = DMatrix::from_fn(n, 4, |s, a| f64::from(log_probs[s * 4 + a]).exp());
-    let policy = DMatrix::from_fn(n, 4, |s, a| policy[(s, a)] / policy.row(s).sum());
-    let mdp = layout.model();
-    mdp.start.dot(&evaluate(&mdp, &policy, gamma).unwrap())
+    let mdp = grid.layout().model();
+    mdp.start
+        .dot(&evaluate(&mdp, &trainer.policy_table(), gamma).unwrap())
 }
 
 #[test]

@@ -463,6 +463,11 @@ impl Gridworld {
         self.state
     }
 
+    /// The observation this environment would give in `state`.
+    pub fn observe_state(&self, state: usize, out: &mut [f32]) {
+        self.layout.write_features(state, self.features, out);
+    }
+
     /// Places the agent in a given state (for hand-checked rollouts and DAgger queries).
     pub fn set_state(&mut self, state: usize) {
         assert!(state < self.layout.n_states());

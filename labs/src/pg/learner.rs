@@ -95,11 +95,12 @@ impl Learner {
         if value {
             groups.push(&mut self.value_grad);
         }
-        let norm = if max_grad_norm > 0.0 {
-            clip_grad_norm(&mut groups, max_grad_norm)
+        let limit = if max_grad_norm > 0.0 {
+            max_grad_norm
         } else {
-            clip_grad_norm(&mut groups, f64::INFINITY)
+            f64::INFINITY
         };
+        let norm = clip_grad_norm(&mut groups, limit);
         if policy {
             self.policy_adam.learning_rate = learning_rate;
             self.policy_adam

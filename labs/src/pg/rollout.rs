@@ -77,7 +77,8 @@ impl Rollout {
             for (e, outcome) in self.outcomes.iter().enumerate() {
                 self.rewards.push(outcome.reward as f32);
                 self.episode_ended.push(outcome.episode_ended());
-                // Filled in below once the next step's values are known.
+                // After a truncation the bootstrap is V(true final observation); episodes that go
+                // on get theirs below, once the next step's values are known.
                 self.next_values.push(if outcome.truncated {
                     learner.value_of(
                         venv.final_obs(e)

@@ -8,11 +8,13 @@ use super::minibatch::Minibatch;
 use super::rollout::Rollout;
 use super::schema::Algorithm;
 use super::{ppo, trpo, vpg};
+use crate::env::gridworld::Gridworld;
 use crate::env::vec_env::{FinishedEpisode, VecEnv};
 use crate::env::{Env, EnvError};
 use crate::nn::categorical;
 use crate::params::{ParamError, ParamValues};
 use crate::{Rng, seeded_rng};
+use nalgebra::DMatrix;
 use serde::Serialize;
 use std::collections::VecDeque;
 
@@ -363,5 +365,32 @@ impl<E: Env> PolicyGradient<E> {
             }
         }
         Ok(total / episodes as f64)
+    }
+}
+
+impl PolicyGradient<Gridworld> {
+    /// The current policy as an |S| x |A| table, for exact evaluation against the model.
+    pub fn policy_table(&mut self) -> DMatrix<f64> {
+        let layout = self.venv.envs()[0].layout().clone();
+        let (n, dim, n_actions) = (
+            layout.n_states(),
+            self.venv.obs_dim(),
+            self.venv.n_actions(),
+        );
+        let mut obs = vec![0.0f32; n * dim];
+        for (s, out) in obs.chunks_mut(dim).enumerate() {
+            self.venv.envs()[0].observe_state(s, out);
+        }
+        let mut log_probs = vec![0.0f32; n * n_actions];
+        self.learner.log_probs(&obs, n, &mut log_probs);
+        let mut table = DMatrix::from_fn(n, n_actions, |s, a| {
+            f64::from(log_probs[s * n_actions + a]).exp()
+        });
+        // float32 probabilities sum to 1 only to float32 precision.
+        for mut row in table.row_iter_mut() {
+            let sum = row.sum();
+            row /= sum;
+        }
+        table
     }
 }

@@ -224,3 +224,19 @@ fn episode_statistics_count_what_the_environment_did() {
     );
     assert_eq!(reports.last().unwrap().env_steps, 10 * 256);
 }
+
+#[test]
+fn a_diverged_network_ends_the_run_with_an_error_not_a_panic() {
+    for algorithm in Algorithm::ALL {
+        let mut trainer =
+            PolicyGradient::new(algorithm, params(algorithm, &[]), CartPole::default(), 0);
+        trainer.step().unwrap();
+        trainer.learner().value.params[0] = f32::NAN;
+        let error = trainer.step().unwrap_err();
+        assert!(
+            error.to_string().contains("training diverged at update 2"),
+            "{}: {error}",
+            algorithm.name()
+        );
+    }
+}

@@ -67,6 +67,7 @@ impl ParamSpec {
         }
     }
 
+    /// A whole-number parameter: the same fields, with `check` rejecting fractions.
     pub const fn integer(
         name: &'static str,
         default: f64,
@@ -75,13 +76,8 @@ impl ParamSpec {
         help: &'static str,
     ) -> Self {
         ParamSpec {
-            name,
             kind: ParamKind::Integer,
-            default,
-            min,
-            max,
-            help,
-            live: false,
+            ..Self::float(name, default, min, max, help)
         }
     }
 

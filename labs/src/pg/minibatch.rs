@@ -3,6 +3,7 @@
 use super::learner::Learner;
 use super::losses::value_loss_and_grad;
 use super::rollout::Rollout;
+use super::trainer::UpdateContext;
 use crate::Rng;
 use rand::seq::SliceRandom;
 
@@ -78,24 +79,28 @@ pub fn shuffled_minibatches(len: usize, minibatch_size: usize, rng: &mut Rng) ->
         .collect()
 }
 
-/// Regresses V on the returns for `epochs` passes of shuffled minibatches; returns the mean loss.
-#[allow(clippy::too_many_arguments)]
+/// Regresses V on the returns for `epochs` passes of shuffled minibatches (the run's
+/// parameters) and returns the mean loss.
 pub fn fit_value(
     learner: &mut Learner,
     rollout: &Rollout,
     minibatch: &mut Minibatch,
-    epochs: usize,
-    minibatch_size: usize,
-    learning_rate: f64,
-    max_grad_norm: f64,
-    rng: &mut Rng,
+    context: &mut UpdateContext,
 ) -> f64 {
+    let params = context.params;
     let (mut total, mut count) = (0.0, 0);
-    for _ in 0..epochs {
-        for indices in shuffled_minibatches(rollout.len(), minibatch_size, rng) {
+    for _ in 0..params.usize("epochs") {
+        for indices in
+            shuffled_minibatches(rollout.len(), params.usize("minibatch_size"), context.rng)
+        {
             minibatch.gather(rollout, &indices, false);
             total += value_loss_and_grad(learner, minibatch, 1.0, None);
-            learner.apply_gradients(learning_rate, max_grad_norm, false, true);
+            learner.apply_gradients(
+                context.learning_rate,
+                params.get("max_grad_norm"),
+                false,
+                true,
+            );
             count += 1;
         }
     }

@@ -73,16 +73,7 @@ pub fn update(
         learner.policy.params.copy_from_slice(&old_params);
     }
     stats.add_policy(&before);
-    stats.value_loss = fit_value(
-        learner,
-        rollout,
-        mb,
-        params.usize("epochs"),
-        params.usize("minibatch_size"),
-        context.learning_rate,
-        params.get("max_grad_norm"),
-        context.rng,
-    );
+    stats.value_loss = fit_value(learner, rollout, mb, context);
     stats.epochs_run = 1;
     stats
 }

@@ -26,16 +26,7 @@ pub fn update(
         false,
     );
     stats.add_policy(&policy);
-    stats.value_loss = fit_value(
-        learner,
-        rollout,
-        minibatch,
-        params.usize("epochs"),
-        params.usize("minibatch_size"),
-        context.learning_rate,
-        params.get("max_grad_norm"),
-        context.rng,
-    );
+    stats.value_loss = fit_value(learner, rollout, minibatch, context);
     stats.epochs_run = 1;
     stats
 }

@@ -1,4 +1,4 @@
-//! Column-major matrix products for the networks, on matrixmultiply's blocked kernels.
+//! Column-major matrix products for the networks, on the `gemm` crate's blocked kernels.
 
 use super::Float;
 

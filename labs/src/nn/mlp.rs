@@ -18,24 +18,27 @@ pub enum Activation {
 }
 
 impl Activation {
-    fn apply<T: Float>(self, z: T) -> T {
+    /// Applies the activation to every entry; one loop per kind, so each vectorises.
+    fn apply_all<T: Float>(self, z: &mut [T]) {
         match self {
-            Activation::Tanh => z.fast_tanh(),
-            Activation::Relu => z.max(T::zero()),
+            Activation::Tanh => T::tanh_in_place(z),
+            Activation::Relu => z.iter_mut().for_each(|v| *v = v.max(T::zero())),
         }
     }
 
-    /// The derivative, from the activation's output h = act(z).
-    fn derivative_from_output<T: Float>(self, h: T) -> T {
+    /// Multiplies each derivative `d` by act'(z), computed from the output h = act(z):
+    /// 1 - h^2 for tanh, 1[h > 0] for ReLU.
+    fn chain_through<T: Float>(self, d: &mut [T], h: &[T]) {
         match self {
-            Activation::Tanh => T::one() - h * h,
-            Activation::Relu => {
-                if h > T::zero() {
-                    T::one()
-                } else {
-                    T::zero()
+            Activation::Tanh => d
+                .iter_mut()
+                .zip(h)
+                .for_each(|(d, &h)| *d *= T::one() - h * h),
+            Activation::Relu => d.iter_mut().zip(h).for_each(|(d, &h)| {
+                if h <= T::zero() {
+                    *d = T::zero()
                 }
-            }
+            }),
         }
     }
 }
@@ -193,7 +196,7 @@ impl<T: Float> Mlp<T> {
                 batch,
             );
             if l != last {
-                z.iter_mut().for_each(|v| *v = self.activation.apply(*v));
+                self.activation.apply_all(z);
             }
         }
     }
@@ -238,9 +241,7 @@ impl<T: Float> Mlp<T> {
                 layer.inputs,
                 batch,
             );
-            for (d, &h) in tape.delta_next.iter_mut().zip(h_in) {
-                *d *= self.activation.derivative_from_output(h);
-            }
+            self.activation.chain_through(&mut tape.delta_next, h_in);
             std::mem::swap(&mut tape.delta, &mut tape.delta_next);
         }
     }
@@ -287,9 +288,8 @@ impl<T: Float> Mlp<T> {
                 batch,
             );
             if l != last {
-                for (d, &h) in tape.delta_next.iter_mut().zip(&tape.outputs[l + 1]) {
-                    *d *= self.activation.derivative_from_output(h);
-                }
+                self.activation
+                    .chain_through(&mut tape.delta_next, &tape.outputs[l + 1]);
             }
             std::mem::swap(&mut tape.delta, &mut tape.delta_next);
         }

@@ -15,8 +15,8 @@ pub trait Float:
 {
     fn of_f64(x: f64) -> Self;
     fn as_f64(self) -> f64;
-    /// The hyperbolic tangent; f32 uses a vectorisable rational approximation.
-    fn fast_tanh(self) -> Self;
+    /// The hyperbolic tangent of every entry; f32 uses a vectorised rational approximation.
+    fn tanh_in_place(values: &mut [Self]);
     /// `c = alpha * a * b + beta * c` with explicit strides (see `linalg::gemm`).
     #[allow(clippy::too_many_arguments)]
     fn raw_gemm(
@@ -40,14 +40,16 @@ pub trait Float:
 macro_rules! impl_float {
     ($t:ty, $gemm:path, $tanh:path) => {
         impl Float for $t {
+            #[inline]
             fn of_f64(x: f64) -> Self {
                 x as $t
             }
+            #[inline]
             fn as_f64(self) -> f64 {
                 self as f64
             }
-            fn fast_tanh(self) -> Self {
-                $tanh(self)
+            fn tanh_in_place(values: &mut [Self]) {
+                $tanh(values)
             }
             fn raw_gemm(
                 m: usize,
@@ -89,12 +91,34 @@ macro_rules! impl_float {
     };
 }
 
-impl_float!(f32, matrixmultiply::sgemm, rational_tanh);
-impl_float!(f64, matrixmultiply::dgemm, f64::tanh);
+impl_float!(f32, faer_sgemm, tanh_f32);
+impl_float!(f64, faer_dgemm, tanh_f64);
+
+fn tanh_f64(values: &mut [f64]) {
+    values.iter_mut().for_each(|v| *v = v.tanh());
+}
+
+/// Runs the tanh loop with 8-lane AVX2 where the processor has it (the same operations in
+/// the same order, so the same bits as the portable loop).
+fn tanh_f32(values: &mut [f32]) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the processor supports AVX2, checked just above.
+        return unsafe { tanh_f32_avx2(values) };
+    }
+    values.iter_mut().for_each(|v| *v = rational_tanh(*v));
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn tanh_f32_avx2(values: &mut [f32]) {
+    values.iter_mut().for_each(|v| *v = rational_tanh(*v));
+}
 
 /// tanh(x) ~ x P(x^2) / Q(x^2) on [-7.9, 7.9] and +-1 beyond, with the minimax coefficients of
 /// Eigen's `generic_fast_tanh_float`: within a few float32 ulps, and without libm's branches,
 /// so loops over activations vectorise. (libm's tanhf took two thirds of a training step.)
+#[inline]
 fn rational_tanh(x: f32) -> f32 {
     const CLAMP: f32 = 7.905_311;
     let x = x.clamp(-CLAMP, CLAMP);
@@ -125,4 +149,65 @@ mod tests {
         assert!((super::rational_tanh(50.0) - 1.0).abs() < 1e-6);
         assert!((super::rational_tanh(-50.0) + 1.0).abs() < 1e-6);
     }
+
+    #[test]
+    fn the_vectorised_tanh_loop_gives_the_same_bits_as_the_scalar_one() {
+        let mut values: Vec<f32> = (0..1003).map(|i| (i as f32 - 500.0) * 0.013).collect();
+        let scalar: Vec<f32> = values.iter().map(|&v| super::rational_tanh(v)).collect();
+        super::tanh_f32(&mut values);
+        assert_eq!(values, scalar);
+    }
 }
+
+/// `c = alpha a b + beta c` in matrixmultiply's argument order, on the `gemm` crate's kernels
+/// (which write `dst = alpha dst + beta lhs rhs`); they are a fifth faster than matrixmultiply
+/// at these small shapes.
+macro_rules! gemm_adapter {
+    ($name:ident, $t:ty) => {
+        #[allow(clippy::too_many_arguments)]
+        unsafe fn $name(
+            m: usize,
+            k: usize,
+            n: usize,
+            alpha: $t,
+            a: *const $t,
+            rsa: isize,
+            csa: isize,
+            b: *const $t,
+            rsb: isize,
+            csb: isize,
+            beta: $t,
+            c: *mut $t,
+            rsc: isize,
+            csc: isize,
+        ) {
+            // SAFETY: forwarded unchanged from `linalg::gemm`, which checks the bounds.
+            unsafe {
+                gemm::gemm(
+                    m,
+                    n,
+                    k,
+                    c,
+                    csc,
+                    rsc,
+                    beta != 0.0,
+                    a,
+                    csa,
+                    rsa,
+                    b,
+                    csb,
+                    rsb,
+                    beta,
+                    alpha,
+                    false,
+                    false,
+                    false,
+                    gemm::Parallelism::None,
+                )
+            }
+        }
+    };
+}
+
+gemm_adapter!(faer_sgemm, f32);
+gemm_adapter!(faer_dgemm, f64);

@@ -37,7 +37,16 @@ impl Algorithm {
     pub fn schema(self) -> Vec<ParamSpec> {
         let mut schema = common();
         schema.extend(match self {
-            Algorithm::Vpg => vec![],
+            Algorithm::Vpg => {
+                vec![ParamSpec::integer(
+                "policy_epochs",
+                1.0,
+                1.0,
+                100.0,
+                "policy steps per rollout: more than 1 reuses the batch with no trust region",
+            )
+            .live()]
+            }
             Algorithm::PpoClip => vec![
                 ParamSpec::float(
                     "clip_eps",

@@ -1,6 +1,8 @@
 //! Vanilla policy gradient (REINFORCE with a learned baseline, Williams 1992):
-//! one step along g = E[grad log pi(a|s) A(s, a)] per rollout, then the baseline V is
-//! regressed on the returns. Nothing keeps the new policy near the old one.
+//! a step along g = E[grad log pi(a|s) A(s, a)] per rollout, then the baseline V is regressed
+//! on the returns. Nothing keeps the new policy near the old one: with `policy_epochs` > 1 the
+//! same batch is reused through the importance-sampled surrogate E[r A], unclipped, which is
+//! exactly what PPO's clip (or TRPO's trust region) exists to make safe.
 
 use super::learner::Learner;
 use super::losses::{Surrogate, policy_loss_and_grad};
@@ -17,16 +19,21 @@ pub fn update(
     let params = context.params;
     let all: Vec<usize> = (0..rollout.len()).collect();
     minibatch.gather(rollout, &all, params.flag("norm_adv"));
-    let policy = policy_loss_and_grad(learner, minibatch, Surrogate::Plain, params.get("ent_coef"));
     let mut stats = UpdateStats::default();
-    stats.grad_norm = learner.apply_gradients(
-        context.learning_rate,
-        params.get("max_grad_norm"),
-        true,
-        false,
-    );
-    stats.add_policy(&policy);
+    let steps = params.usize("policy_epochs");
+    for _ in 0..steps {
+        let policy =
+            policy_loss_and_grad(learner, minibatch, Surrogate::Plain, params.get("ent_coef"));
+        stats.grad_norm += learner.apply_gradients(
+            context.learning_rate,
+            params.get("max_grad_norm"),
+            true,
+            false,
+        );
+        stats.add_policy(&policy);
+    }
+    stats.average_over(steps);
     stats.value_loss = fit_value(learner, rollout, minibatch, context);
-    stats.epochs_run = 1;
+    stats.epochs_run = steps;
     stats
 }

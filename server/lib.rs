@@ -1,9 +1,14 @@
 //! The policylab application: the command line, the web server and the benchmarks, all on the
 //! `labs` engine.
 
+pub mod api;
 pub mod bench;
 pub mod cli;
 pub mod gae;
+pub mod lab;
+pub mod pool;
+pub mod runs;
 pub mod simulate;
 pub mod train;
 pub mod web;
+pub mod ws;

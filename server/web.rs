@@ -1,22 +1,68 @@
-//! The web server: axum on tokio, pages rendered with askama.
+//! The web server: axum on tokio, pages rendered with askama, assets embedded in the binary.
 
 use crate::cli::ServeArgs;
+use crate::runs::RunManager;
+use crate::{api, ws};
 use askama::Template;
 use axum::Router;
-use axum::http::StatusCode;
+use axum::extract::Path;
+use axum::http::{StatusCode, header};
 use axum::response::{Html, IntoResponse, Response};
-use axum::routing::get;
+use axum::routing::{get, post};
+use labs::pg::schema::Algorithm;
+use std::sync::Arc;
+
+#[derive(Clone)]
+pub struct AppState {
+    pub runs: Arc<RunManager>,
+}
+
+#[derive(rust_embed::Embed)]
+#[folder = "static/"]
+struct Assets;
+
+#[derive(rust_embed::Embed)]
+#[folder = "labs/sheets/"]
+struct Sheets;
+
+/// A lab on the home page: where it is, what it is called, the idea it shows.
+pub struct LabLink {
+    pub href: &'static str,
+    pub title: &'static str,
+    pub idea: &'static str,
+}
+
+pub const LABS: [LabLink; 2] = [
+    LabLink {
+        href: "/lab/ppo",
+        title: "Trust regions: VPG, PPO and TRPO",
+        idea: "Train CartPole or a gridworld and move epsilon, beta and lambda while it learns: the clip and the KL keep each new policy near the old one.",
+    },
+    LabLink {
+        href: "/lab/gae",
+        title: "Generalized advantage estimation",
+        idea: "Edit rewards and values and watch lambda slide the advantage from the one-step TD residual to the Monte Carlo return.",
+    },
+];
 
 #[derive(Template)]
 #[template(path = "index.html")]
 struct HomePage {
-    version: &'static str,
+    labs: &'static [LabLink],
 }
 
-async fn home() -> Response {
-    render(HomePage {
-        version: env!("CARGO_PKG_VERSION"),
-    })
+#[derive(Template)]
+#[template(path = "ppo.html")]
+struct PpoPage {
+    sheet: String,
+    schemas: String,
+    maps: String,
+}
+
+#[derive(Template)]
+#[template(path = "gae.html")]
+struct GaePage {
+    sheet: String,
 }
 
 fn render(page: impl Template) -> Response {
@@ -30,13 +76,86 @@ fn render(page: impl Template) -> Response {
     }
 }
 
-pub fn router() -> Router {
-    Router::new().route("/", get(home))
+/// A lab sheet (Markdown under `labs/sheets/`) as HTML.
+fn sheet(name: &str) -> String {
+    let file = Sheets::get(&format!("{name}.md")).expect("every lab has a sheet");
+    let text = String::from_utf8_lossy(&file.data);
+    let mut html = String::new();
+    pulldown_cmark::html::push_html(&mut html, pulldown_cmark::Parser::new(&text));
+    html
+}
+
+async fn home() -> Response {
+    render(HomePage { labs: &LABS })
+}
+
+async fn ppo_lab() -> Response {
+    let schemas: serde_json::Map<String, serde_json::Value> = Algorithm::ALL
+        .iter()
+        .map(|a| (a.name().to_string(), serde_json::json!(a.schema())))
+        .collect();
+    let maps: serde_json::Map<String, serde_json::Value> = labs::env::maps::NAMES
+        .iter()
+        .map(|&name| {
+            (
+                name.to_string(),
+                serde_json::json!(labs::env::maps::named(name).expect("shipped").rows()),
+            )
+        })
+        .collect();
+    let maps = serde_json::Value::Object(maps).to_string();
+    render(PpoPage {
+        sheet: sheet("ppo"),
+        schemas: serde_json::Value::Object(schemas).to_string(),
+        maps,
+    })
+}
+
+async fn gae_lab() -> Response {
+    render(GaePage {
+        sheet: sheet("gae"),
+    })
+}
+
+async fn asset(Path(path): Path<String>) -> Response {
+    match Assets::get(&path) {
+        Some(file) => {
+            let mime = file.metadata.mimetype().to_string();
+            (
+                [
+                    (header::CONTENT_TYPE, mime),
+                    (header::CACHE_CONTROL, "no-cache".to_string()),
+                ],
+                file.data,
+            )
+                .into_response()
+        }
+        None => (StatusCode::NOT_FOUND, format!("no asset '{path}'")).into_response(),
+    }
+}
+
+pub fn router(state: AppState) -> Router {
+    Router::new()
+        .route("/", get(home))
+        .route("/lab/ppo", get(ppo_lab))
+        .route("/lab/gae", get(gae_lab))
+        .route("/static/{*path}", get(asset))
+        .route("/api/runs", post(api::create_run).get(api::list_runs))
+        .route("/api/runs/{id}", get(api::get_run).delete(api::delete_run))
+        .route("/api/runs/{id}/control", post(api::control_run))
+        .route("/api/runs/{id}/ws", get(ws::run_socket))
+        .route("/api/schema/{algo}", get(api::schema))
+        .route("/api/gae", post(api::gae))
+        .with_state(state)
 }
 
 pub fn serve(args: ServeArgs) -> Result<(), String> {
     let runtime = tokio::runtime::Runtime::new()
         .map_err(|e| format!("cannot start the async runtime: {e}"))?;
+    let workers = std::thread::available_parallelism().map_or(2, |n| n.get());
+    let state = AppState {
+        runs: Arc::new(RunManager::new(workers)),
+    };
     runtime.block_on(async move {
         let address = format!("{}:{}", args.host, args.port);
         let listener = tokio::net::TcpListener::bind(&address)
@@ -44,7 +163,7 @@ pub fn serve(args: ServeArgs) -> Result<(), String> {
             .map_err(|e| format!("cannot listen on {address}: {e} (try --port)"))?;
         let local = listener.local_addr().map_err(|e| e.to_string())?;
         println!("policylab is serving on http://{local}/");
-        axum::serve(listener, router())
+        axum::serve(listener, router(state))
             .with_graceful_shutdown(async {
                 let _ = tokio::signal::ctrl_c().await;
             })

@@ -1,35 +1,30 @@
-//! `policylab serve` starts, prints its URL and answers on it.
+//! `policylab serve` starts, prints its URL and serves every page and asset.
 
-use std::io::{BufRead, BufReader};
-use std::process::{Child, Command, Stdio};
-
-struct Server(Child);
-
-impl Drop for Server {
-    fn drop(&mut self) {
-        let _ = self.0.kill();
-        let _ = self.0.wait();
-    }
-}
+mod common;
 
 #[tokio::test]
-async fn serve_prints_its_url_and_serves_the_home_page() {
-    let child = Command::new(env!("CARGO_BIN_EXE_policylab"))
-        .args(["serve", "--port", "0"])
-        .stdout(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let mut server = Server(child);
-    let mut line = String::new();
-    BufReader::new(server.0.stdout.take().unwrap())
-        .read_line(&mut line)
-        .unwrap();
-    let url = line
-        .split_whitespace()
-        .find(|w| w.starts_with("http://"))
-        .expect("a URL on the first line")
-        .to_string();
-    let page = reqwest::get(&url).await.unwrap();
-    assert_eq!(page.status(), 200);
-    assert!(page.text().await.unwrap().contains("policylab"));
+async fn serve_prints_its_url_and_serves_pages_and_embedded_assets() {
+    let server = common::Server::start();
+    for (path, needle) in [
+        ("/", "Generalized advantage estimation"),
+        ("/lab/ppo", "Lab sheet"),
+        ("/lab/gae", "Lab sheet"),
+        ("/static/js/ppo_lab.js", "connectRun"),
+        ("/static/vendor/uplot-1.6.32/uPlot.esm.js", "uPlot"),
+        ("/static/vendor/katex-0.19.1/katex.mjs", "katex"),
+    ] {
+        let page = reqwest::get(server.url(path)).await.unwrap();
+        assert_eq!(page.status(), 200, "{path}");
+        assert!(
+            page.text().await.unwrap().contains(needle),
+            "{path} should contain {needle}"
+        );
+    }
+    assert_eq!(
+        reqwest::get(server.url("/static/nothing.js"))
+            .await
+            .unwrap()
+            .status(),
+        404
+    );
 }

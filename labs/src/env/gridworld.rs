@@ -225,11 +225,19 @@ impl GridMap {
         for &(row, col, reward) in &self.reward_overrides {
             text.push_str(&format!("reward {row},{col} = {reward}\n"));
         }
-        for row in self.cells.chunks(self.width) {
-            text.extend(row.iter().map(|c| c.to_char()));
+        for row in self.rows() {
+            text.push_str(&row);
             text.push('\n');
         }
         text
+    }
+
+    /// The grid alone, one string a row.
+    pub fn rows(&self) -> Vec<String> {
+        self.cells
+            .chunks(self.width)
+            .map(|row| row.iter().map(|c| c.to_char()).collect())
+            .collect()
     }
 }
 

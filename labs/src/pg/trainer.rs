@@ -369,18 +369,29 @@ impl<E: Env> PolicyGradient<E> {
 }
 
 impl PolicyGradient<Gridworld> {
-    /// The current policy as an |S| x |A| table, for exact evaluation against the model.
-    pub fn policy_table(&mut self) -> DMatrix<f64> {
-        let layout = self.venv.envs()[0].layout().clone();
-        let (n, dim, n_actions) = (
-            layout.n_states(),
-            self.venv.obs_dim(),
-            self.venv.n_actions(),
-        );
+    /// Every state's observation, one after another.
+    fn all_state_observations(&self) -> Vec<f32> {
+        let grid = &self.venv.envs()[0];
+        let (n, dim) = (grid.layout().n_states(), self.venv.obs_dim());
         let mut obs = vec![0.0f32; n * dim];
         for (s, out) in obs.chunks_mut(dim).enumerate() {
-            self.venv.envs()[0].observe_state(s, out);
+            grid.observe_state(s, out);
         }
+        obs
+    }
+
+    /// The value network's estimate for every state.
+    pub fn state_values(&mut self) -> Vec<f32> {
+        let obs = self.all_state_observations();
+        let mut values = vec![0.0f32; obs.len() / self.venv.obs_dim()];
+        self.learner.values(&obs, values.len(), &mut values);
+        values
+    }
+
+    /// The current policy as an |S| x |A| table, for exact evaluation against the model.
+    pub fn policy_table(&mut self) -> DMatrix<f64> {
+        let obs = self.all_state_observations();
+        let (n_actions, n) = (self.venv.n_actions(), obs.len() / self.venv.obs_dim());
         let mut log_probs = vec![0.0f32; n * n_actions];
         self.learner.log_probs(&obs, n, &mut log_probs);
         let mut table = DMatrix::from_fn(n, n_actions, |s, a| {

@@ -1,0 +1,195 @@
+//! The JSON API: runs (create, list, get, control, delete), parameter schemas, the GAE
+//! calculator. Bad input gets a 4xx whose body names the field, the value and what is allowed.
+
+use crate::lab::{FieldError, RunRequest};
+use crate::runs::{Control, RunManager};
+use crate::web::AppState;
+use axum::Json;
+use axum::extract::rejection::JsonRejection;
+use axum::extract::{Path, State};
+use axum::http::StatusCode;
+use axum::response::{IntoResponse, Response};
+use labs::pg::schema::Algorithm;
+use serde::Deserialize;
+use serde_json::{Value, json};
+
+pub enum ApiError {
+    BadRequest(FieldError),
+    NotFound(String),
+}
+
+impl IntoResponse for ApiError {
+    fn into_response(self) -> Response {
+        match self {
+            ApiError::BadRequest(error) => (StatusCode::BAD_REQUEST, Json(error)).into_response(),
+            ApiError::NotFound(what) => (
+                StatusCode::NOT_FOUND,
+                Json(json!({ "error": format!("no {what}") })),
+            )
+                .into_response(),
+        }
+    }
+}
+
+impl From<FieldError> for ApiError {
+    fn from(error: FieldError) -> Self {
+        ApiError::BadRequest(error)
+    }
+}
+
+/// A body that is not the expected JSON, named as an error of the whole body.
+fn body_error(rejection: JsonRejection) -> ApiError {
+    ApiError::BadRequest(FieldError::new(
+        "body",
+        Value::Null,
+        "the documented JSON object",
+        rejection.body_text(),
+    ))
+}
+
+pub async fn create_run(
+    State(state): State<AppState>,
+    body: Result<Json<RunRequest>, JsonRejection>,
+) -> Result<Response, ApiError> {
+    let Json(request) = body.map_err(body_error)?;
+    let config = request.validate()?;
+    let run = state.runs.create(config);
+    Ok((StatusCode::CREATED, Json(run.summary())).into_response())
+}
+
+pub async fn list_runs(State(state): State<AppState>) -> Json<Value> {
+    let runs: Vec<Value> = state
+        .runs
+        .list()
+        .iter()
+        .map(|r| json!(r.summary()))
+        .collect();
+    Json(json!({ "runs": runs }))
+}
+
+fn find(runs: &RunManager, id: &str) -> Result<std::sync::Arc<crate::runs::Run>, ApiError> {
+    runs.get(id)
+        .ok_or_else(|| ApiError::NotFound(format!("run '{id}'")))
+}
+
+pub async fn get_run(
+    State(state): State<AppState>,
+    Path(id): Path<String>,
+) -> Result<Json<Value>, ApiError> {
+    Ok(Json(json!(find(&state.runs, &id)?.summary())))
+}
+
+pub async fn delete_run(
+    State(state): State<AppState>,
+    Path(id): Path<String>,
+) -> Result<StatusCode, ApiError> {
+    state
+        .runs
+        .delete(&id)
+        .map(|_| StatusCode::NO_CONTENT)
+        .ok_or_else(|| ApiError::NotFound(format!("run '{id}'")))
+}
+
+/// A control as JSON: `{"action": "pause" | "resume" | "step" | "stop"}`,
+/// `{"action": "set", "name": ..., "value": ...}`, `{"action": "train_delay_ms", "value": ...}`,
+/// `{"action": "animation_speed", "value": ...}`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ControlRequest {
+    pub action: String,
+    #[serde(default)]
+    pub name: Option<String>,
+    #[serde(default)]
+    pub value: Option<f64>,
+}
+
+pub const ACTIONS: &str = "pause, resume, step, stop, set, train_delay_ms, animation_speed";
+
+impl ControlRequest {
+    pub fn to_control(&self) -> Result<Control, FieldError> {
+        let value = || {
+            self.value.filter(|v| v.is_finite()).ok_or_else(|| {
+                FieldError::new(
+                    "value",
+                    json!(self.value),
+                    "a finite number",
+                    format!("'{}' needs a value", self.action),
+                )
+            })
+        };
+        Ok(match self.action.as_str() {
+            "pause" => Control::Pause,
+            "resume" => Control::Resume,
+            "step" => Control::Step,
+            "stop" => Control::Stop,
+            "set" => {
+                let name = self.name.clone().ok_or_else(|| {
+                    FieldError::new(
+                        "name",
+                        Value::Null,
+                        "a parameter name",
+                        "'set' needs a name",
+                    )
+                })?;
+                Control::Set {
+                    name,
+                    value: value()?,
+                }
+            }
+            "train_delay_ms" => {
+                let ms = value()?;
+                if !(0.0..=10_000.0).contains(&ms) {
+                    return Err(FieldError::new(
+                        "value",
+                        json!(ms),
+                        "0 to 10000",
+                        "training delay out of range",
+                    ));
+                }
+                Control::TrainDelay(ms as u64)
+            }
+            "animation_speed" => Control::AnimationSpeed(value()?),
+            other => {
+                return Err(FieldError::new(
+                    "action",
+                    json!(other),
+                    ACTIONS,
+                    format!("unknown action '{other}'"),
+                ));
+            }
+        })
+    }
+}
+
+pub async fn control_run(
+    State(state): State<AppState>,
+    Path(id): Path<String>,
+    body: Result<Json<ControlRequest>, JsonRejection>,
+) -> Result<Json<Value>, ApiError> {
+    let run = find(&state.runs, &id)?;
+    let Json(request) = body.map_err(body_error)?;
+    run.control(request.to_control()?)?;
+    Ok(Json(json!({ "ok": true, "action": request.action })))
+}
+
+pub async fn schema(Path(algo): Path<String>) -> Result<Json<Value>, ApiError> {
+    let algorithm: Algorithm = algo.parse().map_err(|e: String| {
+        FieldError::new(
+            "algo",
+            json!(algo),
+            Algorithm::ALL.map(|a| a.name()).join(", "),
+            e,
+        )
+    })?;
+    Ok(Json(
+        json!({ "algo": algorithm.name(), "params": algorithm.schema() }),
+    ))
+}
+
+pub async fn gae(body: String) -> Result<Json<Value>, ApiError> {
+    let result = crate::gae::calculate(&body)
+        .map_err(|e| FieldError::new("body", Value::Null, "a rollout as in `policylab gae`", e))?;
+    Ok(Json(
+        serde_json::from_str(&result).expect("the calculator prints JSON"),
+    ))
+}

@@ -1,0 +1,204 @@
+//! A lab configuration as the web sends it, checked against the engine's schemas, and the
+//! trainer it builds.
+
+use labs::env::cartpole::CartPole;
+use labs::env::gridworld::{Features, GridMap, Gridworld};
+use labs::env::maps;
+use labs::nn::mlp::Mlp;
+use labs::params::{ParamError, ParamValues};
+use labs::pg::schema::Algorithm;
+use labs::pg::trainer::{PolicyGradient, TrainError, UpdateReport};
+use serde::{Deserialize, Serialize};
+use serde_json::{Value, json};
+use std::collections::BTreeMap;
+
+pub const ENVIRONMENTS: [&str; 2] = ["cartpole", "gridworld"];
+
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunRequest {
+    pub env: String,
+    /// Gridworld: a shipped map's name.
+    #[serde(default)]
+    pub map: Option<String>,
+    /// Gridworld: a map drawn in the editor, as text (takes precedence over `map`).
+    #[serde(default)]
+    pub map_text: Option<String>,
+    pub algo: String,
+    #[serde(default)]
+    pub params: BTreeMap<String, f64>,
+    #[serde(default)]
+    pub seed: u64,
+}
+
+/// What was wrong with a request: the field, the value and what is allowed.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FieldError {
+    pub field: String,
+    pub value: Value,
+    pub allowed: String,
+    pub error: String,
+}
+
+impl FieldError {
+    pub fn new(
+        field: impl Into<String>,
+        value: Value,
+        allowed: impl Into<String>,
+        error: impl Into<String>,
+    ) -> Self {
+        FieldError {
+            field: field.into(),
+            value,
+            allowed: allowed.into(),
+            error: error.into(),
+        }
+    }
+
+    pub fn from_param(field: &str, value: f64, error: ParamError, params: &ParamValues) -> Self {
+        let allowed = match params.spec(field) {
+            Ok(spec) => format!("{} to {}", spec.min, spec.max),
+            Err(_) => params
+                .schema()
+                .iter()
+                .map(|s| s.name)
+                .collect::<Vec<_>>()
+                .join(", "),
+        };
+        FieldError::new(
+            format!("params.{field}"),
+            json!(value),
+            allowed,
+            error.to_string(),
+        )
+    }
+}
+
+/// A validated configuration.
+#[derive(Debug, Clone)]
+pub struct RunConfig {
+    pub request: RunRequest,
+    pub algorithm: Algorithm,
+    pub params: ParamValues,
+    pub grid: Option<GridMap>,
+}
+
+impl RunRequest {
+    pub fn validate(&self) -> Result<RunConfig, FieldError> {
+        let algorithm: Algorithm = self.algo.parse().map_err(|e: String| {
+            let names = Algorithm::ALL.map(|a| a.name()).join(", ");
+            FieldError::new("algo", json!(self.algo), names, e)
+        })?;
+        let grid = match self.env.as_str() {
+            "cartpole" => None,
+            "gridworld" => Some(self.grid_map()?),
+            other => {
+                return Err(FieldError::new(
+                    "env",
+                    json!(other),
+                    ENVIRONMENTS.join(", "),
+                    format!("unknown environment '{other}'"),
+                ));
+            }
+        };
+        let mut params = algorithm.default_params();
+        for (name, &value) in &self.params {
+            params
+                .set(name, value)
+                .map_err(|e| FieldError::from_param(name, value, e, &params))?;
+        }
+        Ok(RunConfig {
+            request: self.clone(),
+            algorithm,
+            params,
+            grid,
+        })
+    }
+
+    fn grid_map(&self) -> Result<GridMap, FieldError> {
+        if let Some(text) = &self.map_text {
+            return GridMap::parse(text).map_err(|e| {
+                FieldError::new("map_text", json!(text), "a map of . # S G X", e.to_string())
+            });
+        }
+        let name = self.map.as_deref().unwrap_or("small");
+        maps::named(name).ok_or_else(|| {
+            FieldError::new(
+                "map",
+                json!(name),
+                maps::NAMES.join(", "),
+                format!("unknown map '{name}'"),
+            )
+        })
+    }
+}
+
+/// A trainer on either environment.
+pub enum AnyTrainer {
+    CartPole(PolicyGradient<CartPole>),
+    Gridworld(PolicyGradient<Gridworld>),
+}
+
+impl AnyTrainer {
+    pub fn new(config: &RunConfig) -> AnyTrainer {
+        let (algorithm, params, seed) =
+            (config.algorithm, config.params.clone(), config.request.seed);
+        match &config.grid {
+            None => AnyTrainer::CartPole(PolicyGradient::new(
+                algorithm,
+                params,
+                CartPole::default(),
+                seed,
+            )),
+            Some(map) => AnyTrainer::Gridworld(PolicyGradient::new(
+                algorithm,
+                params,
+                Gridworld::new(map.clone(), Features::OneHot),
+                seed,
+            )),
+        }
+    }
+
+    pub fn step(&mut self) -> Result<UpdateReport, TrainError> {
+        match self {
+            AnyTrainer::CartPole(t) => t.step(),
+            AnyTrainer::Gridworld(t) => t.step(),
+        }
+    }
+
+    pub fn set_param(&mut self, name: &str, value: f64) -> Result<(), ParamError> {
+        match self {
+            AnyTrainer::CartPole(t) => t.set_param(name, value),
+            AnyTrainer::Gridworld(t) => t.set_param(name, value),
+        }
+    }
+
+    pub fn params(&self) -> &ParamValues {
+        match self {
+            AnyTrainer::CartPole(t) => t.params(),
+            AnyTrainer::Gridworld(t) => t.params(),
+        }
+    }
+
+    /// A copy of the current policy network, for the animation.
+    pub fn policy(&mut self) -> Mlp<f32> {
+        match self {
+            AnyTrainer::CartPole(t) => t.learner().policy.clone(),
+            AnyTrainer::Gridworld(t) => t.learner().policy.clone(),
+        }
+    }
+
+    /// Gridworld: the value of every state and the policy's action probabilities.
+    pub fn grid_view(&mut self) -> Option<Value> {
+        let AnyTrainer::Gridworld(trainer) = self else {
+            return None;
+        };
+        let policy = trainer.policy_table();
+        let values = trainer.state_values();
+        let rows: Vec<Vec<f64>> = policy
+            .row_iter()
+            .map(|r| r.iter().copied().collect())
+            .collect();
+        Some(json!({ "type": "grid", "values": values, "policy": rows }))
+    }
+}

@@ -1,0 +1,53 @@
+// Draws CartPole from streamed states, easing between frames so the motion looks smooth.
+const X_LIMIT = 2.4;
+const POLE_LENGTH = 1.0; // twice Gymnasium's half-length
+
+export function createCartPoleView(canvas) {
+  const ctx = canvas.getContext('2d');
+  let shown = null;
+  let target = null;
+  let label = '';
+  const draw = () => {
+    if (target) {
+      shown = shown ? shown.map((v, i) => v + (target[i] - v) * 0.5) : target.slice();
+      render(ctx, canvas, shown, label);
+    }
+    requestAnimationFrame(draw);
+  };
+  requestAnimationFrame(draw);
+  return {
+    frames: 0,
+    show(frame) {
+      // A new episode starts from scratch rather than easing across the reset.
+      if (frame.step === 1) shown = null;
+      target = frame.state;
+      label = `episode ${frame.episode}, step ${frame.step}`;
+      this.frames += 1;
+      canvas.dataset.frames = String(this.frames);
+    },
+  };
+}
+
+function render(ctx, canvas, [x, , theta], label) {
+  const { width, height } = canvas;
+  const scale = width / (2 * X_LIMIT + 1);
+  const groundY = height * 0.75;
+  const cartX = width / 2 + x * scale;
+  ctx.clearRect(0, 0, width, height);
+  ctx.fillStyle = '#f3f4f8';
+  ctx.fillRect(width / 2 - X_LIMIT * scale, groundY, 2 * X_LIMIT * scale, 4);
+  ctx.fillStyle = '#d1495b';
+  for (const edge of [-X_LIMIT, X_LIMIT]) ctx.fillRect(width / 2 + edge * scale - 2, groundY - 30, 4, 34);
+  ctx.fillStyle = '#1b2a3a';
+  ctx.fillRect(cartX - 30, groundY - 22, 60, 24);
+  ctx.strokeStyle = '#edae49';
+  ctx.lineWidth = 8;
+  ctx.lineCap = 'round';
+  ctx.beginPath();
+  ctx.moveTo(cartX, groundY - 22);
+  ctx.lineTo(cartX + Math.sin(theta) * POLE_LENGTH * scale, groundY - 22 - Math.cos(theta) * POLE_LENGTH * scale);
+  ctx.stroke();
+  ctx.fillStyle = '#1b1b1f';
+  ctx.font = '16px system-ui';
+  ctx.fillText(label, 10, 22);
+}

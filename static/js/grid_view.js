@@ -1,0 +1,62 @@
+// Draws a gridworld: the value of each state as a viridis heatmap, the policy as arrows whose
+// length is the action's probability, and the agent of the animation.
+import { viridis } from '/static/js/colormap.js';
+
+const ARROWS = [[0, -1], [1, 0], [0, 1], [-1, 0]]; // up, right, down, left
+
+// `layout` is { rows: ["S..", ...] }; states number the non-wall cells row by row.
+export function createGridView(canvas, layout) {
+  const ctx = canvas.getContext('2d');
+  const cells = [];
+  layout.rows.forEach((row, r) => [...row].forEach((c, col) => { if (c !== '#') cells.push([r, col]); }));
+  const view = { values: null, policy: null, agent: null, frames: 0 };
+  const draw = () => render(ctx, canvas, layout, cells, view);
+  return {
+    showValues(event) { view.values = event.values; view.policy = event.policy; draw(); },
+    showAgent(frame) { view.agent = frame.state; view.frames += 1; canvas.dataset.frames = String(view.frames); draw(); },
+  };
+}
+
+function render(ctx, canvas, layout, cells, view) {
+  const rows = layout.rows.length;
+  const cols = layout.rows[0].length;
+  const size = Math.min(canvas.width / cols, canvas.height / rows);
+  ctx.clearRect(0, 0, canvas.width, canvas.height);
+  const values = view.values || [];
+  const [lo, hi] = [Math.min(...values, 0), Math.max(...values, 0)];
+  layout.rows.forEach((row, r) => [...row].forEach((c, col) => {
+    ctx.fillStyle = c === '#' ? '#333' : '#ddd';
+    ctx.fillRect(col * size, r * size, size - 1, size - 1);
+  }));
+  cells.forEach(([r, col], s) => {
+    const x = col * size;
+    const y = r * size;
+    if (values.length) {
+      ctx.fillStyle = viridis(hi > lo ? (values[s] - lo) / (hi - lo) : 0.5);
+      ctx.fillRect(x, y, size - 1, size - 1);
+    }
+    const kind = layout.rows[r][col];
+    if (kind !== '.') {
+      ctx.fillStyle = 'white';
+      ctx.font = `bold ${size * 0.35}px system-ui`;
+      ctx.fillText(kind, x + 4, y + size * 0.38);
+    }
+    if (view.policy && kind !== 'G' && kind !== 'X') {
+      ctx.strokeStyle = 'white';
+      ctx.lineWidth = 2;
+      view.policy[s].forEach((p, a) => {
+        const [dx, dy] = ARROWS[a];
+        ctx.beginPath();
+        ctx.moveTo(x + size / 2, y + size / 2);
+        ctx.lineTo(x + size / 2 + dx * p * size * 0.45, y + size / 2 + dy * p * size * 0.45);
+        ctx.stroke();
+      });
+    }
+    if (view.agent === s) {
+      ctx.fillStyle = '#d1495b';
+      ctx.beginPath();
+      ctx.arc(x + size / 2, y + size / 2, size * 0.18, 0, 2 * Math.PI);
+      ctx.fill();
+    }
+  });
+}

@@ -1,0 +1,24 @@
+// The WebSocket of one run: events in, dispatched by type; controls out.
+export function connectRun(runId, handlers) {
+  const scheme = location.protocol === 'https:' ? 'wss' : 'ws';
+  const socket = new WebSocket(`${scheme}://${location.host}/api/runs/${runId}/ws`);
+  socket.addEventListener('message', (message) => {
+    const event = JSON.parse(message.data);
+    const handler = handlers[event.type];
+    if (handler) handler(event);
+  });
+  socket.addEventListener('close', () => handlers.closed && handlers.closed());
+  return {
+    send(control) {
+      if (socket.readyState === WebSocket.OPEN) socket.send(JSON.stringify(control));
+    },
+    close() { socket.close(); },
+  };
+}
+
+export async function postJson(url, body) {
+  const response = await fetch(url, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify(body) });
+  const data = await response.json().catch(() => ({}));
+  if (!response.ok) throw new Error(data.error ? `${data.field}: ${data.error} (allowed: ${data.allowed})` : response.statusText);
+  return data;
+}

@@ -1,0 +1,253 @@
+//! The JSON API and the WebSocket of a run, against the real binary on a free port.
+
+mod common;
+
+use common::Server;
+use futures_util::{SinkExt, StreamExt};
+use serde_json::{Value, json};
+use std::time::{Duration, Instant};
+use tokio_tungstenite::tungstenite::Message;
+
+async fn post(server: &Server, path: &str, body: Value) -> (u16, Value) {
+    let response = reqwest::Client::new()
+        .post(server.url(path))
+        .json(&body)
+        .send()
+        .await
+        .unwrap();
+    let status = response.status().as_u16();
+    (status, response.json().await.unwrap_or(Value::Null))
+}
+
+async fn get(server: &Server, path: &str) -> (u16, Value) {
+    let response = reqwest::get(server.url(path)).await.unwrap();
+    let status = response.status().as_u16();
+    (status, response.json().await.unwrap_or(Value::Null))
+}
+
+#[tokio::test]
+async fn bad_run_requests_name_the_field_the_value_and_what_is_allowed() {
+    let server = Server::start();
+    let cases = [
+        (
+            json!({"env": "cartpole", "algo": "ppo-clip", "params": {"clip_eps": 3}}),
+            "params.clip_eps",
+            "0 to 1",
+        ),
+        (
+            json!({"env": "cartpole", "algo": "ppo-clip", "params": {"clip": 0.1}}),
+            "params.clip",
+            "clip_eps",
+        ),
+        (
+            json!({"env": "mujoco", "algo": "ppo-clip"}),
+            "env",
+            "cartpole, gridworld",
+        ),
+        (
+            json!({"env": "cartpole", "algo": "sac"}),
+            "algo",
+            "vpg, ppo-clip, ppo-kl, trpo",
+        ),
+        (
+            json!({"env": "gridworld", "algo": "trpo", "map": "moon"}),
+            "map",
+            "small, cliff, maze, two_goals",
+        ),
+        (
+            json!({"env": "gridworld", "algo": "trpo", "map_text": "S.?"}),
+            "map_text",
+            "a map",
+        ),
+        (json!({"env": "cartpole"}), "body", "JSON"),
+    ];
+    for (body, field, allowed) in cases {
+        let (status, error) = post(&server, "/api/runs", body.clone()).await;
+        assert_eq!(status, 400, "{body}");
+        assert_eq!(error["field"], field, "{body}: {error}");
+        assert!(
+            error["allowed"].as_str().unwrap().contains(allowed),
+            "{body}: {error}"
+        );
+    }
+    assert_eq!(get(&server, "/api/runs/run-404").await.0, 404);
+    assert_eq!(
+        post(
+            &server,
+            "/api/runs/run-404/control",
+            json!({"action": "pause"})
+        )
+        .await
+        .0,
+        404
+    );
+    let (status, schema) = get(&server, "/api/schema/ppo-kl").await;
+    assert_eq!(status, 200);
+    assert!(
+        schema["params"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|p| p["name"] == "d_targ")
+    );
+}
+
+async fn next_of_type(socket: &mut common::Socket, kind: &str) -> Value {
+    let deadline = Instant::now() + Duration::from_secs(20);
+    loop {
+        let remaining = deadline.saturating_duration_since(Instant::now());
+        let message = tokio::time::timeout(remaining, socket.next())
+            .await
+            .expect("an event in time")
+            .unwrap()
+            .unwrap();
+        if let Message::Text(text) = message {
+            let event: Value = serde_json::from_str(&text).unwrap();
+            if event["type"] == kind {
+                return event;
+            }
+        }
+    }
+}
+
+#[tokio::test]
+async fn a_viewer_sees_metrics_frames_and_its_parameter_change() {
+    let server = Server::start();
+    let (status, run) = post(&server, "/api/runs", json!({"env": "cartpole", "algo": "ppo-clip", "seed": 2, "params": {"total_steps": 400000}})).await;
+    assert_eq!(status, 201, "{run}");
+    let id = run["id"].as_str().unwrap().to_string();
+    let mut socket = server.socket(&format!("/api/runs/{id}/ws")).await;
+    assert_eq!(
+        next_of_type(&mut socket, "hello").await["run"]["id"],
+        id.as_str()
+    );
+    let first = next_of_type(&mut socket, "metrics").await;
+    assert!(first["report"]["env_steps"].as_u64().unwrap() > 0);
+    let frame = next_of_type(&mut socket, "frame").await;
+    assert_eq!(frame["state"].as_array().unwrap().len(), 4);
+
+    // A malformed message gets an error and the connection stays up.
+    socket
+        .send(Message::Text("{not json".into()))
+        .await
+        .unwrap();
+    assert!(
+        next_of_type(&mut socket, "error").await["message"]
+            .as_str()
+            .unwrap()
+            .contains("not a control message")
+    );
+    socket
+        .send(Message::Text(
+            json!({"action": "set", "name": "clip_eps", "value": 7})
+                .to_string()
+                .into(),
+        ))
+        .await
+        .unwrap();
+    assert!(
+        next_of_type(&mut socket, "error").await["allowed"]
+            .as_str()
+            .unwrap()
+            .contains("0 to 1")
+    );
+
+    socket
+        .send(Message::Text(
+            json!({"action": "set", "name": "clip_eps", "value": 0.33})
+                .to_string()
+                .into(),
+        ))
+        .await
+        .unwrap();
+    assert_eq!(next_of_type(&mut socket, "ack").await["action"], "set");
+    let change = next_of_type(&mut socket, "param").await;
+    assert_eq!(
+        (change["name"].as_str(), change["value"].as_f64()),
+        (Some("clip_eps"), Some(0.33))
+    );
+    let after = next_of_type(&mut socket, "metrics").await;
+    assert_eq!(
+        after["report"]["clip_eps"], 0.33,
+        "the next update uses the new clip range"
+    );
+
+    let (_, summary) = get(&server, &format!("/api/runs/{id}")).await;
+    assert_eq!(summary["params"]["clip_eps"], 0.33);
+    assert_eq!(summary["changes"][0]["name"], "clip_eps");
+    let (status, _) = post(
+        &server,
+        &format!("/api/runs/{id}/control"),
+        json!({"action": "stop"}),
+    )
+    .await;
+    assert_eq!(status, 200);
+    assert_eq!(next_of_type(&mut socket, "state").await["state"], "stopped");
+    let (status, _) = post(
+        &server,
+        &format!("/api/runs/{id}/control"),
+        json!({"action": "pause"}),
+    )
+    .await;
+    assert_eq!(status, 400, "a stopped run takes no more controls");
+}
+
+#[tokio::test]
+async fn pause_and_single_step_advance_exactly_one_update() {
+    let server = Server::start();
+    let (_, run) = post(&server, "/api/runs", json!({"env": "gridworld", "map": "small", "algo": "trpo", "params": {"total_steps": 10000000}})).await;
+    let id = run["id"].as_str().unwrap().to_string();
+    let control_path = format!("/api/runs/{id}/control");
+    let control = |action: &'static str| post(&server, &control_path, json!({ "action": action }));
+    assert_eq!(control("pause").await.0, 200);
+    tokio::time::sleep(Duration::from_millis(400)).await;
+    let paused_at = get(&server, &format!("/api/runs/{id}")).await.1["updates"]
+        .as_u64()
+        .unwrap();
+    tokio::time::sleep(Duration::from_millis(400)).await;
+    assert_eq!(
+        get(&server, &format!("/api/runs/{id}")).await.1["updates"]
+            .as_u64()
+            .unwrap(),
+        paused_at,
+        "paused means no updates"
+    );
+    assert_eq!(control("step").await.0, 200);
+    let deadline = Instant::now() + Duration::from_secs(10);
+    while get(&server, &format!("/api/runs/{id}")).await.1["updates"]
+        .as_u64()
+        .unwrap()
+        == paused_at
+    {
+        assert!(Instant::now() < deadline, "the single step never happened");
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+    tokio::time::sleep(Duration::from_millis(400)).await;
+    assert_eq!(
+        get(&server, &format!("/api/runs/{id}")).await.1["updates"]
+            .as_u64()
+            .unwrap(),
+        paused_at + 1
+    );
+    let deleted = reqwest::Client::new()
+        .delete(server.url(&format!("/api/runs/{id}")))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(deleted.status().as_u16(), 204);
+    assert_eq!(get(&server, &format!("/api/runs/{id}")).await.0, 404);
+}
+
+#[tokio::test]
+async fn the_gae_endpoint_is_the_same_calculator_as_the_command() {
+    let server = Server::start();
+    let rollout = json!({"rewards": [1.0, 1.0], "values": [0.0, 0.0], "terminated": [false, true], "truncated": [false, false],
+        "final_value": [0.0, 0.0], "last_value": 5.0, "gamma": 0.5, "lambda": 1.0});
+    let (status, estimate) = post(&server, "/api/gae", rollout).await;
+    assert_eq!(status, 200);
+    // Terminated at the second step: the last value is never used; A_0 = 1 + 0.5 * 1.
+    assert_eq!(estimate["advantages"], json!([1.5, 1.0]));
+    let (status, error) = post(&server, "/api/gae", json!({"rewards": [1.0]})).await;
+    assert_eq!(status, 400);
+    assert!(error["error"].as_str().unwrap().contains("not valid"));
+}

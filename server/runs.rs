@@ -278,7 +278,7 @@ fn train(run: &Arc<Run>, controls: &Receiver<Control>) {
     let mut delay = Duration::ZERO;
     let mut single_steps = 0;
     run.set_state(RunState::Running, None);
-    let animator = spawn_animator(run.clone());
+    spawn_animator(run.clone());
     let outcome = loop {
         let control = if paused && single_steps == 0 {
             controls
@@ -339,7 +339,6 @@ fn train(run: &Arc<Run>, controls: &Receiver<Control>) {
         }
     };
     run.set_state(outcome.0, outcome.1);
-    let _ = animator.join();
 }
 
 fn apply_change(run: &Run, trainer: &mut AnyTrainer, name: &str, value: f64) {
@@ -378,8 +377,9 @@ fn publish_update(
 }
 
 /// Plays the latest policy in its own environment at watchable speed, on its own thread, so
-/// the animation never slows training.
-fn spawn_animator(run: Arc<Run>) -> std::thread::JoinHandle<()> {
+/// the animation never slows training. A finished run's policy goes on playing while anyone
+/// watches; a stopped or failed run's does not.
+fn spawn_animator(run: Arc<Run>) {
     std::thread::spawn(move || {
         let mut rng = labs::seeded_rng(run.config.request.seed.wrapping_add(77));
         match run.config.grid.clone() {
@@ -401,7 +401,15 @@ fn spawn_animator(run: Arc<Run>) -> std::thread::JoinHandle<()> {
                 )
             }
         }
-    })
+    });
+}
+
+fn keeps_animating(run: &Run) -> bool {
+    match run.state() {
+        RunState::Stopped | RunState::Failed => false,
+        RunState::Finished => run.hub.receiver_count() > 0,
+        _ => true,
+    }
 }
 
 fn animate<E: Env>(
@@ -415,7 +423,7 @@ fn animate<E: Env>(
     let mut tape = Tape::default();
     let (mut episode, mut step) = (0u64, 0u64);
     env.reset(rng);
-    while !run.state().is_over() {
+    while keeps_animating(run) {
         let AnimationState { policy, speed } = run.animation.lock().unwrap().clone();
         std::thread::sleep(Duration::from_secs_f64(seconds_per_step / speed));
         let Some(policy) = policy else { continue };

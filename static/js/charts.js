@@ -59,6 +59,7 @@ export function createChart(container, title, seriesNames) {
     push(x, values) {
       data[0].push(x);
       values.forEach((v, i) => data[i + 1].push(v ?? null));
+      box.dataset.points = String(data[0].length);
       redraw();
     },
     mark(x, label) {

@@ -32,7 +32,7 @@ pub struct LabLink {
     pub idea: &'static str,
 }
 
-pub const LABS: [LabLink; 2] = [
+pub const LABS: [LabLink; 3] = [
     LabLink {
         href: "/lab/ppo",
         title: "Trust regions: VPG, PPO and TRPO",
@@ -42,6 +42,11 @@ pub const LABS: [LabLink; 2] = [
         href: "/lab/gae",
         title: "Generalized advantage estimation",
         idea: "Edit rewards and values and watch lambda slide the advantage from the one-step TD residual to the Monte Carlo return.",
+    },
+    LabLink {
+        href: "/lab/compare",
+        title: "Compare configurations over seeds",
+        idea: "Race two to four settings, each on several seeds, and see whether the difference survives the noise.",
     },
 ];
 
@@ -62,6 +67,12 @@ struct PpoPage {
 #[derive(Template)]
 #[template(path = "gae.html")]
 struct GaePage {
+    sheet: String,
+}
+
+#[derive(Template)]
+#[template(path = "compare.html")]
+struct ComparePage {
     sheet: String,
 }
 
@@ -117,6 +128,12 @@ async fn gae_lab() -> Response {
     })
 }
 
+async fn compare_lab() -> Response {
+    render(ComparePage {
+        sheet: sheet("compare"),
+    })
+}
+
 async fn asset(Path(path): Path<String>) -> Response {
     match Assets::get(&path) {
         Some(file) => {
@@ -139,6 +156,7 @@ pub fn router(state: AppState) -> Router {
         .route("/", get(home))
         .route("/lab/ppo", get(ppo_lab))
         .route("/lab/gae", get(gae_lab))
+        .route("/lab/compare", get(compare_lab))
         .route("/static/{*path}", get(asset))
         .route("/api/runs", post(api::create_run).get(api::list_runs))
         .route("/api/runs/{id}", get(api::get_run).delete(api::delete_run))
@@ -152,7 +170,8 @@ pub fn router(state: AppState) -> Router {
 pub fn serve(args: ServeArgs) -> Result<(), String> {
     let runtime = tokio::runtime::Runtime::new()
         .map_err(|e| format!("cannot start the async runtime: {e}"))?;
-    let workers = std::thread::available_parallelism().map_or(2, |n| n.get());
+    // Runs are long-lived and a comparison starts several at once: allow more runs than cores.
+    let workers = 4 * std::thread::available_parallelism().map_or(2, |n| n.get());
     let state = AppState {
         runs: Arc::new(RunManager::new(workers)),
     };

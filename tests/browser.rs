@@ -121,7 +121,12 @@ async fn the_labs_work_in_a_real_browser() {
     let server = Server::start();
     let (_driver, client) = browser().await;
 
-    for (path, name) in [("/", "home"), ("/lab/gae", "gae"), ("/lab/ppo", "ppo")] {
+    for (path, name) in [
+        ("/", "home"),
+        ("/lab/gae", "gae"),
+        ("/lab/ppo", "ppo"),
+        ("/lab/compare", "compare"),
+    ] {
         client.goto(&server.url(path)).await.unwrap();
         tokio::time::sleep(Duration::from_millis(500)).await;
         assert_eq!(
@@ -244,6 +249,26 @@ async fn the_labs_work_in_a_real_browser() {
     )
     .await;
     screenshot(&client, "gridworld-running").await;
+    assert_eq!(page_errors(&client).await, Vec::<Value>::new());
+
+    // A comparison: two configurations, two seeds each, aggregated into median and band.
+    client.goto(&server.url("/lab/compare?env=cartpole&algo=ppo-clip&seeds=2&total_steps=8192&configs=clip_eps%3D0.1|clip_eps%3D0.3")).await.unwrap();
+    client
+        .find(Locator::Id("start"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    wait_for(
+        &client,
+        "return document.getElementById('compare-lab').dataset.runs === '4';",
+        "four runs",
+    )
+    .await;
+    wait_for(&client, "return +(document.querySelector('[data-chart=\"mean return\"]').dataset.points || 0) >= 10;", "aggregated points").await;
+    tokio::time::sleep(Duration::from_millis(1500)).await;
+    screenshot(&client, "compare-running").await;
     assert_eq!(page_errors(&client).await, Vec::<Value>::new());
     client.close().await.unwrap();
 }

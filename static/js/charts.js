@@ -75,3 +75,79 @@ export function createChart(container, title, seriesNames) {
     },
   };
 }
+
+// Median and interquartile band per group of runs, against env steps: one line and one shaded
+// band per configuration of a comparison or seed sweep.
+export function createBandChart(container, title, groupNames) {
+  const box = document.createElement('div');
+  box.className = 'chart wide';
+  box.dataset.chart = title;
+  const heading = document.createElement('h3');
+  heading.textContent = title;
+  box.append(heading);
+  container.append(box);
+  const series = [{ label: 'env steps' }];
+  const bands = [];
+  groupNames.forEach((name, g) => {
+    const colour = PALETTE[g % PALETTE.length];
+    const base = series.length;
+    series.push({ label: `${name} (median)`, stroke: colour, width: 2 },
+      { label: `${name} q1`, stroke: 'transparent', show: true }, { label: `${name} q3`, stroke: 'transparent' });
+    bands.push({ series: [base + 2, base + 1], fill: `${colour}33` });
+  });
+  const plot = new uPlot({ width: 680, height: 260, scales: { x: { time: false } }, series, bands }, [[]], box);
+  // runs[g][seed] = [[steps, value], ...]
+  const runs = groupNames.map(() => []);
+  let pending = false;
+  const redraw = () => {
+    if (pending) return;
+    pending = true;
+    requestAnimationFrame(() => {
+      pending = false;
+      const data = aggregate(runs);
+      plot.setData(data);
+      box.dataset.points = String(data[0].length);
+    });
+  };
+  return {
+    element: box,
+    push(group, seed, x, value) {
+      (runs[group][seed] ||= []).push([x, value]);
+      redraw();
+    },
+  };
+}
+
+function quantile(sorted, q) {
+  if (!sorted.length) return null;
+  const position = q * (sorted.length - 1);
+  const [lo, hi] = [Math.floor(position), Math.ceil(position)];
+  return sorted[lo] + (sorted[hi] - sorted[lo]) * (position - lo);
+}
+
+// Aligns every run on the env-step grid of the union of their points (each run holds its last
+// value between its own points) and takes the quartiles across seeds at each step.
+function aggregate(runs) {
+  const xs = [...new Set(runs.flat().flat().map(([x]) => x))].sort((a, b) => a - b);
+  const columns = [xs];
+  for (const group of runs) {
+    const [median, q1, q3] = [[], [], []];
+    for (const x of xs) {
+      const values = group.filter(Boolean).map((points) => latestAt(points, x)).filter((v) => v !== null).sort((a, b) => a - b);
+      median.push(quantile(values, 0.5));
+      q1.push(quantile(values, 0.25));
+      q3.push(quantile(values, 0.75));
+    }
+    columns.push(median, q1, q3);
+  }
+  return columns;
+}
+
+function latestAt(points, x) {
+  let value = null;
+  for (const [px, pv] of points) {
+    if (px > x) break;
+    value = pv;
+  }
+  return value;
+}

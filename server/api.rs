@@ -16,18 +16,24 @@ use serde_json::{Value, json};
 pub enum ApiError {
     BadRequest(FieldError),
     NotFound(String),
+    /// The database failed: nothing was saved, and the user is told so.
+    Storage(String),
 }
 
 impl IntoResponse for ApiError {
     fn into_response(self) -> Response {
-        match self {
-            ApiError::BadRequest(error) => (StatusCode::BAD_REQUEST, Json(error)).into_response(),
+        let (status, body) = match self {
+            ApiError::BadRequest(error) => (StatusCode::BAD_REQUEST, json!(error)),
             ApiError::NotFound(what) => (
                 StatusCode::NOT_FOUND,
-                Json(json!({ "error": format!("no {what}") })),
-            )
-                .into_response(),
-        }
+                json!({ "error": format!("no {what}") }),
+            ),
+            ApiError::Storage(error) => (
+                StatusCode::INTERNAL_SERVER_ERROR,
+                json!({ "error": format!("not saved: {error}") }),
+            ),
+        };
+        (status, Json(body)).into_response()
     }
 }
 
@@ -52,7 +58,8 @@ pub async fn create_run(
     body: Result<Json<RunRequest>, JsonRejection>,
 ) -> Result<Response, ApiError> {
     let Json(request) = body.map_err(body_error)?;
-    let config = request.validate()?;
+    let store = state.store.clone();
+    let config = request.validate(&|name| store.map(name).ok().flatten())?;
     let run = state.runs.create(config);
     Ok((StatusCode::CREATED, Json(run.summary())).into_response())
 }
@@ -192,4 +199,138 @@ pub async fn gae(body: String) -> Result<Json<Value>, ApiError> {
     Ok(Json(
         serde_json::from_str(&result).expect("the calculator prints JSON"),
     ))
+}
+
+fn check_name(field: &str, name: &str) -> Result<(), FieldError> {
+    let fine = !name.is_empty()
+        && name.len() <= 60
+        && name
+            .chars()
+            .all(|c| c.is_alphanumeric() || " _-.".contains(c));
+    if fine {
+        Ok(())
+    } else {
+        Err(FieldError::new(
+            field,
+            json!(name),
+            "1 to 60 letters, digits, spaces, _ - .",
+            "not a usable name",
+        ))
+    }
+}
+
+fn storage_error(error: String) -> ApiError {
+    ApiError::Storage(error)
+}
+
+/// The shipped maps, then the saved ones: name, rows and whether it shipped.
+pub fn all_maps(store: &crate::store::Store) -> Result<Vec<Value>, String> {
+    let mut maps: Vec<Value> = labs::env::maps::NAMES
+        .iter()
+        .map(|&name| json!({ "name": name, "rows": labs::env::maps::named(name).expect("shipped").rows(), "builtin": true }))
+        .collect();
+    for (name, text) in store.maps()? {
+        let rows = labs::env::gridworld::GridMap::parse(&text)
+            .map(|m| m.rows())
+            .unwrap_or_default();
+        maps.push(json!({ "name": name, "rows": rows, "text": text, "builtin": false }));
+    }
+    Ok(maps)
+}
+
+pub async fn list_maps(State(state): State<AppState>) -> Result<Json<Value>, ApiError> {
+    Ok(Json(
+        json!({ "maps": all_maps(&state.store).map_err(storage_error)? }),
+    ))
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SaveMap {
+    pub text: String,
+}
+
+pub async fn save_map(
+    State(state): State<AppState>,
+    Path(name): Path<String>,
+    body: Result<Json<SaveMap>, JsonRejection>,
+) -> Result<Json<Value>, ApiError> {
+    let Json(SaveMap { text }) = body.map_err(body_error)?;
+    check_name("name", &name)?;
+    if labs::env::maps::named(&name).is_some() {
+        return Err(FieldError::new(
+            "name",
+            json!(name),
+            "a name that is not a shipped map's",
+            "shipped maps cannot be replaced",
+        )
+        .into());
+    }
+    let map = labs::env::gridworld::GridMap::parse(&text).map_err(|e| {
+        FieldError::new(
+            "text",
+            json!(text),
+            "a map of . # S G X with a start",
+            e.to_string(),
+        )
+    })?;
+    state
+        .store
+        .save_map(&name, &map.to_text())
+        .map_err(storage_error)?;
+    Ok(Json(json!({ "saved": name })))
+}
+
+fn check_lab(lab: &str) -> Result<(), FieldError> {
+    if crate::presets::LABS_WITH_PRESETS.contains(&lab) {
+        Ok(())
+    } else {
+        Err(FieldError::new(
+            "lab",
+            json!(lab),
+            crate::presets::LABS_WITH_PRESETS.join(", "),
+            format!("unknown lab '{lab}'"),
+        ))
+    }
+}
+
+pub async fn list_presets(
+    State(state): State<AppState>,
+    Path(lab): Path<String>,
+) -> Result<Json<Value>, ApiError> {
+    check_lab(&lab)?;
+    let mut presets = crate::presets::builtin(&lab);
+    presets.extend(state.store.presets(&lab).map_err(storage_error)?);
+    Ok(Json(json!({ "presets": presets })))
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SavePreset {
+    pub name: String,
+    pub query: String,
+}
+
+pub async fn save_preset(
+    State(state): State<AppState>,
+    Path(lab): Path<String>,
+    body: Result<Json<SavePreset>, JsonRejection>,
+) -> Result<Json<Value>, ApiError> {
+    check_lab(&lab)?;
+    let Json(preset) = body.map_err(body_error)?;
+    check_name("name", &preset.name)?;
+    if preset.query.len() > 4000 {
+        return Err(FieldError::new(
+            "query",
+            json!(preset.query.len()),
+            "at most 4000 characters",
+            "the configuration is too long",
+        )
+        .into());
+    }
+    state
+        .store
+        .save_preset(&lab, &preset.name, preset.query.trim_start_matches('?'))
+        .map_err(storage_error)?;
+    Ok(Json(json!({ "saved": preset.name })))
 }

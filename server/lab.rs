@@ -84,14 +84,18 @@ pub struct RunConfig {
 }
 
 impl RunRequest {
-    pub fn validate(&self) -> Result<RunConfig, FieldError> {
+    /// Checks the request; `saved_map` finds a map users saved, by name.
+    pub fn validate(
+        &self,
+        saved_map: &dyn Fn(&str) -> Option<String>,
+    ) -> Result<RunConfig, FieldError> {
         let algorithm: Algorithm = self.algo.parse().map_err(|e: String| {
             let names = Algorithm::ALL.map(|a| a.name()).join(", ");
             FieldError::new("algo", json!(self.algo), names, e)
         })?;
         let grid = match self.env.as_str() {
             "cartpole" => None,
-            "gridworld" => Some(self.grid_map()?),
+            "gridworld" => Some(self.grid_map(saved_map)?),
             other => {
                 return Err(FieldError::new(
                     "env",
@@ -115,21 +119,24 @@ impl RunRequest {
         })
     }
 
-    fn grid_map(&self) -> Result<GridMap, FieldError> {
+    fn grid_map(&self, saved_map: &dyn Fn(&str) -> Option<String>) -> Result<GridMap, FieldError> {
+        let parse = |field: &str, text: &str| {
+            GridMap::parse(text).map_err(|e| {
+                FieldError::new(field, json!(text), "a map of . # S G X", e.to_string())
+            })
+        };
         if let Some(text) = &self.map_text {
-            return GridMap::parse(text).map_err(|e| {
-                FieldError::new("map_text", json!(text), "a map of . # S G X", e.to_string())
-            });
+            return parse("map_text", text);
         }
         let name = self.map.as_deref().unwrap_or("small");
-        maps::named(name).ok_or_else(|| {
-            FieldError::new(
-                "map",
-                json!(name),
-                maps::NAMES.join(", "),
-                format!("unknown map '{name}'"),
-            )
-        })
+        if let Some(map) = maps::named(name) {
+            return Ok(map);
+        }
+        let text = saved_map(name).ok_or_else(|| {
+            let allowed = format!("{} or a saved map", maps::NAMES.join(", "));
+            FieldError::new("map", json!(name), allowed, format!("unknown map '{name}'"))
+        })?;
+        parse("map", &text)
     }
 }
 

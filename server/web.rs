@@ -5,7 +5,7 @@ use crate::runs::RunManager;
 use crate::{api, ws};
 use askama::Template;
 use axum::Router;
-use axum::extract::Path;
+use axum::extract::{Path, State};
 use axum::http::{StatusCode, header};
 use axum::response::{Html, IntoResponse, Response};
 use axum::routing::{get, post};
@@ -15,6 +15,7 @@ use std::sync::Arc;
 #[derive(Clone)]
 pub struct AppState {
     pub runs: Arc<RunManager>,
+    pub store: Arc<crate::store::Store>,
 }
 
 #[derive(rust_embed::Embed)]
@@ -32,7 +33,7 @@ pub struct LabLink {
     pub idea: &'static str,
 }
 
-pub const LABS: [LabLink; 3] = [
+pub const LABS: [LabLink; 4] = [
     LabLink {
         href: "/lab/ppo",
         title: "Trust regions: VPG, PPO and TRPO",
@@ -47,6 +48,11 @@ pub const LABS: [LabLink; 3] = [
         href: "/lab/compare",
         title: "Compare configurations over seeds",
         idea: "Race two to four settings, each on several seeds, and see whether the difference survives the noise.",
+    },
+    LabLink {
+        href: "/lab/editor",
+        title: "Gridworld editor",
+        idea: "Paint walls, goals, pits and starts, set the slip, save the map and train on it.",
     },
 ];
 
@@ -67,6 +73,12 @@ struct PpoPage {
 #[derive(Template)]
 #[template(path = "gae.html")]
 struct GaePage {
+    sheet: String,
+}
+
+#[derive(Template)]
+#[template(path = "editor.html")]
+struct EditorPage {
     sheet: String,
 }
 
@@ -100,21 +112,25 @@ async fn home() -> Response {
     render(HomePage { labs: &LABS })
 }
 
-async fn ppo_lab() -> Response {
+async fn ppo_lab(State(state): State<AppState>) -> Response {
     let schemas: serde_json::Map<String, serde_json::Value> = Algorithm::ALL
         .iter()
         .map(|a| (a.name().to_string(), serde_json::json!(a.schema())))
         .collect();
-    let maps: serde_json::Map<String, serde_json::Value> = labs::env::maps::NAMES
-        .iter()
-        .map(|&name| {
+    let maps = match api::all_maps(&state.store) {
+        Ok(maps) => maps,
+        Err(error) => return (StatusCode::INTERNAL_SERVER_ERROR, error).into_response(),
+    };
+    let rows: serde_json::Map<String, serde_json::Value> = maps
+        .into_iter()
+        .map(|m| {
             (
-                name.to_string(),
-                serde_json::json!(labs::env::maps::named(name).expect("shipped").rows()),
+                m["name"].as_str().unwrap_or_default().to_string(),
+                m["rows"].clone(),
             )
         })
         .collect();
-    let maps = serde_json::Value::Object(maps).to_string();
+    let maps = serde_json::Value::Object(rows).to_string();
     render(PpoPage {
         sheet: sheet("ppo"),
         schemas: serde_json::Value::Object(schemas).to_string(),
@@ -125,6 +141,12 @@ async fn ppo_lab() -> Response {
 async fn gae_lab() -> Response {
     render(GaePage {
         sheet: sheet("gae"),
+    })
+}
+
+async fn editor_lab() -> Response {
+    render(EditorPage {
+        sheet: sheet("editor"),
     })
 }
 
@@ -157,6 +179,7 @@ pub fn router(state: AppState) -> Router {
         .route("/lab/ppo", get(ppo_lab))
         .route("/lab/gae", get(gae_lab))
         .route("/lab/compare", get(compare_lab))
+        .route("/lab/editor", get(editor_lab))
         .route("/static/{*path}", get(asset))
         .route("/api/runs", post(api::create_run).get(api::list_runs))
         .route("/api/runs/{id}", get(api::get_run).delete(api::delete_run))
@@ -164,6 +187,12 @@ pub fn router(state: AppState) -> Router {
         .route("/api/runs/{id}/ws", get(ws::run_socket))
         .route("/api/schema/{algo}", get(api::schema))
         .route("/api/gae", post(api::gae))
+        .route("/api/maps", get(api::list_maps))
+        .route("/api/maps/{name}", axum::routing::put(api::save_map))
+        .route(
+            "/api/presets/{lab}",
+            get(api::list_presets).post(api::save_preset),
+        )
         .with_state(state)
 }
 
@@ -172,8 +201,10 @@ pub fn serve(args: ServeArgs) -> Result<(), String> {
         .map_err(|e| format!("cannot start the async runtime: {e}"))?;
     // Runs are long-lived and a comparison starts several at once: allow more runs than cores.
     let workers = 4 * std::thread::available_parallelism().map_or(2, |n| n.get());
+    let store = crate::store::Store::open(&args.data_dir)?;
     let state = AppState {
         runs: Arc::new(RunManager::new(workers)),
+        store: Arc::new(store),
     };
     runtime.block_on(async move {
         let address = format!("{}:{}", args.host, args.port);

@@ -251,3 +251,108 @@ async fn the_gae_endpoint_is_the_same_calculator_as_the_command() {
     assert_eq!(status, 400);
     assert!(error["error"].as_str().unwrap().contains("not valid"));
 }
+
+async fn put(server: &Server, path: &str, body: Value) -> (u16, Value) {
+    let response = reqwest::Client::new()
+        .put(server.url(path))
+        .json(&body)
+        .send()
+        .await
+        .unwrap();
+    let status = response.status().as_u16();
+    (status, response.json().await.unwrap_or(Value::Null))
+}
+
+#[tokio::test]
+async fn saved_maps_and_presets_outlive_the_server_and_train() {
+    let data = std::env::temp_dir().join(format!("policylab-saved-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&data);
+    {
+        let server = Server::start_in(&data);
+        let (status, error) =
+            put(&server, "/api/maps/hall", json!({"text": "S.#\n.Q.\n..G"})).await;
+        assert_eq!(status, 400);
+        assert!(
+            error["error"]
+                .as_str()
+                .unwrap()
+                .contains("line 2, column 2"),
+            "{error}"
+        );
+        assert_eq!(
+            put(&server, "/api/maps/small", json!({"text": "S.G"}))
+                .await
+                .0,
+            400,
+            "shipped maps stay"
+        );
+        assert_eq!(
+            put(
+                &server,
+                "/api/maps/hall",
+                json!({"text": "slip = 0.1\nS..\n.#.\n..G"})
+            )
+            .await
+            .0,
+            200
+        );
+        let (status, _) = post(
+            &server,
+            "/api/presets/ppo",
+            json!({"name": "my wide clip", "query": "?clip_eps=0.7"}),
+        )
+        .await;
+        assert_eq!(status, 200);
+        assert_eq!(
+            post(
+                &server,
+                "/api/presets/nowhere",
+                json!({"name": "x", "query": ""})
+            )
+            .await
+            .0,
+            400
+        );
+    }
+    let server = Server::start_in(&data);
+    let (_, maps) = get(&server, "/api/maps").await;
+    let hall = maps["maps"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|m| m["name"] == "hall")
+        .expect("the saved map is listed");
+    assert_eq!(hall["rows"], json!(["S..", ".#.", "..G"]));
+    let (_, presets) = get(&server, "/api/presets/ppo").await;
+    let mine = presets["presets"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|p| p["name"] == "my wide clip")
+        .expect("the preset is listed");
+    assert_eq!(mine["query"], "clip_eps=0.7");
+    assert!(
+        presets["presets"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|p| p["builtin"] == true)
+    );
+    let (status, run) = post(
+        &server,
+        "/api/runs",
+        json!({"env": "gridworld", "map": "hall", "algo": "trpo", "params": {"total_steps": 2048}}),
+    )
+    .await;
+    assert_eq!(status, 201, "{run}");
+    assert_eq!(
+        post(
+            &server,
+            "/api/runs",
+            json!({"env": "gridworld", "map": "cellar", "algo": "trpo"})
+        )
+        .await
+        .0,
+        400
+    );
+}

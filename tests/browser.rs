@@ -4,6 +4,7 @@
 mod common;
 
 use common::Server;
+use fantoccini::actions::{InputSource, MOUSE_BUTTON_LEFT, MouseActions, PointerAction};
 use fantoccini::{Client, ClientBuilder, Locator};
 use serde_json::{Value, json};
 use std::net::TcpListener;
@@ -269,6 +270,56 @@ async fn the_labs_work_in_a_real_browser() {
     wait_for(&client, "return +(document.querySelector('[data-chart=\"mean return\"]').dataset.points || 0) >= 10;", "aggregated points").await;
     tokio::time::sleep(Duration::from_millis(1500)).await;
     screenshot(&client, "compare-running").await;
+    assert_eq!(page_errors(&client).await, Vec::<Value>::new());
+
+    // Paint a wall in the editor: the cell changes in the map, and the address keeps it.
+    client
+        .goto(&server.url("/lab/editor?grid=S...|....|...G"))
+        .await
+        .unwrap();
+    client
+        .find(Locator::Css("[data-tool='#']"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    let canvas = client.find(Locator::Id("editor-view")).await.unwrap();
+    // The canvas is 4 cells wide; the second cell of the middle row sits at 3/8 across, 1/2 down.
+    let (_, _, width, _) = canvas.rectangle().await.unwrap();
+    let click = MouseActions::new("mouse".into())
+        .then(PointerAction::MoveToElement {
+            element: canvas.clone(),
+            duration: None,
+            x: width * (1.5 / 4.0 - 0.5),
+            y: 0.0,
+        })
+        .then(PointerAction::Down {
+            button: MOUSE_BUTTON_LEFT,
+        })
+        .then(PointerAction::Up {
+            button: MOUSE_BUTTON_LEFT,
+        });
+    client.perform_actions(click).await.unwrap();
+    wait_for(
+        &client,
+        "return new URLSearchParams(location.search).get('grid') === 'S...|.#..|...G';",
+        "the painted wall",
+    )
+    .await;
+    screenshot(&client, "editor-painted").await;
+    let presets = client.find_all(Locator::Css("#preset-bar .preset")).await;
+    assert!(
+        presets.is_err() || presets.unwrap().is_empty(),
+        "the editor has no preset bar"
+    );
+    client.goto(&server.url("/lab/ppo")).await.unwrap();
+    wait_for(
+        &client,
+        "return document.querySelectorAll('#preset-bar .preset.builtin').length >= 3;",
+        "the preset bar",
+    )
+    .await;
     assert_eq!(page_errors(&client).await, Vec::<Value>::new());
     client.close().await.unwrap();
 }

@@ -9,3 +9,9 @@ if (box) {
     apply(box.checked);
   });
 }
+
+// Labs with presets have a preset bar.
+const presetBar = document.getElementById('preset-bar');
+if (presetBar) {
+  import('/static/js/presets.js').then(({ createPresetBar }) => createPresetBar(presetBar, presetBar.dataset.lab));
+}

@@ -4,6 +4,11 @@
 use std::io::{BufRead, BufReader};
 use std::process::{Child, Command, Stdio};
 
+fn next_server() -> usize {
+    static COUNT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    COUNT.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
+}
+
 pub type Socket =
     tokio_tungstenite::WebSocketStream<tokio_tungstenite::MaybeTlsStream<tokio::net::TcpStream>>;
 
@@ -15,8 +20,18 @@ pub struct Server {
 
 impl Server {
     pub fn start() -> Server {
+        let data = std::env::temp_dir().join(format!(
+            "policylab-test-{}-{}",
+            std::process::id(),
+            next_server()
+        ));
+        Server::start_in(&data)
+    }
+
+    /// A server keeping its data in `data`, so a test can restart it on the same data.
+    pub fn start_in(data: &std::path::Path) -> Server {
         let mut child = Command::new(env!("CARGO_BIN_EXE_policylab"))
-            .args(["serve", "--port", "0"])
+            .args(["serve", "--port", "0", "--data-dir", data.to_str().unwrap()])
             .stdout(Stdio::piped())
             .spawn()
             .expect("the binary starts");

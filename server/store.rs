@@ -1,0 +1,137 @@
+//! What users save: gridworld maps and presets, in an embedded SQLite database in the data
+//! directory. Every write is committed with full sync before the caller is told it is saved.
+
+use rusqlite::{Connection, OptionalExtension, params};
+use std::path::Path;
+use std::sync::Mutex;
+
+pub struct Store {
+    connection: Mutex<Connection>,
+}
+
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Preset {
+    pub lab: String,
+    pub name: String,
+    /// The lab page's query string: the whole configuration.
+    pub query: String,
+    pub builtin: bool,
+}
+
+impl Store {
+    pub fn open(data_dir: &Path) -> Result<Store, String> {
+        std::fs::create_dir_all(data_dir).map_err(|e| {
+            format!(
+                "cannot create the data directory {}: {e}",
+                data_dir.display()
+            )
+        })?;
+        let path = data_dir.join("policylab.sqlite");
+        let connection =
+            Connection::open(&path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
+        connection
+            .execute_batch(
+                "PRAGMA journal_mode = WAL;
+                 PRAGMA synchronous = FULL;
+                 CREATE TABLE IF NOT EXISTS maps (name TEXT PRIMARY KEY, text TEXT NOT NULL, saved_at TEXT NOT NULL);
+                 CREATE TABLE IF NOT EXISTS presets (lab TEXT NOT NULL, name TEXT NOT NULL, query TEXT NOT NULL,
+                     saved_at TEXT NOT NULL, PRIMARY KEY (lab, name));",
+            )
+            .map_err(|e| format!("cannot prepare {}: {e}", path.display()))?;
+        Ok(Store {
+            connection: Mutex::new(connection),
+        })
+    }
+
+    fn with<T>(&self, work: impl FnOnce(&Connection) -> rusqlite::Result<T>) -> Result<T, String> {
+        let connection = self
+            .connection
+            .lock()
+            .map_err(|_| "the database lock was poisoned".to_string())?;
+        work(&connection).map_err(|e| format!("database: {e}"))
+    }
+
+    pub fn save_map(&self, name: &str, text: &str) -> Result<(), String> {
+        self.with(|c| {
+            c.execute(
+                "INSERT INTO maps (name, text, saved_at) VALUES (?1, ?2, datetime('now'))
+                 ON CONFLICT (name) DO UPDATE SET text = excluded.text, saved_at = excluded.saved_at",
+                params![name, text],
+            )
+            .map(|_| ())
+        })
+    }
+
+    pub fn map(&self, name: &str) -> Result<Option<String>, String> {
+        self.with(|c| {
+            c.query_row("SELECT text FROM maps WHERE name = ?1", [name], |row| {
+                row.get(0)
+            })
+            .optional()
+        })
+    }
+
+    pub fn maps(&self) -> Result<Vec<(String, String)>, String> {
+        self.with(|c| {
+            let mut statement = c.prepare("SELECT name, text FROM maps ORDER BY name")?;
+            let rows = statement.query_map([], |row| Ok((row.get(0)?, row.get(1)?)))?;
+            rows.collect()
+        })
+    }
+
+    pub fn save_preset(&self, lab: &str, name: &str, query: &str) -> Result<(), String> {
+        self.with(|c| {
+            c.execute(
+                "INSERT INTO presets (lab, name, query, saved_at) VALUES (?1, ?2, ?3, datetime('now'))
+                 ON CONFLICT (lab, name) DO UPDATE SET query = excluded.query, saved_at = excluded.saved_at",
+                params![lab, name, query],
+            )
+            .map(|_| ())
+        })
+    }
+
+    pub fn presets(&self, lab: &str) -> Result<Vec<Preset>, String> {
+        self.with(|c| {
+            let mut statement =
+                c.prepare("SELECT name, query FROM presets WHERE lab = ?1 ORDER BY name")?;
+            let rows = statement.query_map([lab], |row| {
+                Ok(Preset {
+                    lab: lab.to_string(),
+                    name: row.get(0)?,
+                    query: row.get(1)?,
+                    builtin: false,
+                })
+            })?;
+            rows.collect()
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn saved_maps_and_presets_survive_reopening() {
+        let dir = std::env::temp_dir().join(format!("policylab-store-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        {
+            let store = Store::open(&dir).unwrap();
+            store.save_map("room", "S.G\n").unwrap();
+            store.save_map("room", "S..G\n").unwrap();
+            store
+                .save_preset("ppo", "wide clip", "clip_eps=0.8")
+                .unwrap();
+        }
+        let store = Store::open(&dir).unwrap();
+        assert_eq!(
+            store.map("room").unwrap().as_deref(),
+            Some("S..G\n"),
+            "the last save wins"
+        );
+        assert_eq!(store.maps().unwrap().len(), 1);
+        assert_eq!(store.map("hall").unwrap(), None);
+        assert_eq!(store.presets("ppo").unwrap()[0].query, "clip_eps=0.8");
+        assert!(store.presets("gae").unwrap().is_empty());
+    }
+}

@@ -16,8 +16,8 @@ use serde_json::{Value, json};
 pub enum ApiError {
     BadRequest(FieldError),
     NotFound(String),
-    /// The database failed: nothing was saved, and the user is told so.
-    Storage(String),
+    /// The server failed (the database, an archive): the user is told what did not happen.
+    Internal(String),
 }
 
 impl IntoResponse for ApiError {
@@ -28,10 +28,9 @@ impl IntoResponse for ApiError {
                 StatusCode::NOT_FOUND,
                 json!({ "error": format!("no {what}") }),
             ),
-            ApiError::Storage(error) => (
-                StatusCode::INTERNAL_SERVER_ERROR,
-                json!({ "error": format!("not saved: {error}") }),
-            ),
+            ApiError::Internal(error) => {
+                (StatusCode::INTERNAL_SERVER_ERROR, json!({ "error": error }))
+            }
         };
         (status, Json(body)).into_response()
     }
@@ -220,7 +219,7 @@ fn check_name(field: &str, name: &str) -> Result<(), FieldError> {
 }
 
 fn storage_error(error: String) -> ApiError {
-    ApiError::Storage(error)
+    ApiError::Internal(error)
 }
 
 /// The shipped maps, then the saved ones: name, rows and whether it shipped.
@@ -333,4 +332,71 @@ pub async fn save_preset(
         .save_preset(&lab, &preset.name, preset.query.trim_start_matches('?'))
         .map_err(storage_error)?;
     Ok(Json(json!({ "saved": preset.name })))
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BundleRequest {
+    pub runs: Vec<String>,
+    /// The page's charts as a PNG data URL (`data:image/png;base64,...`).
+    #[serde(default)]
+    pub charts_png: Option<String>,
+}
+
+pub async fn bundle(
+    State(state): State<AppState>,
+    body: Result<Json<BundleRequest>, JsonRejection>,
+) -> Result<Response, ApiError> {
+    let Json(request) = body.map_err(body_error)?;
+    if request.runs.is_empty() || request.runs.len() > 64 {
+        return Err(FieldError::new(
+            "runs",
+            json!(request.runs.len()),
+            "1 to 64 run ids",
+            "no runs to bundle",
+        )
+        .into());
+    }
+    let runs = request
+        .runs
+        .iter()
+        .map(|id| find(&state.runs, id))
+        .collect::<Result<Vec<_>, _>>()?;
+    let png = match &request.charts_png {
+        Some(url) => {
+            use base64::Engine;
+            let data = url.strip_prefix("data:image/png;base64,").unwrap_or(url);
+            Some(
+                base64::engine::general_purpose::STANDARD
+                    .decode(data)
+                    .map_err(|e| {
+                        FieldError::new(
+                            "charts_png",
+                            json!("(image data)"),
+                            "a PNG data URL",
+                            format!("not base64: {e}"),
+                        )
+                    })?,
+            )
+        }
+        None => None,
+    };
+    let zip = crate::bundle::bundle(&runs, png.as_deref())
+        .map_err(|e| ApiError::Internal(format!("the bundle failed: {e}")))?;
+    let name = if runs.len() == 1 {
+        runs[0].id.clone()
+    } else {
+        "comparison".into()
+    };
+    let headers = [
+        (
+            axum::http::header::CONTENT_TYPE,
+            "application/zip".to_string(),
+        ),
+        (
+            axum::http::header::CONTENT_DISPOSITION,
+            format!("attachment; filename=\"policylab-{name}.zip\""),
+        ),
+    ];
+    Ok((headers, zip).into_response())
 }

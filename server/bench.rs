@@ -11,7 +11,7 @@ use labs::pg::schema::Algorithm;
 use serde_json::{Value, json};
 use std::time::{Duration, Instant};
 
-const GROUPS: [&str; 4] = ["ppo", "gae", "env", "nn"];
+const GROUPS: [&str; 5] = ["ppo", "watch", "gae", "env", "nn"];
 const SEEDS: u64 = 10;
 const BUDGET: u64 = 100_000;
 
@@ -39,6 +39,9 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
                     solve_figures(Algorithm::PpoKl, &[])?,
                 );
                 figures.insert("cartpole_trpo".into(), solve_figures(Algorithm::Trpo, &[])?);
+            }
+            "watch" => {
+                figures.insert("watched_run".into(), crate::watch_bench::watched_run()?);
             }
             "gae" => {
                 figures.insert("gae".into(), gae_throughput());
@@ -113,6 +116,7 @@ fn solve_figures(algorithm: Algorithm, extra: &[&str]) -> Result<Value, String> 
             max_steps: BUDGET,
             stop_when_solved: true,
             on_update: &mut |_, _| {},
+            changes: &[],
         };
         seeds.push(run_seed(&LabEnv::CartPole, algorithm, &params, seed, plan)?);
     }
@@ -120,6 +124,7 @@ fn solve_figures(algorithm: Algorithm, extra: &[&str]) -> Result<Value, String> 
         max_steps: BUDGET,
         stop_when_solved: false,
         on_update: &mut |_, _| {},
+        changes: &[],
     };
     let fixed = run_seed(&LabEnv::CartPole, algorithm, &params, 0, plan)?;
     let solved_steps = quartiles(seeds.iter().map(|s| s.steps_to_solve.map(|v| v as f64)));

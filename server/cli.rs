@@ -45,6 +45,10 @@ pub struct TrainArgs {
     /// A parameter as name=value (repeatable); `policylab train --algo A --list` shows them.
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
+    /// Change a live parameter after UPDATE updates, as `UPDATE:NAME=VALUE` (repeatable): the
+    /// changes a lab page made, replayed.
+    #[arg(long = "at", value_name = "UPDATE:NAME=VALUE")]
+    pub at: Vec<String>,
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
     /// A range of seeds, as 0-7, trained on parallel threads and summarised.

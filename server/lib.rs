@@ -3,6 +3,7 @@
 
 pub mod api;
 pub mod bench;
+pub mod bundle;
 pub mod cli;
 pub mod gae;
 pub mod lab;
@@ -12,5 +13,6 @@ pub mod runs;
 pub mod simulate;
 pub mod store;
 pub mod train;
+pub mod watch_bench;
 pub mod web;
 pub mod ws;

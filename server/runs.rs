@@ -362,9 +362,12 @@ fn publish_update(
     report: &labs::pg::trainer::UpdateReport,
     seconds: f64,
 ) {
-    let event: Arc<str> = json!({ "type": "metrics", "report": report, "wall_seconds": seconds })
-        .to_string()
-        .into();
+    // The send time lets a viewer (and the benchmark) see how fresh a metric is.
+    let sent_at_ms = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_millis() as u64);
+    let event = json!({ "type": "metrics", "report": report, "wall_seconds": seconds, "sent_at_ms": sent_at_ms });
+    let event: Arc<str> = event.to_string().into();
     run.history.write().unwrap().push(event.clone());
     let _ = run.hub.send(HubEvent {
         is_metrics: true,

@@ -65,6 +65,33 @@ pub struct RunPlan<'a> {
     /// Stop as soon as the run is solved (benchmarks), or run all `max_steps` (training).
     pub stop_when_solved: bool,
     pub on_update: &'a mut dyn FnMut(&UpdateReport, f64),
+    /// Parameter changes to replay: (updates done before it, name, value).
+    pub changes: &'a [ParamChange],
+}
+
+/// A live parameter change, applied after a given number of updates (as a lab page records it).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParamChange {
+    pub after_update: u64,
+    pub name: String,
+    pub value: f64,
+}
+
+/// Parses `UPDATE:NAME=VALUE`.
+pub fn parse_change(text: &str) -> Result<ParamChange, String> {
+    let bad = || format!("--at: '{text}' is not of the form UPDATE:NAME=VALUE");
+    let (update, assignment) = text.split_once(':').ok_or_else(bad)?;
+    let (name, value) = assignment.split_once('=').ok_or_else(bad)?;
+    Ok(ParamChange {
+        after_update: update.trim().parse().map_err(|_| bad())?,
+        name: name.trim().to_string(),
+        value: value
+            .trim()
+            .parse()
+            .ok()
+            .filter(|v: &f64| v.is_finite())
+            .ok_or_else(bad)?,
+    })
 }
 
 /// Trains one seed; the clock stops for the confirming evaluation, which is not timed.
@@ -110,7 +137,14 @@ fn run_generic<E: Env>(
         optimal_value: None,
     };
     let mut timed = 0.0;
+    let mut updates = 0;
     while trainer.env_steps() < plan.max_steps {
+        for change in plan.changes.iter().filter(|c| c.after_update == updates) {
+            trainer
+                .set_param(&change.name, change.value)
+                .map_err(|e| format!("--at {updates}:{}: {e}", change.name))?;
+        }
+        updates += 1;
         let started = Instant::now();
         let report = trainer.step().map_err(|e| format!("seed {seed}: {e}"))?;
         timed += started.elapsed().as_secs_f64();
@@ -217,8 +251,12 @@ const CSV_COLUMNS: [&str; 17] = [
     "step_size",
 ];
 
-fn csv_row(report: &UpdateReport) -> String {
-    let value = serde_json::to_value(report).expect("reports serialise");
+pub fn csv_header() -> String {
+    CSV_COLUMNS.join(",")
+}
+
+/// One CSV row of a report (as JSON); absent figures are empty cells.
+pub fn csv_row(value: &Value) -> String {
     CSV_COLUMNS
         .iter()
         .map(|c| match &value[c] {
@@ -301,7 +339,7 @@ fn train_seed(
             let path = dir.join(format!("metrics_seed{seed}.csv"));
             let mut file =
                 std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-            writeln!(file, "{}", CSV_COLUMNS.join(",")).map_err(|e| e.to_string())?;
+            writeln!(file, "{}", csv_header()).map_err(|e| e.to_string())?;
             Some(file)
         }
         None => None,
@@ -312,7 +350,11 @@ fn train_seed(
             println!("{}", report_line(report, seed, seconds));
         }
         if let Some(file) = csv.as_mut() {
-            if let Err(e) = writeln!(file, "{}", csv_row(report)) {
+            if let Err(e) = writeln!(
+                file,
+                "{}",
+                csv_row(&serde_json::to_value(report).expect("reports serialise"))
+            ) {
                 write_error.get_or_insert(e.to_string());
             }
         }
@@ -326,10 +368,16 @@ fn train_seed(
             );
         }
     };
+    let changes: Vec<ParamChange> = args
+        .at
+        .iter()
+        .map(|c| parse_change(c))
+        .collect::<Result<_, _>>()?;
     let plan = RunPlan {
         max_steps: args.steps,
         stop_when_solved: false,
         on_update: &mut on_update,
+        changes: &changes,
     };
     let summary = run_seed(env, algorithm, params, seed, plan)?;
     if progress {

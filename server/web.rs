@@ -187,6 +187,7 @@ pub fn router(state: AppState) -> Router {
         .route("/api/runs/{id}/ws", get(ws::run_socket))
         .route("/api/schema/{algo}", get(api::schema))
         .route("/api/gae", post(api::gae))
+        .route("/api/bundle", post(api::bundle))
         .route("/api/maps", get(api::list_maps))
         .route("/api/maps/{name}", axum::routing::put(api::save_map))
         .route(

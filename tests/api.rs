@@ -356,3 +356,73 @@ async fn saved_maps_and_presets_outlive_the_server_and_train() {
         400
     );
 }
+
+#[tokio::test]
+async fn a_bundle_reruns_from_its_command_line_with_the_same_metrics() {
+    let server = Server::start();
+    let body = json!({"env": "cartpole", "algo": "ppo-clip", "seed": 5, "params": {"total_steps": 6144, "clip_eps": 0.15}});
+    let (_, run) = post(&server, "/api/runs", body).await;
+    let id = run["id"].as_str().unwrap().to_string();
+    // A live change at whatever update the run has reached: the bundle must record where.
+    post(
+        &server,
+        &format!("/api/runs/{id}/control"),
+        json!({"action": "set", "name": "clip_eps", "value": 0.3}),
+    )
+    .await;
+    let deadline = Instant::now() + Duration::from_secs(30);
+    while get(&server, &format!("/api/runs/{id}")).await.1["state"] != "finished" {
+        assert!(Instant::now() < deadline, "the run did not finish");
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+    let response = reqwest::Client::new()
+        .post(server.url("/api/bundle"))
+        .json(&json!({"runs": [id], "charts_png": "data:image/png;base64,iVBORw0KGgo="}))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(response.status().as_u16(), 200);
+    let bytes = response.bytes().await.unwrap();
+    let mut archive = zip::ZipArchive::new(std::io::Cursor::new(bytes.to_vec())).unwrap();
+    let mut read = |name: &str| {
+        let mut text = String::new();
+        std::io::Read::read_to_string(&mut archive.by_name(name).unwrap(), &mut text).unwrap();
+        text
+    };
+    let command = read(&format!("{id}/command.txt"));
+    let metrics = read(&format!("{id}/metrics.csv"));
+    assert!(
+        command.contains("--set clip_eps=0.15") && command.contains(":clip_eps=0.3"),
+        "{command}"
+    );
+    assert_eq!(metrics.lines().count(), 1 + 24, "a header and 24 updates");
+    assert!(archive.by_name("charts.png").is_ok() && archive.by_name("README.txt").is_ok());
+
+    let out = std::env::temp_dir().join(format!("policylab-rerun-{}", std::process::id()));
+    let mut args: Vec<String> = command
+        .split_whitespace()
+        .skip(1)
+        .map(String::from)
+        .collect();
+    args.extend(["--out".into(), out.to_str().unwrap().into()]);
+    let status = std::process::Command::new(env!("CARGO_BIN_EXE_policylab"))
+        .args(&args)
+        .output()
+        .unwrap();
+    assert!(
+        status.status.success(),
+        "{}",
+        String::from_utf8_lossy(&status.stderr)
+    );
+    let rerun = std::fs::read_to_string(out.join("metrics_seed5.csv")).unwrap();
+    assert_eq!(
+        rerun, metrics,
+        "the command line reproduces the lab's run exactly"
+    );
+
+    let (status, error) = post(&server, "/api/bundle", json!({"runs": ["run-999"]})).await;
+    assert_eq!(
+        (status, error["error"].as_str()),
+        (404, Some("no run 'run-999'"))
+    );
+}

@@ -3,12 +3,14 @@
 import { readState, writeState } from '/static/js/url_state.js';
 import { connectRun, postJson } from '/static/js/ws_client.js';
 import { createBandChart } from '/static/js/charts.js';
+import { downloadBundle } from '/static/js/export.js';
 
 const $ = (id) => document.getElementById(id);
 const METRICS = [['mean return', (r) => r.mean_return], ['approx KL', (r) => r.approx_kl], ['clip fraction', (r) => r.clip_fraction]];
 
 let state = readState({ env: 'cartpole', algo: 'ppo-clip', seeds: '3', configs: 'clip_eps=0.1|clip_eps=0.3', total_steps: '60000' });
 let sockets = [];
+let runIds = [];
 
 // "clip_eps=0.1, gae_lambda=0.9" -> { clip_eps: 0.1, gae_lambda: 0.9 }
 function parseConfig(line) {
@@ -38,6 +40,7 @@ async function start() {
   save();
   sockets.forEach((s) => s.close());
   sockets = [];
+  runIds = [];
   const lines = state.configs.split('|');
   if (lines.length < 2 || lines.length > 4) {
     $('status').textContent = 'give two to four configurations, one a line';
@@ -56,6 +59,8 @@ async function start() {
         const params = { total_steps: +state.total_steps, ...parseConfig(line) };
         const run = await postJson('/api/runs', { env: state.env, algo: state.algo, seed, params, map: 'small' });
         started += 1;
+        runIds.push(run.id);
+        $('export').disabled = false;
         sockets.push(connectRun(run.id, {
           metrics({ report }) {
             for (const { chart, pick } of charts) chart.push(group, seed, report.env_steps, pick(report));
@@ -72,4 +77,5 @@ async function start() {
 }
 
 $('start').addEventListener('click', start);
+$('export').addEventListener('click', () => downloadBundle(runIds, $('charts')).catch((error) => { $('status').textContent = error.message; }));
 load();

@@ -6,6 +6,7 @@ import { createControl } from '/static/js/sliders.js';
 import { createCartPoleView } from '/static/js/cartpole_view.js';
 import { createGridView } from '/static/js/grid_view.js';
 import { renderObjective } from '/static/js/equation.js';
+import { downloadBundle } from '/static/js/export.js';
 
 const root = document.getElementById('ppo-lab');
 const schemas = JSON.parse(root.dataset.schemas);
@@ -99,6 +100,8 @@ const handlers = {
     lastSteps = report.env_steps;
     for (const { chart, pick } of charts) chart.push(report.env_steps, pick(report));
     root.dataset.updates = String(lastUpdate);
+    const live = { ...paramValues(), ...(report.beta !== null ? { beta: report.beta } : {}), ...(report.clip_eps !== null ? { clip_eps: report.clip_eps } : {}) };
+    renderObjective($('objective'), state.algo, live);
   },
   param(event) {
     for (const { chart } of charts) chart.mark(lastSteps, `${event.name}=${+event.value.toPrecision(3)}`);
@@ -133,6 +136,7 @@ async function start() {
     const created = await postJson('/api/runs', body);
     run = { id: created.id, socket: connectRun(created.id, handlers) };
     root.dataset.run = created.id;
+    $('export').disabled = false;
     $('pause').disabled = false;
     $('step').disabled = false;
     run.socket.send({ action: 'train_delay_ms', value: +$('train-delay').value });
@@ -177,6 +181,9 @@ $('new-seed').addEventListener('click', () => {
   state.seed = String(Math.floor(Math.random() * 1e6));
   $('seed').value = state.seed;
   writeState(state);
+});
+$('export').addEventListener('click', () => {
+  if (run) downloadBundle([run.id], $('charts')).catch((error) => setStatus(error.message, true));
 });
 $('pause').addEventListener('click', () => control($('pause').textContent === 'pause' ? 'pause' : 'resume'));
 $('step').addEventListener('click', () => control('step'));

@@ -1,0 +1,107 @@
+//! `policylab bench --only watch`: what watching costs. The same CartPole PPO run trains once
+//! with nobody watching and once with a viewer on a real WebSocket of the real server; the
+//! figures are both speeds, their ratio, how late metrics arrive and how many frames a second
+//! the viewer gets.
+
+use crate::lab::RunRequest;
+use crate::runs::{RunManager, RunState};
+use crate::store::Store;
+use crate::web::{AppState, router};
+use futures_util::StreamExt;
+use serde_json::{Value, json};
+use std::sync::Arc;
+use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
+use tokio_tungstenite::tungstenite::Message;
+
+const STEPS: f64 = 100_000.0;
+
+fn request() -> RunRequest {
+    RunRequest {
+        env: "cartpole".into(),
+        map: None,
+        map_text: None,
+        algo: "ppo-clip".into(),
+        params: [("total_steps".to_string(), STEPS)].into(),
+        seed: 0,
+    }
+}
+
+fn now_ms() -> u64 {
+    SystemTime::now()
+        .duration_since(UNIX_EPOCH)
+        .map_or(0, |d| d.as_millis() as u64)
+}
+
+/// Env steps per second of a finished run, from its last metrics.
+fn steps_per_second(runs: &RunManager, id: &str) -> f64 {
+    let last = runs
+        .get(id)
+        .and_then(|run| run.summary().last)
+        .unwrap_or(Value::Null);
+    last["report"]["env_steps"].as_f64().unwrap_or(0.0)
+        / last["wall_seconds"].as_f64().unwrap_or(f64::INFINITY)
+}
+
+pub fn watched_run() -> Result<Value, String> {
+    let runtime = tokio::runtime::Runtime::new().map_err(|e| e.to_string())?;
+    let data = std::env::temp_dir().join(format!("policylab-bench-{}", std::process::id()));
+    let state = AppState {
+        runs: Arc::new(RunManager::new(2)),
+        store: Arc::new(Store::open(&data)?),
+    };
+    let config = request().validate(&|_| None).map_err(|e| e.error)?;
+
+    let alone = state.runs.create(config.clone());
+    while !alone.state().is_over() {
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    let unwatched = steps_per_second(&state.runs, &alone.id);
+
+    let (latencies, frames, seconds, watched_id) = runtime.block_on(async {
+        let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
+            .await
+            .map_err(|e| e.to_string())?;
+        let address = listener.local_addr().map_err(|e| e.to_string())?;
+        tokio::spawn(axum::serve(listener, router(state.clone())).into_future());
+        let run = state.runs.create(config);
+        let url = format!("ws://{address}/api/runs/{}/ws", run.id);
+        let (mut socket, _) = tokio_tungstenite::connect_async(url)
+            .await
+            .map_err(|e| e.to_string())?;
+        let started = Instant::now();
+        let (mut latencies, mut frames) = (Vec::new(), 0u64);
+        while let Some(Ok(Message::Text(text))) = socket.next().await {
+            let event: Value = serde_json::from_str(&text).map_err(|e| e.to_string())?;
+            match event["type"].as_str() {
+                Some("metrics") => latencies
+                    .push(now_ms().saturating_sub(event["sent_at_ms"].as_u64().unwrap_or(0))),
+                Some("frame") => frames += 1,
+                Some("state") if event["state"] == json!(RunState::Finished) => break,
+                _ => {}
+            }
+        }
+        Ok::<_, String>((
+            latencies,
+            frames,
+            started.elapsed().as_secs_f64(),
+            run.id.clone(),
+        ))
+    })?;
+    let watched = steps_per_second(&state.runs, &watched_id);
+    let mut sorted = latencies.clone();
+    sorted.sort_unstable();
+    let percentile = |q: f64| {
+        sorted
+            .get(((sorted.len() as f64 - 1.0) * q).round() as usize)
+            .copied()
+    };
+    let _ = std::fs::remove_dir_all(&data);
+    Ok(json!({
+        "run": "CartPole PPO-Clip, rl-zoo configuration, 100k steps",
+        "unwatched_steps_per_second": unwatched.round(),
+        "watched_steps_per_second": watched.round(),
+        "watched_over_unwatched": (watched / unwatched * 1000.0).round() / 1000.0,
+        "metric_latency_ms": { "median": percentile(0.5), "p95": percentile(0.95), "max": sorted.last(), "count": sorted.len() },
+        "frames_per_second": (frames as f64 / seconds * 10.0).round() / 10.0,
+    }))
+}

@@ -42,6 +42,7 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
             }
             "watch" => {
                 figures.insert("watched_run".into(), crate::watch_bench::watched_run()?);
+                figures.insert("recorded_run".into(), crate::watch_bench::recorded_run()?);
             }
             "gae" => {
                 figures.insert("gae".into(), gae_throughput());

@@ -63,6 +63,12 @@ pub struct TrainArgs {
     /// Write each seed's metrics as CSV into this folder.
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Record the run to this .rrd file (one seed only).
+    #[arg(long)]
+    pub record: Option<PathBuf>,
+    /// With --record: also stream to a Rerun viewer or proxy at this address.
+    #[arg(long, value_name = "rerun+http://HOST:PORT/proxy")]
+    pub rerun_url: Option<String>,
     /// Print the algorithm's parameters (name, default, range, meaning) and exit.
     #[arg(long)]
     pub list: bool,
@@ -84,16 +90,18 @@ pub struct ServeArgs {
     /// Where runs, demonstrations and recordings are kept.
     #[arg(long, default_value = "data")]
     pub data_dir: PathBuf,
-}
-
-impl Default for ServeArgs {
-    fn default() -> Self {
-        ServeArgs {
-            host: DEFAULT_HOST.into(),
-            port: DEFAULT_PORT,
-            data_dir: "data".into(),
-        }
-    }
+    /// Port of the Rerun gRPC proxy that live runs stream to.
+    #[arg(long, default_value_t = 9876)]
+    pub rerun_port: u16,
+    /// Port of the Rerun web viewer.
+    #[arg(long, default_value_t = 9090)]
+    pub viewer_port: u16,
+    /// Memory the Rerun proxy may keep for late viewers, in MiB.
+    #[arg(long, default_value_t = 512)]
+    pub rerun_memory_mb: u64,
+    /// Host neither the Rerun proxy nor the web viewer (runs are still recorded to files).
+    #[arg(long)]
+    pub no_rerun: bool,
 }
 
 #[derive(Debug, clap::Args)]
@@ -132,7 +140,11 @@ pub struct BenchArgs {
 }
 
 pub fn run(cli: Cli) -> Result<(), String> {
-    match cli.command.unwrap_or(Command::Serve(ServeArgs::default())) {
+    // No command is `serve` with its defaults, which clap alone defines.
+    let command = cli
+        .command
+        .or_else(|| Cli::parse_from(["policylab", "serve"]).command);
+    match command.expect("serve parses") {
         Command::Serve(args) => crate::web::serve(args),
         Command::Simulate(args) => {
             let report = crate::simulate::simulate(&args)?;

@@ -195,17 +195,65 @@ impl AnyTrainer {
         }
     }
 
-    /// Gridworld: the value of every state and the policy's action probabilities.
-    pub fn grid_view(&mut self) -> Option<Value> {
+    /// Gridworld: the value of every state, the policy's action probabilities and how often
+    /// the last rollout visited each state.
+    pub fn grid_snapshot(&mut self) -> Option<GridSnapshot> {
         let AnyTrainer::Gridworld(trainer) = self else {
             return None;
         };
-        let policy = trainer.policy_table();
-        let values = trainer.state_values();
-        let rows: Vec<Vec<f64>> = policy
+        Some(GridSnapshot {
+            policy: trainer.policy_table(),
+            values: trainer.state_values(),
+            visits: trainer.rollout_visits(),
+        })
+    }
+}
+
+/// A gridworld trainer's view of its states after an update.
+pub struct GridSnapshot {
+    pub policy: nalgebra::DMatrix<f64>,
+    pub values: Vec<f32>,
+    pub visits: Vec<u32>,
+}
+
+/// Row and column change of each action, for drawing the policy.
+const ARROW_DIRECTIONS: [(f32, f32); 4] = [(0.0, -1.0), (1.0, 0.0), (0.0, 1.0), (-1.0, 0.0)];
+
+impl GridSnapshot {
+    /// The event the lab page draws.
+    pub fn event(&self) -> Value {
+        let rows: Vec<Vec<f64>> = self
+            .policy
             .row_iter()
             .map(|r| r.iter().copied().collect())
             .collect();
-        Some(json!({ "type": "grid", "values": values, "policy": rows }))
+        json!({ "type": "grid", "values": self.values, "policy": rows, "visits": self.visits })
+    }
+
+    /// The same as pictures on the map's grid, for the recording.
+    pub fn picture(&self, map: &GridMap) -> crate::recorder::GridPicture {
+        let layout = labs::env::gridworld::GridLayout::new(map.clone());
+        let mut values = vec![f32::NAN; map.height * map.width];
+        let mut visits = values.clone();
+        let mut arrows = Vec::new();
+        for (s, &(r, c)) in layout.positions.iter().enumerate() {
+            values[r * map.width + c] = self.values[s];
+            visits[r * map.width + c] = self.visits[s] as f32;
+            let (dx, dy) = (0..4).fold((0.0, 0.0), |(x, y), a| {
+                let p = self.policy[(s, a)] as f32;
+                (
+                    x + p * ARROW_DIRECTIONS[a].0 * 0.45,
+                    y + p * ARROW_DIRECTIONS[a].1 * 0.45,
+                )
+            });
+            arrows.push((c as f32 + 0.5, r as f32 + 0.5, dx, dy));
+        }
+        crate::recorder::GridPicture {
+            rows: map.height,
+            cols: map.width,
+            values,
+            visits,
+            arrows,
+        }
     }
 }

@@ -9,6 +9,7 @@ pub mod gae;
 pub mod lab;
 pub mod pool;
 pub mod presets;
+pub mod recorder;
 pub mod runs;
 pub mod simulate;
 pub mod store;

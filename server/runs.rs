@@ -4,6 +4,7 @@
 
 use crate::lab::{AnyTrainer, FieldError, RunConfig};
 use crate::pool::WorkerPool;
+use crate::recorder::{Recorder, RecordingTarget};
 use labs::env::Env;
 use labs::env::cartpole::{CartPole, TAU};
 use labs::env::gridworld::{Features, Gridworld};
@@ -84,6 +85,10 @@ pub struct Run {
     hub: broadcast::Sender<HubEvent>,
     controls: Mutex<Sender<Control>>,
     animation: Mutex<AnimationState>,
+    /// The run's Rerun recording, opened by its worker.
+    recorder: std::sync::OnceLock<Recorder>,
+    /// Set once the worker is done and the recording is complete.
+    closed: std::sync::atomic::AtomicBool,
 }
 
 #[derive(Clone)]
@@ -121,6 +126,11 @@ impl Run {
             is_metrics: false,
             text: event.into(),
         });
+    }
+
+    /// The worker is done and the recording, if any, is complete.
+    pub fn is_closed(&self) -> bool {
+        self.closed.load(Ordering::Acquire)
     }
 
     pub fn subscribe(&self) -> broadcast::Receiver<HubEvent> {
@@ -212,19 +222,45 @@ pub struct RunManager {
     runs: RwLock<BTreeMap<String, Arc<Run>>>,
     pool: WorkerPool,
     next_id: AtomicU64,
+    recording: Option<RecordingTarget>,
 }
 
 impl RunManager {
-    pub fn new(workers: usize) -> Self {
+    /// A manager training on `workers` threads, recording every run to `recording` if given.
+    pub fn new(workers: usize, recording: Option<RecordingTarget>) -> Self {
         RunManager {
             runs: RwLock::new(BTreeMap::new()),
             pool: WorkerPool::new(workers),
             next_id: AtomicU64::new(1),
+            recording,
+        }
+    }
+
+    pub fn recording(&self) -> Option<&RecordingTarget> {
+        self.recording.as_ref()
+    }
+
+    /// Stops every run and waits (up to `patience`) until each has finished its recording.
+    pub fn shutdown(&self, patience: Duration) {
+        let runs = self.list();
+        for run in &runs {
+            let _ = run.controls.lock().unwrap().send(Control::Stop);
+        }
+        let deadline = Instant::now() + patience;
+        while runs.iter().any(|r| !r.closed.load(Ordering::Acquire)) && Instant::now() < deadline {
+            std::thread::sleep(Duration::from_millis(10));
         }
     }
 
     pub fn create(&self, config: RunConfig) -> Arc<Run> {
-        let id = format!("run-{}", self.next_id.fetch_add(1, Ordering::Relaxed));
+        // Unique across restarts, since recordings outlive the process.
+        let started = std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0, |d| d.as_secs());
+        let id = format!(
+            "run-{started:x}-{}",
+            self.next_id.fetch_add(1, Ordering::Relaxed)
+        );
         let (controls, receiver) = channel();
         let params = config
             .params
@@ -246,10 +282,14 @@ impl RunManager {
                 policy: None,
                 speed: 1.0,
             }),
+            recorder: std::sync::OnceLock::new(),
+            closed: std::sync::atomic::AtomicBool::new(false),
         });
         self.runs.write().unwrap().insert(id, run.clone());
         let worker_run = run.clone();
-        self.pool.submit(move || train(&worker_run, &receiver));
+        let recording = self.recording.clone();
+        self.pool
+            .submit(move || train(&worker_run, &receiver, recording.as_ref()));
         run
     }
 
@@ -270,7 +310,40 @@ impl RunManager {
 }
 
 /// The run's worker: updates until the budget is spent or a stop arrives.
-fn train(run: &Arc<Run>, controls: &Receiver<Control>) {
+/// The name a recording goes by in the viewer: environment, algorithm and seed.
+pub fn recording_name(run: &Run) -> String {
+    let request = &run.config.request;
+    let map = run
+        .config
+        .grid
+        .as_ref()
+        .map(|_| format!(" ({})", request.map.as_deref().unwrap_or("drawn map")))
+        .unwrap_or_default();
+    format!(
+        "{}{map} {} seed {}",
+        request.env,
+        run.config.algorithm.name(),
+        request.seed
+    )
+}
+
+/// Opens the run's recording; a run whose recording cannot open still trains, and says why.
+fn open_recording(run: &Run, target: Option<&RecordingTarget>) {
+    let Some(target) = target else { return };
+    let config =
+        json!({ "run": run.id, "request": run.config.request, "params": run.summary().params });
+    match target.start(&run.id, &recording_name(run), &config) {
+        Ok(recorder) => {
+            let _ = run.recorder.set(recorder);
+        }
+        Err(error) => run.publish(
+            json!({ "type": "error", "message": format!("not recording: {error}") }).to_string(),
+        ),
+    }
+}
+
+fn train(run: &Arc<Run>, controls: &Receiver<Control>, recording: Option<&RecordingTarget>) {
+    open_recording(run, recording);
     let mut trainer = AnyTrainer::new(&run.config);
     let total_steps = run.config.params.get("total_steps") as u64;
     let started = Instant::now();
@@ -338,7 +411,16 @@ fn train(run: &Arc<Run>, controls: &Receiver<Control>) {
             std::thread::sleep(delay);
         }
     };
+    if let Some(recorder) = run.recorder.get() {
+        let ending = match &outcome.1 {
+            Some(message) => format!("run {:?}: {message}", outcome.0),
+            None => format!("run {:?}", outcome.0),
+        };
+        recorder.log_text(run.updates() as u64, &ending.to_lowercase());
+        recorder.clone().finish();
+    }
     run.set_state(outcome.0, outcome.1);
+    run.closed.store(true, Ordering::Release);
 }
 
 fn apply_change(run: &Run, trainer: &mut AnyTrainer, name: &str, value: f64) {
@@ -349,6 +431,12 @@ fn apply_change(run: &Run, trainer: &mut AnyTrainer, name: &str, value: f64) {
                 json!({ "type": "param", "name": name, "value": value, "update": run.updates() });
             run.changes.write().unwrap().push(change.clone());
             run.publish(change.to_string());
+            if let Some(recorder) = run.recorder.get() {
+                recorder.log_text(
+                    run.updates() as u64,
+                    &format!("{name} = {value} from update {}", run.updates() + 1),
+                );
+            }
         }
         Err(error) => {
             run.publish(json!({ "type": "error", "message": error.to_string() }).to_string())
@@ -373,8 +461,15 @@ fn publish_update(
         is_metrics: true,
         text: event,
     });
-    if let Some(grid) = trainer.grid_view() {
-        run.publish(grid.to_string());
+    let grid = trainer.grid_snapshot();
+    if let Some(grid) = &grid {
+        run.publish(grid.event().to_string());
+    }
+    if let Some(recorder) = run.recorder.get() {
+        recorder.log_update(report);
+        if let (Some(grid), Some(map)) = (&grid, &run.config.grid) {
+            recorder.log_grid(report.update, &grid.picture(map));
+        }
     }
     run.animation.lock().unwrap().policy = Some(Arc::new(trainer.policy()));
 }
@@ -407,6 +502,15 @@ fn spawn_animator(run: Arc<Run>) {
     });
 }
 
+fn cartpole_state(frame: &Value) -> Option<[f64; 4]> {
+    let state: Vec<f64> = frame["state"]
+        .as_array()?
+        .iter()
+        .filter_map(Value::as_f64)
+        .collect();
+    state.try_into().ok()
+}
+
 fn keeps_animating(run: &Run) -> bool {
     match run.state() {
         RunState::Stopped | RunState::Failed => false,
@@ -424,7 +528,7 @@ fn animate<E: Env>(
 ) {
     let (mut obs, mut logits) = (vec![0.0; env.obs_dim()], vec![0.0; env.n_actions()]);
     let mut tape = Tape::default();
-    let (mut episode, mut step) = (0u64, 0u64);
+    let (mut episode, mut step, mut frames_logged) = (0u64, 0u64, 0u64);
     env.reset(rng);
     while keeps_animating(run) {
         let AnimationState { policy, speed } = run.animation.lock().unwrap().clone();
@@ -444,6 +548,12 @@ fn animate<E: Env>(
         frame["step"] = json!(step);
         frame["action"] = json!(action);
         run.publish(frame.to_string());
+        if let (Some(recorder), Some(state)) = (run.recorder.get(), cartpole_state(&frame)) {
+            if !run.state().is_over() {
+                frames_logged += 1;
+                recorder.log_cartpole_frame(frames_logged, state);
+            }
+        }
         if outcome.episode_ended() {
             episode += 1;
             step = 0;

@@ -35,7 +35,9 @@ impl Store {
                  PRAGMA synchronous = FULL;
                  CREATE TABLE IF NOT EXISTS maps (name TEXT PRIMARY KEY, text TEXT NOT NULL, saved_at TEXT NOT NULL);
                  CREATE TABLE IF NOT EXISTS presets (lab TEXT NOT NULL, name TEXT NOT NULL, query TEXT NOT NULL,
-                     saved_at TEXT NOT NULL, PRIMARY KEY (lab, name));",
+                     saved_at TEXT NOT NULL, PRIMARY KEY (lab, name));
+                 CREATE TABLE IF NOT EXISTS recordings (id TEXT PRIMARY KEY, name TEXT NOT NULL, lab TEXT NOT NULL,
+                     config TEXT NOT NULL, started_at TEXT NOT NULL);",
             )
             .map_err(|e| format!("cannot prepare {}: {e}", path.display()))?;
         Ok(Store {
@@ -103,6 +105,52 @@ impl Store {
                 })
             })?;
             rows.collect()
+        })
+    }
+}
+
+/// A run's recording as the recordings page lists it.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct RecordingEntry {
+    pub id: String,
+    pub name: String,
+    pub lab: String,
+    pub config: String,
+    pub started_at: String,
+}
+
+impl Store {
+    pub fn add_recording(
+        &self,
+        id: &str,
+        name: &str,
+        lab: &str,
+        config: &str,
+    ) -> Result<(), String> {
+        self.with(|c| {
+            c.execute(
+                "INSERT OR REPLACE INTO recordings (id, name, lab, config, started_at) VALUES (?1, ?2, ?3, ?4, datetime('now'))",
+                params![id, name, lab, config],
+            )
+            .map(|_| ())
+        })
+    }
+
+    pub fn recordings(&self) -> Result<Vec<RecordingEntry>, String> {
+        self.with(|c| {
+            let mut statement =
+                c.prepare("SELECT id, name, lab, config, started_at FROM recordings ORDER BY started_at DESC, id DESC")?;
+            let rows = statement.query_map([], |row| {
+                Ok(RecordingEntry { id: row.get(0)?, name: row.get(1)?, lab: row.get(2)?, config: row.get(3)?, started_at: row.get(4)? })
+            })?;
+            rows.collect()
+        })
+    }
+
+    pub fn remove_recording(&self, id: &str) -> Result<bool, String> {
+        self.with(|c| {
+            c.execute("DELETE FROM recordings WHERE id = ?1", [id])
+                .map(|n| n > 0)
         })
     }
 }

@@ -284,6 +284,9 @@ pub fn run(args: &TrainArgs) -> Result<(), String> {
         Some(range) => parse_seeds(range)?,
         None => vec![args.seed],
     };
+    if args.record.is_some() && seeds.len() > 1 {
+        return Err("--record takes one seed: record seeds one run at a time".into());
+    }
     if let Some(dir) = &args.out {
         std::fs::create_dir_all(dir).map_err(|e| format!("--out {}: {e}", dir.display()))?;
     }
@@ -326,6 +329,29 @@ pub fn run(args: &TrainArgs) -> Result<(), String> {
     Ok(())
 }
 
+/// The recording of a headless run: the same entities as the lab's, to a file and, if asked,
+/// to a viewer.
+fn start_recording(
+    path: &std::path::Path,
+    args: &TrainArgs,
+    algorithm: Algorithm,
+    params: &ParamValues,
+    seed: u64,
+) -> Result<crate::recorder::Recorder, String> {
+    let started = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_secs());
+    let id = format!("train-{started:x}-seed{seed}");
+    let name = format!("{} {} seed {seed}", args.env, algorithm.name());
+    let params: serde_json::Map<String, Value> = params
+        .iter()
+        .map(|(n, v)| (n.to_string(), json!(v)))
+        .collect();
+    let config = json!({ "env": args.env, "map": args.map, "algo": algorithm.name(), "seed": seed, "params": params, "at": args.at });
+    crate::recorder::Recorder::start(path, args.rerun_url.as_deref(), &id, &name, &config)
+        .map_err(|e| format!("--record: {e}"))
+}
+
 fn train_seed(
     env: &LabEnv,
     algorithm: Algorithm,
@@ -345,7 +371,14 @@ fn train_seed(
         None => None,
     };
     let mut write_error = None;
+    let recorder = match &args.record {
+        Some(path) => Some(start_recording(path, args, algorithm, params, seed)?),
+        None => None,
+    };
     let mut on_update = |report: &UpdateReport, seconds: f64| {
+        if let Some(recorder) = &recorder {
+            recorder.log_update(report);
+        }
         if args.json {
             println!("{}", report_line(report, seed, seconds));
         }
@@ -380,6 +413,20 @@ fn train_seed(
         changes: &changes,
     };
     let summary = run_seed(env, algorithm, params, seed, plan)?;
+    if let Some(recorder) = recorder {
+        for change in &changes {
+            recorder.log_text(
+                change.after_update,
+                &format!(
+                    "{} = {} from update {}",
+                    change.name,
+                    change.value,
+                    change.after_update + 1
+                ),
+            );
+        }
+        recorder.finish();
+    }
     if progress {
         eprintln!();
     }

@@ -1,4 +1,4 @@
-//! `policylab bench --only watch`: what watching costs. The same CartPole PPO run trains once
+//! `policylab bench --only watch`: what watching and recording cost. The same CartPole PPO run trains once
 //! with nobody watching and once with a viewer on a real WebSocket of the real server; the
 //! figures are both speeds, their ratio, how late metrics arrive and how many frames a second
 //! the viewer gets.
@@ -46,15 +46,14 @@ pub fn watched_run() -> Result<Value, String> {
     let runtime = tokio::runtime::Runtime::new().map_err(|e| e.to_string())?;
     let data = std::env::temp_dir().join(format!("policylab-bench-{}", std::process::id()));
     let state = AppState {
-        runs: Arc::new(RunManager::new(2)),
+        runs: Arc::new(RunManager::new(2, None)),
         store: Arc::new(Store::open(&data)?),
+        rerun: None,
     };
     let config = request().validate(&|_| None).map_err(|e| e.error)?;
 
     let alone = state.runs.create(config.clone());
-    while !alone.state().is_over() {
-        std::thread::sleep(Duration::from_millis(5));
-    }
+    wait_until_over(&alone);
     let unwatched = steps_per_second(&state.runs, &alone.id);
 
     let (latencies, frames, seconds, watched_id) = runtime.block_on(async {
@@ -103,5 +102,45 @@ pub fn watched_run() -> Result<Value, String> {
         "watched_over_unwatched": (watched / unwatched * 1000.0).round() / 1000.0,
         "metric_latency_ms": { "median": percentile(0.5), "p95": percentile(0.95), "max": sorted.last(), "count": sorted.len() },
         "frames_per_second": (frames as f64 / seconds * 10.0).round() / 10.0,
+    }))
+}
+
+fn wait_until_over(run: &crate::runs::Run) {
+    while !run.state().is_over() {
+        std::thread::sleep(Duration::from_millis(5));
+    }
+}
+
+/// The same run with and without its Rerun recording (file only, as with `--no-rerun`): both
+/// speeds, the cost as a fraction of training time, and the size of the recording.
+pub fn recorded_run() -> Result<Value, String> {
+    let directory =
+        std::env::temp_dir().join(format!("policylab-bench-recordings-{}", std::process::id()));
+    let target = crate::recorder::RecordingTarget {
+        directory: directory.clone(),
+        proxy_url: None,
+    };
+    let config = request().validate(&|_| None).map_err(|e| e.error)?;
+    let speed = |recording: Option<crate::recorder::RecordingTarget>| {
+        let runs = RunManager::new(1, recording);
+        let run = runs.create(config.clone());
+        wait_until_over(&run);
+        while runs.recording().is_some() && !run.is_closed() {
+            std::thread::sleep(Duration::from_millis(5));
+        }
+        (steps_per_second(&runs, &run.id), run.id.clone())
+    };
+    let (plain, _) = speed(None);
+    let (recorded, id) = speed(Some(target.clone()));
+    let bytes = std::fs::metadata(target.path_of(&id))
+        .map_err(|e| e.to_string())?
+        .len();
+    let _ = std::fs::remove_dir_all(&directory);
+    Ok(json!({
+        "run": "CartPole PPO-Clip, rl-zoo configuration, 100k steps, animation frames included",
+        "steps_per_second": plain.round(),
+        "recorded_steps_per_second": recorded.round(),
+        "recording_cost_fraction": ((plain / recorded - 1.0) * 1000.0).round() / 1000.0,
+        "recording_megabytes": (bytes as f64 / 1e5).round() / 10.0,
     }))
 }

@@ -16,6 +16,8 @@ use std::sync::Arc;
 pub struct AppState {
     pub runs: Arc<RunManager>,
     pub store: Arc<crate::store::Store>,
+    /// The hosted Rerun proxy and viewer, unless `--no-rerun`.
+    pub rerun: Option<RerunLinks>,
 }
 
 #[derive(rust_embed::Embed)]
@@ -156,6 +158,27 @@ async fn compare_lab() -> Response {
     })
 }
 
+#[derive(Template)]
+#[template(path = "recordings.html")]
+struct RecordingsPage {
+    viewer: String,
+}
+
+async fn recordings_page(State(state): State<AppState>) -> Response {
+    render(RecordingsPage {
+        viewer: state
+            .rerun
+            .as_ref()
+            .map(|r| r.viewer.clone())
+            .unwrap_or_default(),
+    })
+}
+
+/// Where the Rerun web viewer and proxy are (null with `--no-rerun`).
+async fn rerun_links(State(state): State<AppState>) -> axum::Json<serde_json::Value> {
+    axum::Json(serde_json::json!(state.rerun))
+}
+
 async fn asset(Path(path): Path<String>) -> Response {
     match Assets::get(&path) {
         Some(file) => {
@@ -189,6 +212,14 @@ pub fn router(state: AppState) -> Router {
         .route("/api/gae", post(api::gae))
         .route("/api/bundle", post(api::bundle))
         .route("/api/maps", get(api::list_maps))
+        .route("/api/recordings", get(api::list_recordings))
+        .route(
+            "/api/recordings/{id}",
+            axum::routing::delete(api::delete_recording),
+        )
+        .route("/recordings/{file}", get(api::download_recording))
+        .route("/recordings", get(recordings_page))
+        .route("/api/rerun", get(rerun_links))
         .route("/api/maps/{name}", axum::routing::put(api::save_map))
         .route(
             "/api/presets/{lab}",
@@ -197,16 +228,95 @@ pub fn router(state: AppState) -> Router {
         .with_state(state)
 }
 
+/// Where the Rerun proxy and web viewer of this server are, for the pages' links.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct RerunLinks {
+    pub proxy: String,
+    pub viewer: String,
+}
+
+/// Hosts the gRPC proxy (with a memory limit) on the runtime and the web viewer on its own
+/// port; both live as long as the process.
+fn host_rerun(args: &ServeArgs, runtime: &tokio::runtime::Runtime) -> Result<RerunLinks, String> {
+    use rerun::external::re_grpc_server;
+    let address: std::net::SocketAddr = format!("{}:{}", args.host, args.rerun_port)
+        .parse()
+        .map_err(|e| format!("--rerun-port: {e}"))?;
+    let options = rerun::ServerOptions {
+        memory_limit: rerun::MemoryLimit::from_bytes(args.rerun_memory_mb * 1024 * 1024),
+        ..Default::default()
+    };
+    // Bind first, so a busy port is an error now rather than a warning later.
+    std::net::TcpListener::bind(address).map_err(|e| {
+        format!("cannot host the Rerun proxy on {address}: {e} (try --rerun-port or --no-rerun)")
+    })?;
+    runtime.spawn(async move {
+        if let Err(error) =
+            re_grpc_server::serve(address, options, re_grpc_server::shutdown::never()).await
+        {
+            eprintln!("the Rerun proxy stopped: {error}");
+        }
+    });
+    let proxy = format!("rerun+http://{address}/proxy");
+    let viewer = rerun::web_viewer::WebViewerConfig {
+        bind_ip: args.host.clone(),
+        web_port: args.viewer_port.into(),
+        connect_to: vec![proxy.clone()],
+        open_browser: false,
+        ..Default::default()
+    }
+    .host_web_viewer()
+    .map_err(|e| {
+        format!(
+            "cannot host the Rerun web viewer on port {}: {e} (try --viewer-port or --no-rerun)",
+            args.viewer_port
+        )
+    })?;
+    let links = RerunLinks {
+        proxy,
+        viewer: viewer.server_url(),
+    };
+    // The viewer server stops when dropped; it serves until the process ends.
+    std::mem::forget(viewer);
+    Ok(links)
+}
+
+async fn shutdown_signal() {
+    let terminate = async {
+        match tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate()) {
+            Ok(mut signal) => {
+                signal.recv().await;
+            }
+            Err(_) => std::future::pending::<()>().await,
+        }
+    };
+    tokio::select! {
+        _ = tokio::signal::ctrl_c() => {}
+        _ = terminate => {}
+    }
+}
+
 pub fn serve(args: ServeArgs) -> Result<(), String> {
     let runtime = tokio::runtime::Runtime::new()
         .map_err(|e| format!("cannot start the async runtime: {e}"))?;
+    let rerun = if args.no_rerun {
+        None
+    } else {
+        Some(host_rerun(&args, &runtime)?)
+    };
+    let target = crate::recorder::RecordingTarget {
+        directory: crate::recorder::recordings_dir(&args.data_dir),
+        proxy_url: rerun.as_ref().map(|links| links.proxy.clone()),
+    };
     // Runs are long-lived and a comparison starts several at once: allow more runs than cores.
     let workers = 4 * std::thread::available_parallelism().map_or(2, |n| n.get());
     let store = crate::store::Store::open(&args.data_dir)?;
     let state = AppState {
-        runs: Arc::new(RunManager::new(workers)),
+        runs: Arc::new(RunManager::new(workers, Some(target))),
         store: Arc::new(store),
+        rerun,
     };
+    let runs = state.runs.clone();
     runtime.block_on(async move {
         let address = format!("{}:{}", args.host, args.port);
         let listener = tokio::net::TcpListener::bind(&address)
@@ -214,11 +324,15 @@ pub fn serve(args: ServeArgs) -> Result<(), String> {
             .map_err(|e| format!("cannot listen on {address}: {e} (try --port)"))?;
         let local = listener.local_addr().map_err(|e| e.to_string())?;
         println!("policylab is serving on http://{local}/");
+        if let Some(links) = &state.rerun {
+            println!("Rerun: web viewer {} , proxy {}", links.viewer, links.proxy);
+        }
         axum::serve(listener, router(state))
-            .with_graceful_shutdown(async {
-                let _ = tokio::signal::ctrl_c().await;
-            })
+            .with_graceful_shutdown(shutdown_signal())
             .await
             .map_err(|e| format!("the server stopped: {e}"))
-    })
+    })?;
+    // Every open recording is finished before the process ends.
+    runs.shutdown(std::time::Duration::from_secs(10));
+    Ok(())
 }

@@ -206,6 +206,42 @@ async fn the_labs_work_in_a_real_browser() {
     screenshot(&client, "ppo-running").await;
     assert_eq!(page_errors(&client).await, Vec::<Value>::new());
 
+    // "Open in Rerun" carries the proxy's address and the run's recording id.
+    let run_id = eval(
+        &client,
+        "return document.getElementById('ppo-lab').dataset.run;",
+    )
+    .await;
+    let href = eval(
+        &client,
+        "return document.getElementById('open-rerun').href;",
+    )
+    .await;
+    let rerun: Value = reqwest::get(server.url("/api/rerun"))
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    let proxy = rerun["proxy"].as_str().unwrap();
+    let encoded_proxy = proxy
+        .replace(':', "%3A")
+        .replace('/', "%2F")
+        .replace('+', "%2B");
+    let href = href.as_str().unwrap();
+    assert!(
+        href.starts_with(rerun["viewer"].as_str().unwrap()),
+        "{href}"
+    );
+    assert!(
+        href.contains(&format!("url={encoded_proxy}")),
+        "{href} should carry {proxy}"
+    );
+    assert!(
+        href.contains(&format!("recording_id={}", run_id.as_str().unwrap())),
+        "{href}"
+    );
+
     // The copied address reproduces the configuration.
     let copied = client.current_url().await.unwrap();
     assert!(copied.as_str().contains("clip_eps=0.4"), "{copied}");
@@ -320,6 +356,41 @@ async fn the_labs_work_in_a_real_browser() {
         "the preset bar",
     )
     .await;
+    assert_eq!(page_errors(&client).await, Vec::<Value>::new());
+
+    // The Rerun web viewer this binary hosts: its page, its JavaScript and its wasm.
+    let viewer = rerun["viewer"]
+        .as_str()
+        .unwrap()
+        .trim_end_matches('/')
+        .to_string();
+    let index = reqwest::get(&viewer).await.unwrap().text().await.unwrap();
+    assert!(
+        index.contains("re_viewer"),
+        "the viewer page loads re_viewer: {index:.300}"
+    );
+    let script = reqwest::get(format!("{viewer}/re_viewer.js"))
+        .await
+        .unwrap();
+    assert_eq!(script.status(), 200);
+    let wasm = reqwest::get(format!("{viewer}/re_viewer_bg.wasm"))
+        .await
+        .unwrap()
+        .bytes()
+        .await
+        .unwrap();
+    assert_eq!(&wasm[..4], b"\0asm", "the viewer's wasm is served");
+    client.goto(href).await.unwrap();
+    tokio::time::sleep(Duration::from_secs(5)).await;
+    screenshot(&client, "rerun-viewer").await;
+    client.goto(&server.url("/recordings")).await.unwrap();
+    wait_for(
+        &client,
+        "return document.querySelectorAll('#recordings tr[data-recording]').length >= 1;",
+        "the recordings list",
+    )
+    .await;
+    screenshot(&client, "recordings").await;
     assert_eq!(page_errors(&client).await, Vec::<Value>::new());
     client.close().await.unwrap();
 }

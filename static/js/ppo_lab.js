@@ -7,6 +7,7 @@ import { createCartPoleView } from '/static/js/cartpole_view.js';
 import { createGridView } from '/static/js/grid_view.js';
 import { renderObjective } from '/static/js/equation.js';
 import { downloadBundle } from '/static/js/export.js';
+import { showRerunLink } from '/static/js/rerun_link.js';
 
 const root = document.getElementById('ppo-lab');
 const schemas = JSON.parse(root.dataset.schemas);
@@ -137,6 +138,7 @@ async function start() {
     run = { id: created.id, socket: connectRun(created.id, handlers) };
     root.dataset.run = created.id;
     $('export').disabled = false;
+    showRerunLink($('open-rerun'), created.id);
     $('pause').disabled = false;
     $('step').disabled = false;
     run.socket.send({ action: 'train_delay_ms', value: +$('train-delay').value });

@@ -1,44 +1,69 @@
-//! Starting the real binary on a free port for end-to-end tests.
+//! Starting the real binary on free ports for end-to-end tests.
 #![allow(dead_code)]
 
 use std::io::{BufRead, BufReader};
+use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+pub type Socket =
+    tokio_tungstenite::WebSocketStream<tokio_tungstenite::MaybeTlsStream<tokio::net::TcpStream>>;
+
+/// A `policylab serve` process with its own data directory, killed when dropped.
+pub struct Server {
+    child: Child,
+    pub base: String,
+    pub data: PathBuf,
+}
 
 fn next_server() -> usize {
     static COUNT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
     COUNT.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
 }
 
-pub type Socket =
-    tokio_tungstenite::WebSocketStream<tokio_tungstenite::MaybeTlsStream<tokio::net::TcpStream>>;
-
-/// A `policylab serve` process, killed when dropped.
-pub struct Server {
-    child: Child,
-    pub base: String,
+pub fn free_port() -> u16 {
+    std::net::TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port()
 }
 
 impl Server {
     pub fn start() -> Server {
+        Server::start_with(&[])
+    }
+
+    /// A server with extra `serve` arguments.
+    pub fn start_with(extra: &[&str]) -> Server {
         let data = std::env::temp_dir().join(format!(
             "policylab-test-{}-{}",
             std::process::id(),
             next_server()
         ));
-        Server::start_in(&data)
+        Server::start_in_with(&data, extra)
     }
 
     /// A server keeping its data in `data`, so a test can restart it on the same data.
-    pub fn start_in(data: &std::path::Path) -> Server {
+    pub fn start_in(data: &Path) -> Server {
+        Server::start_in_with(data, &[])
+    }
+
+    fn start_in_with(data: &Path, extra: &[&str]) -> Server {
+        let ports = [free_port().to_string(), free_port().to_string()];
+        let mut args = vec!["serve", "--port", "0", "--data-dir", data.to_str().unwrap()];
+        args.extend(["--rerun-port", &ports[0], "--viewer-port", &ports[1]]);
+        args.extend(extra);
         let mut child = Command::new(env!("CARGO_BIN_EXE_policylab"))
-            .args(["serve", "--port", "0", "--data-dir", data.to_str().unwrap()])
+            .args(&args)
             .stdout(Stdio::piped())
             .spawn()
             .expect("the binary starts");
         let mut line = String::new();
-        BufReader::new(child.stdout.take().unwrap())
-            .read_line(&mut line)
-            .unwrap();
+        let mut stdout = BufReader::new(child.stdout.take().unwrap());
+        stdout.read_line(&mut line).unwrap();
+        // Keep reading, so the server never writes into a closed pipe.
+        std::thread::spawn(move || std::io::copy(&mut stdout, &mut std::io::sink()));
         let base = line
             .split_whitespace()
             .find(|w| w.starts_with("http://"))
@@ -46,6 +71,7 @@ impl Server {
         Server {
             base: base.trim_end_matches('/').to_string(),
             child,
+            data: data.to_path_buf(),
         }
     }
 
@@ -59,6 +85,21 @@ impl Server {
             .await
             .expect("the socket opens")
             .0
+    }
+
+    /// Sends SIGTERM and waits for the process to exit by itself.
+    pub fn terminate(mut self) {
+        let _ = Command::new("kill")
+            .args(["-TERM", &self.child.id().to_string()])
+            .status();
+        let deadline = Instant::now() + Duration::from_secs(30);
+        while self.child.try_wait().unwrap().is_none() {
+            assert!(
+                Instant::now() < deadline,
+                "the server did not stop on SIGTERM"
+            );
+            std::thread::sleep(Duration::from_millis(50));
+        }
     }
 }
 

@@ -380,6 +380,22 @@ impl PolicyGradient<Gridworld> {
         obs
     }
 
+    /// How many samples of the last rollout were in each state (one-hot observations only).
+    pub fn rollout_visits(&self) -> Vec<u32> {
+        let dim = self.venv.obs_dim();
+        let mut visits = vec![0u32; self.venv.envs()[0].layout().n_states()];
+        for obs in self.rollout.obs.chunks(dim) {
+            if let Some(state) = obs
+                .iter()
+                .position(|&x| x == 1.0)
+                .filter(|&s| s < visits.len())
+            {
+                visits[state] += 1;
+            }
+        }
+        visits
+    }
+
     /// The value network's estimate for every state.
     pub fn state_values(&mut self) -> Vec<f32> {
         let obs = self.all_state_observations();

@@ -1,0 +1,222 @@
+//! Rerun recordings: what a finished run's `.rrd` holds, decoded with the crate's own decoder;
+//! that recording changes no metric; that a run without a reachable proxy still completes; and
+//! that shutting the server down finishes every open recording.
+
+mod common;
+
+use common::Server;
+use rerun::external::re_log_encoding::DecoderApp;
+use rerun::log::{Chunk, LogMsg};
+use serde_json::{Value, json};
+use std::collections::BTreeMap;
+use std::path::Path;
+use std::time::{Duration, Instant};
+
+/// Rows per entity path, and every text logged (properties and text logs).
+fn decode(path: &Path) -> (BTreeMap<String, usize>, String) {
+    let file = std::io::BufReader::new(std::fs::File::open(path).expect("the recording exists"));
+    let mut rows = BTreeMap::new();
+    let mut text = String::new();
+    for message in DecoderApp::decode_lazy(file) {
+        if let LogMsg::ArrowMsg(_, arrow) = message.expect("the recording decodes to its end") {
+            let chunk = Chunk::from_arrow_msg(&arrow).unwrap();
+            *rows.entry(chunk.entity_path().to_string()).or_default() += chunk.num_rows();
+            text.push_str(&format!("{:?}", arrow.batch));
+        }
+    }
+    (rows, text)
+}
+
+fn policylab(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_policylab"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn a_headless_run_records_every_update_and_its_configuration() {
+    let path = std::env::temp_dir().join(format!("policylab-record-{}.rrd", std::process::id()));
+    let output = policylab(&[
+        "train",
+        "--steps",
+        "4096",
+        "--seed",
+        "2",
+        "--set",
+        "clip_eps=0.25",
+        "--record",
+        path.to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let updates = String::from_utf8_lossy(&output.stdout)
+        .lines()
+        .filter(|l| l.contains("\"update\""))
+        .count();
+    assert_eq!(updates, 16);
+    let (rows, text) = decode(&path);
+    for entity in [
+        "/train/return",
+        "/train/kl",
+        "/train/clip_fraction",
+        "/train/explained_variance",
+    ] {
+        assert!(
+            rows.contains_key(entity),
+            "{entity} missing from {:?}",
+            rows.keys().collect::<Vec<_>>()
+        );
+    }
+    // One static row of series style, then one row per update.
+    assert_eq!(rows["/train/return"], updates + 1, "{rows:?}");
+    assert!(
+        text.contains("clip_eps") && text.contains("0.25"),
+        "the configuration is in the recording"
+    );
+}
+
+#[test]
+fn an_unreachable_proxy_does_not_stop_a_run() {
+    let path = std::env::temp_dir().join(format!("policylab-noproxy-{}.rrd", std::process::id()));
+    let started = Instant::now();
+    let output = policylab(&[
+        "train",
+        "--steps",
+        "2048",
+        "--record",
+        path.to_str().unwrap(),
+        "--rerun-url",
+        "rerun+http://127.0.0.1:9/proxy",
+    ]);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    assert!(started.elapsed() < Duration::from_secs(60));
+    assert_eq!(decode(&path).0["/train/return"], 8 + 1);
+}
+
+async fn post(server: &Server, path: &str, body: Value) -> Value {
+    reqwest::Client::new()
+        .post(server.url(path))
+        .json(&body)
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap()
+}
+
+async fn wait_finished(server: &Server, id: &str) -> Value {
+    let deadline = Instant::now() + Duration::from_secs(60);
+    loop {
+        let run: Value = reqwest::get(server.url(&format!("/api/runs/{id}")))
+            .await
+            .unwrap()
+            .json()
+            .await
+            .unwrap();
+        if run["state"] == "finished" {
+            return run;
+        }
+        assert!(Instant::now() < deadline, "run {id} did not finish");
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+}
+
+/// Every metrics report a finished run published, read back through a new viewer.
+async fn metrics(server: &Server, id: &str) -> Vec<Value> {
+    let updates = wait_finished(server, id).await["updates"].as_u64().unwrap() as usize;
+    let socket = server.socket(&format!("/api/runs/{id}/ws")).await;
+    read_metrics(socket, updates).await
+}
+
+async fn read_metrics(mut socket: common::Socket, count: usize) -> Vec<Value> {
+    use futures_util::StreamExt;
+    let mut reports = Vec::new();
+    while reports.len() < count {
+        let message = tokio::time::timeout(Duration::from_secs(60), socket.next())
+            .await
+            .unwrap()
+            .unwrap()
+            .unwrap();
+        let event: Value = serde_json::from_str(message.to_text().unwrap()).unwrap();
+        if event["type"] == "metrics" {
+            reports.push(event["report"].clone());
+        }
+    }
+    reports
+}
+
+#[tokio::test]
+async fn watching_a_run_and_recording_it_change_no_metric() {
+    let server = Server::start_with(&["--no-rerun"]);
+    let body =
+        json!({"env": "cartpole", "algo": "ppo-clip", "seed": 7, "params": {"total_steps": 4096}});
+    let watched = post(&server, "/api/runs", body.clone()).await["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    // A viewer connected for the whole run, reading as it goes.
+    let socket = server.socket(&format!("/api/runs/{watched}/ws")).await;
+    let viewer = tokio::spawn(read_metrics(socket, 16));
+    let unwatched = post(&server, "/api/runs", body).await["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let seen = viewer.await.unwrap();
+    let (a, b) = (
+        metrics(&server, &watched).await,
+        metrics(&server, &unwatched).await,
+    );
+    assert_eq!(a.len(), 16);
+    assert_eq!(seen, a, "the live viewer saw every metric");
+    assert_eq!(a, b, "a viewer must not change what the run computes");
+    // With --no-rerun the recording still goes to its file, complete once the run is over.
+    let file = server
+        .data
+        .join("recordings")
+        .join(format!("{watched}.rrd"));
+    assert_eq!(decode(&file).0["/train/return"], 16 + 1);
+    let listed: Value = reqwest::get(server.url("/api/recordings"))
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    assert_eq!(listed["recordings"].as_array().unwrap().len(), 2);
+    let download = reqwest::get(server.url(&format!("/recordings/{watched}.rrd")))
+        .await
+        .unwrap();
+    assert_eq!(
+        download.bytes().await.unwrap().len() as u64,
+        std::fs::metadata(&file).unwrap().len()
+    );
+}
+
+#[test]
+fn stopping_the_server_finishes_open_recordings() {
+    let server = Server::start_with(&["--no-rerun"]);
+    let runtime = tokio::runtime::Runtime::new().unwrap();
+    let body = json!({"env": "cartpole", "algo": "ppo-clip", "params": {"total_steps": 100000000}});
+    let id = runtime.block_on(post(&server, "/api/runs", body))["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    std::thread::sleep(Duration::from_millis(1500));
+    let data = server.data.clone();
+    server.terminate();
+    let (rows, text) = decode(&data.join("recordings").join(format!("{id}.rrd")));
+    assert!(rows["/train/return"] > 2, "{rows:?}");
+    assert!(
+        text.contains("run stopped"),
+        "the recording ends with how the run ended"
+    );
+}

@@ -92,6 +92,13 @@ async fn bad_run_requests_name_the_field_the_value_and_what_is_allowed() {
     );
 }
 
+async fn send(socket: &mut common::Socket, message: Value) {
+    socket
+        .send(Message::Text(message.to_string().into()))
+        .await
+        .unwrap();
+}
+
 async fn next_of_type(socket: &mut common::Socket, kind: &str) -> Value {
     let deadline = Instant::now() + Duration::from_secs(20);
     loop {
@@ -137,14 +144,11 @@ async fn a_viewer_sees_metrics_frames_and_its_parameter_change() {
             .unwrap()
             .contains("not a control message")
     );
-    socket
-        .send(Message::Text(
-            json!({"action": "set", "name": "clip_eps", "value": 7})
-                .to_string()
-                .into(),
-        ))
-        .await
-        .unwrap();
+    send(
+        &mut socket,
+        json!({"action": "set", "name": "clip_eps", "value": 7}),
+    )
+    .await;
     assert!(
         next_of_type(&mut socket, "error").await["allowed"]
             .as_str()
@@ -152,14 +156,11 @@ async fn a_viewer_sees_metrics_frames_and_its_parameter_change() {
             .contains("0 to 1")
     );
 
-    socket
-        .send(Message::Text(
-            json!({"action": "set", "name": "clip_eps", "value": 0.33})
-                .to_string()
-                .into(),
-        ))
-        .await
-        .unwrap();
+    send(
+        &mut socket,
+        json!({"action": "set", "name": "clip_eps", "value": 0.33}),
+    )
+    .await;
     assert_eq!(next_of_type(&mut socket, "ack").await["action"], "set");
     let change = next_of_type(&mut socket, "param").await;
     assert_eq!(

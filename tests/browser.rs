@@ -117,6 +117,18 @@ async fn wait_for(client: &Client, script: &str, what: &str) {
     }
 }
 
+/// Opens a lab at `url` and presses its start button.
+async fn start_lab(client: &Client, url: &str) {
+    client.goto(url).await.unwrap();
+    client
+        .find(Locator::Id("start"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+}
+
 #[tokio::test]
 async fn the_labs_work_in_a_real_browser() {
     let server = Server::start();
@@ -164,17 +176,11 @@ async fn the_labs_work_in_a_real_browser() {
     );
 
     // A CartPole PPO run: the return chart and the animation update.
-    client
-        .goto(&server.url("/lab/ppo?env=cartpole&algo=ppo-clip&seed=4&total_steps=2000000"))
-        .await
-        .unwrap();
-    client
-        .find(Locator::Id("start"))
-        .await
-        .unwrap()
-        .click()
-        .await
-        .unwrap();
+    start_lab(
+        &client,
+        &server.url("/lab/ppo?env=cartpole&algo=ppo-clip&seed=4&total_steps=2000000"),
+    )
+    .await;
     wait_for(
         &client,
         "return +document.getElementById('ppo-lab').dataset.updates >= 3;",
@@ -258,21 +264,12 @@ async fn the_labs_work_in_a_real_browser() {
     );
 
     // A gridworld run shows the value heatmap and the agent.
-    client
-        .goto(
-            &server.url(
-                "/lab/ppo?env=gridworld&map=small&algo=trpo&hidden_layers=0&learning_rate=0.05",
-            ),
-        )
-        .await
-        .unwrap();
-    client
-        .find(Locator::Id("start"))
-        .await
-        .unwrap()
-        .click()
-        .await
-        .unwrap();
+    start_lab(
+        &client,
+        &server
+            .url("/lab/ppo?env=gridworld&map=small&algo=trpo&hidden_layers=0&learning_rate=0.05"),
+    )
+    .await;
     wait_for(
         &client,
         "return +document.getElementById('ppo-lab').dataset.updates >= 5;",
@@ -289,14 +286,7 @@ async fn the_labs_work_in_a_real_browser() {
     assert_eq!(page_errors(&client).await, Vec::<Value>::new());
 
     // A comparison: two configurations, two seeds each, aggregated into median and band.
-    client.goto(&server.url("/lab/compare?env=cartpole&algo=ppo-clip&seeds=2&total_steps=8192&configs=clip_eps%3D0.1|clip_eps%3D0.3")).await.unwrap();
-    client
-        .find(Locator::Id("start"))
-        .await
-        .unwrap()
-        .click()
-        .await
-        .unwrap();
+    start_lab(&client, &server.url("/lab/compare?env=cartpole&algo=ppo-clip&seeds=2&total_steps=8192&configs=clip_eps%3D0.1|clip_eps%3D0.3")).await;
     wait_for(
         &client,
         "return document.getElementById('compare-lab').dataset.runs === '4';",

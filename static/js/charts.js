@@ -28,15 +28,21 @@ function markPlugin(marks) {
   };
 }
 
-// A chart of one or more series against env steps.
-export function createChart(container, title, seriesNames) {
+// The titled box a chart lives in, added to `container`.
+function chartBox(container, title, className) {
   const box = document.createElement('div');
-  box.className = 'chart';
+  box.className = className;
   box.dataset.chart = title;
   const heading = document.createElement('h3');
   heading.textContent = title;
   box.append(heading);
   container.append(box);
+  return box;
+}
+
+// A chart of one or more series against env steps.
+export function createChart(container, title, seriesNames) {
+  const box = chartBox(container, title, 'chart');
   const data = [[], ...seriesNames.map(() => [])];
   const marks = [];
   const plot = new uPlot({
@@ -79,13 +85,7 @@ export function createChart(container, title, seriesNames) {
 // Median and interquartile band per group of runs, against env steps: one line and one shaded
 // band per configuration of a comparison or seed sweep.
 export function createBandChart(container, title, groupNames) {
-  const box = document.createElement('div');
-  box.className = 'chart wide';
-  box.dataset.chart = title;
-  const heading = document.createElement('h3');
-  heading.textContent = title;
-  box.append(heading);
-  container.append(box);
+  const box = chartBox(container, title, 'chart wide');
   const series = [{ label: 'env steps' }];
   const bands = [];
   groupNames.forEach((name, g) => {

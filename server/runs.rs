@@ -288,8 +288,19 @@ impl RunManager {
         self.runs.write().unwrap().insert(id, run.clone());
         let worker_run = run.clone();
         let recording = self.recording.clone();
-        self.pool
-            .submit(move || train(&worker_run, &receiver, recording.as_ref()));
+        self.pool.submit(move || {
+            let trained = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                train(&worker_run, &receiver, recording.as_ref())
+            }));
+            // A bug in a run ends that run, visibly, and nothing else.
+            if trained.is_err() {
+                worker_run.set_state(
+                    RunState::Failed,
+                    Some("internal error: the run stopped unexpectedly".into()),
+                );
+                worker_run.closed.store(true, Ordering::Release);
+            }
+        });
         run
     }
 

@@ -4,6 +4,7 @@ import { readState, writeState } from '/static/js/url_state.js';
 import { connectRun, postJson } from '/static/js/ws_client.js';
 import { createBandChart } from '/static/js/charts.js';
 import { downloadBundle } from '/static/js/export.js';
+import { showRerunLink } from '/static/js/rerun_link.js';
 
 const $ = (id) => document.getElementById(id);
 const METRICS = [['mean return', (r) => r.mean_return], ['approx KL', (r) => r.approx_kl], ['clip fraction', (r) => r.clip_fraction]];
@@ -60,6 +61,7 @@ async function start() {
         const run = await postJson('/api/runs', { env: state.env, algo: state.algo, seed, params, map: 'small' });
         started += 1;
         runIds.push(run.id);
+        if (runIds.length === 1) showRerunLink($('open-rerun'), run.id);
         $('export').disabled = false;
         sockets.push(connectRun(run.id, {
           metrics({ report }) {

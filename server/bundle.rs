@@ -12,7 +12,6 @@ use zip::write::SimpleFileOptions;
 /// every live change it received, at the update it took effect after.
 pub fn command_line(run: &Run) -> String {
     let config = &run.config;
-    let defaults = config.algorithm.default_params();
     let mut words = vec![
         "policylab train".to_string(),
         format!("--env {}", config.request.env),
@@ -28,8 +27,8 @@ pub fn command_line(run: &Run) -> String {
     words.push(format!("--algo {}", config.algorithm.name()));
     words.push(format!("--seed {}", config.request.seed));
     words.push(format!("--steps {}", config.params.get("total_steps")));
-    for ((name, value), (_, default)) in config.params.iter().zip(defaults.iter()) {
-        if value != default && name != "total_steps" {
+    for (name, value) in config.changed_params() {
+        if name != "total_steps" {
             words.push(format!("--set {name}={value}"));
         }
     }

@@ -83,6 +83,36 @@ pub struct RunConfig {
     pub grid: Option<GridMap>,
 }
 
+impl RunConfig {
+    /// The parameters that differ from the algorithm's defaults, as (name, value).
+    pub fn changed_params(&self) -> Vec<(&'static str, f64)> {
+        let defaults = self.algorithm.default_params();
+        self.params
+            .iter()
+            .zip(defaults.iter())
+            .filter(|(set, default)| set.1 != default.1)
+            .map(|(set, _)| set)
+            .collect()
+    }
+
+    /// The configuration in one line: seed, map and changed parameters.
+    pub fn describe(&self) -> String {
+        let mut parts = vec![format!("seed {}", self.request.seed)];
+        if self.grid.is_some() {
+            parts.push(format!(
+                "map {}",
+                self.request.map.as_deref().unwrap_or("drawn")
+            ));
+        }
+        parts.extend(
+            self.changed_params()
+                .into_iter()
+                .map(|(name, value)| format!("{name}={value}")),
+        );
+        parts.join(", ")
+    }
+}
+
 impl RunRequest {
     /// Checks the request; `saved_map` finds a map users saved, by name.
     pub fn validate(

@@ -31,8 +31,7 @@ async function load() {
       else document.getElementById('status').textContent = (await response.json()).error;
     });
     actions.append(' ', remove);
-    const params = JSON.parse(recording.config).request;
-    row.append(cell(recording.name), cell(recording.lab), cell(JSON.stringify(params.params)), cell(recording.started_at),
+    row.append(cell(recording.name), cell(recording.lab), cell(recording.config), cell(recording.started_at),
       cell(bytes === null ? 'missing' : `${(bytes / 1e6).toFixed(2)} MB`), cell(actions));
     return row;
   });

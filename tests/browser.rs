@@ -263,6 +263,32 @@ async fn the_labs_work_in_a_real_browser() {
         "4"
     );
 
+    // PPO-KL: the beta chart follows the adaptive coefficient, and the objective names d_targ.
+    start_lab(
+        &client,
+        &server.url("/lab/ppo?env=cartpole&algo=ppo-kl&seed=1"),
+    )
+    .await;
+    wait_for(
+        &client,
+        "return +(document.querySelector('[data-chart=\"beta\"]').dataset.points || 0) >= 3;",
+        "beta points",
+    )
+    .await;
+    let objective = client
+        .find(Locator::Id("objective"))
+        .await
+        .unwrap()
+        .text()
+        .await
+        .unwrap();
+    assert!(
+        objective.contains("targ"),
+        "the KL objective shows its target: {objective}"
+    );
+    screenshot(&client, "ppo-kl-running").await;
+    assert_eq!(page_errors(&client).await, Vec::<Value>::new());
+
     // A gridworld run shows the value heatmap and the agent.
     start_lab(
         &client,

@@ -15,3 +15,9 @@ const presetBar = document.getElementById('preset-bar');
 if (presetBar) {
   import('/static/js/presets.js').then(({ createPresetBar }) => createPresetBar(presetBar, presetBar.dataset.lab));
 }
+
+// A link that carries a configuration (a preset, a copied address) opens straight on the lab:
+// its sheet starts folded, one click away.
+if (location.search) {
+  for (const sheet of document.querySelectorAll('details.sheet')) sheet.open = false;
+}

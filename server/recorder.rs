@@ -15,21 +15,30 @@ use std::path::{Path, PathBuf};
 
 pub const APPLICATION_ID: &str = "policylab";
 
-/// The metrics logged per update, with their series colour.
-const METRICS: [(&str, [u8; 3]); 13] = [
-    ("return", [11, 98, 164]),
-    ("episode_length", [46, 147, 60]),
-    ("policy_loss", [209, 73, 91]),
-    ("value_loss", [237, 174, 73]),
-    ("entropy", [106, 76, 147]),
-    ("approx_kl", [11, 98, 164]),
-    ("kl", [209, 73, 91]),
-    ("clip_fraction", [46, 147, 60]),
-    ("explained_variance", [106, 76, 147]),
-    ("grad_norm", [237, 174, 73]),
-    ("learning_rate", [11, 98, 164]),
-    ("beta", [209, 73, 91]),
-    ("step_size", [46, 147, 60]),
+/// The metrics logged per update, as `train/<name>`, in the order `metric_values` gives them.
+const METRICS: [&str; 13] = [
+    "return",
+    "episode_length",
+    "policy_loss",
+    "value_loss",
+    "entropy",
+    "approx_kl",
+    "kl",
+    "clip_fraction",
+    "explained_variance",
+    "grad_norm",
+    "learning_rate",
+    "beta",
+    "step_size",
+];
+
+/// Series colours, cycled over the metrics.
+const PALETTE: [[u8; 3]; 5] = [
+    [11, 98, 164],
+    [209, 73, 91],
+    [46, 147, 60],
+    [237, 174, 73],
+    [106, 76, 147],
 ];
 
 /// Where recordings go and whether a live proxy takes them too.
@@ -63,24 +72,22 @@ pub struct Recorder {
     stream: RecordingStream,
 }
 
-fn metric_values(report: &UpdateReport) -> [(&'static str, Option<f64>); 13] {
+/// One update's value of each of `METRICS` (None where the figure does not apply yet or here).
+fn metric_values(report: &UpdateReport) -> [Option<f64>; 13] {
     [
-        ("return", report.mean_return),
-        ("episode_length", report.mean_length),
-        ("policy_loss", Some(report.policy_loss)),
-        ("value_loss", Some(report.value_loss)),
-        ("entropy", Some(report.entropy)),
-        ("approx_kl", Some(report.approx_kl)),
-        ("kl", Some(report.kl)),
-        ("clip_fraction", Some(report.clip_fraction)),
-        (
-            "explained_variance",
-            Some(report.explained_variance).filter(|v| v.is_finite()),
-        ),
-        ("grad_norm", Some(report.grad_norm)),
-        ("learning_rate", Some(report.learning_rate)),
-        ("beta", report.beta),
-        ("step_size", report.step_size),
+        report.mean_return,
+        report.mean_length,
+        Some(report.policy_loss),
+        Some(report.value_loss),
+        Some(report.entropy),
+        Some(report.approx_kl),
+        Some(report.kl),
+        Some(report.clip_fraction),
+        Some(report.explained_variance).filter(|v| v.is_finite()),
+        Some(report.grad_norm),
+        Some(report.learning_rate),
+        report.beta,
+        report.step_size,
     ]
 }
 
@@ -126,9 +133,10 @@ impl Recorder {
             "version",
             &rerun::TextDocument::new(env!("CARGO_PKG_VERSION")),
         )?;
-        for (name, [r, g, b]) in METRICS {
+        for (i, name) in METRICS.iter().enumerate() {
+            let [r, g, b] = PALETTE[i % PALETTE.len()];
             let style = rerun::SeriesLines::new()
-                .with_names([name])
+                .with_names([*name])
                 .with_colors([rerun::Color::from_rgb(r, g, b)]);
             self.stream.log_static(format!("train/{name}"), &style)?;
         }
@@ -147,7 +155,7 @@ impl Recorder {
             .set_time_sequence("update", report.update as i64);
         self.stream
             .set_time_sequence("step", report.env_steps as i64);
-        for (name, value) in metric_values(report) {
+        for (name, value) in METRICS.iter().zip(metric_values(report)) {
             if let Some(value) = value {
                 let _ = self
                     .stream

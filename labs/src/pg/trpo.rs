@@ -5,6 +5,7 @@
 //!    Hessian) applied as Fisher-vector products J^T F_logits J v, plus damping,
 //! 3. the largest step along x that a quadratic KL model allows, sqrt(2 delta / x^T F x) x,
 //! 4. a backtracking line search that accepts only if the KL holds and the surrogate improves.
+//!
 //! The value function is then fitted by regression, as in VPG.
 
 use super::learner::Learner;

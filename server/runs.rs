@@ -498,6 +498,7 @@ fn spawn_animator(run: Arc<Run>) {
                 TAU,
                 &mut rng,
                 |env| json!({ "env": "cartpole", "state": env.state() }),
+                |recorder, frame, env| recorder.log_cartpole_frame(frame, env.state()),
             ),
             Some(map) => {
                 let grid = Gridworld::new(map, Features::OneHot);
@@ -507,19 +508,12 @@ fn spawn_animator(run: Arc<Run>) {
                     1.0 / GRID_STEPS_PER_SECOND,
                     &mut rng,
                     |env| json!({ "env": "gridworld", "state": env.state() }),
+                    // The gridworld's recording is its per-update pictures.
+                    |_, _, _| {},
                 )
             }
         }
     });
-}
-
-fn cartpole_state(frame: &Value) -> Option<[f64; 4]> {
-    let state: Vec<f64> = frame["state"]
-        .as_array()?
-        .iter()
-        .filter_map(Value::as_f64)
-        .collect();
-    state.try_into().ok()
 }
 
 fn keeps_animating(run: &Run) -> bool {
@@ -536,6 +530,7 @@ fn animate<E: Env>(
     seconds_per_step: f64,
     rng: &mut labs::Rng,
     describe: impl Fn(&E) -> Value,
+    record: impl Fn(&Recorder, u64, &E),
 ) {
     let (mut obs, mut logits) = (vec![0.0; env.obs_dim()], vec![0.0; env.n_actions()]);
     let mut tape = Tape::default();
@@ -559,11 +554,9 @@ fn animate<E: Env>(
         frame["step"] = json!(step);
         frame["action"] = json!(action);
         run.publish(frame.to_string());
-        if let (Some(recorder), Some(state)) = (run.recorder.get(), cartpole_state(&frame)) {
-            if !run.state().is_over() {
-                frames_logged += 1;
-                recorder.log_cartpole_frame(frames_logged, state);
-            }
+        if let Some(recorder) = run.recorder.get().filter(|_| !run.state().is_over()) {
+            frames_logged += 1;
+            record(recorder, frames_logged, &env);
         }
         if outcome.episode_ended() {
             episode += 1;

@@ -46,9 +46,18 @@ function render(ctx, canvas, layout, cells, view) {
       ctx.lineWidth = 2;
       view.policy[s].forEach((p, a) => {
         const [dx, dy] = ARROWS[a];
+        const [cx, cy] = [x + size / 2, y + size / 2];
+        const [tx, ty] = [cx + dx * p * size * 0.45, cy + dy * p * size * 0.45];
         ctx.beginPath();
-        ctx.moveTo(x + size / 2, y + size / 2);
-        ctx.lineTo(x + size / 2 + dx * p * size * 0.45, y + size / 2 + dy * p * size * 0.45);
+        ctx.moveTo(cx, cy);
+        ctx.lineTo(tx, ty);
+        // A head on arrows long enough to read as a direction from the back of the room.
+        if (p > 0.2) {
+          const head = size * 0.08;
+          ctx.moveTo(tx - dx * head - dy * head, ty - dy * head - dx * head);
+          ctx.lineTo(tx, ty);
+          ctx.lineTo(tx - dx * head + dy * head, ty - dy * head + dx * head);
+        }
         ctx.stroke();
       });
     }

@@ -118,12 +118,14 @@ impl Recorder {
             .map_err(|e| format!("recording: {e}"))?;
         let recorder = Recorder { stream };
         recorder
-            .log_static(config)
+            .log_static(name, config)
             .map_err(|e| format!("recording: {e}"))?;
         Ok(recorder)
     }
 
-    fn log_static(&self, config: &Value) -> rerun::RecordingStreamResult<()> {
+    fn log_static(&self, name: &str, config: &Value) -> rerun::RecordingStreamResult<()> {
+        // With an explicit recording id the builder sends no recording info: name it here.
+        self.stream.send_recording_name(name)?;
         let text = serde_json::to_string_pretty(config).expect("configurations serialise");
         self.stream.send_property(
             "configuration",

@@ -48,7 +48,9 @@ fn metrics_csv(run: &Run) -> String {
     let mut csv = csv_header() + "\n";
     for event in run.metrics_since(0) {
         let event: Value = serde_json::from_str(&event).expect("metrics events are JSON");
-        csv.push_str(&csv_row(&event["report"]));
+        let report =
+            serde_json::from_value(event["report"].clone()).expect("metrics events hold reports");
+        csv.push_str(&csv_row(&report));
         csv.push('\n');
     }
     csv

@@ -2,35 +2,18 @@
 //! to `<data dir>/recordings/<id>.rrd` and, when the server hosts one, to its gRPC proxy.
 //!
 //! Entities (stable, for graders' scripts):
-//! `train/<metric>` scalars on the `step` (env steps) and `update` timelines;
+//! `train/<name>` for every `SCALAR_NAMES` figure, on the `step` (env steps) and `update` timelines;
 //! `log/params` text entries for live parameter changes and the run's end;
 //! `env/cartpole/cart` and `env/cartpole/pole` for the animated CartPole, on the `frame` timeline;
 //! `env/grid/value`, `env/grid/visits` tensors and `env/grid/policy` arrows per update.
 //! Logging happens on the run's own threads; the recording stream's time is per thread.
 
-use labs::pg::trainer::UpdateReport;
+use labs::pg::trainer::{SCALAR_NAMES, UpdateReport};
 use rerun::{RecordingStream, RecordingStreamBuilder};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 
 pub const APPLICATION_ID: &str = "policylab";
-
-/// The metrics logged per update, as `train/<name>`, in the order `metric_values` gives them.
-const METRICS: [&str; 13] = [
-    "return",
-    "episode_length",
-    "policy_loss",
-    "value_loss",
-    "entropy",
-    "approx_kl",
-    "kl",
-    "clip_fraction",
-    "explained_variance",
-    "grad_norm",
-    "learning_rate",
-    "beta",
-    "step_size",
-];
 
 /// Series colours, cycled over the metrics.
 const PALETTE: [[u8; 3]; 5] = [
@@ -70,25 +53,6 @@ impl RecordingTarget {
 #[derive(Clone)]
 pub struct Recorder {
     stream: RecordingStream,
-}
-
-/// One update's value of each of `METRICS` (None where the figure does not apply yet or here).
-fn metric_values(report: &UpdateReport) -> [Option<f64>; 13] {
-    [
-        report.mean_return,
-        report.mean_length,
-        Some(report.policy_loss),
-        Some(report.value_loss),
-        Some(report.entropy),
-        Some(report.approx_kl),
-        Some(report.kl),
-        Some(report.clip_fraction),
-        Some(report.explained_variance).filter(|v| v.is_finite()),
-        Some(report.grad_norm),
-        Some(report.learning_rate),
-        report.beta,
-        report.step_size,
-    ]
 }
 
 impl Recorder {
@@ -135,7 +99,7 @@ impl Recorder {
             "version",
             &rerun::TextDocument::new(env!("CARGO_PKG_VERSION")),
         )?;
-        for (i, name) in METRICS.iter().enumerate() {
+        for (i, name) in SCALAR_NAMES.iter().enumerate() {
             let [r, g, b] = PALETTE[i % PALETTE.len()];
             let style = rerun::SeriesLines::new()
                 .with_names([*name])
@@ -157,7 +121,7 @@ impl Recorder {
             .set_time_sequence("update", report.update as i64);
         self.stream
             .set_time_sequence("step", report.env_steps as i64);
-        for (name, value) in METRICS.iter().zip(metric_values(report)) {
+        for (name, value) in SCALAR_NAMES.iter().zip(report.scalars()) {
             if let Some(value) = value {
                 let _ = self
                     .stream
@@ -238,8 +202,8 @@ fn default_blueprint() -> rerun::blueprint::Blueprint {
         series("losses", &["policy_loss", "value_loss"]).into(),
         series("explained variance", &["explained_variance"]).into(),
         series(
-            "beta and step size",
-            &["beta", "step_size", "learning_rate"],
+            "coefficients",
+            &["clip_eps", "beta", "step_size", "learning_rate"],
         )
         .into(),
     ]);

@@ -8,7 +8,7 @@ use labs::env::cartpole::CartPole;
 use labs::env::gridworld::{Features, Gridworld};
 use labs::params::ParamValues;
 use labs::pg::schema::Algorithm;
-use labs::pg::trainer::{PolicyGradient, UpdateReport};
+use labs::pg::trainer::{PolicyGradient, SCALAR_NAMES, UpdateReport};
 use labs::tabular::policy_evaluation::evaluate;
 use labs::tabular::value_iteration::value_iteration;
 use serde::Serialize;
@@ -231,38 +231,27 @@ fn report_line(report: &UpdateReport, seed: u64, seconds: f64) -> String {
     line.to_string()
 }
 
-const CSV_COLUMNS: [&str; 17] = [
-    "update",
-    "env_steps",
-    "episodes",
-    "mean_return",
-    "mean_length",
-    "policy_loss",
-    "value_loss",
-    "entropy",
-    "approx_kl",
-    "kl",
-    "clip_fraction",
-    "explained_variance",
-    "grad_norm",
-    "learning_rate",
-    "clip_eps",
-    "beta",
-    "step_size",
-];
+/// Columns before the scalar figures.
+const CSV_COUNTERS: [&str; 3] = ["update", "env_steps", "episodes"];
 
 pub fn csv_header() -> String {
-    CSV_COLUMNS.join(",")
+    CSV_COUNTERS
+        .iter()
+        .chain(&SCALAR_NAMES)
+        .copied()
+        .collect::<Vec<_>>()
+        .join(",")
 }
 
-/// One CSV row of a report (as JSON); absent figures are empty cells.
-pub fn csv_row(value: &Value) -> String {
-    CSV_COLUMNS
-        .iter()
-        .map(|c| match &value[c] {
-            Value::Null => String::new(),
-            v => v.to_string(),
-        })
+/// One CSV row of a report; absent figures are empty cells.
+pub fn csv_row(report: &UpdateReport) -> String {
+    let counters = [report.update, report.env_steps, report.episodes].map(|n| n.to_string());
+    let scalars = report
+        .scalars()
+        .map(|value| value.map(|v| json!(v).to_string()).unwrap_or_default());
+    counters
+        .into_iter()
+        .chain(scalars)
         .collect::<Vec<_>>()
         .join(",")
 }
@@ -383,11 +372,7 @@ fn train_seed(
             println!("{}", report_line(report, seed, seconds));
         }
         if let Some(file) = csv.as_mut() {
-            if let Err(e) = writeln!(
-                file,
-                "{}",
-                csv_row(&serde_json::to_value(report).expect("reports serialise"))
-            ) {
+            if let Err(e) = writeln!(file, "{}", csv_row(report)) {
                 write_error.get_or_insert(e.to_string());
             }
         }

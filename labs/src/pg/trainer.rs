@@ -67,7 +67,7 @@ impl UpdateStats {
 }
 
 /// Everything one update reports.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
 pub struct UpdateReport {
     pub update: u64,
     pub env_steps: u64,
@@ -94,7 +94,49 @@ pub struct UpdateReport {
     pub finished: Vec<EpisodeSummary>,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+/// The names of an update's scalar figures, in the order `UpdateReport::scalars` gives them:
+/// one list for every table, chart and recording of the metrics.
+pub const SCALAR_NAMES: [&str; 14] = [
+    "return",
+    "episode_length",
+    "policy_loss",
+    "value_loss",
+    "entropy",
+    "approx_kl",
+    "kl",
+    "clip_fraction",
+    "explained_variance",
+    "grad_norm",
+    "learning_rate",
+    "clip_eps",
+    "beta",
+    "step_size",
+];
+
+impl UpdateReport {
+    /// Each of `SCALAR_NAMES`' figures; None where it does not apply (yet) or is not finite.
+    pub fn scalars(&self) -> [Option<f64>; 14] {
+        [
+            self.mean_return,
+            self.mean_length,
+            Some(self.policy_loss),
+            Some(self.value_loss),
+            Some(self.entropy),
+            Some(self.approx_kl),
+            Some(self.kl),
+            Some(self.clip_fraction),
+            Some(self.explained_variance),
+            Some(self.grad_norm),
+            Some(self.learning_rate),
+            self.clip_eps,
+            self.beta,
+            self.step_size,
+        ]
+        .map(|value| value.filter(|v| v.is_finite()))
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, serde::Deserialize)]
 pub struct EpisodeSummary {
     pub episode_return: f64,
     pub length: u32,

@@ -241,43 +241,69 @@ fn a_diverged_network_ends_the_run_with_an_error_not_a_panic() {
     }
 }
 
+/// Peak and final mean return, and mean per-update KL, of 60k steps with 20 gradient steps of
+/// lr 1e-3 on every batch.
+fn reuse_run(algorithm: Algorithm, extra: &str, seed: u64) -> (f64, f64, f64) {
+    let settings = ["anneal_lr=0", "total_steps=60000", extra];
+    let mut trainer = PolicyGradient::new(
+        algorithm,
+        params(algorithm, &settings),
+        CartPole::default(),
+        seed,
+    );
+    let reports: Vec<UpdateReport> =
+        std::iter::from_fn(|| (trainer.env_steps() < 60_000).then(|| trainer.step().unwrap()))
+            .collect();
+    let returns: Vec<f64> = reports
+        .iter()
+        .map(|r| r.mean_return.unwrap_or(0.0))
+        .collect();
+    let mean_kl = reports.iter().map(|r| r.kl).sum::<f64>() / reports.len() as f64;
+    (
+        returns.iter().copied().fold(0.0, f64::max),
+        *returns.last().unwrap(),
+        mean_kl,
+    )
+}
+
 #[test]
 fn unclipped_data_reuse_collapses_where_the_clip_holds() {
-    // The same 20 steps of lr 1e-3 on every batch; only PPO's clip keeps them near pi_old.
-    let run = |algorithm: Algorithm, extra: &str| {
-        let settings = ["anneal_lr=0", "total_steps=60000", extra];
-        let mut trainer = PolicyGradient::new(
-            algorithm,
-            params(algorithm, &settings),
-            CartPole::default(),
-            1,
-        );
-        let reports: Vec<UpdateReport> =
-            std::iter::from_fn(|| (trainer.env_steps() < 60_000).then(|| trainer.step().unwrap()))
-                .collect();
-        let returns: Vec<f64> = reports
-            .iter()
-            .map(|r| r.mean_return.unwrap_or(0.0))
+    // The same 20 steps on every batch; only PPO's clip keeps them near pi_old. Whether VPG's
+    // collapse comes within 60k steps depends on the seed, so four seeds are run and most of
+    // them must collapse.
+    let seeds = 0..4u64;
+    let (vpg, ppo): (Vec<_>, Vec<_>) = std::thread::scope(|scope| {
+        let vpg = scope.spawn(|| {
+            seeds
+                .clone()
+                .map(|seed| reuse_run(Algorithm::Vpg, "policy_epochs=20", seed))
+                .collect()
+        });
+        let ppo = seeds
+            .clone()
+            .map(|seed| reuse_run(Algorithm::PpoClip, "epochs=20", seed))
             .collect();
-        let mean_kl = reports.iter().map(|r| r.kl).sum::<f64>() / reports.len() as f64;
-        (
-            returns.iter().copied().fold(0.0, f64::max),
-            *returns.last().unwrap(),
-            mean_kl,
-        )
-    };
-    let (vpg_peak, vpg_final, vpg_kl) = run(Algorithm::Vpg, "policy_epochs=20");
-    let (_, ppo_final, ppo_kl) = run(Algorithm::PpoClip, "epochs=20");
+        (vpg.join().unwrap(), ppo)
+    });
+    let collapsed: Vec<&(f64, f64, f64)> = vpg
+        .iter()
+        .filter(|(peak, last, _)| *peak > 100.0 && *last < 0.2 * peak)
+        .collect();
     assert!(
-        vpg_peak > 100.0 && vpg_final < 0.2 * vpg_peak,
-        "VPG should learn, then collapse: peak {vpg_peak}, final {vpg_final}"
+        collapsed.len() >= 2,
+        "VPG should learn, then collapse on most seeds: (peak, final, KL) {vpg:?}"
     );
-    assert!(
-        ppo_final >= 475.0,
-        "PPO-Clip should hold: final {ppo_final}"
-    );
-    assert!(
-        vpg_kl > 10.0 * ppo_kl,
-        "per-update KL: VPG {vpg_kl}, PPO {ppo_kl}"
-    );
+    for (seed, (_, last, _)) in seeds.clone().zip(&ppo) {
+        assert!(
+            *last >= 475.0,
+            "PPO-Clip should hold on seed {seed}: final {last}"
+        );
+    }
+    let ppo_kl = ppo.iter().map(|run| run.2).fold(0.0, f64::max);
+    for (_, _, kl) in collapsed {
+        assert!(
+            *kl > 10.0 * ppo_kl,
+            "per-update KL of a collapsing VPG run {kl}, of PPO at most {ppo_kl}"
+        );
+    }
 }

@@ -39,16 +39,14 @@ impl<T: Float> Adam<T> {
         let step_size = T::of_f64(self.learning_rate / correction1);
         let sqrt_correction2 = T::of_f64(correction2.sqrt());
         let eps = T::of_f64(self.eps);
-        for (((p, &g), m), v) in params
-            .iter_mut()
-            .zip(grad)
-            .zip(&mut self.first_moment)
-            .zip(&mut self.second_moment)
-        {
-            *m = b1 * *m + (T::one() - b1) * g;
-            *v = b2 * *v + (T::one() - b2) * g * g;
-            *p -= step_size * *m / (v.sqrt() / sqrt_correction2 + eps);
-        }
+        let moments = self.first_moment.iter_mut().zip(&mut self.second_moment);
+        super::vectorized(|| {
+            for ((p, &g), (m, v)) in params.iter_mut().zip(grad).zip(moments) {
+                *m = b1 * *m + (T::one() - b1) * g;
+                *v = b2 * *v + (T::one() - b2) * g * g;
+                *p -= step_size * *m / (v.sqrt() / sqrt_correction2 + eps);
+            }
+        });
     }
 }
 

@@ -7,18 +7,36 @@ use super::Float;
 pub fn clip_grad_norm<T: Float>(grads: &mut [&mut [T]], max_norm: f64) -> f64 {
     let norm = grads
         .iter()
-        .flat_map(|g| g.iter())
-        .map(|&g| g.as_f64() * g.as_f64())
+        .map(|g| super::vectorized(|| sum_of_squares(g)))
         .sum::<f64>()
         .sqrt();
     if norm > max_norm {
         let scale = T::of_f64(max_norm / (norm + 1e-6));
-        grads
-            .iter_mut()
-            .flat_map(|g| g.iter_mut())
-            .for_each(|g| *g *= scale);
+        for g in grads.iter_mut() {
+            super::vectorized(|| g.iter_mut().for_each(|g| *g *= scale));
+        }
     }
     norm
+}
+
+/// The sum of squares in f64, accumulated in eight interleaved partial sums: a single running
+/// sum is one long dependency chain that no vector unit can shorten.
+#[inline(always)]
+fn sum_of_squares<T: Float>(values: &[T]) -> f64 {
+    const LANES: usize = 8;
+    let mut partial = [0.0f64; LANES];
+    let chunks = values.chunks_exact(LANES);
+    let tail: f64 = chunks
+        .remainder()
+        .iter()
+        .map(|&g| g.as_f64() * g.as_f64())
+        .sum();
+    for chunk in chunks {
+        for (sum, &g) in partial.iter_mut().zip(chunk) {
+            *sum += g.as_f64() * g.as_f64();
+        }
+    }
+    partial.iter().sum::<f64>() + tail
 }
 
 #[cfg(test)]

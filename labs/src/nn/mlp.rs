@@ -22,7 +22,9 @@ impl Activation {
     fn apply_all<T: Float>(self, z: &mut [T]) {
         match self {
             Activation::Tanh => T::tanh_in_place(z),
-            Activation::Relu => z.iter_mut().for_each(|v| *v = v.max(T::zero())),
+            Activation::Relu => {
+                super::vectorized(|| z.iter_mut().for_each(|v| *v = v.max(T::zero())))
+            }
         }
     }
 
@@ -30,14 +32,17 @@ impl Activation {
     /// 1 - h^2 for tanh, 1[h > 0] for ReLU.
     fn chain_through<T: Float>(self, d: &mut [T], h: &[T]) {
         match self {
-            Activation::Tanh => d
-                .iter_mut()
-                .zip(h)
-                .for_each(|(d, &h)| *d *= T::one() - h * h),
-            Activation::Relu => d.iter_mut().zip(h).for_each(|(d, &h)| {
-                if h <= T::zero() {
-                    *d = T::zero()
-                }
+            Activation::Tanh => super::vectorized(|| {
+                d.iter_mut()
+                    .zip(h)
+                    .for_each(|(d, &h)| *d *= T::one() - h * h)
+            }),
+            Activation::Relu => super::vectorized(|| {
+                d.iter_mut().zip(h).for_each(|(d, &h)| {
+                    if h <= T::zero() {
+                        *d = T::zero()
+                    }
+                })
             }),
         }
     }
@@ -224,9 +229,11 @@ impl<T: Float> Mlp<T> {
                 layer.inputs,
             );
             db.fill(T::zero());
-            for column in tape.delta.chunks(layer.outputs) {
-                db.iter_mut().zip(column).for_each(|(b, &d)| *b += d);
-            }
+            super::vectorized(|| {
+                for column in tape.delta.chunks(layer.outputs) {
+                    db.iter_mut().zip(column).for_each(|(b, &d)| *b += d);
+                }
+            });
             if l == 0 {
                 break;
             }

@@ -98,40 +98,36 @@ fn tanh_f64(values: &mut [f64]) {
     values.iter_mut().for_each(|v| *v = v.tanh());
 }
 
-/// Runs the tanh loop with 8-lane AVX2 where the processor has it (the same operations in
-/// the same order, so the same bits as the portable loop).
-fn tanh_f32(values: &mut [f32]) {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the processor supports AVX2, checked just above.
-        return unsafe { tanh_f32_avx2(values) };
-    }
-    values.iter_mut().for_each(|v| *v = rational_tanh(*v));
+/// Runs `work` compiled for the widest vector unit this processor has, chosen at run time
+/// (AVX2 with FMA on most x86 machines): the elementwise loops over activations and
+/// parameters then run 8 lanes wide instead of baseline x86-64's 4. Only `mul_add` fuses, so
+/// every path computes the same bits.
+#[inline(always)]
+pub(crate) fn vectorized<R>(work: impl FnOnce() -> R) -> R {
+    pulp::Arch::new().dispatch(work)
 }
 
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn tanh_f32_avx2(values: &mut [f32]) {
-    values.iter_mut().for_each(|v| *v = rational_tanh(*v));
+fn tanh_f32(values: &mut [f32]) {
+    vectorized(|| values.iter_mut().for_each(|v| *v = rational_tanh(*v)));
 }
 
 /// tanh(x) ~ x P(x^2) / Q(x^2) on [-7.9, 7.9] and +-1 beyond, with the minimax coefficients of
 /// Eigen's `generic_fast_tanh_float`: within a few float32 ulps, and without libm's branches,
 /// so loops over activations vectorise. (libm's tanhf took two thirds of a training step.)
-#[inline]
+#[inline(always)]
 fn rational_tanh(x: f32) -> f32 {
     const CLAMP: f32 = 7.905_311;
     let x = x.clamp(-CLAMP, CLAMP);
     let x2 = x * x;
-    let p = x2 * -2.760_768_5e-16 + 2.000_187_9e-13;
-    let p = p * x2 + -8.604_671_5e-11;
-    let p = p * x2 + 5.122_297e-8;
-    let p = p * x2 + 1.485_722_4e-5;
-    let p = p * x2 + 6.372_619_3e-4;
-    let p = p * x2 + 4.893_524_6e-3;
-    let q = x2 * 1.198_258_4e-6 + 1.185_347e-4;
-    let q = q * x2 + 2.268_434_6e-3;
-    let q = q * x2 + 4.893_525e-3;
+    let p = x2.mul_add(-2.760_768_5e-16, 2.000_187_9e-13);
+    let p = p.mul_add(x2, -8.604_671_5e-11);
+    let p = p.mul_add(x2, 5.122_297e-8);
+    let p = p.mul_add(x2, 1.485_722_4e-5);
+    let p = p.mul_add(x2, 6.372_619_3e-4);
+    let p = p.mul_add(x2, 4.893_524_6e-3);
+    let q = x2.mul_add(1.198_258_4e-6, 1.185_347e-4);
+    let q = q.mul_add(x2, 2.268_434_6e-3);
+    let q = q.mul_add(x2, 4.893_525e-3);
     x * p / q
 }
 

@@ -3,6 +3,7 @@
 //! PPO implementations use eps = 1e-5 rather than the paper's 1e-8.
 
 use super::Float;
+use super::vectorized_fn;
 
 #[derive(Debug, Clone)]
 pub struct Adam<T> {
@@ -33,20 +34,45 @@ impl<T: Float> Adam<T> {
         assert_eq!(params.len(), self.first_moment.len());
         assert_eq!(grad.len(), params.len());
         self.steps += 1;
-        let (b1, b2) = (T::of_f64(self.beta1), T::of_f64(self.beta2));
         let correction1 = 1.0 - self.beta1.powi(self.steps);
         let correction2 = 1.0 - self.beta2.powi(self.steps);
-        let step_size = T::of_f64(self.learning_rate / correction1);
-        let sqrt_correction2 = T::of_f64(correction2.sqrt());
-        let eps = T::of_f64(self.eps);
-        let moments = self.first_moment.iter_mut().zip(&mut self.second_moment);
-        super::vectorized(|| {
-            for ((p, &g), (m, v)) in params.iter_mut().zip(grad).zip(moments) {
-                *m = b1 * *m + (T::one() - b1) * g;
-                *v = b2 * *v + (T::one() - b2) * g * g;
-                *p -= step_size * *m / (v.sqrt() / sqrt_correction2 + eps);
-            }
-        });
+        let rates = Rates {
+            b1: T::of_f64(self.beta1),
+            b2: T::of_f64(self.beta2),
+            step_size: T::of_f64(self.learning_rate / correction1),
+            sqrt_correction2: T::of_f64(correction2.sqrt()),
+            eps: T::of_f64(self.eps),
+        };
+        let (first, second) = (&mut self.first_moment, &mut self.second_moment);
+        update(params, grad, first, second, rates);
+    }
+}
+
+/// One step's constants.
+#[derive(Clone, Copy)]
+struct Rates<T> {
+    b1: T,
+    b2: T,
+    step_size: T,
+    sqrt_correction2: T,
+    eps: T,
+}
+
+vectorized_fn! {
+    fn update<T: Float>(
+        params: &mut [T],
+        grad: &[T],
+        first: &mut [T],
+        second: &mut [T],
+        rates: Rates<T>,
+    ) {
+        let Rates { b1, b2, step_size, sqrt_correction2, eps } = rates;
+        let moments = first.iter_mut().zip(second);
+        for ((p, &g), (m, v)) in params.iter_mut().zip(grad).zip(moments) {
+            *m = b1 * *m + (T::one() - b1) * g;
+            *v = b2 * *v + (T::one() - b2) * g * g;
+            *p -= step_size * *m / (v.sqrt() / sqrt_correction2 + eps);
+        }
     }
 }
 

@@ -2,41 +2,39 @@
 //! if the norm over all gradients exceeds the limit, scale them all by limit / (norm + 1e-6).
 
 use super::Float;
+use super::vectorized_fn;
 
 /// Clips in place and returns the norm before clipping.
 pub fn clip_grad_norm<T: Float>(grads: &mut [&mut [T]], max_norm: f64) -> f64 {
-    let norm = grads
-        .iter()
-        .map(|g| super::vectorized(|| sum_of_squares(g)))
-        .sum::<f64>()
-        .sqrt();
+    let norm = grads.iter().map(|g| sum_of_squares(g)).sum::<f64>().sqrt();
     if norm > max_norm {
         let scale = T::of_f64(max_norm / (norm + 1e-6));
-        for g in grads.iter_mut() {
-            super::vectorized(|| g.iter_mut().for_each(|g| *g *= scale));
-        }
+        grads.iter_mut().for_each(|g| scale_in_place(g, scale));
     }
     norm
 }
 
-/// The sum of squares in f64, accumulated in eight interleaved partial sums: a single running
-/// sum is one long dependency chain that no vector unit can shorten.
-#[inline(always)]
-fn sum_of_squares<T: Float>(values: &[T]) -> f64 {
-    const LANES: usize = 8;
-    let mut partial = [0.0f64; LANES];
-    let chunks = values.chunks_exact(LANES);
-    let tail: f64 = chunks
-        .remainder()
-        .iter()
-        .map(|&g| g.as_f64() * g.as_f64())
-        .sum();
-    for chunk in chunks {
-        for (sum, &g) in partial.iter_mut().zip(chunk) {
-            *sum += g.as_f64() * g.as_f64();
+vectorized_fn! {
+    /// The sum of squares in f64, accumulated in eight interleaved partial sums: a single
+    /// running sum is one long dependency chain that no vector unit can shorten.
+    fn sum_of_squares<T: Float>(values: &[T]) -> f64 {
+        const LANES: usize = 8;
+        let mut partial = [0.0f64; LANES];
+        let chunks = values.chunks_exact(LANES);
+        let tail: f64 = chunks.remainder().iter().map(|&g| g.as_f64() * g.as_f64()).sum();
+        for chunk in chunks {
+            for (sum, &g) in partial.iter_mut().zip(chunk) {
+                *sum += g.as_f64() * g.as_f64();
+            }
         }
+        partial.iter().sum::<f64>() + tail
     }
-    partial.iter().sum::<f64>() + tail
+}
+
+vectorized_fn! {
+    fn scale_in_place<T: Float>(values: &mut [T], scale: T) {
+        values.iter_mut().for_each(|g| *g *= scale);
+    }
 }
 
 #[cfg(test)]

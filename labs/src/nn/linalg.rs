@@ -82,35 +82,51 @@ mod tests {
     use nalgebra::DMatrix;
 
     #[test]
-    fn matches_nalgebra_with_every_transpose() {
-        let a = DMatrix::<f64>::from_fn(3, 5, |i, j| (i * 7 + j * 3) as f64 * 0.1 - 1.0);
-        let b = DMatrix::<f64>::from_fn(5, 2, |i, j| (i as f64 - j as f64) * 0.3);
+    fn matches_nalgebra_with_every_transpose_and_shape() {
+        // Tiny and larger dimensions, as an MLP's input, hidden and output layers have.
+        for (m, k, n) in [
+            (3, 5, 2),
+            (2, 40, 37),
+            (1, 33, 9),
+            (40, 2, 19),
+            (30, 3, 1),
+            (20, 19, 17),
+        ] {
+            matches_nalgebra(m, k, n);
+        }
+    }
+
+    fn matches_nalgebra(m: usize, k: usize, n: usize) {
+        let a = DMatrix::<f64>::from_fn(m, k, |i, j| (i * 7 + j * 3) as f64 * 0.1 - 1.0);
+        let b = DMatrix::<f64>::from_fn(k, n, |i, j| (i as f64 - j as f64) * 0.3);
         let at = a.transpose();
         let bt = b.transpose();
         let expected = &a * &b;
         let cases = [
             (
-                MatRef::new(a.as_slice(), 3, 5),
-                MatRef::new(b.as_slice(), 5, 2),
+                MatRef::new(a.as_slice(), m, k),
+                MatRef::new(b.as_slice(), k, n),
             ),
             (
-                MatRef::new(at.as_slice(), 5, 3).t(),
-                MatRef::new(b.as_slice(), 5, 2),
+                MatRef::new(at.as_slice(), k, m).t(),
+                MatRef::new(b.as_slice(), k, n),
             ),
             (
-                MatRef::new(a.as_slice(), 3, 5),
-                MatRef::new(bt.as_slice(), 2, 5).t(),
+                MatRef::new(a.as_slice(), m, k),
+                MatRef::new(bt.as_slice(), n, k).t(),
             ),
             (
-                MatRef::new(at.as_slice(), 5, 3).t(),
-                MatRef::new(bt.as_slice(), 2, 5).t(),
+                MatRef::new(at.as_slice(), k, m).t(),
+                MatRef::new(bt.as_slice(), n, k).t(),
             ),
         ];
+        let start = DMatrix::from_fn(m, n, |i, j| (i + 2 * j) as f64 * 0.01);
         for (x, y) in cases {
-            let mut c = vec![1.0; 6];
-            gemm(2.0, x, y, 0.5, &mut c, 3, 2);
-            let want = &expected * 2.0 + DMatrix::from_element(3, 2, 0.5);
-            assert!((DMatrix::from_vec(3, 2, c) - want).amax() < 1e-12);
+            let mut c = start.as_slice().to_vec();
+            gemm(2.0, x, y, 0.5, &mut c, m, n);
+            let want = &expected * 2.0 + &start * 0.5;
+            let error = (DMatrix::from_vec(m, n, c) - &want).amax() / want.amax().max(1.0);
+            assert!(error < 1e-13, "{m}x{k} * {k}x{n}: relative error {error}");
         }
     }
 }

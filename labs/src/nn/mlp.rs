@@ -6,6 +6,7 @@
 
 use super::Float;
 use super::linalg::{MatRef, gemm};
+use super::vectorized_fn;
 use crate::Rng;
 use nalgebra::DMatrix;
 use rand_distr::{Distribution, StandardNormal};
@@ -18,13 +19,11 @@ pub enum Activation {
 }
 
 impl Activation {
-    /// Applies the activation to every entry; one loop per kind, so each vectorises.
+    /// Applies the activation to every entry.
     fn apply_all<T: Float>(self, z: &mut [T]) {
         match self {
             Activation::Tanh => T::tanh_in_place(z),
-            Activation::Relu => {
-                super::vectorized(|| z.iter_mut().for_each(|v| *v = v.max(T::zero())))
-            }
+            Activation::Relu => relu_in_place(z),
         }
     }
 
@@ -32,18 +31,40 @@ impl Activation {
     /// 1 - h^2 for tanh, 1[h > 0] for ReLU.
     fn chain_through<T: Float>(self, d: &mut [T], h: &[T]) {
         match self {
-            Activation::Tanh => super::vectorized(|| {
-                d.iter_mut()
-                    .zip(h)
-                    .for_each(|(d, &h)| *d *= T::one() - h * h)
-            }),
-            Activation::Relu => super::vectorized(|| {
-                d.iter_mut().zip(h).for_each(|(d, &h)| {
-                    if h <= T::zero() {
-                        *d = T::zero()
-                    }
-                })
-            }),
+            Activation::Tanh => chain_through_tanh(d, h),
+            Activation::Relu => chain_through_relu(d, h),
+        }
+    }
+}
+
+vectorized_fn! {
+    fn relu_in_place<T: Float>(z: &mut [T]) {
+        z.iter_mut().for_each(|v| *v = v.max(T::zero()));
+    }
+}
+
+vectorized_fn! {
+    fn chain_through_tanh<T: Float>(d: &mut [T], h: &[T]) {
+        d.iter_mut().zip(h).for_each(|(d, &h)| *d *= T::one() - h * h);
+    }
+}
+
+vectorized_fn! {
+    fn chain_through_relu<T: Float>(d: &mut [T], h: &[T]) {
+        d.iter_mut().zip(h).for_each(|(d, &h)| {
+            if h <= T::zero() {
+                *d = T::zero()
+            }
+        });
+    }
+}
+
+vectorized_fn! {
+    /// Sums the columns of `matrix` (column-major, `sum.len()` rows) into `sum`.
+    fn sum_columns<T: Float>(matrix: &[T], sum: &mut [T]) {
+        sum.fill(T::zero());
+        for column in matrix.chunks_exact(sum.len()) {
+            sum.iter_mut().zip(column).for_each(|(s, &x)| *s += x);
         }
     }
 }
@@ -228,12 +249,7 @@ impl<T: Float> Mlp<T> {
                 layer.outputs,
                 layer.inputs,
             );
-            db.fill(T::zero());
-            super::vectorized(|| {
-                for column in tape.delta.chunks(layer.outputs) {
-                    db.iter_mut().zip(column).for_each(|(b, &d)| *b += d);
-                }
-            });
+            sum_columns(&tape.delta, db);
             if l == 0 {
                 break;
             }

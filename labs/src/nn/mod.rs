@@ -98,17 +98,44 @@ fn tanh_f64(values: &mut [f64]) {
     values.iter_mut().for_each(|v| *v = v.tanh());
 }
 
-/// Runs `work` compiled for the widest vector unit this processor has, chosen at run time
-/// (AVX2 with FMA on most x86 machines): the elementwise loops over activations and
-/// parameters then run 8 lanes wide instead of baseline x86-64's 4. Only `mul_add` fuses, so
-/// every path computes the same bits.
-#[inline(always)]
-pub(crate) fn vectorized<R>(work: impl FnOnce() -> R) -> R {
-    pulp::Arch::new().dispatch(work)
-}
+/// Defines a function whose body is compiled twice, for baseline x86-64 and for AVX2 with FMA,
+/// and run in the widest form the processor has (checked at run time): the elementwise loops
+/// over activations and parameters then run 8 lanes wide instead of 4. Only `mul_add` fuses,
+/// so both forms compute the same bits.
+macro_rules! vectorized_fn {
+    (
+        $(#[$meta:meta])*
+        $vis:vis fn $name:ident $(<$($g:ident: $bound:path),*>)?
+            ($($arg:ident: $ty:ty),* $(,)?) $(-> $ret:ty)? $body:block
+    ) => {
+        $(#[$meta])*
+        $vis fn $name $(<$($g: $bound),*>)? ($($arg: $ty),*) $(-> $ret)? {
+            #[inline(always)]
+            fn baseline $(<$($g: $bound),*>)? ($($arg: $ty),*) $(-> $ret)? $body
 
-fn tanh_f32(values: &mut [f32]) {
-    vectorized(|| values.iter_mut().for_each(|v| *v = rational_tanh(*v)));
+            #[cfg(target_arch = "x86_64")]
+            #[target_feature(enable = "avx2,fma")]
+            fn avx2 $(<$($g: $bound),*>)? ($($arg: $ty),*) $(-> $ret)? {
+                baseline($($arg),*)
+            }
+
+            #[cfg(target_arch = "x86_64")]
+            if std::arch::is_x86_feature_detected!("avx2")
+                && std::arch::is_x86_feature_detected!("fma")
+            {
+                // SAFETY: the processor has AVX2 and FMA, checked just above.
+                return unsafe { avx2($($arg),*) };
+            }
+            baseline($($arg),*)
+        }
+    };
+}
+pub(crate) use vectorized_fn;
+
+vectorized_fn! {
+    fn tanh_f32(values: &mut [f32]) {
+        values.iter_mut().for_each(|v| *v = rational_tanh(*v));
+    }
 }
 
 /// tanh(x) ~ x P(x^2) / Q(x^2) on [-7.9, 7.9] and +-1 beyond, with the minimax coefficients of

@@ -469,17 +469,17 @@ pub async fn delete_recording(
     Path(id): Path<String>,
 ) -> Result<StatusCode, ApiError> {
     let path = recording_path(&state, &id)?;
-    if let Some(run) = state.runs.get(&id) {
-        if !run.is_closed() {
-            let allowed = "a recording whose run is over";
-            return Err(FieldError::new(
-                "id",
-                json!(id),
-                allowed,
-                "the run is still recording; stop it first",
-            )
-            .into());
-        }
+    if let Some(run) = state.runs.get(&id)
+        && !run.is_closed()
+    {
+        let allowed = "a recording whose run is over";
+        return Err(FieldError::new(
+            "id",
+            json!(id),
+            allowed,
+            "the run is still recording; stop it first",
+        )
+        .into());
     }
     let listed = state.store.remove_recording(&id).map_err(storage_error)?;
     let removed = tokio::fs::remove_file(&path).await.is_ok();

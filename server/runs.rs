@@ -194,15 +194,15 @@ impl Run {
             self.animation.lock().unwrap().speed = speed;
             return Ok(());
         }
-        if let Control::TrainDelay(ms) = control {
-            if ms > 10_000 {
-                return Err(FieldError::new(
-                    "train_delay_ms",
-                    json!(ms),
-                    "0 to 10000",
-                    "training delay out of range",
-                ));
-            }
+        if let Control::TrainDelay(ms) = control
+            && ms > 10_000
+        {
+            return Err(FieldError::new(
+                "train_delay_ms",
+                json!(ms),
+                "0 to 10000",
+                "training delay out of range",
+            ));
         }
         if self.state().is_over() {
             return Err(FieldError::new(

@@ -371,10 +371,10 @@ fn train_seed(
         if args.json {
             println!("{}", report_line(report, seed, seconds));
         }
-        if let Some(file) = csv.as_mut() {
-            if let Err(e) = writeln!(file, "{}", csv_row(report)) {
-                write_error.get_or_insert(e.to_string());
-            }
+        if let Some(file) = csv.as_mut()
+            && let Err(e) = writeln!(file, "{}", csv_row(report))
+        {
+            write_error.get_or_insert(e.to_string());
         }
         if progress {
             let done = report.env_steps as f64 / args.steps as f64;

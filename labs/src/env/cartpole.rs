@@ -67,6 +67,8 @@ impl CartPole {
         self.elapsed_steps
     }
 
+    // Gymnasium's comparisons as it writes them.
+    #[allow(clippy::manual_range_contains)]
     fn is_terminal(&self) -> bool {
         let [x, _, theta, _] = self.state;
         x < -X_THRESHOLD || x > X_THRESHOLD || theta < -THETA_THRESHOLD || theta > THETA_THRESHOLD

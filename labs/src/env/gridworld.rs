@@ -115,18 +115,18 @@ impl GridMap {
                 })?;
                 row.push(cell);
             }
-            if let Some((first_line, first)) = rows.first() {
-                if row.len() != first.len() {
-                    return Err(map_error(
-                        line_no,
-                        row.len().min(first.len()) + 1,
-                        format!(
-                            "ragged row: {} cells, but line {first_line} has {}",
-                            row.len(),
-                            first.len()
-                        ),
-                    ));
-                }
+            if let Some((first_line, first)) = rows.first()
+                && row.len() != first.len()
+            {
+                return Err(map_error(
+                    line_no,
+                    row.len().min(first.len()) + 1,
+                    format!(
+                        "ragged row: {} cells, but line {first_line} has {}",
+                        row.len(),
+                        first.len()
+                    ),
+                ));
             }
             rows.push((line_no, row));
         }

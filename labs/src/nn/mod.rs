@@ -146,8 +146,8 @@ fn rational_tanh(x: f32) -> f32 {
     const CLAMP: f32 = 7.905_311;
     let x = x.clamp(-CLAMP, CLAMP);
     let x2 = x * x;
-    let p = x2.mul_add(-2.760_768_5e-16, 2.000_187_9e-13);
-    let p = p.mul_add(x2, -8.604_671_5e-11);
+    let p = x2.mul_add(-2.760_768_5e-16, 2.000_188e-13);
+    let p = p.mul_add(x2, -8.604_672e-11);
     let p = p.mul_add(x2, 5.122_297e-8);
     let p = p.mul_add(x2, 1.485_722_4e-5);
     let p = p.mul_add(x2, 6.372_619_3e-4);

@@ -283,10 +283,10 @@ impl<E: Env> PolicyGradient<E> {
             Algorithm::Trpo => trpo::update(learner, rollout, minibatch, &mut context),
         };
         let kl = self.kl_to_behaviour_policy();
-        if let Some(current) = beta {
-            if self.params.flag("adaptive_beta") {
-                self.beta = ppo::adapt_beta(current, kl, self.params.get("d_targ"));
-            }
+        if let Some(current) = beta
+            && self.params.flag("adaptive_beta")
+        {
+            self.beta = ppo::adapt_beta(current, kl, self.params.get("d_targ"));
         }
         self.env_steps += self.rollout.len() as u64;
         self.updates += 1;

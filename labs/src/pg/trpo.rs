@@ -27,8 +27,10 @@ pub fn update(
     mb.gather(rollout, &all, params.flag("norm_adv"));
     let before = policy_loss_and_grad(learner, mb, Surrogate::Plain, params.get("ent_coef"));
     let gradient: Vec<f32> = learner.policy_grad.iter().map(|g| -g).collect();
-    let mut stats = UpdateStats::default();
-    stats.grad_norm = f64::from(norm(&gradient));
+    let mut stats = UpdateStats {
+        grad_norm: f64::from(norm(&gradient)),
+        ..UpdateStats::default()
+    };
 
     let mut fisher =
         |v: &[f32], out: &mut Vec<f32>| fisher_vector_product(learner, mb, v, damping, out);

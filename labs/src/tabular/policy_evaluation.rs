@@ -44,7 +44,7 @@ fn check_policy(mdp: &TabularMdp, policy: &DMatrix<f64>) -> Result<(), SolveErro
     }
     for (state, row) in policy.row_iter().enumerate() {
         let sum = row.sum();
-        if (sum - 1.0).abs() > 1e-9 || row.iter().any(|&p| !(p >= 0.0)) {
+        if (sum - 1.0).abs() > 1e-9 || row.iter().any(|&p| p.is_nan() || p < 0.0) {
             return Err(SolveError::PolicyRow { state, sum });
         }
     }

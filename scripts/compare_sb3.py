@@ -1,0 +1,107 @@
+"""Stable-Baselines3's PPO on CartPole-v1 with rl-zoo's configuration, measured the way
+`policylab bench` measures policylab: steps and seconds to solve per seed (the mean return of
+the last 20 finished episodes >= 475 after an update, confirmed by an untimed 20-episode
+deterministic evaluation), then the median and the maximum, as one JSON object.
+
+Not part of the test suite: it needs torch. On a machine with PyPI:
+    python3 -m venv /tmp/sb3 && /tmp/sb3/bin/pip install stable-baselines3
+    /tmp/sb3/bin/python scripts/compare_sb3.py --seeds 0-9
+"""
+
+import argparse
+import json
+import statistics
+import time
+
+import gymnasium as gym
+import numpy as np
+import torch
+from stable_baselines3 import PPO
+from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.env_util import make_vec_env
+
+SOLVED = 475.0
+WINDOW = 20
+BUDGET = 100_000
+
+
+def linear(initial):
+    return lambda progress_remaining: progress_remaining * initial
+
+
+def evaluate(model, seed, episodes=WINDOW):
+    env = gym.make("CartPole-v1")
+    total = 0.0
+    for episode in range(episodes):
+        obs, _ = env.reset(seed=seed + episode)
+        done = False
+        while not done:
+            action, _ = model.predict(obs, deterministic=True)
+            obs, reward, terminated, truncated, _ = env.step(int(action))
+            total += reward
+            done = terminated or truncated
+    return total / episodes
+
+
+class SolveWatch(BaseCallback):
+    """Checks the solve criterion after every update (at the start of the next rollout)."""
+
+    def __init__(self, seed):
+        super().__init__()
+        self.seed = seed
+        self.solved = None
+        self.untimed = 0.0
+
+    def _on_training_start(self):
+        self.start = time.perf_counter()
+
+    def _on_rollout_start(self):
+        episodes = list(self.model.ep_info_buffer)
+        if self.solved or len(episodes) < WINDOW:
+            return
+        if np.mean([e["r"] for e in episodes[-WINDOW:]]) < SOLVED:
+            return
+        seconds = time.perf_counter() - self.start - self.untimed
+        began = time.perf_counter()
+        eval_return = evaluate(self.model, self.seed + 10_000)
+        self.untimed += time.perf_counter() - began
+        if eval_return >= SOLVED:
+            self.solved = (self.model.num_timesteps, seconds, eval_return)
+
+    def _on_step(self):
+        return self.solved is None
+
+
+def run(seed):
+    env = make_vec_env("CartPole-v1", n_envs=8, seed=seed)
+    model = PPO(
+        "MlpPolicy", env, n_steps=32, batch_size=256, gae_lambda=0.8, gamma=0.98,
+        n_epochs=20, ent_coef=0.0, learning_rate=linear(1e-3), clip_range=linear(0.2),
+        seed=seed, device="cpu", verbose=0,
+    )
+    watch = SolveWatch(seed)
+    model.learn(BUDGET, callback=watch)
+    steps, seconds, eval_return = watch.solved or (None, None, None)
+    return {"seed": seed, "steps_to_solve": steps, "seconds_to_solve": seconds,
+            "eval_return": eval_return}
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seeds", default="0-9", help="a range A-B, inclusive")
+    first, last = (int(s) for s in parser.parse_args().seeds.split("-"))
+    torch.set_num_threads(1)
+    seeds = [run(seed) for seed in range(first, last + 1)]
+    solved = [s for s in seeds if s["steps_to_solve"] is not None]
+    print(json.dumps({"sb3_cartpole_ppo_zoo": {
+        "seeds": seeds,
+        "unsolved_seeds": len(seeds) - len(solved),
+        "median_seconds_to_solve": statistics.median(s["seconds_to_solve"] for s in solved),
+        "median_steps_to_solve": statistics.median(s["steps_to_solve"] for s in solved),
+        "max_steps_to_solve": max(s["steps_to_solve"] for s in solved)
+        if len(solved) == len(seeds) else None,
+    }}))
+
+
+if __name__ == "__main__":
+    main()

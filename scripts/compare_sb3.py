@@ -93,13 +93,17 @@ def main():
     torch.set_num_threads(1)
     seeds = [run(seed) for seed in range(first, last + 1)]
     solved = [s for s in seeds if s["steps_to_solve"] is not None]
+
+    def median(key):
+        return statistics.median(s[key] for s in solved) if solved else None
+
+    everyone_solved = len(solved) == len(seeds)
     print(json.dumps({"sb3_cartpole_ppo_zoo": {
         "seeds": seeds,
         "unsolved_seeds": len(seeds) - len(solved),
-        "median_seconds_to_solve": statistics.median(s["seconds_to_solve"] for s in solved),
-        "median_steps_to_solve": statistics.median(s["steps_to_solve"] for s in solved),
-        "max_steps_to_solve": max(s["steps_to_solve"] for s in solved)
-        if len(solved) == len(seeds) else None,
+        "median_seconds_to_solve": median("seconds_to_solve"),
+        "median_steps_to_solve": median("steps_to_solve"),
+        "max_steps_to_solve": max(s["steps_to_solve"] for s in solved) if everyone_solved else None,
     }}))
 
 

@@ -279,27 +279,32 @@ fn reuse_run(algorithm: Algorithm, extra: &str, seed: u64, until_collapse: bool)
     run
 }
 
+/// The seed of the "VPG reusing its batch" preset (server/presets.rs): the run students watch
+/// collapse.
+const COLLAPSE_SEED: u64 = 1;
+
 #[test]
 fn unclipped_data_reuse_collapses_where_the_clip_holds() {
     // The same 20 steps on every batch; only PPO's clip keeps them near pi_old. Which seeds
-    // collapse within 60k steps moves with the last bit of the arithmetic, so the test looks
-    // for the first of eight that does (seed 1 at the time of writing) and runs PPO-Clip there.
-    let (seed, vpg) = (0..8u64)
-        .map(|seed| {
-            (
-                seed,
-                reuse_run(Algorithm::Vpg, "policy_epochs=20", seed, true),
-            )
-        })
-        .find(|(_, run)| run.collapsed)
-        .expect("VPG with 20 unclipped steps per batch collapses on one of seeds 0-7");
-    let ppo = reuse_run(Algorithm::PpoClip, "epochs=20", seed, false);
+    // collapse within 60k steps moves with the last bit of the arithmetic, so when this seed
+    // stops collapsing the test names the seeds that still do.
+    let vpg = reuse_run(Algorithm::Vpg, "policy_epochs=20", COLLAPSE_SEED, true);
+    if !vpg.collapsed {
+        let collapsing: Vec<u64> = (0..8)
+            .filter(|&seed| reuse_run(Algorithm::Vpg, "policy_epochs=20", seed, true).collapsed)
+            .collect();
+        panic!(
+            "VPG with 20 unclipped steps per batch no longer collapses on seed {COLLAPSE_SEED} \
+             ({vpg:?}); of seeds 0-7 these do: {collapsing:?}. Move this test and the preset."
+        );
+    }
+    let ppo = reuse_run(Algorithm::PpoClip, "epochs=20", COLLAPSE_SEED, false);
     assert!(
         !ppo.collapsed && ppo.last >= 475.0,
-        "PPO-Clip should hold on seed {seed}: {ppo:?}"
+        "PPO-Clip should hold on seed {COLLAPSE_SEED}: {ppo:?}"
     );
     assert!(
         vpg.mean_kl > 10.0 * ppo.mean_kl,
-        "per-update KL on seed {seed}: VPG {vpg:?}, PPO-Clip {ppo:?}"
+        "per-update KL: VPG {vpg:?}, PPO-Clip {ppo:?}"
     );
 }

@@ -93,6 +93,11 @@ async fn eval(client: &Client, script: &str) -> Value {
     client.execute(script, vec![]).await.unwrap()
 }
 
+/// The visible text of the first element `locator` finds.
+async fn text_of(client: &Client, locator: Locator<'_>) -> String {
+    client.find(locator).await.unwrap().text().await.unwrap()
+}
+
 async fn page_errors(client: &Client) -> Vec<Value> {
     eval(
         client,
@@ -163,13 +168,7 @@ async fn the_labs_work_in_a_real_browser() {
         "the GAE table",
     )
     .await;
-    let first_row = client
-        .find(Locator::Css("#gae-table tr[data-step='0']"))
-        .await
-        .unwrap()
-        .text()
-        .await
-        .unwrap();
+    let first_row = text_of(&client, Locator::Css("#gae-table tr[data-step='0']")).await;
     assert!(
         first_row.ends_with("1.750"),
         "A_0 for lambda = 1 should be 1 + 0.5 + 0.25: {first_row}"
@@ -275,13 +274,7 @@ async fn the_labs_work_in_a_real_browser() {
         "beta points",
     )
     .await;
-    let objective = client
-        .find(Locator::Id("objective"))
-        .await
-        .unwrap()
-        .text()
-        .await
-        .unwrap();
+    let objective = text_of(&client, Locator::Id("objective")).await;
     assert!(
         objective.contains("targ"),
         "the KL objective shows its target: {objective}"

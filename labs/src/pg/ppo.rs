@@ -71,6 +71,179 @@ pub fn adapt_beta(beta: f64, kl: f64, d_targ: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::pg::schema::Algorithm;
+    use crate::seeded_rng;
+    use serde::Deserialize;
+
+    /// `testdata/ppo_sb3.json`: Stable-Baselines3's `PPO.train()`, one Adam step at a time,
+    /// on a fixed batch (written by `scripts/make_ppo_sb3_reference.py`).
+    #[derive(Deserialize)]
+    struct Reference {
+        cases: Vec<ReferenceCase>,
+    }
+
+    #[derive(Deserialize)]
+    struct ReferenceCase {
+        learning_rate: f64,
+        clip_eps: f64,
+        ent_coef: f64,
+        vf_coef: f64,
+        max_grad_norm: f64,
+        adam_eps: f64,
+        initial_parameters: Networks,
+        obs: Vec<f32>,
+        actions: Vec<usize>,
+        log_probs: Vec<f32>,
+        log_prob_taken: Vec<f32>,
+        values: Vec<f32>,
+        advantages: Vec<f32>,
+        returns: Vec<f32>,
+        steps: Vec<ReferenceStep>,
+        final_parameters: Networks,
+    }
+
+    #[derive(Deserialize)]
+    struct Networks {
+        policy: Vec<f32>,
+        value: Vec<f32>,
+    }
+
+    #[derive(Deserialize)]
+    struct ReferenceStep {
+        policy_loss: f64,
+        value_loss: f64,
+        entropy: f64,
+        approx_kl: f64,
+        clip_fraction: f64,
+        grad_norm: f64,
+    }
+
+    fn learner_from(case: &ReferenceCase) -> (Learner, crate::params::ParamValues) {
+        let mut params = Algorithm::PpoClip.default_params();
+        let batch = case.actions.len() as f64;
+        for (name, value) in [
+            ("learning_rate", case.learning_rate),
+            ("clip_eps", case.clip_eps),
+            ("ent_coef", case.ent_coef),
+            ("vf_coef", case.vf_coef),
+            ("max_grad_norm", case.max_grad_norm),
+            ("adam_eps", case.adam_eps),
+            ("epochs", 1.0),
+            ("minibatch_size", batch),
+            ("norm_adv", 1.0),
+        ] {
+            params.set(name, value).unwrap();
+        }
+        let mut learner = Learner::new(4, 2, &params, &mut seeded_rng(0));
+        assert_eq!(
+            learner.policy.params.len(),
+            case.initial_parameters.policy.len()
+        );
+        assert_eq!(
+            learner.value.params.len(),
+            case.initial_parameters.value.len()
+        );
+        learner
+            .policy
+            .params
+            .clone_from(&case.initial_parameters.policy);
+        learner
+            .value
+            .params
+            .clone_from(&case.initial_parameters.value);
+        (learner, params)
+    }
+
+    fn rollout_from(case: &ReferenceCase) -> Rollout {
+        let mut rollout = Rollout::default();
+        rollout.obs_dim = 4;
+        rollout.n_actions = 2;
+        rollout.obs.clone_from(&case.obs);
+        rollout.actions.clone_from(&case.actions);
+        rollout.log_probs.clone_from(&case.log_probs);
+        rollout.log_prob_taken.clone_from(&case.log_prob_taken);
+        rollout.values.clone_from(&case.values);
+        rollout.advantages.clone_from(&case.advantages);
+        rollout.returns.clone_from(&case.returns);
+        rollout
+    }
+
+    fn assert_close(what: &str, ours: f64, theirs: f64, relative: f64) {
+        assert!(
+            (ours - theirs).abs() <= 1e-7 + relative * theirs.abs(),
+            "{what}: policylab {ours}, Stable-Baselines3 {theirs}"
+        );
+    }
+
+    #[test]
+    fn each_clipped_step_matches_stable_baselines3() {
+        let reference: Reference =
+            serde_json::from_str(include_str!("../../testdata/ppo_sb3.json")).unwrap();
+        assert_eq!(reference.cases.len(), 2);
+        for (c, case) in reference.cases.iter().enumerate() {
+            let (mut learner, params) = learner_from(case);
+            let rollout = rollout_from(case);
+            let mut minibatch = Minibatch::default();
+            let mut rng = seeded_rng(0);
+            for (s, expected) in case.steps.iter().enumerate() {
+                let mut context = UpdateContext {
+                    params: &params,
+                    learning_rate: case.learning_rate,
+                    rng: &mut rng,
+                };
+                let eps = case.clip_eps;
+                let stats = update(
+                    &mut learner,
+                    &rollout,
+                    &mut minibatch,
+                    &mut context,
+                    Surrogate::Clipped { eps },
+                );
+                let at = |what: &str| format!("case {c} step {s} {what}");
+                assert_close(
+                    &at("policy loss"),
+                    stats.policy_loss,
+                    expected.policy_loss,
+                    1e-3,
+                );
+                assert_close(
+                    &at("value loss"),
+                    stats.value_loss,
+                    expected.value_loss,
+                    1e-5,
+                );
+                assert_close(&at("entropy"), stats.entropy, expected.entropy, 1e-5);
+                assert_close(&at("approx KL"), stats.approx_kl, expected.approx_kl, 1e-4);
+                assert_close(&at("grad norm"), stats.grad_norm, expected.grad_norm, 1e-4);
+                assert_eq!(
+                    stats.clip_fraction,
+                    expected.clip_fraction,
+                    "{}",
+                    at("clip fraction")
+                );
+            }
+            for (net, ours, theirs) in [
+                (
+                    "policy",
+                    &learner.policy.params,
+                    &case.final_parameters.policy,
+                ),
+                ("value", &learner.value.params, &case.final_parameters.value),
+            ] {
+                let worst = ours
+                    .iter()
+                    .zip(theirs)
+                    .map(|(a, b)| (a - b).abs())
+                    .fold(0.0f32, f32::max);
+                // A wrong gradient sign or moment would move a parameter by about the
+                // learning rate (1e-2 or 5e-3); float32 rounding leaves about 1e-6.
+                assert!(
+                    worst < 1e-5,
+                    "case {c}: {net} parameters differ by up to {worst}"
+                );
+            }
+        }
+    }
 
     #[test]
     fn beta_halves_below_and_doubles_above_the_target_band() {

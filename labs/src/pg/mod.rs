@@ -6,6 +6,8 @@ pub mod losses;
 pub mod minibatch;
 pub mod ppo;
 pub mod rollout;
+#[cfg(test)]
+mod sb3_reference;
 pub mod schema;
 pub mod trainer;
 pub mod trpo;

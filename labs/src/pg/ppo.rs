@@ -71,12 +71,12 @@ pub fn adapt_beta(beta: f64, kl: f64, d_targ: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::pg::sb3_reference::{Batch, assert_close, largest_difference};
     use crate::pg::schema::Algorithm;
     use crate::seeded_rng;
     use serde::Deserialize;
 
-    /// `testdata/ppo_sb3.json`: Stable-Baselines3's `PPO.train()`, one Adam step at a time,
-    /// on a fixed batch (written by `scripts/make_ppo_sb3_reference.py`).
+    /// `testdata/ppo_sb3.json`: Stable-Baselines3's `PPO.train()`, one Adam step at a time.
     #[derive(Deserialize)]
     struct Reference {
         cases: Vec<ReferenceCase>,
@@ -90,22 +90,10 @@ mod tests {
         vf_coef: f64,
         max_grad_norm: f64,
         adam_eps: f64,
-        initial_parameters: Networks,
-        obs: Vec<f32>,
-        actions: Vec<usize>,
-        log_probs: Vec<f32>,
-        log_prob_taken: Vec<f32>,
-        values: Vec<f32>,
-        advantages: Vec<f32>,
-        returns: Vec<f32>,
+        #[serde(flatten)]
+        batch: Batch,
         steps: Vec<ReferenceStep>,
-        final_parameters: Networks,
-    }
-
-    #[derive(Deserialize)]
-    struct Networks {
-        policy: Vec<f32>,
-        value: Vec<f32>,
+        final_parameters: crate::pg::sb3_reference::Networks,
     }
 
     #[derive(Deserialize)]
@@ -118,71 +106,26 @@ mod tests {
         grad_norm: f64,
     }
 
-    fn learner_from(case: &ReferenceCase) -> (Learner, crate::params::ParamValues) {
-        let mut params = Algorithm::PpoClip.default_params();
-        let batch = case.actions.len() as f64;
-        for (name, value) in [
-            ("learning_rate", case.learning_rate),
-            ("clip_eps", case.clip_eps),
-            ("ent_coef", case.ent_coef),
-            ("vf_coef", case.vf_coef),
-            ("max_grad_norm", case.max_grad_norm),
-            ("adam_eps", case.adam_eps),
-            ("epochs", 1.0),
-            ("minibatch_size", batch),
-            ("norm_adv", 1.0),
-        ] {
-            params.set(name, value).unwrap();
-        }
-        let mut learner = Learner::new(4, 2, &params, &mut seeded_rng(0));
-        assert_eq!(
-            learner.policy.params.len(),
-            case.initial_parameters.policy.len()
-        );
-        assert_eq!(
-            learner.value.params.len(),
-            case.initial_parameters.value.len()
-        );
-        learner
-            .policy
-            .params
-            .clone_from(&case.initial_parameters.policy);
-        learner
-            .value
-            .params
-            .clone_from(&case.initial_parameters.value);
-        (learner, params)
-    }
-
-    fn rollout_from(case: &ReferenceCase) -> Rollout {
-        let mut rollout = Rollout::default();
-        rollout.obs_dim = 4;
-        rollout.n_actions = 2;
-        rollout.obs.clone_from(&case.obs);
-        rollout.actions.clone_from(&case.actions);
-        rollout.log_probs.clone_from(&case.log_probs);
-        rollout.log_prob_taken.clone_from(&case.log_prob_taken);
-        rollout.values.clone_from(&case.values);
-        rollout.advantages.clone_from(&case.advantages);
-        rollout.returns.clone_from(&case.returns);
-        rollout
-    }
-
-    fn assert_close(what: &str, ours: f64, theirs: f64, relative: f64) {
-        assert!(
-            (ours - theirs).abs() <= 1e-7 + relative * theirs.abs(),
-            "{what}: policylab {ours}, Stable-Baselines3 {theirs}"
-        );
-    }
-
     #[test]
     fn each_clipped_step_matches_stable_baselines3() {
         let reference: Reference =
             serde_json::from_str(include_str!("../../testdata/ppo_sb3.json")).unwrap();
         assert_eq!(reference.cases.len(), 2);
         for (c, case) in reference.cases.iter().enumerate() {
-            let (mut learner, params) = learner_from(case);
-            let rollout = rollout_from(case);
+            let (mut learner, params) = case.batch.learner(
+                Algorithm::PpoClip,
+                &[
+                    ("learning_rate", case.learning_rate),
+                    ("clip_eps", case.clip_eps),
+                    ("ent_coef", case.ent_coef),
+                    ("vf_coef", case.vf_coef),
+                    ("max_grad_norm", case.max_grad_norm),
+                    ("adam_eps", case.adam_eps),
+                    ("epochs", 1.0),
+                    ("norm_adv", 1.0),
+                ],
+            );
+            let rollout = case.batch.rollout();
             let mut minibatch = Minibatch::default();
             let mut rng = seeded_rng(0);
             for (s, expected) in case.steps.iter().enumerate() {
@@ -230,11 +173,7 @@ mod tests {
                 ),
                 ("value", &learner.value.params, &case.final_parameters.value),
             ] {
-                let worst = ours
-                    .iter()
-                    .zip(theirs)
-                    .map(|(a, b)| (a - b).abs())
-                    .fold(0.0f32, f32::max);
+                let worst = largest_difference(ours, theirs);
                 // A wrong gradient sign or moment would move a parameter by about the
                 // learning rate (1e-2 or 5e-3); float32 rounding leaves about 1e-6.
                 assert!(

@@ -9,11 +9,12 @@
 //! The value function is then fitted by regression, as in VPG.
 
 use super::learner::Learner;
-use super::losses::{Surrogate, policy_loss_and_grad};
+use super::losses::{PolicyStats, Surrogate, policy_loss_and_grad};
 use super::minibatch::{Minibatch, fit_value};
 use super::rollout::Rollout;
 use super::trainer::{UpdateContext, UpdateStats};
 use crate::nn::categorical;
+use crate::params::ParamValues;
 
 pub fn update(
     learner: &mut Learner,
@@ -22,16 +23,35 @@ pub fn update(
     context: &mut UpdateContext,
 ) -> UpdateStats {
     let params = context.params;
-    let (max_kl, damping) = (params.get("max_kl"), params.get("cg_damping") as f32);
     let all: Vec<usize> = (0..rollout.len()).collect();
     mb.gather(rollout, &all, params.flag("norm_adv"));
-    let before = policy_loss_and_grad(learner, mb, Surrogate::Plain, params.get("ent_coef"));
-    let gradient: Vec<f32> = learner.policy_grad.iter().map(|g| -g).collect();
+    let step = natural_step(learner, mb, params);
     let mut stats = UpdateStats {
-        grad_norm: f64::from(norm(&gradient)),
+        grad_norm: f64::from(norm(&step.gradient)),
         ..UpdateStats::default()
     };
+    let accepted_length = line_search(learner, mb, &step, params);
+    stats.line_search_accepted = Some(accepted_length.is_some());
+    stats.step_size = Some(accepted_length.unwrap_or(0.0));
+    stats.add_policy(&step.before);
+    stats.value_loss = fit_value(learner, rollout, mb, context);
+    stats.epochs_run = 1;
+    stats
+}
 
+/// Steps 1 to 3 at the current parameters: the surrogate's gradient g, the natural direction
+/// x ~ (F + damping I)^-1 g, and the step length sqrt(2 delta / x^T F x) along x.
+struct NaturalStep {
+    before: PolicyStats,
+    gradient: Vec<f32>,
+    direction: Vec<f32>,
+    full_step: f64,
+}
+
+fn natural_step(learner: &mut Learner, mb: &mut Minibatch, params: &ParamValues) -> NaturalStep {
+    let (max_kl, damping) = (params.get("max_kl"), params.get("cg_damping") as f32);
+    let before = policy_loss_and_grad(learner, mb, Surrogate::Plain, params.get("ent_coef"));
+    let gradient: Vec<f32> = learner.policy_grad.iter().map(|g| -g).collect();
     let mut fisher =
         |v: &[f32], out: &mut Vec<f32>| fisher_vector_product(learner, mb, v, damping, out);
     let direction = conjugate_gradient(&mut fisher, &gradient, params.usize("cg_iters"));
@@ -43,42 +63,46 @@ pub fn update(
     } else {
         0.0
     };
+    NaturalStep {
+        before,
+        gradient,
+        direction,
+        full_step,
+    }
+}
 
+/// Step 4: tries the full step, then shrinking fractions of it, and keeps the first whose KL
+/// is within delta and whose surrogate improves; returns the length of the step taken, or
+/// restores the old parameters and returns None.
+fn line_search(
+    learner: &mut Learner,
+    mb: &mut Minibatch,
+    step: &NaturalStep,
+    params: &ParamValues,
+) -> Option<f64> {
+    let max_kl = params.get("max_kl");
     let old_params = learner.policy.params.clone();
-    let surrogate_before = -before.loss;
-    let (shrink, tries) = (
-        params.get("line_search_shrink"),
-        params.usize("line_search_steps"),
-    );
+    let surrogate_before = -step.before.loss;
     let mut fraction = 1.0;
-    stats.line_search_accepted = Some(false);
-    stats.step_size = Some(0.0);
-    for _ in 0..tries {
-        let scale = (full_step * fraction) as f32;
+    for _ in 0..params.usize("line_search_steps") {
+        let scale = (step.full_step * fraction) as f32;
         for ((p, &old), &d) in learner
             .policy
             .params
             .iter_mut()
             .zip(&old_params)
-            .zip(&direction)
+            .zip(&step.direction)
         {
             *p = old + scale * d;
         }
         let (surrogate, kl) = surrogate_and_kl(learner, mb);
         if kl <= max_kl && surrogate > surrogate_before {
-            stats.line_search_accepted = Some(true);
-            stats.step_size = Some(f64::from(scale) * f64::from(norm(&direction)));
-            break;
+            return Some(f64::from(scale) * f64::from(norm(&step.direction)));
         }
-        fraction *= shrink;
+        fraction *= params.get("line_search_shrink");
     }
-    if stats.line_search_accepted == Some(false) {
-        learner.policy.params.copy_from_slice(&old_params);
-    }
-    stats.add_policy(&before);
-    stats.value_loss = fit_value(learner, rollout, mb, context);
-    stats.epochs_run = 1;
-    stats
+    learner.policy.params.copy_from_slice(&old_params);
+    None
 }
 
 /// (F + damping I) v, with F = (1/m) sum_i J_i^T F_logits(s_i) J_i at the taped parameters.
@@ -173,6 +197,110 @@ fn norm(v: &[f32]) -> f32 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::pg::sb3_reference::{Batch, Networks, assert_close, largest_difference};
+    use crate::pg::schema::Algorithm;
+    use crate::seeded_rng;
+    use serde::Deserialize;
+
+    /// `testdata/trpo_sb3.json`: sb3-contrib's `TRPO.train()` on a fixed batch.
+    #[derive(Deserialize)]
+    struct Reference {
+        cases: Vec<ReferenceCase>,
+    }
+
+    #[derive(Deserialize)]
+    struct ReferenceCase {
+        max_kl: f64,
+        cg_iters: f64,
+        cg_damping: f64,
+        line_search_shrink: f64,
+        line_search_steps: f64,
+        learning_rate: f64,
+        critic_updates: f64,
+        adam_eps: f64,
+        #[serde(flatten)]
+        batch: Batch,
+        surrogate_gradient: Vec<f32>,
+        natural_direction: Vec<f32>,
+        line_search_accepted: bool,
+        value_loss: f64,
+        final_parameters: Networks,
+    }
+
+    fn norm_of_difference(ours: &[f32], theirs: &[f32]) -> f32 {
+        let difference: Vec<f32> = ours.iter().zip(theirs).map(|(a, b)| a - b).collect();
+        norm(&difference)
+    }
+
+    #[test]
+    fn the_natural_step_and_the_update_match_sb3_contrib() {
+        let reference: Reference =
+            serde_json::from_str(include_str!("../../testdata/trpo_sb3.json")).unwrap();
+        assert_eq!(reference.cases.len(), 2);
+        for (c, case) in reference.cases.iter().enumerate() {
+            let settings = [
+                ("max_kl", case.max_kl),
+                ("cg_iters", case.cg_iters),
+                ("cg_damping", case.cg_damping),
+                ("line_search_shrink", case.line_search_shrink),
+                ("line_search_steps", case.line_search_steps),
+                ("learning_rate", case.learning_rate),
+                ("adam_eps", case.adam_eps),
+                ("epochs", case.critic_updates),
+                ("max_grad_norm", 0.0),
+                ("ent_coef", 0.0),
+                ("norm_adv", 1.0),
+            ];
+            let (mut learner, params) = case.batch.learner(Algorithm::Trpo, &settings);
+            let rollout = case.batch.rollout();
+            let mut mb = Minibatch::default();
+            let all: Vec<usize> = (0..rollout.len()).collect();
+            mb.gather(&rollout, &all, true);
+            let step = natural_step(&mut learner, &mut mb, &params);
+            let relative_error =
+                |ours: &[f32], theirs: &[f32]| norm_of_difference(ours, theirs) / norm(theirs);
+            let gradient_error = relative_error(&step.gradient, &case.surrogate_gradient);
+            assert!(
+                gradient_error < 1e-5,
+                "case {c}: gradient off by {gradient_error}"
+            );
+            // sb3-contrib starts conjugate gradient from 1e-4 N(0, 1) instead of 0, so after
+            // the same iterations the two directions differ by about 1e-5 of their length.
+            let direction_error = relative_error(&step.direction, &case.natural_direction);
+            assert!(
+                direction_error < 1e-3,
+                "case {c}: direction off by {direction_error}"
+            );
+
+            let (mut learner, params) = case.batch.learner(Algorithm::Trpo, &settings);
+            let mut rng = seeded_rng(0);
+            let mut context = UpdateContext {
+                params: &params,
+                learning_rate: case.learning_rate,
+                rng: &mut rng,
+            };
+            let stats = update(&mut learner, &rollout, &mut mb, &mut context);
+            assert_eq!(stats.line_search_accepted, Some(case.line_search_accepted));
+            assert_close(
+                &format!("case {c} value loss"),
+                stats.value_loss,
+                case.value_loss,
+                1e-5,
+            );
+            let policy_error =
+                largest_difference(&learner.policy.params, &case.final_parameters.policy);
+            let value_error =
+                largest_difference(&learner.value.params, &case.final_parameters.value);
+            assert!(
+                policy_error < 1e-4,
+                "case {c}: policy parameters off by {policy_error}"
+            );
+            assert!(
+                value_error < 1e-5,
+                "case {c}: value parameters off by {value_error}"
+            );
+        }
+    }
 
     #[test]
     fn conjugate_gradient_solves_a_small_spd_system() {

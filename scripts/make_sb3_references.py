@@ -98,6 +98,11 @@ def actor_vector_in_engine_layout(policy, flat):
     return engine_layout(pairs)
 
 
+def on_one_batch(seed):
+    """The arguments both algorithms share: the default policy, and one minibatch a rollout."""
+    return dict(policy="MlpPolicy", env="CartPole-v1", n_steps=BATCH, batch_size=BATCH, seed=seed, device="cpu")
+
+
 def fill_buffer(model, seed):
     """Writes a random batch into the model's rollout buffer and returns it for the tests."""
     model.set_logger(Logger(folder=None, output_formats=[]))
@@ -147,18 +152,13 @@ def record_returns(module, name):
 
 def ppo_case(grad_norms, seed, learning_rate, clip_range, ent_coef, vf_coef, max_grad_norm):
     model = PPO(
-        "MlpPolicy",
-        "CartPole-v1",
-        n_steps=BATCH,
-        batch_size=BATCH,
+        **on_one_batch(seed),
         n_epochs=1,
         learning_rate=learning_rate,
         clip_range=clip_range,
         ent_coef=ent_coef,
         vf_coef=vf_coef,
         max_grad_norm=max_grad_norm,
-        seed=seed,
-        device="cpu",
     )
     batch = fill_buffer(model, seed)
     steps = []
@@ -190,10 +190,7 @@ def ppo_case(grad_norms, seed, learning_rate, clip_range, ent_coef, vf_coef, max
 
 def trpo_case(solves, seed, target_kl, cg_max_steps, cg_damping, learning_rate, n_critic_updates):
     model = TRPO(
-        "MlpPolicy",
-        "CartPole-v1",
-        n_steps=BATCH,
-        batch_size=BATCH,
+        **on_one_batch(seed),
         learning_rate=learning_rate,
         target_kl=target_kl,
         cg_max_steps=cg_max_steps,
@@ -201,8 +198,6 @@ def trpo_case(solves, seed, target_kl, cg_max_steps, cg_damping, learning_rate, 
         line_search_shrinking_factor=SHRINK,
         line_search_max_iter=LINE_SEARCH_STEPS,
         n_critic_updates=n_critic_updates,
-        seed=seed,
-        device="cpu",
     )
     batch = fill_buffer(model, seed)
     gradients = record_returns(model, "_compute_actor_grad")

@@ -107,7 +107,9 @@ fn nn_forward_backward() -> Value {
 }
 
 /// Steps and seconds to solve CartPole-v1 for 10 seeds on one thread, then the training speed
-/// of one fixed 100k-step run. rl-zoo's PPO configuration is the schema's default.
+/// of one fixed 100k-step run, with the `extra` assignments over the schema's defaults. Those
+/// defaults are rl-zoo's PPO configuration except for the clip range's annealing, which the
+/// headline adds (the web lab leaves it off so that the epsilon slider means what it shows).
 fn solve_figures(algorithm: Algorithm, extra: &[&str]) -> Result<Value, String> {
     let assignments: Vec<String> = extra.iter().map(|s| s.to_string()).collect();
     let params = build_params(algorithm, &assignments, BUDGET)?;

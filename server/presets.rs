@@ -6,7 +6,7 @@ const BUILTIN: [(&str, &str, &str); 9] = [
     (
         "ppo",
         "PPO-Clip, rl-zoo defaults",
-        "env=cartpole&algo=ppo-clip",
+        "env=cartpole&algo=ppo-clip&anneal_clip=1",
     ),
     (
         "ppo",

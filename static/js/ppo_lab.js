@@ -16,7 +16,7 @@ const $ = (id) => document.getElementById(id);
 
 // The parameters students move, in the order the sliders show them.
 const SHOWN = ['clip_eps', 'beta', 'adaptive_beta', 'd_targ', 'max_kl', 'policy_epochs', 'gae_lambda', 'gamma',
-  'learning_rate', 'anneal_lr', 'ent_coef', 'epochs', 'minibatch_size', 'num_envs', 'num_steps', 'total_steps', 'hidden_layers'];
+  'learning_rate', 'anneal_lr', 'anneal_clip', 'ent_coef', 'epochs', 'minibatch_size', 'num_envs', 'num_steps', 'total_steps', 'hidden_layers'];
 
 const CHARTS = [
   ['mean return', (r) => [r.mean_return]],

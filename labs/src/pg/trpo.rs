@@ -272,7 +272,7 @@ mod tests {
                 "case {c}: direction off by {direction_error}"
             );
 
-            let (mut learner, params) = case.batch.learner(Algorithm::Trpo, &settings);
+            // natural_step leaves the parameters as they were, so the update starts from SB3's.
             let mut rng = seeded_rng(0);
             let mut context = UpdateContext {
                 params: &params,

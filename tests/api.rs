@@ -4,25 +4,32 @@ mod common;
 
 use common::Server;
 use futures_util::{SinkExt, StreamExt};
+use reqwest::Method;
 use serde_json::{Value, json};
 use std::time::{Duration, Instant};
 use tokio_tungstenite::tungstenite::Message;
 
-async fn post(server: &Server, path: &str, body: Value) -> (u16, Value) {
-    let response = reqwest::Client::new()
-        .post(server.url(path))
-        .json(&body)
-        .send()
-        .await
-        .unwrap();
+/// The status and JSON body (null when there is none) of a request with a JSON body.
+async fn request_json(server: &Server, method: Method, path: &str, body: Value) -> (u16, Value) {
+    let request = reqwest::Client::new().request(method, server.url(path));
+    status_and_json(request.json(&body).send().await.unwrap()).await
+}
+
+async fn status_and_json(response: reqwest::Response) -> (u16, Value) {
     let status = response.status().as_u16();
     (status, response.json().await.unwrap_or(Value::Null))
 }
 
+async fn post(server: &Server, path: &str, body: Value) -> (u16, Value) {
+    request_json(server, Method::POST, path, body).await
+}
+
+async fn put(server: &Server, path: &str, body: Value) -> (u16, Value) {
+    request_json(server, Method::PUT, path, body).await
+}
+
 async fn get(server: &Server, path: &str) -> (u16, Value) {
-    let response = reqwest::get(server.url(path)).await.unwrap();
-    let status = response.status().as_u16();
-    (status, response.json().await.unwrap_or(Value::Null))
+    status_and_json(reqwest::get(server.url(path)).await.unwrap()).await
 }
 
 #[tokio::test]
@@ -251,17 +258,6 @@ async fn the_gae_endpoint_is_the_same_calculator_as_the_command() {
     let (status, error) = post(&server, "/api/gae", json!({"rewards": [1.0]})).await;
     assert_eq!(status, 400);
     assert!(error["error"].as_str().unwrap().contains("not valid"));
-}
-
-async fn put(server: &Server, path: &str, body: Value) -> (u16, Value) {
-    let response = reqwest::Client::new()
-        .put(server.url(path))
-        .json(&body)
-        .send()
-        .await
-        .unwrap();
-    let status = response.status().as_u16();
-    (status, response.json().await.unwrap_or(Value::Null))
 }
 
 #[tokio::test]

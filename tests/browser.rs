@@ -222,12 +222,7 @@ async fn the_labs_work_in_a_real_browser() {
         "return document.getElementById('open-rerun').href;",
     )
     .await;
-    let rerun: Value = reqwest::get(server.url("/api/rerun"))
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let rerun: Value = server.get_json("/api/rerun").await;
     let proxy = rerun["proxy"].as_str().unwrap();
     let encoded_proxy = proxy
         .replace(':', "%3A")

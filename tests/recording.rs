@@ -117,12 +117,7 @@ async fn post(server: &Server, path: &str, body: Value) -> Value {
 async fn wait_finished(server: &Server, id: &str) -> Value {
     let deadline = Instant::now() + Duration::from_secs(60);
     loop {
-        let run: Value = reqwest::get(server.url(&format!("/api/runs/{id}")))
-            .await
-            .unwrap()
-            .json()
-            .await
-            .unwrap();
+        let run: Value = server.get_json(&format!("/api/runs/{id}")).await;
         if run["state"] == "finished" {
             return run;
         }
@@ -185,12 +180,7 @@ async fn watching_a_run_and_recording_it_change_no_metric() {
         .join("recordings")
         .join(format!("{watched}.rrd"));
     assert_eq!(decode(&file).0["/train/return"], 16 + 1);
-    let listed: Value = reqwest::get(server.url("/api/recordings"))
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let listed: Value = server.get_json("/api/recordings").await;
     assert_eq!(listed["recordings"].as_array().unwrap().len(), 2);
     let download = reqwest::get(server.url(&format!("/recordings/{watched}.rrd")))
         .await

@@ -79,6 +79,12 @@ impl Server {
         format!("{}{path}", self.base)
     }
 
+    /// The JSON body of a GET, whatever its status.
+    pub async fn get_json(&self, path: &str) -> serde_json::Value {
+        let response = reqwest::get(self.url(path)).await.unwrap();
+        response.json().await.unwrap()
+    }
+
     pub async fn socket(&self, path: &str) -> Socket {
         let url = self.url(path).replacen("http://", "ws://", 1);
         tokio_tungstenite::connect_async(url)

@@ -71,17 +71,12 @@ pub fn adapt_beta(beta: f64, kl: f64, d_targ: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::pg::sb3_reference::{Batch, assert_close, largest_difference};
+    use crate::pg::sb3_reference::{Batch, Networks, assert_close, largest_difference, read_cases};
     use crate::pg::schema::Algorithm;
     use crate::seeded_rng;
     use serde::Deserialize;
 
-    /// `testdata/ppo_sb3.json`: Stable-Baselines3's `PPO.train()`, one Adam step at a time.
-    #[derive(Deserialize)]
-    struct Reference {
-        cases: Vec<ReferenceCase>,
-    }
-
+    /// A case of `testdata/ppo_sb3.json`: Stable-Baselines3's `PPO.train()`, one Adam step at a time.
     #[derive(Deserialize)]
     struct ReferenceCase {
         learning_rate: f64,
@@ -93,7 +88,7 @@ mod tests {
         #[serde(flatten)]
         batch: Batch,
         steps: Vec<ReferenceStep>,
-        final_parameters: crate::pg::sb3_reference::Networks,
+        final_parameters: Networks,
     }
 
     #[derive(Deserialize)]
@@ -108,10 +103,9 @@ mod tests {
 
     #[test]
     fn each_clipped_step_matches_stable_baselines3() {
-        let reference: Reference =
-            serde_json::from_str(include_str!("../../testdata/ppo_sb3.json")).unwrap();
-        assert_eq!(reference.cases.len(), 2);
-        for (c, case) in reference.cases.iter().enumerate() {
+        let cases: Vec<ReferenceCase> = read_cases(include_str!("../../testdata/ppo_sb3.json"));
+        assert_eq!(cases.len(), 2);
+        for (c, case) in cases.iter().enumerate() {
             let (mut learner, params) = case.batch.learner(
                 Algorithm::PpoClip,
                 &[

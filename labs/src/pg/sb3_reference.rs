@@ -8,6 +8,16 @@ use super::schema::Algorithm;
 use crate::params::ParamValues;
 use crate::seeded_rng;
 use serde::Deserialize;
+use serde::de::DeserializeOwned;
+
+/// The cases of a reference file (`{"source", "layout", "cases": [...]}`).
+pub fn read_cases<T: DeserializeOwned>(json: &str) -> Vec<T> {
+    #[derive(Deserialize)]
+    struct Reference<T> {
+        cases: Vec<T>,
+    }
+    serde_json::from_str::<Reference<T>>(json).unwrap().cases
+}
 
 /// The parameters of both networks in the engine's flat layout.
 #[derive(Deserialize)]

@@ -197,17 +197,12 @@ fn norm(v: &[f32]) -> f32 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::pg::sb3_reference::{Batch, Networks, assert_close, largest_difference};
+    use crate::pg::sb3_reference::{Batch, Networks, assert_close, largest_difference, read_cases};
     use crate::pg::schema::Algorithm;
     use crate::seeded_rng;
     use serde::Deserialize;
 
-    /// `testdata/trpo_sb3.json`: sb3-contrib's `TRPO.train()` on a fixed batch.
-    #[derive(Deserialize)]
-    struct Reference {
-        cases: Vec<ReferenceCase>,
-    }
-
+    /// A case of `testdata/trpo_sb3.json`: sb3-contrib's `TRPO.train()` on a fixed batch.
     #[derive(Deserialize)]
     struct ReferenceCase {
         max_kl: f64,
@@ -234,10 +229,9 @@ mod tests {
 
     #[test]
     fn the_natural_step_and_the_update_match_sb3_contrib() {
-        let reference: Reference =
-            serde_json::from_str(include_str!("../../testdata/trpo_sb3.json")).unwrap();
-        assert_eq!(reference.cases.len(), 2);
-        for (c, case) in reference.cases.iter().enumerate() {
+        let cases: Vec<ReferenceCase> = read_cases(include_str!("../../testdata/trpo_sb3.json"));
+        assert_eq!(cases.len(), 2);
+        for (c, case) in cases.iter().enumerate() {
             let settings = [
                 ("max_kl", case.max_kl),
                 ("cg_iters", case.cg_iters),

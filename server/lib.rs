@@ -1,19 +1,8 @@
-//! The policylab application: the command line, the web server and the benchmarks, all on the
-//! `labs` engine.
+//! The policylab application, one folder per layer: the command line and the web on top of
+//! the runs, which use the recording and the store, all on the `labs` engine.
 
-pub mod api;
-pub mod bench;
-pub mod bundle;
 pub mod cli;
-pub mod gae;
-pub mod lab;
-pub mod pool;
-pub mod presets;
-pub mod recorder;
+pub mod recording;
 pub mod runs;
-pub mod simulate;
 pub mod store;
-pub mod train;
-pub mod watch_bench;
 pub mod web;
-pub mod ws;

@@ -123,7 +123,7 @@ const handlers = {
     if (view.cartpole && frame.env === 'cartpole') view.cartpole.show(frame);
     if (view.grid && frame.env === 'gridworld') view.grid.showAgent(frame);
   },
-  grid(event) { if (view.grid) view.grid.showValues(event); },
+  view(event) { if (view.grid && event.view.kind === 'grid') view.grid.showValues(event.view); },
 };
 
 async function start() {

@@ -93,6 +93,22 @@ impl CartPole {
     }
 }
 
+/// Watched at the simulation's own rate: one step is TAU seconds.
+impl crate::job::Watchable for CartPole {
+    const SECONDS_PER_STEP: f64 = TAU;
+    const VIEW: crate::job::ViewSpec = crate::job::ViewSpec {
+        name: "env/cartpole",
+        label: "CartPole",
+        kind: crate::job::ViewKind::CartPole,
+    };
+
+    fn frame(&self) -> crate::job::View {
+        crate::job::View::CartPole {
+            state: self.state(),
+        }
+    }
+}
+
 impl Env for CartPole {
     fn obs_dim(&self) -> usize {
         4

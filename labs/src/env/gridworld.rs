@@ -485,6 +485,20 @@ impl Gridworld {
     }
 }
 
+/// Watched at four steps a second, slow enough to follow the agent from cell to cell.
+impl crate::job::Watchable for Gridworld {
+    const SECONDS_PER_STEP: f64 = 0.25;
+    const VIEW: crate::job::ViewSpec = crate::job::ViewSpec {
+        name: "env/grid",
+        label: "gridworld",
+        kind: crate::job::ViewKind::Grid,
+    };
+
+    fn frame(&self) -> crate::job::View {
+        crate::job::View::Agent { state: self.state }
+    }
+}
+
 impl Env for Gridworld {
     fn obs_dim(&self) -> usize {
         self.layout.feature_dim(self.features)

@@ -54,6 +54,14 @@ pub enum SegmentError {
 }
 
 impl RolloutSegment {
+    /// The calculator on a JSON text: the command line's and the web lab's entry point.
+    pub fn calculate_json(text: &str) -> Result<String, String> {
+        let segment: RolloutSegment = serde_json::from_str(text)
+            .map_err(|e| format!("the rollout JSON is not valid: {e}"))?;
+        segment.validate().map_err(|e| e.to_string())?;
+        Ok(serde_json::to_string(&segment.gae()).expect("estimates serialise"))
+    }
+
     pub fn validate(&self) -> Result<(), SegmentError> {
         let expected = self.rewards.len();
         let lengths = [

@@ -1,6 +1,7 @@
 //! Policy-gradient methods: advantage estimation and the trainers of the lecture.
 
 pub mod gae;
+pub mod job;
 pub mod learner;
 pub mod losses;
 pub mod minibatch;

@@ -11,6 +11,7 @@ use super::{ppo, trpo, vpg};
 use crate::env::gridworld::Gridworld;
 use crate::env::vec_env::{FinishedEpisode, VecEnv};
 use crate::env::{Env, EnvError};
+use crate::job::ScalarSpec;
 use crate::nn::categorical;
 use crate::params::{ParamError, ParamValues};
 use crate::{Rng, seeded_rng};
@@ -94,31 +95,37 @@ pub struct UpdateReport {
     pub finished: Vec<EpisodeSummary>,
 }
 
-/// The names of an update's scalar figures, in the order `UpdateReport::scalars` gives them:
-/// one list for every table, chart and recording of the metrics.
-pub const SCALAR_NAMES: [&str; 14] = [
-    "return",
-    "episode_length",
-    "policy_loss",
-    "value_loss",
-    "entropy",
-    "approx_kl",
-    "kl",
-    "clip_fraction",
-    "explained_variance",
-    "grad_norm",
-    "learning_rate",
-    "clip_eps",
-    "beta",
-    "step_size",
+/// An update's scalar figures, in the order `UpdateReport::scalars` gives them: one list for
+/// every table, chart and recording of the metrics.
+pub const SCALARS: [ScalarSpec; 15] = [
+    ScalarSpec::new("return", "mean return", "return"),
+    ScalarSpec::new("episode_length", "episode length", "episode length"),
+    ScalarSpec::new("episodes", "episodes finished", "episodes"),
+    ScalarSpec::new("policy_loss", "policy loss", "losses"),
+    ScalarSpec::new("value_loss", "value loss", "losses"),
+    ScalarSpec::new("entropy", "entropy", "entropy"),
+    ScalarSpec::new("approx_kl", "approx KL", "KL divergence"),
+    ScalarSpec::new("kl", "exact KL", "KL divergence"),
+    ScalarSpec::new("clip_fraction", "clip fraction", "clip fraction"),
+    ScalarSpec::new(
+        "explained_variance",
+        "explained variance",
+        "explained variance",
+    ),
+    ScalarSpec::new("grad_norm", "gradient norm", "gradient norm"),
+    ScalarSpec::new("learning_rate", "learning rate", "coefficients"),
+    ScalarSpec::new("clip_eps", "clip range", "coefficients"),
+    ScalarSpec::new("beta", "KL coefficient beta", "coefficients"),
+    ScalarSpec::new("step_size", "TRPO step size", "coefficients"),
 ];
 
 impl UpdateReport {
-    /// Each of `SCALAR_NAMES`' figures; None where it does not apply (yet) or is not finite.
-    pub fn scalars(&self) -> [Option<f64>; 14] {
+    /// Each of `SCALARS`' figures; None where it does not apply (yet) or is not finite.
+    pub fn scalars(&self) -> [Option<f64>; 15] {
         [
             self.mean_return,
             self.mean_length,
+            Some(self.episodes as f64),
             Some(self.policy_loss),
             Some(self.value_loss),
             Some(self.entropy),

@@ -1,6 +1,8 @@
 //! What users save: gridworld maps and presets, in an embedded SQLite database in the data
 //! directory. Every write is committed with full sync before the caller is told it is saved.
 
+pub mod presets;
+
 use rusqlite::{Connection, OptionalExtension, params};
 use std::path::Path;
 use std::sync::Mutex;

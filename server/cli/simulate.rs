@@ -1,11 +1,36 @@
 //! `policylab simulate`: one rollout of a given action sequence, printed step by step so that
 //! a student can check the dynamics by hand.
 
-use crate::cli::SimulateArgs;
+use crate::runs::catalogue::{Environment, find_map};
+use labs::env::Env;
 use labs::env::cartpole::CartPole;
 use labs::env::gridworld::{Features, GridMap, Gridworld};
-use labs::env::{Env, maps};
 use serde::Serialize;
+
+#[derive(Debug, clap::Args)]
+pub struct SimulateArgs {
+    /// `cartpole` or `gridworld`.
+    #[arg(long)]
+    pub env: String,
+    /// CartPole only: the internal state `x,x_dot,theta,theta_dot` to start from (otherwise a
+    /// seeded reset).
+    #[arg(long, allow_hyphen_values = true)]
+    pub state: Option<String>,
+    /// Gridworld only: a shipped map name (small, cliff, maze, two_goals) or a map file.
+    #[arg(long)]
+    pub map: Option<String>,
+    /// Gridworld only: the start cell `row,col` (otherwise drawn from the map's starts).
+    #[arg(long)]
+    pub start: Option<String>,
+    /// Comma-separated actions (CartPole: 0 left, 1 right; gridworld: 0 up, 1 right, 2 down, 3 left).
+    #[arg(long)]
+    pub actions: String,
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Print one JSON object instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
 
 #[derive(Debug, Serialize)]
 pub struct StepRecord {
@@ -36,20 +61,18 @@ fn parse_list<T: std::str::FromStr>(text: &str, what: &str) -> Result<Vec<T>, St
         .collect()
 }
 
-pub fn load_map(name_or_file: &str) -> Result<GridMap, String> {
-    if let Some(map) = maps::named(name_or_file) {
-        return Ok(map);
-    }
-    let text = std::fs::read_to_string(name_or_file).map_err(|e| {
-        format!(
-            "--map: '{name_or_file}' is neither a shipped map ({}) nor a readable file: {e}",
-            maps::NAMES.join(", ")
-        )
-    })?;
-    GridMap::parse(&text).map_err(|e| format!("--map {name_or_file}: {e}"))
+pub fn run(args: &SimulateArgs) -> Result<(), String> {
+    let report = simulate(args)?;
+    let text = if args.json {
+        to_json(&report)
+    } else {
+        to_table(&report)
+    };
+    println!("{text}");
+    Ok(())
 }
 
-pub fn simulate(args: &SimulateArgs) -> Result<Rollout, String> {
+fn simulate(args: &SimulateArgs) -> Result<Rollout, String> {
     let actions: Vec<usize> = parse_list(&args.actions, "--actions")?;
     let mut rng = labs::seeded_rng(args.seed);
     match args.env.as_str() {
@@ -67,11 +90,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<Rollout, String> {
             })
         }
         "gridworld" => {
-            let map = load_map(
-                args.map
-                    .as_deref()
-                    .ok_or("--map is required for the gridworld")?,
-            )?;
+            let map = load_map(args.map.as_deref())?;
             let mut env = Gridworld::new(map, Features::OneHot);
             env.reset(&mut rng);
             if let Some(start) = &args.start {
@@ -89,9 +108,18 @@ pub fn simulate(args: &SimulateArgs) -> Result<Rollout, String> {
             })
         }
         other => Err(format!(
-            "--env: unknown environment '{other}' (cartpole, gridworld)"
+            "--env: unknown environment '{other}' ({})",
+            Environment::names()
         )),
     }
+}
+
+/// `--map`: a shipped map's name or a map file.
+pub fn load_map(name_or_file: Option<&str>) -> Result<GridMap, String> {
+    let name = name_or_file.ok_or("--map is required for the gridworld")?;
+    let file =
+        |path: &str| std::fs::read_to_string(path).map_err(|e| format!("a readable file: {e}"));
+    find_map(name, &file).map_err(|e| format!("--map: {}", e.error))
 }
 
 fn rollout<E: Env>(
@@ -127,11 +155,11 @@ fn rollout<E: Env>(
     })
 }
 
-pub fn to_json(rollout: &Rollout) -> String {
+fn to_json(rollout: &Rollout) -> String {
     serde_json::to_string(rollout).expect("rollouts serialise")
 }
 
-pub fn to_table(rollout: &Rollout) -> String {
+fn to_table(rollout: &Rollout) -> String {
     let mut out = format!(
         "{} from {:?}\n step action reward end   obs\n",
         rollout.env, rollout.initial_obs

@@ -1,38 +1,71 @@
 //! A run or a comparison as a download a student can hand in: each run's configuration, its
-//! metrics as CSV, its summary, and the command line that reruns it, plus a PNG of the charts.
+//! metrics as CSV (the columns its job declared), its summary, and the command line that reruns
+//! it, plus a PNG of the charts.
 
-use crate::runs::Run;
-use crate::train::{csv_header, csv_row};
+use super::Run;
+use super::catalogue::{Lab, RunConfig};
+use labs::job::ScalarSpec;
 use serde_json::Value;
 use std::io::Write;
 use std::sync::Arc;
 use zip::write::SimpleFileOptions;
 
+/// The CSV header: the step's index, the job's progress axis, then every declared scalar.
+pub fn csv_header(progress: &str, scalars: &[ScalarSpec]) -> String {
+    ["update", progress]
+        .into_iter()
+        .chain(scalars.iter().map(|s| s.name))
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
+/// One CSV row; scalars that do not apply are empty cells.
+pub fn csv_row(index: u64, progress: u64, values: impl Iterator<Item = Option<f64>>) -> String {
+    [index.to_string(), progress.to_string()]
+        .into_iter()
+        .chain(values.map(|v| {
+            v.map(|v| serde_json::json!(v).to_string())
+                .unwrap_or_default()
+        }))
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
+/// A run's metrics events as CSV rows, by the names its job declared.
+fn metrics_csv(run: &Run) -> String {
+    let scalars = &run.outline.scalars;
+    let mut csv = csv_header(run.outline.progress, scalars) + "\n";
+    for event in run.hub().metrics() {
+        let event: Value = serde_json::from_str(&event).expect("metrics events are JSON");
+        let values = scalars.iter().map(|s| event["scalars"][s.name].as_f64());
+        let (index, progress) = (event["index"].as_u64(), event["progress"].as_u64());
+        csv.push_str(&csv_row(index.unwrap_or(0), progress.unwrap_or(0), values));
+        csv.push('\n');
+    }
+    csv
+}
+
 /// The `policylab train` command that replays a run: its starting parameters, its seed and
 /// every live change it received, at the update it took effect after.
-pub fn command_line(run: &Run) -> String {
-    let config = &run.config;
+pub fn command_line(config: &RunConfig, changes: &[Value]) -> String {
     let mut words = vec![
         "policylab train".to_string(),
         format!("--env {}", config.request.env),
     ];
-    if let Some(map) = &config.grid {
-        let shipped = config
-            .request
-            .map
-            .as_deref()
-            .filter(|name| labs::env::maps::named(name).as_ref() == Some(map));
-        words.push(format!("--map {}", shipped.unwrap_or("map.txt")));
+    if config.grid.is_some() {
+        words.push(format!("--map {}", config.map_name().unwrap_or("map.txt")));
     }
-    words.push(format!("--algo {}", config.algorithm.name()));
-    words.push(format!("--seed {}", config.request.seed));
-    words.push(format!("--steps {}", config.params.get("total_steps")));
+    words.push(format!("--algo {}", config.lab.name()));
+    if matches!(config.lab, Lab::PolicyGradient(_)) {
+        words.push(format!("--seed {}", config.request.seed));
+        words.push(format!("--steps {}", config.params.get("total_steps")));
+    }
     for (name, value) in config.changed_params() {
         if name != "total_steps" {
             words.push(format!("--set {name}={value}"));
         }
     }
-    for change in run.summary().changes {
+    for change in changes {
         words.push(format!(
             "--at {}:{}={}",
             change["update"],
@@ -44,16 +77,8 @@ pub fn command_line(run: &Run) -> String {
     words.join(" ")
 }
 
-fn metrics_csv(run: &Run) -> String {
-    let mut csv = csv_header() + "\n";
-    for event in run.metrics_since(0) {
-        let event: Value = serde_json::from_str(&event).expect("metrics events are JSON");
-        let report =
-            serde_json::from_value(event["report"].clone()).expect("metrics events hold reports");
-        csv.push_str(&csv_row(&report));
-        csv.push('\n');
-    }
-    csv
+fn pretty(value: &impl serde::Serialize) -> String {
+    serde_json::to_string_pretty(value).expect("summaries serialise")
 }
 
 pub fn bundle(runs: &[Arc<Run>], charts_png: Option<&[u8]>) -> Result<Vec<u8>, String> {
@@ -72,7 +97,7 @@ pub fn bundle(runs: &[Arc<Run>], charts_png: Option<&[u8]>) -> Result<Vec<u8>, S
         add(
             &mut zip,
             format!("{dir}/config.json"),
-            serde_json::to_string_pretty(&config).unwrap().as_bytes(),
+            pretty(&config).as_bytes(),
         )?;
         add(
             &mut zip,
@@ -82,9 +107,9 @@ pub fn bundle(runs: &[Arc<Run>], charts_png: Option<&[u8]>) -> Result<Vec<u8>, S
         add(
             &mut zip,
             format!("{dir}/summary.json"),
-            serde_json::to_string_pretty(&summary).unwrap().as_bytes(),
+            pretty(&summary).as_bytes(),
         )?;
-        let command = command_line(run);
+        let command = command_line(&run.config, &summary.changes);
         add(
             &mut zip,
             format!("{dir}/command.txt"),

@@ -1,8 +1,8 @@
 //! `policylab bench`: speed figures of the engine, printed as JSON or a table. Figures, not
 //! pass/fail: compare them over time on the same machine.
 
-use crate::cli::BenchArgs;
-use crate::train::{LabEnv, RunPlan, build_params, quartiles, run_seed};
+use crate::runs::catalogue::Lab;
+use crate::runs::headless::{RunPlan, quartiles, run_seed};
 use labs::env::cartpole::CartPole;
 use labs::env::vec_env::VecEnv;
 use labs::nn::mlp::{Activation, Mlp, MlpConfig, Tape};
@@ -14,6 +14,16 @@ use std::time::{Duration, Instant};
 const GROUPS: [&str; 5] = ["ppo", "watch", "gae", "env", "nn"];
 const SEEDS: u64 = 10;
 const BUDGET: u64 = 100_000;
+
+#[derive(Debug, clap::Args)]
+pub struct BenchArgs {
+    /// Run only one group of benchmarks (`nn`).
+    #[arg(long)]
+    pub only: Option<String>,
+    /// Print JSON figures instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
 
 pub fn run(args: &BenchArgs) -> Result<(), String> {
     let groups: Vec<&str> = match args.only.as_deref() {
@@ -41,8 +51,8 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
                 figures.insert("cartpole_trpo".into(), solve_figures(Algorithm::Trpo, &[])?);
             }
             "watch" => {
-                figures.insert("watched_run".into(), crate::watch_bench::watched_run()?);
-                figures.insert("recorded_run".into(), crate::watch_bench::recorded_run()?);
+                figures.insert("watched_run".into(), super::watch_bench::watched_run()?);
+                figures.insert("recorded_run".into(), super::watch_bench::recorded_run()?);
             }
             "gae" => {
                 figures.insert("gae".into(), gae_throughput());
@@ -112,7 +122,7 @@ fn nn_forward_backward() -> Value {
 /// headline adds (the web lab leaves it off so that the epsilon slider means what it shows).
 fn solve_figures(algorithm: Algorithm, extra: &[&str]) -> Result<Value, String> {
     let assignments: Vec<String> = extra.iter().map(|s| s.to_string()).collect();
-    let params = build_params(algorithm, &assignments, BUDGET)?;
+    let params = super::train::build_params(Lab::PolicyGradient(algorithm), &assignments, BUDGET)?;
     let mut seeds = Vec::new();
     for seed in 0..SEEDS {
         let plan = RunPlan {
@@ -121,7 +131,7 @@ fn solve_figures(algorithm: Algorithm, extra: &[&str]) -> Result<Value, String> 
             on_update: &mut |_, _| {},
             changes: &[],
         };
-        seeds.push(run_seed(&LabEnv::CartPole, algorithm, &params, seed, plan)?);
+        seeds.push(run_seed(None, algorithm, &params, seed, plan)?);
     }
     let plan = RunPlan {
         max_steps: BUDGET,
@@ -129,7 +139,7 @@ fn solve_figures(algorithm: Algorithm, extra: &[&str]) -> Result<Value, String> 
         on_update: &mut |_, _| {},
         changes: &[],
     };
-    let fixed = run_seed(&LabEnv::CartPole, algorithm, &params, 0, plan)?;
+    let fixed = run_seed(None, algorithm, &params, 0, plan)?;
     let solved_steps = quartiles(seeds.iter().map(|s| s.steps_to_solve.map(|v| v as f64)));
     let solved_seconds = quartiles(seeds.iter().map(|s| s.seconds_to_solve));
     Ok(json!({

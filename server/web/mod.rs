@@ -1,8 +1,10 @@
 //! The web server: axum on tokio, pages rendered with askama, assets embedded in the binary.
 
-use crate::cli::ServeArgs;
 use crate::runs::RunManager;
-use crate::{api, ws};
+
+pub mod api;
+mod ws;
+use crate::runs::catalogue::Lab;
 use askama::Template;
 use axum::Router;
 use axum::extract::{Path, State};
@@ -11,6 +13,18 @@ use axum::response::{Html, IntoResponse, Response};
 use axum::routing::{get, post};
 use labs::pg::schema::Algorithm;
 use std::sync::Arc;
+
+/// How the server is set up: where it listens, where it keeps data, the Rerun ports.
+#[derive(Debug, Clone)]
+pub struct ServerOptions {
+    pub host: String,
+    pub port: u16,
+    pub data_dir: std::path::PathBuf,
+    pub rerun_port: u16,
+    pub viewer_port: u16,
+    pub rerun_memory_mb: u64,
+    pub no_rerun: bool,
+}
 
 #[derive(Clone)]
 pub struct AppState {
@@ -117,9 +131,14 @@ async fn home() -> Response {
 async fn ppo_lab(State(state): State<AppState>) -> Response {
     let schemas: serde_json::Map<String, serde_json::Value> = Algorithm::ALL
         .iter()
-        .map(|a| (a.name().to_string(), serde_json::json!(a.schema())))
+        .map(|&a| {
+            (
+                a.name().to_string(),
+                serde_json::json!(Lab::PolicyGradient(a).schema()),
+            )
+        })
         .collect();
-    let maps = match api::all_maps(&state.store) {
+    let maps = match api::maps::all_maps(&state.store) {
         Ok(maps) => maps,
         Err(error) => return (StatusCode::INTERNAL_SERVER_ERROR, error).into_response(),
     };
@@ -204,26 +223,35 @@ pub fn router(state: AppState) -> Router {
         .route("/lab/compare", get(compare_lab))
         .route("/lab/editor", get(editor_lab))
         .route("/static/{*path}", get(asset))
-        .route("/api/runs", post(api::create_run).get(api::list_runs))
-        .route("/api/runs/{id}", get(api::get_run).delete(api::delete_run))
-        .route("/api/runs/{id}/control", post(api::control_run))
+        .route(
+            "/api/runs",
+            post(api::runs::create_run).get(api::runs::list_runs),
+        )
+        .route(
+            "/api/runs/{id}",
+            get(api::runs::get_run).delete(api::runs::delete_run),
+        )
+        .route("/api/runs/{id}/control", post(api::runs::control_run))
         .route("/api/runs/{id}/ws", get(ws::run_socket))
-        .route("/api/schema/{algo}", get(api::schema))
-        .route("/api/gae", post(api::gae))
-        .route("/api/bundle", post(api::bundle))
-        .route("/api/maps", get(api::list_maps))
-        .route("/api/recordings", get(api::list_recordings))
+        .route("/api/schema/{algo}", get(api::compute::schema))
+        .route("/api/gae", post(api::compute::gae))
+        .route("/api/bundle", post(api::bundle::bundle))
+        .route("/api/maps", get(api::maps::list_maps))
+        .route("/api/recordings", get(api::recordings::list_recordings))
         .route(
             "/api/recordings/{id}",
-            axum::routing::delete(api::delete_recording),
+            axum::routing::delete(api::recordings::delete_recording),
         )
-        .route("/recordings/{file}", get(api::download_recording))
+        .route(
+            "/recordings/{file}",
+            get(api::recordings::download_recording),
+        )
         .route("/recordings", get(recordings_page))
         .route("/api/rerun", get(rerun_links))
-        .route("/api/maps/{name}", axum::routing::put(api::save_map))
+        .route("/api/maps/{name}", axum::routing::put(api::maps::save_map))
         .route(
             "/api/presets/{lab}",
-            get(api::list_presets).post(api::save_preset),
+            get(api::presets::list_presets).post(api::presets::save_preset),
         )
         .with_state(state)
 }
@@ -237,7 +265,10 @@ pub struct RerunLinks {
 
 /// Hosts the gRPC proxy (with a memory limit) on the runtime and the web viewer on its own
 /// port; both live as long as the process.
-fn host_rerun(args: &ServeArgs, runtime: &tokio::runtime::Runtime) -> Result<RerunLinks, String> {
+fn host_rerun(
+    args: &ServerOptions,
+    runtime: &tokio::runtime::Runtime,
+) -> Result<RerunLinks, String> {
     use rerun::external::re_grpc_server;
     let address: std::net::SocketAddr = format!("{}:{}", args.host, args.rerun_port)
         .parse()
@@ -296,7 +327,7 @@ async fn shutdown_signal() {
     }
 }
 
-pub fn serve(args: ServeArgs) -> Result<(), String> {
+pub fn serve(args: ServerOptions) -> Result<(), String> {
     let runtime = tokio::runtime::Runtime::new()
         .map_err(|e| format!("cannot start the async runtime: {e}"))?;
     let rerun = if args.no_rerun {
@@ -304,8 +335,8 @@ pub fn serve(args: ServeArgs) -> Result<(), String> {
     } else {
         Some(host_rerun(&args, &runtime)?)
     };
-    let target = crate::recorder::RecordingTarget {
-        directory: crate::recorder::recordings_dir(&args.data_dir),
+    let target = crate::recording::RecordingTarget {
+        directory: crate::recording::recordings_dir(&args.data_dir),
         proxy_url: rerun.as_ref().map(|links| links.proxy.clone()),
     };
     // Runs are long-lived and a comparison starts several at once: allow more runs than cores.

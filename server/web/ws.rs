@@ -1,7 +1,7 @@
 //! A viewer's WebSocket: the run's events out, controls in. A viewer that falls behind skips
 //! animation frames but is sent every metric it missed from the run's history.
 
-use crate::api::ControlRequest;
+use super::api::runs::ControlRequest;
 use crate::runs::Run;
 use crate::web::AppState;
 use axum::extract::ws::{Message, WebSocket, WebSocketUpgrade};
@@ -10,7 +10,6 @@ use axum::http::StatusCode;
 use axum::response::{IntoResponse, Response};
 use serde_json::json;
 use std::sync::Arc;
-use tokio::sync::broadcast::error::RecvError;
 
 pub async fn run_socket(
     ws: WebSocketUpgrade,
@@ -29,38 +28,18 @@ pub async fn run_socket(
 
 async fn serve_viewer(mut socket: WebSocket, run: Arc<Run>) {
     // Subscribe before reading the history, so nothing falls between the two.
-    let mut events = run.subscribe();
-    let mut metrics_sent = run.updates();
+    let mut viewer = run.hub().subscribe();
     let mut opening = vec![Arc::<str>::from(run.hello())];
-    opening.extend(run.metrics_since(0));
-    for text in opening {
-        if socket
-            .send(Message::Text(text.as_ref().into()))
-            .await
-            .is_err()
-        {
-            return;
-        }
+    opening.extend(viewer.catch_up());
+    if send_all(&mut socket, opening).await.is_err() {
+        return;
     }
     loop {
         tokio::select! {
-            event = events.recv() => {
-                let batch = match event {
-                    Ok(event) => {
-                        metrics_sent += usize::from(event.is_metrics);
-                        vec![event.text]
-                    }
-                    Err(RecvError::Lagged(_)) => {
-                        let missed = run.metrics_since(metrics_sent);
-                        metrics_sent += missed.len();
-                        missed
-                    }
-                    Err(RecvError::Closed) => return,
-                };
-                for text in batch {
-                    if socket.send(Message::Text(text.as_ref().into())).await.is_err() {
-                        return;
-                    }
+            batch = viewer.next() => {
+                let Some(batch) = batch else { return };
+                if send_all(&mut socket, batch).await.is_err() {
+                    return;
                 }
             }
             message = socket.recv() => {
@@ -75,6 +54,13 @@ async fn serve_viewer(mut socket: WebSocket, run: Arc<Run>) {
             }
         }
     }
+}
+
+async fn send_all(socket: &mut WebSocket, texts: Vec<Arc<str>>) -> Result<(), axum::Error> {
+    for text in texts {
+        socket.send(Message::Text(text.as_ref().into())).await?;
+    }
+    Ok(())
 }
 
 /// Applies a control sent by a viewer; the reply is an acknowledgement or an error, and the

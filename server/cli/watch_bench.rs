@@ -3,7 +3,8 @@
 //! figures are both speeds, their ratio, how late metrics arrive and how many frames a second
 //! the viewer gets.
 
-use crate::lab::RunRequest;
+use crate::runs::catalogue::RunRequest;
+use crate::runs::headless::quantile;
 use crate::runs::{RunManager, RunState};
 use crate::store::Store;
 use crate::web::{AppState, router};
@@ -38,7 +39,7 @@ fn steps_per_second(runs: &RunManager, id: &str) -> f64 {
         .get(id)
         .and_then(|run| run.summary().last)
         .unwrap_or(Value::Null);
-    last["report"]["env_steps"].as_f64().unwrap_or(0.0)
+    last["progress"].as_f64().unwrap_or(0.0)
         / last["wall_seconds"].as_f64().unwrap_or(f64::INFINITY)
 }
 
@@ -50,7 +51,9 @@ pub fn watched_run() -> Result<Value, String> {
         store: Arc::new(Store::open(&data)?),
         rerun: None,
     };
-    let config = request().validate(&|_| None).map_err(|e| e.error)?;
+    let config = request()
+        .validate(&|_| Err("a saved map".into()))
+        .map_err(|e| e.error)?;
 
     let alone = state.runs.create(config.clone());
     wait_until_over(&alone);
@@ -87,13 +90,9 @@ pub fn watched_run() -> Result<Value, String> {
         ))
     })?;
     let watched = steps_per_second(&state.runs, &watched_id);
-    let mut sorted = latencies.clone();
-    sorted.sort_unstable();
-    let percentile = |q: f64| {
-        sorted
-            .get(((sorted.len() as f64 - 1.0) * q).round() as usize)
-            .copied()
-    };
+    let mut sorted: Vec<f64> = latencies.iter().map(|&ms| ms as f64).collect();
+    sorted.sort_by(f64::total_cmp);
+    let percentile = |q: f64| quantile(&sorted, q);
     let _ = std::fs::remove_dir_all(&data);
     Ok(json!({
         "run": "CartPole PPO-Clip, rl-zoo configuration, 100k steps",
@@ -116,12 +115,14 @@ fn wait_until_over(run: &crate::runs::Run) {
 pub fn recorded_run() -> Result<Value, String> {
     let directory =
         std::env::temp_dir().join(format!("policylab-bench-recordings-{}", std::process::id()));
-    let target = crate::recorder::RecordingTarget {
+    let target = crate::recording::RecordingTarget {
         directory: directory.clone(),
         proxy_url: None,
     };
-    let config = request().validate(&|_| None).map_err(|e| e.error)?;
-    let speed = |recording: Option<crate::recorder::RecordingTarget>| {
+    let config = request()
+        .validate(&|_| Err("a saved map".into()))
+        .map_err(|e| e.error)?;
+    let speed = |recording: Option<crate::recording::RecordingTarget>| {
         let runs = RunManager::new(1, recording);
         let run = runs.create(config.clone());
         wait_until_over(&run);

@@ -1,0 +1,42 @@
+//! `policylab serve`: the labs on a local address.
+
+use crate::web::ServerOptions;
+use std::path::PathBuf;
+
+pub const DEFAULT_HOST: &str = "127.0.0.1";
+pub const DEFAULT_PORT: u16 = 8642;
+
+#[derive(Debug, clap::Args)]
+pub struct ServeArgs {
+    #[arg(long, default_value = DEFAULT_HOST)]
+    pub host: String,
+    #[arg(long, default_value_t = DEFAULT_PORT)]
+    pub port: u16,
+    /// Where runs, demonstrations and recordings are kept.
+    #[arg(long, default_value = "data")]
+    pub data_dir: PathBuf,
+    /// Port of the Rerun gRPC proxy that live runs stream to.
+    #[arg(long, default_value_t = 9876)]
+    pub rerun_port: u16,
+    /// Port of the Rerun web viewer.
+    #[arg(long, default_value_t = 9090)]
+    pub viewer_port: u16,
+    /// Memory the Rerun proxy may keep for late viewers, in MiB.
+    #[arg(long, default_value_t = 512)]
+    pub rerun_memory_mb: u64,
+    /// Host neither the Rerun proxy nor the web viewer (runs are still recorded to files).
+    #[arg(long)]
+    pub no_rerun: bool,
+}
+
+pub fn run(args: ServeArgs) -> Result<(), String> {
+    crate::web::serve(ServerOptions {
+        host: args.host,
+        port: args.port,
+        data_dir: args.data_dir,
+        rerun_port: args.rerun_port,
+        viewer_port: args.viewer_port,
+        rerun_memory_mb: args.rerun_memory_mb,
+        no_rerun: args.no_rerun,
+    })
+}

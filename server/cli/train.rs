@@ -1,0 +1,384 @@
+//! `policylab train`: a lab headless. Policy-gradient runs print one JSON line per update and a
+//! summary, and `--seeds A-B` runs seeds on parallel threads and summarises across them; any
+//! other lab's job (value iteration) prints one JSON line per step and how it ended.
+
+use super::simulate::load_map;
+use crate::recording::{Recorder, Sinks};
+use crate::runs::JobOutline;
+use crate::runs::catalogue::{Environment, Lab, RunConfig, RunRequest};
+use crate::runs::export::{csv_header, csv_row};
+use crate::runs::headless::{
+    ParamChange, RunPlan, SeedSummary, parse_change, quartiles, run_job, run_seed,
+};
+use labs::job::{StepReport, named_scalars};
+use labs::params::ParamValues;
+use labs::pg::job::step_report;
+use labs::pg::schema::Algorithm;
+use labs::pg::trainer::{SCALARS, UpdateReport};
+use serde_json::{Value, json};
+use std::io::{IsTerminal, Write};
+use std::path::PathBuf;
+
+#[derive(Debug, clap::Args)]
+pub struct TrainArgs {
+    /// `cartpole` or `gridworld`.
+    #[arg(long, default_value = "cartpole")]
+    pub env: String,
+    /// Gridworld only: a shipped map name or a map file.
+    #[arg(long)]
+    pub map: Option<String>,
+    /// vpg, ppo-clip, ppo-kl, trpo or value-iteration.
+    #[arg(long, default_value = "ppo-clip")]
+    pub algo: String,
+    /// A parameter as name=value (repeatable); `policylab train --algo A --list` shows them.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// Change a live parameter after UPDATE updates, as `UPDATE:NAME=VALUE` (repeatable): the
+    /// changes a lab page made, replayed.
+    #[arg(long = "at", value_name = "UPDATE:NAME=VALUE")]
+    pub at: Vec<String>,
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// A range of seeds, as 0-7, trained on parallel threads and summarised.
+    #[arg(long)]
+    pub seeds: Option<String>,
+    /// Environment steps to train for.
+    #[arg(long, default_value_t = 100_000)]
+    pub steps: u64,
+    /// One JSON line per update and a JSON summary, no progress bar.
+    #[arg(long)]
+    pub json: bool,
+    /// Write each seed's metrics as CSV into this folder.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Record the run to this .rrd file (one seed only).
+    #[arg(long)]
+    pub record: Option<PathBuf>,
+    /// With --record: also stream to a Rerun viewer or proxy at this address.
+    #[arg(long, value_name = "rerun+http://HOST:PORT/proxy")]
+    pub rerun_url: Option<String>,
+    /// Print the algorithm's parameters (name, default, range, meaning) and exit.
+    #[arg(long)]
+    pub list: bool,
+}
+
+/// The lab's parameters: the schema's defaults, `--steps` where the lab has a step budget,
+/// then every `--set`.
+pub fn build_params(lab: Lab, assignments: &[String], steps: u64) -> Result<ParamValues, String> {
+    let mut params = lab.default_params();
+    if params.find("total_steps").is_some() {
+        params
+            .set("total_steps", steps as f64)
+            .map_err(|e| format!("--steps: {e}"))?;
+    }
+    for assignment in assignments {
+        params
+            .assign(assignment)
+            .map_err(|e| format!("--set {assignment}: {e}"))?;
+    }
+    Ok(params)
+}
+
+fn build_config(args: &TrainArgs) -> Result<RunConfig, String> {
+    let lab = Lab::parse(&args.algo).map_err(|e| format!("--algo: {e}"))?;
+    let env = Environment::parse(&args.env).map_err(|e| format!("--env: {e}"))?;
+    if !lab.runs_on(env) {
+        return Err(format!("--env: {} needs --env gridworld", lab.name()));
+    }
+    let grid = match env {
+        Environment::CartPole => None,
+        Environment::Gridworld => Some(load_map(args.map.as_deref())?),
+    };
+    let params = build_params(lab, &args.set, args.steps)?;
+    let request = RunRequest {
+        env: args.env.clone(),
+        map: args.map.clone(),
+        map_text: None,
+        algo: args.algo.clone(),
+        params: params.iter().map(|(n, v)| (n.to_string(), v)).collect(),
+        seed: args.seed,
+    };
+    Ok(RunConfig {
+        request,
+        lab,
+        params,
+        grid,
+    })
+}
+
+pub fn parse_seeds(text: &str) -> Result<Vec<u64>, String> {
+    let bad = || format!("--seeds: '{text}' is not a seed range like 0-7");
+    let (start, end) = text.split_once('-').ok_or_else(bad)?;
+    let (start, end): (u64, u64) = (
+        start.trim().parse().map_err(|_| bad())?,
+        end.trim().parse().map_err(|_| bad())?,
+    );
+    if end < start || end - start >= 256 {
+        return Err(format!(
+            "--seeds: '{text}' must go upwards and name at most 256 seeds"
+        ));
+    }
+    Ok((start..=end).collect())
+}
+
+pub fn run(args: &TrainArgs) -> Result<(), String> {
+    if args.list {
+        let lab = Lab::parse(&args.algo).map_err(|e| format!("--algo: {e}"))?;
+        let schema = serde_json::to_string_pretty(&lab.schema()).expect("schemas serialise");
+        println!("{schema}");
+        return Ok(());
+    }
+    let config = build_config(args)?;
+    let changes: Vec<ParamChange> = args
+        .at
+        .iter()
+        .map(|c| parse_change(c))
+        .collect::<Result<_, _>>()?;
+    if let Some(dir) = &args.out {
+        std::fs::create_dir_all(dir).map_err(|e| format!("--out {}: {e}", dir.display()))?;
+    }
+    match config.lab {
+        Lab::PolicyGradient(algorithm) => train_seeds(&config, algorithm, &changes, args),
+        Lab::ValueIteration => run_lab_job(&config, &changes, args),
+    }
+}
+
+/// A CSV file of metrics in `--out`, with the header of the job's declared scalars.
+fn open_csv(args: &TrainArgs, name: &str, outline: &JobOutline) -> Result<Option<Csv>, String> {
+    let Some(dir) = &args.out else {
+        return Ok(None);
+    };
+    let path = dir.join(name);
+    let mut file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    writeln!(file, "{}", csv_header(outline.progress, &outline.scalars))
+        .map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(Some(Csv {
+        file,
+        path,
+        failed: None,
+    }))
+}
+
+/// A metrics file being written; the first write error is kept and reported at the end.
+struct Csv {
+    file: std::fs::File,
+    path: PathBuf,
+    failed: Option<String>,
+}
+
+impl Csv {
+    fn write(&mut self, index: u64, step: &StepReport) {
+        let row = csv_row(index, step.progress, step.scalars.iter().copied());
+        if let Err(e) = writeln!(self.file, "{row}") {
+            self.failed
+                .get_or_insert(format!("{}: {e}", self.path.display()));
+        }
+    }
+
+    fn finish(self) -> Result<(), String> {
+        self.failed.map_or(Ok(()), Err)
+    }
+}
+
+/// The recording of a headless run: the same entities as the lab's, to a file and, if asked,
+/// to a viewer.
+fn start_recording(
+    args: &TrainArgs,
+    config: &RunConfig,
+    outline: &JobOutline,
+) -> Result<Option<Recorder>, String> {
+    let Some(path) = &args.record else {
+        return Ok(None);
+    };
+    let started = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_secs());
+    let id = format!("train-{started:x}-seed{}", config.request.seed);
+    let recorded = json!({ "env": args.env, "map": args.map, "algo": config.lab.name(), "seed": config.request.seed, "params": config.request.params, "at": args.at });
+    let sinks = Sinks {
+        path,
+        proxy_url: args.rerun_url.as_deref(),
+    };
+    Recorder::start(
+        sinks,
+        &id,
+        &config.title(),
+        &recorded,
+        outline,
+        config.grid.as_ref(),
+    )
+    .map(Some)
+    .map_err(|e| format!("--record: {e}"))
+}
+
+fn log_changes(recorder: &Recorder, changes: &[ParamChange]) {
+    for change in changes {
+        let text = format!(
+            "{} = {} from update {}",
+            change.name,
+            change.value,
+            change.after_update + 1
+        );
+        recorder.log_text(change.after_update, &text);
+    }
+}
+
+/// Any lab's job, driven to its end: one JSON line per step, then how it ended.
+fn run_lab_job(
+    config: &RunConfig,
+    changes: &[ParamChange],
+    args: &TrainArgs,
+) -> Result<(), String> {
+    let outline = JobOutline::of(config.job().as_ref());
+    let mut csv = open_csv(args, "metrics.csv", &outline)?;
+    let recorder = start_recording(args, config, &outline)?;
+    let (mut steps, mut ended) = (0, None);
+    run_job(config, changes, &mut |index, step| {
+        if let Some(recorder) = &recorder {
+            recorder.log_step(index, step, &outline.scalars);
+        }
+        if let Some(csv) = csv.as_mut() {
+            csv.write(index, step);
+        }
+        if args.json {
+            let scalars: serde_json::Map<String, Value> =
+                named_scalars(&outline.scalars, &step.scalars)
+                    .map(|(name, value)| (name.to_string(), json!(value)))
+                    .collect();
+            println!(
+                "{}",
+                json!({ "update": index, outline.progress: step.progress, "scalars": scalars, "report": step.detail })
+            );
+        }
+        steps = index;
+        ended.clone_from(&step.ended);
+    })?;
+    if let Some(recorder) = recorder {
+        log_changes(&recorder, changes);
+        recorder.finish();
+    }
+    csv.map_or(Ok(()), Csv::finish)?;
+    let summary = json!({ "summary": { "env": args.env, "algo": config.lab.name(), "params": config.request.params, "steps": steps, "ended": ended } });
+    println!(
+        "{}",
+        if args.json {
+            summary.to_string()
+        } else {
+            serde_json::to_string_pretty(&summary).unwrap()
+        }
+    );
+    Ok(())
+}
+
+fn train_seeds(
+    config: &RunConfig,
+    algorithm: Algorithm,
+    changes: &[ParamChange],
+    args: &TrainArgs,
+) -> Result<(), String> {
+    let seeds = match &args.seeds {
+        Some(range) => parse_seeds(range)?,
+        None => vec![args.seed],
+    };
+    if args.record.is_some() && seeds.len() > 1 {
+        return Err("--record takes one seed: record seeds one run at a time".into());
+    }
+    let show_progress = !args.json && seeds.len() == 1 && std::io::stderr().is_terminal();
+    let results: Vec<Result<SeedSummary, String>> = std::thread::scope(|scope| {
+        let handles: Vec<_> = seeds
+            .iter()
+            .map(|&seed| {
+                let mut config = config.clone();
+                config.request.seed = seed;
+                scope.spawn(move || train_seed(&config, algorithm, changes, args, show_progress))
+            })
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| {
+                h.join()
+                    .unwrap_or_else(|_| Err("a training thread panicked".into()))
+            })
+            .collect()
+    });
+    let summaries: Vec<SeedSummary> = results.into_iter().collect::<Result<_, _>>()?;
+    let summary = json!({
+        "summary": {
+            "env": args.env,
+            "algo": algorithm.name(),
+            "params": config.request.params,
+            "seeds": summaries,
+            "steps_to_solve": quartiles(summaries.iter().map(|s| s.steps_to_solve.map(|v| v as f64))),
+            "seconds_to_solve": quartiles(summaries.iter().map(|s| s.seconds_to_solve)),
+        }
+    });
+    println!(
+        "{}",
+        if args.json {
+            summary.to_string()
+        } else {
+            serde_json::to_string_pretty(&summary).unwrap()
+        }
+    );
+    Ok(())
+}
+
+fn report_line(report: &UpdateReport, seed: u64, seconds: f64) -> String {
+    let mut line = serde_json::to_value(report).expect("reports serialise");
+    line["seed"] = json!(seed);
+    line["wall_seconds"] = json!(seconds);
+    line.to_string()
+}
+
+fn train_seed(
+    config: &RunConfig,
+    algorithm: Algorithm,
+    changes: &[ParamChange],
+    args: &TrainArgs,
+    progress: bool,
+) -> Result<SeedSummary, String> {
+    let seed = config.request.seed;
+    let outline = JobOutline::of(config.job().as_ref());
+    let mut csv = open_csv(args, &format!("metrics_seed{seed}.csv"), &outline)?;
+    let recorder = start_recording(args, config, &outline)?;
+    let total_steps = config.params.get("total_steps");
+    let mut on_update = |report: &UpdateReport, seconds: f64| {
+        if recorder.is_some() || csv.is_some() {
+            let step = step_report(report, total_steps);
+            if let Some(recorder) = &recorder {
+                recorder.log_step(report.update, &step, &SCALARS);
+            }
+            if let Some(csv) = csv.as_mut() {
+                csv.write(report.update, &step);
+            }
+        }
+        if args.json {
+            println!("{}", report_line(report, seed, seconds));
+        }
+        if progress {
+            let done = report.env_steps as f64 / args.steps as f64;
+            let bar = "#".repeat((done * 30.0) as usize);
+            eprint!(
+                "\r[{bar:<30}] {:>8} steps  return {:>7.1}",
+                report.env_steps,
+                report.mean_return.unwrap_or(0.0)
+            );
+        }
+    };
+    let plan = RunPlan {
+        max_steps: args.steps,
+        stop_when_solved: false,
+        on_update: &mut on_update,
+        changes,
+    };
+    let summary = run_seed(config.grid.as_ref(), algorithm, &config.params, seed, plan)?;
+    if let Some(recorder) = recorder {
+        log_changes(&recorder, changes);
+        recorder.finish();
+    }
+    if progress {
+        eprintln!();
+    }
+    csv.map_or(Ok(()), Csv::finish)?;
+    Ok(summary)
+}

@@ -1,0 +1,304 @@
+//! The one place that says which labs, environments and maps exist: a run request as the web
+//! or the command line sends it, checked against the lab's schema, and the job it builds.
+
+use labs::env::cartpole::CartPole;
+use labs::env::gridworld::{Features, GridLayout, GridMap, Gridworld};
+use labs::env::maps;
+use labs::job::Job;
+use labs::params::{ParamError, ParamSpec, ParamValues};
+use labs::pg::job::PolicyGradientJob;
+use labs::pg::schema::Algorithm;
+use labs::tabular::value_iteration::{self, ValueIterationJob};
+use serde::{Deserialize, Serialize};
+use serde_json::{Value, json};
+use std::collections::BTreeMap;
+
+/// The environments a run can use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Environment {
+    CartPole,
+    Gridworld,
+}
+
+impl Environment {
+    pub const ALL: [Environment; 2] = [Environment::CartPole, Environment::Gridworld];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Environment::CartPole => "cartpole",
+            Environment::Gridworld => "gridworld",
+        }
+    }
+
+    pub fn names() -> String {
+        Self::ALL.map(Self::name).join(", ")
+    }
+
+    pub fn parse(name: &str) -> Result<Environment, String> {
+        Self::ALL
+            .into_iter()
+            .find(|e| e.name() == name)
+            .ok_or_else(|| format!("unknown environment '{name}' ({})", Self::names()))
+    }
+}
+
+/// What a run executes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Lab {
+    PolicyGradient(Algorithm),
+    /// Exact value iteration on a gridworld's model, one sweep per step.
+    ValueIteration,
+}
+
+impl Lab {
+    pub const VALUE_ITERATION: &str = "value-iteration";
+
+    pub fn all() -> Vec<Lab> {
+        let mut labs: Vec<Lab> = Algorithm::ALL.map(Lab::PolicyGradient).to_vec();
+        labs.push(Lab::ValueIteration);
+        labs
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Lab::PolicyGradient(algorithm) => algorithm.name(),
+            Lab::ValueIteration => Self::VALUE_ITERATION,
+        }
+    }
+
+    pub fn names() -> String {
+        Self::all()
+            .into_iter()
+            .map(Lab::name)
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+
+    pub fn parse(name: &str) -> Result<Lab, String> {
+        Self::all()
+            .into_iter()
+            .find(|lab| lab.name() == name)
+            .ok_or_else(|| format!("unknown algorithm '{name}' ({})", Self::names()))
+    }
+
+    pub fn schema(self) -> Vec<ParamSpec> {
+        match self {
+            Lab::PolicyGradient(algorithm) => algorithm.schema(),
+            Lab::ValueIteration => value_iteration::schema(),
+        }
+    }
+
+    pub fn default_params(self) -> ParamValues {
+        ParamValues::defaults(self.schema())
+    }
+
+    /// Whether the lab runs on this environment.
+    pub fn runs_on(self, env: Environment) -> bool {
+        matches!(self, Lab::PolicyGradient(_)) || env == Environment::Gridworld
+    }
+}
+
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunRequest {
+    pub env: String,
+    /// Gridworld: a shipped map's name.
+    #[serde(default)]
+    pub map: Option<String>,
+    /// Gridworld: a map drawn in the editor, as text (takes precedence over `map`).
+    #[serde(default)]
+    pub map_text: Option<String>,
+    pub algo: String,
+    #[serde(default)]
+    pub params: BTreeMap<String, f64>,
+    #[serde(default)]
+    pub seed: u64,
+}
+
+/// What was wrong with a request: the field, the value and what is allowed.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FieldError {
+    pub field: String,
+    pub value: Value,
+    pub allowed: String,
+    pub error: String,
+}
+
+impl FieldError {
+    pub fn new(
+        field: impl Into<String>,
+        value: Value,
+        allowed: impl Into<String>,
+        error: impl Into<String>,
+    ) -> Self {
+        FieldError {
+            field: field.into(),
+            value,
+            allowed: allowed.into(),
+            error: error.into(),
+        }
+    }
+
+    pub fn from_param(field: &str, value: f64, error: ParamError, params: &ParamValues) -> Self {
+        let allowed = match params.spec(field) {
+            Ok(spec) => format!("{} to {}", spec.min, spec.max),
+            Err(_) => params
+                .schema()
+                .iter()
+                .map(|s| s.name)
+                .collect::<Vec<_>>()
+                .join(", "),
+        };
+        FieldError::new(
+            format!("params.{field}"),
+            json!(value),
+            allowed,
+            error.to_string(),
+        )
+    }
+}
+
+/// A validated configuration.
+#[derive(Debug, Clone)]
+pub struct RunConfig {
+    pub request: RunRequest,
+    pub lab: Lab,
+    pub params: ParamValues,
+    pub grid: Option<GridMap>,
+}
+
+impl RunConfig {
+    /// The parameters that differ from the lab's defaults, as (name, value).
+    pub fn changed_params(&self) -> Vec<(&'static str, f64)> {
+        let defaults = self.lab.default_params();
+        self.params
+            .iter()
+            .zip(defaults.iter())
+            .filter(|(set, default)| set.1 != default.1)
+            .map(|(set, _)| set)
+            .collect()
+    }
+
+    /// The name a run goes by: environment, map, algorithm and seed.
+    pub fn title(&self) -> String {
+        let map = self
+            .grid
+            .as_ref()
+            .map(|_| format!(" ({})", self.map_name().unwrap_or("drawn map")))
+            .unwrap_or_default();
+        format!(
+            "{}{map} {} seed {}",
+            self.request.env,
+            self.lab.name(),
+            self.request.seed
+        )
+    }
+
+    /// The shipped map's name, when the run's map is one.
+    pub fn map_name(&self) -> Option<&str> {
+        let map = self.grid.as_ref()?;
+        self.request
+            .map
+            .as_deref()
+            .filter(|name| maps::named(name).as_ref() == Some(map))
+    }
+
+    /// The job this configuration runs.
+    pub fn job(&self) -> Box<dyn Job> {
+        let (params, seed) = (self.params.clone(), self.request.seed);
+        match (self.lab, &self.grid) {
+            (Lab::PolicyGradient(algorithm), None) => Box::new(PolicyGradientJob::new(
+                algorithm,
+                params,
+                CartPole::default(),
+                seed,
+            )),
+            (Lab::PolicyGradient(algorithm), Some(map)) => Box::new(PolicyGradientJob::new(
+                algorithm,
+                params,
+                Gridworld::new(map.clone(), Features::OneHot),
+                seed,
+            )),
+            (Lab::ValueIteration, map) => {
+                let map = map.clone().expect("validation requires a gridworld");
+                Box::new(ValueIterationJob::new(GridLayout::new(map).model(), params))
+            }
+        }
+    }
+}
+
+impl RunRequest {
+    /// Checks the request; `saved_map` finds a map users saved, by name.
+    pub fn validate(
+        &self,
+        saved_map: &dyn Fn(&str) -> Result<String, String>,
+    ) -> Result<RunConfig, FieldError> {
+        let lab = Lab::parse(&self.algo)
+            .map_err(|e| FieldError::new("algo", json!(self.algo), Lab::names(), e))?;
+        let env = Environment::parse(&self.env)
+            .map_err(|e| FieldError::new("env", json!(self.env), Environment::names(), e))?;
+        if !lab.runs_on(env) {
+            return Err(FieldError::new(
+                "env",
+                json!(self.env),
+                "gridworld",
+                format!("{} needs a gridworld's exact model", lab.name()),
+            ));
+        }
+        let grid = match env {
+            Environment::CartPole => None,
+            Environment::Gridworld => Some(self.grid_map(saved_map)?),
+        };
+        let mut params = lab.default_params();
+        for (name, &value) in &self.params {
+            params
+                .set(name, value)
+                .map_err(|e| FieldError::from_param(name, value, e, &params))?;
+        }
+        Ok(RunConfig {
+            request: self.clone(),
+            lab,
+            params,
+            grid,
+        })
+    }
+
+    fn grid_map(
+        &self,
+        saved_map: &dyn Fn(&str) -> Result<String, String>,
+    ) -> Result<GridMap, FieldError> {
+        if let Some(text) = &self.map_text {
+            return parse_map("map_text", text);
+        }
+        find_map(self.map.as_deref().unwrap_or("small"), saved_map)
+    }
+}
+
+fn parse_map(field: &str, text: &str) -> Result<GridMap, FieldError> {
+    GridMap::parse(text)
+        .map_err(|e| FieldError::new(field, json!(text), "a map of . # S G X", e.to_string()))
+}
+
+/// A shipped map by name, or else the text `saved_map` finds under that name (a saved map on
+/// the server, a map file on the command line), or what it is not (`a saved map`).
+pub fn find_map(
+    name: &str,
+    saved_map: &dyn Fn(&str) -> Result<String, String>,
+) -> Result<GridMap, FieldError> {
+    if let Some(map) = maps::named(name) {
+        return Ok(map);
+    }
+    let text = saved_map(name).map_err(|why| {
+        let shipped = maps::NAMES.join(", ");
+        FieldError::new(
+            "map",
+            json!(name),
+            format!("{shipped} or a saved map"),
+            format!("'{name}' is neither a shipped map ({shipped}) nor {why}"),
+        )
+    })?;
+    parse_map("map", &text).map_err(|e| FieldError {
+        error: format!("{name}: {}", e.error),
+        ..e
+    })
+}

@@ -1,0 +1,321 @@
+//! The run manager: a run is a lab job executing on the worker pool. It takes controls between
+//! steps and fans its events out to viewers through one hub; metrics are kept in the hub's
+//! history, so a viewer that falls behind catches up on every metric, and frames it missed are
+//! gone.
+
+mod animator;
+pub mod catalogue;
+pub mod export;
+pub mod headless;
+pub mod hub;
+pub mod pool;
+mod worker;
+
+use crate::recording::{Recorder, RecordingTarget};
+use catalogue::{FieldError, RunConfig, RunRequest};
+use hub::Hub;
+use labs::job::{Job, Policy, ScalarSpec, ViewSpec};
+use pool::WorkerPool;
+use serde::Serialize;
+use serde_json::{Value, json};
+use std::collections::BTreeMap;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::mpsc::{Sender, channel};
+use std::sync::{Arc, Mutex, OnceLock, RwLock};
+use std::time::{Duration, Instant};
+
+/// Events a lagging viewer may miss before it resynchronises from the history.
+const HUB_CAPACITY: usize = 1024;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RunState {
+    Queued,
+    Running,
+    Paused,
+    Stopped,
+    Finished,
+    Failed,
+}
+
+impl RunState {
+    pub fn is_over(self) -> bool {
+        matches!(
+            self,
+            RunState::Stopped | RunState::Finished | RunState::Failed
+        )
+    }
+}
+
+/// A control, applied by the run's worker between steps.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Control {
+    Pause,
+    Resume,
+    /// One step, then stay paused.
+    Step,
+    Stop,
+    Set {
+        name: String,
+        value: f64,
+    },
+    /// Milliseconds to wait after every step: slow motion for a demonstration.
+    TrainDelay(u64),
+    /// Animation speed, 1 = real time.
+    AnimationSpeed(f64),
+}
+
+pub struct Run {
+    pub id: String,
+    pub config: RunConfig,
+    pub outline: JobOutline,
+    pub created: std::time::SystemTime,
+    state: Mutex<RunState>,
+    message: Mutex<Option<String>>,
+    hub: Arc<Hub>,
+    /// Every parameter change so far.
+    changes: RwLock<Vec<Value>>,
+    /// The live values of the run's parameters.
+    params: RwLock<BTreeMap<String, f64>>,
+    controls: Mutex<Sender<Control>>,
+    animation: Mutex<AnimationState>,
+    /// The run's Rerun recording, opened by its worker.
+    recorder: OnceLock<Recorder>,
+    /// Set once the worker is done and the recording is complete.
+    closed: AtomicBool,
+}
+
+/// What a run's job declared it reports: the names every viewer, file and recording use.
+#[derive(Debug, Clone, Serialize)]
+pub struct JobOutline {
+    pub progress: &'static str,
+    pub scalars: Vec<ScalarSpec>,
+    pub views: Vec<ViewSpec>,
+}
+
+impl JobOutline {
+    pub fn of(job: &dyn Job) -> JobOutline {
+        JobOutline {
+            progress: job.progress_name(),
+            scalars: job.scalars().to_vec(),
+            views: job.views().to_vec(),
+        }
+    }
+}
+
+#[derive(Clone)]
+struct AnimationState {
+    policy: Option<Arc<dyn Policy>>,
+    speed: f64,
+}
+
+#[derive(Debug, Serialize)]
+pub struct RunSummary {
+    pub id: String,
+    pub state: RunState,
+    pub message: Option<String>,
+    pub config: RunRequest,
+    pub params: BTreeMap<String, f64>,
+    pub updates: usize,
+    pub last: Option<Value>,
+    pub changes: Vec<Value>,
+}
+
+impl Run {
+    pub fn state(&self) -> RunState {
+        *self.state.lock().unwrap()
+    }
+
+    fn set_state(&self, state: RunState, message: Option<String>) {
+        *self.state.lock().unwrap() = state;
+        *self.message.lock().unwrap() = message.clone();
+        self.hub
+            .publish(json!({ "type": "state", "state": state, "message": message }).to_string());
+    }
+
+    /// The worker is done and the recording, if any, is complete.
+    pub fn is_closed(&self) -> bool {
+        self.closed.load(Ordering::Acquire)
+    }
+
+    pub fn hub(&self) -> &Arc<Hub> {
+        &self.hub
+    }
+
+    pub fn updates(&self) -> usize {
+        self.hub.metric_count()
+    }
+
+    /// What a viewer needs on connecting: the configuration, state, parameter changes and
+    /// what the job reports.
+    pub fn hello(&self) -> String {
+        json!({ "type": "hello", "run": self.summary(), "job": self.outline }).to_string()
+    }
+
+    pub fn summary(&self) -> RunSummary {
+        let last = self
+            .hub
+            .last_metric()
+            .map(|e| serde_json::from_str(&e).expect("events are JSON"));
+        RunSummary {
+            id: self.id.clone(),
+            state: self.state(),
+            message: self.message.lock().unwrap().clone(),
+            config: self.config.request.clone(),
+            params: self.params.read().unwrap().clone(),
+            updates: self.updates(),
+            last,
+            changes: self.changes(),
+        }
+    }
+
+    pub fn changes(&self) -> Vec<Value> {
+        self.changes.read().unwrap().clone()
+    }
+
+    /// Checks a control against the run's schema and state, then hands it to the worker.
+    pub fn control(&self, control: Control) -> Result<(), FieldError> {
+        if let Control::Set { name, value } = &control {
+            let mut check = self.config.params.clone();
+            check
+                .set_live(name, *value)
+                .map_err(|e| FieldError::from_param(name, *value, e, &self.config.params))?;
+        }
+        if let Control::AnimationSpeed(speed) = control {
+            if !(0.05..=20.0).contains(&speed) {
+                return Err(FieldError::new(
+                    "animation_speed",
+                    json!(speed),
+                    "0.05 to 20",
+                    "animation speed out of range",
+                ));
+            }
+            self.animation.lock().unwrap().speed = speed;
+            return Ok(());
+        }
+        if let Control::TrainDelay(ms) = control
+            && ms > 10_000
+        {
+            return Err(FieldError::new(
+                "train_delay_ms",
+                json!(ms),
+                "0 to 10000",
+                "training delay out of range",
+            ));
+        }
+        if self.state().is_over() {
+            return Err(FieldError::new(
+                "action",
+                json!(format!("{control:?}")),
+                "none: the run is over",
+                "the run has ended",
+            ));
+        }
+        // The worker only hangs up when the run is over, which was checked above.
+        let _ = self.controls.lock().unwrap().send(control);
+        Ok(())
+    }
+}
+
+pub struct RunManager {
+    runs: RwLock<BTreeMap<String, Arc<Run>>>,
+    pool: WorkerPool,
+    next_id: AtomicU64,
+    recording: Option<RecordingTarget>,
+}
+
+impl RunManager {
+    /// A manager running jobs on `workers` threads, recording every run to `recording` if given.
+    pub fn new(workers: usize, recording: Option<RecordingTarget>) -> Self {
+        RunManager {
+            runs: RwLock::new(BTreeMap::new()),
+            pool: WorkerPool::new(workers),
+            next_id: AtomicU64::new(1),
+            recording,
+        }
+    }
+
+    pub fn recording(&self) -> Option<&RecordingTarget> {
+        self.recording.as_ref()
+    }
+
+    /// Stops every run and waits (up to `patience`) until each has finished its recording.
+    pub fn shutdown(&self, patience: Duration) {
+        let runs = self.list();
+        for run in &runs {
+            let _ = run.controls.lock().unwrap().send(Control::Stop);
+        }
+        let deadline = Instant::now() + patience;
+        while runs.iter().any(|r| !r.is_closed()) && Instant::now() < deadline {
+            std::thread::sleep(Duration::from_millis(10));
+        }
+    }
+
+    pub fn create(&self, config: RunConfig) -> Arc<Run> {
+        // Unique across restarts, since recordings outlive the process.
+        let started = std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0, |d| d.as_secs());
+        let id = format!(
+            "run-{started:x}-{}",
+            self.next_id.fetch_add(1, Ordering::Relaxed)
+        );
+        let (controls, receiver) = channel();
+        let job = config.job();
+        let params = config
+            .params
+            .iter()
+            .map(|(n, v)| (n.to_string(), v))
+            .collect();
+        let run = Arc::new(Run {
+            id: id.clone(),
+            outline: JobOutline::of(job.as_ref()),
+            config,
+            created: std::time::SystemTime::now(),
+            state: Mutex::new(RunState::Queued),
+            message: Mutex::new(None),
+            hub: Hub::new(HUB_CAPACITY),
+            changes: RwLock::new(Vec::new()),
+            params: RwLock::new(params),
+            controls: Mutex::new(controls),
+            animation: Mutex::new(AnimationState {
+                policy: None,
+                speed: 1.0,
+            }),
+            recorder: OnceLock::new(),
+            closed: AtomicBool::new(false),
+        });
+        self.runs.write().unwrap().insert(id, run.clone());
+        let worker_run = run.clone();
+        let recording = self.recording.clone();
+        self.pool.submit(move || {
+            let ran = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                worker::execute(&worker_run, job, &receiver, recording.as_ref())
+            }));
+            // A bug in a run ends that run, visibly, and nothing else.
+            if ran.is_err() {
+                worker_run.set_state(
+                    RunState::Failed,
+                    Some("internal error: the run stopped unexpectedly".into()),
+                );
+                worker_run.closed.store(true, Ordering::Release);
+            }
+        });
+        run
+    }
+
+    pub fn get(&self, id: &str) -> Option<Arc<Run>> {
+        self.runs.read().unwrap().get(id).cloned()
+    }
+
+    pub fn list(&self) -> Vec<Arc<Run>> {
+        self.runs.read().unwrap().values().cloned().collect()
+    }
+
+    /// Stops the run (if it is going) and forgets it.
+    pub fn delete(&self, id: &str) -> Option<Arc<Run>> {
+        let run = self.runs.write().unwrap().remove(id)?;
+        let _ = run.controls.lock().unwrap().send(Control::Stop);
+        Some(run)
+    }
+}

@@ -1,0 +1,203 @@
+//! A run's worker: steps its job until the job ends, fails or is stopped, applying controls
+//! between steps, and publishes every step to the hub and the recording.
+
+use super::{Control, Run, RunState, animator};
+use crate::recording::RecordingTarget;
+use labs::job::{Job, StepReport, named_scalars};
+use serde_json::{Map, Value, json};
+use std::sync::Arc;
+use std::sync::atomic::Ordering;
+use std::sync::mpsc::{Receiver, RecvTimeoutError, TryRecvError};
+use std::time::{Duration, Instant};
+
+/// Opens the run's recording; a run whose recording cannot open still runs, and says why.
+fn open_recording(run: &Run, target: Option<&RecordingTarget>) {
+    let Some(target) = target else { return };
+    let config =
+        json!({ "run": run.id, "request": run.config.request, "params": run.summary().params });
+    let grid = run.config.grid.as_ref();
+    match target.start(&run.id, &run.config.title(), &config, &run.outline, grid) {
+        Ok(recorder) => {
+            let _ = run.recorder.set(recorder);
+        }
+        Err(error) => run.hub.publish(
+            json!({ "type": "error", "message": format!("not recording: {error}") }).to_string(),
+        ),
+    }
+}
+
+/// What the worker does next, given the controls that arrived.
+enum Next {
+    Step,
+    Wait,
+    End(RunState, Option<String>),
+}
+
+/// The worker's own view of the controls: paused or not, single steps owed, the delay.
+struct Pacing {
+    paused: bool,
+    single_steps: u32,
+    delay: Duration,
+}
+
+impl Pacing {
+    fn waiting(&self) -> bool {
+        self.paused && self.single_steps == 0
+    }
+}
+
+pub(super) fn execute(
+    run: &Arc<Run>,
+    mut job: Box<dyn Job>,
+    controls: &Receiver<Control>,
+    recording: Option<&RecordingTarget>,
+) {
+    open_recording(run, recording);
+    let started = Instant::now();
+    let mut pacing = Pacing {
+        paused: false,
+        single_steps: 0,
+        delay: Duration::ZERO,
+    };
+    run.set_state(RunState::Running, None);
+    if let Some(animation) = job.animation() {
+        animator::spawn(run.clone(), animation);
+    }
+    let outcome = loop {
+        match next_control(run, job.as_mut(), controls, &mut pacing) {
+            Next::Wait => continue,
+            Next::End(state, message) => break (state, message),
+            Next::Step => {}
+        }
+        if pacing.paused {
+            pacing.single_steps -= 1;
+        }
+        match job.step() {
+            Ok(step) => {
+                publish_step(run, job.as_mut(), &step, started.elapsed().as_secs_f64());
+                if let Some(reason) = step.ended {
+                    break (RunState::Finished, Some(reason));
+                }
+            }
+            Err(error) => break (RunState::Failed, Some(error.to_string())),
+        }
+        if !pacing.delay.is_zero() {
+            std::thread::sleep(pacing.delay);
+        }
+    };
+    if let Some(recorder) = run.recorder.get() {
+        let ending = match &outcome.1 {
+            Some(message) => format!("run {:?}: {message}", outcome.0),
+            None => format!("run {:?}", outcome.0),
+        };
+        recorder.log_text(run.updates() as u64, &ending.to_lowercase());
+        recorder.clone().finish();
+    }
+    run.set_state(outcome.0, outcome.1);
+    run.closed.store(true, Ordering::Release);
+}
+
+/// Takes the next control, waiting for one while paused, and applies it.
+fn next_control(
+    run: &Run,
+    job: &mut dyn Job,
+    controls: &Receiver<Control>,
+    pacing: &mut Pacing,
+) -> Next {
+    let control = if pacing.waiting() {
+        controls
+            .recv_timeout(Duration::from_millis(200))
+            .map_err(|e| e == RecvTimeoutError::Disconnected)
+    } else {
+        controls
+            .try_recv()
+            .map_err(|e| e == TryRecvError::Disconnected)
+    };
+    match control {
+        Ok(Control::Stop) | Err(true) => return Next::End(RunState::Stopped, None),
+        Ok(Control::Pause) => {
+            pacing.paused = true;
+            run.set_state(RunState::Paused, None);
+        }
+        Ok(Control::Resume) => {
+            pacing.paused = false;
+            run.set_state(RunState::Running, None);
+        }
+        Ok(Control::Step) => {
+            // A single step pauses the run after it.
+            if !pacing.paused {
+                pacing.paused = true;
+                run.set_state(RunState::Paused, None);
+            }
+            pacing.single_steps += 1;
+        }
+        Ok(Control::Set { name, value }) => apply_change(run, job, &name, value),
+        Ok(Control::TrainDelay(ms)) => pacing.delay = Duration::from_millis(ms),
+        Ok(Control::AnimationSpeed(_)) => {}
+        Err(false) if pacing.waiting() => {}
+        Err(false) => return Next::Step,
+    }
+    Next::Wait
+}
+
+fn apply_change(run: &Run, job: &mut dyn Job, name: &str, value: f64) {
+    match job.set_param(name, value) {
+        Ok(()) => {
+            run.params.write().unwrap().insert(name.to_string(), value);
+            let change =
+                json!({ "type": "param", "name": name, "value": value, "update": run.updates() });
+            run.changes.write().unwrap().push(change.clone());
+            run.hub.publish(change.to_string());
+            if let Some(recorder) = run.recorder.get() {
+                recorder.log_text(
+                    run.updates() as u64,
+                    &format!("{name} = {value} from update {}", run.updates() + 1),
+                );
+            }
+        }
+        Err(error) => run
+            .hub
+            .publish(json!({ "type": "error", "message": error.to_string() }).to_string()),
+    }
+}
+
+/// The metrics event of a step: its index (from 1), progress, declared scalars by name and
+/// the job's own detail.
+fn metrics_event(run: &Run, index: usize, step: &StepReport, seconds: f64) -> String {
+    let scalars: Map<String, Value> = named_scalars(&run.outline.scalars, &step.scalars)
+        .map(|(name, value)| (name.to_string(), json!(value)))
+        .collect();
+    // The send time lets a viewer (and the benchmark) see how fresh a metric is.
+    let sent_at_ms = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_millis() as u64);
+    json!({
+        "type": "metrics", "index": index, "progress": step.progress, "scalars": scalars,
+        "report": step.detail, "wall_seconds": seconds, "sent_at_ms": sent_at_ms,
+    })
+    .to_string()
+}
+
+fn publish_step(run: &Run, job: &mut dyn Job, step: &StepReport, seconds: f64) {
+    let index = run.updates() + 1;
+    run.hub
+        .publish_metric(metrics_event(run, index, step, seconds));
+    for (name, view) in &step.views {
+        run.hub.publish(
+            json!({ "type": "view", "name": name, "index": index, "view": view }).to_string(),
+        );
+    }
+    for text in &step.logs {
+        run.hub
+            .publish(json!({ "type": "log", "index": index, "text": text }).to_string());
+    }
+    if let Some(recorder) = run.recorder.get() {
+        recorder.log_step(index as u64, step, &run.outline.scalars);
+        for text in &step.logs {
+            recorder.log_text(index as u64, text);
+        }
+    }
+    if let Some(policy) = job.policy() {
+        run.animation.lock().unwrap().policy = Some(policy);
+    }
+}

@@ -1,0 +1,68 @@
+//! Gridworld maps: the shipped ones and those users saved.
+
+use super::{ApiError, body_error, check_name, storage_error};
+use crate::runs::catalogue::FieldError;
+use crate::web::AppState;
+use axum::Json;
+use axum::extract::rejection::JsonRejection;
+use axum::extract::{Path, State};
+use serde::Deserialize;
+use serde_json::{Value, json};
+
+/// The shipped maps, then the saved ones: name, rows and whether it shipped.
+pub fn all_maps(store: &crate::store::Store) -> Result<Vec<Value>, String> {
+    let mut maps: Vec<Value> = labs::env::maps::NAMES
+        .iter()
+        .map(|&name| json!({ "name": name, "rows": labs::env::maps::named(name).expect("shipped").rows(), "builtin": true }))
+        .collect();
+    for (name, text) in store.maps()? {
+        let rows = labs::env::gridworld::GridMap::parse(&text)
+            .map(|m| m.rows())
+            .unwrap_or_default();
+        maps.push(json!({ "name": name, "rows": rows, "text": text, "builtin": false }));
+    }
+    Ok(maps)
+}
+
+pub async fn list_maps(State(state): State<AppState>) -> Result<Json<Value>, ApiError> {
+    Ok(Json(
+        json!({ "maps": all_maps(&state.store).map_err(storage_error)? }),
+    ))
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SaveMap {
+    pub text: String,
+}
+
+pub async fn save_map(
+    State(state): State<AppState>,
+    Path(name): Path<String>,
+    body: Result<Json<SaveMap>, JsonRejection>,
+) -> Result<Json<Value>, ApiError> {
+    let Json(SaveMap { text }) = body.map_err(body_error)?;
+    check_name("name", &name)?;
+    if labs::env::maps::named(&name).is_some() {
+        return Err(FieldError::new(
+            "name",
+            json!(name),
+            "a name that is not a shipped map's",
+            "shipped maps cannot be replaced",
+        )
+        .into());
+    }
+    let map = labs::env::gridworld::GridMap::parse(&text).map_err(|e| {
+        FieldError::new(
+            "text",
+            json!(text),
+            "a map of . # S G X with a start",
+            e.to_string(),
+        )
+    })?;
+    state
+        .store
+        .save_map(&name, &map.to_text())
+        .map_err(storage_error)?;
+    Ok(Json(json!({ "saved": name })))
+}

@@ -1,0 +1,159 @@
+//! Runs: create, list, inspect, control and delete.
+
+use super::{ApiError, body_error, storage_error};
+use crate::runs::catalogue::FieldError;
+use crate::runs::catalogue::RunRequest;
+use crate::runs::{Control, RunManager};
+use crate::web::AppState;
+use axum::Json;
+use axum::extract::rejection::JsonRejection;
+use axum::extract::{Path, State};
+use axum::http::StatusCode;
+use axum::response::{IntoResponse, Response};
+use serde::Deserialize;
+use serde_json::{Value, json};
+
+pub async fn create_run(
+    State(state): State<AppState>,
+    body: Result<Json<RunRequest>, JsonRejection>,
+) -> Result<Response, ApiError> {
+    let Json(request) = body.map_err(body_error)?;
+    let store = state.store.clone();
+    let saved = |name: &str| match store.map(name) {
+        Ok(Some(text)) => Ok(text),
+        Ok(None) => Err("a saved map".to_string()),
+        Err(e) => Err(format!("readable from the database ({e})")),
+    };
+    let config = request.validate(&saved)?;
+    let run = state.runs.create(config);
+    if state.runs.recording().is_some() {
+        let config = serde_json::to_string(
+            &json!({ "request": run.config.request, "params": run.summary().params }),
+        )
+        .expect("JSON");
+        let lab = format!("{} {}", run.config.request.env, run.config.lab.name());
+        state
+            .store
+            .add_recording(&run.id, &run.config.title(), &lab, &config)
+            .map_err(storage_error)?;
+    }
+    Ok((StatusCode::CREATED, Json(run.summary())).into_response())
+}
+
+pub async fn list_runs(State(state): State<AppState>) -> Json<Value> {
+    let runs: Vec<Value> = state
+        .runs
+        .list()
+        .iter()
+        .map(|r| json!(r.summary()))
+        .collect();
+    Json(json!({ "runs": runs }))
+}
+
+pub(super) fn find(
+    runs: &RunManager,
+    id: &str,
+) -> Result<std::sync::Arc<crate::runs::Run>, ApiError> {
+    runs.get(id)
+        .ok_or_else(|| ApiError::NotFound(format!("run '{id}'")))
+}
+
+pub async fn get_run(
+    State(state): State<AppState>,
+    Path(id): Path<String>,
+) -> Result<Json<Value>, ApiError> {
+    Ok(Json(json!(find(&state.runs, &id)?.summary())))
+}
+
+pub async fn delete_run(
+    State(state): State<AppState>,
+    Path(id): Path<String>,
+) -> Result<StatusCode, ApiError> {
+    state
+        .runs
+        .delete(&id)
+        .map(|_| StatusCode::NO_CONTENT)
+        .ok_or_else(|| ApiError::NotFound(format!("run '{id}'")))
+}
+
+/// A control as JSON: `{"action": "pause" | "resume" | "step" | "stop"}`,
+/// `{"action": "set", "name": ..., "value": ...}`, `{"action": "train_delay_ms", "value": ...}`,
+/// `{"action": "animation_speed", "value": ...}`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ControlRequest {
+    pub action: String,
+    #[serde(default)]
+    pub name: Option<String>,
+    #[serde(default)]
+    pub value: Option<f64>,
+}
+
+pub const ACTIONS: &str = "pause, resume, step, stop, set, train_delay_ms, animation_speed";
+
+impl ControlRequest {
+    pub fn to_control(&self) -> Result<Control, FieldError> {
+        let value = || {
+            self.value.filter(|v| v.is_finite()).ok_or_else(|| {
+                FieldError::new(
+                    "value",
+                    json!(self.value),
+                    "a finite number",
+                    format!("'{}' needs a value", self.action),
+                )
+            })
+        };
+        Ok(match self.action.as_str() {
+            "pause" => Control::Pause,
+            "resume" => Control::Resume,
+            "step" => Control::Step,
+            "stop" => Control::Stop,
+            "set" => {
+                let name = self.name.clone().ok_or_else(|| {
+                    FieldError::new(
+                        "name",
+                        Value::Null,
+                        "a parameter name",
+                        "'set' needs a name",
+                    )
+                })?;
+                Control::Set {
+                    name,
+                    value: value()?,
+                }
+            }
+            "train_delay_ms" => {
+                let ms = value()?;
+                if !(0.0..=10_000.0).contains(&ms) {
+                    return Err(FieldError::new(
+                        "value",
+                        json!(ms),
+                        "0 to 10000",
+                        "training delay out of range",
+                    ));
+                }
+                Control::TrainDelay(ms as u64)
+            }
+            "animation_speed" => Control::AnimationSpeed(value()?),
+            other => {
+                return Err(FieldError::new(
+                    "action",
+                    json!(other),
+                    ACTIONS,
+                    format!("unknown action '{other}'"),
+                ));
+            }
+        })
+    }
+}
+
+pub async fn control_run(
+    State(state): State<AppState>,
+    Path(id): Path<String>,
+    body: Result<Json<ControlRequest>, JsonRejection>,
+) -> Result<Json<Value>, ApiError> {
+    let run = find(&state.runs, &id)?;
+    let Json(request) = body.map_err(body_error)?;
+    run.control(request.to_control()?)?;
+    Ok(Json(json!({ "ok": true, "action": request.action })))
+}

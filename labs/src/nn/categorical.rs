@@ -29,6 +29,17 @@ pub fn kl<T: Float>(old_log_probs: &[T], new_log_probs: &[T]) -> T {
         .sum()
 }
 
+/// The mean over states of KL(old || new), for `n_actions`-wide rows of log-probabilities.
+pub fn mean_kl(old_log_probs: &[f32], new_log_probs: &[f32], n_actions: usize) -> f64 {
+    let states = old_log_probs.len() / n_actions;
+    let total: f64 = old_log_probs
+        .chunks(n_actions)
+        .zip(new_log_probs.chunks(n_actions))
+        .map(|(old, new)| f64::from(kl(old, new)))
+        .sum();
+    total / states as f64
+}
+
 /// Draws an action from one distribution given by its log-probabilities.
 pub fn sample<T: Float>(log_probs: &[T], rng: &mut Rng) -> usize {
     let u: f64 = rng.random();

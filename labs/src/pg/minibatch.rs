@@ -3,7 +3,7 @@
 use super::learner::Learner;
 use super::losses::value_loss_and_grad;
 use super::rollout::Rollout;
-use super::trainer::UpdateContext;
+use super::update::UpdateContext;
 use crate::Rng;
 use rand::seq::SliceRandom;
 

@@ -12,4 +12,5 @@ mod sb3_reference;
 pub mod schema;
 pub mod trainer;
 pub mod trpo;
+pub mod update;
 pub mod vpg;

@@ -8,7 +8,7 @@ use super::learner::Learner;
 use super::losses::{Surrogate, policy_loss_and_grad, value_loss_and_grad};
 use super::minibatch::{Minibatch, shuffled_minibatches};
 use super::rollout::Rollout;
-use super::trainer::{UpdateContext, UpdateStats};
+use super::update::{UpdateContext, UpdateStats};
 
 /// One PPO update on a collected rollout (the KL variant's beta is adapted by the trainer,
 /// from the KL measured after the update).

@@ -3,16 +3,18 @@
 //! may change between steps. The trainer owns no thread, clock, socket or file.
 
 use super::learner::Learner;
-use super::losses::{PolicyStats, Surrogate};
+use super::losses::Surrogate;
 use super::minibatch::Minibatch;
 use super::rollout::Rollout;
 use super::schema::Algorithm;
+use super::update::UpdateContext;
 use super::{ppo, trpo, vpg};
 use crate::env::gridworld::Gridworld;
 use crate::env::vec_env::{FinishedEpisode, VecEnv};
 use crate::env::{Env, EnvError};
 use crate::job::ScalarSpec;
 use crate::nn::categorical;
+use crate::nn::schedule::LinearSchedule;
 use crate::params::{ParamError, ParamValues};
 use crate::{Rng, seeded_rng};
 use nalgebra::DMatrix;
@@ -21,51 +23,6 @@ use std::collections::VecDeque;
 
 /// Episodes that the reported mean return and length average over.
 pub const RETURN_WINDOW: usize = 20;
-
-/// What an update function is given besides the networks and the data.
-pub struct UpdateContext<'a> {
-    pub params: &'a ParamValues,
-    pub learning_rate: f64,
-    pub rng: &'a mut Rng,
-}
-
-/// What an update function measured, averaged over its gradient steps.
-#[derive(Debug, Clone, Default)]
-pub struct UpdateStats {
-    pub policy_loss: f64,
-    pub value_loss: f64,
-    pub entropy: f64,
-    pub approx_kl: f64,
-    pub clip_fraction: f64,
-    pub grad_norm: f64,
-    pub epochs_run: usize,
-    pub stopped_early: bool,
-    pub step_size: Option<f64>,
-    pub line_search_accepted: Option<bool>,
-}
-
-impl UpdateStats {
-    pub fn add_policy(&mut self, policy: &PolicyStats) {
-        self.policy_loss += policy.loss;
-        self.entropy += policy.entropy;
-        self.approx_kl += policy.approx_kl;
-        self.clip_fraction += policy.clip_fraction;
-    }
-
-    pub fn average_over(&mut self, steps: usize) {
-        let n = steps.max(1) as f64;
-        for field in [
-            &mut self.policy_loss,
-            &mut self.value_loss,
-            &mut self.entropy,
-            &mut self.approx_kl,
-            &mut self.clip_fraction,
-            &mut self.grad_norm,
-        ] {
-            *field /= n;
-        }
-    }
-}
 
 /// Everything one update reports.
 #[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
@@ -229,23 +186,20 @@ impl<E: Env> PolicyGradient<E> {
         self.env_steps as f64 / self.params.get("total_steps")
     }
 
-    fn clip_eps(&self) -> f64 {
-        let eps = self.params.get("clip_eps");
-        if self.params.flag("anneal_clip") {
-            eps * (1.0 - self.progress()).max(0.0)
+    /// A parameter's value now: annealed linearly to 0 over the run when `flag` is set.
+    fn annealed(&self, name: &str, flag: &str) -> f64 {
+        let value = self.params.get(name);
+        if self.params.flag(flag) {
+            LinearSchedule::to_zero(value).at(self.progress())
         } else {
-            eps
+            value
         }
     }
 
     /// One rollout and one update.
     pub fn step(&mut self) -> Result<UpdateReport, TrainError> {
         let params = &self.params;
-        let learning_rate = if params.flag("anneal_lr") {
-            params.get("learning_rate") * (1.0 - self.progress()).max(0.0)
-        } else {
-            params.get("learning_rate")
-        };
+        let learning_rate = self.annealed("learning_rate", "anneal_lr");
         let num_envs = self.venv.num_envs();
         self.finished.clear();
         self.rollout.collect(
@@ -261,7 +215,8 @@ impl<E: Env> PolicyGradient<E> {
             params.get("gae_lambda") as f32,
         );
         let explained_variance = self.rollout.explained_variance();
-        let clip_eps = (self.algorithm == Algorithm::PpoClip).then(|| self.clip_eps());
+        let clip_eps = (self.algorithm == Algorithm::PpoClip)
+            .then(|| self.annealed("clip_eps", "anneal_clip"));
         let beta = (self.algorithm == Algorithm::PpoKl).then_some(self.beta);
         let mut context = UpdateContext {
             params: &self.params,
@@ -354,15 +309,7 @@ impl<E: Env> PolicyGradient<E> {
         let mut new_log_probs = vec![0.0; n * a];
         self.learner
             .log_probs(&self.rollout.obs, n, &mut new_log_probs);
-        let total: f64 = (0..n)
-            .map(|i| {
-                f64::from(categorical::kl(
-                    &self.rollout.log_probs[i * a..(i + 1) * a],
-                    &new_log_probs[i * a..(i + 1) * a],
-                ))
-            })
-            .sum();
-        total / n as f64
+        categorical::mean_kl(&self.rollout.log_probs, &new_log_probs, a)
     }
 
     fn check_finite(&self, report: &UpdateReport) -> Result<(), TrainError> {

@@ -12,7 +12,7 @@ use super::learner::Learner;
 use super::losses::{PolicyStats, Surrogate, policy_loss_and_grad};
 use super::minibatch::{Minibatch, fit_value};
 use super::rollout::Rollout;
-use super::trainer::{UpdateContext, UpdateStats};
+use super::update::{UpdateContext, UpdateStats};
 use crate::nn::categorical;
 use crate::params::ParamValues;
 
@@ -80,9 +80,10 @@ fn line_search(
     step: &NaturalStep,
     params: &ParamValues,
 ) -> Option<f64> {
-    let max_kl = params.get("max_kl");
+    let (max_kl, ent_coef) = (params.get("max_kl"), params.get("ent_coef"));
     let old_params = learner.policy.params.clone();
-    let surrogate_before = -step.before.loss;
+    // The same objective whose gradient gave the step: the surrogate and the entropy bonus.
+    let objective_before = -step.before.loss + ent_coef * step.before.entropy;
     let mut fraction = 1.0;
     for _ in 0..params.usize("line_search_steps") {
         let scale = (step.full_step * fraction) as f32;
@@ -95,8 +96,8 @@ fn line_search(
         {
             *p = old + scale * d;
         }
-        let (surrogate, kl) = surrogate_and_kl(learner, mb);
-        if kl <= max_kl && surrogate > surrogate_before {
+        let (objective, kl) = objective_and_kl(learner, mb, ent_coef);
+        if kl <= max_kl && objective > objective_before {
             return Some(f64::from(scale) * f64::from(norm(&step.direction)));
         }
         fraction *= params.get("line_search_shrink");
@@ -169,21 +170,20 @@ pub fn conjugate_gradient(
     x
 }
 
-/// The surrogate E[r A] and mean KL(pi_old || pi) at the policy's current parameters.
-fn surrogate_and_kl(learner: &mut Learner, mb: &mut Minibatch) -> (f64, f64) {
+/// The objective the natural step climbs, E[r A] + ent_coef H(pi), and the mean
+/// KL(pi_old || pi), at the policy's current parameters.
+fn objective_and_kl(learner: &mut Learner, mb: &mut Minibatch, ent_coef: f64) -> (f64, f64) {
     let (m, a) = (mb.size, learner.n_actions);
     learner.log_probs(&mb.obs, m, &mut mb.log_probs);
-    let (mut surrogate, mut kl) = (0.0, 0.0);
+    let (mut surrogate, mut entropy) = (0.0, 0.0);
     for i in 0..m {
-        let range = i * a..(i + 1) * a;
         let ratio = f64::from(mb.log_probs[i * a + mb.actions[i]] - mb.old_log_prob_taken[i]).exp();
         surrogate += ratio * f64::from(mb.advantages[i]);
-        kl += f64::from(categorical::kl(
-            &mb.old_log_probs[range.clone()],
-            &mb.log_probs[range],
-        ));
+        entropy += f64::from(categorical::entropy(&mb.log_probs[i * a..(i + 1) * a]));
     }
-    (surrogate / m as f64, kl / m as f64)
+    let kl = categorical::mean_kl(&mb.old_log_probs, &mb.log_probs, a);
+    let objective = surrogate / m as f64 + ent_coef * (entropy / m as f64);
+    (objective, kl)
 }
 
 fn dot(a: &[f32], b: &[f32]) -> f32 {
@@ -294,6 +294,39 @@ mod tests {
                 "case {c}: value parameters off by {value_error}"
             );
         }
+    }
+
+    #[test]
+    fn the_line_search_accepts_a_step_that_only_the_entropy_bonus_improves() {
+        let cases: Vec<ReferenceCase> = read_cases(include_str!("../../testdata/trpo_sb3.json"));
+        let settings = [("ent_coef", 0.5), ("norm_adv", 0.0)];
+        let (mut learner, params) = cases[0].batch.learner(Algorithm::Trpo, &settings);
+        // A confident policy, far from the entropy's maximum at the uniform one.
+        learner.policy.params.iter_mut().for_each(|p| *p *= 30.0);
+        let mut rollout = cases[0].batch.rollout();
+        learner.log_probs(&rollout.obs, rollout.len(), &mut rollout.log_probs);
+        let a = rollout.n_actions;
+        for (i, &action) in rollout.actions.iter().enumerate() {
+            rollout.log_prob_taken[i] = rollout.log_probs[i * a + action];
+        }
+        let mut mb = Minibatch::default();
+        mb.gather(&rollout, &(0..rollout.len()).collect::<Vec<_>>(), false);
+        // With no advantage the surrogate is 0 everywhere: the step climbs the entropy alone.
+        mb.advantages.fill(0.0);
+        let step = natural_step(&mut learner, &mut mb, &params);
+        let entropy_before = step.before.entropy;
+        let accepted = line_search(&mut learner, &mut mb, &step, &params);
+        assert!(
+            accepted.is_some(),
+            "the entropy bonus improved, so the step counts"
+        );
+        let after = policy_loss_and_grad(&mut learner, &mut mb, Surrogate::Plain, 0.5);
+        assert!(
+            after.entropy > entropy_before,
+            "{} -> {}",
+            entropy_before,
+            after.entropy
+        );
     }
 
     #[test]

@@ -8,7 +8,7 @@ use super::learner::Learner;
 use super::losses::{Surrogate, policy_loss_and_grad};
 use super::minibatch::{Minibatch, fit_value};
 use super::rollout::Rollout;
-use super::trainer::{UpdateContext, UpdateStats};
+use super::update::{UpdateContext, UpdateStats};
 
 pub fn update(
     learner: &mut Learner,

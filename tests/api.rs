@@ -423,3 +423,32 @@ async fn a_bundle_reruns_from_its_command_line_with_the_same_metrics() {
         (404, Some("no run 'run-999'"))
     );
 }
+
+#[tokio::test]
+async fn values_that_cannot_converge_fail_the_run_with_the_reason() {
+    let server = Server::start_with(&["--no-rerun"]);
+    let map = "step_reward = -1\nS.#G\n";
+    let body = json!({"env": "gridworld", "map_text": map, "algo": "value-iteration", "params": {"gamma": 1, "max_sweeps": 100}});
+    let (status, run) = post(&server, "/api/runs", body).await;
+    assert_eq!(status, 201, "{run}");
+    let path = format!("/api/runs/{}", run["id"].as_str().unwrap());
+    let deadline = Instant::now() + Duration::from_secs(30);
+    let ended = loop {
+        let (_, now) = get(&server, &path).await;
+        if now["state"] != "running" && now["state"] != "queued" {
+            break now;
+        }
+        assert!(Instant::now() < deadline, "the run did not end");
+        tokio::time::sleep(Duration::from_millis(20)).await;
+    };
+    assert_eq!(ended["state"], "failed");
+    let message = ended["message"].as_str().unwrap();
+    assert!(
+        message.contains("did not converge in 100 sweeps"),
+        "{message}"
+    );
+    assert_eq!(
+        ended["updates"], 99,
+        "the sweeps before the failing one were published"
+    );
+}

@@ -209,6 +209,58 @@ fn a_malformed_map_file_names_line_and_column() {
 }
 
 #[test]
+fn gamma_one_without_a_reachable_terminal_is_an_error_that_says_so() {
+    let dir = std::env::temp_dir().join(format!("policylab-gamma1-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    // The goal is walled off and every step costs 1: undiscounted values are minus infinity.
+    let path = dir.join("walled.txt");
+    std::fs::write(&path, "step_reward = -1\nS.#G\n").unwrap();
+    let map = path.to_str().unwrap();
+    let cases: [(&[&str], &str); 2] = [
+        (
+            &[
+                "train",
+                "--env",
+                "gridworld",
+                "--map",
+                map,
+                "--steps",
+                "256",
+                "--set",
+                "gamma=1",
+            ],
+            "the exact value with gamma = 1 does not exist",
+        ),
+        (
+            &[
+                "train",
+                "--env",
+                "gridworld",
+                "--map",
+                map,
+                "--algo",
+                "value-iteration",
+                "--set",
+                "gamma=1",
+                "--set",
+                "max_sweeps=200",
+            ],
+            "did not converge in 200 sweeps",
+        ),
+    ];
+    for (args, message) in cases {
+        let output = policylab(args);
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(2), "{args:?}: {stderr}");
+        assert!(
+            stderr.contains(message),
+            "{args:?} should say '{message}': {stderr}"
+        );
+        assert!(!stderr.contains("panicked"), "{stderr}");
+    }
+}
+
+#[test]
 fn bench_rejects_an_unknown_group_by_name() {
     let unknown = policylab(&["bench", "--only", "gpu"]);
     assert_eq!(unknown.status.code(), Some(2));

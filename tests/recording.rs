@@ -210,3 +210,154 @@ fn stopping_the_server_finishes_open_recordings() {
         "the recording ends with how the run ended"
     );
 }
+
+/// Every event of a run's WebSocket until the run is over.
+async fn events_until_over(server: &Server, id: &str) -> Vec<Value> {
+    use futures_util::StreamExt;
+    let mut socket = server.socket(&format!("/api/runs/{id}/ws")).await;
+    let mut events = Vec::new();
+    loop {
+        let message = tokio::time::timeout(Duration::from_secs(60), socket.next())
+            .await
+            .expect("the run ends within a minute")
+            .unwrap()
+            .unwrap();
+        let event: Value = serde_json::from_str(message.to_text().unwrap()).unwrap();
+        let over = event["type"] == "state"
+            && ["finished", "failed", "stopped"].contains(&event["state"].as_str().unwrap());
+        events.push(event);
+        if over {
+            return events;
+        }
+    }
+}
+
+fn policylab_json_lines(args: &[&str]) -> Vec<Value> {
+    let output = policylab(args);
+    assert!(
+        output.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    String::from_utf8_lossy(&output.stdout)
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect()
+}
+
+#[tokio::test]
+async fn value_iteration_is_a_run_like_training_streamed_recorded_and_exported() {
+    let server = Server::start_with(&["--no-rerun"]);
+    let body = json!({"env": "gridworld", "map": "maze", "algo": "value-iteration", "params": {"gamma": 0.9, "tolerance": 1e-8}});
+    let id = post(&server, "/api/runs", body).await["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let events = events_until_over(&server, &id).await;
+    let hello = &events[0];
+    let declared: Vec<&str> = hello["job"]["scalars"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        declared,
+        ["bellman_residual", "start_value", "policy_changes"]
+    );
+    let metrics: Vec<&Value> = events.iter().filter(|e| e["type"] == "metrics").collect();
+    let indices: Vec<u64> = metrics
+        .iter()
+        .map(|m| m["index"].as_u64().unwrap())
+        .collect();
+    assert_eq!(indices, (1..=metrics.len() as u64).collect::<Vec<_>>());
+    let residuals: Vec<f64> = metrics
+        .iter()
+        .map(|m| m["scalars"]["bellman_residual"].as_f64().unwrap())
+        .collect();
+    assert!(*residuals.last().unwrap() < 1e-8);
+    assert!(residuals.windows(2).all(|w| w[1] <= 0.9 * w[0] + 1e-15));
+    // However late the viewer joined, it was shown the value map after the last sweep.
+    let last_view = events
+        .iter()
+        .rfind(|e| e["type"] == "view" && e["name"] == "value_iteration/grid")
+        .expect("the value map");
+    assert_eq!(last_view["index"].as_u64(), Some(metrics.len() as u64));
+    assert_eq!(last_view["view"]["kind"], "grid");
+
+    // The value of the start after the last sweep is the optimum that training reports.
+    let training = policylab_json_lines(&[
+        "train",
+        "--env",
+        "gridworld",
+        "--map",
+        "maze",
+        "--steps",
+        "256",
+        "--set",
+        "gamma=0.9",
+        "--json",
+    ]);
+    let optimal = training.last().unwrap()["summary"]["seeds"][0]["optimal_value"]
+        .as_f64()
+        .unwrap();
+    let start_value = metrics.last().unwrap()["scalars"]["start_value"]
+        .as_f64()
+        .unwrap();
+    assert!(
+        (start_value - optimal).abs() < 1e-6,
+        "{start_value} vs {optimal}"
+    );
+
+    // Recorded under the names the job declared, with no CartPole in it.
+    let file = server.data.join("recordings").join(format!("{id}.rrd"));
+    let deadline = Instant::now() + Duration::from_secs(30);
+    let rows = loop {
+        let (rows, text) = decode(&file);
+        if text.contains("run finished") {
+            break rows;
+        }
+        assert!(Instant::now() < deadline, "the recording was not finished");
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    };
+    assert_eq!(
+        rows["/train/bellman_residual"],
+        metrics.len() + 1,
+        "{rows:?}"
+    );
+    assert_eq!(
+        rows["/value_iteration/grid/value"],
+        metrics.len(),
+        "one value map per sweep"
+    );
+    assert!(!rows.keys().any(|k| k.contains("cartpole")), "{rows:?}");
+
+    // The bundle's command line reruns it to the same CSV.
+    let bundle = reqwest::Client::new()
+        .post(server.url("/api/bundle"))
+        .json(&json!({"runs": [id]}))
+        .send()
+        .await
+        .unwrap()
+        .bytes()
+        .await
+        .unwrap();
+    let mut archive = zip::ZipArchive::new(std::io::Cursor::new(bundle.to_vec())).unwrap();
+    let mut read = |name: &str| {
+        let mut text = String::new();
+        std::io::Read::read_to_string(&mut archive.by_name(name).unwrap(), &mut text).unwrap();
+        text
+    };
+    let command = read(&format!("{id}/command.txt"));
+    let csv = read(&format!("{id}/metrics.csv"));
+    assert!(csv.starts_with("update,sweeps,bellman_residual,start_value,policy_changes\n"));
+    assert_eq!(csv.lines().count(), metrics.len() + 1);
+    let out = std::env::temp_dir().join(format!("policylab-vi-{}", std::process::id()));
+    let mut args: Vec<&str> = command.split_whitespace().skip(1).collect();
+    args.extend(["--out", out.to_str().unwrap()]);
+    policylab_json_lines(&args);
+    assert_eq!(
+        std::fs::read_to_string(out.join("metrics.csv")).unwrap(),
+        csv
+    );
+}

@@ -1,9 +1,10 @@
-//! One run's fan-out to its viewers. Metrics are numbered and kept; every other event (frames,
-//! views, state) is broadcast once. A viewer that falls behind loses frames, never metrics: it
+//! One run's fan-out to its viewers. Metrics are numbered and kept; the latest of each view is
+//! kept for viewers who join later; every other event (frames, state) is broadcast once. A viewer that falls behind loses frames, never metrics: it
 //! is sent every metric exactly once and in order, from the history where the broadcast
 //! dropped them.
 
-use std::sync::{Arc, RwLock};
+use std::collections::BTreeMap;
+use std::sync::{Arc, Mutex, RwLock};
 use tokio::sync::broadcast;
 use tokio::sync::broadcast::error::RecvError;
 
@@ -17,6 +18,7 @@ enum HubEvent {
 pub struct Hub {
     sender: broadcast::Sender<HubEvent>,
     history: RwLock<Vec<Arc<str>>>,
+    latest_views: Mutex<BTreeMap<String, Arc<str>>>,
 }
 
 impl Hub {
@@ -26,6 +28,7 @@ impl Hub {
         Arc::new(Hub {
             sender: broadcast::channel(capacity).0,
             history: RwLock::new(Vec::new()),
+            latest_views: Mutex::new(BTreeMap::new()),
         })
     }
 
@@ -35,6 +38,16 @@ impl Hub {
         history.push(text.into());
         // No viewer is no error: the history keeps the metric.
         let _ = self.sender.send(HubEvent::Metric(history.len() - 1));
+    }
+
+    /// A view event, also kept as the view's latest state.
+    pub fn publish_view(&self, name: &str, text: String) {
+        let text: Arc<str> = text.into();
+        self.latest_views
+            .lock()
+            .unwrap()
+            .insert(name.to_string(), text.clone());
+        let _ = self.sender.send(HubEvent::Other(text));
     }
 
     pub fn publish(&self, text: String) {
@@ -75,6 +88,13 @@ pub struct Viewer {
 }
 
 impl Viewer {
+    /// What a new viewer is sent first: every metric so far, then the latest of each view.
+    pub fn opening(&mut self) -> Vec<Arc<str>> {
+        let mut opening = self.catch_up();
+        opening.extend(self.hub.latest_views.lock().unwrap().values().cloned());
+        opening
+    }
+
     /// The metrics this viewer has not been sent yet, up to the newest.
     pub fn catch_up(&mut self) -> Vec<Arc<str>> {
         let history = self.hub.history.read().unwrap();

@@ -128,9 +128,14 @@ impl Run {
 
     fn set_state(&self, state: RunState, message: Option<String>) {
         *self.state.lock().unwrap() = state;
-        *self.message.lock().unwrap() = message.clone();
-        self.hub
-            .publish(json!({ "type": "state", "state": state, "message": message }).to_string());
+        *self.message.lock().unwrap() = message;
+        self.hub.publish(self.state_event());
+    }
+
+    /// The run's state as the event viewers are sent when it changes.
+    pub fn state_event(&self) -> String {
+        let message = self.message.lock().unwrap().clone();
+        json!({ "type": "state", "state": self.state(), "message": message }).to_string()
     }
 
     /// The worker is done and the recording, if any, is complete.

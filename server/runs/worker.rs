@@ -183,9 +183,8 @@ fn publish_step(run: &Run, job: &mut dyn Job, step: &StepReport, seconds: f64) {
     run.hub
         .publish_metric(metrics_event(run, index, step, seconds));
     for (name, view) in &step.views {
-        run.hub.publish(
-            json!({ "type": "view", "name": name, "index": index, "view": view }).to_string(),
-        );
+        let event = json!({ "type": "view", "name": name, "index": index, "view": view });
+        run.hub.publish_view(name, event.to_string());
     }
     for text in &step.logs {
         run.hub

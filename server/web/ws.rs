@@ -30,7 +30,9 @@ async fn serve_viewer(mut socket: WebSocket, run: Arc<Run>) {
     // Subscribe before reading the history, so nothing falls between the two.
     let mut viewer = run.hub().subscribe();
     let mut opening = vec![Arc::<str>::from(run.hello())];
-    opening.extend(viewer.catch_up());
+    opening.extend(viewer.opening());
+    // Last, the state now: a viewer of a run that already ended learns so without waiting.
+    opening.push(run.state_event().into());
     if send_all(&mut socket, opening).await.is_err() {
         return;
     }

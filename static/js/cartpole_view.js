@@ -7,16 +7,19 @@ export function createCartPoleView(canvas) {
   let shown = null;
   let target = null;
   let label = '';
+  let frame = null;
   const draw = () => {
     if (target) {
       shown = shown ? shown.map((v, i) => v + (target[i] - v) * 0.5) : target.slice();
       render(ctx, canvas, shown, label);
     }
-    requestAnimationFrame(draw);
+    frame = requestAnimationFrame(draw);
   };
-  requestAnimationFrame(draw);
+  frame = requestAnimationFrame(draw);
   return {
     frames: 0,
+    // Ends the drawing loop, so a view that replaces this one has the canvas to itself.
+    destroy() { cancelAnimationFrame(frame); },
     show(frame) {
       // A new episode starts from scratch rather than easing across the reset.
       if (frame.step === 1) shown = null;

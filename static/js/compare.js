@@ -1,7 +1,7 @@
 // Compare: two to four configurations side by side, each over a sweep of seeds, shown as the
 // median and interquartile band of each metric as the runs train.
 import { readState, writeState } from '/static/js/url_state.js';
-import { connectRun, postJson } from '/static/js/ws_client.js';
+import { createRunSession } from '/static/js/run_session.js';
 import { createBandChart } from '/static/js/charts.js';
 import { downloadBundle } from '/static/js/export.js';
 import { showRerunLink } from '/static/js/rerun_link.js';
@@ -10,7 +10,7 @@ const $ = (id) => document.getElementById(id);
 const METRICS = [['mean return', (r) => r.mean_return], ['approx KL', (r) => r.approx_kl], ['clip fraction', (r) => r.clip_fraction]];
 
 let state = readState({ env: 'cartpole', algo: 'ppo-clip', seeds: '3', configs: 'clip_eps=0.1|clip_eps=0.3', total_steps: '60000' });
-let sockets = [];
+const session = createRunSession();
 let runIds = [];
 
 // "clip_eps=0.1, gae_lambda=0.9" -> { clip_eps: 0.1, gae_lambda: 0.9 }
@@ -39,8 +39,7 @@ function save() {
 
 async function start() {
   save();
-  sockets.forEach((s) => s.close());
-  sockets = [];
+  session.stopAll();
   runIds = [];
   const lines = state.configs.split('|');
   if (lines.length < 2 || lines.length > 4) {
@@ -58,16 +57,15 @@ async function start() {
     for (const [group, line] of lines.entries()) {
       for (let seed = 0; seed < seeds; seed += 1) {
         const params = { total_steps: +state.total_steps, ...parseConfig(line) };
-        const run = await postJson('/api/runs', { env: state.env, algo: state.algo, seed, params, map: 'small' });
+        const run = await session.start({ env: state.env, algo: state.algo, seed, params, map: 'small' }, {
+          metrics({ report }) {
+            for (const { chart, pick } of charts) chart.push(group, seed, report.env_steps, pick(report));
+          },
+        });
         started += 1;
         runIds.push(run.id);
         if (runIds.length === 1) showRerunLink($('open-rerun'), run.id);
         $('export').disabled = false;
-        sockets.push(connectRun(run.id, {
-          metrics({ report }) {
-            for (const { chart, pick } of charts) chart.push(group, seed, report.env_steps, pick(report));
-          },
-        }));
       }
     }
     $('status').textContent = `${started} runs started (${lines.length} configurations x ${seeds} seeds)`;

@@ -1,6 +1,6 @@
 // The PPO lab: configure a run from the URL, train it on the server, and watch it live.
 import { readState, writeState } from '/static/js/url_state.js';
-import { connectRun, postJson } from '/static/js/ws_client.js';
+import { createRunSession } from '/static/js/run_session.js';
 import { createChart } from '/static/js/charts.js';
 import { createControl } from '/static/js/sliders.js';
 import { createCartPoleView } from '/static/js/cartpole_view.js';
@@ -32,6 +32,7 @@ const CHARTS = [
 const SERIES = { 'KL divergence': ['approx KL', 'exact KL'] };
 
 let state = readState({ env: 'cartpole', map: 'small', algo: 'ppo-clip', seed: '0' });
+const session = createRunSession();
 let run = null;
 let charts = [];
 let controls = {};
@@ -66,7 +67,7 @@ function onParam(name, value) {
   writeState(state);
   const spec = schema().find((s) => s.name === name);
   if (run && spec.live) {
-    run.socket.send({ action: 'set', name, value });
+    session.setParam(run.id, name, value);
     setStatus(`asking to set ${name} = ${value}`);
   } else if (run) {
     setStatus(`${name} applies when the run is reset`);
@@ -82,6 +83,7 @@ function buildCharts() {
 }
 
 function buildView() {
+  view?.cartpole?.destroy();
   const canvas = $('env-view');
   if (state.env === 'gridworld') {
     const rows = maps[state.map];
@@ -134,14 +136,14 @@ async function start() {
   const body = { env: state.env, algo: state.algo, seed: +state.seed, params: paramValues() };
   if (state.env === 'gridworld') body.map = state.map;
   try {
-    const created = await postJson('/api/runs', body);
-    run = { id: created.id, socket: connectRun(created.id, handlers) };
+    const created = await session.start(body, handlers);
+    run = { id: created.id };
     root.dataset.run = created.id;
     $('export').disabled = false;
     showRerunLink($('open-rerun'), created.id);
     $('pause').disabled = false;
     $('step').disabled = false;
-    run.socket.send({ action: 'train_delay_ms', value: +$('train-delay').value });
+    session.control(run.id, 'train_delay_ms', +$('train-delay').value);
   } catch (error) {
     setStatus(error.message, true);
   }
@@ -149,13 +151,12 @@ async function start() {
 
 function stop() {
   if (!run) return;
-  fetch(`/api/runs/${run.id}/control`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: '{"action":"stop"}' });
-  run.socket.close();
+  session.stop(run.id);
   run = null;
 }
 
 function control(action, value) {
-  if (run) run.socket.send(value === undefined ? { action } : { action, value });
+  if (run) session.control(run.id, action, value);
 }
 
 function loadForm() {
@@ -191,7 +192,6 @@ $('pause').addEventListener('click', () => control($('pause').textContent === 'p
 $('step').addEventListener('click', () => control('step'));
 $('train-delay').addEventListener('change', () => control('train_delay_ms', +$('train-delay').value));
 $('animation-speed').addEventListener('change', () => control('animation_speed', +$('animation-speed').value));
-window.addEventListener('beforeunload', stop);
 
 loadForm();
 writeState(state);

@@ -1,18 +1,38 @@
 // Sliders bound to a parameter schema entry (name, kind, default, min, max, help, live).
-const LOG_SCALED = new Set(['learning_rate', 'beta', 'd_targ', 'max_kl', 'target_kl']);
 
 function format(value) {
   const magnitude = Math.abs(value);
   return magnitude !== 0 && (magnitude < 0.01 || magnitude >= 1e4) ? value.toExponential(2) : String(+value.toFixed(4));
 }
 
-// Maps a slider position in [0, 1000] to a value of the parameter, and back.
-function scaleFor(spec) {
-  if (LOG_SCALED.has(spec.name) && spec.min > 0) {
-    const [lo, hi] = [Math.log(spec.min), Math.log(spec.max)];
-    return { toValue: (p) => Math.exp(lo + (hi - lo) * p / 1000), toPosition: (v) => 1000 * (Math.log(v) - lo) / (hi - lo) };
+// The smallest value a log-scaled slider reaches above 0: the minimum, or for a range that
+// starts at 0, the lesser of a ten-thousandth of the maximum and a tenth of the default.
+function logFloor(spec) {
+  if (spec.min > 0) return spec.min;
+  return Math.min(spec.max * 1e-4, spec.default > 0 ? spec.default / 10 : Infinity);
+}
+
+// A range spanning two decades or more (from its minimum, or from its default when it starts
+// at 0) moves on a log scale, so that every decade gets its share of the slider.
+export function isLogScaled(spec) {
+  const reference = spec.min > 0 ? spec.min : spec.default;
+  return spec.kind !== 'flag' && (reference <= 0 || spec.max / reference >= 100) && spec.max > 0;
+}
+
+// Maps a slider position in [0, 1000] to a value of the parameter, and back. On a log scale
+// that starts at 0, position 0 is 0 itself.
+export function scaleFor(spec) {
+  const clamp = (v) => Math.min(spec.max, Math.max(spec.min, v));
+  const snap = spec.kind === 'float' ? clamp : (v) => clamp(Math.round(v));
+  if (isLogScaled(spec)) {
+    const [lo, hi] = [Math.log(logFloor(spec)), Math.log(spec.max)];
+    const zeroNotch = spec.min === 0 ? 1 : 0;
+    const span = 1000 - zeroNotch;
+    return {
+      toValue: (p) => (p < zeroNotch ? 0 : snap(Math.exp(lo + (hi - lo) * (p - zeroNotch) / span))),
+      toPosition: (v) => (v <= 0 ? 0 : zeroNotch + span * Math.max(0, Math.log(v) - lo) / (hi - lo)),
+    };
   }
-  const snap = spec.kind === 'float' ? (v) => v : Math.round;
   return {
     toValue: (p) => snap(spec.min + (spec.max - spec.min) * p / 1000),
     toPosition: (v) => 1000 * (v - spec.min) / (spec.max - spec.min),

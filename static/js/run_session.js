@@ -1,0 +1,44 @@
+// The runs a page starts: create, connect, control, stop. Leaving or reloading the page stops
+// every run it started, unless the user ticked the page's "keep running" box (#keep-runs).
+import { connectRun, postJson } from '/static/js/ws_client.js';
+
+function stopOnServer(id) {
+  // keepalive lets the request finish while the page unloads.
+  return fetch(`/api/runs/${id}/control`, {
+    method: 'POST', headers: { 'content-type': 'application/json' }, body: '{"action":"stop"}', keepalive: true,
+  }).catch(() => {});
+}
+
+export function createRunSession() {
+  const sockets = new Map();
+  const keep = document.getElementById('keep-runs');
+  window.addEventListener('pagehide', () => {
+    if (keep && keep.checked) return;
+    for (const id of sockets.keys()) stopOnServer(id);
+  });
+  return {
+    // Starts a run of `body` and dispatches its events to `handlers` by type.
+    async start(body, handlers) {
+      const created = await postJson('/api/runs', body);
+      sockets.set(created.id, connectRun(created.id, handlers));
+      return created;
+    },
+    control(id, action, value) {
+      sockets.get(id)?.send(value === undefined ? { action } : { action, value });
+    },
+    setParam(id, name, value) {
+      sockets.get(id)?.send({ action: 'set', name, value });
+    },
+    stop(id) {
+      const socket = sockets.get(id);
+      if (!socket) return;
+      stopOnServer(id);
+      socket.close();
+      sockets.delete(id);
+    },
+    stopAll() {
+      for (const id of [...sockets.keys()]) this.stop(id);
+    },
+    ids() { return [...sockets.keys()]; },
+  };
+}

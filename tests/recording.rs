@@ -331,6 +331,15 @@ async fn value_iteration_is_a_run_like_training_streamed_recorded_and_exported()
         "one value map per sweep"
     );
     assert!(!rows.keys().any(|k| k.contains("cartpole")), "{rows:?}");
+    let listed: Value = server.get_json("/api/recordings").await;
+    let entry = &listed["recordings"][0]["recording"];
+    assert_eq!(entry["id"], json!(id));
+    assert_eq!(entry["outcome"], "finished");
+    assert_eq!(
+        entry["steps"].as_u64(),
+        Some(metrics.len() as u64),
+        "sweeps, listed"
+    );
 
     // The bundle's command line reruns it to the same CSV.
     let bundle = reqwest::Client::new()

@@ -122,7 +122,11 @@ pub fn recorded_run() -> Result<Value, String> {
     let config = request()
         .validate(&|_| Err("a saved map".into()))
         .map_err(|e| e.error)?;
-    let speed = |recording: Option<crate::recording::RecordingTarget>| {
+    let speed = |target: Option<crate::recording::RecordingTarget>| {
+        let recording = target.map(|target| crate::runs::Recording {
+            target,
+            store: None,
+        });
         let runs = RunManager::new(1, recording);
         let run = runs.create(config.clone());
         wait_until_over(&run);

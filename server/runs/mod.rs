@@ -12,6 +12,7 @@ pub mod pool;
 mod worker;
 
 use crate::recording::{Recorder, RecordingTarget};
+use crate::store::Store;
 use catalogue::{FieldError, RunConfig, RunRequest};
 use hub::Hub;
 use labs::job::{Job, Policy, ScalarSpec, ViewSpec};
@@ -226,12 +227,19 @@ pub struct RunManager {
     runs: RwLock<BTreeMap<String, Arc<Run>>>,
     pool: WorkerPool,
     next_id: AtomicU64,
-    recording: Option<RecordingTarget>,
+    recording: Option<Recording>,
+}
+
+/// Where runs are recorded: the files, and the store that lists them.
+#[derive(Clone)]
+pub struct Recording {
+    pub target: RecordingTarget,
+    pub store: Option<Arc<Store>>,
 }
 
 impl RunManager {
     /// A manager running jobs on `workers` threads, recording every run to `recording` if given.
-    pub fn new(workers: usize, recording: Option<RecordingTarget>) -> Self {
+    pub fn new(workers: usize, recording: Option<Recording>) -> Self {
         RunManager {
             runs: RwLock::new(BTreeMap::new()),
             pool: WorkerPool::new(workers),
@@ -241,7 +249,7 @@ impl RunManager {
     }
 
     pub fn recording(&self) -> Option<&RecordingTarget> {
-        self.recording.as_ref()
+        self.recording.as_ref().map(|r| &r.target)
     }
 
     /// Stops every run and waits (up to `patience`) until each has finished its recording.

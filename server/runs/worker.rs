@@ -1,8 +1,9 @@
 //! A run's worker: steps its job until the job ends, fails or is stopped, applying controls
 //! between steps, and publishes every step to the hub and the recording.
 
+use super::Recording;
 use super::{Control, Run, RunState, animator};
-use crate::recording::RecordingTarget;
+use crate::store::RunOutcome;
 use labs::job::{Job, StepReport, named_scalars};
 use serde_json::{Map, Value, json};
 use std::sync::Arc;
@@ -10,19 +11,49 @@ use std::sync::atomic::Ordering;
 use std::sync::mpsc::{Receiver, RecvTimeoutError, TryRecvError};
 use std::time::{Duration, Instant};
 
-/// Opens the run's recording; a run whose recording cannot open still runs, and says why.
-fn open_recording(run: &Run, target: Option<&RecordingTarget>) {
-    let Some(target) = target else { return };
-    let config =
-        json!({ "run": run.id, "request": run.config.request, "params": run.summary().params });
+fn publish_error(run: &Run, message: String) {
+    run.hub
+        .publish(json!({ "type": "error", "message": message }).to_string());
+}
+
+/// Opens the run's recording and lists it in the store; a run whose recording cannot open
+/// still runs, and says why.
+fn open_recording(run: &Run, recording: Option<&Recording>) {
+    let Some(Recording { target, store }) = recording else {
+        return;
+    };
+    let config = json!({ "request": run.config.request, "params": run.summary().params });
     let grid = run.config.grid.as_ref();
     match target.start(&run.id, &run.config.title(), &config, &run.outline, grid) {
         Ok(recorder) => {
             let _ = run.recorder.set(recorder);
         }
-        Err(error) => run.hub.publish(
-            json!({ "type": "error", "message": format!("not recording: {error}") }).to_string(),
-        ),
+        Err(error) => return publish_error(run, format!("not recording: {error}")),
+    }
+    if let Some(store) = store {
+        let lab = format!("{} {}", run.config.request.env, run.config.lab.name());
+        if let Err(error) =
+            store.add_recording(&run.id, &run.config.title(), &lab, &config.to_string())
+        {
+            publish_error(run, format!("the recording is not listed: {error}"));
+        }
+    }
+}
+
+/// Notes in the store how the run ended: its state, progress and last mean return.
+fn list_outcome(run: &Run, recording: Option<&Recording>, state: RunState) {
+    let Some(store) = recording.and_then(|r| r.store.as_ref()) else {
+        return;
+    };
+    let last = run.summary().last.unwrap_or_default();
+    let state = serde_json::to_value(state).expect("states serialise");
+    let outcome = RunOutcome {
+        state: state.as_str().unwrap_or_default(),
+        steps: last["progress"].as_u64(),
+        final_return: last["scalars"]["return"].as_f64(),
+    };
+    if let Err(error) = store.finish_recording(&run.id, &outcome) {
+        publish_error(run, format!("the run's outcome is not listed: {error}"));
     }
 }
 
@@ -50,7 +81,7 @@ pub(super) fn execute(
     run: &Arc<Run>,
     mut job: Box<dyn Job>,
     controls: &Receiver<Control>,
-    recording: Option<&RecordingTarget>,
+    recording: Option<&Recording>,
 ) {
     open_recording(run, recording);
     let started = Instant::now();
@@ -93,6 +124,7 @@ pub(super) fn execute(
         recorder.log_text(run.updates() as u64, &ending.to_lowercase());
         recorder.clone().finish();
     }
+    list_outcome(run, recording, outcome.0);
     run.set_state(outcome.0, outcome.1);
     run.closed.store(true, Ordering::Release);
 }
@@ -155,9 +187,7 @@ fn apply_change(run: &Run, job: &mut dyn Job, name: &str, value: f64) {
                 );
             }
         }
-        Err(error) => run
-            .hub
-            .publish(json!({ "type": "error", "message": error.to_string() }).to_string()),
+        Err(error) => publish_error(run, error.to_string()),
     }
 }
 

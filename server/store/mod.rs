@@ -7,6 +7,32 @@ use rusqlite::{Connection, OptionalExtension, params};
 use std::path::Path;
 use std::sync::Mutex;
 
+/// The schema's history, oldest first: a database at `PRAGMA user_version = n` has had the
+/// first n applied. Never edit one that has shipped; add the next.
+const MIGRATIONS: [&str; 2] = [
+    "CREATE TABLE IF NOT EXISTS maps (name TEXT PRIMARY KEY, text TEXT NOT NULL, saved_at TEXT NOT NULL);
+     CREATE TABLE IF NOT EXISTS presets (lab TEXT NOT NULL, name TEXT NOT NULL, query TEXT NOT NULL,
+         saved_at TEXT NOT NULL, PRIMARY KEY (lab, name));
+     CREATE TABLE IF NOT EXISTS recordings (id TEXT PRIMARY KEY, name TEXT NOT NULL, lab TEXT NOT NULL,
+         config TEXT NOT NULL, started_at TEXT NOT NULL);",
+    "ALTER TABLE recordings ADD COLUMN ended_at TEXT;
+     ALTER TABLE recordings ADD COLUMN outcome TEXT;
+     ALTER TABLE recordings ADD COLUMN steps INTEGER;
+     ALTER TABLE recordings ADD COLUMN final_return REAL;",
+];
+
+/// Applies the migrations the database has not had yet, each in one transaction.
+fn migrate(connection: &Connection) -> rusqlite::Result<()> {
+    let applied: usize = connection.query_row("PRAGMA user_version", [], |row| row.get(0))?;
+    for (version, migration) in MIGRATIONS.iter().enumerate().skip(applied) {
+        connection.execute_batch(&format!(
+            "BEGIN; {migration} PRAGMA user_version = {}; COMMIT;",
+            version + 1
+        ))?;
+    }
+    Ok(())
+}
+
 pub struct Store {
     connection: Mutex<Connection>,
 }
@@ -32,15 +58,8 @@ impl Store {
         let connection =
             Connection::open(&path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
         connection
-            .execute_batch(
-                "PRAGMA journal_mode = WAL;
-                 PRAGMA synchronous = FULL;
-                 CREATE TABLE IF NOT EXISTS maps (name TEXT PRIMARY KEY, text TEXT NOT NULL, saved_at TEXT NOT NULL);
-                 CREATE TABLE IF NOT EXISTS presets (lab TEXT NOT NULL, name TEXT NOT NULL, query TEXT NOT NULL,
-                     saved_at TEXT NOT NULL, PRIMARY KEY (lab, name));
-                 CREATE TABLE IF NOT EXISTS recordings (id TEXT PRIMARY KEY, name TEXT NOT NULL, lab TEXT NOT NULL,
-                     config TEXT NOT NULL, started_at TEXT NOT NULL);",
-            )
+            .execute_batch("PRAGMA journal_mode = WAL; PRAGMA synchronous = FULL;")
+            .and_then(|()| migrate(&connection))
             .map_err(|e| format!("cannot prepare {}: {e}", path.display()))?;
         Ok(Store {
             connection: Mutex::new(connection),
@@ -119,6 +138,19 @@ pub struct RecordingEntry {
     pub lab: String,
     pub config: String,
     pub started_at: String,
+    /// When and how the run ended, its progress (environment steps, sweeps) and last mean
+    /// return; None while it runs.
+    pub ended_at: Option<String>,
+    pub outcome: Option<String>,
+    pub steps: Option<u64>,
+    pub final_return: Option<f64>,
+}
+
+/// How a run ended, for its recording's entry.
+pub struct RunOutcome<'a> {
+    pub state: &'a str,
+    pub steps: Option<u64>,
+    pub final_return: Option<f64>,
 }
 
 impl Store {
@@ -138,12 +170,34 @@ impl Store {
         })
     }
 
+    pub fn finish_recording(&self, id: &str, outcome: &RunOutcome) -> Result<(), String> {
+        self.with(|c| {
+            c.execute(
+                "UPDATE recordings SET ended_at = datetime('now'), outcome = ?2, steps = ?3, final_return = ?4 WHERE id = ?1",
+                params![id, outcome.state, outcome.steps, outcome.final_return],
+            )
+            .map(|_| ())
+        })
+    }
+
     pub fn recordings(&self) -> Result<Vec<RecordingEntry>, String> {
         self.with(|c| {
-            let mut statement =
-                c.prepare("SELECT id, name, lab, config, started_at FROM recordings ORDER BY started_at DESC, id DESC")?;
+            let mut statement = c.prepare(
+                "SELECT id, name, lab, config, started_at, ended_at, outcome, steps, final_return
+                 FROM recordings ORDER BY started_at DESC, id DESC",
+            )?;
             let rows = statement.query_map([], |row| {
-                Ok(RecordingEntry { id: row.get(0)?, name: row.get(1)?, lab: row.get(2)?, config: row.get(3)?, started_at: row.get(4)? })
+                Ok(RecordingEntry {
+                    id: row.get(0)?,
+                    name: row.get(1)?,
+                    lab: row.get(2)?,
+                    config: row.get(3)?,
+                    started_at: row.get(4)?,
+                    ended_at: row.get(5)?,
+                    outcome: row.get(6)?,
+                    steps: row.get(7)?,
+                    final_return: row.get(8)?,
+                })
             })?;
             rows.collect()
         })
@@ -183,5 +237,35 @@ mod tests {
         assert_eq!(store.map("hall").unwrap(), None);
         assert_eq!(store.presets("ppo").unwrap()[0].query, "clip_eps=0.8");
         assert!(store.presets("gae").unwrap().is_empty());
+    }
+
+    #[test]
+    fn a_database_of_the_first_schema_is_migrated_and_keeps_its_rows() {
+        let dir = std::env::temp_dir().join(format!("policylab-migrate-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        {
+            let old = Connection::open(dir.join("policylab.sqlite")).unwrap();
+            old.execute_batch(MIGRATIONS[0]).unwrap();
+            old.execute(
+                "INSERT INTO recordings VALUES ('run-1', 'cartpole ppo-clip seed 0', 'ppo', '{}', '2026-12-01 10:00:00')",
+                [],
+            )
+            .unwrap();
+        }
+        let store = Store::open(&dir).unwrap();
+        let outcome = RunOutcome {
+            state: "finished",
+            steps: Some(4096),
+            final_return: Some(87.5),
+        };
+        store.finish_recording("run-1", &outcome).unwrap();
+        let entry = &store.recordings().unwrap()[0];
+        assert_eq!(entry.started_at, "2026-12-01 10:00:00");
+        assert_eq!((entry.steps, entry.final_return), (Some(4096), Some(87.5)));
+        assert_eq!(entry.outcome.as_deref(), Some("finished"));
+        drop(store);
+        // Opening again applies nothing twice.
+        assert_eq!(Store::open(&dir).unwrap().recordings().unwrap().len(), 1);
     }
 }

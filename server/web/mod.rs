@@ -341,10 +341,14 @@ pub fn serve(args: ServerOptions) -> Result<(), String> {
     };
     // Runs are long-lived and a comparison starts several at once: allow more runs than cores.
     let workers = 4 * std::thread::available_parallelism().map_or(2, |n| n.get());
-    let store = crate::store::Store::open(&args.data_dir)?;
+    let store = Arc::new(crate::store::Store::open(&args.data_dir)?);
+    let recording = crate::runs::Recording {
+        target,
+        store: Some(store.clone()),
+    };
     let state = AppState {
-        runs: Arc::new(RunManager::new(workers, Some(target))),
-        store: Arc::new(store),
+        runs: Arc::new(RunManager::new(workers, Some(recording))),
+        store,
         rerun,
     };
     let runs = state.runs.clone();

@@ -1,6 +1,6 @@
 //! Runs: create, list, inspect, control and delete.
 
-use super::{ApiError, body_error, storage_error};
+use super::{ApiError, body_error};
 use crate::runs::catalogue::FieldError;
 use crate::runs::catalogue::RunRequest;
 use crate::runs::{Control, RunManager};
@@ -26,17 +26,6 @@ pub async fn create_run(
     };
     let config = request.validate(&saved)?;
     let run = state.runs.create(config);
-    if state.runs.recording().is_some() {
-        let config = serde_json::to_string(
-            &json!({ "request": run.config.request, "params": run.summary().params }),
-        )
-        .expect("JSON");
-        let lab = format!("{} {}", run.config.request.env, run.config.lab.name());
-        state
-            .store
-            .add_recording(&run.id, &run.config.title(), &lab, &config)
-            .map_err(storage_error)?;
-    }
     Ok((StatusCode::CREATED, Json(run.summary())).into_response())
 }
 

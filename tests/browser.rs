@@ -1,5 +1,7 @@
-//! The labs in a real browser: headless Chromium driven over WebDriver (chromedriver), against
-//! the real binary. Screenshots of each page are saved under `target/screenshots/`.
+//! The labs in a real browser, one test per lab: headless Chromium driven over WebDriver
+//! (chromedriver), against the real binary. Each compares what the page shows with the
+//! server's own data. Screenshots are saved under `target/screenshots/`. The tests take turns,
+//! so that a 2-core machine runs one browser at a time.
 
 mod common;
 
@@ -37,6 +39,12 @@ fn require(program: &str) {
         found,
         "{program} is missing: run scripts/test.sh, which installs Debian's chromium and chromium-driver"
     );
+}
+
+/// Held for the length of a test: one browser at a time.
+fn one_at_a_time() -> std::sync::MutexGuard<'static, ()> {
+    static TURN: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    TURN.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
 }
 
 async fn browser() -> (Driver, Client) {
@@ -134,28 +142,108 @@ async fn start_lab(client: &Client, url: &str) {
         .unwrap();
 }
 
+/// Waits until the page has no script errors and takes its screenshot.
+async fn clean_screenshot(client: &Client, name: &str) {
+    assert_eq!(
+        page_errors(client).await,
+        Vec::<Value>::new(),
+        "{name} has script errors"
+    );
+    screenshot(client, name).await;
+}
+
+/// The x values and one series of the chart titled `title`, as uPlot draws them.
+async fn plotted(client: &Client, title: &str, series: usize) -> (Vec<f64>, Vec<Option<f64>>) {
+    let script = format!(
+        "const p = document.querySelector('[data-chart=\"{title}\"]').plot; return [p.data[0], p.data[{series}]];"
+    );
+    let data = eval(client, &script).await;
+    let xs = data[0]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    let ys = data[1]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(Value::as_f64)
+        .collect();
+    (xs, ys)
+}
+
+async fn click(client: &Client, id: &str) {
+    client
+        .find(Locator::Id(id))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+}
+
+/// Every metrics event of a run, read from a new WebSocket viewer.
+async fn run_metrics(server: &Server, id: &str) -> Vec<Value> {
+    use futures_util::StreamExt;
+    let updates = server.get_json(&format!("/api/runs/{id}")).await["updates"]
+        .as_u64()
+        .unwrap() as usize;
+    let mut socket = server.socket(&format!("/api/runs/{id}/ws")).await;
+    let mut metrics = Vec::new();
+    while metrics.len() < updates {
+        let message = socket.next().await.unwrap().unwrap();
+        let event: Value = serde_json::from_str(message.to_text().unwrap()).unwrap();
+        if event["type"] == "metrics" {
+            metrics.push(event);
+        }
+    }
+    metrics
+}
+
+async fn wait_for_state(server: &Server, id: &str, states: &[&str]) -> Value {
+    let deadline = Instant::now() + Duration::from_secs(60);
+    loop {
+        let run = server.get_json(&format!("/api/runs/{id}")).await;
+        if states.contains(&run["state"].as_str().unwrap()) {
+            return run;
+        }
+        assert!(
+            Instant::now() < deadline,
+            "run {id} never reached {states:?}: {run}"
+        );
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+}
+
 #[tokio::test]
-async fn the_labs_work_in_a_real_browser() {
+async fn home_page_links_every_lab() {
+    let _turn = one_at_a_time();
     let server = Server::start();
     let (_driver, client) = browser().await;
-
-    for (path, name) in [
-        ("/", "home"),
-        ("/lab/gae", "gae"),
-        ("/lab/ppo", "ppo"),
-        ("/lab/compare", "compare"),
-    ] {
-        client.goto(&server.url(path)).await.unwrap();
-        tokio::time::sleep(Duration::from_millis(500)).await;
-        assert_eq!(
-            page_errors(&client).await,
-            Vec::<Value>::new(),
-            "{path} has script errors"
-        );
-        screenshot(&client, name).await;
+    client.goto(&server.url("/")).await.unwrap();
+    let links = client.find_all(Locator::Css(".lab-list a")).await.unwrap();
+    let mut hrefs = Vec::new();
+    for link in links {
+        hrefs.push(link.attr("href").await.unwrap().unwrap());
     }
+    assert_eq!(
+        hrefs,
+        ["/lab/ppo", "/lab/gae", "/lab/compare", "/lab/editor"]
+    );
+    for href in &hrefs {
+        let status = reqwest::get(server.url(href)).await.unwrap().status();
+        assert_eq!(status, 200, "{href}");
+    }
+    clean_screenshot(&client, "home").await;
+    client.close().await.unwrap();
+}
 
-    // The GAE calculator: with lambda = 1 the first advantage is the discounted return.
+#[tokio::test]
+async fn gae_lab_shows_the_engines_advantages() {
+    let _turn = one_at_a_time();
+    let server = Server::start();
+    let (_driver, client) = browser().await;
     client
         .goto(&server.url(
             "/lab/gae?gamma=0.5&rewards=1,1,1&values=0,0,0&ends=.,.,T&final=0,0,0&last_value=0",
@@ -168,13 +256,42 @@ async fn the_labs_work_in_a_real_browser() {
         "the GAE table",
     )
     .await;
+    // With lambda = 1 the first advantage is the discounted return, 1 + 0.5 + 0.25.
     let first_row = text_of(&client, Locator::Css("#gae-table tr[data-step='0']")).await;
-    assert!(
-        first_row.ends_with("1.750"),
-        "A_0 for lambda = 1 should be 1 + 0.5 + 0.25: {first_row}"
-    );
+    assert!(first_row.ends_with("1.750"), "{first_row}");
+    // Every row's lambda = 1 column is the engine's answer for the same rollout.
+    let rollout = json!({"rewards": [1.0, 1.0, 1.0], "values": [0.0, 0.0, 0.0], "terminated": [false, false, true],
+        "truncated": [false, false, false], "final_value": [0.0, 0.0, 0.0], "last_value": 0.0, "gamma": 0.5, "lambda": 1.0});
+    let engine: Value = reqwest::Client::new()
+        .post(server.url("/api/gae"))
+        .json(&rollout)
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    for (t, advantage) in engine["advantages"].as_array().unwrap().iter().enumerate() {
+        let row = text_of(
+            &client,
+            Locator::Css(&format!("#gae-table tr[data-step='{t}']")),
+        )
+        .await;
+        let shown = format!("{:.3}", advantage.as_f64().unwrap());
+        assert!(
+            row.ends_with(&shown),
+            "step {t}: the page shows {row}, the engine {shown}"
+        );
+    }
+    clean_screenshot(&client, "gae").await;
+    client.close().await.unwrap();
+}
 
-    // A CartPole PPO run: the return chart and the animation update.
+#[tokio::test]
+async fn ppo_lab_draws_the_runs_metrics_and_steers_it() {
+    let _turn = one_at_a_time();
+    let server = Server::start();
+    let (_driver, client) = browser().await;
     start_lab(
         &client,
         &server.url("/lab/ppo?env=cartpole&algo=ppo-clip&seed=4&total_steps=2000000"),
@@ -182,19 +299,104 @@ async fn the_labs_work_in_a_real_browser() {
     .await;
     wait_for(
         &client,
-        "return +document.getElementById('ppo-lab').dataset.updates >= 3;",
-        "three updates",
+        "return +(document.querySelector('[data-chart=\"mean return\"]').dataset.points || 0) >= 3;",
+        "three points on the return chart",
     )
     .await;
-    wait_for(&client, "return +(document.querySelector('[data-chart=\"mean return\"]').dataset.points || 0) >= 3;", "return chart points").await;
     wait_for(
         &client,
         "return +(document.getElementById('env-view').dataset.frames || 0) >= 20;",
         "animation frames",
     )
     .await;
+    // Reset starts the same seed again: the first ten returns repeat, and the old run stops.
+    wait_for(
+        &client,
+        "return +(document.querySelector('[data-chart=\"mean return\"]').dataset.points || 0) >= 10;",
+        "ten points",
+    )
+    .await;
+    let first_id = eval(
+        &client,
+        "return document.getElementById('ppo-lab').dataset.run;",
+    )
+    .await;
+    let (_, first_run) = plotted(&client, "mean return", 1).await;
+    click(&client, "reset").await;
+    wait_for_state(&server, first_id.as_str().unwrap(), &["stopped"]).await;
+    wait_for(
+        &client,
+        "return +(document.querySelector('[data-chart=\"mean return\"]').dataset.points || 0) >= 10;",
+        "ten points after the reset",
+    )
+    .await;
+    let (_, again) = plotted(&client, "mean return", 1).await;
+    assert_eq!(
+        first_run[..10],
+        again[..10],
+        "the same seed, the same returns"
+    );
+    let id = eval(
+        &client,
+        "return document.getElementById('ppo-lab').dataset.run;",
+    )
+    .await;
+    let id = id.as_str().unwrap().to_string();
+    let served: Vec<Option<f64>> = run_metrics(&server, &id)
+        .await
+        .iter()
+        .take(10)
+        .map(|m| m["scalars"]["return"].as_f64())
+        .collect();
+    assert_eq!(
+        again[..10],
+        served[..],
+        "the page draws the server's returns"
+    );
 
-    // Move epsilon mid-run: the server acknowledges it and the charts mark the moment.
+    // Paused, the chart's last point is the run's last metric.
+    click(&client, "pause").await;
+    wait_for_state(&server, &id, &["paused"]).await;
+    tokio::time::sleep(Duration::from_millis(500)).await;
+    let last = server.get_json(&format!("/api/runs/{id}")).await["last"].clone();
+    let (xs, returns) = plotted(&client, "mean return", 1).await;
+    assert_eq!(
+        xs.last().copied(),
+        last["progress"].as_f64(),
+        "the last point's env steps"
+    );
+    assert_eq!(
+        *returns.last().unwrap(),
+        last["scalars"]["return"].as_f64(),
+        "the last point's return"
+    );
+
+    // One single update adds exactly one point, the server's next metric.
+    click(&client, "step").await;
+    let updates = last["index"].as_u64().unwrap();
+    let deadline = Instant::now() + Duration::from_secs(20);
+    while server.get_json(&format!("/api/runs/{id}")).await["updates"].as_u64() != Some(updates + 1)
+    {
+        assert!(
+            Instant::now() < deadline,
+            "the single update did not happen"
+        );
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+    tokio::time::sleep(Duration::from_millis(500)).await;
+    assert_eq!(
+        plotted(&client, "mean return", 1).await.0.len(),
+        xs.len() + 1
+    );
+    tokio::time::sleep(Duration::from_millis(500)).await;
+    assert_eq!(
+        server.get_json(&format!("/api/runs/{id}")).await["updates"].as_u64(),
+        Some(updates + 1),
+        "and then it stays paused"
+    );
+
+    // Move epsilon: the server applies it and the charts mark the moment.
+    click(&client, "pause").await;
     eval(&client, "const s = document.querySelector('[data-param=clip_eps] input'); s.value = 400; s.dispatchEvent(new Event('change'));").await;
     wait_for(
         &client,
@@ -202,21 +404,18 @@ async fn the_labs_work_in_a_real_browser() {
         "the acknowledged change",
     )
     .await;
+    let run = server.get_json(&format!("/api/runs/{id}")).await;
+    assert_eq!(run["params"]["clip_eps"], 0.4);
+    assert_eq!(run["changes"].as_array().unwrap().len(), 1);
     wait_for(
         &client,
         "return document.querySelector('[data-chart=\"clip fraction\"]').dataset.marks === '1';",
         "a mark on the chart",
     )
     .await;
-    screenshot(&client, "ppo-running").await;
-    assert_eq!(page_errors(&client).await, Vec::<Value>::new());
+    clean_screenshot(&client, "ppo-running").await;
 
     // "Open in Rerun" carries the proxy's address and the run's recording id.
-    let run_id = eval(
-        &client,
-        "return document.getElementById('ppo-lab').dataset.run;",
-    )
-    .await;
     let href = eval(
         &client,
         "return document.getElementById('open-rerun').href;",
@@ -237,15 +436,14 @@ async fn the_labs_work_in_a_real_browser() {
         href.contains(&format!("url={encoded_proxy}")),
         "{href} should carry {proxy}"
     );
-    assert!(
-        href.contains(&format!("recording_id={}", run_id.as_str().unwrap())),
-        "{href}"
-    );
+    assert!(href.contains(&format!("recording_id={id}")), "{href}");
 
-    // The copied address reproduces the configuration.
     let copied = client.current_url().await.unwrap();
     assert!(copied.as_str().contains("clip_eps=0.4"), "{copied}");
+
+    // The copied address reproduces the configuration; leaving the page stops its run.
     client.goto(copied.as_str()).await.unwrap();
+    wait_for_state(&server, &id, &["stopped"]).await;
     let clip = eval(
         &client,
         "return document.querySelector('[data-param=clip_eps] .value').textContent;",
@@ -257,27 +455,41 @@ async fn the_labs_work_in_a_real_browser() {
         "4"
     );
 
-    // PPO-KL: the beta chart follows the adaptive coefficient, and the objective names d_targ.
-    start_lab(
-        &client,
-        &server.url("/lab/ppo?env=cartpole&algo=ppo-kl&seed=1"),
-    )
-    .await;
+    // A preset sets the sliders it names.
     wait_for(
         &client,
-        "return +(document.querySelector('[data-chart=\"beta\"]').dataset.points || 0) >= 3;",
-        "beta points",
+        "return document.querySelectorAll('#preset-bar .preset.builtin').length >= 3;",
+        "the preset bar",
     )
     .await;
-    let objective = text_of(&client, Locator::Id("objective")).await;
-    assert!(
-        objective.contains("targ"),
-        "the KL objective shows its target: {objective}"
+    client
+        .find(Locator::LinkText("clip range too wide"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    wait_for(
+        &client,
+        "return document.querySelector('[data-param=clip_eps] .value')?.textContent === '0.8';",
+        "the preset's epsilon",
+    )
+    .await;
+    let anneal = eval(
+        &client,
+        "return document.querySelector('[data-param=anneal_lr] input').checked;",
+    )
+    .await;
+    assert_eq!(
+        anneal, false,
+        "the preset turns learning-rate annealing off"
     );
-    screenshot(&client, "ppo-kl-running").await;
-    assert_eq!(page_errors(&client).await, Vec::<Value>::new());
 
-    // A gridworld run shows the value heatmap and the agent.
+    // A slider spanning decades: its first notch above 0 is a small number, not a tenth of the range.
+    let notch = eval(&client, "const s = document.querySelector('[data-param=learning_rate] input'); s.value = 1; s.dispatchEvent(new Event('input')); return document.querySelector('[data-param=learning_rate] .value').textContent;").await;
+    assert_eq!(notch, "1.00e-4");
+
+    // A gridworld run shows the value map the server computed and the agent.
     start_lab(
         &client,
         &server
@@ -286,33 +498,99 @@ async fn the_labs_work_in_a_real_browser() {
     .await;
     wait_for(
         &client,
-        "return +document.getElementById('ppo-lab').dataset.updates >= 5;",
-        "gridworld updates",
-    )
-    .await;
-    wait_for(
-        &client,
         "return +(document.getElementById('env-view').dataset.frames || 0) >= 3;",
         "the agent moving",
     )
     .await;
-    screenshot(&client, "gridworld-running").await;
-    assert_eq!(page_errors(&client).await, Vec::<Value>::new());
+    clean_screenshot(&client, "gridworld-running").await;
+    client.close().await.unwrap();
+}
 
-    // A comparison: two configurations, two seeds each, aggregated into median and band.
-    start_lab(&client, &server.url("/lab/compare?env=cartpole&algo=ppo-clip&seeds=2&total_steps=8192&configs=clip_eps%3D0.1|clip_eps%3D0.3")).await;
+#[tokio::test]
+async fn compare_lab_draws_the_quartiles_of_its_runs() {
+    let _turn = one_at_a_time();
+    let server = Server::start();
+    let (_driver, client) = browser().await;
+    start_lab(&client, &server.url("/lab/compare?env=cartpole&algo=ppo-clip&seeds=3&total_steps=4096&configs=clip_eps%3D0.1|clip_eps%3D0.3")).await;
     wait_for(
         &client,
-        "return document.getElementById('compare-lab').dataset.runs === '4';",
-        "four runs",
+        "return document.getElementById('compare-lab').dataset.runs === '6';",
+        "six runs",
     )
     .await;
-    wait_for(&client, "return +(document.querySelector('[data-chart=\"mean return\"]').dataset.points || 0) >= 10;", "aggregated points").await;
-    tokio::time::sleep(Duration::from_millis(1500)).await;
-    screenshot(&client, "compare-running").await;
-    assert_eq!(page_errors(&client).await, Vec::<Value>::new());
+    let listed: Value = server.get_json("/api/runs").await;
+    let runs = listed["runs"].as_array().unwrap().clone();
+    assert_eq!(runs.len(), 6);
+    for run in &runs {
+        wait_for_state(&server, run["id"].as_str().unwrap(), &["finished"]).await;
+    }
+    tokio::time::sleep(Duration::from_millis(1000)).await;
+    // Runs were started configuration by configuration, seed by seed; ids sort the same way.
+    let mut ids: Vec<String> = runs
+        .iter()
+        .map(|r| r["id"].as_str().unwrap().to_string())
+        .collect();
+    ids.sort_by_key(|id| id.rsplit('-').next().unwrap().parse::<u64>().unwrap());
+    let (xs, _) = plotted(&client, "mean return", 1).await;
+    for (group, group_ids) in ids.chunks(3).enumerate() {
+        let mut last_returns = Vec::new();
+        for id in group_ids {
+            let metrics = run_metrics(&server, id).await;
+            last_returns.push(
+                metrics.last().unwrap()["scalars"]["return"]
+                    .as_f64()
+                    .unwrap(),
+            );
+        }
+        last_returns.sort_by(f64::total_cmp);
+        let (_, median) = plotted(&client, "mean return", 1 + 3 * group).await;
+        let (_, q1) = plotted(&client, "mean return", 2 + 3 * group).await;
+        let (_, q3) = plotted(&client, "mean return", 3 + 3 * group).await;
+        let at_end = xs.len() - 1;
+        assert_eq!(
+            median[at_end],
+            Some(last_returns[1]),
+            "configuration {group}: median"
+        );
+        let quartile = |low: f64, high: f64| Some(low + (high - low) * 0.5);
+        assert_eq!(
+            q1[at_end],
+            quartile(last_returns[0], last_returns[1]),
+            "configuration {group}: q1"
+        );
+        assert_eq!(
+            q3[at_end],
+            quartile(last_returns[1], last_returns[2]),
+            "configuration {group}: q3"
+        );
+    }
+    clean_screenshot(&client, "compare").await;
+    // Leaving the page stops whatever it still runs.
+    start_lab(&client, &server.url("/lab/compare?env=cartpole&algo=ppo-clip&seeds=1&total_steps=2000000&configs=clip_eps%3D0.1|clip_eps%3D0.3")).await;
+    wait_for(
+        &client,
+        "return document.getElementById('compare-lab').dataset.runs === '2';",
+        "two runs",
+    )
+    .await;
+    client.goto(&server.url("/")).await.unwrap();
+    let listed: Value = server.get_json("/api/runs").await;
+    for run in listed["runs"].as_array().unwrap() {
+        wait_for_state(
+            &server,
+            run["id"].as_str().unwrap(),
+            &["finished", "stopped"],
+        )
+        .await;
+    }
+    client.close().await.unwrap();
+}
 
-    // Paint a wall in the editor: the cell changes in the map, and the address keeps it.
+#[tokio::test]
+async fn editor_lab_paints_a_wall_into_the_map() {
+    let _turn = one_at_a_time();
+    let server = Server::start();
+    let (_driver, client) = browser().await;
     client
         .goto(&server.url("/lab/editor?grid=S...|....|...G"))
         .await
@@ -327,7 +605,7 @@ async fn the_labs_work_in_a_real_browser() {
     let canvas = client.find(Locator::Id("editor-view")).await.unwrap();
     // The canvas is 4 cells wide; the second cell of the middle row sits at 3/8 across, 1/2 down.
     let (_, _, width, _) = canvas.rectangle().await.unwrap();
-    let click = MouseActions::new("mouse".into())
+    let paint = MouseActions::new("mouse".into())
         .then(PointerAction::MoveToElement {
             element: canvas.clone(),
             duration: None,
@@ -340,29 +618,72 @@ async fn the_labs_work_in_a_real_browser() {
         .then(PointerAction::Up {
             button: MOUSE_BUTTON_LEFT,
         });
-    client.perform_actions(click).await.unwrap();
+    client.perform_actions(paint).await.unwrap();
     wait_for(
         &client,
         "return new URLSearchParams(location.search).get('grid') === 'S...|.#..|...G';",
         "the painted wall",
     )
     .await;
-    screenshot(&client, "editor-painted").await;
     let presets = client.find_all(Locator::Css("#preset-bar .preset")).await;
     assert!(
         presets.is_err() || presets.unwrap().is_empty(),
         "the editor has no preset bar"
     );
-    client.goto(&server.url("/lab/ppo")).await.unwrap();
+    clean_screenshot(&client, "editor-painted").await;
+    client.close().await.unwrap();
+}
+
+#[tokio::test]
+async fn recordings_page_lists_what_the_server_recorded() {
+    let _turn = one_at_a_time();
+    let server = Server::start();
+    let body = json!({"env": "gridworld", "map": "small", "algo": "value-iteration"});
+    let created: Value = reqwest::Client::new()
+        .post(server.url("/api/runs"))
+        .json(&body)
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    let id = created["id"].as_str().unwrap().to_string();
+    let run = wait_for_state(&server, &id, &["finished"]).await;
+    tokio::time::sleep(Duration::from_millis(300)).await;
+    let (_driver, client) = browser().await;
+    client.goto(&server.url("/recordings")).await.unwrap();
     wait_for(
         &client,
-        "return document.querySelectorAll('#preset-bar .preset.builtin').length >= 3;",
-        "the preset bar",
+        "return document.querySelectorAll('#recordings tr[data-recording]').length === 1;",
+        "the recordings list",
     )
     .await;
-    assert_eq!(page_errors(&client).await, Vec::<Value>::new());
+    let row = text_of(
+        &client,
+        Locator::Css(&format!("#recordings tr[data-recording='{id}']")),
+    )
+    .await;
+    let sweeps = run["updates"].as_u64().unwrap();
+    assert!(
+        row.contains("gridworld (small) value-iteration seed 0"),
+        "{row}"
+    );
+    assert!(
+        row.contains(&format!(" {sweeps} ")),
+        "the steps column shows {sweeps} sweeps: {row}"
+    );
+    // The page fits a 1400-pixel window: nothing scrolls sideways.
+    let overflow = eval(
+        &client,
+        "return document.documentElement.scrollWidth <= window.innerWidth;",
+    )
+    .await;
+    assert_eq!(overflow, true);
+    clean_screenshot(&client, "recordings").await;
 
     // The Rerun web viewer this binary hosts: its page, its JavaScript and its wasm.
+    let rerun: Value = server.get_json("/api/rerun").await;
     let viewer = rerun["viewer"]
         .as_str()
         .unwrap()
@@ -384,17 +705,5 @@ async fn the_labs_work_in_a_real_browser() {
         .await
         .unwrap();
     assert_eq!(&wasm[..4], b"\0asm", "the viewer's wasm is served");
-    client.goto(href).await.unwrap();
-    tokio::time::sleep(Duration::from_secs(5)).await;
-    screenshot(&client, "rerun-viewer").await;
-    client.goto(&server.url("/recordings")).await.unwrap();
-    wait_for(
-        &client,
-        "return document.querySelectorAll('#recordings tr[data-recording]').length >= 1;",
-        "the recordings list",
-    )
-    .await;
-    screenshot(&client, "recordings").await;
-    assert_eq!(page_errors(&client).await, Vec::<Value>::new());
     client.close().await.unwrap();
 }

@@ -52,6 +52,8 @@ export function createChart(container, title, seriesNames) {
     series: [{ label: 'env steps' }, ...seriesNames.map((name, i) => ({ label: name, stroke: PALETTE[i % PALETTE.length], width: 2 }))],
     plugins: [markPlugin(marks)],
   }, data, box);
+  // The plotted data, for tests that compare what is drawn with the server's numbers.
+  box.plot = plot;
   let pending = false;
   const redraw = () => {
     if (pending) return;
@@ -96,6 +98,7 @@ export function createBandChart(container, title, groupNames) {
     bands.push({ series: [base + 2, base + 1], fill: `${colour}33` });
   });
   const plot = new uPlot({ width: 680, height: 260, scales: { x: { time: false } }, series, bands }, [[]], box);
+  box.plot = plot;
   // runs[g][seed] = [[steps, value], ...]
   const runs = groupNames.map(() => []);
   let pending = false;

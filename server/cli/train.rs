@@ -60,6 +60,9 @@ pub struct TrainArgs {
     /// Print the algorithm's parameters (name, default, range, meaning) and exit.
     #[arg(long)]
     pub list: bool,
+    /// CartPole: end each seed once it is solved (as `bench` does) instead of using all its steps.
+    #[arg(long)]
+    pub until_solved: bool,
 }
 
 /// The lab's parameters: the schema's defaults, `--steps` where the lab has a step budget,
@@ -367,7 +370,7 @@ fn train_seed(
     };
     let plan = RunPlan {
         max_steps: args.steps,
-        stop_when_solved: false,
+        stop_when_solved: args.until_solved,
         on_update: &mut on_update,
         changes,
     };

@@ -16,7 +16,7 @@ const BUILTIN: [(&str, &str, &str); 9] = [
     (
         "ppo",
         "clip range too narrow",
-        "env=cartpole&algo=ppo-clip&clip_eps=0.02",
+        "env=cartpole&algo=ppo-clip&clip_eps=0.002",
     ),
     (
         "ppo",

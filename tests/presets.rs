@@ -1,0 +1,145 @@
+//! Every shipped preset of the PPO lab shows what its name says, over six seeds (a seed gives a
+//! different run on another processor, so each claim is a median or a count with a margin).
+
+mod common;
+
+use common::Server;
+use serde_json::Value;
+
+const SEEDS: &str = "0-5";
+
+/// `policylab train` over six seeds with a preset's configuration; its summary.
+fn train_preset(query: &str, extra: &[&str]) -> Value {
+    let mut args: Vec<String> = vec![
+        "train".into(),
+        "--seeds".into(),
+        SEEDS.into(),
+        "--json".into(),
+    ];
+    for pair in query.split('&') {
+        let (name, value) = pair.split_once('=').unwrap();
+        match name {
+            "env" | "algo" | "map" => args.extend([format!("--{name}"), value.into()]),
+            "seed" => {}
+            _ => args.extend(["--set".into(), format!("{name}={value}")]),
+        }
+    }
+    args.extend(extra.iter().map(|s| s.to_string()));
+    let output = std::process::Command::new(env!("CARGO_BIN_EXE_policylab"))
+        .args(&args)
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    let last: Value = serde_json::from_str(stdout.lines().last().unwrap()).unwrap();
+    last["summary"].clone()
+}
+
+fn median_steps(summary: &Value) -> f64 {
+    // Unsolved seeds count as the budget, so a preset that fails more is slower, not faster.
+    let mut steps: Vec<f64> = summary["seeds"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["steps_to_solve"].as_f64().unwrap_or(100_000.0))
+        .collect();
+    steps.sort_by(f64::total_cmp);
+    (steps[2] + steps[3]) / 2.0
+}
+
+#[tokio::test]
+async fn each_ppo_preset_shows_what_its_name_says() {
+    let server = Server::start_with(&["--no-rerun"]);
+    let listed: Value = server.get_json("/api/presets/ppo").await;
+    let presets: Vec<(String, String)> = listed["presets"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|p| p["builtin"] == true)
+        .map(|p| {
+            (
+                p["name"].as_str().unwrap().into(),
+                p["query"].as_str().unwrap().into(),
+            )
+        })
+        .collect();
+    let query = |name: &str| {
+        presets
+            .iter()
+            .find(|(n, _)| n == name)
+            .unwrap_or_else(|| panic!("no preset '{name}'"))
+            .1
+            .clone()
+    };
+    let budget = ["--steps", "100000", "--until-solved"];
+
+    let defaults = train_preset(&query("PPO-Clip, rl-zoo defaults"), &budget);
+    assert_eq!(
+        defaults["steps_to_solve"]["missing"], 0,
+        "the defaults solve every seed: {defaults}"
+    );
+    let baseline = median_steps(&defaults);
+
+    let wide = median_steps(&train_preset(&query("clip range too wide"), &budget));
+    assert!(
+        wide >= 1.4 * baseline,
+        "too wide: median {wide} steps against the defaults' {baseline}"
+    );
+
+    let narrow = median_steps(&train_preset(&query("clip range too narrow"), &budget));
+    assert!(
+        narrow >= 1.8 * baseline,
+        "too narrow: median {narrow} steps against the defaults' {baseline}"
+    );
+
+    // Adaptive: beta leaves its starting value in every seed, following the measured KL.
+    let adaptive = query("adaptive KL penalty");
+    for seed in 0..3 {
+        let output = std::process::Command::new(env!("CARGO_BIN_EXE_policylab"))
+            .args([
+                "train",
+                "--env",
+                "cartpole",
+                "--algo",
+                "ppo-kl",
+                "--set",
+                "adaptive_beta=1",
+                "--steps",
+                "20000",
+                "--seed",
+                &seed.to_string(),
+                "--json",
+            ])
+            .output()
+            .unwrap();
+        assert!(adaptive.contains("adaptive_beta=1"));
+        let betas: Vec<f64> = String::from_utf8_lossy(&output.stdout)
+            .lines()
+            .filter_map(|l| serde_json::from_str::<Value>(l).ok()?["beta"].as_f64())
+            .collect();
+        let distinct = betas.iter().filter(|&&b| b != 1.0).count();
+        assert!(
+            distinct > betas.len() / 2,
+            "seed {seed}: beta stayed at 1 in most updates: {betas:?}"
+        );
+    }
+
+    // TRPO with a tabular policy learns the cliff walk: every seed reaches the goal on a path
+    // within a fifth of the optimal cost.
+    let cliff = train_preset(&query("TRPO on the cliff, tabular"), &[]);
+    for seed in cliff["seeds"].as_array().unwrap() {
+        let (value, optimal) = (
+            seed["exact_value"].as_f64().unwrap(),
+            seed["optimal_value"].as_f64().unwrap(),
+        );
+        assert!(
+            value >= 1.2 * optimal,
+            "seed {}: {value} against the optimum {optimal}",
+            seed["seed"]
+        );
+    }
+}

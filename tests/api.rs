@@ -379,21 +379,15 @@ async fn a_bundle_reruns_from_its_command_line_with_the_same_metrics() {
         .await
         .unwrap();
     assert_eq!(response.status().as_u16(), 200);
-    let bytes = response.bytes().await.unwrap();
-    let mut archive = zip::ZipArchive::new(std::io::Cursor::new(bytes.to_vec())).unwrap();
-    let mut read = |name: &str| {
-        let mut text = String::new();
-        std::io::Read::read_to_string(&mut archive.by_name(name).unwrap(), &mut text).unwrap();
-        text
-    };
-    let command = read(&format!("{id}/command.txt"));
-    let metrics = read(&format!("{id}/metrics.csv"));
+    let mut bundle = common::Bundle::new(response.bytes().await.unwrap().to_vec());
+    let command = bundle.text(&format!("{id}/command.txt"));
+    let metrics = bundle.text(&format!("{id}/metrics.csv"));
     assert!(
         command.contains("--set clip_eps=0.15") && command.contains(":clip_eps=0.3"),
         "{command}"
     );
     assert_eq!(metrics.lines().count(), 1 + 24, "a header and 24 updates");
-    assert!(archive.by_name("charts.png").is_ok() && archive.by_name("README.txt").is_ok());
+    assert!(bundle.has("charts.png") && bundle.has("README.txt"));
 
     let out = std::env::temp_dir().join(format!("policylab-rerun-{}", std::process::id()));
     let mut args: Vec<String> = command

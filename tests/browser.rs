@@ -47,6 +47,26 @@ fn one_at_a_time() -> std::sync::MutexGuard<'static, ()> {
     TURN.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
 }
 
+/// A lab session: this test's turn, a fresh server, and a browser on it.
+struct Session {
+    _turn: std::sync::MutexGuard<'static, ()>,
+    server: Server,
+    _driver: Driver,
+    client: Client,
+}
+
+async fn session() -> Session {
+    let turn = one_at_a_time();
+    let server = Server::start();
+    let (driver, client) = browser().await;
+    Session {
+        _turn: turn,
+        server,
+        _driver: driver,
+        client,
+    }
+}
+
 async fn browser() -> (Driver, Client) {
     require("chromium");
     require("chromedriver");
@@ -218,9 +238,12 @@ async fn wait_for_state(server: &Server, id: &str, states: &[&str]) -> Value {
 
 #[tokio::test]
 async fn home_page_links_every_lab() {
-    let _turn = one_at_a_time();
-    let server = Server::start();
-    let (_driver, client) = browser().await;
+    let Session {
+        _turn,
+        server,
+        _driver,
+        client,
+    } = session().await;
     client.goto(&server.url("/")).await.unwrap();
     let links = client.find_all(Locator::Css(".lab-list a")).await.unwrap();
     let mut hrefs = Vec::new();
@@ -241,9 +264,12 @@ async fn home_page_links_every_lab() {
 
 #[tokio::test]
 async fn gae_lab_shows_the_engines_advantages() {
-    let _turn = one_at_a_time();
-    let server = Server::start();
-    let (_driver, client) = browser().await;
+    let Session {
+        _turn,
+        server,
+        _driver,
+        client,
+    } = session().await;
     client
         .goto(&server.url(
             "/lab/gae?gamma=0.5&rewards=1,1,1&values=0,0,0&ends=.,.,T&final=0,0,0&last_value=0",
@@ -289,9 +315,12 @@ async fn gae_lab_shows_the_engines_advantages() {
 
 #[tokio::test]
 async fn ppo_lab_draws_the_runs_metrics_and_steers_it() {
-    let _turn = one_at_a_time();
-    let server = Server::start();
-    let (_driver, client) = browser().await;
+    let Session {
+        _turn,
+        server,
+        _driver,
+        client,
+    } = session().await;
     start_lab(
         &client,
         &server.url("/lab/ppo?env=cartpole&algo=ppo-clip&seed=4&total_steps=2000000"),
@@ -508,9 +537,12 @@ async fn ppo_lab_draws_the_runs_metrics_and_steers_it() {
 
 #[tokio::test]
 async fn compare_lab_draws_the_quartiles_of_its_runs() {
-    let _turn = one_at_a_time();
-    let server = Server::start();
-    let (_driver, client) = browser().await;
+    let Session {
+        _turn,
+        server,
+        _driver,
+        client,
+    } = session().await;
     start_lab(&client, &server.url("/lab/compare?env=cartpole&algo=ppo-clip&seeds=3&total_steps=4096&configs=clip_eps%3D0.1|clip_eps%3D0.3")).await;
     wait_for(
         &client,
@@ -588,9 +620,12 @@ async fn compare_lab_draws_the_quartiles_of_its_runs() {
 
 #[tokio::test]
 async fn editor_lab_paints_a_wall_into_the_map() {
-    let _turn = one_at_a_time();
-    let server = Server::start();
-    let (_driver, client) = browser().await;
+    let Session {
+        _turn,
+        server,
+        _driver,
+        client,
+    } = session().await;
     client
         .goto(&server.url("/lab/editor?grid=S...|....|...G"))
         .await
@@ -636,22 +671,17 @@ async fn editor_lab_paints_a_wall_into_the_map() {
 
 #[tokio::test]
 async fn recordings_page_lists_what_the_server_recorded() {
-    let _turn = one_at_a_time();
-    let server = Server::start();
+    let Session {
+        _turn,
+        server,
+        _driver,
+        client,
+    } = session().await;
     let body = json!({"env": "gridworld", "map": "small", "algo": "value-iteration"});
-    let created: Value = reqwest::Client::new()
-        .post(server.url("/api/runs"))
-        .json(&body)
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let created = server.post_json("/api/runs", &body).await;
     let id = created["id"].as_str().unwrap().to_string();
     let run = wait_for_state(&server, &id, &["finished"]).await;
     tokio::time::sleep(Duration::from_millis(300)).await;
-    let (_driver, client) = browser().await;
     client.goto(&server.url("/recordings")).await.unwrap();
     wait_for(
         &client,

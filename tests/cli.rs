@@ -37,6 +37,20 @@ fn stdout_json(output: &Output) -> Value {
     serde_json::from_slice(&output.stdout).expect("stdout is JSON")
 }
 
+/// Each command fails with exit code 2 and a message that says what was wrong, never a panic.
+fn assert_clear_errors(cases: &[(&[&str], &str)]) {
+    for (args, message) in cases {
+        let output = policylab(args);
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(2), "{args:?}: {stderr}");
+        assert!(
+            stderr.contains(message),
+            "{args:?} should say '{message}', said: {stderr}"
+        );
+        assert!(!stderr.contains("panicked"), "{stderr}");
+    }
+}
+
 #[test]
 fn help_lists_the_subcommands() {
     let output = policylab(&["--help"]);
@@ -174,16 +188,7 @@ fn bad_input_is_a_clear_error_not_a_panic() {
             "not row,col of a non-wall cell",
         ),
     ];
-    for (args, message) in cases {
-        let output = policylab(args);
-        let stderr = String::from_utf8_lossy(&output.stderr);
-        assert_eq!(output.status.code(), Some(2), "{args:?}: {stderr}");
-        assert!(
-            stderr.contains(message),
-            "{args:?} should say '{message}', said: {stderr}"
-        );
-        assert!(!stderr.contains("panicked"), "{stderr}");
-    }
+    assert_clear_errors(&cases);
 }
 
 #[test]
@@ -248,16 +253,7 @@ fn gamma_one_without_a_reachable_terminal_is_an_error_that_says_so() {
             "did not converge in 200 sweeps",
         ),
     ];
-    for (args, message) in cases {
-        let output = policylab(args);
-        let stderr = String::from_utf8_lossy(&output.stderr);
-        assert_eq!(output.status.code(), Some(2), "{args:?}: {stderr}");
-        assert!(
-            stderr.contains(message),
-            "{args:?} should say '{message}': {stderr}"
-        );
-        assert!(!stderr.contains("panicked"), "{stderr}");
-    }
+    assert_clear_errors(&cases);
 }
 
 #[test]

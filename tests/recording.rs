@@ -102,18 +102,6 @@ fn an_unreachable_proxy_does_not_stop_a_run() {
     assert_eq!(decode(&path).0["/train/return"], 8 + 1);
 }
 
-async fn post(server: &Server, path: &str, body: Value) -> Value {
-    reqwest::Client::new()
-        .post(server.url(path))
-        .json(&body)
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap()
-}
-
 async fn wait_finished(server: &Server, id: &str) -> Value {
     let deadline = Instant::now() + Duration::from_secs(60);
     loop {
@@ -155,14 +143,14 @@ async fn watching_a_run_and_recording_it_change_no_metric() {
     let server = Server::start_with(&["--no-rerun"]);
     let body =
         json!({"env": "cartpole", "algo": "ppo-clip", "seed": 7, "params": {"total_steps": 4096}});
-    let watched = post(&server, "/api/runs", body.clone()).await["id"]
+    let watched = server.post_json("/api/runs", &body.clone()).await["id"]
         .as_str()
         .unwrap()
         .to_string();
     // A viewer connected for the whole run, reading as it goes.
     let socket = server.socket(&format!("/api/runs/{watched}/ws")).await;
     let viewer = tokio::spawn(read_metrics(socket, 16));
-    let unwatched = post(&server, "/api/runs", body).await["id"]
+    let unwatched = server.post_json("/api/runs", &body).await["id"]
         .as_str()
         .unwrap()
         .to_string();
@@ -196,7 +184,7 @@ fn stopping_the_server_finishes_open_recordings() {
     let server = Server::start_with(&["--no-rerun"]);
     let runtime = tokio::runtime::Runtime::new().unwrap();
     let body = json!({"env": "cartpole", "algo": "ppo-clip", "params": {"total_steps": 100000000}});
-    let id = runtime.block_on(post(&server, "/api/runs", body))["id"]
+    let id = runtime.block_on(server.post_json("/api/runs", &body))["id"]
         .as_str()
         .unwrap()
         .to_string();
@@ -249,7 +237,7 @@ fn policylab_json_lines(args: &[&str]) -> Vec<Value> {
 async fn value_iteration_is_a_run_like_training_streamed_recorded_and_exported() {
     let server = Server::start_with(&["--no-rerun"]);
     let body = json!({"env": "gridworld", "map": "maze", "algo": "value-iteration", "params": {"gamma": 0.9, "tolerance": 1e-8}});
-    let id = post(&server, "/api/runs", body).await["id"]
+    let id = server.post_json("/api/runs", &body).await["id"]
         .as_str()
         .unwrap()
         .to_string();
@@ -342,23 +330,15 @@ async fn value_iteration_is_a_run_like_training_streamed_recorded_and_exported()
     );
 
     // The bundle's command line reruns it to the same CSV.
-    let bundle = reqwest::Client::new()
+    let response = reqwest::Client::new()
         .post(server.url("/api/bundle"))
         .json(&json!({"runs": [id]}))
         .send()
         .await
-        .unwrap()
-        .bytes()
-        .await
         .unwrap();
-    let mut archive = zip::ZipArchive::new(std::io::Cursor::new(bundle.to_vec())).unwrap();
-    let mut read = |name: &str| {
-        let mut text = String::new();
-        std::io::Read::read_to_string(&mut archive.by_name(name).unwrap(), &mut text).unwrap();
-        text
-    };
-    let command = read(&format!("{id}/command.txt"));
-    let csv = read(&format!("{id}/metrics.csv"));
+    let mut bundle = common::Bundle::new(response.bytes().await.unwrap().to_vec());
+    let command = bundle.text(&format!("{id}/command.txt"));
+    let csv = bundle.text(&format!("{id}/metrics.csv"));
     assert!(csv.starts_with("update,sweeps,bellman_residual,start_value,policy_changes\n"));
     assert_eq!(csv.lines().count(), metrics.len() + 1);
     let out = std::env::temp_dir().join(format!("policylab-vi-{}", std::process::id()));

@@ -9,7 +9,8 @@ async fn serve_prints_its_url_and_serves_pages_and_embedded_assets() {
         ("/", "Generalized advantage estimation"),
         ("/lab/ppo", "Lab sheet"),
         ("/lab/gae", "Lab sheet"),
-        ("/static/js/ppo_lab.js", "connectRun"),
+        ("/static/js/ppo_lab.js", "createRunSession"),
+        ("/static/js/run_session.js", "connectRun"),
         ("/static/vendor/uplot-1.6.32/uPlot.esm.js", "uPlot"),
         ("/static/vendor/katex-0.19.1/katex.mjs", "katex"),
     ] {

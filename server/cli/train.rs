@@ -3,7 +3,7 @@
 //! other lab's job (value iteration) prints one JSON line per step and how it ended.
 
 use super::simulate::load_map;
-use crate::recording::{Recorder, Sinks};
+use crate::recording::{Recorder, RunDescription, Sinks};
 use crate::runs::JobOutline;
 use crate::runs::catalogue::{Environment, Lab, RunConfig, RunRequest};
 use crate::runs::export::{csv_header, csv_row};
@@ -202,16 +202,16 @@ fn start_recording(
         path,
         proxy_url: args.rerun_url.as_deref(),
     };
-    Recorder::start(
-        sinks,
-        &id,
-        &config.title(),
-        &recorded,
+    let description = RunDescription {
+        id: &id,
+        name: &config.title(),
+        config: &recorded,
         outline,
-        config.grid.as_ref(),
-    )
-    .map(Some)
-    .map_err(|e| format!("--record: {e}"))
+        grid: config.grid.as_ref(),
+    };
+    Recorder::start(sinks, &description)
+        .map(Some)
+        .map_err(|e| format!("--record: {e}"))
 }
 
 fn log_changes(recorder: &Recorder, changes: &[ParamChange]) {
@@ -262,14 +262,7 @@ fn run_lab_job(
     }
     csv.map_or(Ok(()), Csv::finish)?;
     let summary = json!({ "summary": { "env": args.env, "algo": config.lab.name(), "params": config.request.params, "steps": steps, "ended": ended } });
-    println!(
-        "{}",
-        if args.json {
-            summary.to_string()
-        } else {
-            serde_json::to_string_pretty(&summary).unwrap()
-        }
-    );
+    print_summary(&summary, args.json);
     Ok(())
 }
 
@@ -315,15 +308,20 @@ fn train_seeds(
             "seconds_to_solve": quartiles(summaries.iter().map(|s| s.seconds_to_solve)),
         }
     });
-    println!(
-        "{}",
-        if args.json {
-            summary.to_string()
-        } else {
-            serde_json::to_string_pretty(&summary).unwrap()
-        }
-    );
+    print_summary(&summary, args.json);
     Ok(())
+}
+
+/// The closing summary: one line with `--json`, indented otherwise.
+fn print_summary(summary: &Value, json_lines: bool) {
+    if json_lines {
+        println!("{summary}");
+    } else {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(summary).expect("summaries serialise")
+        );
+    }
 }
 
 fn report_line(report: &UpdateReport, seed: u64, seconds: f64) -> String {

@@ -43,22 +43,25 @@ impl RecordingTarget {
         self.directory.join(format!("{run_id}.rrd"))
     }
 
-    pub fn start(
-        &self,
-        run_id: &str,
-        name: &str,
-        config: &Value,
-        outline: &JobOutline,
-        grid: Option<&GridMap>,
-    ) -> Result<Recorder, String> {
+    pub fn start(&self, run: &RunDescription) -> Result<Recorder, String> {
         std::fs::create_dir_all(&self.directory)
             .map_err(|e| format!("cannot create {}: {e}", self.directory.display()))?;
         let sinks = Sinks {
-            path: &self.path_of(run_id),
+            path: &self.path_of(run.id),
             proxy_url: self.proxy_url.as_deref(),
         };
-        Recorder::start(sinks, run_id, name, config, outline, grid)
+        Recorder::start(sinks, run)
     }
+}
+
+/// What a recording says about its run: the id, the name viewers show, the configuration,
+/// what its job reports, and the map a gridworld's views are drawn on.
+pub struct RunDescription<'a> {
+    pub id: &'a str,
+    pub name: &'a str,
+    pub config: &'a Value,
+    pub outline: &'a JobOutline,
+    pub grid: Option<&'a GridMap>,
 }
 
 /// Where one recording goes: a file and, if given, a gRPC proxy.
@@ -84,14 +87,7 @@ pub struct Recorder {
 impl Recorder {
     /// Opens the recording of a run and logs what never changes: its configuration, the series
     /// styles and the layout built from what the job declares.
-    pub fn start(
-        sinks: Sinks,
-        run_id: &str,
-        name: &str,
-        config: &Value,
-        outline: &JobOutline,
-        grid: Option<&GridMap>,
-    ) -> Result<Recorder, String> {
+    pub fn start(sinks: Sinks, run: &RunDescription) -> Result<Recorder, String> {
         let file = rerun::sink::FileSink::new(sinks.path)
             .map_err(|e| format!("recording file {}: {e}", sinks.path.display()))?;
         let mut all: Vec<Box<dyn rerun::sink::LogSink>> = vec![Box::new(file)];
@@ -102,11 +98,11 @@ impl Recorder {
             all.push(Box::new(rerun::sink::GrpcSink::new(uri)));
         }
         let stream = RecordingStreamBuilder::new(APPLICATION_ID)
-            .recording_id(run_id)
-            .recording_name(name)
+            .recording_id(run.id)
+            .recording_name(run.name)
             .set_sinks(all)
             .map_err(|e| format!("recording: {e}"))?;
-        let grid = grid.map(|map| {
+        let grid = run.grid.map(|map| {
             let layout = labs::env::gridworld::GridLayout::new(map.clone());
             GridGeometry {
                 rows: map.height,
@@ -116,7 +112,7 @@ impl Recorder {
         });
         let recorder = Recorder { stream, grid };
         recorder
-            .log_static(name, config, outline)
+            .log_static(run.name, run.config, run.outline)
             .map_err(|e| format!("recording: {e}"))?;
         Ok(recorder)
     }

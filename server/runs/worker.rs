@@ -3,6 +3,7 @@
 
 use super::Recording;
 use super::{Control, Run, RunState, animator};
+use crate::recording::RunDescription;
 use crate::store::RunOutcome;
 use labs::job::{Job, StepReport, named_scalars};
 use serde_json::{Map, Value, json};
@@ -23,8 +24,15 @@ fn open_recording(run: &Run, recording: Option<&Recording>) {
         return;
     };
     let config = json!({ "request": run.config.request, "params": run.summary().params });
-    let grid = run.config.grid.as_ref();
-    match target.start(&run.id, &run.config.title(), &config, &run.outline, grid) {
+    let name = run.config.title();
+    let description = RunDescription {
+        id: &run.id,
+        name: &name,
+        config: &config,
+        outline: &run.outline,
+        grid: run.config.grid.as_ref(),
+    };
+    match target.start(&description) {
         Ok(recorder) => {
             let _ = run.recorder.set(recorder);
         }

@@ -85,6 +85,17 @@ impl Server {
         response.json().await.unwrap()
     }
 
+    /// The JSON body of a POST of `body`, whatever its status.
+    pub async fn post_json(&self, path: &str, body: &serde_json::Value) -> serde_json::Value {
+        let response = reqwest::Client::new()
+            .post(self.url(path))
+            .json(body)
+            .send()
+            .await
+            .unwrap();
+        response.json().await.unwrap()
+    }
+
     pub async fn socket(&self, path: &str) -> Socket {
         let url = self.url(path).replacen("http://", "ws://", 1);
         tokio_tungstenite::connect_async(url)
@@ -113,5 +124,28 @@ impl Drop for Server {
     fn drop(&mut self) {
         let _ = self.child.kill();
         let _ = self.child.wait();
+    }
+}
+
+/// A zip bundle's files, read as text by name.
+pub struct Bundle(zip::ZipArchive<std::io::Cursor<Vec<u8>>>);
+
+impl Bundle {
+    pub fn new(bytes: Vec<u8>) -> Bundle {
+        Bundle(zip::ZipArchive::new(std::io::Cursor::new(bytes)).expect("a zip archive"))
+    }
+
+    pub fn text(&mut self, name: &str) -> String {
+        let mut text = String::new();
+        let mut file = self
+            .0
+            .by_name(name)
+            .unwrap_or_else(|_| panic!("{name} in the bundle"));
+        std::io::Read::read_to_string(&mut file, &mut text).unwrap();
+        text
+    }
+
+    pub fn has(&mut self, name: &str) -> bool {
+        self.0.by_name(name).is_ok()
     }
 }

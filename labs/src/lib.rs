@@ -18,3 +18,24 @@ pub type Rng = rand_chacha::ChaCha8Rng;
 pub fn seeded_rng(seed: u64) -> Rng {
     rand::SeedableRng::seed_from_u64(seed)
 }
+
+/// The independent random streams of one seed. ChaCha's stream number keeps them apart, so no
+/// two parts of a run draw the same numbers (seed 0's first environment no longer repeats the
+/// trainer's draws, nor seed 77 the animation of seed 0).
+pub mod stream {
+    /// Network initialisation, action sampling and minibatch shuffles.
+    pub const TRAINER: u64 = 0;
+    /// The greedy evaluation of a trained policy.
+    pub const EVALUATION: u64 = 1;
+    /// The animation a lab page plays.
+    pub const ANIMATION: u64 = 2;
+    /// Environment i of a vectorized stepper draws from stream FIRST_ENVIRONMENT + i.
+    pub const FIRST_ENVIRONMENT: u64 = 1 << 32;
+}
+
+/// The generator of one named stream of `seed`.
+pub fn stream_rng(seed: u64, stream: u64) -> Rng {
+    let mut rng = seeded_rng(seed);
+    rng.set_stream(stream);
+    rng
+}

@@ -8,9 +8,6 @@ use serde_json::json;
 use std::sync::Arc;
 use std::time::Duration;
 
-/// The seed offset of the animation's own random stream.
-const ANIMATION_STREAM: u64 = 77;
-
 pub(super) fn spawn(run: Arc<Run>, animation: Box<dyn Animation>) {
     std::thread::spawn(move || animate(&run, animation));
 }
@@ -32,7 +29,7 @@ fn environment_of(view: &View) -> &'static str {
 }
 
 fn animate(run: &Run, mut animation: Box<dyn Animation>) {
-    let mut rng = labs::seeded_rng(run.config.request.seed.wrapping_add(ANIMATION_STREAM));
+    let mut rng = labs::stream_rng(run.config.request.seed, labs::stream::ANIMATION);
     let (mut episode, mut step, mut frames_logged) = (0u64, 0u64, 0u64);
     while keeps_animating(run) {
         let AnimationState { policy, speed } = run.animation.lock().unwrap().clone();

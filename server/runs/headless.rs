@@ -132,7 +132,7 @@ fn run_generic<E: Env>(
             report.episodes >= 20 && report.mean_return.is_some_and(|r| r >= CARTPOLE_SOLVED);
         if solvable && window_solved && summary.steps_to_solve.is_none() {
             let eval = trainer
-                .evaluate(&prototype, EVAL_EPISODES, seed + 10_000)
+                .evaluate(&prototype, EVAL_EPISODES, seed)
                 .map_err(|e| e.to_string())?;
             if eval >= CARTPOLE_SOLVED {
                 summary.steps_to_solve = Some(report.env_steps);
@@ -148,7 +148,7 @@ fn run_generic<E: Env>(
     if solvable {
         summary.eval_return = Some(
             trainer
-                .evaluate(&prototype, EVAL_EPISODES, seed + 10_000)
+                .evaluate(&prototype, EVAL_EPISODES, seed)
                 .map_err(|e| e.to_string())?,
         );
     }

@@ -21,7 +21,7 @@ const BUILTIN: [(&str, &str, &str); 9] = [
     (
         "ppo",
         "VPG reusing its batch",
-        "env=cartpole&algo=vpg&policy_epochs=20&anneal_lr=0&seed=1",
+        "env=cartpole&algo=vpg&policy_epochs=20&anneal_lr=0&seed=2",
     ),
     (
         "ppo",

@@ -5,7 +5,7 @@
 //! in `final_obs`, because bootstrapping at a time-limit truncation needs V(s_final), not V(s_0').
 
 use super::{Env, EnvError, StepOutcome};
-use crate::{Rng, seeded_rng};
+use crate::{Rng, stream, stream_rng};
 
 /// Statistics of an episode that ended in a vectorized step.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -28,7 +28,7 @@ pub struct VecEnv<E: Env> {
 }
 
 impl<E: Env> VecEnv<E> {
-    /// `num_envs` copies of `prototype`, each with its own generator derived from `seed`.
+    /// `num_envs` copies of `prototype`, each drawing from its own stream of `seed`.
     pub fn new(prototype: E, num_envs: usize, seed: u64) -> Self {
         assert!(
             num_envs > 0,
@@ -37,7 +37,7 @@ impl<E: Env> VecEnv<E> {
         let obs_dim = prototype.obs_dim();
         let mut envs = vec![prototype; num_envs];
         let mut rngs: Vec<Rng> = (0..num_envs as u64)
-            .map(|i| seeded_rng(seed.wrapping_mul(1_000_003).wrapping_add(i)))
+            .map(|i| stream_rng(seed, stream::FIRST_ENVIRONMENT + i))
             .collect();
         let mut obs = vec![0.0; num_envs * obs_dim];
         for ((env, rng), out) in envs.iter_mut().zip(&mut rngs).zip(obs.chunks_mut(obs_dim)) {
@@ -122,6 +122,24 @@ impl<E: Env> VecEnv<E> {
 mod tests {
     use super::*;
     use crate::env::cartpole::{CartPole, MAX_EPISODE_STEPS};
+    use crate::seeded_rng;
+    use rand::Rng as _;
+
+    #[test]
+    fn environments_and_the_trainer_draw_from_different_streams() {
+        let draws = |mut rng: Rng| -> Vec<u64> { (0..4).map(|_| rng.random()).collect() };
+        for seed in [0, 1, 77] {
+            let trainer = draws(stream_rng(seed, stream::TRAINER));
+            let first_env = draws(stream_rng(seed, stream::FIRST_ENVIRONMENT));
+            let second_env = draws(stream_rng(seed, stream::FIRST_ENVIRONMENT + 1));
+            let animation = draws(stream_rng(seed, stream::ANIMATION));
+            assert_ne!(trainer, first_env);
+            assert_ne!(first_env, second_env);
+            assert_ne!(trainer, animation);
+            // Another seed's trainer is no environment of this one either.
+            assert_ne!(draws(stream_rng(seed + 1, stream::TRAINER)), first_env);
+        }
+    }
 
     #[test]
     fn auto_resets_and_keeps_the_true_final_observation() {

@@ -16,7 +16,7 @@ use crate::job::ScalarSpec;
 use crate::nn::categorical;
 use crate::nn::schedule::LinearSchedule;
 use crate::params::{ParamError, ParamValues};
-use crate::{Rng, seeded_rng};
+use crate::{Rng, stream, stream_rng};
 use nalgebra::DMatrix;
 use serde::Serialize;
 use std::collections::VecDeque;
@@ -135,7 +135,7 @@ pub struct PolicyGradient<E: Env> {
 
 impl<E: Env> PolicyGradient<E> {
     pub fn new(algorithm: Algorithm, params: ParamValues, prototype: E, seed: u64) -> Self {
-        let mut rng = seeded_rng(seed);
+        let mut rng = stream_rng(seed, stream::TRAINER);
         let venv = VecEnv::new(prototype, params.usize("num_envs"), seed);
         let learner = Learner::new(venv.obs_dim(), venv.n_actions(), &params, &mut rng);
         let beta = params.find("beta").unwrap_or(0.0);
@@ -342,9 +342,9 @@ impl<E: Env> PolicyGradient<E> {
     }
 
     /// Mean return of `episodes` episodes with the greedy (most probable) action, on fresh
-    /// environments seeded by `seed`; training state is untouched.
+    /// environments drawn from the evaluation stream of `seed`; training state is untouched.
     pub fn evaluate(&mut self, prototype: &E, episodes: usize, seed: u64) -> Result<f64, EnvError> {
-        let mut rng = seeded_rng(seed);
+        let mut rng = stream_rng(seed, stream::EVALUATION);
         let mut env = prototype.clone();
         let (mut obs, mut log_probs) = (vec![0.0; env.obs_dim()], vec![0.0; env.n_actions()]);
         let mut total = 0.0;

@@ -13,12 +13,20 @@ use std::net::TcpListener;
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
-struct Driver(Child);
+/// chromedriver and the browser profile it runs, both ended when dropped (also when a test
+/// fails before closing its session, which would leave Chromium running).
+struct Driver {
+    process: Child,
+    profile: std::path::PathBuf,
+}
 
 impl Drop for Driver {
     fn drop(&mut self) {
-        let _ = self.0.kill();
-        let _ = self.0.wait();
+        let _ = self.process.kill();
+        let _ = self.process.wait();
+        let _ = Command::new("pkill")
+            .args(["-f", &self.profile.display().to_string()])
+            .status();
     }
 }
 
@@ -67,23 +75,30 @@ async fn session() -> Session {
     }
 }
 
+/// Where the browser of `profile` saves downloads.
+fn downloads(profile: &std::path::Path) -> std::path::PathBuf {
+    profile.with_extension("downloads")
+}
+
 async fn browser() -> (Driver, Client) {
     require("chromium");
     require("chromedriver");
     let port = free_port();
-    let driver = Driver(
-        Command::new("chromedriver")
+    let profile =
+        std::env::temp_dir().join(format!("policylab-chromium-{}-{port}", std::process::id()));
+    let driver = Driver {
+        process: Command::new("chromedriver")
             .arg(format!("--port={port}"))
             .stdout(Stdio::null())
             .stderr(Stdio::null())
             .spawn()
             .unwrap(),
-    );
-    let profile =
-        std::env::temp_dir().join(format!("policylab-chromium-{}-{port}", std::process::id()));
+        profile: profile.clone(),
+    };
     let capabilities = json!({
         "goog:chromeOptions": {
             "binary": "/usr/bin/chromium",
+            "prefs": { "download.default_directory": downloads(&profile).display().to_string(), "download.prompt_for_download": false },
             "args": ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                 "--disable-background-networking", "--disable-component-update", "--disable-sync",
                 "--disable-dev-shm-usage", "--window-size=1400,1100", format!("--user-data-dir={}", profile.display())],
@@ -517,6 +532,77 @@ async fn ppo_lab_draws_the_runs_metrics_and_steers_it() {
     // A slider spanning decades: its first notch above 0 is a small number, not a tenth of the range.
     let notch = eval(&client, "const s = document.querySelector('[data-param=learning_rate] input'); s.value = 1; s.dispatchEvent(new Event('input')); return document.querySelector('[data-param=learning_rate] .value').textContent;").await;
     assert_eq!(notch, "1.00e-4");
+
+    // The bundle the page downloads reruns, from its command line, to the same metrics.
+    client
+        .goto(
+            &server
+                .url("/lab/ppo?env=cartpole&algo=ppo-clip&seed=3&total_steps=4096&clip_eps=0.25"),
+        )
+        .await
+        .unwrap();
+    eval(
+        &client,
+        "document.getElementById('train-delay').value = '0';",
+    )
+    .await;
+    click(&client, "start").await;
+    wait_for(
+        &client,
+        "return document.getElementById('status').textContent.startsWith('finished');",
+        "the short run to finish",
+    )
+    .await;
+    let short = eval(
+        &client,
+        "return document.getElementById('ppo-lab').dataset.run;",
+    )
+    .await;
+    let short = short.as_str().unwrap().to_string();
+    click(&client, "export").await;
+    let folder = downloads(&_driver.profile);
+    let deadline = Instant::now() + Duration::from_secs(20);
+    let zip = loop {
+        let done = std::fs::read_dir(&folder)
+            .into_iter()
+            .flatten()
+            .flatten()
+            .map(|entry| entry.path())
+            .find(|path| path.extension().is_some_and(|e| e == "zip"));
+        if let Some(path) = done {
+            break path;
+        }
+        assert!(
+            Instant::now() < deadline,
+            "no bundle was downloaded into {}",
+            folder.display()
+        );
+        tokio::time::sleep(Duration::from_millis(100)).await;
+    };
+    let mut bundle = common::Bundle::new(std::fs::read(&zip).unwrap());
+    let command = bundle.text(&format!("{short}/command.txt"));
+    let metrics = bundle.text(&format!("{short}/metrics.csv"));
+    assert!(bundle.has("charts.png"), "the page adds its charts");
+    assert!(
+        command.contains("--seed 3") && command.contains("--set clip_eps=0.25"),
+        "{command}"
+    );
+    let out = std::env::temp_dir().join(format!("policylab-browser-rerun-{}", std::process::id()));
+    let mut args: Vec<&str> = command.split_whitespace().skip(1).collect();
+    args.extend(["--out", out.to_str().unwrap()]);
+    let rerun = Command::new(env!("CARGO_BIN_EXE_policylab"))
+        .args(&args)
+        .output()
+        .unwrap();
+    assert!(
+        rerun.status.success(),
+        "{}",
+        String::from_utf8_lossy(&rerun.stderr)
+    );
+    assert_eq!(
+        std::fs::read_to_string(out.join("metrics_seed3.csv")).unwrap(),
+        metrics
+    );
 
     // A gridworld run shows the value map the server computed and the agent.
     start_lab(

@@ -1,9 +1,6 @@
 //! Minibatches drawn from a rollout, and fitting the value function on them.
 
-use super::learner::Learner;
-use super::losses::value_loss_and_grad;
 use super::rollout::Rollout;
-use super::update::UpdateContext;
 use crate::Rng;
 use rand::seq::SliceRandom;
 
@@ -77,32 +74,4 @@ pub fn shuffled_minibatches(len: usize, minibatch_size: usize, rng: &mut Rng) ->
         .chunks(minibatch_size.max(1))
         .map(<[usize]>::to_vec)
         .collect()
-}
-
-/// Regresses V on the returns for `epochs` passes of shuffled minibatches (the run's
-/// parameters) and returns the mean loss.
-pub fn fit_value(
-    learner: &mut Learner,
-    rollout: &Rollout,
-    minibatch: &mut Minibatch,
-    context: &mut UpdateContext,
-) -> f64 {
-    let params = context.params;
-    let (mut total, mut count) = (0.0, 0);
-    for _ in 0..params.usize("epochs") {
-        for indices in
-            shuffled_minibatches(rollout.len(), params.usize("minibatch_size"), context.rng)
-        {
-            minibatch.gather(rollout, &indices, false);
-            total += value_loss_and_grad(learner, minibatch, 1.0, None);
-            learner.apply_gradients(
-                context.learning_rate,
-                params.get("max_grad_norm"),
-                false,
-                true,
-            );
-            count += 1;
-        }
-    }
-    total / count.max(1) as f64
 }

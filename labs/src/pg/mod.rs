@@ -1,5 +1,6 @@
 //! Policy-gradient methods: advantage estimation and the trainers of the lecture.
 
+pub mod critic;
 pub mod gae;
 pub mod job;
 pub mod learner;

@@ -8,9 +8,10 @@
 //!
 //! The value function is then fitted by regression, as in VPG.
 
+use super::critic::fit_value;
 use super::learner::Learner;
 use super::losses::{PolicyStats, Surrogate, policy_loss_and_grad};
-use super::minibatch::{Minibatch, fit_value};
+use super::minibatch::Minibatch;
 use super::rollout::Rollout;
 use super::update::{UpdateContext, UpdateStats};
 use crate::nn::categorical;

@@ -4,9 +4,10 @@
 //! same batch is reused through the importance-sampled surrogate E[r A], unclipped, which is
 //! exactly what PPO's clip (or TRPO's trust region) exists to make safe.
 
+use super::critic::fit_value;
 use super::learner::Learner;
 use super::losses::{Surrogate, policy_loss_and_grad};
-use super::minibatch::{Minibatch, fit_value};
+use super::minibatch::Minibatch;
 use super::rollout::Rollout;
 use super::update::{UpdateContext, UpdateStats};
 

@@ -314,3 +314,47 @@ fn unclipped_data_reuse_collapses_where_the_clip_holds() {
         );
     }
 }
+
+#[test]
+fn the_gridworld_defaults_come_within_5_percent_of_the_optimum_on_the_open_maps() {
+    // Each trust-region method with the schema's gridworld defaults and nothing else, on two
+    // seeds: the exact value of the learned policy against value iteration's.
+    for map in ["small", "two_goals"] {
+        let grid = Gridworld::new(maps::named(map).unwrap(), Features::OneHot);
+        let mdp = grid.layout().model();
+        let runs: Vec<(Algorithm, u64)> = [Algorithm::PpoClip, Algorithm::PpoKl, Algorithm::Trpo]
+            .into_iter()
+            .flat_map(|algorithm| [(algorithm, 0), (algorithm, 1)])
+            .collect();
+        std::thread::scope(|scope| {
+            let handles: Vec<_> = runs
+                .iter()
+                .map(|&(algorithm, seed)| {
+                    let (grid, mdp) = (&grid, &mdp);
+                    scope.spawn(move || {
+                        let params = ParamValues::defaults(algorithm.gridworld_schema());
+                        let (gamma, budget) =
+                            (params.get("gamma"), params.get("total_steps") as u64);
+                        let optimal = mdp
+                            .start
+                            .dot(&value_iteration(mdp, gamma, 1e-12, 100_000).unwrap().values);
+                        let mut trainer =
+                            PolicyGradient::new(algorithm, params, grid.clone(), seed);
+                        while trainer.env_steps() < budget {
+                            trainer.step().unwrap();
+                        }
+                        let learned = exact_value(&mut trainer, grid, gamma);
+                        assert!(
+                            learned >= 0.95 * optimal,
+                            "{map}, {} seed {seed}: {learned} against the optimum {optimal}",
+                            algorithm.name()
+                        );
+                    })
+                })
+                .collect();
+            for handle in handles {
+                handle.join().unwrap();
+            }
+        });
+    }
+}

@@ -42,9 +42,10 @@ pub struct TrainArgs {
     /// A range of seeds, as 0-7, trained on parallel threads and summarised.
     #[arg(long)]
     pub seeds: Option<String>,
-    /// Environment steps to train for.
-    #[arg(long, default_value_t = 100_000)]
-    pub steps: u64,
+    /// Environment steps to train for (default: the lab's total_steps, 100k on CartPole and
+    /// 300k on a gridworld).
+    #[arg(long)]
+    pub steps: Option<u64>,
     /// One JSON line per update and a JSON summary, no progress bar.
     #[arg(long)]
     pub json: bool,
@@ -67,9 +68,14 @@ pub struct TrainArgs {
 
 /// The lab's parameters: the schema's defaults, `--steps` where the lab has a step budget,
 /// then every `--set`.
-pub fn build_params(lab: Lab, assignments: &[String], steps: u64) -> Result<ParamValues, String> {
-    let mut params = lab.default_params();
-    if params.find("total_steps").is_some() {
+pub fn build_params(
+    lab: Lab,
+    env: Environment,
+    assignments: &[String],
+    steps: Option<u64>,
+) -> Result<ParamValues, String> {
+    let mut params = lab.default_params(env);
+    if let Some(steps) = steps.filter(|_| params.find("total_steps").is_some()) {
         params
             .set("total_steps", steps as f64)
             .map_err(|e| format!("--steps: {e}"))?;
@@ -92,7 +98,7 @@ fn build_config(args: &TrainArgs) -> Result<RunConfig, String> {
         Environment::CartPole => None,
         Environment::Gridworld => Some(load_map(args.map.as_deref())?),
     };
-    let params = build_params(lab, &args.set, args.steps)?;
+    let params = build_params(lab, env, &args.set, args.steps)?;
     let request = RunRequest {
         env: args.env.clone(),
         map: args.map.clone(),
@@ -104,6 +110,7 @@ fn build_config(args: &TrainArgs) -> Result<RunConfig, String> {
     Ok(RunConfig {
         request,
         lab,
+        env,
         params,
         grid,
     })
@@ -127,7 +134,8 @@ pub fn parse_seeds(text: &str) -> Result<Vec<u64>, String> {
 pub fn run(args: &TrainArgs) -> Result<(), String> {
     if args.list {
         let lab = Lab::parse(&args.algo).map_err(|e| format!("--algo: {e}"))?;
-        let schema = serde_json::to_string_pretty(&lab.schema()).expect("schemas serialise");
+        let env = Environment::parse(&args.env).map_err(|e| format!("--env: {e}"))?;
+        let schema = serde_json::to_string_pretty(&lab.schema(env)).expect("schemas serialise");
         println!("{schema}");
         return Ok(());
     }
@@ -357,7 +365,7 @@ fn train_seed(
             println!("{}", report_line(report, seed, seconds));
         }
         if progress {
-            let done = report.env_steps as f64 / args.steps as f64;
+            let done = report.env_steps as f64 / total_steps;
             let bar = "#".repeat((done * 30.0) as usize);
             eprint!(
                 "\r[{bar:<30}] {:>8} steps  return {:>7.1}",
@@ -367,7 +375,7 @@ fn train_seed(
         }
     };
     let plan = RunPlan {
-        max_steps: args.steps,
+        max_steps: total_steps as u64,
         stop_when_solved: args.until_solved,
         on_update: &mut on_update,
         changes,

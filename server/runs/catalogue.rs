@@ -81,15 +81,19 @@ impl Lab {
             .ok_or_else(|| format!("unknown algorithm '{name}' ({})", Self::names()))
     }
 
-    pub fn schema(self) -> Vec<ParamSpec> {
-        match self {
-            Lab::PolicyGradient(algorithm) => algorithm.schema(),
-            Lab::ValueIteration => value_iteration::schema(),
+    /// The lab's parameters with their defaults on `env`.
+    pub fn schema(self, env: Environment) -> Vec<ParamSpec> {
+        match (self, env) {
+            (Lab::PolicyGradient(algorithm), Environment::CartPole) => algorithm.schema(),
+            (Lab::PolicyGradient(algorithm), Environment::Gridworld) => {
+                algorithm.gridworld_schema()
+            }
+            (Lab::ValueIteration, _) => value_iteration::schema(),
         }
     }
 
-    pub fn default_params(self) -> ParamValues {
-        ParamValues::defaults(self.schema())
+    pub fn default_params(self, env: Environment) -> ParamValues {
+        ParamValues::defaults(self.schema(env))
     }
 
     /// Whether the lab runs on this environment.
@@ -163,6 +167,7 @@ impl FieldError {
 pub struct RunConfig {
     pub request: RunRequest,
     pub lab: Lab,
+    pub env: Environment,
     pub params: ParamValues,
     pub grid: Option<GridMap>,
 }
@@ -170,7 +175,7 @@ pub struct RunConfig {
 impl RunConfig {
     /// The parameters that differ from the lab's defaults, as (name, value).
     pub fn changed_params(&self) -> Vec<(&'static str, f64)> {
-        let defaults = self.lab.default_params();
+        let defaults = self.lab.default_params(self.env);
         self.params
             .iter()
             .zip(defaults.iter())
@@ -249,7 +254,7 @@ impl RunRequest {
             Environment::CartPole => None,
             Environment::Gridworld => Some(self.grid_map(saved_map)?),
         };
-        let mut params = lab.default_params();
+        let mut params = lab.default_params(env);
         for (name, &value) in &self.params {
             params
                 .set(name, value)
@@ -258,6 +263,7 @@ impl RunRequest {
         Ok(RunConfig {
             request: self.clone(),
             lab,
+            env,
             params,
             grid,
         })

@@ -4,7 +4,7 @@ use crate::runs::RunManager;
 
 pub mod api;
 mod ws;
-use crate::runs::catalogue::Lab;
+use crate::runs::catalogue::{Environment, Lab};
 use askama::Template;
 use axum::Router;
 use axum::extract::{Path, State};
@@ -129,12 +129,22 @@ async fn home() -> Response {
 }
 
 async fn ppo_lab(State(state): State<AppState>) -> Response {
-    let schemas: serde_json::Map<String, serde_json::Value> = Algorithm::ALL
+    // Per environment, per algorithm: the defaults differ between CartPole and a gridworld.
+    let schemas: serde_json::Map<String, serde_json::Value> = Environment::ALL
         .iter()
-        .map(|&a| {
+        .map(|&env| {
+            let by_algorithm: serde_json::Map<String, serde_json::Value> = Algorithm::ALL
+                .iter()
+                .map(|&a| {
+                    (
+                        a.name().to_string(),
+                        serde_json::json!(Lab::PolicyGradient(a).schema(env)),
+                    )
+                })
+                .collect();
             (
-                a.name().to_string(),
-                serde_json::json!(Lab::PolicyGradient(a).schema()),
+                env.name().to_string(),
+                serde_json::Value::Object(by_algorithm),
             )
         })
         .collect();

@@ -40,7 +40,8 @@ let view = null;
 let lastUpdate = 0;
 let lastSteps = 0;
 
-function schema() { return schemas[state.algo]; }
+// The parameters of the chosen algorithm, with their defaults on the chosen environment.
+function schema() { return schemas[state.env][state.algo]; }
 
 function paramValues() {
   return Object.fromEntries(schema().map((spec) => [spec.name, state[spec.name] !== undefined ? +state[spec.name] : spec.default]));

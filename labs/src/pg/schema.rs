@@ -143,7 +143,37 @@ impl Algorithm {
     pub fn default_params(self) -> ParamValues {
         ParamValues::defaults(self.schema())
     }
+
+    /// The same parameters with the gridworld's defaults: a tabular softmax policy (no hidden
+    /// layer over one-hot states), longer rollouts, fewer epochs, raw advantages and a small
+    /// entropy bonus. Sparse rewards make normalised advantages mostly noise, and 20 epochs of
+    /// that noise collapse the policy before it ever finds the goal.
+    pub fn gridworld_schema(self) -> Vec<ParamSpec> {
+        self.schema()
+            .into_iter()
+            .map(|spec| {
+                match GRIDWORLD_DEFAULTS
+                    .iter()
+                    .find(|(name, _)| *name == spec.name)
+                {
+                    Some(&(_, default)) => spec.with_default(default),
+                    None => spec,
+                }
+            })
+            .collect()
+    }
 }
+
+/// The defaults that differ on a gridworld.
+const GRIDWORLD_DEFAULTS: [(&str, f64); 7] = [
+    ("hidden_layers", 0.0),
+    ("learning_rate", 0.03),
+    ("ent_coef", 0.005),
+    ("num_steps", 128.0),
+    ("epochs", 4.0),
+    ("norm_adv", 0.0),
+    ("total_steps", 300_000.0),
+];
 
 impl std::str::FromStr for Algorithm {
     type Err = String;
@@ -233,6 +263,17 @@ mod tests {
     #[test]
     fn every_algorithm_has_a_valid_schema_with_unique_names() {
         for algorithm in Algorithm::ALL {
+            let gridworld = algorithm.gridworld_schema();
+            assert!(
+                gridworld
+                    .iter()
+                    .all(|spec| spec.check(spec.default).is_ok())
+            );
+            let overridden = GRIDWORLD_DEFAULTS
+                .iter()
+                .filter(|(name, _)| gridworld.iter().any(|s| s.name == *name))
+                .count();
+            assert_eq!(overridden, GRIDWORLD_DEFAULTS.len(), "{}", algorithm.name());
             let schema = algorithm.schema();
             for spec in &schema {
                 assert!(

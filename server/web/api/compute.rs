@@ -2,16 +2,36 @@
 
 use super::ApiError;
 use crate::runs::catalogue::FieldError;
-use crate::runs::catalogue::Lab;
+use crate::runs::catalogue::{Environment, Lab};
 use axum::Json;
-use axum::extract::Path;
+use axum::extract::{Path, Query};
 use labs::pg::gae::RolloutSegment;
+use serde::Deserialize;
 use serde_json::{Value, json};
 
-pub async fn schema(Path(algo): Path<String>) -> Result<Json<Value>, ApiError> {
+#[derive(Debug, Deserialize)]
+pub struct SchemaQuery {
+    #[serde(default = "cartpole")]
+    env: String,
+}
+
+fn cartpole() -> String {
+    Environment::CartPole.name().to_string()
+}
+
+/// `GET /api/schema/{algo}?env=gridworld`: the parameters with their defaults on that
+/// environment (CartPole when not given).
+pub async fn schema(
+    Path(algo): Path<String>,
+    Query(query): Query<SchemaQuery>,
+) -> Result<Json<Value>, ApiError> {
     let lab =
         Lab::parse(&algo).map_err(|e| FieldError::new("algo", json!(algo), Lab::names(), e))?;
-    Ok(Json(json!({ "algo": lab.name(), "params": lab.schema() })))
+    let env = Environment::parse(&query.env)
+        .map_err(|e| FieldError::new("env", json!(query.env), Environment::names(), e))?;
+    Ok(Json(
+        json!({ "algo": lab.name(), "env": env.name(), "params": lab.schema(env) }),
+    ))
 }
 
 pub async fn gae(body: String) -> Result<Json<Value>, ApiError> {

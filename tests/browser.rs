@@ -49,22 +49,23 @@ fn require(program: &str) {
     );
 }
 
-/// Held for the length of a test: one browser at a time.
-fn one_at_a_time() -> std::sync::MutexGuard<'static, ()> {
-    static TURN: std::sync::Mutex<()> = std::sync::Mutex::new(());
-    TURN.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+/// Held for the length of a test: one browser at a time. (tokio's mutex has no poisoning, so a
+/// failed test hands the turn on.)
+async fn one_at_a_time() -> tokio::sync::MutexGuard<'static, ()> {
+    static TURN: tokio::sync::Mutex<()> = tokio::sync::Mutex::const_new(());
+    TURN.lock().await
 }
 
 /// A lab session: this test's turn, a fresh server, and a browser on it.
 struct Session {
-    _turn: std::sync::MutexGuard<'static, ()>,
+    _turn: tokio::sync::MutexGuard<'static, ()>,
     server: Server,
     _driver: Driver,
     client: Client,
 }
 
 async fn session() -> Session {
-    let turn = one_at_a_time();
+    let turn = one_at_a_time().await;
     let server = Server::start();
     let (driver, client) = browser().await;
     Session {
@@ -177,7 +178,13 @@ async fn start_lab(client: &Client, url: &str) {
         .unwrap();
 }
 
-/// Waits until the page has no script errors and takes its screenshot.
+/// The end of a lab's test: no script errors, a screenshot, the session closed.
+async fn finish(client: Client, name: &str) {
+    clean_screenshot(&client, name).await;
+    client.close().await.unwrap();
+}
+
+/// Checks that the page has no script errors and takes its screenshot.
 async fn clean_screenshot(client: &Client, name: &str) {
     assert_eq!(
         page_errors(client).await,
@@ -273,8 +280,7 @@ async fn home_page_links_every_lab() {
         let status = reqwest::get(server.url(href)).await.unwrap().status();
         assert_eq!(status, 200, "{href}");
     }
-    clean_screenshot(&client, "home").await;
-    client.close().await.unwrap();
+    finish(client, "home").await;
 }
 
 #[tokio::test]
@@ -324,8 +330,7 @@ async fn gae_lab_shows_the_engines_advantages() {
             "step {t}: the page shows {row}, the engine {shown}"
         );
     }
-    clean_screenshot(&client, "gae").await;
-    client.close().await.unwrap();
+    finish(client, "gae").await;
 }
 
 #[tokio::test]
@@ -617,8 +622,7 @@ async fn ppo_lab_draws_the_runs_metrics_and_steers_it() {
         "the agent moving",
     )
     .await;
-    clean_screenshot(&client, "gridworld-running").await;
-    client.close().await.unwrap();
+    finish(client, "gridworld-running").await;
 }
 
 #[tokio::test]
@@ -751,8 +755,7 @@ async fn editor_lab_paints_a_wall_into_the_map() {
         presets.is_err() || presets.unwrap().is_empty(),
         "the editor has no preset bar"
     );
-    clean_screenshot(&client, "editor-painted").await;
-    client.close().await.unwrap();
+    finish(client, "editor-painted").await;
 }
 
 #[tokio::test]

@@ -240,11 +240,12 @@ fn run_lab_job(
     changes: &[ParamChange],
     args: &TrainArgs,
 ) -> Result<(), String> {
-    let outline = JobOutline::of(config.job().as_ref());
+    let job = config.job();
+    let outline = JobOutline::of(job.as_ref());
     let mut csv = open_csv(args, "metrics.csv", &outline)?;
     let recorder = start_recording(args, config, &outline)?;
     let (mut steps, mut ended) = (0, None);
-    run_job(config, changes, &mut |index, step| {
+    run_job(job, changes, &mut |index, step| {
         if let Some(recorder) = &recorder {
             recorder.log_step(index, step, &outline.scalars);
         }

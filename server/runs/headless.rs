@@ -2,7 +2,6 @@
 //! with its steps and seconds to solve, and any lab job driven to its end. `policylab train`
 //! and `policylab bench` share them.
 
-use super::catalogue::RunConfig;
 use labs::env::Env;
 use labs::env::cartpole::CartPole;
 use labs::env::gridworld::{Features, GridMap, Gridworld};
@@ -173,11 +172,10 @@ pub fn exact_and_optimal_value(
 
 /// Drives a job to its end, replaying `changes`, calling `on_step` with each step's index.
 pub fn run_job(
-    config: &RunConfig,
+    mut job: Box<dyn Job>,
     changes: &[ParamChange],
     on_step: &mut dyn FnMut(u64, &StepReport),
 ) -> Result<(), String> {
-    let mut job: Box<dyn Job> = config.job();
     for index in 1.. {
         for change in changes.iter().filter(|c| c.after_update + 1 == index) {
             job.set_param(&change.name, change.value)

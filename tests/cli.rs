@@ -441,3 +441,65 @@ fn train_rejects_bad_parameters_by_name_and_range() {
             .any(|p| p["name"] == "d_targ" && p["live"] == true)
     );
 }
+
+#[test]
+fn theory_surrogate_prints_the_default_path_and_the_bound_holds_on_it() {
+    for (map, gamma) in [("small", "0.9"), ("cliff", "0.95"), ("two_goals", "0.5")] {
+        let output = policylab(&[
+            "theory",
+            "surrogate",
+            "--map",
+            map,
+            "--gamma",
+            gamma,
+            "--json",
+        ]);
+        assert!(
+            output.status.success(),
+            "{}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+        let candidates = stdout_json(&output)["candidates"]
+            .as_array()
+            .unwrap()
+            .clone();
+        let alphas: Vec<f64> = candidates
+            .iter()
+            .map(|c| c["alpha"].as_f64().unwrap())
+            .collect();
+        assert_eq!(
+            alphas,
+            (0..=10).map(|i| f64::from(i) / 10.0).collect::<Vec<_>>()
+        );
+        let field = |c: &Value, name: &str| c[name].as_f64().unwrap();
+        assert!(field(&candidates[0], "improvement").abs() < 1e-12);
+        assert!(field(&candidates[0], "surrogate").abs() < 1e-12);
+        // Policy improvement: the greedy policy of A^pi is at least as good as pi.
+        assert!(
+            field(&candidates[10], "improvement") > 0.0,
+            "{map}: {:?}",
+            candidates[10]
+        );
+        for c in &candidates {
+            assert!(
+                field(c, "improvement") >= field(c, "bound") - 1e-9,
+                "{map}: {c}"
+            );
+            assert!(field(c, "mean_kl") >= 0.0);
+        }
+    }
+}
+
+#[test]
+fn theory_names_a_bad_gamma_or_map() {
+    assert_clear_errors(&[
+        (
+            &["theory", "surrogate", "--map", "small", "--gamma", "1"],
+            "needs gamma < 1",
+        ),
+        (
+            &["theory", "surrogate", "--map", "atlantis"],
+            "neither a shipped map",
+        ),
+    ]);
+}

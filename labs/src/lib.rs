@@ -10,6 +10,7 @@ pub mod nn;
 pub mod params;
 pub mod pg;
 pub mod tabular;
+pub mod theory;
 
 /// The one random generator of the engine: seeded, portable and reproducible across platforms.
 pub type Rng = rand_chacha::ChaCha8Rng;

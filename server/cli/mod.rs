@@ -5,6 +5,7 @@ mod bench;
 mod gae;
 mod serve;
 mod simulate;
+mod theory;
 mod train;
 mod watch_bench;
 
@@ -31,6 +32,8 @@ pub enum Command {
     Train(train::TrainArgs),
     /// Compute GAE advantages, returns and TD residuals of one rollout read as JSON on stdin.
     Gae(gae::GaeArgs),
+    /// The exact theory labs on a gridworld's model (so far: surrogate).
+    Theory(theory::TheoryArgs),
     /// Measure the engine's speed and print the figures.
     Bench(bench::BenchArgs),
 }
@@ -45,6 +48,7 @@ pub fn run(cli: Cli) -> Result<(), String> {
         Command::Simulate(args) => simulate::run(&args),
         Command::Train(args) => train::run(&args),
         Command::Gae(_) => gae::run(std::io::stdin().lock()),
+        Command::Theory(args) => theory::run(&args),
         Command::Bench(args) => bench::run(&args),
     }
 }

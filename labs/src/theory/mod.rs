@@ -1,0 +1,3 @@
+//! The exact theory labs: what the lecture proves, computed on a gridworld's exact model.
+
+pub mod surrogate;

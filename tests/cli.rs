@@ -491,6 +491,46 @@ fn theory_surrogate_prints_the_default_path_and_the_bound_holds_on_it() {
 }
 
 #[test]
+fn theory_is_shows_the_weights_variance_growing_with_the_horizon() {
+    let output = policylab(&[
+        "theory",
+        "is",
+        "--map",
+        "small",
+        "--mix",
+        "0.5",
+        "--horizon",
+        "12",
+        "--samples",
+        "4000",
+        "--json",
+    ]);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let report = stdout_json(&output);
+    assert!(report["mean_kl"].as_f64().unwrap() > 0.0);
+    let horizons = report["horizons"].as_array().unwrap();
+    assert_eq!(horizons.len(), 12);
+    let exact: Vec<f64> = horizons
+        .iter()
+        .map(|h| h["exact_variance"].as_f64().unwrap())
+        .collect();
+    assert!(exact.windows(2).all(|w| w[1] >= w[0]), "{exact:?}");
+    assert!(
+        exact[11] > 10.0 * exact[0],
+        "the product's variance explodes: {exact:?}"
+    );
+    let ess = |h: &Value| h["trajectory"]["effective_sample_size"].as_f64().unwrap();
+    assert!(ess(&horizons[11]) < 0.5 * ess(&horizons[0]));
+    // The single-step ratio does not compound.
+    let single = horizons[11]["single_step"]["variance"].as_f64().unwrap();
+    assert!(single < exact[0] * 2.0, "single-step variance {single}");
+}
+
+#[test]
 fn theory_names_a_bad_gamma_or_map() {
     assert_clear_errors(&[
         (
@@ -500,6 +540,14 @@ fn theory_names_a_bad_gamma_or_map() {
         (
             &["theory", "surrogate", "--map", "atlantis"],
             "neither a shipped map",
+        ),
+        (
+            &["theory", "is", "--map", "small", "--mix", "1.5"],
+            "--mix: 1.5 is out of range: allowed 0 to 1",
+        ),
+        (
+            &["theory", "is", "--map", "small", "--horizon", "0"],
+            "--horizon",
         ),
     ]);
 }

@@ -2,7 +2,9 @@
 
 use super::simulate::load_map;
 use labs::env::gridworld::GridLayout;
-use labs::theory::surrogate::{default_path, tenths};
+use labs::tabular::value_iteration::value_iteration;
+use labs::theory::importance_sampling::{horizon_sweep, mixture};
+use labs::theory::surrogate::{Baseline, default_path, tenths};
 use serde_json::json;
 
 #[derive(Debug, clap::Args)]
@@ -16,6 +18,33 @@ pub enum TheoryLab {
     /// The surrogate L_pi(pi'), the true improvement J(pi') - J(pi), the mean KL and the
     /// improvement bound along pi_alpha = (1 - alpha) uniform + alpha greedy(A^uniform).
     Surrogate(SurrogateArgs),
+    /// Importance weights over horizons 1..T: pi uniform, pi' = (1 - mix) pi + mix optimal;
+    /// trajectory, per-decision and single-step weights, and J(pi') estimated from pi's samples.
+    Is(ImportanceArgs),
+}
+
+#[derive(Debug, clap::Args)]
+pub struct ImportanceArgs {
+    /// A shipped map's name or a map file.
+    #[arg(long)]
+    pub map: String,
+    /// How far pi' moves from the uniform pi towards the optimal policy, 0 to 1.
+    #[arg(long, default_value_t = 0.3)]
+    pub mix: f64,
+    /// The discount factor, below 1.
+    #[arg(long, default_value_t = 0.9)]
+    pub gamma: f64,
+    /// The longest horizon T.
+    #[arg(long, default_value_t = 20, value_parser = clap::value_parser!(u32).range(1..=200))]
+    pub horizon: u32,
+    /// Trajectories sampled from pi.
+    #[arg(long, default_value_t = 2000, value_parser = clap::value_parser!(u32).range(2..=100_000))]
+    pub samples: u32,
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Print JSON (the only output format).
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(Debug, clap::Args)]
@@ -40,5 +69,37 @@ pub fn run(args: &TheoryArgs) -> Result<(), String> {
             println!("{}", json!({ "candidates": candidates }));
             Ok(())
         }
+        TheoryLab::Is(args) => importance_sampling(args),
     }
+}
+
+fn importance_sampling(args: &ImportanceArgs) -> Result<(), String> {
+    if !(0.0..=1.0).contains(&args.mix) {
+        return Err(format!(
+            "--mix: {} is out of range: allowed 0 to 1",
+            args.mix
+        ));
+    }
+    let mdp = GridLayout::new(load_map(Some(&args.map))?).model();
+    let behaviour = mdp.uniform_policy();
+    let optimal = value_iteration(&mdp, args.gamma, 1e-10, 1_000_000)
+        .map_err(|e| format!("--gamma: {e}"))?
+        .policy;
+    let target = mixture(&behaviour, &optimal, args.mix);
+    let mean_kl = Baseline::new(&mdp, behaviour.clone(), args.gamma)
+        .and_then(|baseline| baseline.compare(&target))
+        .map_err(|e| format!("--gamma: {e}"))?
+        .mean_kl;
+    let mut rng = labs::seeded_rng(args.seed);
+    let horizons = horizon_sweep(
+        &mdp,
+        &behaviour,
+        &target,
+        args.gamma,
+        args.horizon as usize,
+        args.samples as usize,
+        &mut rng,
+    );
+    println!("{}", json!({ "mean_kl": mean_kl, "horizons": horizons }));
+    Ok(())
 }

@@ -1,3 +1,4 @@
 //! The exact theory labs: what the lecture proves, computed on a gridworld's exact model.
 
+pub mod importance_sampling;
 pub mod surrogate;

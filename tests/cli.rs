@@ -531,6 +531,48 @@ fn theory_is_shows_the_weights_variance_growing_with_the_horizon() {
 }
 
 #[test]
+fn theory_clip_marks_the_flat_regions_and_counts_real_ratios() {
+    let output = policylab(&[
+        "theory",
+        "clip",
+        "--eps",
+        "0.25",
+        "--updates",
+        "3",
+        "--json",
+    ]);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let report = stdout_json(&output);
+    let flat_from = |side: &str| -> Vec<f64> {
+        report["curves"][side]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|p| p["flat"] == true)
+            .map(|p| p["ratio"].as_f64().unwrap())
+            .collect()
+    };
+    // A > 0: flat only above 1 + eps; A < 0: flat only below 1 - eps.
+    assert!(flat_from("positive").iter().all(|&r| r > 1.25) && !flat_from("positive").is_empty());
+    assert!(flat_from("negative").iter().all(|&r| r < 0.75) && !flat_from("negative").is_empty());
+    let histograms = report["ratios"].as_array().unwrap();
+    assert_eq!(histograms.len(), 2, "after the first and the last update");
+    for h in histograms {
+        let counts: f64 = h["histogram"]["counts"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| c.as_f64().unwrap())
+            .sum();
+        assert_eq!(counts, 256.0, "every sample of the 8 x 32 rollout");
+    }
+}
+
+#[test]
 fn theory_names_a_bad_gamma_or_map() {
     assert_clear_errors(&[
         (
@@ -548,6 +590,10 @@ fn theory_names_a_bad_gamma_or_map() {
         (
             &["theory", "is", "--map", "small", "--horizon", "0"],
             "--horizon",
+        ),
+        (
+            &["theory", "clip", "--eps", "3"],
+            "--eps: clip_eps = 3 is out of range",
         ),
     ]);
 }

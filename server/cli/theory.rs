@@ -1,8 +1,12 @@
 //! `policylab theory`: the exact theory labs, one computation each, printed as JSON.
 
 use super::simulate::load_map;
+use labs::env::cartpole::CartPole;
 use labs::env::gridworld::GridLayout;
+use labs::pg::schema::Algorithm;
+use labs::pg::trainer::PolicyGradient;
 use labs::tabular::value_iteration::value_iteration;
+use labs::theory::clipped_objective::{curve, ratio_histogram};
 use labs::theory::importance_sampling::{horizon_sweep, mixture};
 use labs::theory::surrogate::{Baseline, default_path, tenths};
 use serde_json::json;
@@ -21,6 +25,24 @@ pub enum TheoryLab {
     /// Importance weights over horizons 1..T: pi uniform, pi' = (1 - mix) pi + mix optimal;
     /// trajectory, per-decision and single-step weights, and J(pi') estimated from pi's samples.
     Is(ImportanceArgs),
+    /// L^CLIP against r A for A = +1 and A = -1 with the flat regions, and the histogram of
+    /// the ratios a real PPO-Clip update on CartPole left, after its first and its last update.
+    Clip(ClipArgs),
+}
+
+#[derive(Debug, clap::Args)]
+pub struct ClipArgs {
+    /// The clip range epsilon.
+    #[arg(long, default_value_t = 0.2)]
+    pub eps: f64,
+    /// PPO-Clip updates to run for the ratio histograms.
+    #[arg(long, default_value_t = 10, value_parser = clap::value_parser!(u32).range(1..=200))]
+    pub updates: u32,
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Print JSON (the only output format).
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(Debug, clap::Args)]
@@ -70,6 +92,7 @@ pub fn run(args: &TheoryArgs) -> Result<(), String> {
             Ok(())
         }
         TheoryLab::Is(args) => importance_sampling(args),
+        TheoryLab::Clip(args) => clip(args),
     }
 }
 
@@ -101,5 +124,31 @@ fn importance_sampling(args: &ImportanceArgs) -> Result<(), String> {
         &mut rng,
     );
     println!("{}", json!({ "mean_kl": mean_kl, "horizons": horizons }));
+    Ok(())
+}
+
+fn clip(args: &ClipArgs) -> Result<(), String> {
+    let algorithm = Algorithm::PpoClip;
+    let mut params = algorithm.default_params();
+    params
+        .set("clip_eps", args.eps)
+        .map_err(|e| format!("--eps: {e}"))?;
+    let mut trainer = PolicyGradient::new(algorithm, params, CartPole::default(), args.seed);
+    let mut histograms = Vec::new();
+    for update in 1..=args.updates {
+        trainer.step().map_err(|e| e.to_string())?;
+        if update == 1 || update == args.updates {
+            let ratios = trainer.last_rollout_ratios();
+            histograms.push(
+                json!({ "update": update, "histogram": ratio_histogram(&ratios, args.eps, 40) }),
+            );
+        }
+    }
+    let curves =
+        json!({ "positive": curve(1.0, args.eps, 101), "negative": curve(-1.0, args.eps, 101) });
+    println!(
+        "{}",
+        json!({ "eps": args.eps, "curves": curves, "ratios": histograms })
+    );
     Ok(())
 }

@@ -303,6 +303,21 @@ impl<E: Env> PolicyGradient<E> {
             .then(|| self.recent.iter().map(field).sum::<f64>() / self.recent.len() as f64)
     }
 
+    /// r_t = pi_new(a_t|s_t) / pi_old(a_t|s_t) for every sample of the last rollout, after its
+    /// update: how far the update moved each ratio.
+    pub fn last_rollout_ratios(&mut self) -> Vec<f64> {
+        let (n, a) = (self.rollout.len(), self.rollout.n_actions);
+        let mut new_log_probs = vec![0.0; n * a];
+        self.learner
+            .log_probs(&self.rollout.obs, n, &mut new_log_probs);
+        (0..n)
+            .map(|i| {
+                let new = new_log_probs[i * a + self.rollout.actions[i]];
+                f64::from(new - self.rollout.log_prob_taken[i]).exp()
+            })
+            .collect()
+    }
+
     /// Exact mean KL(pi_old || pi_new) over the rollout's states.
     fn kl_to_behaviour_policy(&mut self) -> f64 {
         let (n, a) = (self.rollout.len(), self.rollout.n_actions);

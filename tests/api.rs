@@ -446,3 +446,52 @@ async fn values_that_cannot_converge_fail_the_run_with_the_reason() {
         "the sweeps before the failing one were published"
     );
 }
+
+#[tokio::test]
+async fn a_theory_lab_answers_over_http_as_on_the_command_line() {
+    let server = Server::start_with(&["--no-rerun"]);
+    let body = json!({"map": "two_goals", "params": {"gamma": 0.8}});
+    let (status, figures) = post(&server, "/api/theory/surrogate", body).await;
+    assert_eq!(status, 200, "{figures}");
+    let output = std::process::Command::new(env!("CARGO_BIN_EXE_policylab"))
+        .args([
+            "theory",
+            "surrogate",
+            "--map",
+            "two_goals",
+            "--gamma",
+            "0.8",
+            "--json",
+        ])
+        .output()
+        .unwrap();
+    let printed: Value = serde_json::from_slice(&output.stdout).unwrap();
+    assert_eq!(
+        figures, printed,
+        "the page's numbers are the command line's"
+    );
+
+    let (status, error) = post(
+        &server,
+        "/api/theory/is",
+        json!({"params": {"horizon": 500}}),
+    )
+    .await;
+    assert_eq!(status, 400);
+    assert_eq!(
+        (error["field"].as_str(), error["allowed"].as_str()),
+        (Some("params.horizon"), Some("1 to 200"))
+    );
+    let (status, error) = post(&server, "/api/theory/magic", json!({})).await;
+    assert_eq!((status, error["field"].as_str()), (400, Some("lab")));
+    let (status, error) = post(&server, "/api/theory/surrogate", json!({"map": "atlantis"})).await;
+    assert_eq!((status, error["field"].as_str()), (400, Some("map")));
+    let (_, schema) = get(&server, "/api/theory/clip/schema").await;
+    let names: Vec<&str> = schema["params"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["clip_eps", "updates"]);
+}

@@ -535,7 +535,7 @@ fn theory_clip_marks_the_flat_regions_and_counts_real_ratios() {
     let output = policylab(&[
         "theory",
         "clip",
-        "--eps",
+        "--clip_eps",
         "0.25",
         "--updates",
         "3",
@@ -577,7 +577,7 @@ fn theory_names_a_bad_gamma_or_map() {
     assert_clear_errors(&[
         (
             &["theory", "surrogate", "--map", "small", "--gamma", "1"],
-            "needs gamma < 1",
+            "--gamma: gamma = 1 is out of range: allowed 0 to 0.999",
         ),
         (
             &["theory", "surrogate", "--map", "atlantis"],
@@ -585,15 +585,15 @@ fn theory_names_a_bad_gamma_or_map() {
         ),
         (
             &["theory", "is", "--map", "small", "--mix", "1.5"],
-            "--mix: 1.5 is out of range: allowed 0 to 1",
+            "--mix: mix = 1.5 is out of range: allowed 0 to 1",
         ),
         (
             &["theory", "is", "--map", "small", "--horizon", "0"],
-            "--horizon",
+            "--horizon: horizon = 0 is out of range: allowed 1 to 200",
         ),
         (
-            &["theory", "clip", "--eps", "3"],
-            "--eps: clip_eps = 3 is out of range",
+            &["theory", "clip", "--clip_eps", "3"],
+            "--clip_eps: clip_eps = 3 is out of range",
         ),
     ]);
 }

@@ -245,6 +245,8 @@ pub fn router(state: AppState) -> Router {
         .route("/api/runs/{id}/ws", get(ws::run_socket))
         .route("/api/schema/{algo}", get(api::compute::schema))
         .route("/api/gae", post(api::compute::gae))
+        .route("/api/theory/{lab}", post(api::theory::compute))
+        .route("/api/theory/{lab}/schema", get(api::theory::schema))
         .route("/api/bundle", post(api::bundle::bundle))
         .route("/api/maps", get(api::maps::list_maps))
         .route("/api/recordings", get(api::recordings::list_recordings))

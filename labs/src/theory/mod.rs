@@ -1,5 +1,159 @@
-//! The exact theory labs: what the lecture proves, computed on a gridworld's exact model.
+//! The exact theory labs: what the lecture proves, computed on a gridworld's exact model. Each
+//! lab is one computation with one parameter schema, which the command line, the JSON API and
+//! validation share.
 
 pub mod clipped_objective;
 pub mod importance_sampling;
 pub mod surrogate;
+
+use crate::env::cartpole::CartPole;
+use crate::params::{ParamSpec, ParamValues};
+use crate::pg::schema::Algorithm;
+use crate::pg::trainer::PolicyGradient;
+use crate::tabular::mdp::TabularMdp;
+use crate::tabular::value_iteration::value_iteration;
+use serde_json::{Value, json};
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TheoryLab {
+    ImportanceSampling,
+    Surrogate,
+    Clip,
+}
+
+impl TheoryLab {
+    pub const ALL: [TheoryLab; 3] = [
+        TheoryLab::ImportanceSampling,
+        TheoryLab::Surrogate,
+        TheoryLab::Clip,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            TheoryLab::ImportanceSampling => "is",
+            TheoryLab::Surrogate => "surrogate",
+            TheoryLab::Clip => "clip",
+        }
+    }
+
+    pub fn parse(name: &str) -> Result<TheoryLab, String> {
+        Self::ALL
+            .into_iter()
+            .find(|lab| lab.name() == name)
+            .ok_or_else(|| {
+                format!(
+                    "unknown theory lab '{name}' ({})",
+                    Self::ALL.map(Self::name).join(", ")
+                )
+            })
+    }
+
+    /// Whether the lab computes on a gridworld's model.
+    pub fn needs_map(self) -> bool {
+        self != TheoryLab::Clip
+    }
+
+    pub fn schema(self) -> Vec<ParamSpec> {
+        let gamma = ParamSpec::float("gamma", 0.9, 0.0, 0.999, "discount factor gamma, below 1");
+        match self {
+            TheoryLab::ImportanceSampling => vec![
+                ParamSpec::float(
+                    "mix",
+                    0.3,
+                    0.0,
+                    1.0,
+                    "how far pi' moves from the uniform pi towards the optimal policy",
+                ),
+                gamma,
+                ParamSpec::integer("horizon", 20.0, 1.0, 200.0, "the longest horizon T"),
+                ParamSpec::integer(
+                    "samples",
+                    2000.0,
+                    2.0,
+                    100_000.0,
+                    "trajectories sampled from pi",
+                ),
+            ],
+            TheoryLab::Surrogate => vec![gamma],
+            TheoryLab::Clip => vec![
+                ParamSpec::float("clip_eps", 0.2, 0.0, 1.0, "clip range epsilon"),
+                ParamSpec::integer(
+                    "updates",
+                    10.0,
+                    1.0,
+                    200.0,
+                    "PPO-Clip updates on CartPole for the ratio histograms",
+                ),
+            ],
+        }
+    }
+
+    /// The lab's figures as JSON; `mdp` is the map's model for the labs that need one.
+    pub fn compute(
+        self,
+        mdp: Option<&TabularMdp>,
+        params: &ParamValues,
+        seed: u64,
+    ) -> Result<Value, String> {
+        let model = || mdp.ok_or_else(|| format!("the {} lab needs a map", self.name()));
+        match self {
+            TheoryLab::Surrogate => {
+                let candidates =
+                    surrogate::default_path(model()?, params.get("gamma"), &surrogate::tenths())
+                        .map_err(|e| e.to_string())?;
+                Ok(json!({ "candidates": candidates }))
+            }
+            TheoryLab::ImportanceSampling => importance(model()?, params, seed),
+            TheoryLab::Clip => clip(params, seed),
+        }
+    }
+}
+
+/// pi uniform, pi' = (1 - mix) pi + mix optimal: the weights over horizons and the exact mean KL.
+fn importance(mdp: &TabularMdp, params: &ParamValues, seed: u64) -> Result<Value, String> {
+    let gamma = params.get("gamma");
+    let behaviour = mdp.uniform_policy();
+    let optimal = value_iteration(mdp, gamma, 1e-10, 1_000_000)
+        .map_err(|e| e.to_string())?
+        .policy;
+    let target = importance_sampling::mixture(&behaviour, &optimal, params.get("mix"));
+    let mean_kl = surrogate::Baseline::new(mdp, behaviour.clone(), gamma)
+        .and_then(|baseline| baseline.compare(&target))
+        .map_err(|e| e.to_string())?
+        .mean_kl;
+    let mut rng = crate::seeded_rng(seed);
+    let horizons = importance_sampling::horizon_sweep(
+        mdp,
+        &behaviour,
+        &target,
+        gamma,
+        params.usize("horizon"),
+        params.usize("samples"),
+        &mut rng,
+    );
+    Ok(json!({ "mean_kl": mean_kl, "horizons": horizons }))
+}
+
+/// The curves for A = +1 and -1, and the ratios real PPO-Clip updates on CartPole left after
+/// the first and the last update.
+fn clip(params: &ParamValues, seed: u64) -> Result<Value, String> {
+    let eps = params.get("clip_eps");
+    let mut ppo = Algorithm::PpoClip.default_params();
+    ppo.set("clip_eps", eps).map_err(|e| e.to_string())?;
+    let mut trainer = PolicyGradient::new(Algorithm::PpoClip, ppo, CartPole::default(), seed);
+    let updates = params.usize("updates");
+    let mut histograms = Vec::new();
+    for update in 1..=updates {
+        trainer.step().map_err(|e| e.to_string())?;
+        if update == 1 || update == updates {
+            let ratios = trainer.last_rollout_ratios();
+            let histogram = clipped_objective::ratio_histogram(&ratios, eps, 40);
+            histograms.push(json!({ "update": update, "histogram": histogram }));
+        }
+    }
+    let curves = json!({
+        "positive": clipped_objective::curve(1.0, eps, 101),
+        "negative": clipped_objective::curve(-1.0, eps, 101),
+    });
+    Ok(json!({ "clip_eps": eps, "curves": curves, "ratios": histograms }))
+}

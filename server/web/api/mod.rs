@@ -14,6 +14,7 @@ pub mod maps;
 pub mod presets;
 pub mod recordings;
 pub mod runs;
+pub mod theory;
 
 pub enum ApiError {
     BadRequest(FieldError),

@@ -573,6 +573,53 @@ fn theory_clip_marks_the_flat_regions_and_counts_real_ratios() {
 }
 
 #[test]
+fn theory_gae_bias_trades_bias_for_variance_along_lambda() {
+    let run = |extra: &[&str]| {
+        let mut args = vec![
+            "theory",
+            "gae-bias",
+            "--map",
+            "small",
+            "--rollouts",
+            "2000",
+            "--json",
+        ];
+        args.extend(extra);
+        let output = policylab(&args);
+        assert!(
+            output.status.success(),
+            "{}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+        stdout_json(&output)
+    };
+    let at = |report: &Value, index: usize, field: &str| {
+        report["lambdas"][index]["error"][field].as_f64().unwrap()
+    };
+    // Exact values: nothing is biased, and lambda = 1 (index 6) spreads more than lambda = 0.
+    let exact = run(&[]);
+    assert_eq!(exact["lambdas"].as_array().unwrap().len(), 7);
+    assert_eq!(exact["n_steps"].as_array().unwrap().len(), 6);
+    for index in 0..7 {
+        let (mean, se) = (
+            at(&exact, index, "mean_error"),
+            at(&exact, index, "standard_error"),
+        );
+        assert!(
+            mean.abs() <= 4.0 * se + 1e-12,
+            "lambda #{index}: {mean} +- {se}"
+        );
+    }
+    assert!(at(&exact, 6, "variance") > at(&exact, 0, "variance"));
+    // A noisy value estimate biases the one-step residual, and much less the long return.
+    let noisy = run(&["--value_noise", "0.5", "--horizon", "400"]);
+    assert!(
+        at(&noisy, 0, "bias_squared") > 5.0 * at(&noisy, 6, "bias_squared"),
+        "{noisy}"
+    );
+}
+
+#[test]
 fn theory_names_a_bad_gamma_or_map() {
     assert_clear_errors(&[
         (

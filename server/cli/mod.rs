@@ -32,7 +32,7 @@ pub enum Command {
     Train(train::TrainArgs),
     /// Compute GAE advantages, returns and TD residuals of one rollout read as JSON on stdin.
     Gae(gae::GaeArgs),
-    /// An exact theory lab (is, surrogate, clip), as JSON.
+    /// An exact theory lab (is, surrogate, gae-bias, clip), as JSON.
     Theory(theory::TheoryArgs),
     /// Measure the engine's speed and print the figures.
     Bench(bench::BenchArgs),

@@ -10,7 +10,7 @@ use labs::theory::TheoryLab;
 
 #[derive(Debug, clap::Args)]
 pub struct TheoryArgs {
-    /// is, surrogate or clip.
+    /// is, surrogate, gae-bias or clip.
     pub lab: String,
     /// The lab's options: --map, --seed, --json, --list (its parameters) and one --NAME VALUE
     /// per parameter.
@@ -88,14 +88,14 @@ pub fn run(args: &TheoryArgs) -> Result<(), String> {
                 .map_err(|e| format!("--{}: {e}", spec.name))?;
         }
     }
-    let mdp = match (matches.get_one::<String>("map"), lab.needs_map()) {
-        (Some(map), true) => Some(GridLayout::new(load_map(Some(map))?).model()),
+    let layout = match (matches.get_one::<String>("map"), lab.needs_map()) {
+        (Some(map), true) => Some(GridLayout::new(load_map(Some(map))?)),
         (None, true) => return Err(format!("--map is required for the {} lab", lab.name())),
         _ => None,
     };
     let seed = *matches
         .get_one::<u64>("seed")
         .expect("the seed has a default");
-    println!("{}", lab.compute(mdp.as_ref(), &params, seed)?);
+    println!("{}", lab.compute(layout.as_ref(), &params, seed)?);
     Ok(())
 }

@@ -8,11 +8,11 @@
 //! mass: no action is taken there, so the weight stops changing). By sampling: N trajectories
 //! of pi from the start distribution.
 
+use super::draw;
 use crate::Rng;
 use crate::nn::categorical;
 use crate::tabular::mdp::TabularMdp;
 use nalgebra::{DMatrix, DVector};
-use rand::Rng as _;
 use serde::Serialize;
 
 /// What a set of importance weights looks like.
@@ -107,20 +107,7 @@ pub fn sample_trajectory(
     horizon: usize,
     rng: &mut Rng,
 ) -> Trajectory {
-    let draw = |probs: &mut dyn Iterator<Item = f64>, rng: &mut Rng| {
-        let u: f64 = rng.random();
-        let mut cumulative = 0.0;
-        let mut last = 0;
-        for (i, p) in probs.enumerate() {
-            cumulative += p;
-            last = i;
-            if u < cumulative {
-                break;
-            }
-        }
-        last
-    };
-    let mut state = draw(&mut mdp.start.iter().copied(), rng);
+    let mut state = draw(mdp.start.iter(), rng);
     let mut trajectory = Trajectory {
         ratios: Vec::new(),
         rewards: Vec::new(),
@@ -135,7 +122,7 @@ pub fn sample_trajectory(
             .ratios
             .push(target[(state, action)] / behaviour[(state, action)]);
         trajectory.rewards.push(mdp.reward[(state, action)]);
-        state = draw(&mut mdp.transition[action].row(state).iter().copied(), rng);
+        state = draw(mdp.transition[action].row(state).iter(), rng);
     }
     trajectory
 }

@@ -3,10 +3,12 @@
 //! validation share.
 
 pub mod clipped_objective;
+pub mod gae_bias;
 pub mod importance_sampling;
 pub mod surrogate;
 
 use crate::env::cartpole::CartPole;
+use crate::env::gridworld::GridLayout;
 use crate::params::{ParamSpec, ParamValues};
 use crate::pg::schema::Algorithm;
 use crate::pg::trainer::PolicyGradient;
@@ -14,17 +16,27 @@ use crate::tabular::mdp::TabularMdp;
 use crate::tabular::value_iteration::value_iteration;
 use serde_json::{Value, json};
 
+/// An index drawn with probability proportional to its weight (a start distribution, a row of
+/// transition probabilities).
+fn draw<'a>(weights: impl Iterator<Item = &'a f64>, rng: &mut crate::Rng) -> usize {
+    let index = rand::distr::weighted::WeightedIndex::new(weights)
+        .expect("probabilities are non-negative and sum to 1");
+    rand::distr::Distribution::sample(&index, rng)
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum TheoryLab {
     ImportanceSampling,
     Surrogate,
+    GaeBias,
     Clip,
 }
 
 impl TheoryLab {
-    pub const ALL: [TheoryLab; 3] = [
+    pub const ALL: [TheoryLab; 4] = [
         TheoryLab::ImportanceSampling,
         TheoryLab::Surrogate,
+        TheoryLab::GaeBias,
         TheoryLab::Clip,
     ];
 
@@ -32,6 +44,7 @@ impl TheoryLab {
         match self {
             TheoryLab::ImportanceSampling => "is",
             TheoryLab::Surrogate => "surrogate",
+            TheoryLab::GaeBias => "gae-bias",
             TheoryLab::Clip => "clip",
         }
     }
@@ -75,6 +88,37 @@ impl TheoryLab {
                 ),
             ],
             TheoryLab::Surrogate => vec![gamma],
+            TheoryLab::GaeBias => vec![
+                gamma,
+                ParamSpec::float(
+                    "value_bias",
+                    0.0,
+                    -10.0,
+                    10.0,
+                    "added to every state's true value V^pi",
+                ),
+                ParamSpec::float(
+                    "value_noise",
+                    0.0,
+                    0.0,
+                    10.0,
+                    "standard deviation of each state's value error",
+                ),
+                ParamSpec::integer(
+                    "horizon",
+                    50.0,
+                    1.0,
+                    1000.0,
+                    "rollout length T, where GAE is truncated",
+                ),
+                ParamSpec::integer(
+                    "rollouts",
+                    1000.0,
+                    1.0,
+                    100_000.0,
+                    "rollouts sampled from the uniform policy",
+                ),
+            ],
             TheoryLab::Clip => vec![
                 ParamSpec::float("clip_eps", 0.2, 0.0, 1.0, "clip range epsilon"),
                 ParamSpec::integer(
@@ -88,25 +132,67 @@ impl TheoryLab {
         }
     }
 
-    /// The lab's figures as JSON; `mdp` is the map's model for the labs that need one.
+    /// The lab's figures as JSON; `layout` is the map for the labs that need one.
     pub fn compute(
         self,
-        mdp: Option<&TabularMdp>,
+        layout: Option<&GridLayout>,
         params: &ParamValues,
         seed: u64,
     ) -> Result<Value, String> {
-        let model = || mdp.ok_or_else(|| format!("the {} lab needs a map", self.name()));
+        let layout = || layout.ok_or_else(|| format!("the {} lab needs a map", self.name()));
         match self {
             TheoryLab::Surrogate => {
-                let candidates =
-                    surrogate::default_path(model()?, params.get("gamma"), &surrogate::tenths())
-                        .map_err(|e| e.to_string())?;
+                let candidates = surrogate::default_path(
+                    &layout()?.model(),
+                    params.get("gamma"),
+                    &surrogate::tenths(),
+                )
+                .map_err(|e| e.to_string())?;
                 Ok(json!({ "candidates": candidates }))
             }
-            TheoryLab::ImportanceSampling => importance(model()?, params, seed),
+            TheoryLab::ImportanceSampling => importance(&layout()?.model(), params, seed),
+            TheoryLab::GaeBias => gae_bias(layout()?, params, seed),
             TheoryLab::Clip => clip(params, seed),
         }
     }
+}
+
+/// GAE(lambda) for lambda in 0, 0.5, 0.8, 0.9, 0.95, 0.99, 1 and the k-step estimates for
+/// k = 1, 2, 4, 8, 16, 32 of the uniform policy's advantages, with a value estimate off by
+/// `value_bias` and `value_noise`.
+fn gae_bias(layout: &GridLayout, params: &ParamValues, seed: u64) -> Result<Value, String> {
+    let policy = layout.model().uniform_policy();
+    let error = gae_bias::ValueError {
+        bias: params.get("value_bias"),
+        noise: params.get("value_noise"),
+    };
+    let setting = (params.usize("rollouts"), params.usize("horizon"));
+    let grids: (&[f64], &[usize]) = (
+        &[0.0, 0.5, 0.8, 0.9, 0.95, 0.99, 1.0],
+        &[1, 2, 4, 8, 16, 32],
+    );
+    let mut rng = crate::seeded_rng(seed);
+    let sweep = gae_bias::sweep(
+        layout,
+        &policy,
+        params.get("gamma"),
+        error,
+        setting,
+        grids,
+        &mut rng,
+    )
+    .map_err(|e| e.to_string())?;
+    let lambdas: Vec<Value> = sweep
+        .lambdas
+        .iter()
+        .map(|(l, r)| json!({ "lambda": l, "error": r }))
+        .collect();
+    let n_steps: Vec<Value> = sweep
+        .n_steps
+        .iter()
+        .map(|(k, r)| json!({ "k": k, "error": r }))
+        .collect();
+    Ok(json!({ "lambdas": lambdas, "n_steps": n_steps }))
 }
 
 /// pi uniform, pi' = (1 - mix) pi + mix optimal: the weights over horizons and the exact mean KL.

@@ -69,8 +69,8 @@ pub async fn compute(
         .transpose()?;
     let seed = request.seed;
     let figures = tokio::task::spawn_blocking(move || {
-        let mdp = map.map(|map| GridLayout::new(map).model());
-        lab.compute(mdp.as_ref(), &params, seed)
+        let layout = map.map(GridLayout::new);
+        lab.compute(layout.as_ref(), &params, seed)
     })
     .await
     .map_err(|e| ApiError::Internal(format!("the computation stopped: {e}")))?

@@ -1,0 +1,316 @@
+//! GAE's bias and variance against the exact advantage (Schulman et al. 2016).
+//!
+//! A fixed policy pi on a gridworld; its exact V^pi and Q^pi from the model; a value estimate
+//! V_hat = V^pi + bias + noise xi_s (xi_s ~ N(0, 1), drawn once per state). From sampled
+//! rollouts of length T, each visited (s_t, a_t) gets
+//! - GAE(lambda): sum_l (gamma lambda)^l delta_{t+l}, delta_t = r_t + gamma V_hat(s_{t+1}) - V_hat(s_t),
+//!   truncated at the rollout's end, where the last delta bootstraps V_hat(s_T);
+//! - the k-step estimate sum_{l<k} gamma^l r_{t+l} + gamma^k V_hat(s_{t+k}) - V_hat(s_t).
+//!
+//! The error of an estimate is measured against Q^pi(s_t, a_t) - V_hat(s_t): the advantage
+//! relative to the baseline the estimate subtracts, whose policy gradient is the true one (a
+//! state's baseline adds nothing to it in expectation). With V_hat = V^pi that is A^pi. Bias^2,
+//! variance and their sum, the mean squared error, are averaged over the visited pairs.
+
+use super::draw;
+use crate::Rng;
+use crate::env::gridworld::GridLayout;
+use crate::nn::categorical;
+use crate::tabular::mdp::TabularMdp;
+use crate::tabular::policy_evaluation::{SolveError, evaluate};
+use nalgebra::{DMatrix, DVector};
+use rand::Rng as _;
+use rand_distr::{Distribution, StandardNormal};
+use serde::Serialize;
+use std::collections::BTreeMap;
+
+/// How good the value estimate is.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ValueError {
+    pub bias: f64,
+    pub noise: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ErrorReport {
+    pub bias_squared: f64,
+    pub variance: f64,
+    pub mse: f64,
+    /// The mean error over all samples, and its standard error.
+    pub mean_error: f64,
+    pub standard_error: f64,
+}
+
+/// One sampled step: state, action, the reward it paid and where it went.
+#[derive(Debug, Clone, Copy)]
+struct Step {
+    state: usize,
+    action: usize,
+    reward: f64,
+    next: usize,
+}
+
+/// A rollout of at most `horizon` steps from the start distribution; it stops at a terminal.
+fn rollout(
+    layout: &GridLayout,
+    mdp: &TabularMdp,
+    policy: &DMatrix<f64>,
+    horizon: usize,
+    rng: &mut Rng,
+) -> Vec<Step> {
+    let mut state = draw(mdp.start.iter(), rng);
+    let mut steps = Vec::new();
+    while steps.len() < horizon && !mdp.terminal[state] {
+        let log_probs: Vec<f64> = policy.row(state).iter().map(|p| p.ln()).collect();
+        let action = categorical::sample(&log_probs, rng);
+        let slipped = layout.map.slip > 0.0 && rng.random::<f64>() < layout.map.slip;
+        let taken = if slipped {
+            rng.random_range(0..mdp.n_actions())
+        } else {
+            action
+        };
+        let next = layout.next_state(state, taken);
+        steps.push(Step {
+            state,
+            action,
+            reward: layout.transition_reward(next),
+            next,
+        });
+        state = next;
+    }
+    steps
+}
+
+/// The value estimate V_hat: zero at terminal states, where nothing follows.
+pub fn value_estimate(
+    mdp: &TabularMdp,
+    exact: &DVector<f64>,
+    error: ValueError,
+    rng: &mut Rng,
+) -> DVector<f64> {
+    DVector::from_fn(mdp.n_states(), |s, _| {
+        let xi: f64 = StandardNormal.sample(rng);
+        if mdp.terminal[s] {
+            0.0
+        } else {
+            exact[s] + error.bias + error.noise * xi
+        }
+    })
+}
+
+/// GAE(lambda) at every step of one rollout.
+fn gae(steps: &[Step], values: &DVector<f64>, gamma: f64, lambda: f64) -> Vec<f64> {
+    let mut estimates = vec![0.0; steps.len()];
+    let mut running = 0.0;
+    for (t, step) in steps.iter().enumerate().rev() {
+        let delta = step.reward + gamma * values[step.next] - values[step.state];
+        running = delta + gamma * lambda * running;
+        estimates[t] = running;
+    }
+    estimates
+}
+
+/// The k-step estimate at every step of one rollout (fewer steps where the rollout ends).
+fn n_step(steps: &[Step], values: &DVector<f64>, gamma: f64, k: usize) -> Vec<f64> {
+    (0..steps.len())
+        .map(|t| {
+            let end = (t + k).min(steps.len());
+            let discounted: f64 = (t..end)
+                .map(|i| gamma.powi((i - t) as i32) * steps[i].reward)
+                .sum();
+            discounted + gamma.powi((end - t) as i32) * values[steps[end - 1].next]
+                - values[steps[t].state]
+        })
+        .collect()
+}
+
+/// Bias^2, variance and MSE over the visited (state, action) pairs, weighted by visits. The
+/// standard error of the mean error treats each rollout as one sample of its summed errors, since
+/// the errors along one rollout share most of their rewards.
+fn error_report(
+    errors: &BTreeMap<(usize, usize), Vec<f64>>,
+    by_rollout: &[(f64, usize)],
+) -> ErrorReport {
+    let total: usize = errors.values().map(Vec::len).sum();
+    let (mut bias_squared, mut variance, mut sum, mut sum_sq) = (0.0, 0.0, 0.0, 0.0);
+    for samples in errors.values() {
+        let n = samples.len() as f64;
+        let mean = samples.iter().sum::<f64>() / n;
+        let var = samples.iter().map(|e| (e - mean).powi(2)).sum::<f64>() / n;
+        bias_squared += n * mean * mean;
+        variance += n * var;
+        sum += samples.iter().sum::<f64>();
+        sum_sq += samples.iter().map(|e| e * e).sum::<f64>();
+    }
+    let n = total as f64;
+    let mean_error = sum / n;
+    let clustered: f64 = by_rollout
+        .iter()
+        .map(|&(sum, count)| (sum - count as f64 * mean_error).powi(2))
+        .sum();
+    ErrorReport {
+        bias_squared: bias_squared / n,
+        variance: variance / n,
+        mse: sum_sq / n,
+        mean_error,
+        standard_error: clustered.sqrt() / n,
+    }
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct Sweep {
+    pub lambdas: Vec<(f64, ErrorReport)>,
+    pub n_steps: Vec<(usize, ErrorReport)>,
+}
+
+/// Every estimator on the same `rollouts` rollouts of length `horizon`.
+pub fn sweep(
+    layout: &GridLayout,
+    policy: &DMatrix<f64>,
+    gamma: f64,
+    error: ValueError,
+    setting: (usize, usize),
+    grids: (&[f64], &[usize]),
+    rng: &mut Rng,
+) -> Result<Sweep, SolveError> {
+    let (rollouts, horizon) = setting;
+    let mdp = layout.model();
+    let exact = evaluate(&mdp, policy, gamma)?;
+    let q = mdp.q_from_values(&exact, gamma);
+    let values = value_estimate(&mdp, &exact, error, rng);
+    let samples: Vec<Vec<Step>> = (0..rollouts)
+        .map(|_| rollout(layout, &mdp, policy, horizon, rng))
+        .collect();
+    let measure = |estimate: &dyn Fn(&[Step]) -> Vec<f64>| {
+        let mut errors: BTreeMap<(usize, usize), Vec<f64>> = BTreeMap::new();
+        let mut by_rollout = Vec::with_capacity(samples.len());
+        for steps in &samples {
+            let mut rollout_sum = 0.0;
+            for (step, value) in steps.iter().zip(estimate(steps)) {
+                let error = value - (q[(step.state, step.action)] - values[step.state]);
+                errors
+                    .entry((step.state, step.action))
+                    .or_default()
+                    .push(error);
+                rollout_sum += error;
+            }
+            by_rollout.push((rollout_sum, steps.len()));
+        }
+        error_report(&errors, &by_rollout)
+    };
+    let (lambdas, ks) = grids;
+    Ok(Sweep {
+        lambdas: lambdas
+            .iter()
+            .map(|&l| (l, measure(&|s| gae(s, &values, gamma, l))))
+            .collect(),
+        n_steps: ks
+            .iter()
+            .map(|&k| (k, measure(&|s| n_step(s, &values, gamma, k))))
+            .collect(),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::env::gridworld::GridMap;
+    use crate::seeded_rng;
+
+    const LAMBDAS: [f64; 5] = [0.0, 0.5, 0.9, 0.95, 1.0];
+    const KS: [usize; 4] = [1, 2, 4, 16];
+
+    fn room(text: &str) -> (GridLayout, DMatrix<f64>) {
+        let layout = GridLayout::new(GridMap::parse(text).unwrap());
+        let uniform = layout.model().uniform_policy();
+        (layout, uniform)
+    }
+
+    const SLIPPERY: &str = "slip = 0.3\nstep_reward = -0.1\nS..\n...\n..G\n";
+
+    #[test]
+    fn with_the_exact_values_every_estimator_is_unbiased() {
+        let (layout, uniform) = room(SLIPPERY);
+        let exact = ValueError {
+            bias: 0.0,
+            noise: 0.0,
+        };
+        let sweep = sweep(
+            &layout,
+            &uniform,
+            0.9,
+            exact,
+            (3000, 30),
+            (&LAMBDAS, &KS),
+            &mut seeded_rng(1),
+        )
+        .unwrap();
+        for (name, report) in sweep
+            .lambdas
+            .iter()
+            .map(|(l, r)| (format!("lambda {l}"), r))
+            .chain(sweep.n_steps.iter().map(|(k, r)| (format!("{k}-step"), r)))
+        {
+            assert!(
+                report.mean_error.abs() <= 4.0 * report.standard_error,
+                "{name}: {report:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn lambda_one_does_not_care_about_the_value_error_and_lambda_zero_does() {
+        // A rollout long enough that every episode ends: no bootstrap at a cut.
+        let (layout, uniform) = room(SLIPPERY);
+        let poor = ValueError {
+            bias: 0.5,
+            noise: 0.5,
+        };
+        let sweep = sweep(
+            &layout,
+            &uniform,
+            0.9,
+            poor,
+            (3000, 400),
+            (&[0.0, 1.0], &[]),
+            &mut seeded_rng(2),
+        )
+        .unwrap();
+        let (td, mc) = (sweep.lambdas[0].1, sweep.lambdas[1].1);
+        assert!(
+            mc.mean_error.abs() <= 4.0 * mc.standard_error,
+            "lambda 1: {mc:?}"
+        );
+        assert!(
+            td.bias_squared > 10.0 * mc.bias_squared,
+            "lambda 0 {td:?} against lambda 1 {mc:?}"
+        );
+    }
+
+    #[test]
+    fn with_noisy_transitions_the_variance_grows_with_lambda() {
+        let (layout, uniform) = room(SLIPPERY);
+        let exact = ValueError {
+            bias: 0.0,
+            noise: 0.0,
+        };
+        let sweep = sweep(
+            &layout,
+            &uniform,
+            0.95,
+            exact,
+            (3000, 60),
+            (&LAMBDAS, &[]),
+            &mut seeded_rng(3),
+        )
+        .unwrap();
+        let variances: Vec<f64> = sweep.lambdas.iter().map(|(_, r)| r.variance).collect();
+        for pair in variances.windows(2) {
+            assert!(
+                pair[1] >= 0.98 * pair[0],
+                "the variance fell as lambda grew: {variances:?}"
+            );
+        }
+        assert!(variances[4] > 2.0 * variances[0], "{variances:?}");
+    }
+}

@@ -11,7 +11,7 @@ use labs::pg::schema::Algorithm;
 use serde_json::{Value, json};
 use std::time::{Duration, Instant};
 
-const GROUPS: [&str; 5] = ["ppo", "watch", "gae", "env", "nn"];
+const GROUPS: [&str; 6] = ["ppo", "watch", "gae", "env", "nn", "theory"];
 const SEEDS: u64 = 10;
 const BUDGET: u64 = 100_000;
 
@@ -60,6 +60,9 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
             "env" => {
                 figures.insert("cartpole_vec_env".into(), cartpole_vec_env());
             }
+            "theory" => {
+                figures.insert("theory_400_states".into(), theory_timings()?);
+            }
             _ => {
                 figures.insert("nn_forward_backward".into(), nn_forward_backward());
             }
@@ -87,6 +90,49 @@ fn rate(budget: Duration, mut work: impl FnMut()) -> f64 {
         repetitions += 1;
     }
     repetitions as f64 / start.elapsed().as_secs_f64()
+}
+
+/// Milliseconds per exact computation of the theory labs on a 20 x 20 open map with slip 0.1
+/// (400 states), on one thread: what one slider move recomputes.
+fn theory_timings() -> Result<Value, String> {
+    let rows: Vec<String> = (0..20)
+        .map(|r| match r {
+            0 => format!("S{}", ".".repeat(19)),
+            19 => format!("{}G", ".".repeat(19)),
+            _ => ".".repeat(20),
+        })
+        .collect();
+    let map = labs::env::gridworld::GridMap::parse(&format!("slip = 0.1\n{}\n", rows.join("\n")))
+        .map_err(|e| e.to_string())?;
+    let layout = labs::env::gridworld::GridLayout::new(map);
+    let mdp = layout.model();
+    let milliseconds = |work: &mut dyn FnMut()| 1000.0 / rate(Duration::from_millis(500), work);
+    let mut one_candidate = || {
+        let baseline = labs::theory::surrogate::Baseline::new(&mdp, mdp.uniform_policy(), 0.9)
+            .expect("gamma < 1");
+        let _ = baseline.compare(&mdp.uniform_policy());
+    };
+    let mut whole_path = || {
+        let _ =
+            labs::theory::surrogate::default_path(&mdp, 0.9, &labs::theory::surrogate::tenths());
+    };
+    let uniform = mdp.uniform_policy();
+    let mut weight_moments = || {
+        let _ =
+            labs::theory::importance_sampling::exact_weight_moments(&mdp, &uniform, &uniform, 20);
+    };
+    let lab = labs::theory::TheoryLab::GaeBias;
+    let params = labs::params::ParamValues::defaults(lab.schema());
+    let mut gae_bias = || {
+        let _ = lab.compute(Some(&layout), &params, 0);
+    };
+    Ok(json!({
+        "map": "20 x 20 open, slip 0.1",
+        "surrogate_one_candidate_ms": milliseconds(&mut one_candidate),
+        "surrogate_default_path_ms": milliseconds(&mut whole_path),
+        "importance_weight_moments_t20_ms": milliseconds(&mut weight_moments),
+        "gae_bias_default_ms": milliseconds(&mut gae_bias),
+    }))
 }
 
 /// Forward and backward passes of the 4-64-64-2 tanh network of the CartPole policy, batch 256.

@@ -37,6 +37,17 @@ fn stdout_json(output: &Output) -> Value {
     serde_json::from_slice(&output.stdout).expect("stdout is JSON")
 }
 
+/// The JSON a command prints, after checking that it succeeded.
+fn succeeded_json(args: &[&str]) -> Value {
+    let output = policylab(args);
+    assert!(
+        output.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    stdout_json(&output)
+}
+
 /// Each command fails with exit code 2 and a message that says what was wrong, never a panic.
 fn assert_clear_errors(cases: &[(&[&str], &str)]) {
     for (args, message) in cases {
@@ -492,7 +503,7 @@ fn theory_surrogate_prints_the_default_path_and_the_bound_holds_on_it() {
 
 #[test]
 fn theory_is_shows_the_weights_variance_growing_with_the_horizon() {
-    let output = policylab(&[
+    let report = succeeded_json(&[
         "theory",
         "is",
         "--map",
@@ -505,12 +516,6 @@ fn theory_is_shows_the_weights_variance_growing_with_the_horizon() {
         "4000",
         "--json",
     ]);
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    let report = stdout_json(&output);
     assert!(report["mean_kl"].as_f64().unwrap() > 0.0);
     let horizons = report["horizons"].as_array().unwrap();
     assert_eq!(horizons.len(), 12);
@@ -532,7 +537,7 @@ fn theory_is_shows_the_weights_variance_growing_with_the_horizon() {
 
 #[test]
 fn theory_clip_marks_the_flat_regions_and_counts_real_ratios() {
-    let output = policylab(&[
+    let report = succeeded_json(&[
         "theory",
         "clip",
         "--clip_eps",
@@ -541,12 +546,6 @@ fn theory_clip_marks_the_flat_regions_and_counts_real_ratios() {
         "3",
         "--json",
     ]);
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    let report = stdout_json(&output);
     let flat_from = |side: &str| -> Vec<f64> {
         report["curves"][side]
             .as_array()

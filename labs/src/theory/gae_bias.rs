@@ -228,23 +228,35 @@ mod tests {
 
     const SLIPPERY: &str = "slip = 0.3\nstep_reward = -0.1\nS..\n...\n..G\n";
 
-    #[test]
-    fn with_the_exact_values_every_estimator_is_unbiased() {
+    /// The uniform policy's estimators on the slippery room.
+    fn sweep_room(
+        error: (f64, f64),
+        gamma: f64,
+        setting: (usize, usize),
+        lambdas: &[f64],
+        ks: &[usize],
+        seed: u64,
+    ) -> Sweep {
         let (layout, uniform) = room(SLIPPERY);
-        let exact = ValueError {
-            bias: 0.0,
-            noise: 0.0,
+        let error = ValueError {
+            bias: error.0,
+            noise: error.1,
         };
-        let sweep = sweep(
+        sweep(
             &layout,
             &uniform,
-            0.9,
-            exact,
-            (3000, 30),
-            (&LAMBDAS, &KS),
-            &mut seeded_rng(1),
+            gamma,
+            error,
+            setting,
+            (lambdas, ks),
+            &mut seeded_rng(seed),
         )
-        .unwrap();
+        .unwrap()
+    }
+
+    #[test]
+    fn with_the_exact_values_every_estimator_is_unbiased() {
+        let sweep = sweep_room((0.0, 0.0), 0.9, (3000, 30), &LAMBDAS, &KS, 1);
         for (name, report) in sweep
             .lambdas
             .iter()
@@ -261,21 +273,7 @@ mod tests {
     #[test]
     fn lambda_one_does_not_care_about_the_value_error_and_lambda_zero_does() {
         // A rollout long enough that every episode ends: no bootstrap at a cut.
-        let (layout, uniform) = room(SLIPPERY);
-        let poor = ValueError {
-            bias: 0.5,
-            noise: 0.5,
-        };
-        let sweep = sweep(
-            &layout,
-            &uniform,
-            0.9,
-            poor,
-            (3000, 400),
-            (&[0.0, 1.0], &[]),
-            &mut seeded_rng(2),
-        )
-        .unwrap();
+        let sweep = sweep_room((0.5, 0.5), 0.9, (3000, 400), &[0.0, 1.0], &[], 2);
         let (td, mc) = (sweep.lambdas[0].1, sweep.lambdas[1].1);
         assert!(
             mc.mean_error.abs() <= 4.0 * mc.standard_error,
@@ -289,21 +287,7 @@ mod tests {
 
     #[test]
     fn with_noisy_transitions_the_variance_grows_with_lambda() {
-        let (layout, uniform) = room(SLIPPERY);
-        let exact = ValueError {
-            bias: 0.0,
-            noise: 0.0,
-        };
-        let sweep = sweep(
-            &layout,
-            &uniform,
-            0.95,
-            exact,
-            (3000, 60),
-            (&LAMBDAS, &[]),
-            &mut seeded_rng(3),
-        )
-        .unwrap();
+        let sweep = sweep_room((0.0, 0.0), 0.95, (3000, 60), &LAMBDAS, &[], 3);
         let variances: Vec<f64> = sweep.lambdas.iter().map(|(_, r)| r.variance).collect();
         for pair in variances.windows(2) {
             assert!(

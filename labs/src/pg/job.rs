@@ -57,10 +57,6 @@ impl<E: TrainingViews> PolicyGradientJob<E> {
             views: [E::VIEW],
         }
     }
-
-    pub fn trainer(&mut self) -> &mut PolicyGradient<E> {
-        &mut self.trainer
-    }
 }
 
 /// A report as the job's step: progress in environment steps, the run ends at `total_steps`.

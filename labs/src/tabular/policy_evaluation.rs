@@ -94,12 +94,20 @@ pub fn advantages(
     policy: &DMatrix<f64>,
     gamma: f64,
 ) -> Result<DMatrix<f64>, SolveError> {
-    let values = evaluate(mdp, policy, gamma)?;
-    let mut q = mdp.q_from_values(&values, gamma);
+    Ok(advantages_from_values(
+        mdp,
+        &evaluate(mdp, policy, gamma)?,
+        gamma,
+    ))
+}
+
+/// A^pi from V^pi already solved for.
+pub fn advantages_from_values(mdp: &TabularMdp, values: &DVector<f64>, gamma: f64) -> DMatrix<f64> {
+    let mut q = mdp.q_from_values(values, gamma);
     for (s, mut row) in q.row_iter_mut().enumerate() {
         row.add_scalar_mut(-values[s]);
     }
-    Ok(q)
+    q
 }
 
 /// Expected discounted visits sum_t gamma^t P(s_t = s) from the start distribution: solves

@@ -14,7 +14,9 @@
 //! the KL average and eps run over the other states, weighted by d^pi.
 
 use crate::tabular::mdp::TabularMdp;
-use crate::tabular::policy_evaluation::{SolveError, advantages, discounted_visits, evaluate};
+use crate::tabular::policy_evaluation::{
+    SolveError, advantages_from_values, discounted_visits, evaluate,
+};
 use nalgebra::DMatrix;
 use serde::Serialize;
 
@@ -64,9 +66,10 @@ impl<'a> Baseline<'a> {
         if !(0.0..1.0).contains(&gamma) {
             return Err(SurrogateError::Gamma(gamma));
         }
+        let values = evaluate(mdp, &policy, gamma)?;
         Ok(Baseline {
-            objective: mdp.start.dot(&evaluate(mdp, &policy, gamma)?),
-            advantages: advantages(mdp, &policy, gamma)?,
+            objective: mdp.start.dot(&values),
+            advantages: advantages_from_values(mdp, &values, gamma),
             visits: discounted_visits(mdp, &policy, gamma)?,
             mdp,
             policy,

@@ -1,8 +1,7 @@
 //! A run's worker: steps its job until the job ends, fails or is stopped, applying controls
 //! between steps, and publishes every step to the hub and the recording.
 
-use super::Recording;
-use super::{Control, Run, RunState, animator};
+use super::{Control, Recording, Run, RunState, animator};
 use crate::recording::RunDescription;
 use crate::store::RunOutcome;
 use labs::job::{Job, StepReport, named_scalars};
@@ -40,9 +39,7 @@ fn open_recording(run: &Run, recording: Option<&Recording>) {
     }
     if let Some(store) = store {
         let lab = format!("{} {}", run.config.request.env, run.config.lab.name());
-        if let Err(error) =
-            store.add_recording(&run.id, &run.config.title(), &lab, &config.to_string())
-        {
+        if let Err(error) = store.add_recording(&run.id, &name, &lab, &config.to_string()) {
             publish_error(run, format!("the recording is not listed: {error}"));
         }
     }

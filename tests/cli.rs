@@ -66,7 +66,7 @@ fn assert_clear_errors(cases: &[(&[&str], &str)]) {
 fn help_lists_the_subcommands() {
     let output = policylab(&["--help"]);
     let text = String::from_utf8_lossy(&output.stdout);
-    for command in ["serve", "simulate", "bench"] {
+    for command in ["serve", "simulate", "train", "gae", "theory", "bench"] {
         assert!(
             text.contains(command),
             "--help should list {command}:\n{text}"

@@ -75,7 +75,9 @@ fn a_headless_run_records_every_update_and_its_configuration() {
     // One static row of series style, then one row per update.
     assert_eq!(rows["/train/return"], updates + 1, "{rows:?}");
     assert!(
-        !rows.keys().any(|k| k.starts_with("/env/grid") || k.starts_with("/value_iteration")),
+        !rows
+            .keys()
+            .any(|k| k.starts_with("/env/grid") || k.starts_with("/value_iteration")),
         "a CartPole run records no gridworld views: {rows:?}"
     );
     assert!(

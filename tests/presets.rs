@@ -8,14 +8,9 @@ use serde_json::Value;
 
 const SEEDS: &str = "0-5";
 
-/// `policylab train` over six seeds with a preset's configuration; its summary.
-fn train_preset(query: &str, extra: &[&str]) -> Value {
-    let mut args: Vec<String> = vec![
-        "train".into(),
-        "--seeds".into(),
-        SEEDS.into(),
-        "--json".into(),
-    ];
+/// The `policylab train` arguments of a preset's query (its seed left out: the tests choose).
+fn preset_args(query: &str) -> Vec<String> {
+    let mut args: Vec<String> = vec!["train".into(), "--json".into()];
     for pair in query.split('&') {
         let (name, value) = pair.split_once('=').unwrap();
         match name {
@@ -24,6 +19,12 @@ fn train_preset(query: &str, extra: &[&str]) -> Value {
             _ => args.extend(["--set".into(), format!("{name}={value}")]),
         }
     }
+    args
+}
+
+/// Every JSON line `policylab train` printed for a preset with `extra` arguments.
+fn train_lines(query: &str, extra: &[&str]) -> Vec<Value> {
+    let mut args = preset_args(query);
     args.extend(extra.iter().map(|s| s.to_string()));
     let output = std::process::Command::new(env!("CARGO_BIN_EXE_policylab"))
         .args(&args)
@@ -34,9 +35,17 @@ fn train_preset(query: &str, extra: &[&str]) -> Value {
         "{args:?}: {}",
         String::from_utf8_lossy(&output.stderr)
     );
-    let stdout = String::from_utf8_lossy(&output.stdout);
-    let last: Value = serde_json::from_str(stdout.lines().last().unwrap()).unwrap();
-    last["summary"].clone()
+    String::from_utf8_lossy(&output.stdout)
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect()
+}
+
+/// The summary of a preset's run over six seeds.
+fn train_preset(query: &str, extra: &[&str]) -> Value {
+    let mut all = vec!["--seeds", SEEDS];
+    all.extend(extra);
+    train_lines(query, &all).last().unwrap()["summary"].clone()
 }
 
 fn median_steps(summary: &Value) -> f64 {
@@ -96,34 +105,22 @@ async fn each_ppo_preset_shows_what_its_name_says() {
         "too narrow: median {narrow} steps against the defaults' {baseline}"
     );
 
-    // Adaptive: beta leaves its starting value in every seed, following the measured KL.
-    let adaptive = query("adaptive KL penalty");
-    for seed in 0..3 {
-        let output = std::process::Command::new(env!("CARGO_BIN_EXE_policylab"))
-            .args([
-                "train",
-                "--env",
-                "cartpole",
-                "--algo",
-                "ppo-kl",
-                "--set",
-                "adaptive_beta=1",
-                "--steps",
-                "20000",
-                "--seed",
-                &seed.to_string(),
-                "--json",
-            ])
-            .output()
-            .unwrap();
-        assert!(adaptive.contains("adaptive_beta=1"));
-        let betas: Vec<f64> = String::from_utf8_lossy(&output.stdout)
-            .lines()
-            .filter_map(|l| serde_json::from_str::<Value>(l).ok()?["beta"].as_f64())
+    // Adaptive: beta leaves its starting value in most updates of every seed, following the
+    // measured KL.
+    let lines = train_lines(
+        &query("adaptive KL penalty"),
+        &["--seeds", "0-2", "--steps", "20000"],
+    );
+    for seed in 0..3u64 {
+        let betas: Vec<f64> = lines
+            .iter()
+            .filter(|l| l["seed"].as_u64() == Some(seed))
+            .filter_map(|l| l["beta"].as_f64())
             .collect();
-        let distinct = betas.iter().filter(|&&b| b != 1.0).count();
+        assert!(!betas.is_empty(), "seed {seed} reported no beta");
+        let moved = betas.iter().filter(|&&b| b != 1.0).count();
         assert!(
-            distinct > betas.len() / 2,
+            moved > betas.len() / 2,
             "seed {seed}: beta stayed at 1 in most updates: {betas:?}"
         );
     }

@@ -66,3 +66,12 @@ pub async fn save_map(
         .map_err(storage_error)?;
     Ok(Json(json!({ "saved": name })))
 }
+
+/// A saved map's text for `find_map`, or what the name is not (in the words of its error).
+pub fn saved_map(store: &crate::store::Store, name: &str) -> Result<String, String> {
+    match store.map(name) {
+        Ok(Some(text)) => Ok(text),
+        Ok(None) => Err("a saved map".to_string()),
+        Err(e) => Err(format!("readable from the database ({e})")),
+    }
+}

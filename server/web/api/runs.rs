@@ -18,13 +18,7 @@ pub async fn create_run(
     body: Result<Json<RunRequest>, JsonRejection>,
 ) -> Result<Response, ApiError> {
     let Json(request) = body.map_err(body_error)?;
-    let store = state.store.clone();
-    let saved = |name: &str| match store.map(name) {
-        Ok(Some(text)) => Ok(text),
-        Ok(None) => Err("a saved map".to_string()),
-        Err(e) => Err(format!("readable from the database ({e})")),
-    };
-    let config = request.validate(&saved)?;
+    let config = request.validate(&|name| super::maps::saved_map(&state.store, name))?;
     let run = state.runs.create(config);
     Ok((StatusCode::CREATED, Json(run.summary())).into_response())
 }

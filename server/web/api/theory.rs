@@ -42,11 +42,7 @@ fn map_of(state: &AppState, request: &TheoryRequest) -> Result<GridMap, FieldErr
             FieldError::new("map_text", json!(text), "a map of . # S G X", e.to_string())
         });
     }
-    let saved = |name: &str| match state.store.map(name) {
-        Ok(Some(text)) => Ok(text),
-        Ok(None) => Err("a saved map".to_string()),
-        Err(e) => Err(format!("readable from the database ({e})")),
-    };
+    let saved = |name: &str| super::maps::saved_map(&state.store, name);
     find_map(request.map.as_deref().unwrap_or("small"), &saved)
 }
 

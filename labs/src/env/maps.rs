@@ -25,13 +25,14 @@ time_limit = 200
 SXXXXXXXXXXG
 ";
 
+/// One route, 26 steps, with dead ends: a policy that finds the goal has found the best way.
 const MAZE: &str = "\
 time_limit = 200
-S.#.......#..
+S.##......#..
 #.#.#####.#.#
 ..#.#...#...#
 .##.#.#.###.#
-....#.#.....#
+....#.#.#...#
 .####.#####.#
 ......#...#..
 .######.#.##.

@@ -44,7 +44,9 @@ impl Learner {
                 sizes: sizes(1),
                 activation,
                 hidden_gain: gain,
-                output_gain: 1.0,
+                // A linear critic (a table, over one-hot states) starts at V = 0 as tabular TD
+                // does: random initial values send the policy after rewards that are not there.
+                output_gain: if hidden.is_empty() { 0.0 } else { 1.0 },
             },
             rng,
         );

@@ -32,8 +32,7 @@ pub fn update(
             shuffled_minibatches(rollout.len(), params.usize("minibatch_size"), context.rng)
         {
             minibatch.gather(rollout, &indices, params.flag("norm_adv"));
-            let policy =
-                policy_loss_and_grad(learner, minibatch, surrogate, params.get("ent_coef"));
+            let policy = policy_loss_and_grad(learner, minibatch, surrogate, context.ent_coef);
             // Stable-Baselines3's early stop: check the KL before stepping further away.
             if target_kl > 0.0 && policy.approx_kl > 1.5 * target_kl {
                 stats.stopped_early = true;
@@ -126,6 +125,7 @@ mod tests {
                 let mut context = UpdateContext {
                     params: &params,
                     learning_rate: case.learning_rate,
+                    ent_coef: params.get("ent_coef"),
                     rng: &mut rng,
                 };
                 let eps = case.clip_eps;

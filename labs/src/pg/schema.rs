@@ -165,10 +165,13 @@ impl Algorithm {
 }
 
 /// The defaults that differ on a gridworld.
-const GRIDWORLD_DEFAULTS: [(&str, f64); 7] = [
+const GRIDWORLD_DEFAULTS: [(&str, f64); 9] = [
     ("hidden_layers", 0.0),
     ("learning_rate", 0.03),
+    ("gae_lambda", 0.95),
+    // Explore early (a maze's goal is found by wandering), act greedily by the end.
     ("ent_coef", 0.005),
+    ("anneal_ent", 1.0),
     ("num_steps", 128.0),
     ("epochs", 4.0),
     ("norm_adv", 0.0),
@@ -234,6 +237,11 @@ fn common() -> Vec<ParamSpec> {
             "samples per gradient step",
         ),
         ParamSpec::float("ent_coef", 0.0, 0.0, 1.0, "entropy bonus coefficient").live(),
+        ParamSpec::flag(
+            "anneal_ent",
+            false,
+            "anneal the entropy coefficient linearly to 0",
+        ),
         ParamSpec::float("vf_coef", 0.5, 0.0, 10.0, "value loss coefficient"),
         ParamSpec::float(
             "max_grad_norm",

@@ -221,6 +221,7 @@ impl<E: Env> PolicyGradient<E> {
         let mut context = UpdateContext {
             params: &self.params,
             learning_rate,
+            ent_coef: self.annealed("ent_coef", "anneal_ent"),
             rng: &mut self.rng,
         };
         let (learner, rollout, minibatch) = (&mut self.learner, &self.rollout, &mut self.minibatch);

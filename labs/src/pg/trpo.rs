@@ -26,12 +26,12 @@ pub fn update(
     let params = context.params;
     let all: Vec<usize> = (0..rollout.len()).collect();
     mb.gather(rollout, &all, params.flag("norm_adv"));
-    let step = natural_step(learner, mb, params);
+    let step = natural_step(learner, mb, params, context.ent_coef);
     let mut stats = UpdateStats {
         grad_norm: f64::from(norm(&step.gradient)),
         ..UpdateStats::default()
     };
-    let accepted_length = line_search(learner, mb, &step, params);
+    let accepted_length = line_search(learner, mb, &step, params, context.ent_coef);
     stats.line_search_accepted = Some(accepted_length.is_some());
     stats.step_size = Some(accepted_length.unwrap_or(0.0));
     stats.add_policy(&step.before);
@@ -49,9 +49,14 @@ struct NaturalStep {
     full_step: f64,
 }
 
-fn natural_step(learner: &mut Learner, mb: &mut Minibatch, params: &ParamValues) -> NaturalStep {
+fn natural_step(
+    learner: &mut Learner,
+    mb: &mut Minibatch,
+    params: &ParamValues,
+    ent_coef: f64,
+) -> NaturalStep {
     let (max_kl, damping) = (params.get("max_kl"), params.get("cg_damping") as f32);
-    let before = policy_loss_and_grad(learner, mb, Surrogate::Plain, params.get("ent_coef"));
+    let before = policy_loss_and_grad(learner, mb, Surrogate::Plain, ent_coef);
     let gradient: Vec<f32> = learner.policy_grad.iter().map(|g| -g).collect();
     let mut fisher =
         |v: &[f32], out: &mut Vec<f32>| fisher_vector_product(learner, mb, v, damping, out);
@@ -80,8 +85,9 @@ fn line_search(
     mb: &mut Minibatch,
     step: &NaturalStep,
     params: &ParamValues,
+    ent_coef: f64,
 ) -> Option<f64> {
-    let (max_kl, ent_coef) = (params.get("max_kl"), params.get("ent_coef"));
+    let max_kl = params.get("max_kl");
     let old_params = learner.policy.params.clone();
     // The same objective whose gradient gave the step: the surrogate and the entropy bonus.
     let objective_before = -step.before.loss + ent_coef * step.before.entropy;
@@ -251,7 +257,7 @@ mod tests {
             let mut mb = Minibatch::default();
             let all: Vec<usize> = (0..rollout.len()).collect();
             mb.gather(&rollout, &all, true);
-            let step = natural_step(&mut learner, &mut mb, &params);
+            let step = natural_step(&mut learner, &mut mb, &params, params.get("ent_coef"));
             let relative_error =
                 |ours: &[f32], theirs: &[f32]| norm_of_difference(ours, theirs) / norm(theirs);
             let gradient_error = relative_error(&step.gradient, &case.surrogate_gradient);
@@ -272,6 +278,7 @@ mod tests {
             let mut context = UpdateContext {
                 params: &params,
                 learning_rate: case.learning_rate,
+                ent_coef: params.get("ent_coef"),
                 rng: &mut rng,
             };
             let stats = update(&mut learner, &rollout, &mut mb, &mut context);
@@ -314,9 +321,9 @@ mod tests {
         mb.gather(&rollout, &(0..rollout.len()).collect::<Vec<_>>(), false);
         // With no advantage the surrogate is 0 everywhere: the step climbs the entropy alone.
         mb.advantages.fill(0.0);
-        let step = natural_step(&mut learner, &mut mb, &params);
+        let step = natural_step(&mut learner, &mut mb, &params, 0.5);
         let entropy_before = step.before.entropy;
-        let accepted = line_search(&mut learner, &mut mb, &step, &params);
+        let accepted = line_search(&mut learner, &mut mb, &step, &params, 0.5);
         assert!(
             accepted.is_some(),
             "the entropy bonus improved, so the step counts"

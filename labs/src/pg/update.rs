@@ -9,6 +9,8 @@ use crate::params::ParamValues;
 pub struct UpdateContext<'a> {
     pub params: &'a ParamValues,
     pub learning_rate: f64,
+    /// The entropy bonus's coefficient now (it may anneal over the run).
+    pub ent_coef: f64,
     pub rng: &'a mut Rng,
 }
 

@@ -23,8 +23,7 @@ pub fn update(
     let mut stats = UpdateStats::default();
     let steps = params.usize("policy_epochs");
     for _ in 0..steps {
-        let policy =
-            policy_loss_and_grad(learner, minibatch, Surrogate::Plain, params.get("ent_coef"));
+        let policy = policy_loss_and_grad(learner, minibatch, Surrogate::Plain, context.ent_coef);
         stats.grad_norm += learner.apply_gradients(
             context.learning_rate,
             params.get("max_grad_norm"),

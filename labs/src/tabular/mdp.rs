@@ -28,11 +28,20 @@ impl TabularMdp {
         let n = self.n_states();
         let mut p_pi = DMatrix::zeros(n, n);
         for (a, p_a) in self.transition.iter().enumerate() {
-            for s in (0..n).filter(|&s| !self.terminal[s]) {
-                let weight = policy[(s, a)];
-                if weight != 0.0 {
-                    let contribution = p_a.row(s) * weight;
-                    p_pi.row_mut(s).zip_apply(&contribution, |acc, x| *acc += x);
+            // The weight of row s, so that the loop runs down nalgebra's contiguous columns.
+            let weights: Vec<f64> = (0..n)
+                .map(|s| {
+                    if self.terminal[s] {
+                        0.0
+                    } else {
+                        policy[(s, a)]
+                    }
+                })
+                .collect();
+            let columns = p_pi.as_mut_slice().chunks_exact_mut(n);
+            for (column, p_column) in columns.zip(p_a.as_slice().chunks_exact(n)) {
+                for ((acc, &p), &w) in column.iter_mut().zip(p_column).zip(&weights) {
+                    *acc += w * p;
                 }
             }
         }

@@ -2,6 +2,7 @@
 //! expectation equation), then Q^pi, A^pi = Q^pi - V^pi, and the normalised discounted state
 //! visitation d^pi(s) = (1 - gamma) sum_t gamma^t P(s_t = s).
 
+use super::banded_solve::solve_diagonally_dominant;
 use super::mdp::TabularMdp;
 use nalgebra::{DMatrix, DVector};
 
@@ -53,11 +54,19 @@ fn check_policy(mdp: &TabularMdp, policy: &DMatrix<f64>) -> Result<(), SolveErro
 
 /// Solves (I - gamma M) x = b, for M a (possibly zero-rowed) transition matrix.
 fn solve_discounted(
-    m: &DMatrix<f64>,
+    m: DMatrix<f64>,
     b: &DVector<f64>,
     gamma: f64,
 ) -> Result<DVector<f64>, SolveError> {
-    let system = DMatrix::identity(m.nrows(), m.ncols()) - m * gamma;
+    // I - gamma M, built in M's own storage: at 400 states every fresh matrix costs page faults.
+    let mut system = m * -gamma;
+    for i in 0..system.nrows() {
+        system[(i, i)] += 1.0;
+    }
+    if gamma < 1.0 {
+        return Ok(solve_diagonally_dominant(system, b));
+    }
+    // At gamma = 1 the system may be singular, which the LU reports.
     system
         .lu()
         .solve(b)
@@ -74,7 +83,7 @@ pub fn evaluate(
     check_gamma(gamma)?;
     check_policy(mdp, policy)?;
     solve_discounted(
-        &mdp.policy_transition(policy),
+        mdp.policy_transition(policy),
         &mdp.policy_reward(policy),
         gamma,
     )
@@ -120,11 +129,7 @@ pub fn discounted_visits(
 ) -> Result<DVector<f64>, SolveError> {
     check_gamma(gamma)?;
     check_policy(mdp, policy)?;
-    solve_discounted(
-        &mdp.policy_transition(policy).transpose(),
-        &mdp.start,
-        gamma,
-    )
+    solve_discounted(mdp.policy_transition(policy).transpose(), &mdp.start, gamma)
 }
 
 /// d^pi, the discounted visits normalised to a distribution (their sum is 1 / (1 - gamma) for

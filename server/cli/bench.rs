@@ -121,17 +121,19 @@ fn theory_timings() -> Result<Value, String> {
         let _ =
             labs::theory::importance_sampling::exact_weight_moments(&mdp, &uniform, &uniform, 20);
     };
-    let lab = labs::theory::TheoryLab::GaeBias;
-    let params = labs::params::ParamValues::defaults(lab.schema());
-    let mut gae_bias = || {
-        let _ = lab.compute(Some(&layout), &params, 0);
+    let lab_default = |lab: labs::theory::TheoryLab| {
+        let params = labs::params::ParamValues::defaults(lab.schema());
+        milliseconds(&mut || {
+            let _ = lab.compute(Some(&layout), &params, 0);
+        })
     };
     Ok(json!({
         "map": "20 x 20 open, slip 0.1",
         "surrogate_one_candidate_ms": milliseconds(&mut one_candidate),
         "surrogate_default_path_ms": milliseconds(&mut whole_path),
         "importance_weight_moments_t20_ms": milliseconds(&mut weight_moments),
-        "gae_bias_default_ms": milliseconds(&mut gae_bias),
+        "is_default_ms": lab_default(labs::theory::TheoryLab::ImportanceSampling),
+        "gae_bias_default_ms": lab_default(labs::theory::TheoryLab::GaeBias),
     }))
 }
 

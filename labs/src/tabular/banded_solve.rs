@@ -5,8 +5,9 @@
 //! of its own index: a 400-state map has a band about 20 wide on each side, and elimination
 //! inside it costs n w^2 instead of the dense LU's n^3 / 3 (measured at 400 states: 0.3 ms
 //! against about 20 ms).
-//! nalgebra has no banded or sparse LU, and faer's sparse LU would add over a minute to the
-//! engine's first build (measured: 72 s), so the 30 lines are here.
+//! nalgebra has no banded or sparse LU, and faer's sparse LU would add more than a minute to
+//! the engine's first build (a bare crate using it was still compiling after 72 s), so the 30
+//! lines are here.
 //!
 //! Why no pivoting: for gamma < 1, I - gamma P is strictly diagonally dominant by rows (and
 //! I - gamma P^T by columns), since every row of P sums to at most 1. Elimination keeps that

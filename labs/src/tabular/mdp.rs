@@ -2,6 +2,8 @@
 //! mu_0 and a terminal mask. Policies are |S| x |A| matrices of action probabilities.
 
 use nalgebra::{DMatrix, DVector};
+use rand::distr::Distribution;
+use rand::distr::weighted::WeightedIndex;
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct TabularMdp {
@@ -95,5 +97,47 @@ impl TabularMdp {
             policy[(s, best)] = 1.0;
         }
         policy
+    }
+}
+
+/// Each (state, action)'s possible next states and their probabilities, so that sampling a
+/// step costs the few successors, not a scan of a dense |S|-long row.
+pub struct Successors {
+    n_actions: usize,
+    /// Per state * n_actions + action: the next states, and a sampler over their probabilities
+    /// (None where nothing follows: terminal states).
+    lists: Vec<Option<(Vec<usize>, WeightedIndex<f64>)>>,
+}
+
+impl Successors {
+    pub fn of(mdp: &TabularMdp) -> Self {
+        let (n, n_actions) = (mdp.n_states(), mdp.n_actions());
+        let mut nonzero = vec![(Vec::new(), Vec::new()); n * n_actions];
+        for (a, p_a) in mdp.transition.iter().enumerate() {
+            for (next, column) in p_a.as_slice().chunks_exact(n).enumerate() {
+                for (s, &p) in column.iter().enumerate().filter(|&(_, &p)| p > 0.0) {
+                    let (states, probabilities) = &mut nonzero[s * n_actions + a];
+                    states.push(next);
+                    probabilities.push(p);
+                }
+            }
+        }
+        let lists = nonzero
+            .into_iter()
+            .map(|(states, probabilities)| {
+                WeightedIndex::new(probabilities)
+                    .ok()
+                    .map(|index| (states, index))
+            })
+            .collect();
+        Successors { n_actions, lists }
+    }
+
+    /// A next state of (state, action); a state with no successor stays where it is.
+    pub fn sample(&self, state: usize, action: usize, rng: &mut crate::Rng) -> usize {
+        match &self.lists[state * self.n_actions + action] {
+            Some((states, index)) => states[index.sample(rng)],
+            None => state,
+        }
     }
 }

@@ -22,7 +22,6 @@ use nalgebra::{DMatrix, DVector};
 use rand::Rng as _;
 use rand_distr::{Distribution, StandardNormal};
 use serde::Serialize;
-use std::collections::BTreeMap;
 
 /// How good the value estimate is.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -115,34 +114,46 @@ fn n_step(steps: &[Step], values: &DVector<f64>, gamma: f64, k: usize) -> Vec<f6
     (0..steps.len())
         .map(|t| {
             let end = (t + k).min(steps.len());
-            let discounted: f64 = (t..end)
-                .map(|i| gamma.powi((i - t) as i32) * steps[i].reward)
-                .sum();
-            discounted + gamma.powi((end - t) as i32) * values[steps[end - 1].next]
-                - values[steps[t].state]
+            let (mut discounted, mut discount) = (0.0, 1.0);
+            for step in &steps[t..end] {
+                discounted += discount * step.reward;
+                discount *= gamma;
+            }
+            discounted + discount * values[steps[end - 1].next] - values[steps[t].state]
         })
         .collect()
+}
+
+/// The running sums of the errors at one (state, action) pair.
+#[derive(Debug, Clone, Copy, Default)]
+struct PairErrors {
+    count: f64,
+    sum: f64,
+    sum_sq: f64,
+}
+
+impl PairErrors {
+    fn add(&mut self, error: f64) {
+        self.count += 1.0;
+        self.sum += error;
+        self.sum_sq += error * error;
+    }
 }
 
 /// Bias^2, variance and MSE over the visited (state, action) pairs, weighted by visits. The
 /// standard error of the mean error treats each rollout as one sample of its summed errors, since
 /// the errors along one rollout share most of their rewards.
-fn error_report(
-    errors: &BTreeMap<(usize, usize), Vec<f64>>,
-    by_rollout: &[(f64, usize)],
-) -> ErrorReport {
-    let total: usize = errors.values().map(Vec::len).sum();
-    let (mut bias_squared, mut variance, mut sum, mut sum_sq) = (0.0, 0.0, 0.0, 0.0);
-    for samples in errors.values() {
-        let n = samples.len() as f64;
-        let mean = samples.iter().sum::<f64>() / n;
-        let var = samples.iter().map(|e| (e - mean).powi(2)).sum::<f64>() / n;
-        bias_squared += n * mean * mean;
-        variance += n * var;
-        sum += samples.iter().sum::<f64>();
-        sum_sq += samples.iter().map(|e| e * e).sum::<f64>();
+fn error_report(pairs: &[PairErrors], by_rollout: &[(f64, usize)]) -> ErrorReport {
+    let (mut n, mut bias_squared, mut variance, mut sum, mut sum_sq) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    for pair in pairs.iter().filter(|pair| pair.count > 0.0) {
+        // A pair's count times its mean^2, and its count times its variance.
+        let mean_part = pair.sum * pair.sum / pair.count;
+        bias_squared += mean_part;
+        variance += pair.sum_sq - mean_part;
+        n += pair.count;
+        sum += pair.sum;
+        sum_sq += pair.sum_sq;
     }
-    let n = total as f64;
     let mean_error = sum / n;
     let clustered: f64 = by_rollout
         .iter()
@@ -182,21 +193,18 @@ pub fn sweep(
         .map(|_| rollout(layout, &mdp, policy, horizon, rng))
         .collect();
     let measure = |estimate: &dyn Fn(&[Step]) -> Vec<f64>| {
-        let mut errors: BTreeMap<(usize, usize), Vec<f64>> = BTreeMap::new();
+        let mut pairs = vec![PairErrors::default(); mdp.n_states() * mdp.n_actions()];
         let mut by_rollout = Vec::with_capacity(samples.len());
         for steps in &samples {
             let mut rollout_sum = 0.0;
             for (step, value) in steps.iter().zip(estimate(steps)) {
                 let error = value - (q[(step.state, step.action)] - values[step.state]);
-                errors
-                    .entry((step.state, step.action))
-                    .or_default()
-                    .push(error);
+                pairs[step.state * mdp.n_actions() + step.action].add(error);
                 rollout_sum += error;
             }
             by_rollout.push((rollout_sum, steps.len()));
         }
-        error_report(&errors, &by_rollout)
+        error_report(&pairs, &by_rollout)
     };
     let (lambdas, ks) = grids;
     Ok(Sweep {

@@ -11,7 +11,7 @@
 use super::draw;
 use crate::Rng;
 use crate::nn::categorical;
-use crate::tabular::mdp::TabularMdp;
+use crate::tabular::mdp::{Successors, TabularMdp};
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
@@ -77,18 +77,18 @@ fn propagate(
     mass: &DVector<f64>,
     weight: impl Fn(usize, usize) -> f64,
 ) -> DVector<f64> {
-    let mut next = DVector::zeros(mdp.n_states());
-    for s in 0..mdp.n_states() {
-        if mdp.terminal[s] {
-            next[s] += mass[s];
-            continue;
-        }
-        for (a, p_a) in mdp.transition.iter().enumerate() {
-            let w = mass[s] * weight(s, a);
-            if w != 0.0 {
-                next += p_a.row(s).transpose() * w;
+    let n = mdp.n_states();
+    let mut next = DVector::from_fn(n, |s, _| if mdp.terminal[s] { mass[s] } else { 0.0 });
+    for (a, p_a) in mdp.transition.iter().enumerate() {
+        let leaving = DVector::from_fn(n, |s, _| {
+            if mdp.terminal[s] {
+                0.0
+            } else {
+                mass[s] * weight(s, a)
             }
-        }
+        });
+        // next += P_a^T leaving: each entry a dot product down one of P_a's stored columns.
+        next.gemv_tr(1.0, p_a, &leaving, 1.0);
     }
     next
 }
@@ -102,6 +102,7 @@ pub struct Trajectory {
 
 pub fn sample_trajectory(
     mdp: &TabularMdp,
+    successors: &Successors,
     behaviour: &DMatrix<f64>,
     target: &DMatrix<f64>,
     horizon: usize,
@@ -122,7 +123,7 @@ pub fn sample_trajectory(
             .ratios
             .push(target[(state, action)] / behaviour[(state, action)]);
         trajectory.rewards.push(mdp.reward[(state, action)]);
-        state = draw(mdp.transition[action].row(state).iter(), rng);
+        state = successors.sample(state, action, rng);
     }
     trajectory
 }
@@ -160,29 +161,27 @@ impl Estimate {
     }
 }
 
-/// The T-step discounted return sum_{t<T} gamma^t r_t of `policy`, exactly.
-pub fn exact_truncated_return(
+/// The T-step discounted returns sum_{t<T} gamma^t r_t of `policy`, exactly, for T = 1..=horizon.
+pub fn exact_truncated_returns(
     mdp: &TabularMdp,
     policy: &DMatrix<f64>,
     gamma: f64,
     horizon: usize,
-) -> f64 {
-    let mut mass = mdp.start.clone();
-    let mut total = 0.0;
-    for t in 0..horizon {
-        let reward: f64 = (0..mdp.n_states())
-            .filter(|&s| !mdp.terminal[s])
-            .map(|s| {
-                mass[s]
-                    * (0..mdp.n_actions())
-                        .map(|a| policy[(s, a)] * mdp.reward[(s, a)])
-                        .sum::<f64>()
-            })
-            .sum();
-        total += gamma.powi(t as i32) * reward;
-        mass = propagate(mdp, &mass, |s, a| policy[(s, a)]);
-    }
-    total
+) -> Vec<f64> {
+    let expected_reward = mdp.policy_reward(policy);
+    let (mut mass, mut total, mut discount) = (mdp.start.clone(), 0.0, 1.0);
+    (0..horizon)
+        .map(|_| {
+            let reward: f64 = (0..mdp.n_states())
+                .filter(|&s| !mdp.terminal[s])
+                .map(|s| mass[s] * expected_reward[s])
+                .sum();
+            total += discount * reward;
+            discount *= gamma;
+            mass = propagate(mdp, &mass, |s, a| policy[(s, a)]);
+            total
+        })
+        .collect()
 }
 
 /// Samples `samples` trajectories of pi and reports every horizon 1..=max_horizon.
@@ -195,10 +194,12 @@ pub fn horizon_sweep(
     samples: usize,
     rng: &mut Rng,
 ) -> Vec<HorizonReport> {
+    let successors = Successors::of(mdp);
     let trajectories: Vec<Trajectory> = (0..samples)
-        .map(|_| sample_trajectory(mdp, behaviour, target, max_horizon, rng))
+        .map(|_| sample_trajectory(mdp, &successors, behaviour, target, max_horizon, rng))
         .collect();
     let moments = exact_weight_moments(mdp, behaviour, target, max_horizon);
+    let exact_returns = exact_truncated_returns(mdp, target, gamma, max_horizon);
     (1..=max_horizon)
         .map(|horizon| {
             let mut weights = Vec::with_capacity(samples);
@@ -225,7 +226,7 @@ pub fn horizon_sweep(
                 exact_variance: second - mean * mean,
                 trajectory: WeightStats::of(&weights),
                 single_step: WeightStats::of(if single.is_empty() { &[1.0] } else { &single }),
-                exact_return: exact_truncated_return(mdp, target, gamma, horizon),
+                exact_return: exact_returns[horizon - 1],
                 trajectory_estimate: Estimate::of(&by_trajectory),
                 per_decision_estimate: Estimate::of(&by_decision),
             }

@@ -13,7 +13,7 @@ use crate::params::{ParamSpec, ParamValues};
 use crate::pg::schema::Algorithm;
 use crate::pg::trainer::PolicyGradient;
 use crate::tabular::mdp::TabularMdp;
-use crate::tabular::value_iteration::value_iteration;
+use crate::tabular::policy_iteration::policy_iteration;
 use serde_json::{Value, json};
 
 /// An index drawn with probability proportional to its weight (a start distribution, a row of
@@ -199,7 +199,8 @@ fn gae_bias(layout: &GridLayout, params: &ParamValues, seed: u64) -> Result<Valu
 fn importance(mdp: &TabularMdp, params: &ParamValues, seed: u64) -> Result<Value, String> {
     let gamma = params.get("gamma");
     let behaviour = mdp.uniform_policy();
-    let optimal = value_iteration(mdp, gamma, 1e-10, 1_000_000)
+    // Policy iteration: a few exact evaluations, where value iteration needs hundreds of sweeps.
+    let optimal = policy_iteration(mdp, gamma, 1_000)
         .map_err(|e| e.to_string())?
         .policy;
     let target = importance_sampling::mixture(&behaviour, &optimal, params.get("mix"));

@@ -274,7 +274,15 @@ async fn home_page_links_every_lab() {
     }
     assert_eq!(
         hrefs,
-        ["/lab/ppo", "/lab/gae", "/lab/compare", "/lab/editor"]
+        [
+            "/lab/ppo",
+            "/lab/gae",
+            "/lab/theory/is",
+            "/lab/theory/surrogate",
+            "/lab/theory/clip",
+            "/lab/compare",
+            "/lab/editor"
+        ]
     );
     for href in &hrefs {
         let status = reqwest::get(server.url(href)).await.unwrap().status();
@@ -825,4 +833,253 @@ async fn recordings_page_lists_what_the_server_recorded() {
         .unwrap();
     assert_eq!(&wasm[..4], b"\0asm", "the viewer's wasm is served");
     client.close().await.unwrap();
+}
+
+/// The server's own answer to a theory lab's request.
+async fn theory_api(server: &Server, lab: &str, body: Value) -> Value {
+    let response = reqwest::Client::new()
+        .post(server.url(&format!("/api/theory/{lab}")))
+        .json(&body)
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(response.status(), 200, "{lab}: {body}");
+    response.json().await.unwrap()
+}
+
+/// Waits until the chart titled `title` holds `points` points.
+async fn wait_for_points(client: &Client, title: &str, points: usize) {
+    wait_for(
+        client,
+        &format!("const c = document.querySelector('[data-chart=\"{title}\"]'); return !!c && c.dataset.points === '{points}';"),
+        &format!("{points} points on '{title}'"),
+    )
+    .await;
+}
+
+/// Asserts that one plotted series is the server's numbers, point by point.
+async fn assert_plotted(client: &Client, title: &str, series: usize, expected: &[Option<f64>]) {
+    let (_, ys) = plotted(client, title, series).await;
+    assert_eq!(ys.len(), expected.len(), "{title}, series {series}");
+    for (i, (shown, engine)) in ys.iter().zip(expected).enumerate() {
+        match (shown, engine) {
+            (Some(a), Some(b)) => assert!(
+                (a - b).abs() <= 1e-12 * b.abs().max(1.0),
+                "{title}[{i}]: page {a}, engine {b}"
+            ),
+            (a, b) => assert_eq!(a, b, "{title}[{i}]"),
+        }
+    }
+}
+
+/// Moves the slider of `param` to its far right end, as a person dragging it would.
+async fn slide_to_the_end(client: &Client, param: &str) {
+    eval(
+        client,
+        &format!("const i = document.querySelector('[data-param=\"{param}\"] input'); i.value = i.max; i.dispatchEvent(new Event('input')); i.dispatchEvent(new Event('change')); return true;"),
+    )
+    .await;
+}
+
+fn column(records: &Value, path: &[&str]) -> Vec<Option<f64>> {
+    records
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| path.iter().fold(r, |v, key| &v[*key]).as_f64())
+        .collect()
+}
+
+/// A theory lab's page at `path`, once its chart (title, points) is drawn, and the server's
+/// own answer to the request the page's address describes (`body`). The session lives as long
+/// as the caller keeps it: its turn and its browser.
+async fn theory_page(lab: &str, path: &str, chart: (&str, usize), body: Value) -> (Session, Value) {
+    let session = session().await;
+    session
+        .client
+        .goto(&session.server.url(path))
+        .await
+        .unwrap();
+    wait_for_points(&session.client, chart.0, chart.1).await;
+    let engine = theory_api(&session.server, lab, body).await;
+    (session, engine)
+}
+
+#[tokio::test]
+async fn importance_sampling_lab_plots_the_engines_weights() {
+    let title = "log variance of the weight";
+    let body = json!({"map": "small", "params": {"mix": 0.5, "gamma": 0.9, "horizon": 8, "samples": 500}, "seed": 3});
+    let path = "/lab/theory/is?map=small&mix=0.5&horizon=8&samples=500&seed=3";
+    let (session, engine) = theory_page("is", path, (title, 8), body).await;
+    let (server, client) = (&session.server, session.client.clone());
+    let horizons = &engine["horizons"];
+    assert_plotted(
+        &client,
+        title,
+        1,
+        &column(horizons, &["trajectory", "log_variance"]),
+    )
+    .await;
+    let exact: Vec<Option<f64>> = column(horizons, &["exact_variance"])
+        .into_iter()
+        .map(|v| v.map(f64::ln))
+        .collect();
+    assert_plotted(&client, title, 2, &exact).await;
+    assert_plotted(
+        &client,
+        "effective sample size",
+        1,
+        &column(horizons, &["trajectory", "effective_sample_size"]),
+    )
+    .await;
+    assert_plotted(
+        &client,
+        "standard error of the estimates",
+        2,
+        &column(horizons, &["per_decision_estimate", "standard_error"]),
+    )
+    .await;
+    // The lecture's claim, as the page draws it: the exact variance grows with every step.
+    assert!(exact.windows(2).all(|w| w[1] > w[0]), "{exact:?}");
+    // The longest horizon to its end (200): the page recomputes, and draws the engine's numbers.
+    slide_to_the_end(&client, "horizon").await;
+    wait_for_points(&client, title, 200).await;
+    let engine = theory_api(
+        &server,
+        "is",
+        json!({"map": "small", "params": {"mix": 0.5, "horizon": 200, "samples": 500}, "seed": 3}),
+    )
+    .await;
+    assert_plotted(
+        &client,
+        "mean of the weight",
+        1,
+        &column(&engine["horizons"], &["trajectory", "mean"]),
+    )
+    .await;
+    let query = eval(&client, "return location.search;").await;
+    assert!(query.as_str().unwrap().contains("horizon=200"), "{query}");
+    finish(client, "theory-is").await;
+}
+
+#[tokio::test]
+async fn surrogate_lab_draws_the_exact_path_the_bound_and_the_trainers_steps() {
+    let title = "improvement, surrogate and bound";
+    let body = json!({"map": "small", "params": {"gamma": 0.9, "ppo_updates": 3, "trpo_updates": 2}, "seed": 0});
+    let path = "/lab/theory/surrogate?map=small&gamma=0.9&ppo_updates=3&trpo_updates=2";
+    let (session, engine) = theory_page("surrogate", path, (title, 22), body).await;
+    let client = session.client.clone();
+    for (series, field) in [(1, "improvement"), (2, "surrogate"), (3, "bound")] {
+        assert_plotted(&client, title, series, &column(&engine["curve"], &[field])).await;
+    }
+    let ppo = column(&engine["trainer_steps"]["ppo-clip"], &["improvement"]);
+    let mut trpo = column(&engine["trainer_steps"]["trpo"], &["bound"]);
+    trpo.push(None);
+    assert_plotted(&client, "trainer updates", 1, &ppo).await;
+    assert_plotted(&client, "trainer updates", 4, &trpo).await;
+    // The equation shows the candidate on the map, alpha = 0.1, with the engine's numbers.
+    let equation = text_of(&client, Locator::Css("#theory-lab .equation .katex-html")).await;
+    let candidate = &engine["candidates"][1];
+    assert_eq!(candidate["alpha"], 0.1);
+    for field in ["improvement", "surrogate", "bound"] {
+        let shown = three_digits(candidate[field].as_f64().unwrap());
+        assert!(
+            equation.contains(&shown),
+            "{field} {shown} not in {equation}"
+        );
+    }
+    finish(client, "theory-surrogate").await;
+}
+
+/// A number with three significant digits, as the pages' equations write it.
+fn three_digits(value: f64) -> String {
+    let digits = 2 - value.abs().log10().floor() as i32;
+    let rounded = format!("{:.*}", digits.max(0) as usize, value);
+    rounded
+        .trim_end_matches('0')
+        .trim_end_matches('.')
+        .replace('-', "\u{2212}")
+}
+
+#[tokio::test]
+async fn clip_lab_shows_the_flat_regions_and_the_ratios_of_real_updates() {
+    let first = "ratios after the first update";
+    let body = json!({"params": {"clip_eps": 0.1, "updates": 2}, "seed": 1});
+    let path = "/lab/theory/clip?clip_eps=0.1&updates=2&seed=1";
+    let (session, engine) = theory_page("clip", path, (first, 40), body).await;
+    let client = session.client.clone();
+    let positive = "A > 0: objective against the ratio";
+    assert_plotted(
+        &client,
+        positive,
+        1,
+        &column(&engine["curves"]["positive"], &["clipped"]),
+    )
+    .await;
+    assert_plotted(
+        &client,
+        "A < 0: objective against the ratio",
+        1,
+        &column(&engine["curves"]["negative"], &["clipped"]),
+    )
+    .await;
+    for (title, entry) in [(first, 0), ("ratios after the last update", 1)] {
+        let counts: Vec<Option<f64>> = engine["ratios"][entry]["histogram"]["counts"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(Value::as_f64)
+            .collect();
+        assert_plotted(&client, title, 1, &counts).await;
+        let heading = text_of(
+            &client,
+            Locator::Css(&format!("[data-chart=\"{title}\"] h3")),
+        )
+        .await;
+        let inside = engine["ratios"][entry]["histogram"]["inside_band"]
+            .as_f64()
+            .unwrap();
+        assert!(
+            heading.contains(&format!(
+                "{}% inside",
+                three_digits(100.0 * inside).replace("\u{2212}", "-")
+            )),
+            "{heading}"
+        );
+    }
+    finish(client, "theory-clip").await;
+}
+
+#[tokio::test]
+async fn gae_bias_lab_plots_the_engines_errors_beside_the_calculator() {
+    let title = "GAE(lambda): error against the exact advantage";
+    let body = json!({"map": "small", "params": {"value_bias": 0.5, "rollouts": 200, "horizon": 20}, "seed": 2});
+    let path =
+        "/lab/gae?bias_map=small&bias_value_bias=0.5&bias_rollouts=200&bias_horizon=20&bias_seed=2";
+    let (session, engine) = theory_page("gae-bias", path, (title, 7), body).await;
+    let client = session.client.clone();
+    for (series, field) in [(1, "bias_squared"), (2, "variance"), (3, "mse")] {
+        assert_plotted(
+            &client,
+            title,
+            series,
+            &column(&engine["lambdas"], &["error", field]),
+        )
+        .await;
+    }
+    assert_plotted(
+        &client,
+        "k-step estimates: error against the exact advantage",
+        3,
+        &column(&engine["n_steps"], &["error", "mse"]),
+    )
+    .await;
+    // The calculator above it still answers.
+    wait_for(
+        &client,
+        "return document.querySelectorAll('#gae-table tr').length > 1;",
+        "the GAE table",
+    )
+    .await;
+    finish(client, "theory-gae-bias").await;
 }

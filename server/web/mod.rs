@@ -12,6 +12,7 @@ use axum::http::{StatusCode, header};
 use axum::response::{Html, IntoResponse, Response};
 use axum::routing::{get, post};
 use labs::pg::schema::Algorithm;
+use labs::theory::TheoryLab;
 use std::sync::Arc;
 
 /// How the server is set up: where it listens, where it keeps data, the Rerun ports.
@@ -49,7 +50,7 @@ pub struct LabLink {
     pub idea: &'static str,
 }
 
-pub const LABS: [LabLink; 4] = [
+pub const LABS: [LabLink; 7] = [
     LabLink {
         href: "/lab/ppo",
         title: "Trust regions: VPG, PPO and TRPO",
@@ -59,6 +60,21 @@ pub const LABS: [LabLink; 4] = [
         href: "/lab/gae",
         title: "Generalized advantage estimation",
         idea: "Edit rewards and values and watch lambda slide the advantage from the one-step TD residual to the Monte Carlo return.",
+    },
+    LabLink {
+        href: "/lab/theory/is",
+        title: "Importance sampling over long horizons",
+        idea: "Reuse samples of one policy to judge another, and watch the weight's variance explode with the horizon while its mean stays 1.",
+    },
+    LabLink {
+        href: "/lab/theory/surrogate",
+        title: "The surrogate objective and the improvement bound",
+        idea: "Exactly on a map: the surrogate predicts the improvement only near the old policy, and L - C sqrt(KL) guarantees it.",
+    },
+    LabLink {
+        href: "/lab/theory/clip",
+        title: "The clipped objective",
+        idea: "Where the clip makes the gradient vanish, and how far real PPO updates move the probability ratios.",
     },
     LabLink {
         href: "/lab/compare",
@@ -90,6 +106,23 @@ struct PpoPage {
 #[template(path = "gae.html")]
 struct GaePage {
     sheet: String,
+    section_id: &'static str,
+    lab: &'static str,
+    schema: String,
+    maps: String,
+}
+
+/// An exact theory lab's page; the GAE page holds the fourth (GAE bias) in the same section.
+#[derive(Template)]
+#[template(path = "theory.html")]
+struct TheoryPage {
+    title: &'static str,
+    sheet: String,
+    script: &'static str,
+    section_id: &'static str,
+    lab: &'static str,
+    schema: String,
+    maps: String,
 }
 
 #[derive(Template)]
@@ -148,10 +181,21 @@ async fn ppo_lab(State(state): State<AppState>) -> Response {
             )
         })
         .collect();
-    let maps = match api::maps::all_maps(&state.store) {
+    let maps = match map_rows(&state) {
         Ok(maps) => maps,
-        Err(error) => return (StatusCode::INTERNAL_SERVER_ERROR, error).into_response(),
+        Err(error) => return error,
     };
+    render(PpoPage {
+        sheet: sheet("ppo"),
+        schemas: serde_json::Value::Object(schemas).to_string(),
+        maps,
+    })
+}
+
+/// Every map, shipped and saved, as {name: rows}, for a page's map chooser.
+fn map_rows(state: &AppState) -> Result<String, Response> {
+    let maps = api::maps::all_maps(&state.store)
+        .map_err(|error| (StatusCode::INTERNAL_SERVER_ERROR, error).into_response())?;
     let rows: serde_json::Map<String, serde_json::Value> = maps
         .into_iter()
         .map(|m| {
@@ -161,17 +205,74 @@ async fn ppo_lab(State(state): State<AppState>) -> Response {
             )
         })
         .collect();
-    let maps = serde_json::Value::Object(rows).to_string();
-    render(PpoPage {
-        sheet: sheet("ppo"),
-        schemas: serde_json::Value::Object(schemas).to_string(),
+    Ok(serde_json::Value::Object(rows).to_string())
+}
+
+/// The schema and, for a lab on a map, the maps of a theory lab's section.
+fn theory_section(state: &AppState, lab: TheoryLab) -> Result<(String, String), Response> {
+    let maps = if lab.needs_map() {
+        map_rows(state)?
+    } else {
+        String::new()
+    };
+    Ok((serde_json::json!(lab.schema()).to_string(), maps))
+}
+
+async fn gae_lab(State(state): State<AppState>) -> Response {
+    let (schema, maps) = match theory_section(&state, TheoryLab::GaeBias) {
+        Ok(section) => section,
+        Err(error) => return error,
+    };
+    render(GaePage {
+        sheet: sheet("gae"),
+        section_id: "gae-bias-lab",
+        lab: TheoryLab::GaeBias.name(),
+        schema,
         maps,
     })
 }
 
-async fn gae_lab() -> Response {
-    render(GaePage {
-        sheet: sheet("gae"),
+async fn theory_lab(State(state): State<AppState>, Path(name): Path<String>) -> Response {
+    let (lab, title, sheet_name, script) = match name.as_str() {
+        "is" => (
+            TheoryLab::ImportanceSampling,
+            "Importance sampling over long horizons",
+            "importance_sampling",
+            "theory_is.js",
+        ),
+        "surrogate" => (
+            TheoryLab::Surrogate,
+            "The surrogate objective and the improvement bound",
+            "surrogate",
+            "theory_surrogate.js",
+        ),
+        "clip" => (
+            TheoryLab::Clip,
+            "The clipped objective",
+            "clip",
+            "theory_clip.js",
+        ),
+        "gae-bias" => return axum::response::Redirect::to("/lab/gae#gae-bias-lab").into_response(),
+        _ => {
+            return (
+                StatusCode::NOT_FOUND,
+                format!("no theory lab '{name}' (is, surrogate, gae-bias, clip)"),
+            )
+                .into_response();
+        }
+    };
+    let (schema, maps) = match theory_section(&state, lab) {
+        Ok(section) => section,
+        Err(error) => return error,
+    };
+    render(TheoryPage {
+        title,
+        sheet: sheet(sheet_name),
+        script,
+        section_id: "theory-lab",
+        lab: lab.name(),
+        schema,
+        maps,
     })
 }
 
@@ -232,6 +333,7 @@ pub fn router(state: AppState) -> Router {
         .route("/lab/gae", get(gae_lab))
         .route("/lab/compare", get(compare_lab))
         .route("/lab/editor", get(editor_lab))
+        .route("/lab/theory/{lab}", get(theory_lab))
         .route("/static/{*path}", get(asset))
         .route(
             "/api/runs",

@@ -84,6 +84,60 @@ export function createChart(container, title, seriesNames) {
   };
 }
 
+// Shaded x-ranges behind a chart's lines, each [from, to], from `ranges()` at every draw.
+function shadePlugin(ranges, colour) {
+  return {
+    hooks: {
+      drawAxes: [(u) => {
+        const { ctx } = u;
+        ctx.save();
+        ctx.fillStyle = colour;
+        for (const [from, to] of ranges()) {
+          const left = Math.max(u.bbox.left, u.valToPos(from, 'x', true));
+          const right = Math.min(u.bbox.left + u.bbox.width, u.valToPos(to, 'x', true));
+          if (right > left) ctx.fillRect(left, u.bbox.top, right - left, u.bbox.height);
+        }
+        ctx.restore();
+      }],
+    },
+  };
+}
+
+// A chart of whole curves against any x (a step size, a horizon, a ratio), replaced at once by
+// `set`. Options: `logX`, `bars` (a histogram), `points` (markers without lines),
+// `shade: { colour, ranges: () => [[from, to], ...] }` and `yRange: () => [min, max]` (for a
+// series that would otherwise flatten the others).
+export function createXYChart(container, title, xLabel, seriesNames, options = {}) {
+  const box = chartBox(container, title, 'chart');
+  const path = options.bars ? uPlot.paths.bars({ size: [0.95] }) : undefined;
+  const series = seriesNames.map((name, i) => ({
+    label: name,
+    stroke: PALETTE[i % PALETTE.length],
+    width: options.points ? 0 : 2,
+    ...(path ? { paths: path, fill: `${PALETTE[i % PALETTE.length]}88` } : {}),
+    ...(options.points ? { paths: () => null, points: { show: true, size: 7 } } : {}),
+  }));
+  const plot = new uPlot({
+    width: 330, height: 200,
+    scales: {
+      x: { time: false, ...(options.logX ? { distr: 3 } : {}) },
+      ...(options.yRange ? { y: { range: () => options.yRange() } } : {}),
+    },
+    // On a log axis uPlot's default labels round 0.0001 to 0.
+    ...(options.logX ? { axes: [{ values: (u, splits) => splits.map((v) => (v == null ? '' : String(+v.toPrecision(2)))) }, {}] } : {}),
+    series: [{ label: xLabel }, ...series],
+    plugins: options.shade ? [shadePlugin(options.shade.ranges, options.shade.colour)] : [],
+  }, [[], ...seriesNames.map(() => [])], box);
+  box.plot = plot;
+  return {
+    element: box,
+    set(xs, columns) {
+      plot.setData([xs, ...columns]);
+      box.dataset.points = String(xs.length);
+    },
+  };
+}
+
 // Median and interquartile band per group of runs, against env steps: one line and one shaded
 // band per configuration of a comparison or seed sweep.
 export function createBandChart(container, title, groupNames) {

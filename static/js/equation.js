@@ -18,3 +18,13 @@ export function renderObjective(element, algorithm, params) {
   const tex = OBJECTIVES[algorithm](rounded) + (algorithm === 'gae' ? '' : String.raw`,\quad \hat{A}_t = \mathrm{GAE}(${rounded.gamma}, ${rounded.gae_lambda})`);
   katex.render(tex, element, { throwOnError: false, displayMode: true });
 }
+
+// Any formula of a lab, with its live values already written in.
+export function renderTex(element, tex) {
+  katex.render(tex, element, { throwOnError: false, displayMode: true });
+}
+
+// A number as an equation shows it: three significant digits.
+export function tex(value) {
+  return String(round(value));
+}

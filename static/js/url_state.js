@@ -6,10 +6,13 @@ export function readState(defaults) {
   return state;
 }
 
+// Keys of the query that `state` does not name are kept: two parts of one page (the GAE
+// calculator and its bias lab) each keep their own.
 export function writeState(state) {
-  const query = new URLSearchParams();
+  const query = new URLSearchParams(location.search);
   for (const [key, value] of Object.entries(state)) {
     if (value !== undefined && value !== null && value !== '') query.set(key, String(value));
+    else query.delete(key);
   }
   history.replaceState(null, '', `${location.pathname}?${query}`);
 }

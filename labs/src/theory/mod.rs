@@ -8,7 +8,7 @@ pub mod importance_sampling;
 pub mod surrogate;
 
 use crate::env::cartpole::CartPole;
-use crate::env::gridworld::GridLayout;
+use crate::env::gridworld::{Features, GridLayout, Gridworld};
 use crate::params::{ParamSpec, ParamValues};
 use crate::pg::schema::Algorithm;
 use crate::pg::trainer::PolicyGradient;
@@ -66,9 +66,10 @@ impl TheoryLab {
         self != TheoryLab::Clip
     }
 
+    /// Every parameter is live: a change recomputes the lab at once.
     pub fn schema(self) -> Vec<ParamSpec> {
         let gamma = ParamSpec::float("gamma", 0.9, 0.0, 0.999, "discount factor gamma, below 1");
-        match self {
+        let specs = match self {
             TheoryLab::ImportanceSampling => vec![
                 ParamSpec::float(
                     "mix",
@@ -87,7 +88,23 @@ impl TheoryLab {
                     "trajectories sampled from pi",
                 ),
             ],
-            TheoryLab::Surrogate => vec![gamma],
+            TheoryLab::Surrogate => vec![
+                gamma,
+                ParamSpec::integer(
+                    "ppo_updates",
+                    0.0,
+                    0.0,
+                    100.0,
+                    "PPO-Clip updates on the map, each step checked against the bound",
+                ),
+                ParamSpec::integer(
+                    "trpo_updates",
+                    0.0,
+                    0.0,
+                    100.0,
+                    "TRPO updates on the map, each step checked against the bound",
+                ),
+            ],
             TheoryLab::GaeBias => vec![
                 gamma,
                 ParamSpec::float(
@@ -129,7 +146,8 @@ impl TheoryLab {
                     "PPO-Clip updates on CartPole for the ratio histograms",
                 ),
             ],
-        }
+        };
+        specs.into_iter().map(ParamSpec::live).collect()
     }
 
     /// The lab's figures as JSON; `layout` is the map for the labs that need one.
@@ -141,20 +159,56 @@ impl TheoryLab {
     ) -> Result<Value, String> {
         let layout = || layout.ok_or_else(|| format!("the {} lab needs a map", self.name()));
         match self {
-            TheoryLab::Surrogate => {
-                let candidates = surrogate::default_path(
-                    &layout()?.model(),
-                    params.get("gamma"),
-                    &surrogate::tenths(),
-                )
-                .map_err(|e| e.to_string())?;
-                Ok(json!({ "candidates": candidates }))
-            }
+            TheoryLab::Surrogate => surrogate_lab(layout()?, params, seed),
             TheoryLab::ImportanceSampling => importance(&layout()?.model(), params, seed),
             TheoryLab::GaeBias => gae_bias(layout()?, params, seed),
             TheoryLab::Clip => clip(params, seed),
         }
     }
+}
+
+/// The default path; what the page draws of it (the path again on a finer, logarithmic alpha,
+/// V^pi, each pi_alpha and each bound's C); and the trainers' steps when asked for.
+fn surrogate_lab(layout: &GridLayout, params: &ParamValues, seed: u64) -> Result<Value, String> {
+    let (mdp, gamma, alphas) = (layout.model(), params.get("gamma"), surrogate::tenths());
+    let candidates = surrogate::default_path(&mdp, gamma, &alphas).map_err(|e| e.to_string())?;
+    let (policies, values) =
+        surrogate::path_policies(&mdp, gamma, &alphas).map_err(|e| e.to_string())?;
+    // Near pi, where the bound can be positive, alpha runs over a log scale down to 1e-4.
+    let mut fine: Vec<f64> = (0..=12)
+        .map(|i| 1e-4 * 10f64.powf(f64::from(i) / 4.0))
+        .chain(alphas.iter().copied().filter(|&a| a > 0.1))
+        .collect();
+    fine.sort_by(f64::total_cmp);
+    let curve = surrogate::default_path(&mdp, gamma, &fine).map_err(|e| e.to_string())?;
+    let grid = Gridworld::new(layout.map.clone(), Features::OneHot);
+    let mut trainer_steps = serde_json::Map::new();
+    for (algorithm, updates) in [
+        (Algorithm::PpoClip, "ppo_updates"),
+        (Algorithm::Trpo, "trpo_updates"),
+    ] {
+        if params.usize(updates) > 0 {
+            let steps =
+                surrogate::trainer_steps(&grid, algorithm, gamma, params.usize(updates), seed)?;
+            trainer_steps.insert(algorithm.name().to_string(), json!(steps));
+        }
+    }
+    Ok(json!({
+        "candidates": candidates,
+        "curve": curve,
+        "penalties": candidates.iter().map(|c| c.comparison.penalty).collect::<Vec<_>>(),
+        "policies": policies.iter().map(policy_rows).collect::<Vec<_>>(),
+        "values": values.as_slice(),
+        "trainer_steps": trainer_steps,
+    }))
+}
+
+/// A policy as one row of action probabilities per state, for the page's map.
+fn policy_rows(policy: &nalgebra::DMatrix<f64>) -> Vec<Vec<f64>> {
+    policy
+        .row_iter()
+        .map(|row| row.iter().copied().collect())
+        .collect()
 }
 
 /// GAE(lambda) for lambda in 0, 0.5, 0.8, 0.9, 0.95, 0.99, 1 and the k-step estimates for
@@ -218,7 +272,7 @@ fn importance(mdp: &TabularMdp, params: &ParamValues, seed: u64) -> Result<Value
         params.usize("samples"),
         &mut rng,
     );
-    Ok(json!({ "mean_kl": mean_kl, "horizons": horizons }))
+    Ok(json!({ "mean_kl": mean_kl, "target_policy": policy_rows(&target), "horizons": horizons }))
 }
 
 /// The curves for A = +1 and -1, and the ratios real PPO-Clip updates on CartPole left after

@@ -13,6 +13,10 @@
 //! Terminal states are absorbing whatever the action, so no policy changes what happens there:
 //! the KL average and eps run over the other states, weighted by d^pi.
 
+use crate::env::gridworld::Gridworld;
+use crate::params::ParamValues;
+use crate::pg::schema::Algorithm;
+use crate::pg::trainer::PolicyGradient;
 use crate::tabular::mdp::TabularMdp;
 use crate::tabular::policy_evaluation::{
     SolveError, advantages_from_values, discounted_visits, evaluate,
@@ -27,12 +31,24 @@ pub struct Comparison {
     pub surrogate: f64,
     pub mean_kl: f64,
     pub bound: f64,
+    /// C of the bound, for showing it: not part of the command line's candidate records.
+    #[serde(skip)]
+    pub penalty: f64,
 }
 
 /// A point of the default path pi_alpha = (1 - alpha) pi + alpha g.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Candidate {
     pub alpha: f64,
+    #[serde(flatten)]
+    pub comparison: Comparison,
+}
+
+/// One update of a trainer, pi_k to pi_k+1, measured against pi_k: the theorem is about each
+/// step, which is how TRPO and PPO chain it into monotonic improvement.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct TrainerStep {
+    pub update: usize,
     #[serde(flatten)]
     pub comparison: Comparison,
 }
@@ -117,6 +133,7 @@ impl<'a> Baseline<'a> {
             surrogate,
             mean_kl,
             bound: surrogate - c * mean_kl.sqrt(),
+            penalty: c,
         })
     }
 }
@@ -151,6 +168,48 @@ pub fn default_path(
         .collect()
 }
 
+/// The path's policies, for drawing on the map: pi_alpha for each alpha, and V^pi.
+pub fn path_policies(
+    mdp: &TabularMdp,
+    gamma: f64,
+    alphas: &[f64],
+) -> Result<(Vec<DMatrix<f64>>, nalgebra::DVector<f64>), SurrogateError> {
+    let uniform = mdp.uniform_policy();
+    let values = evaluate(mdp, &uniform, gamma)?;
+    let greedy = TabularMdp::greedy_policy(&advantages_from_values(mdp, &values, gamma));
+    let policies = alphas
+        .iter()
+        .map(|&alpha| &uniform * (1.0 - alpha) + &greedy * alpha)
+        .collect();
+    Ok((policies, values))
+}
+
+/// `updates` updates of a trust-region trainer on the map, with its gridworld defaults and this
+/// gamma, each measured against the policy it started from.
+pub fn trainer_steps(
+    grid: &Gridworld,
+    algorithm: Algorithm,
+    gamma: f64,
+    updates: usize,
+    seed: u64,
+) -> Result<Vec<TrainerStep>, String> {
+    let mdp = grid.layout().model();
+    let mut params = ParamValues::defaults(algorithm.gridworld_schema());
+    params.set("gamma", gamma).map_err(|e| e.to_string())?;
+    let mut trainer = PolicyGradient::new(algorithm, params, grid.clone(), seed);
+    let mut before = trainer.policy_table();
+    (1..=updates)
+        .map(|update| {
+            trainer.step().map_err(|e| e.to_string())?;
+            let after = trainer.policy_table();
+            let baseline = Baseline::new(&mdp, before.clone(), gamma).map_err(|e| e.to_string())?;
+            let comparison = baseline.compare(&after).map_err(|e| e.to_string())?;
+            before = after;
+            Ok(TrainerStep { update, comparison })
+        })
+        .collect()
+}
+
 /// alpha = 0, 0.1, ..., 1.
 pub fn tenths() -> Vec<f64> {
     (0..=10).map(|i| f64::from(i) / 10.0).collect()
@@ -180,6 +239,26 @@ mod tests {
             let at_pi = path[0].comparison;
             assert!(at_pi.surrogate.abs() < 1e-12, "{map}: {at_pi:?}");
             assert!(at_pi.improvement.abs() < 1e-12 && at_pi.mean_kl.abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn every_ppo_and_trpo_step_improves_by_at_least_the_bound() {
+        let slippery = GridMap::parse(SLIPPERY).unwrap();
+        for map in [maps::named("small").unwrap(), slippery] {
+            let grid = Gridworld::new(map, crate::env::gridworld::Features::OneHot);
+            for algorithm in [Algorithm::PpoClip, Algorithm::Trpo] {
+                let steps = trainer_steps(&grid, algorithm, 0.9, 12, 0).unwrap();
+                let learned: f64 = steps.iter().map(|s| s.comparison.improvement).sum();
+                assert!(learned > 1e-3, "{}: {steps:?}", algorithm.name());
+                for step in &steps {
+                    let c = step.comparison;
+                    assert!(
+                        c.mean_kl > 0.0 && c.improvement >= c.bound - 1e-9,
+                        "{step:?}"
+                    );
+                }
+            }
         }
     }
 

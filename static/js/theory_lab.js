@@ -1,0 +1,65 @@
+// An exact theory lab: sliders from the lab's schema, a map chooser when it computes on a map,
+// and one POST /api/theory/{lab} per change, the same computation as `policylab theory`. Only
+// the answer to the latest request is drawn, so dragging a slider never shows a stale result.
+import { postJson } from '/static/js/ws_client.js';
+import { readState, writeState } from '/static/js/url_state.js';
+import { createControl } from '/static/js/sliders.js';
+
+// `root` carries data-lab, data-schema and, for labs on a map, data-maps ({name: rows});
+// `prefix` keeps this lab's keys apart in a URL it shares with another part of the page.
+// `draw(result, { params, rows })` shows an answer.
+export function createTheoryLab(root, draw, prefix = '') {
+  const lab = root.dataset.lab;
+  const schema = JSON.parse(root.dataset.schema);
+  const maps = root.dataset.maps ? JSON.parse(root.dataset.maps) : null;
+  const key = (name) => prefix + name;
+  const defaults = Object.fromEntries(schema.map((spec) => [key(spec.name), String(spec.default)]));
+  const state = readState({ ...defaults, [key('seed')]: '0', ...(maps ? { [key('map')]: 'small' } : {}) });
+  const controls = root.querySelector('.theory-controls');
+  const status = root.querySelector('.status');
+  let latest = 0;
+
+  const params = () => Object.fromEntries(schema.map((spec) => [spec.name, +state[key(spec.name)]]));
+
+  async function compute() {
+    writeState(state);
+    const request = ++latest;
+    const body = { params: params(), seed: +state[key('seed')], ...(maps ? { map: state[key('map')] } : {}) };
+    status.textContent = 'computing…';
+    status.classList.remove('error');
+    try {
+      const result = await postJson(`/api/theory/${lab}`, body);
+      if (request !== latest) return;
+      draw(result, { params: body.params, rows: maps && maps[body.map] });
+      status.textContent = '';
+      root.dataset.request = JSON.stringify(body);
+    } catch (error) {
+      if (request !== latest) return;
+      status.textContent = error.message;
+      status.classList.add('error');
+    }
+  }
+
+  function field(text, input) {
+    const label = document.createElement('label');
+    label.append(`${text} `, input);
+    controls.append(label);
+    input.addEventListener('change', () => { state[key(input.name)] = input.value; compute(); });
+  }
+
+  if (maps) {
+    const select = document.createElement('select');
+    select.name = 'map';
+    for (const name of Object.keys(maps)) select.append(new Option(name, name));
+    select.value = state[key('map')];
+    field('map', select);
+  }
+  const seed = Object.assign(document.createElement('input'), { type: 'number', min: 0, step: 1, name: 'seed', value: state[key('seed')] });
+  field('seed', seed);
+  const sliders = document.createElement('div');
+  controls.append(sliders);
+  for (const spec of schema) {
+    createControl(sliders, spec, +state[key(spec.name)], (name, value) => { state[key(name)] = value; compute(); });
+  }
+  compute();
+}

@@ -5,6 +5,7 @@
 //! driven from outside, so the web lab, the command line and the tests share one engine.
 
 pub mod env;
+pub mod imitation;
 pub mod job;
 pub mod nn;
 pub mod params;

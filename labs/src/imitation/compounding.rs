@@ -1,0 +1,315 @@
+//! The compounding-error experiment of Ross, Gordon and Bagnell (2011), exactly on a
+//! gridworld's model.
+//!
+//! A clone that errs with probability epsilon on the expert's own states can, after one error,
+//! find itself where no demonstration went and keep erring there: over T steps behavioral
+//! cloning makes up to epsilon T^2 mistakes, while DAgger, trained on the states the learner
+//! reaches, stays near epsilon T. Here the expected number of mistakes, the step-by-step
+//! probability of acting unlike the expert summed along the clone's own state distribution,
+//! comes from the model, not from samples.
+
+use super::bc::{Dataset, Imitator, TabularClone};
+use super::dagger::{BetaSchedule, Dagger, Expert};
+use super::experts::GridExpert;
+use crate::Rng;
+use crate::env::gridworld::{Features, GridLayout, Gridworld};
+use crate::params::{ParamSpec, ParamValues};
+use crate::tabular::mdp::TabularMdp;
+use nalgebra::{DMatrix, DVector};
+use serde::Serialize;
+
+/// At one horizon T: the expected mistakes and return over the first T steps.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct HorizonPoint {
+    pub horizon: usize,
+    pub mistakes: f64,
+    /// The expert's expected T-step return minus the clone's.
+    pub cost_gap: f64,
+    /// epsilon T and epsilon T^2, the lines the theory compares with.
+    pub linear: f64,
+    pub quadratic: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Compounding {
+    /// The clone's per-step disagreement on the expert's state distribution over the longest
+    /// horizon.
+    pub epsilon: f64,
+    /// The slope of log mistakes against log T: 1 is linear growth, 2 quadratic.
+    pub exponent: f64,
+    pub horizons: Vec<HorizonPoint>,
+}
+
+/// Per step t < T: the probability, along `policy`'s own state distribution, of acting unlike
+/// the expert, and the expected reward. Terminal states take no action.
+fn per_step(
+    mdp: &TabularMdp,
+    expert: &[usize],
+    policy: &DMatrix<f64>,
+    steps: usize,
+) -> Vec<(f64, f64)> {
+    let transition = mdp.policy_transition(policy);
+    let reward = mdp.policy_reward(policy);
+    let unlike: DVector<f64> = DVector::from_fn(mdp.n_states(), |s, _| {
+        if mdp.terminal[s] {
+            0.0
+        } else {
+            1.0 - policy[(s, expert[s])]
+        }
+    });
+    let mut mass = mdp.start.clone();
+    (0..steps)
+        .map(|_| {
+            let step = (mass.dot(&unlike), mass.dot(&reward));
+            mass = transition.tr_mul(&mass);
+            step
+        })
+        .collect()
+}
+
+/// The expert as a policy table.
+fn expert_table(mdp: &TabularMdp, expert: &[usize]) -> DMatrix<f64> {
+    DMatrix::from_fn(mdp.n_states(), mdp.n_actions(), |s, a| {
+        f64::from(u8::from(expert[s] == a))
+    })
+}
+
+/// The least-squares slope of log y against log x.
+fn log_log_slope(points: &[(f64, f64)]) -> f64 {
+    let logs: Vec<(f64, f64)> = points
+        .iter()
+        .map(|&(x, y)| (x.ln(), y.max(1e-300).ln()))
+        .collect();
+    let n = logs.len() as f64;
+    let (mx, my) = (
+        logs.iter().map(|p| p.0).sum::<f64>() / n,
+        logs.iter().map(|p| p.1).sum::<f64>() / n,
+    );
+    let covariance: f64 = logs.iter().map(|(x, y)| (x - mx) * (y - my)).sum();
+    let variance: f64 = logs.iter().map(|(x, _)| (x - mx).powi(2)).sum();
+    covariance / variance
+}
+
+/// The experiment for one clone: epsilon on the expert's distribution, mistakes and cost gap
+/// at each horizon, and the fitted exponent.
+pub fn measure(
+    mdp: &TabularMdp,
+    expert: &[usize],
+    clone: &DMatrix<f64>,
+    horizons: &[usize],
+) -> Compounding {
+    let longest = horizons.iter().copied().max().unwrap_or(0);
+    let by_expert = per_step(mdp, expert, &expert_table(mdp, expert), longest);
+    let by_clone = per_step(mdp, expert, clone, longest);
+    // The clone's disagreement, weighed by where the expert goes.
+    let on_expert = per_step_disagreement(mdp, expert, clone, longest);
+    let epsilon = on_expert / longest.max(1) as f64;
+    let points: Vec<HorizonPoint> = horizons
+        .iter()
+        .map(|&t| {
+            let mistakes: f64 = by_clone[..t].iter().map(|s| s.0).sum();
+            let expert_return: f64 = by_expert[..t].iter().map(|s| s.1).sum();
+            let clone_return: f64 = by_clone[..t].iter().map(|s| s.1).sum();
+            HorizonPoint {
+                horizon: t,
+                mistakes,
+                cost_gap: expert_return - clone_return,
+                linear: epsilon * t as f64,
+                quadratic: epsilon * (t * t) as f64,
+            }
+        })
+        .collect();
+    let exponent = log_log_slope(
+        &points
+            .iter()
+            .map(|p| (p.horizon as f64, p.mistakes))
+            .collect::<Vec<_>>(),
+    );
+    Compounding {
+        epsilon,
+        exponent,
+        horizons: points,
+    }
+}
+
+/// sum_t E_{s_t ~ expert}[1 - clone(a*(s_t) | s_t)] over the first `steps` steps.
+fn per_step_disagreement(
+    mdp: &TabularMdp,
+    expert: &[usize],
+    clone: &DMatrix<f64>,
+    steps: usize,
+) -> f64 {
+    let transition = mdp.policy_transition(&expert_table(mdp, expert));
+    let mut mass = mdp.start.clone();
+    let mut total = 0.0;
+    for _ in 0..steps {
+        total += (0..mdp.n_states())
+            .filter(|&s| !mdp.terminal[s])
+            .map(|s| mass[s] * (1.0 - clone[(s, expert[s])]))
+            .sum::<f64>();
+        mass = transition.tr_mul(&mass);
+    }
+    total
+}
+
+/// The experiment's parameters, shared by the command line, the page and validation.
+pub fn schema() -> Vec<ParamSpec> {
+    vec![
+        ParamSpec::integer(
+            "demonstrations",
+            10.0,
+            1.0,
+            1000.0,
+            "expert episodes behavioral cloning learns from",
+        )
+        .live(),
+        ParamSpec::float(
+            "expert_noise",
+            0.0,
+            0.0,
+            1.0,
+            "chance that the demonstrating expert acts at random",
+        )
+        .live(),
+        ParamSpec::float(
+            "prior",
+            0.01,
+            0.0,
+            10.0,
+            "pseudo-count of every action in the clone's table",
+        )
+        .live(),
+        ParamSpec::float(
+            "beta",
+            0.5,
+            0.0,
+            1.0,
+            "DAgger: the chance that the expert acts, after round 1",
+        )
+        .live(),
+        ParamSpec::integer(
+            "labels_per_round",
+            20.0,
+            1.0,
+            100_000.0,
+            "DAgger: expert labels asked for in each round",
+        )
+        .live(),
+        ParamSpec::integer("max_horizon", 80.0, 2.0, 10_000.0, "the longest horizon T").live(),
+        ParamSpec::float("gamma", 0.98, 0.0, 0.999, "the expert's discount factor").live(),
+    ]
+}
+
+/// Horizons 1, 2, 4, ... up to `max_horizon`, and it.
+pub fn horizons(max_horizon: usize) -> Vec<usize> {
+    let mut horizons: Vec<usize> = std::iter::successors(Some(1usize), |t| Some(t * 2))
+        .take_while(|&t| t < max_horizon)
+        .collect();
+    horizons.push(max_horizon);
+    horizons
+}
+
+struct Labeller<'a>(&'a GridExpert);
+
+impl Expert<Gridworld> for Labeller<'_> {
+    fn label(&self, env: &Gridworld) -> usize {
+        self.0.label(env.state())
+    }
+
+    fn act(&self, env: &Gridworld, rng: &mut Rng) -> usize {
+        self.0.act(env.state(), rng)
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Comparison {
+    /// Expert labels each method learned from.
+    pub labels: usize,
+    pub bc: Compounding,
+    pub dagger: Compounding,
+}
+
+/// Behavioral cloning from `demonstrations` expert episodes, and DAgger given the same number
+/// of expert labels, each measured by `measure`.
+pub fn compare(
+    layout: &GridLayout,
+    params: &ParamValues,
+    rng: &mut Rng,
+) -> Result<Comparison, String> {
+    let expert = GridExpert::new(layout, params.get("gamma"), params.get("expert_noise"))
+        .map_err(|e| e.to_string())?;
+    let mdp = layout.model();
+    let (n_states, prior) = (layout.n_states(), params.get("prior"));
+    let answers: Vec<usize> = (0..n_states).map(|s| expert.label(s)).collect();
+    let mut env = Gridworld::new(layout.map.clone(), Features::OneHot);
+    let demos = expert.demonstrate(&mut env, params.usize("demonstrations"), rng);
+    let data = Dataset::from_trajectories(&demos);
+    let mut bc = TabularClone::new(n_states, 4, prior);
+    bc.fit(&data, rng);
+    let budget = data.len();
+    let mut dagger = Dagger::new(
+        env,
+        TabularClone::new(n_states, 4, prior),
+        BetaSchedule::Constant(params.get("beta")),
+        layout.map.time_limit as usize,
+    );
+    dagger.evaluation_episodes = 0;
+    dagger.labels_per_round = params.usize("labels_per_round");
+    while dagger.data.len() < budget {
+        dagger.round(&Labeller(&expert), rng);
+    }
+    dagger.data.obs.truncate(budget);
+    dagger.data.acts.truncate(budget);
+    dagger.learner.fit(&dagger.data, rng);
+    let horizons = horizons(params.usize("max_horizon"));
+    Ok(Comparison {
+        labels: budget,
+        bc: measure(&mdp, &answers, &bc.table(), &horizons),
+        dagger: measure(&mdp, &answers, &dagger.learner.table(), &horizons),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::env::gridworld::GridMap;
+
+    /// A room with no terminal state, so that every one of T steps takes an action.
+    fn room() -> (TabularMdp, Vec<usize>) {
+        let layout = GridLayout::new(GridMap::parse("slip = 0.2\nS...\n....\n....\n").unwrap());
+        let expert = GridExpert::new(&layout, 0.9, 0.0).unwrap();
+        let answers = (0..layout.n_states()).map(|s| expert.label(s)).collect();
+        (layout.model(), answers)
+    }
+
+    #[test]
+    fn the_expert_makes_no_mistakes_and_the_uniform_policy_three_in_four() {
+        let (mdp, expert) = room();
+        let horizons = horizons(40);
+        let itself = measure(&mdp, &expert, &expert_table(&mdp, &expert), &horizons);
+        assert!(
+            itself
+                .horizons
+                .iter()
+                .all(|p| p.mistakes.abs() < 1e-12 && p.cost_gap.abs() < 1e-12)
+        );
+        let uniform = measure(&mdp, &expert, &mdp.uniform_policy(), &horizons);
+        assert!((uniform.epsilon - 0.75).abs() < 1e-12, "{uniform:?}");
+        for point in &uniform.horizons {
+            assert!(
+                (point.mistakes - 0.75 * point.horizon as f64).abs() < 1e-9,
+                "{point:?}"
+            );
+        }
+        assert!((uniform.exponent - 1.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn the_fitted_exponent_of_t_squared_is_two() {
+        let points: Vec<(f64, f64)> = [1.0, 2.0, 4.0, 8.0]
+            .iter()
+            .map(|&t| (t, 0.3 * t * t))
+            .collect();
+        assert!((log_log_slope(&points) - 2.0).abs() < 1e-12);
+    }
+}

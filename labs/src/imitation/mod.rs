@@ -1,0 +1,8 @@
+//! Imitation learning: demonstrations, behavioral cloning, DAgger, and the compounding-error
+//! experiment of Ross, Gordon and Bagnell (2011).
+
+pub mod bc;
+pub mod compounding;
+pub mod dagger;
+pub mod experts;
+pub mod trajectory;

@@ -66,7 +66,17 @@ fn assert_clear_errors(cases: &[(&[&str], &str)]) {
 fn help_lists_the_subcommands() {
     let output = policylab(&["--help"]);
     let text = String::from_utf8_lossy(&output.stdout);
-    for command in ["serve", "simulate", "train", "gae", "theory", "bench"] {
+    for command in [
+        "serve",
+        "simulate",
+        "train",
+        "gae",
+        "theory",
+        "bc",
+        "dagger",
+        "compounding",
+        "bench",
+    ] {
         assert!(
             text.contains(command),
             "--help should list {command}:\n{text}"
@@ -642,4 +652,136 @@ fn theory_names_a_bad_gamma_or_map() {
             "--clip_eps: clip_eps = 3 is out of range",
         ),
     ]);
+}
+
+#[test]
+fn bc_clones_the_scripted_gridworld_expert_to_its_value() {
+    let result = succeeded_json(&["bc", "--map", "small", "--demonstrations", "4", "--json"]);
+    // Four noiseless episodes of the 8-step shortest way, every step a label.
+    assert_eq!(result["labels"], 32);
+    let (clone, expert) = (
+        result["clone_value"].as_f64().unwrap(),
+        result["expert_value"].as_f64().unwrap(),
+    );
+    assert!(clone >= 0.99 * expert, "{result}");
+    // With a strong prior the clone is unsure on the way too and worth less.
+    let unsure = succeeded_json(&[
+        "bc",
+        "--map",
+        "small",
+        "--demonstrations",
+        "4",
+        "--prior",
+        "5",
+        "--json",
+    ]);
+    assert!(
+        unsure["clone_value"].as_f64().unwrap() < 0.9 * expert,
+        "{unsure}"
+    );
+}
+
+#[test]
+fn bc_reads_exported_demonstrations_and_names_a_bad_one() {
+    let dir = std::env::temp_dir().join(format!("policylab-demos-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let good = dir.join("good.json");
+    // Right twice, then down twice, from the top-left corner of a 3x3 room to its goal.
+    let trajectory = json_demo(&[0.0, 1.0, 2.0, 5.0, 8.0], &[1, 1, 2, 2]);
+    std::fs::write(
+        &good,
+        serde_json::json!({"trajectories": [trajectory]}).to_string(),
+    )
+    .unwrap();
+    let map = dir.join("room.txt");
+    std::fs::write(&map, "S..\n...\n..G\n").unwrap();
+    let (good, map) = (good.to_str().unwrap(), map.to_str().unwrap());
+    let result = succeeded_json(&["bc", "--map", map, "--demos", good, "--json"]);
+    assert_eq!(result["labels"], 4);
+    let policy = &result["policy"];
+    assert!(
+        policy[0][1].as_f64().unwrap() > 0.9 && policy[2][2].as_f64().unwrap() > 0.9,
+        "{policy}"
+    );
+    let bad = dir.join("bad.json");
+    let wrong = json_demo(&[0.0, 1.0, 2.0], &[1, 7]);
+    std::fs::write(
+        &bad,
+        serde_json::json!({"trajectories": [trajectory, wrong]}).to_string(),
+    )
+    .unwrap();
+    assert_clear_errors(&[(
+        &[
+            "bc",
+            "--map",
+            map,
+            "--demos",
+            bad.to_str().unwrap(),
+            "--json",
+        ],
+        "demonstration 1: acts[1]: 7 is out of range: actions are 0 to 3",
+    )]);
+}
+
+fn json_demo(states: &[f64], actions: &[usize]) -> Value {
+    let mut rewards = vec![0.0; actions.len()];
+    *rewards.last_mut().unwrap() = 1.0;
+    serde_json::json!({
+        "obs": states.iter().map(|s| [s]).collect::<Vec<_>>(),
+        "acts": actions,
+        "rews": rewards,
+        "terminal": true,
+    })
+}
+
+#[test]
+fn dagger_starts_as_bc_and_aggregates_every_rounds_labels() {
+    let result = succeeded_json(&[
+        "dagger",
+        "--map",
+        "small",
+        "--rounds",
+        "4",
+        "--labels_per_round",
+        "15",
+        "--json",
+    ]);
+    let rounds = result["rounds"].as_array().unwrap();
+    assert_eq!(rounds.len(), 4);
+    assert_eq!(rounds[0]["beta"], 1.0);
+    for (i, round) in rounds.iter().enumerate() {
+        assert_eq!(round["dataset_size"], 15 * (i + 1), "{round}");
+        assert!(round["bc_return"].is_number() && round["learner_return"].is_number());
+    }
+    assert_clear_errors(&[(
+        &["dagger", "--map", "small", "--beta", "2"],
+        "--beta: beta = 2 is out of range: allowed 0 to 1",
+    )]);
+}
+
+#[test]
+fn bc_on_cartpole_clones_the_controller() {
+    let result = succeeded_json(&[
+        "bc",
+        "--env",
+        "cartpole",
+        "--demonstrations",
+        "4",
+        "--evaluation_episodes",
+        "5",
+        "--json",
+    ]);
+    assert_eq!(result["demonstrator_return"], 500.0);
+    assert!(
+        result["clone_return"].as_f64().unwrap() >= 400.0,
+        "{result}"
+    );
+    let epochs = result["epochs"].as_array().unwrap();
+    assert!(
+        epochs.last().unwrap()["validation_accuracy"]
+            .as_f64()
+            .unwrap()
+            > 0.9,
+        "{epochs:?}"
+    );
 }

@@ -11,7 +11,7 @@ use labs::pg::schema::Algorithm;
 use serde_json::{Value, json};
 use std::time::{Duration, Instant};
 
-const GROUPS: [&str; 6] = ["ppo", "watch", "gae", "env", "nn", "theory"];
+const GROUPS: [&str; 7] = ["ppo", "watch", "gae", "env", "nn", "theory", "imitation"];
 const SEEDS: u64 = 10;
 const BUDGET: u64 = 100_000;
 
@@ -63,6 +63,9 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
             "theory" => {
                 figures.insert("theory_400_states".into(), theory_timings()?);
             }
+            "imitation" => {
+                figures.insert("imitation".into(), imitation_timings()?);
+            }
             _ => {
                 figures.insert("nn_forward_backward".into(), nn_forward_backward());
             }
@@ -92,9 +95,8 @@ fn rate(budget: Duration, mut work: impl FnMut()) -> f64 {
     repetitions as f64 / start.elapsed().as_secs_f64()
 }
 
-/// Milliseconds per exact computation of the theory labs on a 20 x 20 open map with slip 0.1
-/// (400 states), on one thread: what one slider move recomputes.
-fn theory_timings() -> Result<Value, String> {
+/// A 20 x 20 open map with slip 0.1: 400 states, the largest the labs promise to be quick on.
+fn open_400_states() -> Result<labs::env::gridworld::GridLayout, String> {
     let rows: Vec<String> = (0..20)
         .map(|r| match r {
             0 => format!("S{}", ".".repeat(19)),
@@ -104,7 +106,53 @@ fn theory_timings() -> Result<Value, String> {
         .collect();
     let map = labs::env::gridworld::GridMap::parse(&format!("slip = 0.1\n{}\n", rows.join("\n")))
         .map_err(|e| e.to_string())?;
-    let layout = labs::env::gridworld::GridLayout::new(map);
+    Ok(labs::env::gridworld::GridLayout::new(map))
+}
+
+/// Behavioral cloning of the CartPole controller on 10,000 samples (20 episodes of 500 steps)
+/// to its stopping rule, and one DAgger round on the 400-state map: the seconds of ten rounds
+/// less those of one (which also solves for the expert), over nine. One thread.
+fn imitation_timings() -> Result<Value, String> {
+    use labs::imitation::bc::{Dataset, Imitator, MlpClone, mlp_schema};
+    use labs::imitation::lab::{ImitationLab, Setting};
+    let mut rng = labs::seeded_rng(0);
+    let data = Dataset::from_trajectories(&labs::imitation::experts::demonstrate_cartpole(
+        20, &mut rng,
+    ));
+    let start = Instant::now();
+    let mut clone = MlpClone::new(
+        4,
+        2,
+        labs::params::ParamValues::defaults(mlp_schema()),
+        &mut rng,
+    );
+    let epochs = clone.fit(&data, &mut rng).len();
+    let bc_seconds = start.elapsed().as_secs_f64();
+    let layout = open_400_states()?;
+    let dagger_seconds = |rounds: f64| -> Result<f64, String> {
+        let mut params = labs::params::ParamValues::defaults(ImitationLab::Dagger.schema(true));
+        params.set("rounds", rounds).map_err(|e| e.to_string())?;
+        let setting = Setting::Gridworld {
+            layout: &layout,
+            demonstrations: None,
+        };
+        let start = Instant::now();
+        ImitationLab::Dagger.run(setting, &params, 0)?;
+        Ok(start.elapsed().as_secs_f64())
+    };
+    let (one, ten) = (dagger_seconds(1.0)?, dagger_seconds(10.0)?);
+    Ok(json!({
+        "bc_cartpole_samples": data.len(),
+        "bc_cartpole_epochs": epochs,
+        "bc_cartpole_seconds": bc_seconds,
+        "dagger_round_400_states_ms": 1000.0 * (ten - one) / 9.0,
+    }))
+}
+
+/// Milliseconds per exact computation of the theory labs on a 20 x 20 open map with slip 0.1
+/// (400 states), on one thread: what one slider move recomputes.
+fn theory_timings() -> Result<Value, String> {
+    let layout = open_400_states()?;
     let mdp = layout.model();
     let milliseconds = |work: &mut dyn FnMut()| 1000.0 / rate(Duration::from_millis(500), work);
     let mut one_candidate = || {

@@ -3,6 +3,8 @@
 
 mod bench;
 mod gae;
+mod imitation;
+mod schema_options;
 mod serve;
 mod simulate;
 mod theory;
@@ -10,6 +12,7 @@ mod train;
 mod watch_bench;
 
 use clap::{Parser, Subcommand};
+use labs::imitation::lab::ImitationLab;
 
 #[derive(Debug, Parser)]
 #[command(
@@ -34,6 +37,12 @@ pub enum Command {
     Gae(gae::GaeArgs),
     /// An exact theory lab (is, surrogate, gae-bias, clip), as JSON.
     Theory(theory::TheoryArgs),
+    /// Behavioral cloning from the scripted expert or from demonstrations, as JSON.
+    Bc(imitation::ImitationArgs),
+    /// DAgger with the scripted expert, round by round, beside BC on as many labels, as JSON.
+    Dagger(imitation::ImitationArgs),
+    /// The compounding-error experiment on a gridworld: BC and DAgger against T, as JSON.
+    Compounding(imitation::ImitationArgs),
     /// Measure the engine's speed and print the figures.
     Bench(bench::BenchArgs),
 }
@@ -49,6 +58,9 @@ pub fn run(cli: Cli) -> Result<(), String> {
         Command::Train(args) => train::run(&args),
         Command::Gae(_) => gae::run(std::io::stdin().lock()),
         Command::Theory(args) => theory::run(&args),
+        Command::Bc(args) => imitation::run(ImitationLab::Bc, &args),
+        Command::Dagger(args) => imitation::run(ImitationLab::Dagger, &args),
+        Command::Compounding(args) => imitation::run(ImitationLab::Compounding, &args),
         Command::Bench(args) => bench::run(&args),
     }
 }

@@ -50,6 +50,14 @@ pub trait Imitator {
     /// pi(. | obs).
     fn probabilities(&mut self, obs: &[f32]) -> Vec<f64>;
 
+    /// pi(. | obs) for many observations at once.
+    fn probabilities_of(&mut self, observations: &[&[f32]]) -> Vec<Vec<f64>> {
+        observations
+            .iter()
+            .map(|obs| self.probabilities(obs))
+            .collect()
+    }
+
     fn act(&mut self, obs: &[f32], rng: &mut Rng) -> usize {
         let probabilities = self.probabilities(obs);
         let index = rand::distr::weighted::WeightedIndex::new(&probabilities)
@@ -72,8 +80,8 @@ pub struct EpochReport {
 /// Mean cross-entropy and accuracy (the most likely action is the demonstrated one).
 fn score(clone: &mut dyn Imitator, data: &Dataset, indices: &[usize]) -> (f64, f64) {
     let (mut loss, mut correct) = (0.0, 0.0);
-    for &i in indices {
-        let p = clone.probabilities(&data.obs[i]);
+    let observations: Vec<&[f32]> = indices.iter().map(|&i| data.obs[i].as_slice()).collect();
+    for (&i, p) in indices.iter().zip(clone.probabilities_of(&observations)) {
         loss -= p[data.acts[i]].max(1e-12).ln();
         let best = (0..p.len()).fold(0, |b, a| if p[a] > p[b] { a } else { b });
         correct += f64::from(u8::from(best == data.acts[i]));
@@ -236,6 +244,14 @@ impl MlpClone {
                     &mut d_logits[range],
                 );
             }
+            // A confident clone gives the other action a probability near f32's subnormal range
+            // (a logit gap near 87), and backpropagation through the weights and tanh takes it
+            // below: subnormal numbers make every product they enter many times slower
+            // (measured: 4.4 s against 0.7 s for one fit). Next to terms of order 1/m they
+            // change nothing.
+            for d in d_logits.iter_mut().filter(|d| d.abs() < 1e-20) {
+                *d = 0.0;
+            }
             let learner = &mut self.learner;
             learner.policy_grad.fill(0.0);
             learner.policy.backward(
@@ -282,10 +298,31 @@ impl Imitator for MlpClone {
     }
 
     fn probabilities(&mut self, obs: &[f32]) -> Vec<f64> {
-        debug_assert_eq!(obs.len(), self.obs_dim);
-        let mut log_probs = vec![0.0f32; self.learner.n_actions];
-        self.learner.log_probs(obs, 1, &mut log_probs);
-        log_probs.iter().map(|&lp| f64::from(lp).exp()).collect()
+        self.probabilities_of(&[obs])
+            .pop()
+            .expect("one observation")
+    }
+
+    /// One forward pass per chunk of observations, not one per observation.
+    fn probabilities_of(&mut self, observations: &[&[f32]]) -> Vec<Vec<f64>> {
+        let n_actions = self.learner.n_actions;
+        let mut probabilities = Vec::with_capacity(observations.len());
+        let (mut batch, mut log_probs) = (Vec::new(), Vec::new());
+        for chunk in observations.chunks(1024) {
+            batch.clear();
+            for obs in chunk {
+                debug_assert_eq!(obs.len(), self.obs_dim);
+                batch.extend_from_slice(obs);
+            }
+            log_probs.resize(chunk.len() * n_actions, 0.0);
+            self.learner.log_probs(&batch, chunk.len(), &mut log_probs);
+            probabilities.extend(
+                log_probs
+                    .chunks(n_actions)
+                    .map(|row| row.iter().map(|&lp| f64::from(lp).exp()).collect()),
+            );
+        }
+        probabilities
     }
 }
 

@@ -33,7 +33,7 @@ pub struct HorizonPoint {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Compounding {
     /// The clone's per-step disagreement on the expert's state distribution over the longest
-    /// horizon.
+    /// horizon, per step the expert takes.
     pub epsilon: f64,
     /// The slope of log mistakes against log T: 1 is linear growth, 2 quadratic.
     pub exponent: f64,
@@ -101,9 +101,9 @@ pub fn measure(
     let longest = horizons.iter().copied().max().unwrap_or(0);
     let by_expert = per_step(mdp, expert, &expert_table(mdp, expert), longest);
     let by_clone = per_step(mdp, expert, clone, longest);
-    // The clone's disagreement, weighed by where the expert goes.
-    let on_expert = per_step_disagreement(mdp, expert, clone, longest);
-    let epsilon = on_expert / longest.max(1) as f64;
+    // The clone's disagreement, weighed by where the expert goes, per step the expert takes.
+    let (on_expert, steps_taken) = disagreement_on_expert_states(mdp, expert, clone, longest);
+    let epsilon = on_expert / steps_taken.max(f64::MIN_POSITIVE);
     let points: Vec<HorizonPoint> = horizons
         .iter()
         .map(|&t| {
@@ -132,24 +132,25 @@ pub fn measure(
     }
 }
 
-/// sum_t E_{s_t ~ expert}[1 - clone(a*(s_t) | s_t)] over the first `steps` steps.
-fn per_step_disagreement(
+/// Over the expert's first `steps` steps: sum_t E_{s_t ~ expert}[1 - clone(a*(s_t) | s_t)], and
+/// the expected number of steps it takes (fewer than `steps` where episodes end).
+fn disagreement_on_expert_states(
     mdp: &TabularMdp,
     expert: &[usize],
     clone: &DMatrix<f64>,
     steps: usize,
-) -> f64 {
+) -> (f64, f64) {
     let transition = mdp.policy_transition(&expert_table(mdp, expert));
     let mut mass = mdp.start.clone();
-    let mut total = 0.0;
+    let (mut total, mut taken) = (0.0, 0.0);
     for _ in 0..steps {
-        total += (0..mdp.n_states())
-            .filter(|&s| !mdp.terminal[s])
-            .map(|s| mass[s] * (1.0 - clone[(s, expert[s])]))
-            .sum::<f64>();
+        for s in (0..mdp.n_states()).filter(|&s| !mdp.terminal[s]) {
+            total += mass[s] * (1.0 - clone[(s, expert[s])]);
+            taken += mass[s];
+        }
         mass = transition.tr_mul(&mass);
     }
-    total
+    (total, taken)
 }
 
 /// The experiment's parameters, shared by the command line, the page and validation.

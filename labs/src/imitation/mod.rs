@@ -5,4 +5,5 @@ pub mod bc;
 pub mod compounding;
 pub mod dagger;
 pub mod experts;
+pub mod lab;
 pub mod trajectory;

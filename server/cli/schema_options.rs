@@ -1,0 +1,86 @@
+//! Options built from a lab's parameter schema: a few common ones, then `--NAME VALUE` for each
+//! parameter, so that the command line's names, ranges and defaults are the page's and the
+//! API's. `--list` prints the schema.
+
+use clap::{Arg, ArgAction, ArgMatches, Command};
+use labs::params::{ParamSpec, ParamValues};
+
+/// `--seed`, `--json` and `--list`, which every such command has.
+fn common(command: Command) -> Command {
+    command
+        .arg(
+            Arg::new("seed")
+                .long("seed")
+                .value_parser(clap::value_parser!(u64))
+                .default_value("0"),
+        )
+        .arg(
+            Arg::new("json")
+                .long("json")
+                .action(ArgAction::SetTrue)
+                .help("print JSON (the only format)"),
+        )
+        .arg(
+            Arg::new("list")
+                .long("list")
+                .action(ArgAction::SetTrue)
+                .help("print the lab's parameters and exit"),
+        )
+}
+
+/// The command `bin_name` with its own options `own`, the common ones and one per parameter.
+pub fn command(bin_name: String, own: Vec<Arg>, schema: &[ParamSpec]) -> Command {
+    let mut command = common(Command::new("lab").bin_name(bin_name).no_binary_name(true)).args(own);
+    for spec in schema {
+        command = command.arg(
+            Arg::new(spec.name)
+                .long(spec.name)
+                .value_name("VALUE")
+                .help(spec.help),
+        );
+    }
+    command
+}
+
+/// What the options ask for: None when they asked for help (printed) or for the list of
+/// parameters (printed); else the matches and the parameters, each checked against its range.
+pub fn parse(
+    command: Command,
+    options: &[String],
+    schema: Vec<ParamSpec>,
+) -> Result<Option<(ArgMatches, ParamValues, u64)>, String> {
+    let matches = match command.try_get_matches_from(options) {
+        Ok(matches) => matches,
+        Err(help) if help.kind() == clap::error::ErrorKind::DisplayHelp => {
+            print!("{help}");
+            return Ok(None);
+        }
+        Err(error) => {
+            return Err(error
+                .to_string()
+                .trim_start_matches("error: ")
+                .trim()
+                .to_string());
+        }
+    };
+    let mut params = ParamValues::defaults(schema);
+    if matches.get_flag("list") {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(params.schema()).expect("schemas serialise")
+        );
+        return Ok(None);
+    }
+    let names: Vec<&'static str> = params.schema().iter().map(|spec| spec.name).collect();
+    for name in names {
+        if let Some(value) = matches.get_one::<String>(name) {
+            params
+                .assign(&format!("{name}={value}"))
+                .map_err(|e| format!("--{name}: {e}"))?;
+        }
+    }
+    let seed = *matches
+        .get_one::<u64>("seed")
+        .expect("the seed has a default");
+    Ok(Some((matches, params, seed)))
+}

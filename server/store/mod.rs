@@ -9,7 +9,7 @@ use std::sync::Mutex;
 
 /// The schema's history, oldest first: a database at `PRAGMA user_version = n` has had the
 /// first n applied. Never edit one that has shipped; add the next.
-const MIGRATIONS: [&str; 2] = [
+const MIGRATIONS: [&str; 3] = [
     "CREATE TABLE IF NOT EXISTS maps (name TEXT PRIMARY KEY, text TEXT NOT NULL, saved_at TEXT NOT NULL);
      CREATE TABLE IF NOT EXISTS presets (lab TEXT NOT NULL, name TEXT NOT NULL, query TEXT NOT NULL,
          saved_at TEXT NOT NULL, PRIMARY KEY (lab, name));
@@ -19,6 +19,10 @@ const MIGRATIONS: [&str; 2] = [
      ALTER TABLE recordings ADD COLUMN outcome TEXT;
      ALTER TABLE recordings ADD COLUMN steps INTEGER;
      ALTER TABLE recordings ADD COLUMN final_return REAL;",
+    "CREATE TABLE demonstrations (id INTEGER PRIMARY KEY AUTOINCREMENT, name TEXT NOT NULL,
+         recorded_by TEXT NOT NULL, env TEXT NOT NULL, map_name TEXT, map_text TEXT,
+         steps INTEGER NOT NULL, episode_return REAL NOT NULL, trajectory TEXT NOT NULL,
+         saved_at TEXT NOT NULL);",
 ];
 
 /// Applies the migrations the database has not had yet, each in one transaction.
@@ -267,5 +271,124 @@ mod tests {
         drop(store);
         // Opening again applies nothing twice.
         assert_eq!(Store::open(&dir).unwrap().recordings().unwrap().len(), 1);
+    }
+}
+
+/// A demonstration as the store keeps it: who recorded what where, and the trajectory as the
+/// JSON of `labs::imitation::trajectory::Trajectory`.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Demonstration {
+    pub id: i64,
+    pub name: String,
+    pub recorded_by: String,
+    pub env: String,
+    pub map_name: Option<String>,
+    pub map_text: Option<String>,
+    pub steps: i64,
+    pub episode_return: f64,
+    pub saved_at: String,
+    #[serde(skip)]
+    pub trajectory: String,
+}
+
+/// What a new demonstration is: everything but its id and date.
+pub struct NewDemonstration<'a> {
+    pub name: &'a str,
+    pub recorded_by: &'a str,
+    pub env: &'a str,
+    pub map_name: Option<&'a str>,
+    pub map_text: Option<&'a str>,
+    pub steps: usize,
+    pub episode_return: f64,
+    pub trajectory: &'a str,
+}
+
+const DEMONSTRATION_COLUMNS: &str =
+    "id, name, recorded_by, env, map_name, map_text, steps, episode_return, saved_at, trajectory";
+
+fn demonstration_row(row: &rusqlite::Row) -> rusqlite::Result<Demonstration> {
+    Ok(Demonstration {
+        id: row.get(0)?,
+        name: row.get(1)?,
+        recorded_by: row.get(2)?,
+        env: row.get(3)?,
+        map_name: row.get(4)?,
+        map_text: row.get(5)?,
+        steps: row.get(6)?,
+        episode_return: row.get(7)?,
+        saved_at: row.get(8)?,
+        trajectory: row.get(9)?,
+    })
+}
+
+impl Store {
+    /// Saves demonstrations in one transaction, all or none; their ids, in order.
+    pub fn add_demonstrations(&self, new: &[NewDemonstration]) -> Result<Vec<i64>, String> {
+        let mut connection = self
+            .connection
+            .lock()
+            .map_err(|_| "the database lock was poisoned".to_string())?;
+        let insert =
+            |transaction: &rusqlite::Transaction| -> rusqlite::Result<Vec<i64>> {
+                let mut ids = Vec::with_capacity(new.len());
+                for d in new {
+                    transaction.execute(
+                    "INSERT INTO demonstrations (name, recorded_by, env, map_name, map_text, steps,
+                         episode_return, trajectory, saved_at)
+                     VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, datetime('now'))",
+                    params![d.name, d.recorded_by, d.env, d.map_name, d.map_text, d.steps as i64,
+                        d.episode_return, d.trajectory],
+                )?;
+                    ids.push(transaction.last_insert_rowid());
+                }
+                Ok(ids)
+            };
+        let transaction = connection
+            .transaction()
+            .map_err(|e| format!("database: {e}"))?;
+        let ids = insert(&transaction).map_err(|e| format!("database: {e}"))?;
+        transaction.commit().map_err(|e| format!("database: {e}"))?;
+        Ok(ids)
+    }
+
+    /// Every demonstration, newest first.
+    pub fn demonstrations(&self) -> Result<Vec<Demonstration>, String> {
+        self.with(|c| {
+            let mut statement = c.prepare(&format!(
+                "SELECT {DEMONSTRATION_COLUMNS} FROM demonstrations ORDER BY id DESC"
+            ))?;
+            let rows = statement.query_map([], demonstration_row)?;
+            rows.collect()
+        })
+    }
+
+    pub fn demonstration(&self, id: i64) -> Result<Option<Demonstration>, String> {
+        self.with(|c| {
+            c.query_row(
+                &format!("SELECT {DEMONSTRATION_COLUMNS} FROM demonstrations WHERE id = ?1"),
+                [id],
+                demonstration_row,
+            )
+            .optional()
+        })
+    }
+
+    /// Renames a demonstration; false when there is none with that id.
+    pub fn rename_demonstration(&self, id: i64, name: &str) -> Result<bool, String> {
+        self.with(|c| {
+            c.execute(
+                "UPDATE demonstrations SET name = ?2 WHERE id = ?1",
+                params![id, name],
+            )
+            .map(|changed| changed > 0)
+        })
+    }
+
+    /// Deletes a demonstration; false when there is none with that id.
+    pub fn delete_demonstration(&self, id: i64) -> Result<bool, String> {
+        self.with(|c| {
+            c.execute("DELETE FROM demonstrations WHERE id = ?1", [id])
+                .map(|changed| changed > 0)
+        })
     }
 }

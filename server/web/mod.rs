@@ -351,6 +351,20 @@ pub fn router(state: AppState) -> Router {
         .route("/api/theory/{lab}/schema", get(api::theory::schema))
         .route("/api/bundle", post(api::bundle::bundle))
         .route("/api/maps", get(api::maps::list_maps))
+        .route(
+            "/api/demonstrations",
+            get(api::demonstrations::list).post(api::demonstrations::save),
+        )
+        .route(
+            "/api/demonstrations/export",
+            get(api::demonstrations::export),
+        )
+        .route(
+            "/api/demonstrations/{id}",
+            get(api::demonstrations::get_one)
+                .patch(api::demonstrations::rename)
+                .delete(api::demonstrations::delete),
+        )
         .route("/api/recordings", get(api::recordings::list_recordings))
         .route(
             "/api/recordings/{id}",

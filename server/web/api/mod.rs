@@ -10,6 +10,7 @@ use serde_json::{Value, json};
 
 pub mod bundle;
 pub mod compute;
+pub mod demonstrations;
 pub mod maps;
 pub mod presets;
 pub mod recordings;

@@ -1,0 +1,320 @@
+//! Demonstrations: saved the moment a page sends them (committed with full sync before the
+//! answer says so), listed, renamed, deleted, and exported and imported as one documented JSON
+//! file: `env`, the gridworld's `map` (a name) or `map_text`, and `trajectories` in the
+//! `imitation` library's shape (`obs`, `acts`, `rews`, `terminal`, with an optional `name` and
+//! `recorded_by`). A file is validated whole before anything is saved, and saved in one
+//! transaction: a rejected import touches nothing.
+
+use super::{ApiError, body_error, check_name, storage_error};
+use crate::runs::catalogue::{FieldError, find_map};
+use crate::store::{Demonstration, NewDemonstration, Store};
+use crate::web::AppState;
+use axum::Json;
+use axum::extract::rejection::JsonRejection;
+use axum::extract::{Path, Query, State};
+use labs::env::cartpole::CartPole;
+use labs::env::gridworld::{Features, GridMap, Gridworld};
+use labs::imitation::trajectory::{Trajectory, validate};
+use serde::{Deserialize, Serialize};
+use serde_json::{Value, json};
+use std::sync::Arc;
+
+#[derive(Debug, Serialize, Deserialize)]
+pub struct NamedTrajectory {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub recorded_by: Option<String>,
+    #[serde(flatten)]
+    pub trajectory: Trajectory,
+}
+
+/// The file format of an export and an import, and the body of a save.
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DemonstrationFile {
+    pub env: String,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub map: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub map_text: Option<String>,
+    pub trajectories: Vec<NamedTrajectory>,
+}
+
+/// Runs a store call on a blocking thread: SQLite's synced writes stay off the async runtime.
+async fn blocking<T: Send + 'static>(
+    store: &Arc<Store>,
+    work: impl FnOnce(&Store) -> Result<T, String> + Send + 'static,
+) -> Result<T, ApiError> {
+    let store = Arc::clone(store);
+    tokio::task::spawn_blocking(move || work(&store))
+        .await
+        .map_err(|e| ApiError::Internal(format!("the database call stopped: {e}")))?
+        .map_err(storage_error)
+}
+
+/// The gridworld the file's map names or spells out.
+fn map_of(state: &AppState, file: &DemonstrationFile) -> Result<GridMap, FieldError> {
+    if let Some(text) = &file.map_text {
+        return GridMap::parse(text).map_err(|e| {
+            FieldError::new("map_text", json!(text), "a map of . # S G X", e.to_string())
+        });
+    }
+    let name = file.map.as_deref().ok_or_else(|| {
+        FieldError::new(
+            "map",
+            Value::Null,
+            "a map's name, or map_text",
+            "a gridworld demonstration needs its map",
+        )
+    })?;
+    find_map(name, &|name: &str| {
+        super::maps::saved_map(&state.store, name)
+    })
+}
+
+/// Checks every trajectory of the file against its environment; the first bad one named with
+/// its index and field.
+fn check_all<E: labs::imitation::trajectory::Demonstrated>(
+    file: &DemonstrationFile,
+    env: &E,
+) -> Result<(), FieldError> {
+    if file.trajectories.is_empty() {
+        return Err(FieldError::new(
+            "trajectories",
+            json!([]),
+            "one or more trajectories",
+            "there is nothing to save",
+        ));
+    }
+    for (i, named) in file.trajectories.iter().enumerate() {
+        validate(&named.trajectory, env).map_err(|e| {
+            FieldError::new(
+                format!("trajectories[{i}].{}", e.field),
+                Value::Null,
+                "a trajectory this environment could have produced",
+                e.reason,
+            )
+        })?;
+        for (field, name) in [("name", &named.name), ("recorded_by", &named.recorded_by)] {
+            if let Some(name) = name {
+                check_name(&format!("trajectories[{i}].{field}"), name)?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// What the store will hold for each trajectory, once all of them are checked.
+struct Checked {
+    env: &'static str,
+    map_name: Option<String>,
+    map_text: Option<String>,
+}
+
+fn check(state: &AppState, file: &DemonstrationFile) -> Result<Checked, FieldError> {
+    match file.env.as_str() {
+        "cartpole" => {
+            check_all(file, &CartPole::default())?;
+            Ok(Checked {
+                env: "cartpole",
+                map_name: None,
+                map_text: None,
+            })
+        }
+        "gridworld" => {
+            let map = map_of(state, file)?;
+            let text = map.to_text();
+            check_all(file, &Gridworld::new(map, Features::OneHot))?;
+            Ok(Checked {
+                env: "gridworld",
+                map_name: file.map.clone(),
+                map_text: Some(text),
+            })
+        }
+        other => Err(FieldError::new(
+            "env",
+            json!(other),
+            "cartpole or gridworld",
+            "unknown environment",
+        )),
+    }
+}
+
+/// POST /api/demonstrations: one trajectory from the recording page, or a whole file.
+pub async fn save(
+    State(state): State<AppState>,
+    body: Result<Json<DemonstrationFile>, JsonRejection>,
+) -> Result<Json<Value>, ApiError> {
+    let Json(file) = body.map_err(body_error)?;
+    let checked = check(&state, &file)?;
+    let ids = blocking(&state.store, move |store| {
+        let rows: Vec<(String, String, String)> = file
+            .trajectories
+            .iter()
+            .map(|t| {
+                let trajectory =
+                    serde_json::to_string(&t.trajectory).expect("trajectories serialise");
+                let name = t
+                    .name
+                    .clone()
+                    .unwrap_or_else(|| format!("{} demonstration", checked.env));
+                (
+                    name,
+                    t.recorded_by.clone().unwrap_or_else(|| "anonymous".into()),
+                    trajectory,
+                )
+            })
+            .collect();
+        let new: Vec<NewDemonstration> = file
+            .trajectories
+            .iter()
+            .zip(&rows)
+            .map(|(t, (name, recorded_by, trajectory))| NewDemonstration {
+                name,
+                recorded_by,
+                env: checked.env,
+                map_name: checked.map_name.as_deref(),
+                map_text: checked.map_text.as_deref(),
+                steps: t.trajectory.len(),
+                episode_return: t.trajectory.episode_return(),
+                trajectory,
+            })
+            .collect();
+        store.add_demonstrations(&new)
+    })
+    .await?;
+    Ok(Json(json!({ "saved": ids })))
+}
+
+pub async fn list(State(state): State<AppState>) -> Result<Json<Value>, ApiError> {
+    let all = blocking(&state.store, |store| store.demonstrations()).await?;
+    Ok(Json(json!({ "demonstrations": all })))
+}
+
+fn to_file(demonstrations: Vec<Demonstration>) -> Result<DemonstrationFile, ApiError> {
+    let first = demonstrations
+        .first()
+        .ok_or(ApiError::NotFound("demonstration".into()))?;
+    let (env, map, map_text) = (
+        first.env.clone(),
+        first.map_name.clone(),
+        first.map_text.clone(),
+    );
+    if demonstrations
+        .iter()
+        .any(|d| d.env != env || d.map_text != map_text)
+    {
+        return Err(FieldError::new(
+            "ids",
+            json!(demonstrations.iter().map(|d| d.id).collect::<Vec<_>>()),
+            "demonstrations of one environment and map",
+            "an export holds one environment and map",
+        )
+        .into());
+    }
+    let trajectories = demonstrations
+        .into_iter()
+        .map(|d| {
+            let trajectory: Trajectory = serde_json::from_str(&d.trajectory).map_err(|e| {
+                ApiError::Internal(format!("demonstration {} is unreadable: {e}", d.id))
+            })?;
+            Ok(NamedTrajectory {
+                name: Some(d.name),
+                recorded_by: Some(d.recorded_by),
+                trajectory,
+            })
+        })
+        .collect::<Result<_, ApiError>>()?;
+    Ok(DemonstrationFile {
+        env,
+        map,
+        map_text,
+        trajectories,
+    })
+}
+
+async fn fetch(state: &AppState, ids: Vec<i64>) -> Result<Vec<Demonstration>, ApiError> {
+    let found = blocking(&state.store, move |store| {
+        ids.iter()
+            .map(|&id| store.demonstration(id).map(|d| (id, d)))
+            .collect::<Result<Vec<_>, _>>()
+    })
+    .await?;
+    found
+        .into_iter()
+        .map(|(id, d)| d.ok_or(ApiError::NotFound(format!("demonstration {id}"))))
+        .collect()
+}
+
+/// GET /api/demonstrations/{id}: one demonstration as an export file.
+pub async fn get_one(
+    State(state): State<AppState>,
+    Path(id): Path<i64>,
+) -> Result<Json<Value>, ApiError> {
+    let file = to_file(fetch(&state, vec![id]).await?)?;
+    Ok(Json(json!(file)))
+}
+
+#[derive(Debug, Deserialize)]
+pub struct ExportQuery {
+    /// Comma-separated ids.
+    ids: String,
+}
+
+/// GET /api/demonstrations/export?ids=1,2: those demonstrations as one file.
+pub async fn export(
+    State(state): State<AppState>,
+    Query(query): Query<ExportQuery>,
+) -> Result<Json<Value>, ApiError> {
+    let ids = query
+        .ids
+        .split(',')
+        .map(|id| id.trim().parse::<i64>())
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| {
+            FieldError::new(
+                "ids",
+                json!(query.ids),
+                "comma-separated demonstration ids",
+                e.to_string(),
+            )
+        })?;
+    let file = to_file(fetch(&state, ids).await?)?;
+    Ok(Json(json!(file)))
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Rename {
+    name: String,
+}
+
+pub async fn rename(
+    State(state): State<AppState>,
+    Path(id): Path<i64>,
+    body: Result<Json<Rename>, JsonRejection>,
+) -> Result<Json<Value>, ApiError> {
+    let Json(Rename { name }) = body.map_err(body_error)?;
+    check_name("name", &name)?;
+    let renamed = name.clone();
+    let found = blocking(&state.store, move |store| {
+        store.rename_demonstration(id, &name)
+    })
+    .await?;
+    if !found {
+        return Err(ApiError::NotFound(format!("demonstration {id}")));
+    }
+    Ok(Json(json!({ "id": id, "name": renamed })))
+}
+
+pub async fn delete(
+    State(state): State<AppState>,
+    Path(id): Path<i64>,
+) -> Result<Json<Value>, ApiError> {
+    let found = blocking(&state.store, move |store| store.delete_demonstration(id)).await?;
+    if !found {
+        return Err(ApiError::NotFound(format!("demonstration {id}")));
+    }
+    Ok(Json(json!({ "deleted": id })))
+}

@@ -1,0 +1,281 @@
+//! Demonstrations over HTTP: saved, listed, renamed, exported, imported, deleted, and kept
+//! through a crash.
+
+mod common;
+
+use common::Server;
+use serde_json::{Value, json};
+use std::sync::{Arc, Mutex};
+
+/// A walk on the 3x3 room from its start: `moves` right, then down to the bottom row.
+fn room_walk(moves: usize) -> Value {
+    let mut states = vec![0.0];
+    let mut acts = Vec::new();
+    for step in 0..moves {
+        acts.push(if step % 2 == 0 { 1 } else { 3 });
+        states.push(if step % 2 == 0 { 1.0 } else { 0.0 });
+    }
+    acts.extend([2, 2]);
+    let last = *states.last().unwrap();
+    states.extend([last + 3.0, last + 6.0]);
+    let mut rews = vec![0.0; acts.len()];
+    *rews.last_mut().unwrap() = 0.5;
+    json!({"obs": states.iter().map(|s| [s]).collect::<Vec<_>>(), "acts": acts, "rews": rews, "terminal": false})
+}
+
+const ROOM: &str = "S..\n...\n..G\n";
+
+async fn send(
+    client: &reqwest::Client,
+    server: &Server,
+    method: reqwest::Method,
+    path: &str,
+    body: Option<Value>,
+) -> (u16, Value) {
+    let mut request = client.request(method, server.url(path));
+    if let Some(body) = body {
+        request = request.json(&body);
+    }
+    let response = request.send().await.unwrap();
+    let status = response.status().as_u16();
+    (status, response.json().await.unwrap_or(Value::Null))
+}
+
+#[tokio::test]
+async fn demonstrations_are_saved_listed_renamed_exported_and_deleted() {
+    let server = Server::start();
+    let client = reqwest::Client::new();
+    let file = json!({"env": "gridworld", "map_text": ROOM, "trajectories": [
+        {"name": "first try", "recorded_by": "ada", "obs": [[0.0], [1.0], [2.0], [5.0], [8.0]], "acts": [1, 1, 2, 2], "rews": [0.0, 0.0, 0.0, 1.0], "terminal": true},
+        room_walk(2),
+    ]});
+    let (status, saved) = send(
+        &client,
+        &server,
+        reqwest::Method::POST,
+        "/api/demonstrations",
+        Some(file),
+    )
+    .await;
+    assert_eq!(status, 200, "{saved}");
+    let ids: Vec<i64> = saved["saved"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_i64().unwrap())
+        .collect();
+    assert_eq!(ids.len(), 2);
+    let (_, listing) = send(
+        &client,
+        &server,
+        reqwest::Method::GET,
+        "/api/demonstrations",
+        None,
+    )
+    .await;
+    let first = listing["demonstrations"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|d| d["id"] == ids[0])
+        .unwrap()
+        .clone();
+    assert_eq!(
+        (first["name"].as_str(), first["recorded_by"].as_str()),
+        (Some("first try"), Some("ada"))
+    );
+    assert_eq!(
+        (
+            first["steps"].as_i64(),
+            first["episode_return"].as_f64(),
+            first["env"].as_str()
+        ),
+        (Some(4), Some(1.0), Some("gridworld"))
+    );
+    let (status, _) = send(
+        &client,
+        &server,
+        reqwest::Method::PATCH,
+        &format!("/api/demonstrations/{}", ids[0]),
+        Some(json!({"name": "clean run"})),
+    )
+    .await;
+    assert_eq!(status, 200);
+    let (_, one) = send(
+        &client,
+        &server,
+        reqwest::Method::GET,
+        &format!("/api/demonstrations/{}", ids[0]),
+        None,
+    )
+    .await;
+    assert_eq!(one["trajectories"][0]["name"], "clean run");
+    assert_eq!(one["trajectories"][0]["acts"], json!([1, 1, 2, 2]));
+    // An export is an import: the same file saves two more, identical.
+    let path = format!("/api/demonstrations/export?ids={},{}", ids[0], ids[1]);
+    let (status, exported) = send(&client, &server, reqwest::Method::GET, &path, None).await;
+    assert_eq!(status, 200, "{exported}");
+    assert_eq!(exported["trajectories"][1]["obs"], room_walk(2)["obs"]);
+    let (status, again) = send(
+        &client,
+        &server,
+        reqwest::Method::POST,
+        "/api/demonstrations",
+        Some(exported.clone()),
+    )
+    .await;
+    assert_eq!(status, 200, "{again}");
+    let copy = again["saved"][1].as_i64().unwrap();
+    let (_, copied) = send(
+        &client,
+        &server,
+        reqwest::Method::GET,
+        &format!("/api/demonstrations/{copy}"),
+        None,
+    )
+    .await;
+    assert_eq!(copied["trajectories"][0], exported["trajectories"][1]);
+    let (status, _) = send(
+        &client,
+        &server,
+        reqwest::Method::DELETE,
+        &format!("/api/demonstrations/{}", ids[1]),
+        None,
+    )
+    .await;
+    assert_eq!(status, 200);
+    let (status, gone) = send(
+        &client,
+        &server,
+        reqwest::Method::GET,
+        &format!("/api/demonstrations/{}", ids[1]),
+        None,
+    )
+    .await;
+    assert_eq!(status, 404, "{gone}");
+}
+
+#[tokio::test]
+async fn a_bad_import_names_the_field_and_saves_nothing() {
+    let server = Server::start();
+    let client = reqwest::Client::new();
+    let (_, before) = send(
+        &client,
+        &server,
+        reqwest::Method::GET,
+        "/api/demonstrations",
+        None,
+    )
+    .await;
+    let cases = [
+        (
+            json!({"env": "gridworld", "map_text": ROOM, "trajectories": [room_walk(2), {"obs": [[0.0], [1.0]], "acts": [1, 2], "rews": [0.0, 0.0], "terminal": false}]}),
+            "trajectories[1].obs",
+        ),
+        (
+            json!({"env": "gridworld", "map_text": ROOM, "trajectories": [room_walk(0), {"obs": [[0.0], [9.0]], "acts": [1], "rews": [0.0], "terminal": false}]}),
+            "trajectories[1].obs[1]",
+        ),
+        (
+            json!({"env": "cartpole", "trajectories": [{"obs": [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0]], "acts": [1], "rews": [1.0], "terminal": false}]}),
+            "trajectories[0].obs[0]",
+        ),
+        (
+            json!({"env": "cartpole", "trajectories": [{"obs": [[0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0]], "acts": [2], "rews": [1.0], "terminal": false}]}),
+            "trajectories[0].acts[0]",
+        ),
+        (
+            json!({"env": "gridworld", "map": "atlantis", "trajectories": [room_walk(0)]}),
+            "map",
+        ),
+        (
+            json!({"env": "mars", "trajectories": [room_walk(0)]}),
+            "env",
+        ),
+    ];
+    for (file, field) in cases {
+        let (status, error) = send(
+            &client,
+            &server,
+            reqwest::Method::POST,
+            "/api/demonstrations",
+            Some(file),
+        )
+        .await;
+        assert_eq!(
+            (status, error["field"].as_str()),
+            (400, Some(field)),
+            "{error}"
+        );
+        assert!(!error["error"].as_str().unwrap().is_empty());
+    }
+    let (_, after) = send(
+        &client,
+        &server,
+        reqwest::Method::GET,
+        "/api/demonstrations",
+        None,
+    )
+    .await;
+    assert_eq!(before, after, "a rejected import saves nothing");
+}
+
+#[tokio::test]
+async fn every_acknowledged_demonstration_survives_kill_9() {
+    let data = std::env::temp_dir().join(format!("policylab-demos-kill-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&data);
+    let server = Server::start_in(&data);
+    let base = server.url("/api/demonstrations");
+    let acknowledged: Arc<Mutex<Vec<(i64, Value)>>> = Arc::default();
+    let sender = {
+        let acknowledged = Arc::clone(&acknowledged);
+        tokio::spawn(async move {
+            let client = reqwest::Client::new();
+            for moves in 0.. {
+                let walk = room_walk(moves % 40);
+                let file =
+                    json!({"env": "gridworld", "map_text": ROOM, "trajectories": [walk.clone()]});
+                let Ok(response) = client.post(&base).json(&file).send().await else {
+                    break;
+                };
+                let Ok(body) = response.json::<Value>().await else {
+                    break;
+                };
+                acknowledged
+                    .lock()
+                    .unwrap()
+                    .push((body["saved"][0].as_i64().unwrap(), walk));
+            }
+        })
+    };
+    while acknowledged.lock().unwrap().len() < 40 {
+        tokio::time::sleep(std::time::Duration::from_millis(5)).await;
+    }
+    drop(server); // SIGKILL, with saves still arriving
+    sender.await.unwrap();
+    let acknowledged = acknowledged.lock().unwrap().clone();
+    let server = Server::start_in(&data);
+    let client = reqwest::Client::new();
+    for (id, walk) in &acknowledged {
+        let (status, saved) = send(
+            &client,
+            &server,
+            reqwest::Method::GET,
+            &format!("/api/demonstrations/{id}"),
+            None,
+        )
+        .await;
+        assert_eq!(
+            status, 200,
+            "demonstration {id} was acknowledged, then lost"
+        );
+        let trajectory = &saved["trajectories"][0];
+        for field in ["obs", "acts", "rews", "terminal"] {
+            assert_eq!(
+                trajectory[field], walk[field],
+                "demonstration {id}, {field}"
+            );
+        }
+    }
+    assert!(acknowledged.len() >= 40);
+}

@@ -279,3 +279,59 @@ async fn every_acknowledged_demonstration_survives_kill_9() {
     }
     assert!(acknowledged.len() >= 40);
 }
+
+#[tokio::test]
+async fn an_exported_file_trains_a_clone_on_the_command_line_on_its_own_map() {
+    let server = Server::start();
+    let client = reqwest::Client::new();
+    let file =
+        json!({"env": "gridworld", "map_text": ROOM, "trajectories": [room_walk(0), room_walk(2)]});
+    let (_, saved) = send(
+        &client,
+        &server,
+        reqwest::Method::POST,
+        "/api/demonstrations",
+        Some(file),
+    )
+    .await;
+    let ids = format!("{},{}", saved["saved"][0], saved["saved"][1]);
+    let (_, exported) = send(
+        &client,
+        &server,
+        reqwest::Method::GET,
+        &format!("/api/demonstrations/export?ids={ids}"),
+        None,
+    )
+    .await;
+    let path = std::env::temp_dir().join(format!("policylab-export-{}.json", std::process::id()));
+    std::fs::write(&path, exported.to_string()).unwrap();
+    let output = std::process::Command::new(env!("CARGO_BIN_EXE_policylab"))
+        .args(["bc", "--demos", path.to_str().unwrap(), "--json"])
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let result: Value = serde_json::from_slice(&output.stdout).unwrap();
+    // 2 + 4 steps; the 3x3 room's nine states, not the default map's.
+    assert_eq!(result["labels"], 6);
+    assert_eq!(result["policy"].as_array().unwrap().len(), 9);
+    let wrong = std::process::Command::new(env!("CARGO_BIN_EXE_policylab"))
+        .args([
+            "bc",
+            "--env",
+            "cartpole",
+            "--demos",
+            path.to_str().unwrap(),
+            "--json",
+        ])
+        .output()
+        .unwrap();
+    let said = String::from_utf8_lossy(&wrong.stderr);
+    assert!(
+        said.contains("recorded on gridworld, not cartpole"),
+        "{said}"
+    );
+}

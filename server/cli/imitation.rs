@@ -5,7 +5,7 @@
 use super::schema_options;
 use super::simulate::load_map;
 use clap::Arg;
-use labs::env::gridworld::GridLayout;
+use labs::env::gridworld::{GridLayout, GridMap};
 use labs::imitation::lab::{ImitationLab, Setting};
 use labs::imitation::trajectory::Trajectory;
 
@@ -17,16 +17,30 @@ pub struct ImitationArgs {
     pub options: Vec<String>,
 }
 
-/// A demonstrations file: a JSON object with `trajectories`, each in the imitation library's
-/// shape (`obs`, `acts`, `rews`, `terminal`), as the lab exports them.
-fn read_demonstrations(path: &str) -> Result<Vec<Trajectory>, String> {
-    #[derive(serde::Deserialize)]
-    struct File {
-        trajectories: Vec<Trajectory>,
-    }
+/// A demonstrations file as the lab exports it (`GET /api/demonstrations/export`): `env`, the
+/// gridworld's `map_text`, and `trajectories` in the imitation library's shape (`obs`, `acts`,
+/// `rews`, `terminal`). A bare `{"trajectories": [...]}` is read too.
+#[derive(serde::Deserialize)]
+struct DemonstrationFile {
+    #[serde(default)]
+    env: Option<String>,
+    #[serde(default)]
+    map_text: Option<String>,
+    trajectories: Vec<Trajectory>,
+}
+
+fn read_demonstrations(path: &str) -> Result<DemonstrationFile, String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("--demos {path}: {e}"))?;
-    let file: File = serde_json::from_str(&text).map_err(|e| format!("--demos {path}: {e}"))?;
-    Ok(file.trajectories)
+    serde_json::from_str(&text).map_err(|e| format!("--demos {path}: {e}"))
+}
+
+/// The gridworld: `--map`, else the demonstrations' own map, else `small`.
+fn map_of(option: Option<&String>, file: Option<&DemonstrationFile>) -> Result<GridMap, String> {
+    match (option, file.and_then(|f| f.map_text.as_deref())) {
+        (Some(name_or_file), _) => load_map(Some(name_or_file)),
+        (None, Some(text)) => GridMap::parse(text).map_err(|e| format!("--demos: its map: {e}")),
+        (None, None) => load_map(Some("small")),
+    }
 }
 
 fn options() -> Vec<Arg> {
@@ -35,10 +49,9 @@ fn options() -> Vec<Arg> {
             .long("env")
             .default_value("gridworld")
             .value_parser(["gridworld", "cartpole"]),
-        Arg::new("map")
-            .long("map")
-            .default_value("small")
-            .help("gridworld: a shipped map's name or a map file"),
+        Arg::new("map").long("map").help(
+            "gridworld: a shipped map's name or a map file (default: the demonstrations' map, or small)",
+        ),
         Arg::new("demos")
             .long("demos")
             .help("a demonstrations file exported by the lab (default: the scripted expert's)"),
@@ -55,21 +68,36 @@ pub fn run(lab: ImitationLab, args: &ImitationArgs) -> Result<(), String> {
     else {
         return Ok(());
     };
-    let demonstrations = matches
+    let file = matches
         .get_one::<String>("demos")
         .map(|path| read_demonstrations(path))
         .transpose()?;
+    let env = if on_gridworld {
+        "gridworld"
+    } else {
+        "cartpole"
+    };
+    if let Some(recorded) = file
+        .as_ref()
+        .and_then(|f| f.env.as_deref())
+        .filter(|&e| e != env)
+    {
+        return Err(format!(
+            "--demos: the demonstrations were recorded on {recorded}, not {env} (--env)"
+        ));
+    }
     let layout;
     let setting = if on_gridworld {
-        layout = GridLayout::new(load_map(
-            matches.get_one::<String>("map").map(String::as_str),
-        )?);
+        layout = GridLayout::new(map_of(matches.get_one::<String>("map"), file.as_ref())?);
+        let demonstrations = file.map(|f| f.trajectories);
         Setting::Gridworld {
             layout: &layout,
             demonstrations,
         }
     } else {
-        Setting::CartPole { demonstrations }
+        Setting::CartPole {
+            demonstrations: file.map(|f| f.trajectories),
+        }
     };
     println!("{}", lab.run(setting, &params, seed)?);
     Ok(())

@@ -945,7 +945,7 @@ async fn importance_sampling_lab_plots_the_engines_weights() {
     slide_to_the_end(&client, "horizon").await;
     wait_for_points(&client, title, 200).await;
     let engine = theory_api(
-        &server,
+        server,
         "is",
         json!({"map": "small", "params": {"mix": 0.5, "horizon": 200, "samples": 500}, "seed": 3}),
     )

@@ -356,3 +356,50 @@ async fn value_iteration_is_a_run_like_training_streamed_recorded_and_exported()
         csv
     );
 }
+
+#[tokio::test]
+async fn dagger_is_a_run_one_round_per_step_with_the_learner_on_the_map() {
+    let server = Server::start_with(&["--no-rerun"]);
+    let body = json!({"env": "gridworld", "map": "small", "algo": "dagger", "params": {"rounds": 5, "labels_per_round": 12}, "seed": 4});
+    let id = server.post_json("/api/runs", &body).await["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let events = events_until_over(&server, &id).await;
+    let metrics: Vec<&Value> = events.iter().filter(|e| e["type"] == "metrics").collect();
+    let sizes: Vec<f64> = metrics
+        .iter()
+        .map(|m| m["scalars"]["dataset_size"].as_f64().unwrap())
+        .collect();
+    assert_eq!(sizes, [12.0, 24.0, 36.0, 48.0, 60.0]);
+    assert_eq!(
+        metrics[0]["scalars"]["beta"], 1.0,
+        "round 1 is behavioral cloning"
+    );
+    // The map shows the learner's policy with every labelled state highlighted.
+    let view = events
+        .iter()
+        .rfind(|e| e["type"] == "view" && e["name"] == "dagger/grid")
+        .expect("the learner on the map");
+    let highlighted = view["view"]["highlighted"].as_array().unwrap();
+    assert!(!highlighted.is_empty() && highlighted.len() <= 60);
+    // The same run from the command line prints the same rounds.
+    let lines = policylab_json_lines(&[
+        "dagger",
+        "--map",
+        "small",
+        "--rounds",
+        "5",
+        "--labels_per_round",
+        "12",
+        "--seed",
+        "4",
+        "--json",
+    ]);
+    let rounds = lines[0]["rounds"].as_array().unwrap();
+    for (metric, round) in metrics.iter().zip(rounds) {
+        for name in ["learner_return", "bc_return", "disagreement"] {
+            assert_eq!(metric["scalars"][name], round[name], "{name}");
+        }
+    }
+}

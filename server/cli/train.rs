@@ -150,7 +150,7 @@ pub fn run(args: &TrainArgs) -> Result<(), String> {
     }
     match config.lab {
         Lab::PolicyGradient(algorithm) => train_seeds(&config, algorithm, &changes, args),
-        Lab::ValueIteration => run_lab_job(&config, &changes, args),
+        Lab::ValueIteration | Lab::Dagger => run_lab_job(&config, &changes, args),
     }
 }
 
@@ -240,7 +240,7 @@ fn run_lab_job(
     changes: &[ParamChange],
     args: &TrainArgs,
 ) -> Result<(), String> {
-    let job = config.job();
+    let job = config.job()?;
     let outline = JobOutline::of(job.as_ref());
     let mut csv = open_csv(args, "metrics.csv", &outline)?;
     let recorder = start_recording(args, config, &outline)?;
@@ -348,7 +348,7 @@ fn train_seed(
     progress: bool,
 ) -> Result<SeedSummary, String> {
     let seed = config.request.seed;
-    let outline = JobOutline::of(config.job().as_ref());
+    let outline = JobOutline::of(config.job()?.as_ref());
     let mut csv = open_csv(args, &format!("metrics_seed{seed}.csv"), &outline)?;
     let recorder = start_recording(args, config, &outline)?;
     let total_steps = config.params.get("total_steps");

@@ -55,7 +55,7 @@ pub fn watched_run() -> Result<Value, String> {
         .validate(&|_| Err("a saved map".into()))
         .map_err(|e| e.error)?;
 
-    let alone = state.runs.create(config.clone());
+    let alone = state.runs.create(config.clone())?;
     wait_until_over(&alone);
     let unwatched = steps_per_second(&state.runs, &alone.id);
 
@@ -65,7 +65,7 @@ pub fn watched_run() -> Result<Value, String> {
             .map_err(|e| e.to_string())?;
         let address = listener.local_addr().map_err(|e| e.to_string())?;
         tokio::spawn(axum::serve(listener, router(state.clone())).into_future());
-        let run = state.runs.create(config);
+        let run = state.runs.create(config)?;
         let url = format!("ws://{address}/api/runs/{}/ws", run.id);
         let (mut socket, _) = tokio_tungstenite::connect_async(url)
             .await
@@ -128,15 +128,15 @@ pub fn recorded_run() -> Result<Value, String> {
             store: None,
         });
         let runs = RunManager::new(1, recording);
-        let run = runs.create(config.clone());
+        let run = runs.create(config.clone())?;
         wait_until_over(&run);
         while runs.recording().is_some() && !run.is_closed() {
             std::thread::sleep(Duration::from_millis(5));
         }
-        (steps_per_second(&runs, &run.id), run.id.clone())
+        Ok::<_, String>((steps_per_second(&runs, &run.id), run.id.clone()))
     };
-    let (plain, _) = speed(None);
-    let (recorded, id) = speed(Some(target.clone()));
+    let (plain, _) = speed(None)?;
+    let (recorded, id) = speed(Some(target.clone()))?;
     let bytes = std::fs::metadata(target.path_of(&id))
         .map_err(|e| e.to_string())?
         .len();

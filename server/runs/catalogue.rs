@@ -4,6 +4,8 @@
 use labs::env::cartpole::CartPole;
 use labs::env::gridworld::{Features, GridLayout, GridMap, Gridworld};
 use labs::env::maps;
+use labs::imitation::job::DaggerJob;
+use labs::imitation::lab::{ImitationLab, Setting};
 use labs::job::Job;
 use labs::params::{ParamError, ParamSpec, ParamValues};
 use labs::pg::job::PolicyGradientJob;
@@ -48,6 +50,8 @@ pub enum Lab {
     PolicyGradient(Algorithm),
     /// Exact value iteration on a gridworld's model, one sweep per step.
     ValueIteration,
+    /// DAgger with the scripted expert, one round per step.
+    Dagger,
 }
 
 impl Lab {
@@ -55,7 +59,7 @@ impl Lab {
 
     pub fn all() -> Vec<Lab> {
         let mut labs: Vec<Lab> = Algorithm::ALL.map(Lab::PolicyGradient).to_vec();
-        labs.push(Lab::ValueIteration);
+        labs.extend([Lab::ValueIteration, Lab::Dagger]);
         labs
     }
 
@@ -63,6 +67,7 @@ impl Lab {
         match self {
             Lab::PolicyGradient(algorithm) => algorithm.name(),
             Lab::ValueIteration => Self::VALUE_ITERATION,
+            Lab::Dagger => ImitationLab::Dagger.name(),
         }
     }
 
@@ -89,6 +94,7 @@ impl Lab {
                 algorithm.gridworld_schema()
             }
             (Lab::ValueIteration, _) => value_iteration::schema(),
+            (Lab::Dagger, env) => ImitationLab::Dagger.schema(env == Environment::Gridworld),
         }
     }
 
@@ -98,7 +104,7 @@ impl Lab {
 
     /// Whether the lab runs on this environment.
     pub fn runs_on(self, env: Environment) -> bool {
-        matches!(self, Lab::PolicyGradient(_)) || env == Environment::Gridworld
+        matches!(self, Lab::PolicyGradient(_) | Lab::Dagger) || env == Environment::Gridworld
     }
 }
 
@@ -209,9 +215,9 @@ impl RunConfig {
     }
 
     /// The job this configuration runs.
-    pub fn job(&self) -> Box<dyn Job> {
+    pub fn job(&self) -> Result<Box<dyn Job>, String> {
         let (params, seed) = (self.params.clone(), self.request.seed);
-        match (self.lab, &self.grid) {
+        Ok(match (self.lab, &self.grid) {
             (Lab::PolicyGradient(algorithm), None) => Box::new(PolicyGradientJob::new(
                 algorithm,
                 params,
@@ -228,7 +234,21 @@ impl RunConfig {
                 let map = map.clone().expect("validation requires a gridworld");
                 Box::new(ValueIterationJob::new(GridLayout::new(map).model(), params))
             }
-        }
+            (Lab::Dagger, Some(map)) => {
+                let layout = GridLayout::new(map.clone());
+                let setting = Setting::Gridworld {
+                    layout: &layout,
+                    demonstrations: None,
+                };
+                Box::new(DaggerJob::new(setting, params, seed)?)
+            }
+            (Lab::Dagger, None) => {
+                let setting = Setting::CartPole {
+                    demonstrations: None,
+                };
+                Box::new(DaggerJob::new(setting, params, seed)?)
+            }
+        })
     }
 }
 

@@ -264,7 +264,8 @@ impl RunManager {
         }
     }
 
-    pub fn create(&self, config: RunConfig) -> Arc<Run> {
+    /// Starts a run of `config`; an error when its job cannot be built.
+    pub fn create(&self, config: RunConfig) -> Result<Arc<Run>, String> {
         // Unique across restarts, since recordings outlive the process.
         let started = std::time::SystemTime::now()
             .duration_since(std::time::UNIX_EPOCH)
@@ -274,7 +275,7 @@ impl RunManager {
             self.next_id.fetch_add(1, Ordering::Relaxed)
         );
         let (controls, receiver) = channel();
-        let job = config.job();
+        let job = config.job()?;
         let params = config
             .params
             .iter()
@@ -314,7 +315,7 @@ impl RunManager {
                 worker_run.closed.store(true, Ordering::Release);
             }
         });
-        run
+        Ok(run)
     }
 
     pub fn get(&self, id: &str) -> Option<Arc<Run>> {

@@ -118,7 +118,22 @@ impl ImitationLab {
             ImitationLab::Dagger => [dagger(), vec![evaluation], learner()].concat(),
             ImitationLab::Compounding => compounding::schema(),
         };
-        specs.into_iter().map(ParamSpec::live).collect()
+        // A computation recomputes on any change; a DAgger run takes these for its next rounds.
+        let live = |name: &str| {
+            self != ImitationLab::Dagger
+                || [
+                    "labels_per_round",
+                    "beta",
+                    "beta_decay",
+                    "linear_beta",
+                    "evaluation_episodes",
+                ]
+                .contains(&name)
+        };
+        specs
+            .into_iter()
+            .map(|spec| if live(spec.name) { spec.live() } else { spec })
+            .collect()
     }
 
     pub fn run(self, setting: Setting, params: &ParamValues, seed: u64) -> Result<Value, String> {
@@ -137,16 +152,19 @@ impl ImitationLab {
                     demonstrations,
                 },
             ) => {
-                let grid = GridLab::new(layout, params)?;
-                match lab {
-                    ImitationLab::Bc => grid.behavioral_cloning(demonstrations, params, &mut rng),
-                    _ => grid.dagger(params, &mut rng),
+                if lab == ImitationLab::Dagger {
+                    let setting = Setting::Gridworld {
+                        layout,
+                        demonstrations,
+                    };
+                    return all_rounds(DaggerSession::new(setting, params, &mut rng)?, &mut rng);
                 }
+                GridLab::new(layout, params)?.behavioral_cloning(demonstrations, params, &mut rng)
             }
-            (lab, Setting::CartPole { demonstrations }) => match lab {
-                ImitationLab::Bc => cartpole_cloning(demonstrations, params, &mut rng),
-                _ => cartpole_dagger(params, &mut rng),
-            },
+            (ImitationLab::Bc, Setting::CartPole { demonstrations }) => {
+                cartpole_cloning(demonstrations, params, &mut rng)
+            }
+            (_, setting) => all_rounds(DaggerSession::new(setting, params, &mut rng)?, &mut rng),
         }
     }
 }
@@ -164,6 +182,15 @@ impl std::str::FromStr for ImitationLab {
                 )
             })
     }
+}
+
+fn all_rounds(mut session: DaggerSession, rng: &mut Rng) -> Result<Value, String> {
+    let mut rounds = Vec::new();
+    while !session.finished() {
+        let (report, bc_return) = session.round(rng);
+        rounds.push(round_json(report, bc_return));
+    }
+    Ok(json!({ "rounds": rounds }))
 }
 
 fn schedule(params: &ParamValues) -> BetaSchedule {
@@ -218,19 +245,19 @@ impl Expert<CartPole> for CartPoleLabeller {
     }
 }
 
-struct GridLab<'a> {
-    layout: &'a GridLayout,
+struct GridLab {
+    layout: GridLayout,
     env: Gridworld,
     expert: GridExpert,
 }
 
-impl<'a> GridLab<'a> {
-    fn new(layout: &'a GridLayout, params: &ParamValues) -> Result<Self, String> {
+impl GridLab {
+    fn new(layout: &GridLayout, params: &ParamValues) -> Result<Self, String> {
         let expert = GridExpert::new(layout, params.get("gamma"), params.get("expert_noise"))
             .map_err(|e| e.to_string())?;
         let env = Gridworld::new(layout.map.clone(), Features::OneHot);
         Ok(GridLab {
-            layout,
+            layout: layout.clone(),
             env,
             expert,
         })
@@ -318,23 +345,6 @@ impl<'a> GridLab<'a> {
             .collect()
     }
 
-    fn dagger(self, params: &ParamValues, rng: &mut Rng) -> Result<Value, String> {
-        let limit = self.layout.map.time_limit as usize;
-        let learner = TabularClone::new(self.layout.n_states(), 4, params.get("prior"));
-        let mut dagger = Dagger::new(self.env.clone(), learner, schedule(params), limit);
-        dagger.labels_per_round = params.usize("labels_per_round");
-        dagger.evaluation_episodes = params.usize("evaluation_episodes");
-        let labeller = GridLabeller(&self.expert);
-        let mut env = self.env.clone();
-        let mut rounds = Vec::new();
-        for _ in 0..params.usize("rounds") {
-            let report = dagger.round(&labeller, rng);
-            let bc_return = self.bc_on_the_same_labels(&mut env, report.dataset_size, params, rng);
-            rounds.push(round_json(report, bc_return));
-        }
-        Ok(json!({ "rounds": rounds }))
-    }
-
     /// Behavioral cloning on `labels` labels of the expert's own episodes: its mean return.
     fn bc_on_the_same_labels(
         &self,
@@ -362,12 +372,6 @@ impl<'a> GridLab<'a> {
         )
         .0
     }
-}
-
-fn round_json(report: RoundReport, bc_return: f64) -> Value {
-    let mut value = json!(report);
-    value["bc_return"] = json!(bc_return);
-    value
 }
 
 /// The first `labels` (state, action) pairs of as many expert episodes as that takes.
@@ -424,29 +428,152 @@ fn cartpole_cloning(
     }))
 }
 
-fn cartpole_dagger(params: &ParamValues, rng: &mut Rng) -> Result<Value, String> {
-    let learner = MlpClone::new(4, 2, params.clone(), rng);
-    let mut dagger = Dagger::new(CartPole::default(), learner, schedule(params), 500);
-    dagger.labels_per_round = params.usize("labels_per_round");
-    dagger.evaluation_episodes = params.usize("evaluation_episodes");
-    let mut rounds = Vec::new();
-    for _ in 0..params.usize("rounds") {
-        let report = dagger.round(&CartPoleLabeller, rng);
-        let data = expert_labels(report.dataset_size, rng, |rng| {
-            demonstrate_cartpole(1, rng).pop().expect("one episode")
-        });
-        let (mut clone, _) = cartpole_clone(&data, params, rng);
-        let episodes = params.usize("evaluation_episodes");
-        let bc_return = evaluate(
-            &mut CartPole::default(),
-            &mut clone,
-            &CartPoleLabeller,
-            episodes,
-            500,
-            rng,
-        )
-        .0;
-        rounds.push(round_json(report, bc_return));
+/// DAgger one round at a time, with behavioral cloning on as many expert labels beside each
+/// round: what `policylab dagger` loops over and the run interface steps.
+pub struct DaggerSession {
+    rounds: usize,
+    done: usize,
+    kind: DaggerKind,
+    params: ParamValues,
+}
+
+enum DaggerKind {
+    Grid {
+        lab: Box<GridLab>,
+        dagger: Box<Dagger<Gridworld, TabularClone>>,
+        bc_env: Gridworld,
+    },
+    CartPole {
+        dagger: Box<Dagger<CartPole, MlpClone>>,
+    },
+}
+
+impl DaggerSession {
+    pub fn new(setting: Setting, params: &ParamValues, rng: &mut Rng) -> Result<Self, String> {
+        let kind = match setting {
+            Setting::Gridworld { layout, .. } => {
+                let lab = GridLab::new(layout, params)?;
+                let learner = TabularClone::new(layout.n_states(), 4, params.get("prior"));
+                let limit = layout.map.time_limit as usize;
+                let dagger = Dagger::new(lab.env.clone(), learner, schedule(params), limit);
+                DaggerKind::Grid {
+                    bc_env: lab.env.clone(),
+                    lab: Box::new(lab),
+                    dagger: Box::new(dagger),
+                }
+            }
+            Setting::CartPole { .. } => {
+                let learner = MlpClone::new(4, 2, params.clone(), rng);
+                let dagger = Dagger::new(CartPole::default(), learner, schedule(params), 500);
+                DaggerKind::CartPole {
+                    dagger: Box::new(dagger),
+                }
+            }
+        };
+        let mut session = DaggerSession {
+            rounds: params.usize("rounds"),
+            done: 0,
+            kind,
+            params: params.clone(),
+        };
+        session.set_params(params);
+        Ok(session)
     }
-    Ok(json!({ "rounds": rounds }))
+
+    /// Takes the live parameters (the beta schedule, the labels per round) for later rounds.
+    pub fn set_params(&mut self, params: &ParamValues) {
+        let (schedule, labels, episodes) = (
+            schedule(params),
+            params.usize("labels_per_round"),
+            params.usize("evaluation_episodes"),
+        );
+        let apply =
+            |schedule_of: &mut BetaSchedule, labels_of: &mut usize, episodes_of: &mut usize| {
+                (*schedule_of, *labels_of, *episodes_of) = (schedule, labels, episodes);
+            };
+        match &mut self.kind {
+            DaggerKind::Grid { dagger, .. } => apply(
+                &mut dagger.schedule,
+                &mut dagger.labels_per_round,
+                &mut dagger.evaluation_episodes,
+            ),
+            DaggerKind::CartPole { dagger } => apply(
+                &mut dagger.schedule,
+                &mut dagger.labels_per_round,
+                &mut dagger.evaluation_episodes,
+            ),
+        }
+        self.params = params.clone();
+    }
+
+    pub fn rounds(&self) -> usize {
+        self.rounds
+    }
+
+    pub fn finished(&self) -> bool {
+        self.done >= self.rounds
+    }
+
+    /// One round, and the return of BC trained on as many labels of the expert's own episodes.
+    pub fn round(&mut self, rng: &mut Rng) -> (RoundReport, f64) {
+        self.done += 1;
+        let params = &self.params;
+        match &mut self.kind {
+            DaggerKind::Grid {
+                lab,
+                dagger,
+                bc_env,
+            } => {
+                let report = dagger.round(&GridLabeller(&lab.expert), rng);
+                let bc = lab.bc_on_the_same_labels(bc_env, report.dataset_size, params, rng);
+                (report, bc)
+            }
+            DaggerKind::CartPole { dagger } => {
+                let report = dagger.round(&CartPoleLabeller, rng);
+                let data = expert_labels(report.dataset_size, rng, |rng| {
+                    demonstrate_cartpole(1, rng).pop().expect("one episode")
+                });
+                let (mut clone, _) = cartpole_clone(&data, params, rng);
+                let episodes = params.usize("evaluation_episodes");
+                let bc = evaluate(
+                    &mut CartPole::default(),
+                    &mut clone,
+                    &CartPoleLabeller,
+                    episodes,
+                    500,
+                    rng,
+                )
+                .0;
+                (report, bc)
+            }
+        }
+    }
+
+    /// On a gridworld: the learner's policy, and the states labelled so far highlighted.
+    pub fn grid_layers(&self) -> Option<crate::job::GridLayers> {
+        let DaggerKind::Grid { dagger, .. } = &self.kind else {
+            return None;
+        };
+        let table = dagger.learner.table();
+        let mut labelled: Vec<usize> = dagger.data.obs.iter().map(|o| o[0] as usize).collect();
+        labelled.sort_unstable();
+        labelled.dedup();
+        Some(crate::job::GridLayers {
+            policy: Some(
+                table
+                    .row_iter()
+                    .map(|r| r.iter().copied().collect())
+                    .collect(),
+            ),
+            highlighted: labelled,
+            ..crate::job::GridLayers::default()
+        })
+    }
+}
+
+/// A round's report as JSON, with BC's return beside it.
+pub fn round_json(report: RoundReport, bc_return: f64) -> Value {
+    let mut value = json!(report);
+    value["bc_return"] = json!(bc_return);
+    value
 }

@@ -5,5 +5,6 @@ pub mod bc;
 pub mod compounding;
 pub mod dagger;
 pub mod experts;
+pub mod job;
 pub mod lab;
 pub mod trajectory;

@@ -228,8 +228,9 @@ mod tests {
     fn every_kind_of_bad_import_names_its_field() {
         let env = grid();
         assert_eq!(validate(&valid(), &env), Ok(()));
-        let cases: Vec<(fn(&mut Trajectory), &str)> = vec![
-            (|t| t.obs.pop().map(drop).unwrap_or(()), "obs"),
+        type Spoil = fn(&mut Trajectory);
+        let cases: Vec<(Spoil, &str)> = vec![
+            (|t| drop(t.obs.pop()), "obs"),
             (|t| t.rews.push(0.0), "rews"),
             (|t| t.acts[1] = 4, "acts[1]"),
             (|t| t.obs[2] = vec![2.0, 0.0], "obs[2]"),

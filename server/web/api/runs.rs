@@ -19,7 +19,9 @@ pub async fn create_run(
 ) -> Result<Response, ApiError> {
     let Json(request) = body.map_err(body_error)?;
     let config = request.validate(&|name| super::maps::saved_map(&state.store, name))?;
-    let run = state.runs.create(config);
+    let run = state.runs.create(config).map_err(|e| {
+        FieldError::new("params", Value::Null, "parameters the lab can run with", e)
+    })?;
     Ok((StatusCode::CREATED, Json(run.summary())).into_response())
 }
 

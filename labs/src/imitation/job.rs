@@ -1,0 +1,113 @@
+//! DAgger as a job on the run interface: one round per step, streamed, recorded and exported
+//! like a policy-gradient run.
+
+use super::lab::{DaggerSession, Setting, round_json};
+use crate::Rng;
+use crate::job::{Job, JobError, ScalarSpec, StepReport, View, ViewKind, ViewSpec};
+use crate::params::{ParamError, ParamValues};
+
+const SCALARS: [ScalarSpec; 5] = [
+    ScalarSpec {
+        name: "learner_return",
+        label: "DAgger learner's return",
+        group: "return",
+    },
+    ScalarSpec {
+        name: "bc_return",
+        label: "BC on as many labels",
+        group: "return",
+    },
+    ScalarSpec {
+        name: "disagreement",
+        label: "disagreement with the expert",
+        group: "disagreement",
+    },
+    ScalarSpec {
+        name: "dataset_size",
+        label: "labels gathered",
+        group: "labels",
+    },
+    ScalarSpec {
+        name: "beta",
+        label: "beta (the expert's share)",
+        group: "beta",
+    },
+];
+
+const GRID_VIEWS: [ViewSpec; 1] = [ViewSpec {
+    name: "dagger/grid",
+    label: "the learner's policy, labelled states highlighted",
+    kind: ViewKind::Grid,
+}];
+
+pub struct DaggerJob {
+    session: DaggerSession,
+    params: ParamValues,
+    rng: Rng,
+    on_gridworld: bool,
+}
+
+impl DaggerJob {
+    pub fn new(setting: Setting, params: ParamValues, seed: u64) -> Result<Self, String> {
+        let on_gridworld = matches!(setting, Setting::Gridworld { .. });
+        let mut rng = crate::seeded_rng(seed);
+        let session = DaggerSession::new(setting, &params, &mut rng)?;
+        Ok(DaggerJob {
+            session,
+            params,
+            rng,
+            on_gridworld,
+        })
+    }
+}
+
+impl Job for DaggerJob {
+    fn progress_name(&self) -> &'static str {
+        "rounds"
+    }
+
+    fn scalars(&self) -> &[ScalarSpec] {
+        &SCALARS
+    }
+
+    fn views(&self) -> &[ViewSpec] {
+        if self.on_gridworld { &GRID_VIEWS } else { &[] }
+    }
+
+    fn params(&self) -> &ParamValues {
+        &self.params
+    }
+
+    fn set_param(&mut self, name: &str, value: f64) -> Result<(), ParamError> {
+        self.params.set_live(name, value)?;
+        self.session.set_params(&self.params);
+        Ok(())
+    }
+
+    fn step(&mut self) -> Result<StepReport, JobError> {
+        let (report, bc_return) = self.session.round(&mut self.rng);
+        let detail = round_json(report, bc_return);
+        let scalars = SCALARS
+            .iter()
+            .map(|spec| detail[spec.name].as_f64())
+            .collect();
+        let views = self
+            .session
+            .grid_layers()
+            .map(|layers| (GRID_VIEWS[0].name, View::Grid(layers)))
+            .into_iter()
+            .collect();
+        let ended = self
+            .session
+            .finished()
+            .then(|| format!("all {} rounds done", self.session.rounds()));
+        Ok(StepReport {
+            progress: report.round as u64,
+            scalars,
+            detail,
+            views,
+            logs: Vec::new(),
+            ended,
+        })
+    }
+}

@@ -403,3 +403,94 @@ async fn dagger_is_a_run_one_round_per_step_with_the_learner_on_the_map() {
         }
     }
 }
+
+#[tokio::test]
+async fn behavioral_cloning_is_a_run_one_epoch_per_step_as_the_command_line_computes_it() {
+    let server = Server::start_with(&["--no-rerun"]);
+    let body = json!({"env": "cartpole", "algo": "bc", "params": {"demonstrations": 2, "epochs": 12, "evaluation_episodes": 3}, "seed": 2});
+    let id = server.post_json("/api/runs", &body).await["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let events = events_until_over(&server, &id).await;
+    let metrics: Vec<&Value> = events.iter().filter(|e| e["type"] == "metrics").collect();
+    let lines = policylab_json_lines(&[
+        "bc",
+        "--env",
+        "cartpole",
+        "--demonstrations",
+        "2",
+        "--epochs",
+        "12",
+        "--evaluation_episodes",
+        "3",
+        "--seed",
+        "2",
+        "--json",
+    ]);
+    let epochs = lines[0]["epochs"].as_array().unwrap();
+    assert_eq!(metrics.len(), epochs.len());
+    for (metric, epoch) in metrics.iter().zip(epochs) {
+        assert_eq!(metric["scalars"]["train_loss"], epoch["train_loss"]);
+        assert_eq!(
+            metric["scalars"]["validation_accuracy"],
+            epoch["validation_accuracy"]
+        );
+    }
+    // The clone is measured once, when the fit ends.
+    assert!(
+        metrics[..metrics.len() - 1]
+            .iter()
+            .all(|m| m["scalars"]["clone_return"].is_null())
+    );
+    assert_eq!(
+        metrics.last().unwrap()["scalars"]["clone_return"],
+        lines[0]["clone_return"]
+    );
+}
+
+#[tokio::test]
+async fn a_gridworld_clone_shows_where_no_demonstration_went() {
+    let server = Server::start_with(&["--no-rerun"]);
+    // One demonstration, a slippery map and a strong prior: the clone wanders off the way.
+    let map = "slip = 0.2\nS....\n.....\n....G\n";
+    let body = json!({"env": "gridworld", "map_text": map, "algo": "bc", "params": {"demonstrations": 1, "prior": 1}, "seed": 1});
+    let id = server.post_json("/api/runs", &body).await["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let events = events_until_over(&server, &id).await;
+    let view = events
+        .iter()
+        .rfind(|e| e["type"] == "view" && e["name"] == "bc/grid")
+        .expect("the clone on the map");
+    let highlighted: Vec<u64> = view["view"]["highlighted"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s.as_u64().unwrap())
+        .collect();
+    let map_file =
+        std::env::temp_dir().join(format!("policylab-bc-map-{}.txt", std::process::id()));
+    std::fs::write(&map_file, map).unwrap();
+    let lines = policylab_json_lines(&[
+        "bc",
+        "--map",
+        map_file.to_str().unwrap(),
+        "--demonstrations",
+        "1",
+        "--prior",
+        "1",
+        "--seed",
+        "1",
+        "--json",
+    ]);
+    let uncovered: Vec<u64> = lines[0]["uncovered"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|u| u["state"].as_u64().unwrap())
+        .collect();
+    assert!(!uncovered.is_empty(), "{}", lines[0]);
+    assert_eq!(highlighted, uncovered);
+}

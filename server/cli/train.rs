@@ -150,7 +150,7 @@ pub fn run(args: &TrainArgs) -> Result<(), String> {
     }
     match config.lab {
         Lab::PolicyGradient(algorithm) => train_seeds(&config, algorithm, &changes, args),
-        Lab::ValueIteration | Lab::Dagger => run_lab_job(&config, &changes, args),
+        Lab::ValueIteration | Lab::Bc | Lab::Dagger => run_lab_job(&config, &changes, args),
     }
 }
 

@@ -4,7 +4,7 @@
 use labs::env::cartpole::CartPole;
 use labs::env::gridworld::{Features, GridLayout, GridMap, Gridworld};
 use labs::env::maps;
-use labs::imitation::job::DaggerJob;
+use labs::imitation::job::{BcJob, DaggerJob};
 use labs::imitation::lab::{ImitationLab, Setting};
 use labs::job::Job;
 use labs::params::{ParamError, ParamSpec, ParamValues};
@@ -50,6 +50,8 @@ pub enum Lab {
     PolicyGradient(Algorithm),
     /// Exact value iteration on a gridworld's model, one sweep per step.
     ValueIteration,
+    /// Behavioral cloning of the scripted expert, one epoch per step.
+    Bc,
     /// DAgger with the scripted expert, one round per step.
     Dagger,
 }
@@ -59,7 +61,7 @@ impl Lab {
 
     pub fn all() -> Vec<Lab> {
         let mut labs: Vec<Lab> = Algorithm::ALL.map(Lab::PolicyGradient).to_vec();
-        labs.extend([Lab::ValueIteration, Lab::Dagger]);
+        labs.extend([Lab::ValueIteration, Lab::Bc, Lab::Dagger]);
         labs
     }
 
@@ -67,6 +69,7 @@ impl Lab {
         match self {
             Lab::PolicyGradient(algorithm) => algorithm.name(),
             Lab::ValueIteration => Self::VALUE_ITERATION,
+            Lab::Bc => ImitationLab::Bc.name(),
             Lab::Dagger => ImitationLab::Dagger.name(),
         }
     }
@@ -94,6 +97,7 @@ impl Lab {
                 algorithm.gridworld_schema()
             }
             (Lab::ValueIteration, _) => value_iteration::schema(),
+            (Lab::Bc, env) => ImitationLab::Bc.schema(env == Environment::Gridworld),
             (Lab::Dagger, env) => ImitationLab::Dagger.schema(env == Environment::Gridworld),
         }
     }
@@ -104,7 +108,8 @@ impl Lab {
 
     /// Whether the lab runs on this environment.
     pub fn runs_on(self, env: Environment) -> bool {
-        matches!(self, Lab::PolicyGradient(_) | Lab::Dagger) || env == Environment::Gridworld
+        matches!(self, Lab::PolicyGradient(_) | Lab::Bc | Lab::Dagger)
+            || env == Environment::Gridworld
     }
 }
 
@@ -234,19 +239,22 @@ impl RunConfig {
                 let map = map.clone().expect("validation requires a gridworld");
                 Box::new(ValueIterationJob::new(GridLayout::new(map).model(), params))
             }
-            (Lab::Dagger, Some(map)) => {
-                let layout = GridLayout::new(map.clone());
-                let setting = Setting::Gridworld {
-                    layout: &layout,
-                    demonstrations: None,
+            (lab @ (Lab::Bc | Lab::Dagger), map) => {
+                let layout = map.clone().map(GridLayout::new);
+                let setting = match &layout {
+                    Some(layout) => Setting::Gridworld {
+                        layout,
+                        demonstrations: None,
+                    },
+                    None => Setting::CartPole {
+                        demonstrations: None,
+                    },
                 };
-                Box::new(DaggerJob::new(setting, params, seed)?)
-            }
-            (Lab::Dagger, None) => {
-                let setting = Setting::CartPole {
-                    demonstrations: None,
-                };
-                Box::new(DaggerJob::new(setting, params, seed)?)
+                if lab == Lab::Bc {
+                    Box::new(BcJob::new(setting, params, seed)?)
+                } else {
+                    Box::new(DaggerJob::new(setting, params, seed)?)
+                }
             }
         })
     }

@@ -264,36 +264,70 @@ impl MlpClone {
     }
 }
 
-impl Imitator for MlpClone {
-    /// Holds out `validation_fraction` of the samples, trains up to `epochs` passes, and keeps
-    /// the parameters of the epoch with the best held-out loss once `patience` epochs pass
-    /// without a better one.
-    fn fit(&mut self, data: &Dataset, rng: &mut Rng) -> Vec<EpochReport> {
+/// An MLP fit under way: which samples train and which are held out, and the best epoch so
+/// far. `MlpClone::next_epoch` advances it, so a run can show every epoch as it happens.
+pub struct Fitting {
+    train: Vec<usize>,
+    validation: Vec<usize>,
+    best: (f64, Vec<f32>, usize),
+    epoch: usize,
+    pub stopped: bool,
+}
+
+impl MlpClone {
+    /// Holds out `validation_fraction` of the samples, at random.
+    pub fn begin(&self, data: &Dataset, rng: &mut Rng) -> Fitting {
         let mut order: Vec<usize> = (0..data.len()).collect();
         order.shuffle(rng);
         let held_out = (data.len() as f64 * self.params.get("validation_fraction")) as usize;
-        let (validation, train) = order.split_at(held_out);
-        let mut reports = Vec::new();
-        let mut best = (f64::INFINITY, self.learner.policy.params.clone(), 0);
-        for epoch in 1..=self.params.usize("epochs") {
-            self.epoch(data, train, rng);
-            let (train_loss, train_accuracy) = score(self, data, train);
-            let held = (!validation.is_empty()).then(|| score(self, data, validation));
-            reports.push(EpochReport {
-                epoch,
-                train_loss,
-                train_accuracy,
-                validation_loss: held.map(|h| h.0),
-                validation_accuracy: held.map(|h| h.1),
-            });
-            let judged = held.map_or(train_loss, |h| h.0);
-            if judged < best.0 {
-                best = (judged, self.learner.policy.params.clone(), epoch);
-            } else if epoch - best.2 >= self.params.usize("patience") {
-                break;
-            }
+        let train = order.split_off(held_out);
+        Fitting {
+            train,
+            validation: order,
+            best: (f64::INFINITY, self.learner.policy.params.clone(), 0),
+            epoch: 0,
+            stopped: false,
         }
-        self.learner.policy.params = best.1;
+    }
+
+    /// One epoch. The fit stops after `epochs`, or once `patience` epochs pass without a better
+    /// held-out loss; then the clone keeps the parameters of its best epoch.
+    pub fn next_epoch(
+        &mut self,
+        fitting: &mut Fitting,
+        data: &Dataset,
+        rng: &mut Rng,
+    ) -> EpochReport {
+        fitting.epoch += 1;
+        self.epoch(data, &fitting.train, rng);
+        let (train_loss, train_accuracy) = score(self, data, &fitting.train);
+        let held = (!fitting.validation.is_empty()).then(|| score(self, data, &fitting.validation));
+        let judged = held.map_or(train_loss, |h| h.0);
+        if judged < fitting.best.0 {
+            fitting.best = (judged, self.learner.policy.params.clone(), fitting.epoch);
+        }
+        fitting.stopped = fitting.epoch >= self.params.usize("epochs")
+            || fitting.epoch - fitting.best.2 >= self.params.usize("patience");
+        if fitting.stopped {
+            self.learner.policy.params.clone_from(&fitting.best.1);
+        }
+        EpochReport {
+            epoch: fitting.epoch,
+            train_loss,
+            train_accuracy,
+            validation_loss: held.map(|h| h.0),
+            validation_accuracy: held.map(|h| h.1),
+        }
+    }
+}
+
+impl Imitator for MlpClone {
+    fn fit(&mut self, data: &Dataset, rng: &mut Rng) -> Vec<EpochReport> {
+        let mut fitting = self.begin(data, rng);
+        let mut reports = Vec::new();
+        while !fitting.stopped {
+            reports.push(self.next_epoch(&mut fitting, data, rng));
+        }
         reports
     }
 

@@ -1,7 +1,7 @@
-//! DAgger as a job on the run interface: one round per step, streamed, recorded and exported
-//! like a policy-gradient run.
+//! Behavioral cloning and DAgger as jobs on the run interface: one epoch or one round per step,
+//! streamed, recorded and exported like a policy-gradient run.
 
-use super::lab::{DaggerSession, Setting, round_json};
+use super::lab::{BcSession, DaggerSession, Setting, round_json};
 use crate::Rng;
 use crate::job::{Job, JobError, ScalarSpec, StepReport, View, ViewKind, ViewSpec};
 use crate::params::{ParamError, ParamValues};
@@ -103,6 +103,128 @@ impl Job for DaggerJob {
             .then(|| format!("all {} rounds done", self.session.rounds()));
         Ok(StepReport {
             progress: report.round as u64,
+            scalars,
+            detail,
+            views,
+            logs: Vec::new(),
+            ended,
+        })
+    }
+}
+
+const BC_SCALARS: [ScalarSpec; 6] = [
+    ScalarSpec {
+        name: "train_loss",
+        label: "training loss",
+        group: "loss",
+    },
+    ScalarSpec {
+        name: "validation_loss",
+        label: "held-out loss",
+        group: "loss",
+    },
+    ScalarSpec {
+        name: "train_accuracy",
+        label: "training accuracy",
+        group: "accuracy",
+    },
+    ScalarSpec {
+        name: "validation_accuracy",
+        label: "held-out accuracy",
+        group: "accuracy",
+    },
+    ScalarSpec {
+        name: "clone_return",
+        label: "the clone's return (at the end)",
+        group: "return",
+    },
+    ScalarSpec {
+        name: "demonstrator_return",
+        label: "the demonstrations' return",
+        group: "return",
+    },
+];
+
+const BC_GRID_VIEWS: [ViewSpec; 1] = [ViewSpec {
+    name: "bc/grid",
+    label: "the clone's policy, undemonstrated states it reaches highlighted",
+    kind: ViewKind::Grid,
+}];
+
+pub struct BcJob {
+    session: BcSession,
+    params: ParamValues,
+    rng: Rng,
+    on_gridworld: bool,
+}
+
+impl BcJob {
+    pub fn new(setting: Setting, params: ParamValues, seed: u64) -> Result<Self, String> {
+        let on_gridworld = matches!(setting, Setting::Gridworld { .. });
+        let mut rng = crate::seeded_rng(seed);
+        let session = BcSession::new(setting, &params, &mut rng)?;
+        Ok(BcJob {
+            session,
+            params,
+            rng,
+            on_gridworld,
+        })
+    }
+}
+
+impl Job for BcJob {
+    fn progress_name(&self) -> &'static str {
+        "epochs"
+    }
+
+    fn scalars(&self) -> &[ScalarSpec] {
+        &BC_SCALARS
+    }
+
+    fn views(&self) -> &[ViewSpec] {
+        if self.on_gridworld {
+            &BC_GRID_VIEWS
+        } else {
+            &[]
+        }
+    }
+
+    fn params(&self) -> &ParamValues {
+        &self.params
+    }
+
+    fn set_param(&mut self, name: &str, value: f64) -> Result<(), ParamError> {
+        self.params.set_live(name, value)
+    }
+
+    fn step(&mut self) -> Result<StepReport, JobError> {
+        let epoch = self.session.epoch(&mut self.rng);
+        let mut detail = serde_json::json!(epoch);
+        let mut views = Vec::new();
+        let ended = self
+            .session
+            .finished()
+            .then(|| format!("stopped after {} epochs", epoch.epoch));
+        if ended.is_some() {
+            let summary = self.session.summary(&mut self.rng).map_err(JobError)?;
+            for name in [
+                "clone_return",
+                "demonstrator_return",
+                "disagreement",
+                "labels",
+            ] {
+                detail[name] = summary[name].clone();
+            }
+            if let Some(layers) = self.session.grid_layers() {
+                views.push((BC_GRID_VIEWS[0].name, View::Grid(layers)));
+            }
+        }
+        let scalars = BC_SCALARS
+            .iter()
+            .map(|spec| detail[spec.name].as_f64())
+            .collect();
+        Ok(StepReport {
+            progress: epoch.epoch as u64,
             scalars,
             detail,
             views,

@@ -2,7 +2,7 @@
 //! experiment, each with one parameter schema per environment that the command line, the
 //! pages and validation share, and one JSON answer.
 
-use super::bc::{Dataset, EpochReport, Imitator, MlpClone, TabularClone, mlp_schema};
+use super::bc::{Dataset, EpochReport, Fitting, Imitator, MlpClone, TabularClone, mlp_schema};
 use super::compounding;
 use super::dagger::{BetaSchedule, Dagger, Expert, RoundReport, evaluate};
 use super::experts::{GridExpert, cartpole_controller, demonstrate_cartpole};
@@ -118,17 +118,19 @@ impl ImitationLab {
             ImitationLab::Dagger => [dagger(), vec![evaluation], learner()].concat(),
             ImitationLab::Compounding => compounding::schema(),
         };
-        // A computation recomputes on any change; a DAgger run takes these for its next rounds.
-        let live = |name: &str| {
-            self != ImitationLab::Dagger
-                || [
-                    "labels_per_round",
-                    "beta",
-                    "beta_decay",
-                    "linear_beta",
-                    "evaluation_episodes",
-                ]
-                .contains(&name)
+        // The compounding experiment recomputes on any change; a DAgger run takes these for
+        // its next rounds; nothing changes a behavioral-cloning fit under way.
+        let live = |name: &str| match self {
+            ImitationLab::Compounding => true,
+            ImitationLab::Dagger => [
+                "labels_per_round",
+                "beta",
+                "beta_decay",
+                "linear_beta",
+                "evaluation_episodes",
+            ]
+            .contains(&name),
+            ImitationLab::Bc => false,
         };
         specs
             .into_iter()
@@ -145,26 +147,12 @@ impl ImitationLab {
             (ImitationLab::Compounding, Setting::CartPole { .. }) => Err(
                 "the compounding-error experiment runs on a gridworld's exact model".to_string(),
             ),
-            (
-                lab,
-                Setting::Gridworld {
-                    layout,
-                    demonstrations,
-                },
-            ) => {
-                if lab == ImitationLab::Dagger {
-                    let setting = Setting::Gridworld {
-                        layout,
-                        demonstrations,
-                    };
-                    return all_rounds(DaggerSession::new(setting, params, &mut rng)?, &mut rng);
-                }
-                GridLab::new(layout, params)?.behavioral_cloning(demonstrations, params, &mut rng)
+            (ImitationLab::Bc, setting) => {
+                all_epochs(BcSession::new(setting, params, &mut rng)?, &mut rng)
             }
-            (ImitationLab::Bc, Setting::CartPole { demonstrations }) => {
-                cartpole_cloning(demonstrations, params, &mut rng)
+            (ImitationLab::Dagger, setting) => {
+                all_rounds(DaggerSession::new(setting, params, &mut rng)?, &mut rng)
             }
-            (_, setting) => all_rounds(DaggerSession::new(setting, params, &mut rng)?, &mut rng),
         }
     }
 }
@@ -182,6 +170,13 @@ impl std::str::FromStr for ImitationLab {
                 )
             })
     }
+}
+
+fn all_epochs(mut session: BcSession, rng: &mut Rng) -> Result<Value, String> {
+    while !session.finished() {
+        session.epoch(rng);
+    }
+    session.summary(rng)
 }
 
 fn all_rounds(mut session: DaggerSession, rng: &mut Rng) -> Result<Value, String> {
@@ -282,49 +277,6 @@ impl GridLab {
         Ok(mdp.start.dot(&values))
     }
 
-    fn behavioral_cloning(
-        mut self,
-        demonstrations: Option<Vec<Trajectory>>,
-        params: &ParamValues,
-        rng: &mut Rng,
-    ) -> Result<Value, String> {
-        let demonstrations = match demonstrations {
-            Some(given) => checked(given, &self.env)?,
-            None => self
-                .expert
-                .demonstrate(&mut self.env, params.usize("demonstrations"), rng),
-        };
-        let data = Dataset::from_trajectories(&demonstrations);
-        let (mut clone, epochs) = self.clone_of(&data, params, rng);
-        let limit = self.layout.map.time_limit as usize;
-        let episodes = params.usize("evaluation_episodes");
-        let (clone_return, disagreement) = evaluate(
-            &mut self.env,
-            &mut clone,
-            &GridLabeller(&self.expert),
-            episodes,
-            limit,
-            rng,
-        );
-        let gamma = params.get("gamma");
-        let table = clone.table();
-        let uncovered = self.uncovered_visits(&clone, &table);
-        let expert_table = nalgebra::DMatrix::from_fn(self.layout.n_states(), 4, |s, a| {
-            f64::from(u8::from(self.expert.label(s) == a))
-        });
-        Ok(json!({
-            "labels": data.len(),
-            "epochs": epochs,
-            "demonstrator_return": mean_return(&demonstrations),
-            "clone_return": clone_return,
-            "disagreement": disagreement,
-            "clone_value": self.exact_value(&table, gamma)?,
-            "expert_value": self.exact_value(&expert_table, gamma)?,
-            "uncovered": uncovered,
-            "policy": table.row_iter().map(|r| r.iter().copied().collect::<Vec<_>>()).collect::<Vec<_>>(),
-        }))
-    }
-
     /// The states the clone reaches within the time limit (by the model) that no demonstration
     /// covered, with the clone's most likely action there: where it goes wrong.
     fn uncovered_visits(&self, clone: &TabularClone, table: &nalgebra::DMatrix<f64>) -> Vec<Value> {
@@ -399,33 +351,165 @@ fn cartpole_clone(
     (clone, epochs)
 }
 
-fn cartpole_cloning(
-    demonstrations: Option<Vec<Trajectory>>,
-    params: &ParamValues,
-    rng: &mut Rng,
-) -> Result<Value, String> {
-    let demonstrations = match demonstrations {
-        Some(given) => checked(given, &CartPole::default())?,
-        None => demonstrate_cartpole(params.usize("demonstrations"), rng),
-    };
-    let data = Dataset::from_trajectories(&demonstrations);
-    let (mut clone, epochs) = cartpole_clone(&data, params, rng);
-    let episodes = params.usize("evaluation_episodes");
-    let (clone_return, disagreement) = evaluate(
-        &mut CartPole::default(),
-        &mut clone,
-        &CartPoleLabeller,
-        episodes,
-        500,
-        rng,
-    );
-    Ok(json!({
-        "labels": data.len(),
-        "epochs": epochs,
-        "demonstrator_return": mean_return(&demonstrations),
-        "clone_return": clone_return,
-        "disagreement": disagreement,
-    }))
+/// Behavioral cloning one epoch at a time: what `policylab bc` runs to its end and the run
+/// interface steps. A gridworld's table is fitted in one step.
+pub struct BcSession {
+    kind: BcKind,
+    data: Dataset,
+    demonstrator_return: f64,
+    epochs: Vec<EpochReport>,
+    params: ParamValues,
+}
+
+enum BcKind {
+    Grid {
+        lab: Box<GridLab>,
+        clone: TabularClone,
+        fitted: bool,
+    },
+    CartPole {
+        clone: Box<MlpClone>,
+        fitting: Fitting,
+    },
+}
+
+impl BcSession {
+    pub fn new(setting: Setting, params: &ParamValues, rng: &mut Rng) -> Result<Self, String> {
+        let (kind, demonstrations) = match setting {
+            Setting::Gridworld {
+                layout,
+                demonstrations,
+            } => {
+                let mut lab = GridLab::new(layout, params)?;
+                let demonstrations = match demonstrations {
+                    Some(given) => checked(given, &lab.env)?,
+                    None => {
+                        let episodes = params.usize("demonstrations");
+                        lab.expert.demonstrate(&mut lab.env, episodes, rng)
+                    }
+                };
+                let clone = TabularClone::new(layout.n_states(), 4, params.get("prior"));
+                let kind = BcKind::Grid {
+                    lab: Box::new(lab),
+                    clone,
+                    fitted: false,
+                };
+                (kind, demonstrations)
+            }
+            Setting::CartPole { demonstrations } => {
+                let demonstrations = match demonstrations {
+                    Some(given) => checked(given, &CartPole::default())?,
+                    None => demonstrate_cartpole(params.usize("demonstrations"), rng),
+                };
+                let clone = MlpClone::new(4, 2, params.clone(), rng);
+                let fitting = clone.begin(&Dataset::from_trajectories(&demonstrations), rng);
+                let kind = BcKind::CartPole {
+                    clone: Box::new(clone),
+                    fitting,
+                };
+                (kind, demonstrations)
+            }
+        };
+        Ok(BcSession {
+            kind,
+            data: Dataset::from_trajectories(&demonstrations),
+            demonstrator_return: mean_return(&demonstrations),
+            epochs: Vec::new(),
+            params: params.clone(),
+        })
+    }
+
+    pub fn finished(&self) -> bool {
+        match &self.kind {
+            BcKind::Grid { fitted, .. } => *fitted,
+            BcKind::CartPole { fitting, .. } => fitting.stopped,
+        }
+    }
+
+    pub fn epoch(&mut self, rng: &mut Rng) -> EpochReport {
+        let report = match &mut self.kind {
+            BcKind::Grid { clone, fitted, .. } => {
+                *fitted = true;
+                clone
+                    .fit(&self.data, rng)
+                    .pop()
+                    .expect("one pass over the counts")
+            }
+            BcKind::CartPole { clone, fitting } => clone.next_epoch(fitting, &self.data, rng),
+        };
+        self.epochs.push(report);
+        report
+    }
+
+    /// The clone measured: its return and disagreement with the expert over its own episodes;
+    /// on a gridworld also its exact value beside the expert's, its policy, and the states it
+    /// reaches that no demonstration covered.
+    pub fn summary(&mut self, rng: &mut Rng) -> Result<Value, String> {
+        let episodes = self.params.usize("evaluation_episodes");
+        let mut summary = json!({
+            "labels": self.data.len(),
+            "epochs": self.epochs,
+            "demonstrator_return": self.demonstrator_return,
+        });
+        let (clone_return, disagreement) = match &mut self.kind {
+            BcKind::Grid { lab, clone, .. } => {
+                let limit = lab.layout.map.time_limit as usize;
+                let mut env = lab.env.clone();
+                let labeller = GridLabeller(&lab.expert);
+                let measured = evaluate(&mut env, clone, &labeller, episodes, limit, rng);
+                let gamma = self.params.get("gamma");
+                let table = clone.table();
+                let expert_table = nalgebra::DMatrix::from_fn(lab.layout.n_states(), 4, |s, a| {
+                    f64::from(u8::from(lab.expert.label(s) == a))
+                });
+                summary["clone_value"] = json!(lab.exact_value(&table, gamma)?);
+                summary["expert_value"] = json!(lab.exact_value(&expert_table, gamma)?);
+                summary["uncovered"] = json!(lab.uncovered_visits(clone, &table));
+                summary["policy"] = json!(rows_of(&table));
+                measured
+            }
+            BcKind::CartPole { clone, .. } => {
+                let mut env = CartPole::default();
+                evaluate(
+                    &mut env,
+                    clone.as_mut(),
+                    &CartPoleLabeller,
+                    episodes,
+                    500,
+                    rng,
+                )
+            }
+        };
+        summary["clone_return"] = json!(clone_return);
+        summary["disagreement"] = json!(disagreement);
+        Ok(summary)
+    }
+
+    /// On a gridworld: the clone's policy, with the states it reaches that no demonstration
+    /// covered highlighted.
+    pub fn grid_layers(&self) -> Option<crate::job::GridLayers> {
+        let BcKind::Grid { lab, clone, .. } = &self.kind else {
+            return None;
+        };
+        let table = clone.table();
+        let highlighted = lab
+            .uncovered_visits(clone, &table)
+            .iter()
+            .filter_map(|v| v["state"].as_u64().map(|s| s as usize))
+            .collect();
+        Some(crate::job::GridLayers {
+            policy: Some(rows_of(&table)),
+            highlighted,
+            ..crate::job::GridLayers::default()
+        })
+    }
+}
+
+fn rows_of(table: &nalgebra::DMatrix<f64>) -> Vec<Vec<f64>> {
+    table
+        .row_iter()
+        .map(|r| r.iter().copied().collect())
+        .collect()
 }
 
 /// DAgger one round at a time, with behavioral cloning on as many expert labels beside each
@@ -559,12 +643,7 @@ impl DaggerSession {
         labelled.sort_unstable();
         labelled.dedup();
         Some(crate::job::GridLayers {
-            policy: Some(
-                table
-                    .row_iter()
-                    .map(|r| r.iter().copied().collect())
-                    .collect(),
-            ),
+            policy: Some(rows_of(&table)),
             highlighted: labelled,
             ..crate::job::GridLayers::default()
         })

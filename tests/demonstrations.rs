@@ -25,38 +25,56 @@ fn room_walk(moves: usize) -> Value {
 
 const ROOM: &str = "S..\n...\n..G\n";
 
-async fn send(
-    client: &reqwest::Client,
-    server: &Server,
-    method: reqwest::Method,
-    path: &str,
-    body: Option<Value>,
-) -> (u16, Value) {
-    let mut request = client.request(method, server.url(path));
-    if let Some(body) = body {
-        request = request.json(&body);
+/// The server's JSON API, from one client: each call returns the status and the JSON body.
+struct Api<'a> {
+    client: reqwest::Client,
+    server: &'a Server,
+}
+
+impl<'a> Api<'a> {
+    fn new(server: &'a Server) -> Self {
+        Api {
+            client: reqwest::Client::new(),
+            server,
+        }
     }
-    let response = request.send().await.unwrap();
-    let status = response.status().as_u16();
-    (status, response.json().await.unwrap_or(Value::Null))
+
+    async fn send(&self, method: reqwest::Method, path: &str, body: Option<Value>) -> (u16, Value) {
+        let mut request = self.client.request(method, self.server.url(path));
+        if let Some(body) = body {
+            request = request.json(&body);
+        }
+        let response = request.send().await.unwrap();
+        let status = response.status().as_u16();
+        (status, response.json().await.unwrap_or(Value::Null))
+    }
+
+    async fn get(&self, path: &str) -> (u16, Value) {
+        self.send(reqwest::Method::GET, path, None).await
+    }
+
+    async fn delete(&self, path: &str) -> (u16, Value) {
+        self.send(reqwest::Method::DELETE, path, None).await
+    }
+
+    async fn post_with(&self, path: &str, body: Value) -> (u16, Value) {
+        self.send(reqwest::Method::POST, path, Some(body)).await
+    }
+
+    async fn patch_with(&self, path: &str, body: Value) -> (u16, Value) {
+        self.send(reqwest::Method::PATCH, path, Some(body)).await
+    }
 }
 
 #[tokio::test]
 async fn demonstrations_are_saved_listed_renamed_exported_and_deleted() {
     let server = Server::start();
-    let client = reqwest::Client::new();
+    let api = Api::new(&server);
     let file = json!({"env": "gridworld", "map_text": ROOM, "trajectories": [
         {"name": "first try", "recorded_by": "ada", "obs": [[0.0], [1.0], [2.0], [5.0], [8.0]], "acts": [1, 1, 2, 2], "rews": [0.0, 0.0, 0.0, 1.0], "terminal": true},
         room_walk(2),
     ]});
-    let (status, saved) = send(
-        &client,
-        &server,
-        reqwest::Method::POST,
-        "/api/demonstrations",
-        Some(file),
-    )
-    .await;
+    let (status, saved) = api.post_with("/api/demonstrations", file).await;
     assert_eq!(status, 200, "{saved}");
     let ids: Vec<i64> = saved["saved"]
         .as_array()
@@ -65,14 +83,7 @@ async fn demonstrations_are_saved_listed_renamed_exported_and_deleted() {
         .map(|v| v.as_i64().unwrap())
         .collect();
     assert_eq!(ids.len(), 2);
-    let (_, listing) = send(
-        &client,
-        &server,
-        reqwest::Method::GET,
-        "/api/demonstrations",
-        None,
-    )
-    .await;
+    let (_, listing) = api.get("/api/demonstrations").await;
     let first = listing["demonstrations"]
         .as_array()
         .unwrap()
@@ -92,81 +103,37 @@ async fn demonstrations_are_saved_listed_renamed_exported_and_deleted() {
         ),
         (Some(4), Some(1.0), Some("gridworld"))
     );
-    let (status, _) = send(
-        &client,
-        &server,
-        reqwest::Method::PATCH,
-        &format!("/api/demonstrations/{}", ids[0]),
-        Some(json!({"name": "clean run"})),
-    )
-    .await;
+    let (status, _) = api
+        .patch_with(
+            &format!("/api/demonstrations/{}", ids[0]),
+            json!({"name": "clean run"}),
+        )
+        .await;
     assert_eq!(status, 200);
-    let (_, one) = send(
-        &client,
-        &server,
-        reqwest::Method::GET,
-        &format!("/api/demonstrations/{}", ids[0]),
-        None,
-    )
-    .await;
+    let (_, one) = api.get(&format!("/api/demonstrations/{}", ids[0])).await;
     assert_eq!(one["trajectories"][0]["name"], "clean run");
     assert_eq!(one["trajectories"][0]["acts"], json!([1, 1, 2, 2]));
     // An export is an import: the same file saves two more, identical.
     let path = format!("/api/demonstrations/export?ids={},{}", ids[0], ids[1]);
-    let (status, exported) = send(&client, &server, reqwest::Method::GET, &path, None).await;
+    let (status, exported) = api.get(&path).await;
     assert_eq!(status, 200, "{exported}");
     assert_eq!(exported["trajectories"][1]["obs"], room_walk(2)["obs"]);
-    let (status, again) = send(
-        &client,
-        &server,
-        reqwest::Method::POST,
-        "/api/demonstrations",
-        Some(exported.clone()),
-    )
-    .await;
+    let (status, again) = api.post_with("/api/demonstrations", exported.clone()).await;
     assert_eq!(status, 200, "{again}");
     let copy = again["saved"][1].as_i64().unwrap();
-    let (_, copied) = send(
-        &client,
-        &server,
-        reqwest::Method::GET,
-        &format!("/api/demonstrations/{copy}"),
-        None,
-    )
-    .await;
+    let (_, copied) = api.get(&format!("/api/demonstrations/{copy}")).await;
     assert_eq!(copied["trajectories"][0], exported["trajectories"][1]);
-    let (status, _) = send(
-        &client,
-        &server,
-        reqwest::Method::DELETE,
-        &format!("/api/demonstrations/{}", ids[1]),
-        None,
-    )
-    .await;
+    let (status, _) = api.delete(&format!("/api/demonstrations/{}", ids[1])).await;
     assert_eq!(status, 200);
-    let (status, gone) = send(
-        &client,
-        &server,
-        reqwest::Method::GET,
-        &format!("/api/demonstrations/{}", ids[1]),
-        None,
-    )
-    .await;
+    let (status, gone) = api.get(&format!("/api/demonstrations/{}", ids[1])).await;
     assert_eq!(status, 404, "{gone}");
 }
 
 #[tokio::test]
 async fn a_bad_import_names_the_field_and_saves_nothing() {
     let server = Server::start();
-    let client = reqwest::Client::new();
-    let (_, before) = send(
-        &client,
-        &server,
-        reqwest::Method::GET,
-        "/api/demonstrations",
-        None,
-    )
-    .await;
+    let api = Api::new(&server);
+    let (_, before) = api.get("/api/demonstrations").await;
     let cases = [
         (
             json!({"env": "gridworld", "map_text": ROOM, "trajectories": [room_walk(2), {"obs": [[0.0], [1.0]], "acts": [1, 2], "rews": [0.0, 0.0], "terminal": false}]}),
@@ -194,14 +161,7 @@ async fn a_bad_import_names_the_field_and_saves_nothing() {
         ),
     ];
     for (file, field) in cases {
-        let (status, error) = send(
-            &client,
-            &server,
-            reqwest::Method::POST,
-            "/api/demonstrations",
-            Some(file),
-        )
-        .await;
+        let (status, error) = api.post_with("/api/demonstrations", file).await;
         assert_eq!(
             (status, error["field"].as_str()),
             (400, Some(field)),
@@ -209,14 +169,7 @@ async fn a_bad_import_names_the_field_and_saves_nothing() {
         );
         assert!(!error["error"].as_str().unwrap().is_empty());
     }
-    let (_, after) = send(
-        &client,
-        &server,
-        reqwest::Method::GET,
-        "/api/demonstrations",
-        None,
-    )
-    .await;
+    let (_, after) = api.get("/api/demonstrations").await;
     assert_eq!(before, after, "a rejected import saves nothing");
 }
 
@@ -255,16 +208,9 @@ async fn every_acknowledged_demonstration_survives_kill_9() {
     sender.await.unwrap();
     let acknowledged = acknowledged.lock().unwrap().clone();
     let server = Server::start_in(&data);
-    let client = reqwest::Client::new();
+    let api = Api::new(&server);
     for (id, walk) in &acknowledged {
-        let (status, saved) = send(
-            &client,
-            &server,
-            reqwest::Method::GET,
-            &format!("/api/demonstrations/{id}"),
-            None,
-        )
-        .await;
+        let (status, saved) = api.get(&format!("/api/demonstrations/{id}")).await;
         assert_eq!(
             status, 200,
             "demonstration {id} was acknowledged, then lost"
@@ -283,26 +229,14 @@ async fn every_acknowledged_demonstration_survives_kill_9() {
 #[tokio::test]
 async fn an_exported_file_trains_a_clone_on_the_command_line_on_its_own_map() {
     let server = Server::start();
-    let client = reqwest::Client::new();
+    let api = Api::new(&server);
     let file =
         json!({"env": "gridworld", "map_text": ROOM, "trajectories": [room_walk(0), room_walk(2)]});
-    let (_, saved) = send(
-        &client,
-        &server,
-        reqwest::Method::POST,
-        "/api/demonstrations",
-        Some(file),
-    )
-    .await;
+    let (_, saved) = api.post_with("/api/demonstrations", file).await;
     let ids = format!("{},{}", saved["saved"][0], saved["saved"][1]);
-    let (_, exported) = send(
-        &client,
-        &server,
-        reqwest::Method::GET,
-        &format!("/api/demonstrations/export?ids={ids}"),
-        None,
-    )
-    .await;
+    let (_, exported) = api
+        .get(&format!("/api/demonstrations/export?ids={ids}"))
+        .await;
     let path = std::env::temp_dir().join(format!("policylab-export-{}.json", std::process::id()));
     std::fs::write(&path, exported.to_string()).unwrap();
     let output = std::process::Command::new(env!("CARGO_BIN_EXE_policylab"))

@@ -205,6 +205,15 @@ fn stopping_the_server_finishes_open_recordings() {
     );
 }
 
+/// Starts the run `body` describes and returns every event of its WebSocket until it is over.
+async fn run_to_its_end(server: &Server, body: &Value) -> Vec<Value> {
+    let id = server.post_json("/api/runs", body).await["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    events_until_over(server, &id).await
+}
+
 /// Every event of a run's WebSocket until the run is over.
 async fn events_until_over(server: &Server, id: &str) -> Vec<Value> {
     use futures_util::StreamExt;
@@ -361,11 +370,7 @@ async fn value_iteration_is_a_run_like_training_streamed_recorded_and_exported()
 async fn dagger_is_a_run_one_round_per_step_with_the_learner_on_the_map() {
     let server = Server::start_with(&["--no-rerun"]);
     let body = json!({"env": "gridworld", "map": "small", "algo": "dagger", "params": {"rounds": 5, "labels_per_round": 12}, "seed": 4});
-    let id = server.post_json("/api/runs", &body).await["id"]
-        .as_str()
-        .unwrap()
-        .to_string();
-    let events = events_until_over(&server, &id).await;
+    let events = run_to_its_end(&server, &body).await;
     let metrics: Vec<&Value> = events.iter().filter(|e| e["type"] == "metrics").collect();
     let sizes: Vec<f64> = metrics
         .iter()
@@ -408,11 +413,7 @@ async fn dagger_is_a_run_one_round_per_step_with_the_learner_on_the_map() {
 async fn behavioral_cloning_is_a_run_one_epoch_per_step_as_the_command_line_computes_it() {
     let server = Server::start_with(&["--no-rerun"]);
     let body = json!({"env": "cartpole", "algo": "bc", "params": {"demonstrations": 2, "epochs": 12, "evaluation_episodes": 3}, "seed": 2});
-    let id = server.post_json("/api/runs", &body).await["id"]
-        .as_str()
-        .unwrap()
-        .to_string();
-    let events = events_until_over(&server, &id).await;
+    let events = run_to_its_end(&server, &body).await;
     let metrics: Vec<&Value> = events.iter().filter(|e| e["type"] == "metrics").collect();
     let lines = policylab_json_lines(&[
         "bc",
@@ -455,11 +456,7 @@ async fn a_gridworld_clone_shows_where_no_demonstration_went() {
     // One demonstration, a slippery map and a strong prior: the clone wanders off the way.
     let map = "slip = 0.2\nS....\n.....\n....G\n";
     let body = json!({"env": "gridworld", "map_text": map, "algo": "bc", "params": {"demonstrations": 1, "prior": 1}, "seed": 1});
-    let id = server.post_json("/api/runs", &body).await["id"]
-        .as_str()
-        .unwrap()
-        .to_string();
-    let events = events_until_over(&server, &id).await;
+    let events = run_to_its_end(&server, &body).await;
     let view = events
         .iter()
         .rfind(|e| e["type"] == "view" && e["name"] == "bc/grid")

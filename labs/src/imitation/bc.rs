@@ -157,6 +157,28 @@ impl Imitator for TabularClone {
     }
 }
 
+/// The tabular clone's parameters and its scripted gridworld expert's, shared by the labs that
+/// clone on a gridworld, the command line and validation.
+pub fn tabular_schema() -> Vec<ParamSpec> {
+    vec![
+        ParamSpec::float(
+            "expert_noise",
+            0.0,
+            0.0,
+            1.0,
+            "chance that the scripted expert acts at random",
+        ),
+        ParamSpec::float(
+            "prior",
+            0.01,
+            0.0,
+            10.0,
+            "pseudo-count of every action in the clone's table",
+        ),
+        ParamSpec::float("gamma", 0.98, 0.0, 0.999, "the expert's discount factor"),
+    ]
+}
+
 /// The MLP clone's parameters, shared by the command line, the page and validation.
 pub fn mlp_schema() -> Vec<ParamSpec> {
     vec![

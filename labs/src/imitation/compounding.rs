@@ -8,8 +8,8 @@
 //! probability of acting unlike the expert summed along the clone's own state distribution,
 //! comes from the model, not from samples.
 
-use super::bc::{Dataset, Imitator, TabularClone};
-use super::dagger::{BetaSchedule, Dagger, Expert};
+use super::bc::{Dataset, Imitator, TabularClone, tabular_schema};
+use super::dagger::{BetaSchedule, Dagger};
 use super::experts::GridExpert;
 use crate::Rng;
 use crate::env::gridworld::{Features, GridLayout, Gridworld};
@@ -155,50 +155,35 @@ fn disagreement_on_expert_states(
 
 /// The experiment's parameters, shared by the command line, the page and validation.
 pub fn schema() -> Vec<ParamSpec> {
-    vec![
-        ParamSpec::integer(
-            "demonstrations",
-            10.0,
-            1.0,
-            1000.0,
-            "expert episodes behavioral cloning learns from",
-        )
-        .live(),
-        ParamSpec::float(
-            "expert_noise",
-            0.0,
-            0.0,
-            1.0,
-            "chance that the demonstrating expert acts at random",
-        )
-        .live(),
-        ParamSpec::float(
-            "prior",
-            0.01,
-            0.0,
-            10.0,
-            "pseudo-count of every action in the clone's table",
-        )
-        .live(),
+    let demonstrations = ParamSpec::integer(
+        "demonstrations",
+        10.0,
+        1.0,
+        1000.0,
+        "expert episodes behavioral cloning learns from",
+    );
+    let dagger = [
         ParamSpec::float(
             "beta",
             0.5,
             0.0,
             1.0,
             "DAgger: the chance that the expert acts, after round 1",
-        )
-        .live(),
+        ),
         ParamSpec::integer(
             "labels_per_round",
             20.0,
             1.0,
             100_000.0,
             "DAgger: expert labels asked for in each round",
-        )
-        .live(),
-        ParamSpec::integer("max_horizon", 80.0, 2.0, 10_000.0, "the longest horizon T").live(),
-        ParamSpec::float("gamma", 0.98, 0.0, 0.999, "the expert's discount factor").live(),
-    ]
+        ),
+        ParamSpec::integer("max_horizon", 80.0, 2.0, 10_000.0, "the longest horizon T"),
+    ];
+    std::iter::once(demonstrations)
+        .chain(tabular_schema())
+        .chain(dagger)
+        .map(ParamSpec::live)
+        .collect()
 }
 
 /// Horizons 1, 2, 4, ... up to `max_horizon`, and it.
@@ -208,18 +193,6 @@ pub fn horizons(max_horizon: usize) -> Vec<usize> {
         .collect();
     horizons.push(max_horizon);
     horizons
-}
-
-struct Labeller<'a>(&'a GridExpert);
-
-impl Expert<Gridworld> for Labeller<'_> {
-    fn label(&self, env: &Gridworld) -> usize {
-        self.0.label(env.state())
-    }
-
-    fn act(&self, env: &Gridworld, rng: &mut Rng) -> usize {
-        self.0.act(env.state(), rng)
-    }
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -257,7 +230,7 @@ pub fn compare(
     dagger.evaluation_episodes = 0;
     dagger.labels_per_round = params.usize("labels_per_round");
     while dagger.data.len() < budget {
-        dagger.round(&Labeller(&expert), rng);
+        dagger.round(&expert, rng);
     }
     dagger.data.obs.truncate(budget);
     dagger.data.acts.truncate(budget);

@@ -177,14 +177,6 @@ mod tests {
     use crate::imitation::experts::GridExpert;
     use std::collections::BTreeSet;
 
-    struct Scripted(GridExpert);
-
-    impl Expert<Gridworld> for Scripted {
-        fn label(&self, env: &Gridworld) -> usize {
-            self.0.label(env.state())
-        }
-    }
-
     #[test]
     fn dagger_labels_the_states_the_learner_strays_into_and_learns_the_task() {
         // Over four seeds: how many states the learner strays into varies (1 to 5 measured).
@@ -195,10 +187,9 @@ mod tests {
 
     fn dagger_run(seed: u64) {
         let mut env = Gridworld::new(maps::named("small").unwrap(), Features::OneHot);
-        let expert = Scripted(GridExpert::new(env.layout(), 0.98, 0.0).unwrap());
+        let expert = GridExpert::new(env.layout(), 0.98, 0.0).unwrap();
         let mut rng = crate::seeded_rng(seed);
         let demonstrated: BTreeSet<usize> = expert
-            .0
             .demonstrate(&mut env, 1, &mut rng)
             .iter()
             .flat_map(|t| t.obs.iter().map(|o| o[0] as usize))

@@ -1,6 +1,7 @@
 //! Scripted experts, for comparison with a student's demonstrations and as DAgger's labeller:
 //! on a gridworld the optimal policy of value iteration, on CartPole a hand-written controller.
 
+use super::dagger::Expert;
 use super::trajectory::{Trajectory, record};
 use crate::Rng;
 use crate::env::cartpole::CartPole;
@@ -52,6 +53,25 @@ impl GridExpert {
         (0..episodes)
             .map(|_| record(env, limit, rng, |e, rng| self.act(e.state(), rng)))
             .collect()
+    }
+}
+
+impl Expert<Gridworld> for GridExpert {
+    fn label(&self, env: &Gridworld) -> usize {
+        self.label(env.state())
+    }
+
+    fn act(&self, env: &Gridworld, rng: &mut Rng) -> usize {
+        self.act(env.state(), rng)
+    }
+}
+
+/// The hand-written controller below, as DAgger's labeller.
+pub struct CartPoleController;
+
+impl Expert<CartPole> for CartPoleController {
+    fn label(&self, env: &CartPole) -> usize {
+        cartpole_controller(env.state())
     }
 }
 

@@ -2,10 +2,12 @@
 //! experiment, each with one parameter schema per environment that the command line, the
 //! pages and validation share, and one JSON answer.
 
-use super::bc::{Dataset, EpochReport, Fitting, Imitator, MlpClone, TabularClone, mlp_schema};
+use super::bc::{
+    Dataset, EpochReport, Fitting, Imitator, MlpClone, TabularClone, mlp_schema, tabular_schema,
+};
 use super::compounding;
-use super::dagger::{BetaSchedule, Dagger, Expert, RoundReport, evaluate};
-use super::experts::{GridExpert, cartpole_controller, demonstrate_cartpole};
+use super::dagger::{BetaSchedule, Dagger, RoundReport, evaluate};
+use super::experts::{CartPoleController, GridExpert, demonstrate_cartpole};
 use super::trajectory::{Demonstrated, Trajectory, validate};
 use crate::Rng;
 use crate::env::cartpole::CartPole;
@@ -62,26 +64,13 @@ impl ImitationLab {
             10_000.0,
             "episodes the clone plays to measure its return",
         );
-        let grid = || {
-            vec![
-                ParamSpec::float(
-                    "expert_noise",
-                    0.0,
-                    0.0,
-                    1.0,
-                    "chance that the scripted expert acts at random",
-                ),
-                ParamSpec::float(
-                    "prior",
-                    0.01,
-                    0.0,
-                    10.0,
-                    "pseudo-count of every action in the clone's table",
-                ),
-                ParamSpec::float("gamma", 0.98, 0.0, 0.999, "the expert's discount factor"),
-            ]
+        let learner = || {
+            if on_gridworld {
+                tabular_schema()
+            } else {
+                mlp_schema()
+            }
         };
-        let learner = || if on_gridworld { grid() } else { mlp_schema() };
         let dagger = || {
             vec![
                 ParamSpec::integer("rounds", 10.0, 1.0, 1000.0, "DAgger rounds"),
@@ -219,27 +208,6 @@ fn mean_return(demonstrations: &[Trajectory]) -> f64 {
         / demonstrations.len().max(1) as f64
 }
 
-/// The scripted gridworld expert as DAgger's labeller and demonstrator.
-struct GridLabeller<'a>(&'a GridExpert);
-
-impl Expert<Gridworld> for GridLabeller<'_> {
-    fn label(&self, env: &Gridworld) -> usize {
-        self.0.label(env.state())
-    }
-
-    fn act(&self, env: &Gridworld, rng: &mut Rng) -> usize {
-        self.0.act(env.state(), rng)
-    }
-}
-
-struct CartPoleLabeller;
-
-impl Expert<CartPole> for CartPoleLabeller {
-    fn label(&self, env: &CartPole) -> usize {
-        cartpole_controller(env.state())
-    }
-}
-
 struct GridLab {
     layout: GridLayout,
     env: Gridworld,
@@ -314,15 +282,7 @@ impl GridLab {
         let (mut clone, _) = self.clone_of(&data, params, rng);
         let limit = self.layout.map.time_limit as usize;
         let episodes = params.usize("evaluation_episodes");
-        evaluate(
-            env,
-            &mut clone,
-            &GridLabeller(&self.expert),
-            episodes,
-            limit,
-            rng,
-        )
-        .0
+        evaluate(env, &mut clone, &self.expert, episodes, limit, rng).0
     }
 }
 
@@ -455,8 +415,8 @@ impl BcSession {
             BcKind::Grid { lab, clone, .. } => {
                 let limit = lab.layout.map.time_limit as usize;
                 let mut env = lab.env.clone();
-                let labeller = GridLabeller(&lab.expert);
-                let measured = evaluate(&mut env, clone, &labeller, episodes, limit, rng);
+                let labeller = &lab.expert;
+                let measured = evaluate(&mut env, clone, labeller, episodes, limit, rng);
                 let gamma = self.params.get("gamma");
                 let table = clone.table();
                 let expert_table = nalgebra::DMatrix::from_fn(lab.layout.n_states(), 4, |s, a| {
@@ -473,7 +433,7 @@ impl BcSession {
                 evaluate(
                     &mut env,
                     clone.as_mut(),
-                    &CartPoleLabeller,
+                    &CartPoleController,
                     episodes,
                     500,
                     rng,
@@ -608,12 +568,12 @@ impl DaggerSession {
                 dagger,
                 bc_env,
             } => {
-                let report = dagger.round(&GridLabeller(&lab.expert), rng);
+                let report = dagger.round(&lab.expert, rng);
                 let bc = lab.bc_on_the_same_labels(bc_env, report.dataset_size, params, rng);
                 (report, bc)
             }
             DaggerKind::CartPole { dagger } => {
-                let report = dagger.round(&CartPoleLabeller, rng);
+                let report = dagger.round(&CartPoleController, rng);
                 let data = expert_labels(report.dataset_size, rng, |rng| {
                     demonstrate_cartpole(1, rng).pop().expect("one episode")
                 });
@@ -622,7 +582,7 @@ impl DaggerSession {
                 let bc = evaluate(
                     &mut CartPole::default(),
                     &mut clone,
-                    &CartPoleLabeller,
+                    &CartPoleController,
                     episodes,
                     500,
                     rng,

@@ -297,11 +297,11 @@ pub struct Fitting {
 }
 
 impl MlpClone {
-    /// Holds out `validation_fraction` of the samples, at random.
-    pub fn begin(&self, data: &Dataset, rng: &mut Rng) -> Fitting {
-        let mut order: Vec<usize> = (0..data.len()).collect();
+    /// Holds out `validation_fraction` of a dataset of `samples` samples, at random.
+    pub fn begin(&self, samples: usize, rng: &mut Rng) -> Fitting {
+        let mut order: Vec<usize> = (0..samples).collect();
         order.shuffle(rng);
-        let held_out = (data.len() as f64 * self.params.get("validation_fraction")) as usize;
+        let held_out = (samples as f64 * self.params.get("validation_fraction")) as usize;
         let train = order.split_off(held_out);
         Fitting {
             train,
@@ -345,7 +345,7 @@ impl MlpClone {
 
 impl Imitator for MlpClone {
     fn fit(&mut self, data: &Dataset, rng: &mut Rng) -> Vec<EpochReport> {
-        let mut fitting = self.begin(data, rng);
+        let mut fitting = self.begin(data.len(), rng);
         let mut reports = Vec::new();
         while !fitting.stopped {
             reports.push(self.next_epoch(&mut fitting, data, rng));

@@ -362,7 +362,8 @@ impl BcSession {
                     None => demonstrate_cartpole(params.usize("demonstrations"), rng),
                 };
                 let clone = MlpClone::new(4, 2, params.clone(), rng);
-                let fitting = clone.begin(&Dataset::from_trajectories(&demonstrations), rng);
+                let samples = demonstrations.iter().map(Trajectory::len).sum();
+                let fitting = clone.begin(samples, rng);
                 let kind = BcKind::CartPole {
                     clone: Box::new(clone),
                     fitting,

@@ -3,7 +3,7 @@
 
 use super::lab::{BcSession, DaggerSession, Setting, round_json};
 use crate::Rng;
-use crate::job::{Job, JobError, ScalarSpec, StepReport, View, ViewKind, ViewSpec};
+use crate::job::{GridLayers, Job, JobError, ScalarSpec, StepReport, View, ViewKind, ViewSpec};
 use crate::params::{ParamError, ParamValues};
 
 const SCALARS: [ScalarSpec; 5] = [
@@ -215,8 +215,11 @@ impl Job for BcJob {
             ] {
                 detail[name] = summary[name].clone();
             }
-            if let Some(layers) = self.session.grid_layers() {
-                views.push((BC_GRID_VIEWS[0].name, View::Grid(layers)));
+            if self.on_gridworld {
+                views.push((
+                    BC_GRID_VIEWS[0].name,
+                    View::Grid(clone_on_the_map(&summary)),
+                ));
             }
         }
         let scalars = BC_SCALARS
@@ -231,5 +234,22 @@ impl Job for BcJob {
             logs: Vec::new(),
             ended,
         })
+    }
+}
+
+/// The gridworld clone's policy, with the undemonstrated states it reaches highlighted, from
+/// the summary that has measured both.
+fn clone_on_the_map(summary: &serde_json::Value) -> GridLayers {
+    let policy = serde_json::from_value(summary["policy"].clone()).ok();
+    let highlighted = summary["uncovered"]
+        .as_array()
+        .into_iter()
+        .flatten()
+        .filter_map(|u| u["state"].as_u64().map(|s| s as usize))
+        .collect();
+    GridLayers {
+        policy,
+        highlighted,
+        ..GridLayers::default()
     }
 }

@@ -445,25 +445,6 @@ impl BcSession {
         summary["disagreement"] = json!(disagreement);
         Ok(summary)
     }
-
-    /// On a gridworld: the clone's policy, with the states it reaches that no demonstration
-    /// covered highlighted.
-    pub fn grid_layers(&self) -> Option<crate::job::GridLayers> {
-        let BcKind::Grid { lab, clone, .. } = &self.kind else {
-            return None;
-        };
-        let table = clone.table();
-        let highlighted = lab
-            .uncovered_visits(clone, &table)
-            .iter()
-            .filter_map(|v| v["state"].as_u64().map(|s| s as usize))
-            .collect();
-        Some(crate::job::GridLayers {
-            policy: Some(rows_of(&table)),
-            highlighted,
-            ..crate::job::GridLayers::default()
-        })
-    }
 }
 
 fn rows_of(table: &nalgebra::DMatrix<f64>) -> Vec<Vec<f64>> {

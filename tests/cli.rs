@@ -75,6 +75,7 @@ fn help_lists_the_subcommands() {
         "bc",
         "dagger",
         "compounding",
+        "demonstrate",
         "bench",
     ] {
         assert!(

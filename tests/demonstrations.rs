@@ -269,3 +269,43 @@ async fn an_exported_file_trains_a_clone_on_the_command_line_on_its_own_map() {
         "{said}"
     );
 }
+
+#[tokio::test]
+async fn the_scripted_experts_file_imports_and_clones() {
+    let output = std::process::Command::new(env!("CARGO_BIN_EXE_policylab"))
+        .args([
+            "demonstrate",
+            "--map",
+            "small",
+            "--demonstrations",
+            "3",
+            "--seed",
+            "1",
+            "--json",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let file: Value = serde_json::from_slice(&output.stdout).unwrap();
+    let server = Server::start();
+    let api = Api::new(&server);
+    let (status, saved) = api.post_with("/api/demonstrations", file.clone()).await;
+    assert_eq!(status, 200, "{saved}");
+    let (_, listing) = api.get("/api/demonstrations").await;
+    let steps: Vec<i64> = listing["demonstrations"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|d| d["steps"].as_i64().unwrap())
+        .collect();
+    // The noiseless expert walks the small map's 8-step shortest way every time.
+    assert_eq!(steps, [8, 8, 8]);
+    assert_eq!(
+        listing["demonstrations"][0]["recorded_by"],
+        "scripted expert"
+    );
+}

@@ -43,6 +43,8 @@ pub enum Command {
     Dagger(imitation::ImitationArgs),
     /// The compounding-error experiment on a gridworld: BC and DAgger against T, as JSON.
     Compounding(imitation::ImitationArgs),
+    /// The scripted expert's demonstrations, as a file that --demos and the lab import.
+    Demonstrate(imitation::ImitationArgs),
     /// Measure the engine's speed and print the figures.
     Bench(bench::BenchArgs),
 }
@@ -61,6 +63,7 @@ pub fn run(cli: Cli) -> Result<(), String> {
         Command::Bc(args) => imitation::run(ImitationLab::Bc, &args),
         Command::Dagger(args) => imitation::run(ImitationLab::Dagger, &args),
         Command::Compounding(args) => imitation::run(ImitationLab::Compounding, &args),
+        Command::Demonstrate(args) => imitation::run(ImitationLab::Demonstrate, &args),
         Command::Bench(args) => bench::run(&args),
     }
 }

@@ -20,6 +20,8 @@ pub enum ImitationLab {
     Bc,
     Dagger,
     Compounding,
+    /// The scripted expert's demonstrations, as a file the labs import.
+    Demonstrate,
 }
 
 /// Where the lab runs, and the demonstrations it learns from (None: the scripted expert's).
@@ -34,10 +36,11 @@ pub enum Setting<'a> {
 }
 
 impl ImitationLab {
-    pub const ALL: [ImitationLab; 3] = [
+    pub const ALL: [ImitationLab; 4] = [
         ImitationLab::Bc,
         ImitationLab::Dagger,
         ImitationLab::Compounding,
+        ImitationLab::Demonstrate,
     ];
 
     pub fn name(self) -> &'static str {
@@ -45,6 +48,7 @@ impl ImitationLab {
             ImitationLab::Bc => "bc",
             ImitationLab::Dagger => "dagger",
             ImitationLab::Compounding => "compounding",
+            ImitationLab::Demonstrate => "demonstrate",
         }
     }
 
@@ -106,11 +110,16 @@ impl ImitationLab {
             ImitationLab::Bc => [vec![demonstrations, evaluation], learner()].concat(),
             ImitationLab::Dagger => [dagger(), vec![evaluation], learner()].concat(),
             ImitationLab::Compounding => compounding::schema(),
+            ImitationLab::Demonstrate if on_gridworld => {
+                let expert = tabular_schema().into_iter().filter(|s| s.name != "prior");
+                std::iter::once(demonstrations).chain(expert).collect()
+            }
+            ImitationLab::Demonstrate => vec![demonstrations],
         };
         // The compounding experiment recomputes on any change; a DAgger run takes these for
         // its next rounds; nothing changes a behavioral-cloning fit under way.
         let live = |name: &str| match self {
-            ImitationLab::Compounding => true,
+            ImitationLab::Compounding | ImitationLab::Demonstrate => true,
             ImitationLab::Dagger => [
                 "labels_per_round",
                 "beta",
@@ -142,6 +151,7 @@ impl ImitationLab {
             (ImitationLab::Dagger, setting) => {
                 all_rounds(DaggerSession::new(setting, params, &mut rng)?, &mut rng)
             }
+            (ImitationLab::Demonstrate, setting) => demonstrations_file(setting, params, &mut rng),
         }
     }
 }
@@ -159,6 +169,39 @@ impl std::str::FromStr for ImitationLab {
                 )
             })
     }
+}
+
+/// N episodes of the scripted expert in the file format of an export: `env`, the gridworld's
+/// `map_text`, `trajectories`.
+fn demonstrations_file(
+    setting: Setting,
+    params: &ParamValues,
+    rng: &mut Rng,
+) -> Result<Value, String> {
+    let episodes = params.usize("demonstrations");
+    let (env, map_text, trajectories) = match setting {
+        Setting::Gridworld { layout, .. } => {
+            let mut lab = GridLab::new(layout, params)?;
+            let trajectories = lab.expert.demonstrate(&mut lab.env, episodes, rng);
+            ("gridworld", Some(layout.map.to_text()), trajectories)
+        }
+        Setting::CartPole { .. } => ("cartpole", None, demonstrate_cartpole(episodes, rng)),
+    };
+    let named: Vec<Value> = trajectories
+        .iter()
+        .enumerate()
+        .map(|(i, trajectory)| {
+            let mut value = json!(trajectory);
+            value["name"] = json!(format!("expert {}", i + 1));
+            value["recorded_by"] = json!("scripted expert");
+            value
+        })
+        .collect();
+    let mut file = json!({ "env": env, "trajectories": named });
+    if let Some(text) = map_text {
+        file["map_text"] = json!(text);
+    }
+    Ok(file)
 }
 
 fn all_epochs(mut session: BcSession, rng: &mut Rng) -> Result<Value, String> {

@@ -309,3 +309,75 @@ async fn the_scripted_experts_file_imports_and_clones() {
         "scripted expert"
     );
 }
+
+/// The next text message of a socket, as JSON.
+async fn receive(socket: &mut common::Socket) -> Value {
+    use futures_util::StreamExt;
+    loop {
+        if let Some(Ok(tokio_tungstenite::tungstenite::Message::Text(text))) = socket.next().await {
+            return serde_json::from_str(&text).unwrap();
+        }
+    }
+}
+
+#[tokio::test]
+async fn a_demonstration_played_key_by_key_over_the_websocket_saves_as_recorded() {
+    use futures_util::SinkExt;
+    use tokio_tungstenite::tungstenite::Message;
+    let server = Server::start();
+    let mut socket = server
+        .socket("/api/play/ws?env=gridworld&map=small&seed=0")
+        .await;
+    let first = receive(&mut socket).await;
+    assert_eq!(
+        (first["steps"].as_u64(), first["view"]["kind"].as_str()),
+        (Some(0), Some("agent"))
+    );
+    let mut exchange = async |message: Value| -> Value {
+        socket
+            .send(Message::Text(message.to_string().into()))
+            .await
+            .unwrap();
+        receive(&mut socket).await
+    };
+    let refused = exchange(json!({"type": "step", "action": 7})).await;
+    assert!(
+        refused["error"].as_str().unwrap().contains("out of range"),
+        "{refused}"
+    );
+    let garbled = exchange(json!({"type": "jump"})).await;
+    assert!(
+        garbled["error"]
+            .as_str()
+            .unwrap()
+            .contains("\"type\": \"step\""),
+        "{garbled}"
+    );
+    // The small map's shortest way, one key press at a time.
+    let mut last = Value::Null;
+    for action in [1, 1, 2, 2, 2, 2, 1, 1] {
+        last = exchange(json!({"type": "step", "action": action})).await;
+    }
+    assert_eq!(
+        (last["ended"].as_bool(), last["episode_return"].as_f64()),
+        (Some(true), Some(1.0)),
+        "{last}"
+    );
+    let trajectory = last["trajectory"].clone();
+    assert_eq!(trajectory["acts"], json!([1, 1, 2, 2, 2, 2, 1, 1]));
+    let after = exchange(json!({"type": "step", "action": 1})).await;
+    assert!(
+        after["error"].as_str().unwrap().contains("ended"),
+        "{after}"
+    );
+    let fresh = exchange(json!({"type": "reset"})).await;
+    assert_eq!(fresh["steps"], 0);
+    drop(exchange);
+    let api = Api::new(&server);
+    let file = json!({"env": "gridworld", "map": "small", "trajectories": [trajectory]});
+    let (status, saved) = api.post_with("/api/demonstrations", file).await;
+    assert_eq!(
+        status, 200,
+        "the page's recording is a valid demonstration: {saved}"
+    );
+}

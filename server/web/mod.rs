@@ -3,6 +3,7 @@
 use crate::runs::RunManager;
 
 pub mod api;
+mod play;
 mod ws;
 use crate::runs::catalogue::{Environment, Lab};
 use askama::Template;
@@ -345,6 +346,7 @@ pub fn router(state: AppState) -> Router {
         )
         .route("/api/runs/{id}/control", post(api::runs::control_run))
         .route("/api/runs/{id}/ws", get(ws::run_socket))
+        .route("/api/play/ws", get(play::play_socket))
         .route("/api/schema/{algo}", get(api::compute::schema))
         .route("/api/gae", post(api::compute::gae))
         .route("/api/theory/{lab}", post(api::theory::compute))

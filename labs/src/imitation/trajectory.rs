@@ -206,6 +206,62 @@ pub fn record<E: Demonstrated>(
     trajectory
 }
 
+/// A person demonstrating, one action at a time: the environment they act in and what they
+/// have recorded of the episode so far.
+pub struct Demonstration<E> {
+    env: E,
+    trajectory: Trajectory,
+    ended: bool,
+}
+
+impl<E: Demonstrated> Demonstration<E> {
+    /// A fresh episode of `env`.
+    pub fn start(mut env: E, rng: &mut crate::Rng) -> Self {
+        env.reset(rng);
+        let trajectory = Trajectory {
+            obs: vec![env.recorded_obs()],
+            acts: Vec::new(),
+            rews: Vec::new(),
+            terminal: false,
+        };
+        Demonstration {
+            env,
+            trajectory,
+            ended: false,
+        }
+    }
+
+    pub fn env(&self) -> &E {
+        &self.env
+    }
+
+    pub fn trajectory(&self) -> &Trajectory {
+        &self.trajectory
+    }
+
+    pub fn ended(&self) -> bool {
+        self.ended
+    }
+
+    /// One action: recorded with its reward and the state it led to.
+    pub fn act(
+        &mut self,
+        action: usize,
+        rng: &mut crate::Rng,
+    ) -> Result<crate::env::StepOutcome, crate::env::EnvError> {
+        if self.ended {
+            return Err(crate::env::EnvError::EpisodeEnded);
+        }
+        let outcome = self.env.step(action, rng)?;
+        self.trajectory.acts.push(action);
+        self.trajectory.rews.push(outcome.reward);
+        self.trajectory.obs.push(self.env.recorded_obs());
+        self.trajectory.terminal = outcome.terminated;
+        self.ended = outcome.episode_ended();
+        Ok(outcome)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -245,6 +301,30 @@ mod tests {
             let error = validate(&trajectory, &env).unwrap_err();
             assert_eq!(error.field, field, "{error}");
         }
+    }
+
+    #[test]
+    fn a_demonstration_by_hand_records_every_action_and_stops_at_the_end() {
+        let mut rng = crate::seeded_rng(0);
+        let mut demonstration = Demonstration::start(grid(), &mut rng);
+        assert!(
+            demonstration.act(4, &mut rng).is_err(),
+            "action 4 is out of range"
+        );
+        for action in [1, 1, 2] {
+            demonstration.act(action, &mut rng).unwrap();
+        }
+        assert!(demonstration.ended() && demonstration.trajectory().terminal);
+        // Right, right, then down onto the goal: state 5 of the 2x3 map.
+        let walked = Trajectory {
+            obs: vec![vec![0.0], vec![1.0], vec![2.0], vec![5.0]],
+            ..valid()
+        };
+        assert_eq!(demonstration.trajectory(), &walked);
+        assert!(
+            demonstration.act(1, &mut rng).is_err(),
+            "the episode is over"
+        );
     }
 
     #[test]

@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::Server;
+use common::{Server, policylab_json_lines};
 use serde_json::{Value, json};
 use std::sync::{Arc, Mutex};
 
@@ -239,16 +239,8 @@ async fn an_exported_file_trains_a_clone_on_the_command_line_on_its_own_map() {
         .await;
     let path = std::env::temp_dir().join(format!("policylab-export-{}.json", std::process::id()));
     std::fs::write(&path, exported.to_string()).unwrap();
-    let output = std::process::Command::new(env!("CARGO_BIN_EXE_policylab"))
-        .args(["bc", "--demos", path.to_str().unwrap(), "--json"])
-        .output()
-        .unwrap();
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    let result: Value = serde_json::from_slice(&output.stdout).unwrap();
+    let result =
+        policylab_json_lines(&["bc", "--demos", path.to_str().unwrap(), "--json"]).remove(0);
     // 2 + 4 steps; the 3x3 room's nine states, not the default map's.
     assert_eq!(result["labels"], 6);
     assert_eq!(result["policy"].as_array().unwrap().len(), 9);
@@ -272,25 +264,17 @@ async fn an_exported_file_trains_a_clone_on_the_command_line_on_its_own_map() {
 
 #[tokio::test]
 async fn the_scripted_experts_file_imports_and_clones() {
-    let output = std::process::Command::new(env!("CARGO_BIN_EXE_policylab"))
-        .args([
-            "demonstrate",
-            "--map",
-            "small",
-            "--demonstrations",
-            "3",
-            "--seed",
-            "1",
-            "--json",
-        ])
-        .output()
-        .unwrap();
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    let file: Value = serde_json::from_slice(&output.stdout).unwrap();
+    let args = [
+        "demonstrate",
+        "--map",
+        "small",
+        "--demonstrations",
+        "3",
+        "--seed",
+        "1",
+        "--json",
+    ];
+    let file = policylab_json_lines(&args).remove(0);
     let server = Server::start();
     let api = Api::new(&server);
     let (status, saved) = api.post_with("/api/demonstrations", file.clone()).await;

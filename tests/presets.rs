@@ -26,19 +26,7 @@ fn preset_args(query: &str) -> Vec<String> {
 fn train_lines(query: &str, extra: &[&str]) -> Vec<Value> {
     let mut args = preset_args(query);
     args.extend(extra.iter().map(|s| s.to_string()));
-    let output = std::process::Command::new(env!("CARGO_BIN_EXE_policylab"))
-        .args(&args)
-        .output()
-        .unwrap();
-    assert!(
-        output.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    String::from_utf8_lossy(&output.stdout)
-        .lines()
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect()
+    common::policylab_json_lines(&args)
 }
 
 /// The summary of a preset's run over six seeds.

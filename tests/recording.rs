@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::Server;
+use common::{Server, policylab_json_lines};
 use rerun::external::re_log_encoding::DecoderApp;
 use rerun::log::{Chunk, LogMsg};
 use serde_json::{Value, json};
@@ -233,19 +233,6 @@ async fn events_until_over(server: &Server, id: &str) -> Vec<Value> {
             return events;
         }
     }
-}
-
-fn policylab_json_lines(args: &[&str]) -> Vec<Value> {
-    let output = policylab(args);
-    assert!(
-        output.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    String::from_utf8_lossy(&output.stdout)
-        .lines()
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect()
 }
 
 #[tokio::test]

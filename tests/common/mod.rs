@@ -127,6 +127,25 @@ impl Drop for Server {
     }
 }
 
+/// Every JSON line the `policylab` binary prints for `args`, after checking that it succeeded.
+pub fn policylab_json_lines<S: AsRef<std::ffi::OsStr> + std::fmt::Debug>(
+    args: &[S],
+) -> Vec<serde_json::Value> {
+    let output = Command::new(env!("CARGO_BIN_EXE_policylab"))
+        .args(args)
+        .output()
+        .expect("the binary runs");
+    assert!(
+        output.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    String::from_utf8_lossy(&output.stdout)
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect()
+}
+
 /// A zip bundle's files, read as text by name.
 pub struct Bundle(zip::ZipArchive<std::io::Cursor<Vec<u8>>>);
 

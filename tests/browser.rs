@@ -280,6 +280,7 @@ async fn home_page_links_every_lab() {
             "/lab/theory/is",
             "/lab/theory/surrogate",
             "/lab/theory/clip",
+            "/lab/demonstrate",
             "/lab/compare",
             "/lab/editor"
         ]
@@ -1082,4 +1083,70 @@ async fn gae_bias_lab_plots_the_engines_errors_beside_the_calculator() {
     )
     .await;
     finish(client, "theory-gae-bias").await;
+}
+
+#[tokio::test]
+async fn demonstrate_lab_records_key_presses_and_keeps_the_episode() {
+    let Session {
+        _turn,
+        server,
+        _driver,
+        client,
+    } = session().await;
+    client
+        .goto(&server.url("/lab/demonstrate?env=gridworld&map=small&seed=0"))
+        .await
+        .unwrap();
+    wait_for(
+        &client,
+        "return document.getElementById('episode').dataset.steps === '0';",
+        "the episode's start",
+    )
+    .await;
+    // The small map's shortest way: right, right, down four times, right, right.
+    let body = client.find(Locator::Css("body")).await.unwrap();
+    for key in ["d", "d", "s", "s", "s", "s", "d", "d"] {
+        body.send_keys(key).await.unwrap();
+    }
+    wait_for(
+        &client,
+        "return !document.getElementById('keep').disabled;",
+        "the end of the episode",
+    )
+    .await;
+    click(&client, "keep").await;
+    wait_for(
+        &client,
+        "return document.querySelectorAll('#demonstrations tr[data-id]').length === 1;",
+        "the saved demonstration in the list",
+    )
+    .await;
+    let saved = reqwest::get(server.url("/api/demonstrations"))
+        .await
+        .unwrap()
+        .json::<Value>()
+        .await
+        .unwrap();
+    let entry = &saved["demonstrations"][0];
+    let row = text_of(&client, Locator::Css("#demonstrations tr[data-id]")).await;
+    for field in ["steps", "episode_return"] {
+        let shown = entry[field].as_f64().unwrap().to_string();
+        assert!(
+            row.contains(&format!(" {shown} ")),
+            "the list shows {row}, the server {entry}"
+        );
+    }
+    let id = entry["id"].as_i64().unwrap();
+    let one = reqwest::get(server.url(&format!("/api/demonstrations/{id}")))
+        .await
+        .unwrap()
+        .json::<Value>()
+        .await
+        .unwrap();
+    assert_eq!(
+        one["trajectories"][0]["acts"],
+        json!([1, 1, 2, 2, 2, 2, 1, 1])
+    );
+    assert_eq!(one["trajectories"][0]["recorded_by"], "student");
+    finish(client, "demonstrate").await;
 }

@@ -51,7 +51,7 @@ pub struct LabLink {
     pub idea: &'static str,
 }
 
-pub const LABS: [LabLink; 7] = [
+pub const LABS: [LabLink; 8] = [
     LabLink {
         href: "/lab/ppo",
         title: "Trust regions: VPG, PPO and TRPO",
@@ -76,6 +76,11 @@ pub const LABS: [LabLink; 7] = [
         href: "/lab/theory/clip",
         title: "The clipped objective",
         idea: "Where the clip makes the gradient vanish, and how far real PPO updates move the probability ratios.",
+    },
+    LabLink {
+        href: "/lab/demonstrate",
+        title: "Record demonstrations",
+        idea: "Be the expert: play the gridworld or balance CartPole with the keyboard, and keep the episodes a clone will learn from.",
     },
     LabLink {
         href: "/lab/compare",
@@ -110,6 +115,13 @@ struct GaePage {
     section_id: &'static str,
     lab: &'static str,
     schema: String,
+    maps: String,
+}
+
+#[derive(Template)]
+#[template(path = "demonstrate.html")]
+struct DemonstratePage {
+    sheet: String,
     maps: String,
 }
 
@@ -233,6 +245,16 @@ async fn gae_lab(State(state): State<AppState>) -> Response {
     })
 }
 
+async fn demonstrate_lab(State(state): State<AppState>) -> Response {
+    match map_rows(&state) {
+        Ok(maps) => render(DemonstratePage {
+            sheet: sheet("demonstrate"),
+            maps,
+        }),
+        Err(error) => error,
+    }
+}
+
 async fn theory_lab(State(state): State<AppState>, Path(name): Path<String>) -> Response {
     let (lab, title, sheet_name, script) = match name.as_str() {
         "is" => (
@@ -335,6 +357,7 @@ pub fn router(state: AppState) -> Router {
         .route("/lab/compare", get(compare_lab))
         .route("/lab/editor", get(editor_lab))
         .route("/lab/theory/{lab}", get(theory_lab))
+        .route("/lab/demonstrate", get(demonstrate_lab))
         .route("/static/{*path}", get(asset))
         .route(
             "/api/runs",

@@ -1,13 +1,14 @@
-// The WebSocket of one run: events in, dispatched by type; controls out.
-export function connectRun(runId, handlers) {
+// A WebSocket of this server at `path`: JSON messages in, dispatched by their type; JSON out.
+export function openSocket(path, handlers) {
   const scheme = location.protocol === 'https:' ? 'wss' : 'ws';
-  const socket = new WebSocket(`${scheme}://${location.host}/api/runs/${runId}/ws`);
+  const socket = new WebSocket(`${scheme}://${location.host}${path}`);
   socket.addEventListener('message', (message) => {
     const event = JSON.parse(message.data);
     const handler = handlers[event.type];
     if (handler) handler(event);
   });
   socket.addEventListener('close', () => handlers.closed && handlers.closed());
+  socket.addEventListener('open', () => handlers.opened && handlers.opened());
   return {
     send(control) {
       if (socket.readyState === WebSocket.OPEN) socket.send(JSON.stringify(control));
@@ -21,4 +22,9 @@ export async function postJson(url, body) {
   const data = await response.json().catch(() => ({}));
   if (!response.ok) throw new Error(data.error ? `${data.field}: ${data.error} (allowed: ${data.allowed})` : response.statusText);
   return data;
+}
+
+// The WebSocket of one run: events in, dispatched by type; controls out.
+export function connectRun(runId, handlers) {
+  return openSocket(`/api/runs/${runId}/ws`, handlers);
 }

@@ -1,0 +1,135 @@
+// Recording demonstrations by hand: the server steps the environment (GET /api/play/ws), the
+// page sends the keys, draws what comes back, and keeps or discards each finished episode.
+import { openSocket, postJson } from '/static/js/ws_client.js';
+import { readState, writeState } from '/static/js/url_state.js';
+import { createGridView } from '/static/js/grid_view.js';
+import { createCartPoleView } from '/static/js/cartpole_view.js';
+
+const root = document.getElementById('demonstrate-lab');
+const maps = JSON.parse(root.dataset.maps);
+const $ = (id) => document.getElementById(id);
+const GRID_KEYS = { ArrowUp: 0, w: 0, ArrowRight: 1, d: 1, ArrowDown: 2, s: 2, ArrowLeft: 3, a: 3 };
+const CARTPOLE_KEYS = { ArrowLeft: 0, a: 0, ArrowRight: 1, d: 1 };
+const CARTPOLE_HZ = 50;
+
+let state = readState({ env: 'gridworld', map: 'small', seed: '0', speed: '0.25' });
+let socket = null;
+let view = null;
+let finished = null;
+let held = null;
+let lastAction = 1;
+let ticker = null;
+
+function setStatus(text, isError = false) {
+  $('status').textContent = text;
+  $('status').classList.toggle('error', isError);
+}
+
+function onState(event) {
+  const { view: frame, steps, episode_return: total, ended } = event;
+  if (frame.kind === 'agent') view.showAgent({ state: frame.state });
+  else view.show({ state: frame.state, step: steps, episode: 1 });
+  $('episode').textContent = `${steps} steps, return ${+total.toFixed(3)}${ended ? ': the episode is over. Keep it or discard it.' : ''}`;
+  $('episode').dataset.steps = String(steps);
+  finished = ended ? event.trajectory : null;
+  $('keep').disabled = !ended;
+  $('discard').disabled = !ended;
+  if (ended) stopTicker();
+}
+
+function stopTicker() {
+  clearInterval(ticker);
+  ticker = null;
+}
+
+function connect() {
+  writeState(state);
+  if (socket) socket.close();
+  stopTicker();
+  if (view && view.destroy) view.destroy();
+  const canvas = $('play-view');
+  const gridworld = state.env === 'gridworld';
+  view = gridworld ? createGridView(canvas, { rows: maps[state.map] }) : createCartPoleView(canvas);
+  $('map-field').hidden = !gridworld;
+  $('speed-field').hidden = gridworld;
+  $('keys').textContent = gridworld ? 'Arrow keys or WASD: one step per press.' : 'Hold left or right (or A / D); press a key to start.';
+  const query = new URLSearchParams({ env: state.env, seed: state.seed, ...(gridworld ? { map: state.map } : {}) });
+  socket = openSocket(`/api/play/ws?${query}`, {
+    state: onState,
+    error: (event) => setStatus(event.error, true),
+    closed: () => setStatus('the connection to the server closed'),
+  });
+  setStatus('');
+}
+
+// CartPole runs at 50 Hz times the chosen speed while the episode lasts.
+function startTicker() {
+  if (ticker || finished) return;
+  ticker = setInterval(() => {
+    socket.send({ type: 'step', action: held ?? lastAction });
+  }, 1000 / (CARTPOLE_HZ * +state.speed));
+}
+
+document.addEventListener('keydown', (event) => {
+  if (event.target.matches('input, select')) return;
+  const key = event.key.length === 1 ? event.key.toLowerCase() : event.key;
+  if (state.env === 'gridworld') {
+    if (!(key in GRID_KEYS) || event.repeat || finished) return;
+    event.preventDefault();
+    socket.send({ type: 'step', action: GRID_KEYS[key] });
+  } else if (key in CARTPOLE_KEYS) {
+    event.preventDefault();
+    held = CARTPOLE_KEYS[key];
+    lastAction = held;
+    startTicker();
+  }
+});
+document.addEventListener('keyup', (event) => {
+  const key = event.key.length === 1 ? event.key.toLowerCase() : event.key;
+  if (CARTPOLE_KEYS[key] === held) held = null;
+});
+
+async function keep() {
+  const demonstration = { ...finished, name: `${state.env === 'gridworld' ? state.map : 'cartpole'} by hand`, recorded_by: $('recorded-by').value };
+  try {
+    await postJson('/api/demonstrations', { env: state.env, ...(state.env === 'gridworld' ? { map: state.map } : {}), trajectories: [demonstration] });
+    setStatus('saved');
+    socket.send({ type: 'reset' });
+    await list();
+  } catch (error) {
+    setStatus(error.message, true);
+  }
+}
+
+async function list() {
+  const { demonstrations } = await (await fetch('/api/demonstrations')).json();
+  const head = ['name', 'recorded by', 'environment', 'map', 'steps', 'return', 'saved', ''];
+  const header = document.createElement('tr');
+  header.append(...head.map((h) => Object.assign(document.createElement('th'), { textContent: h })));
+  const rows = demonstrations.map((d) => {
+    const row = document.createElement('tr');
+    row.dataset.id = String(d.id);
+    const cells = [d.name, d.recorded_by, d.env, d.map_name ?? '', String(d.steps), String(+d.episode_return.toFixed(3)), d.saved_at];
+    row.append(...cells.map((text) => Object.assign(document.createElement('td'), { textContent: text })));
+    const remove = Object.assign(document.createElement('button'), { textContent: 'delete' });
+    remove.addEventListener('click', async () => {
+      await fetch(`/api/demonstrations/${d.id}`, { method: 'DELETE' });
+      await list();
+    });
+    const cell = document.createElement('td');
+    cell.append(remove);
+    row.append(cell);
+    return row;
+  });
+  $('demonstrations').replaceChildren(header, ...rows);
+}
+
+for (const name of Object.keys(maps)) $('map').append(new Option(name, name));
+for (const id of ['env', 'map', 'seed', 'speed']) {
+  $(id).value = state[id];
+  $(id).addEventListener('change', () => { state[id] = $(id).value; connect(); });
+}
+$('keep').addEventListener('click', keep);
+$('discard').addEventListener('click', () => { socket.send({ type: 'reset' }); setStatus('discarded'); });
+connect();
+list();

@@ -1148,5 +1148,66 @@ async fn demonstrate_lab_records_key_presses_and_keeps_the_episode() {
         json!([1, 1, 2, 2, 2, 2, 1, 1])
     );
     assert_eq!(one["trajectories"][0]["recorded_by"], "student");
+    // CartPole: one press of "right", and the last action repeats at the clock's pace until the
+    // pole falls; the kept episode is the server's, step for step.
+    client
+        .goto(&server.url("/lab/demonstrate?env=cartpole&seed=3&speed=1"))
+        .await
+        .unwrap();
+    wait_for(
+        &client,
+        "return document.getElementById('episode').dataset.steps === '0';",
+        "CartPole's start",
+    )
+    .await;
+    client
+        .find(Locator::Css("body"))
+        .await
+        .unwrap()
+        .send_keys("d")
+        .await
+        .unwrap();
+    wait_for(
+        &client,
+        "return !document.getElementById('keep').disabled;",
+        "the pole's fall",
+    )
+    .await;
+    let steps: u64 = eval(
+        &client,
+        "return document.getElementById('episode').dataset.steps;",
+    )
+    .await
+    .as_str()
+    .unwrap()
+    .parse()
+    .unwrap();
+    assert!(
+        (5..100).contains(&steps),
+        "pushing right all along, the pole fell after {steps} steps"
+    );
+    click(&client, "keep").await;
+    wait_for(
+        &client,
+        "return document.querySelectorAll('#demonstrations tr[data-id]').length === 2;",
+        "the kept CartPole episode",
+    )
+    .await;
+    let listing = reqwest::get(server.url("/api/demonstrations"))
+        .await
+        .unwrap()
+        .json::<Value>()
+        .await
+        .unwrap();
+    let newest = listing["demonstrations"][0]["id"].as_i64().unwrap();
+    let kept = reqwest::get(server.url(&format!("/api/demonstrations/{newest}")))
+        .await
+        .unwrap()
+        .json::<Value>()
+        .await
+        .unwrap();
+    let acts = kept["trajectories"][0]["acts"].as_array().unwrap();
+    assert_eq!(acts.len() as u64, steps);
+    assert!(acts.iter().all(|a| a == 1), "{acts:?}");
     finish(client, "demonstrate").await;
 }

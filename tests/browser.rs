@@ -1148,6 +1148,64 @@ async fn demonstrate_lab_records_key_presses_and_keeps_the_episode() {
         json!([1, 1, 2, 2, 2, 2, 1, 1])
     );
     assert_eq!(one["trajectories"][0]["recorded_by"], "student");
+    // Renamed on the page, renamed on the server; a name the server refuses is shown refused.
+    eval(
+        &client,
+        "const i = document.querySelector('#demonstrations input.name'); i.value = 'shortest way'; i.dispatchEvent(new Event('change')); return true;",
+    )
+    .await;
+    wait_for(
+        &client,
+        "return document.getElementById('status').textContent === 'renamed to shortest way';",
+        "the rename",
+    )
+    .await;
+    let renamed = reqwest::get(server.url(&format!("/api/demonstrations/{id}")))
+        .await
+        .unwrap()
+        .json::<Value>()
+        .await
+        .unwrap();
+    assert_eq!(renamed["trajectories"][0]["name"], "shortest way");
+    eval(
+        &client,
+        "const i = document.querySelector('#demonstrations input.name'); i.value = 'a/b'; i.dispatchEvent(new Event('change')); return true;",
+    )
+    .await;
+    wait_for(
+        &client,
+        "return document.getElementById('status').textContent.startsWith('name: not a usable name');",
+        "the refused name",
+    )
+    .await;
+    // Import: the scripted expert's file, chosen in the file picker, saved whole.
+    let expert = std::process::Command::new(env!("CARGO_BIN_EXE_policylab"))
+        .args([
+            "demonstrate",
+            "--map",
+            "small",
+            "--demonstrations",
+            "3",
+            "--json",
+        ])
+        .output()
+        .unwrap();
+    let file = std::env::temp_dir().join(format!("policylab-import-{}.json", std::process::id()));
+    std::fs::write(&file, &expert.stdout).unwrap();
+    client
+        .find(Locator::Id("import"))
+        .await
+        .unwrap()
+        .send_keys(file.to_str().unwrap())
+        .await
+        .unwrap();
+    wait_for(
+        &client,
+        "return document.querySelectorAll('#demonstrations tr[data-id]').length === 4;",
+        "the three imported demonstrations",
+    )
+    .await;
+    assert_eq!(text_of(&client, Locator::Id("status")).await, "imported 3");
     // CartPole: one press of "right", and the last action repeats at the clock's pace until the
     // pole falls; the kept episode is the server's, step for step.
     client
@@ -1189,8 +1247,8 @@ async fn demonstrate_lab_records_key_presses_and_keeps_the_episode() {
     click(&client, "keep").await;
     wait_for(
         &client,
-        "return document.querySelectorAll('#demonstrations tr[data-id]').length === 2;",
-        "the kept CartPole episode",
+        "return document.querySelectorAll('#demonstrations tr[data-id]').length === 5;",
+        "the kept CartPole episode beside the four of the gridworld",
     )
     .await;
     let listing = reqwest::get(server.url("/api/demonstrations"))

@@ -101,24 +101,47 @@ async function keep() {
   }
 }
 
+async function rename(id, name) {
+  const response = await fetch(`/api/demonstrations/${id}`, { method: 'PATCH', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ name }) });
+  const answer = await response.json().catch(() => ({}));
+  if (response.ok) setStatus(`renamed to ${answer.name}`);
+  else setStatus(`${answer.field}: ${answer.error} (allowed: ${answer.allowed})`, true);
+  await list();
+}
+
+// An exported file (or one in the same format) saved whole, or refused with the field at fault.
+async function importFile(file) {
+  try {
+    const saved = await postJson('/api/demonstrations', JSON.parse(await file.text()));
+    setStatus(`imported ${saved.saved.length}`);
+    await list();
+  } catch (error) {
+    setStatus(`not imported: ${error.message}`, true);
+  }
+}
+
 async function list() {
   const { demonstrations } = await (await fetch('/api/demonstrations')).json();
-  const head = ['name', 'recorded by', 'environment', 'map', 'steps', 'return', 'saved', ''];
+  const head = ['name', 'recorded by', 'environment', 'map', 'steps', 'return', 'saved', '', ''];
   const header = document.createElement('tr');
   header.append(...head.map((h) => Object.assign(document.createElement('th'), { textContent: h })));
   const rows = demonstrations.map((d) => {
     const row = document.createElement('tr');
     row.dataset.id = String(d.id);
-    const cells = [d.name, d.recorded_by, d.env, d.map_name ?? '', String(d.steps), String(+d.episode_return.toFixed(3)), d.saved_at];
-    row.append(...cells.map((text) => Object.assign(document.createElement('td'), { textContent: text })));
+    const name = Object.assign(document.createElement('input'), { value: d.name, className: 'name', maxLength: 60 });
+    name.addEventListener('change', () => rename(d.id, name.value));
+    const cells = [name, d.recorded_by, d.env, d.map_name ?? '', String(d.steps), String(+d.episode_return.toFixed(3)), d.saved_at];
     const remove = Object.assign(document.createElement('button'), { textContent: 'delete' });
     remove.addEventListener('click', async () => {
       await fetch(`/api/demonstrations/${d.id}`, { method: 'DELETE' });
       await list();
     });
-    const cell = document.createElement('td');
-    cell.append(remove);
-    row.append(cell);
+    const exported = Object.assign(document.createElement('a'), { href: `/api/demonstrations/${d.id}`, download: `demonstration-${d.id}.json`, textContent: 'export' });
+    row.append(...[...cells, remove, exported].map((content) => {
+      const cell = document.createElement('td');
+      cell.append(content);
+      return cell;
+    }));
     return row;
   });
   $('demonstrations').replaceChildren(header, ...rows);
@@ -130,6 +153,7 @@ for (const id of ['env', 'map', 'seed', 'speed']) {
   $(id).addEventListener('change', () => { state[id] = $(id).value; connect(); });
 }
 $('keep').addEventListener('click', keep);
+$('import').addEventListener('change', () => { if ($('import').files[0]) importFile($('import').files[0]); });
 $('discard').addEventListener('click', () => { socket.send({ type: 'reset' }); setStatus('discarded'); });
 connect();
 list();

@@ -1121,12 +1121,7 @@ async fn demonstrate_lab_records_key_presses_and_keeps_the_episode() {
         "the saved demonstration in the list",
     )
     .await;
-    let saved = reqwest::get(server.url("/api/demonstrations"))
-        .await
-        .unwrap()
-        .json::<Value>()
-        .await
-        .unwrap();
+    let saved = server.get_json("/api/demonstrations").await;
     let entry = &saved["demonstrations"][0];
     let row = text_of(&client, Locator::Css("#demonstrations tr[data-id]")).await;
     for field in ["steps", "episode_return"] {
@@ -1137,12 +1132,7 @@ async fn demonstrate_lab_records_key_presses_and_keeps_the_episode() {
         );
     }
     let id = entry["id"].as_i64().unwrap();
-    let one = reqwest::get(server.url(&format!("/api/demonstrations/{id}")))
-        .await
-        .unwrap()
-        .json::<Value>()
-        .await
-        .unwrap();
+    let one = server.get_json(&format!("/api/demonstrations/{id}")).await;
     assert_eq!(
         one["trajectories"][0]["acts"],
         json!([1, 1, 2, 2, 2, 2, 1, 1])
@@ -1160,12 +1150,7 @@ async fn demonstrate_lab_records_key_presses_and_keeps_the_episode() {
         "the rename",
     )
     .await;
-    let renamed = reqwest::get(server.url(&format!("/api/demonstrations/{id}")))
-        .await
-        .unwrap()
-        .json::<Value>()
-        .await
-        .unwrap();
+    let renamed = server.get_json(&format!("/api/demonstrations/{id}")).await;
     assert_eq!(renamed["trajectories"][0]["name"], "shortest way");
     eval(
         &client,
@@ -1251,19 +1236,11 @@ async fn demonstrate_lab_records_key_presses_and_keeps_the_episode() {
         "the kept CartPole episode beside the four of the gridworld",
     )
     .await;
-    let listing = reqwest::get(server.url("/api/demonstrations"))
-        .await
-        .unwrap()
-        .json::<Value>()
-        .await
-        .unwrap();
+    let listing = server.get_json("/api/demonstrations").await;
     let newest = listing["demonstrations"][0]["id"].as_i64().unwrap();
-    let kept = reqwest::get(server.url(&format!("/api/demonstrations/{newest}")))
-        .await
-        .unwrap()
-        .json::<Value>()
-        .await
-        .unwrap();
+    let kept = server
+        .get_json(&format!("/api/demonstrations/{newest}"))
+        .await;
     let acts = kept["trajectories"][0]["acts"].as_array().unwrap();
     assert_eq!(acts.len() as u64, steps);
     assert!(acts.iter().all(|a| a == 1), "{acts:?}");

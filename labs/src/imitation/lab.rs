@@ -253,6 +253,8 @@ fn mean_return(demonstrations: &[Trajectory]) -> f64 {
 
 struct GridLab {
     layout: GridLayout,
+    /// The map's exact model, built once for every measure of a clone.
+    mdp: crate::tabular::mdp::TabularMdp,
     env: Gridworld,
     expert: GridExpert,
 }
@@ -264,6 +266,7 @@ impl GridLab {
         let env = Gridworld::new(layout.map.clone(), Features::OneHot);
         Ok(GridLab {
             layout: layout.clone(),
+            mdp: layout.model(),
             env,
             expert,
         })
@@ -282,16 +285,15 @@ impl GridLab {
 
     /// The exact value of a policy table from the start distribution, at the expert's gamma.
     fn exact_value(&self, policy: &nalgebra::DMatrix<f64>, gamma: f64) -> Result<f64, String> {
-        let mdp = self.layout.model();
-        let values = crate::tabular::policy_evaluation::evaluate(&mdp, policy, gamma)
+        let values = crate::tabular::policy_evaluation::evaluate(&self.mdp, policy, gamma)
             .map_err(|e| e.to_string())?;
-        Ok(mdp.start.dot(&values))
+        Ok(self.mdp.start.dot(&values))
     }
 
     /// The states the clone reaches within the time limit (by the model) that no demonstration
     /// covered, with the clone's most likely action there: where it goes wrong.
     fn uncovered_visits(&self, clone: &TabularClone, table: &nalgebra::DMatrix<f64>) -> Vec<Value> {
-        let mdp = self.layout.model();
+        let mdp = &self.mdp;
         let transition = mdp.policy_transition(table);
         let (mut mass, mut reached) = (mdp.start.clone(), mdp.start.clone());
         for _ in 0..self.layout.map.time_limit {

@@ -281,6 +281,7 @@ async fn home_page_links_every_lab() {
             "/lab/theory/surrogate",
             "/lab/theory/clip",
             "/lab/demonstrate",
+            "/lab/compounding",
             "/lab/compare",
             "/lab/editor"
         ]
@@ -836,15 +837,15 @@ async fn recordings_page_lists_what_the_server_recorded() {
     client.close().await.unwrap();
 }
 
-/// The server's own answer to a theory lab's request.
-async fn theory_api(server: &Server, lab: &str, body: Value) -> Value {
+/// The server's own answer to an exact lab's request at `endpoint`.
+async fn compute_api(server: &Server, endpoint: &str, body: Value) -> Value {
     let response = reqwest::Client::new()
-        .post(server.url(&format!("/api/theory/{lab}")))
+        .post(server.url(endpoint))
         .json(&body)
         .send()
         .await
         .unwrap();
-    assert_eq!(response.status(), 200, "{lab}: {body}");
+    assert_eq!(response.status(), 200, "{endpoint}: {body}");
     response.json().await.unwrap()
 }
 
@@ -891,10 +892,15 @@ fn column(records: &Value, path: &[&str]) -> Vec<Option<f64>> {
         .collect()
 }
 
-/// A theory lab's page at `path`, once its chart (title, points) is drawn, and the server's
-/// own answer to the request the page's address describes (`body`). The session lives as long
-/// as the caller keeps it: its turn and its browser.
-async fn theory_page(lab: &str, path: &str, chart: (&str, usize), body: Value) -> (Session, Value) {
+/// An exact lab's page at `path`, once its chart (title, points) is drawn, and the server's
+/// own answer at `endpoint` to the request the page's address describes (`body`). The session
+/// lives as long as the caller keeps it: its turn and its browser.
+async fn theory_page(
+    endpoint: &str,
+    path: &str,
+    chart: (&str, usize),
+    body: Value,
+) -> (Session, Value) {
     let session = session().await;
     session
         .client
@@ -902,7 +908,7 @@ async fn theory_page(lab: &str, path: &str, chart: (&str, usize), body: Value) -
         .await
         .unwrap();
     wait_for_points(&session.client, chart.0, chart.1).await;
-    let engine = theory_api(&session.server, lab, body).await;
+    let engine = compute_api(&session.server, endpoint, body).await;
     (session, engine)
 }
 
@@ -911,7 +917,7 @@ async fn importance_sampling_lab_plots_the_engines_weights() {
     let title = "log variance of the weight";
     let body = json!({"map": "small", "params": {"mix": 0.5, "gamma": 0.9, "horizon": 8, "samples": 500}, "seed": 3});
     let path = "/lab/theory/is?map=small&mix=0.5&horizon=8&samples=500&seed=3";
-    let (session, engine) = theory_page("is", path, (title, 8), body).await;
+    let (session, engine) = theory_page("/api/theory/is", path, (title, 8), body).await;
     let (server, client) = (&session.server, session.client.clone());
     let horizons = &engine["horizons"];
     assert_plotted(
@@ -945,9 +951,9 @@ async fn importance_sampling_lab_plots_the_engines_weights() {
     // The longest horizon to its end (200): the page recomputes, and draws the engine's numbers.
     slide_to_the_end(&client, "horizon").await;
     wait_for_points(&client, title, 200).await;
-    let engine = theory_api(
+    let engine = compute_api(
         server,
-        "is",
+        "/api/theory/is",
         json!({"map": "small", "params": {"mix": 0.5, "horizon": 200, "samples": 500}, "seed": 3}),
     )
     .await;
@@ -968,7 +974,7 @@ async fn surrogate_lab_draws_the_exact_path_the_bound_and_the_trainers_steps() {
     let title = "improvement, surrogate and bound";
     let body = json!({"map": "small", "params": {"gamma": 0.9, "ppo_updates": 3, "trpo_updates": 2}, "seed": 0});
     let path = "/lab/theory/surrogate?map=small&gamma=0.9&ppo_updates=3&trpo_updates=2";
-    let (session, engine) = theory_page("surrogate", path, (title, 22), body).await;
+    let (session, engine) = theory_page("/api/theory/surrogate", path, (title, 22), body).await;
     let client = session.client.clone();
     for (series, field) in [(1, "improvement"), (2, "surrogate"), (3, "bound")] {
         assert_plotted(&client, title, series, &column(&engine["curve"], &[field])).await;
@@ -1007,7 +1013,7 @@ async fn clip_lab_shows_the_flat_regions_and_the_ratios_of_real_updates() {
     let first = "ratios after the first update";
     let body = json!({"params": {"clip_eps": 0.1, "updates": 2}, "seed": 1});
     let path = "/lab/theory/clip?clip_eps=0.1&updates=2&seed=1";
-    let (session, engine) = theory_page("clip", path, (first, 40), body).await;
+    let (session, engine) = theory_page("/api/theory/clip", path, (first, 40), body).await;
     let client = session.client.clone();
     let positive = "A > 0: objective against the ratio";
     assert_plotted(
@@ -1057,7 +1063,7 @@ async fn gae_bias_lab_plots_the_engines_errors_beside_the_calculator() {
     let body = json!({"map": "small", "params": {"value_bias": 0.5, "rollouts": 200, "horizon": 20}, "seed": 2});
     let path =
         "/lab/gae?bias_map=small&bias_value_bias=0.5&bias_rollouts=200&bias_horizon=20&bias_seed=2";
-    let (session, engine) = theory_page("gae-bias", path, (title, 7), body).await;
+    let (session, engine) = theory_page("/api/theory/gae-bias", path, (title, 7), body).await;
     let client = session.client.clone();
     for (series, field) in [(1, "bias_squared"), (2, "variance"), (3, "mse")] {
         assert_plotted(
@@ -1245,4 +1251,54 @@ async fn demonstrate_lab_records_key_presses_and_keeps_the_episode() {
     assert_eq!(acts.len() as u64, steps);
     assert!(acts.iter().all(|a| a == 1), "{acts:?}");
     finish(client, "demonstrate").await;
+}
+
+#[tokio::test]
+async fn compounding_lab_plots_the_exact_mistakes_of_both_clones() {
+    let title = "expected mistakes in T steps";
+    let (endpoint, path) = (
+        "/api/imitation/compounding",
+        "/lab/compounding?map=station&seed=2",
+    );
+    let body = json!({"map": "station", "seed": 2});
+    // Horizons 1, 2, 4, ..., 64 and 80.
+    let (session, engine) = theory_page(endpoint, path, (title, 8), body).await;
+    let (server, client) = (&session.server, session.client.clone());
+    let positive = |records: &Value, field: &str| -> Vec<Option<f64>> {
+        column(records, &[field])
+            .into_iter()
+            .map(|v| v.filter(|&m| m > 0.0))
+            .collect()
+    };
+    let (bc, dagger) = (&engine["bc"]["horizons"], &engine["dagger"]["horizons"]);
+    assert_plotted(&client, title, 1, &positive(bc, "mistakes")).await;
+    assert_plotted(&client, title, 2, &positive(dagger, "mistakes")).await;
+    assert_plotted(&client, title, 4, &positive(bc, "quadratic")).await;
+    let gap = "cost gap to the expert over T steps";
+    assert_plotted(&client, gap, 2, &column(dagger, &["cost_gap"])).await;
+    let equation = text_of(&client, Locator::Css("#theory-lab .equation .katex-html")).await;
+    for exponent in [&engine["bc"]["exponent"], &engine["dagger"]["exponent"]] {
+        let shown = three_digits(exponent.as_f64().unwrap());
+        assert!(equation.contains(&shown), "{shown} not in {equation}");
+    }
+    let maps = eval(
+        &client,
+        "return document.querySelectorAll('#theory-lab .map-view canvas').length;",
+    )
+    .await;
+    assert_eq!(maps, 2, "a map for each clone");
+    // The longest horizon to its end: the page recomputes and draws the engine's numbers.
+    slide_to_the_end(&client, "max_horizon").await;
+    // 1, 2, 4, ..., 8192 and 10,000.
+    wait_for_points(&client, title, 15).await;
+    let body = json!({"map": "station", "params": {"max_horizon": 10_000}, "seed": 2});
+    let engine = compute_api(server, endpoint, body).await;
+    assert_plotted(
+        &client,
+        title,
+        1,
+        &positive(&engine["bc"]["horizons"], "mistakes"),
+    )
+    .await;
+    finish(client, "compounding").await;
 }

@@ -12,6 +12,7 @@ use axum::extract::{Path, State};
 use axum::http::{StatusCode, header};
 use axum::response::{Html, IntoResponse, Response};
 use axum::routing::{get, post};
+use labs::imitation::lab::ImitationLab;
 use labs::pg::schema::Algorithm;
 use labs::theory::TheoryLab;
 use std::sync::Arc;
@@ -51,7 +52,7 @@ pub struct LabLink {
     pub idea: &'static str,
 }
 
-pub const LABS: [LabLink; 8] = [
+pub const LABS: [LabLink; 9] = [
     LabLink {
         href: "/lab/ppo",
         title: "Trust regions: VPG, PPO and TRPO",
@@ -81,6 +82,11 @@ pub const LABS: [LabLink; 8] = [
         href: "/lab/demonstrate",
         title: "Record demonstrations",
         idea: "Be the expert: play the gridworld or balance CartPole with the keyboard, and keep the episodes a clone will learn from.",
+    },
+    LabLink {
+        href: "/lab/compounding",
+        title: "Compounding errors",
+        idea: "Exactly on a map: a clone that errs rarely on the expert's states drifts where no demonstration went, and DAgger, labelling the clone's own states, does not.",
     },
     LabLink {
         href: "/lab/compare",
@@ -114,6 +120,7 @@ struct GaePage {
     sheet: String,
     section_id: &'static str,
     lab: &'static str,
+    endpoint: String,
     schema: String,
     maps: String,
 }
@@ -134,6 +141,7 @@ struct TheoryPage {
     script: &'static str,
     section_id: &'static str,
     lab: &'static str,
+    endpoint: String,
     schema: String,
     maps: String,
 }
@@ -240,6 +248,7 @@ async fn gae_lab(State(state): State<AppState>) -> Response {
         sheet: sheet("gae"),
         section_id: "gae-bias-lab",
         lab: TheoryLab::GaeBias.name(),
+        endpoint: format!("/api/theory/{}", TheoryLab::GaeBias.name()),
         schema,
         maps,
     })
@@ -253,6 +262,24 @@ async fn demonstrate_lab(State(state): State<AppState>) -> Response {
         }),
         Err(error) => error,
     }
+}
+
+async fn compounding_lab(State(state): State<AppState>) -> Response {
+    let lab = ImitationLab::Compounding;
+    let maps = match map_rows(&state) {
+        Ok(maps) => maps,
+        Err(error) => return error,
+    };
+    render(TheoryPage {
+        title: "Compounding errors: behavioral cloning against DAgger",
+        sheet: sheet("compounding"),
+        script: "compounding_lab.js",
+        section_id: "theory-lab",
+        lab: lab.name(),
+        endpoint: format!("/api/imitation/{}", lab.name()),
+        schema: serde_json::json!(lab.schema(true)).to_string(),
+        maps,
+    })
 }
 
 async fn theory_lab(State(state): State<AppState>, Path(name): Path<String>) -> Response {
@@ -294,6 +321,7 @@ async fn theory_lab(State(state): State<AppState>, Path(name): Path<String>) -> 
         script,
         section_id: "theory-lab",
         lab: lab.name(),
+        endpoint: format!("/api/theory/{}", lab.name()),
         schema,
         maps,
     })
@@ -358,6 +386,7 @@ pub fn router(state: AppState) -> Router {
         .route("/lab/editor", get(editor_lab))
         .route("/lab/theory/{lab}", get(theory_lab))
         .route("/lab/demonstrate", get(demonstrate_lab))
+        .route("/lab/compounding", get(compounding_lab))
         .route("/static/{*path}", get(asset))
         .route(
             "/api/runs",
@@ -374,6 +403,7 @@ pub fn router(state: AppState) -> Router {
         .route("/api/gae", post(api::compute::gae))
         .route("/api/theory/{lab}", post(api::theory::compute))
         .route("/api/theory/{lab}/schema", get(api::theory::schema))
+        .route("/api/imitation/{lab}", post(api::imitation::compute))
         .route("/api/bundle", post(api::bundle::bundle))
         .route("/api/maps", get(api::maps::list_maps))
         .route(

@@ -104,9 +104,11 @@ function shadePlugin(ranges, colour) {
 }
 
 // A chart of whole curves against any x (a step size, a horizon, a ratio), replaced at once by
-// `set`. Options: `logX`, `bars` (a histogram), `points` (markers without lines),
+// `set`. Options: `logX`, `logY` (values <= 0 left out), `bars` (a histogram), `points` (markers without lines),
 // `shade: { colour, ranges: () => [[from, to], ...] }` and `yRange: () => [min, max]` (for a
 // series that would otherwise flatten the others).
+const LOG_LABELS = { values: (u, splits) => splits.map((v) => (v == null ? '' : String(+v.toPrecision(2)))) };
+
 export function createXYChart(container, title, xLabel, seriesNames, options = {}) {
   const box = chartBox(container, title, 'chart');
   const path = options.bars ? uPlot.paths.bars({ size: [0.95] }) : undefined;
@@ -122,9 +124,10 @@ export function createXYChart(container, title, xLabel, seriesNames, options = {
     scales: {
       x: { time: false, ...(options.logX ? { distr: 3 } : {}) },
       ...(options.yRange ? { y: { range: () => options.yRange() } } : {}),
+      ...(options.logY ? { y: { distr: 3 } } : {}),
     },
     // On a log axis uPlot's default labels round 0.0001 to 0.
-    ...(options.logX ? { axes: [{ values: (u, splits) => splits.map((v) => (v == null ? '' : String(+v.toPrecision(2)))) }, {}] } : {}),
+    axes: [options.logX ? LOG_LABELS : {}, options.logY ? LOG_LABELS : {}],
     series: [{ label: xLabel }, ...series],
     plugins: options.shade ? [shadePlugin(options.shade.ranges, options.shade.colour)] : [],
   }, [[], ...seriesNames.map(() => [])], box);

@@ -1,5 +1,5 @@
 // Draws a gridworld: the value of each state as a viridis heatmap, the policy as arrows whose
-// length is the action's probability, and the agent of the animation.
+// length is the action's probability, highlighted states framed, and the agent of the animation.
 import { viridis } from '/static/js/colormap.js';
 
 const ARROWS = [[0, -1], [1, 0], [0, 1], [-1, 0]]; // up, right, down, left
@@ -9,10 +9,16 @@ export function createGridView(canvas, layout) {
   const ctx = canvas.getContext('2d');
   const cells = [];
   layout.rows.forEach((row, r) => [...row].forEach((c, col) => { if (c !== '#') cells.push([r, col]); }));
-  const view = { values: null, policy: null, agent: null, frames: 0 };
+  const view = { values: null, policy: null, highlighted: [], agent: null, frames: 0 };
   const draw = () => render(ctx, canvas, layout, cells, view);
   return {
-    showValues(event) { view.values = event.values; view.policy = event.policy; draw(); },
+    showValues(event) {
+      view.values = event.values;
+      view.policy = event.policy;
+      view.highlighted = event.highlighted || [];
+      canvas.dataset.highlighted = String(view.highlighted.length);
+      draw();
+    },
     showAgent(frame) { view.agent = frame.state; view.frames += 1; canvas.dataset.frames = String(view.frames); draw(); },
   };
 }
@@ -61,6 +67,11 @@ function render(ctx, canvas, layout, cells, view) {
         ctx.stroke();
       });
     }
+    if (view.highlighted.includes(s)) {
+      ctx.strokeStyle = '#f18f01';
+      ctx.lineWidth = Math.max(3, size * 0.08);
+      ctx.strokeRect(x + 2, y + 2, size - 5, size - 5);
+    }
     if (view.agent === s) {
       ctx.fillStyle = '#d1495b';
       ctx.beginPath();
@@ -68,4 +79,27 @@ function render(ctx, canvas, layout, cells, view) {
       ctx.fill();
     }
   });
+}
+
+// A titled map in `container` that draws `show(rows, layers)`, making a new canvas when the map
+// changes: for pages whose map follows a chooser.
+export function createMapPanel(container, title) {
+  const figure = document.createElement('figure');
+  const caption = document.createElement('figcaption');
+  caption.textContent = title;
+  figure.append(caption);
+  container.append(figure);
+  let shown = null;
+  let view = null;
+  return {
+    show(rows, layers) {
+      if (rows !== shown) {
+        const canvas = Object.assign(document.createElement('canvas'), { width: 340, height: Math.round(340 * rows.length / rows[0].length) });
+        figure.replaceChildren(caption, canvas);
+        view = createGridView(canvas, { rows });
+        shown = rows;
+      }
+      view.showValues(layers);
+    },
+  };
 }

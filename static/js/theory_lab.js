@@ -1,15 +1,16 @@
-// An exact theory lab: sliders from the lab's schema, a map chooser when it computes on a map,
-// and one POST /api/theory/{lab} per change, the same computation as `policylab theory`. Only
+// An exact lab: sliders from the lab's schema, a map chooser when it computes on a map, and one
+// POST per change (/api/theory/{lab}, /api/imitation/compounding), the same computation as the
+// command line's. Only
 // the answer to the latest request is drawn, so dragging a slider never shows a stale result.
 import { postJson } from '/static/js/ws_client.js';
 import { readState, writeState } from '/static/js/url_state.js';
 import { createControl } from '/static/js/sliders.js';
 
-// `root` carries data-lab, data-schema and, for labs on a map, data-maps ({name: rows});
+// `root` carries data-endpoint (where it POSTs), data-schema and, for labs on a map, data-maps
+// ({name: rows});
 // `prefix` keeps this lab's keys apart in a URL it shares with another part of the page.
 // `draw(result, { params, rows })` shows an answer.
 export function createTheoryLab(root, draw, prefix = '') {
-  const lab = root.dataset.lab;
   const schema = JSON.parse(root.dataset.schema);
   const maps = root.dataset.maps ? JSON.parse(root.dataset.maps) : null;
   const key = (name) => prefix + name;
@@ -28,7 +29,7 @@ export function createTheoryLab(root, draw, prefix = '') {
     status.textContent = 'computing…';
     status.classList.remove('error');
     try {
-      const result = await postJson(`/api/theory/${lab}`, body);
+      const result = await postJson(root.dataset.endpoint, body);
       if (request !== latest) return;
       draw(result, { params: body.params, rows: maps && maps[body.map] });
       status.textContent = '';

@@ -2,7 +2,7 @@
 
 use super::gridworld::GridMap;
 
-pub const NAMES: [&str; 4] = ["small", "cliff", "maze", "two_goals"];
+pub const NAMES: [&str; 5] = ["small", "cliff", "maze", "two_goals", "station"];
 
 const SMALL: &str = "\
 // A 5x5 room: reach the goal, avoid the pit beside it.
@@ -50,6 +50,25 @@ time_limit = 60
 ........G
 ";
 
+/// Keep station: every step at the centre earns 0.1, and the slip keeps pushing the agent off.
+/// The expert steps straight back; a clone pushed where no demonstration went wanders. Built
+/// for the compounding-error experiment (the starts are the centre and its neighbours, so the
+/// clone is tested from the first step on the states the expert keeps to).
+const STATION: &str = "\
+slip = 0.1
+time_limit = 200
+reward 4,5 = 0.1
+...........
+...........
+...........
+.....S.....
+....SSS....
+.....S.....
+...........
+...........
+...........
+";
+
 /// A shipped map by name.
 pub fn named(name: &str) -> Option<GridMap> {
     let text = match name {
@@ -57,6 +76,7 @@ pub fn named(name: &str) -> Option<GridMap> {
         "cliff" => CLIFF,
         "maze" => MAZE,
         "two_goals" => TWO_GOALS,
+        "station" => STATION,
         _ => return None,
     };
     Some(GridMap::parse(text).expect("shipped maps parse"))

@@ -122,6 +122,14 @@ impl TabularClone {
             }
         })
     }
+
+    /// The table a row per state, as the pages draw it.
+    pub fn rows(&self) -> Vec<Vec<f64>> {
+        self.table()
+            .row_iter()
+            .map(|r| r.iter().copied().collect())
+            .collect()
+    }
 }
 
 impl Imitator for TabularClone {

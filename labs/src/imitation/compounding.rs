@@ -157,7 +157,7 @@ fn disagreement_on_expert_states(
 pub fn schema() -> Vec<ParamSpec> {
     let demonstrations = ParamSpec::integer(
         "demonstrations",
-        10.0,
+        30.0,
         1.0,
         1000.0,
         "expert episodes behavioral cloning learns from",
@@ -165,7 +165,7 @@ pub fn schema() -> Vec<ParamSpec> {
     let dagger = [
         ParamSpec::float(
             "beta",
-            0.5,
+            0.1,
             0.0,
             1.0,
             "DAgger: the chance that the expert acts, after round 1",
@@ -179,8 +179,17 @@ pub fn schema() -> Vec<ParamSpec> {
         ),
         ParamSpec::integer("max_horizon", 80.0, 2.0, 10_000.0, "the longest horizon T"),
     ];
+    // A larger prior than cloning's own default: where the demonstrations are thin the clone
+    // stays unsure, so its errors on the expert's states are not all zero.
+    let learner = tabular_schema().into_iter().map(|spec| match spec.name {
+        "prior" => ParamSpec {
+            default: 0.1,
+            ..spec
+        },
+        _ => spec,
+    });
     std::iter::once(demonstrations)
-        .chain(tabular_schema())
+        .chain(learner)
         .chain(dagger)
         .map(ParamSpec::live)
         .collect()
@@ -201,6 +210,9 @@ pub struct Comparison {
     pub labels: usize,
     pub bc: Compounding,
     pub dagger: Compounding,
+    /// Each clone's policy, a row per state.
+    pub bc_policy: Vec<Vec<f64>>,
+    pub dagger_policy: Vec<Vec<f64>>,
 }
 
 /// Behavioral cloning from `demonstrations` expert episodes, and DAgger given the same number
@@ -240,6 +252,8 @@ pub fn compare(
         labels: budget,
         bc: measure(&mdp, &answers, &bc.table(), &horizons),
         dagger: measure(&mdp, &answers, &dagger.learner.table(), &horizons),
+        bc_policy: bc.rows(),
+        dagger_policy: dagger.learner.rows(),
     })
 }
 
@@ -276,6 +290,35 @@ mod tests {
             );
         }
         assert!((uniform.exponent - 1.0).abs() < 1e-9);
+    }
+
+    /// Ross et al.'s result on the map built for it, with the page's defaults: over eight
+    /// seeds, behavioral cloning's mistakes grow faster than linearly and DAgger's, on as many
+    /// expert labels, stay near linear and fewer.
+    #[test]
+    fn on_the_station_map_bc_compounds_and_dagger_stays_near_linear() {
+        let layout = GridLayout::new(crate::env::maps::named("station").unwrap());
+        let params = ParamValues::defaults(schema());
+        let mut margins = Vec::new();
+        for seed in 0..8 {
+            let mut rng = crate::seeded_rng(seed);
+            let found = compare(&layout, &params, &mut rng).unwrap();
+            let (bc, dagger) = (&found.bc, &found.dagger);
+            let last = |c: &Compounding| c.horizons.last().unwrap().mistakes;
+            assert!(bc.exponent > 1.15, "seed {seed}: {}", bc.exponent);
+            assert!(
+                (0.8..1.25).contains(&dagger.exponent),
+                "seed {seed}: {}",
+                dagger.exponent
+            );
+            assert!(last(dagger) < last(bc), "seed {seed}: {found:?}");
+            margins.push(bc.exponent - dagger.exponent);
+        }
+        let mean = margins.iter().sum::<f64>() / margins.len() as f64;
+        assert!(
+            mean >= 0.2 && margins.iter().all(|&m| m > 0.05),
+            "{margins:?}"
+        );
     }
 
     #[test]

@@ -471,7 +471,7 @@ impl BcSession {
                 summary["clone_value"] = json!(lab.exact_value(&table, gamma)?);
                 summary["expert_value"] = json!(lab.exact_value(&expert_table, gamma)?);
                 summary["uncovered"] = json!(lab.uncovered_visits(clone, &table));
-                summary["policy"] = json!(rows_of(&table));
+                summary["policy"] = json!(clone.rows());
                 measured
             }
             BcKind::CartPole { clone, .. } => {
@@ -490,13 +490,6 @@ impl BcSession {
         summary["disagreement"] = json!(disagreement);
         Ok(summary)
     }
-}
-
-fn rows_of(table: &nalgebra::DMatrix<f64>) -> Vec<Vec<f64>> {
-    table
-        .row_iter()
-        .map(|r| r.iter().copied().collect())
-        .collect()
 }
 
 /// DAgger one round at a time, with behavioral cloning on as many expert labels beside each
@@ -625,12 +618,11 @@ impl DaggerSession {
         let DaggerKind::Grid { dagger, .. } = &self.kind else {
             return None;
         };
-        let table = dagger.learner.table();
         let mut labelled: Vec<usize> = dagger.data.obs.iter().map(|o| o[0] as usize).collect();
         labelled.sort_unstable();
         labelled.dedup();
         Some(crate::job::GridLayers {
-            policy: Some(rows_of(&table)),
+            policy: Some(dagger.learner.rows()),
             highlighted: labelled,
             ..crate::job::GridLayers::default()
         })

@@ -11,6 +11,7 @@ use serde_json::{Value, json};
 pub mod bundle;
 pub mod compute;
 pub mod demonstrations;
+pub mod imitation;
 pub mod maps;
 pub mod presets;
 pub mod recordings;

@@ -16,7 +16,7 @@ use std::collections::BTreeMap;
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct TheoryRequest {
+pub struct ComputeRequest {
     /// A shipped or saved map's name.
     #[serde(default)]
     map: Option<String>,
@@ -24,9 +24,9 @@ pub struct TheoryRequest {
     #[serde(default)]
     map_text: Option<String>,
     #[serde(default)]
-    params: BTreeMap<String, f64>,
+    pub(super) params: BTreeMap<String, f64>,
     #[serde(default)]
-    seed: u64,
+    pub(super) seed: u64,
 }
 
 fn lab_named(name: &str) -> Result<TheoryLab, FieldError> {
@@ -36,7 +36,7 @@ fn lab_named(name: &str) -> Result<TheoryLab, FieldError> {
     })
 }
 
-fn map_of(state: &AppState, request: &TheoryRequest) -> Result<GridMap, FieldError> {
+pub(super) fn map_of(state: &AppState, request: &ComputeRequest) -> Result<GridMap, FieldError> {
     if let Some(text) = &request.map_text {
         return GridMap::parse(text).map_err(|e| {
             FieldError::new("map_text", json!(text), "a map of . # S G X", e.to_string())
@@ -49,35 +49,52 @@ fn map_of(state: &AppState, request: &TheoryRequest) -> Result<GridMap, FieldErr
 pub async fn compute(
     State(state): State<AppState>,
     Path(name): Path<String>,
-    body: Result<Json<TheoryRequest>, JsonRejection>,
+    body: Result<Json<ComputeRequest>, JsonRejection>,
 ) -> Result<Json<Value>, ApiError> {
     let lab = lab_named(&name)?;
     let Json(request) = body.map_err(body_error)?;
-    let mut params = ParamValues::defaults(lab.schema());
-    for (name, &value) in &request.params {
-        params
-            .set(name, value)
-            .map_err(|e| FieldError::from_param(name, value, e, &params))?;
-    }
+    let params = params_of(lab.schema(), &request.params)?;
     let map = lab
         .needs_map()
         .then(|| map_of(&state, &request))
         .transpose()?;
     let seed = request.seed;
-    let figures = tokio::task::spawn_blocking(move || {
+    off_the_runtime(move || {
         let layout = map.map(GridLayout::new);
         lab.compute(layout.as_ref(), &params, seed)
     })
     .await
-    .map_err(|e| ApiError::Internal(format!("the computation stopped: {e}")))?
-    .map_err(|e| {
-        FieldError::new(
-            "params",
-            Value::Null,
-            "parameters the lab can compute with",
-            e,
-        )
-    })?;
+}
+
+/// The lab's defaults with the request's parameters set, or the first one that is wrong.
+pub(super) fn params_of(
+    schema: Vec<labs::params::ParamSpec>,
+    given: &BTreeMap<String, f64>,
+) -> Result<ParamValues, FieldError> {
+    let mut params = ParamValues::defaults(schema);
+    for (name, &value) in given {
+        params
+            .set(name, value)
+            .map_err(|e| FieldError::from_param(name, value, e, &params))?;
+    }
+    Ok(params)
+}
+
+/// A computation on a blocking thread; its refusal is an error of the parameters.
+pub(super) async fn off_the_runtime(
+    compute: impl FnOnce() -> Result<Value, String> + Send + 'static,
+) -> Result<Json<Value>, ApiError> {
+    let figures = tokio::task::spawn_blocking(compute)
+        .await
+        .map_err(|e| ApiError::Internal(format!("the computation stopped: {e}")))?
+        .map_err(|e| {
+            FieldError::new(
+                "params",
+                Value::Null,
+                "parameters the lab can compute with",
+                e,
+            )
+        })?;
     Ok(Json(figures))
 }
 

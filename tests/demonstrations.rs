@@ -365,3 +365,101 @@ async fn a_demonstration_played_key_by_key_over_the_websocket_saves_as_recorded(
         "the page's recording is a valid demonstration: {saved}"
     );
 }
+
+#[tokio::test]
+async fn a_clone_learns_from_saved_demonstrations_and_its_bundle_reruns_it() {
+    let server = Server::start_with(&["--no-rerun"]);
+    let api = Api::new(&server);
+    let file = policylab_json_lines(&[
+        "demonstrate",
+        "--map",
+        "small",
+        "--demonstrations",
+        "3",
+        "--expert_noise",
+        "0.3",
+        "--seed",
+        "5",
+    ])
+    .remove(0);
+    let (status, saved) = api.post_with("/api/demonstrations", file.clone()).await;
+    assert_eq!(status, 200, "{saved}");
+    let ids = saved["saved"].clone();
+    let body = json!({"env": "gridworld", "map": "small", "algo": "bc", "demonstrations": ids, "params": {"evaluation_episodes": 5}, "seed": 3});
+    let events = server.run_to_its_end(&body).await;
+    let id = events[0]["run"]["id"].as_str().unwrap().to_string();
+    let last = &events.iter().rfind(|e| e["type"] == "metrics").unwrap()["report"];
+    // The clone learned from exactly those episodes: their labels and their mean return.
+    let trajectories = file["trajectories"].as_array().unwrap();
+    let returns: Vec<f64> = trajectories
+        .iter()
+        .map(|t| {
+            t["rews"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|r| r.as_f64().unwrap())
+                .sum()
+        })
+        .collect();
+    let mean = returns.iter().sum::<f64>() / returns.len() as f64;
+    assert!(
+        (last["demonstrator_return"].as_f64().unwrap() - mean).abs() < 1e-12,
+        "{last}"
+    );
+    let labels: usize = trajectories
+        .iter()
+        .map(|t| t["acts"].as_array().unwrap().len())
+        .sum();
+    assert_eq!(last["labels"], labels);
+
+    // The bundle carries the demonstrations, and its command line reruns the same clone.
+    let response = reqwest::Client::new()
+        .post(server.url("/api/bundle"))
+        .json(&json!({"runs": [id]}))
+        .send()
+        .await
+        .unwrap();
+    let mut bundle = common::Bundle::new(response.bytes().await.unwrap().to_vec());
+    let command = bundle.text(&format!("{id}/command.txt"));
+    assert!(command.contains("--demos demonstrations.json"), "{command}");
+    let carried = std::env::temp_dir().join(format!(
+        "policylab-bundle-demos-{}.json",
+        std::process::id()
+    ));
+    std::fs::write(&carried, bundle.text(&format!("{id}/demonstrations.json"))).unwrap();
+    let args: Vec<String> = command
+        .split_whitespace()
+        .skip(1)
+        .map(|word| match word {
+            "demonstrations.json" => carried.display().to_string(),
+            other => other.to_string(),
+        })
+        .collect();
+    let lines = policylab_json_lines(&args);
+    let rerun = &lines[lines.len() - 2]["report"];
+    assert_eq!(rerun["clone_return"], last["clone_return"], "{command}");
+    assert_eq!(rerun["demonstrator_return"], last["demonstrator_return"]);
+
+    // Demonstrations only where they fit: bc, the map they were recorded on, ids that exist.
+    for (change, field) in [
+        (json!({"map": "maze"}), "demonstrations"),
+        (json!({"algo": "dagger"}), "demonstrations"),
+        (json!({"demonstrations": []}), "demonstrations"),
+    ] {
+        let mut refused = body.clone();
+        for (key, value) in change.as_object().unwrap() {
+            refused[key] = value.clone();
+        }
+        let (status, error) = api.post_with("/api/runs", refused).await;
+        assert_eq!(
+            (status, error["field"].as_str()),
+            (400, Some(field)),
+            "{change}: {error}"
+        );
+    }
+    let mut missing = body.clone();
+    missing["demonstrations"] = json!([987_654]);
+    let (status, error) = api.post_with("/api/runs", missing).await;
+    assert_eq!(status, 404, "{error}");
+}

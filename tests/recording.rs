@@ -205,36 +205,6 @@ fn stopping_the_server_finishes_open_recordings() {
     );
 }
 
-/// Starts the run `body` describes and returns every event of its WebSocket until it is over.
-async fn run_to_its_end(server: &Server, body: &Value) -> Vec<Value> {
-    let id = server.post_json("/api/runs", body).await["id"]
-        .as_str()
-        .unwrap()
-        .to_string();
-    events_until_over(server, &id).await
-}
-
-/// Every event of a run's WebSocket until the run is over.
-async fn events_until_over(server: &Server, id: &str) -> Vec<Value> {
-    use futures_util::StreamExt;
-    let mut socket = server.socket(&format!("/api/runs/{id}/ws")).await;
-    let mut events = Vec::new();
-    loop {
-        let message = tokio::time::timeout(Duration::from_secs(60), socket.next())
-            .await
-            .expect("the run ends within a minute")
-            .unwrap()
-            .unwrap();
-        let event: Value = serde_json::from_str(message.to_text().unwrap()).unwrap();
-        let over = event["type"] == "state"
-            && ["finished", "failed", "stopped"].contains(&event["state"].as_str().unwrap());
-        events.push(event);
-        if over {
-            return events;
-        }
-    }
-}
-
 #[tokio::test]
 async fn value_iteration_is_a_run_like_training_streamed_recorded_and_exported() {
     let server = Server::start_with(&["--no-rerun"]);
@@ -243,7 +213,7 @@ async fn value_iteration_is_a_run_like_training_streamed_recorded_and_exported()
         .as_str()
         .unwrap()
         .to_string();
-    let events = events_until_over(&server, &id).await;
+    let events = server.events_until_over(&id).await;
     let hello = &events[0];
     let declared: Vec<&str> = hello["job"]["scalars"]
         .as_array()
@@ -357,7 +327,7 @@ async fn value_iteration_is_a_run_like_training_streamed_recorded_and_exported()
 async fn dagger_is_a_run_one_round_per_step_with_the_learner_on_the_map() {
     let server = Server::start_with(&["--no-rerun"]);
     let body = json!({"env": "gridworld", "map": "small", "algo": "dagger", "params": {"rounds": 5, "labels_per_round": 12}, "seed": 4});
-    let events = run_to_its_end(&server, &body).await;
+    let events = server.run_to_its_end(&body).await;
     let metrics: Vec<&Value> = events.iter().filter(|e| e["type"] == "metrics").collect();
     let sizes: Vec<f64> = metrics
         .iter()
@@ -400,7 +370,7 @@ async fn dagger_is_a_run_one_round_per_step_with_the_learner_on_the_map() {
 async fn behavioral_cloning_is_a_run_one_epoch_per_step_as_the_command_line_computes_it() {
     let server = Server::start_with(&["--no-rerun"]);
     let body = json!({"env": "cartpole", "algo": "bc", "params": {"demonstrations": 2, "epochs": 12, "evaluation_episodes": 3}, "seed": 2});
-    let events = run_to_its_end(&server, &body).await;
+    let events = server.run_to_its_end(&body).await;
     let metrics: Vec<&Value> = events.iter().filter(|e| e["type"] == "metrics").collect();
     let lines = policylab_json_lines(&[
         "bc",
@@ -443,7 +413,7 @@ async fn a_gridworld_clone_shows_where_no_demonstration_went() {
     // One demonstration, a slippery map and a strong prior: the clone wanders off the way.
     let map = "slip = 0.2\nS....\n.....\n....G\n";
     let body = json!({"env": "gridworld", "map_text": map, "algo": "bc", "params": {"demonstrations": 1, "prior": 1}, "seed": 1});
-    let events = run_to_its_end(&server, &body).await;
+    let events = server.run_to_its_end(&body).await;
     let view = events
         .iter()
         .rfind(|e| e["type"] == "view" && e["name"] == "bc/grid")

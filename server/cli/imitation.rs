@@ -4,6 +4,7 @@
 
 use super::schema_options;
 use super::simulate::load_map;
+use crate::runs::catalogue::Demonstrations;
 use clap::Arg;
 use labs::env::gridworld::{GridLayout, GridMap};
 use labs::imitation::lab::{ImitationLab, Setting};
@@ -29,13 +30,23 @@ struct DemonstrationFile {
     trajectories: Vec<Trajectory>,
 }
 
-fn read_demonstrations(path: &str) -> Result<DemonstrationFile, String> {
+/// `--demos FILE`: the file as it is (a run's bundle carries it again) and what it holds.
+pub(super) fn read_demonstrations(path: &str) -> Result<Demonstrations, String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("--demos {path}: {e}"))?;
-    serde_json::from_str(&text).map_err(|e| format!("--demos {path}: {e}"))
+    let file: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| format!("--demos {path}: {e}"))?;
+    let parsed: DemonstrationFile =
+        serde_json::from_value(file.clone()).map_err(|e| format!("--demos {path}: {e}"))?;
+    Ok(Demonstrations {
+        env: parsed.env,
+        map_text: parsed.map_text,
+        file,
+        trajectories: parsed.trajectories,
+    })
 }
 
 /// The gridworld: `--map`, else the demonstrations' own map, else `small`.
-fn map_of(option: Option<&String>, file: Option<&DemonstrationFile>) -> Result<GridMap, String> {
+fn map_of(option: Option<&String>, file: Option<&Demonstrations>) -> Result<GridMap, String> {
     match (option, file.and_then(|f| f.map_text.as_deref())) {
         (Some(name_or_file), _) => load_map(Some(name_or_file)),
         (None, Some(text)) => GridMap::parse(text).map_err(|e| format!("--demos: its map: {e}")),

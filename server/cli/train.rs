@@ -10,6 +10,7 @@ use crate::runs::export::{csv_header, csv_row};
 use crate::runs::headless::{
     ParamChange, RunPlan, SeedSummary, parse_change, quartiles, run_job, run_seed,
 };
+use labs::env::gridworld::GridMap;
 use labs::job::{StepReport, named_scalars};
 use labs::params::ParamValues;
 use labs::pg::job::step_report;
@@ -58,6 +59,10 @@ pub struct TrainArgs {
     /// With --record: also stream to a Rerun viewer or proxy at this address.
     #[arg(long, value_name = "rerun+http://HOST:PORT/proxy")]
     pub rerun_url: Option<String>,
+    /// bc: learn from this demonstrations file (as the lab exports it, or as a bundle holds it)
+    /// instead of the scripted expert.
+    #[arg(long)]
+    pub demos: Option<String>,
     /// Print the algorithm's parameters (name, default, range, meaning) and exit.
     #[arg(long)]
     pub list: bool,
@@ -94,9 +99,19 @@ fn build_config(args: &TrainArgs) -> Result<RunConfig, String> {
     if !lab.runs_on(env) {
         return Err(format!("--env: {} needs --env gridworld", lab.name()));
     }
-    let grid = match env {
-        Environment::CartPole => None,
-        Environment::Gridworld => Some(load_map(args.map.as_deref())?),
+    let demonstrations = args
+        .demos
+        .as_deref()
+        .map(super::imitation::read_demonstrations)
+        .transpose()?;
+    // Without --map, a gridworld is the one the demonstrations were recorded on.
+    let recorded_on = demonstrations.as_ref().and_then(|d| d.map_text.as_deref());
+    let grid = match (env, args.map.as_deref(), recorded_on) {
+        (Environment::CartPole, ..) => None,
+        (Environment::Gridworld, None, Some(text)) => {
+            Some(GridMap::parse(text).map_err(|e| format!("--demos: its map: {e}"))?)
+        }
+        (Environment::Gridworld, map, _) => Some(load_map(map)?),
     };
     let params = build_params(lab, env, &args.set, args.steps)?;
     let request = RunRequest {
@@ -106,14 +121,22 @@ fn build_config(args: &TrainArgs) -> Result<RunConfig, String> {
         algo: args.algo.clone(),
         params: params.iter().map(|(n, v)| (n.to_string(), v)).collect(),
         seed: args.seed,
+        demonstrations: None,
     };
-    Ok(RunConfig {
+    let mut config = RunConfig {
         request,
         lab,
         env,
         params,
         grid,
-    })
+        demonstrations: None,
+    };
+    if let Some(demonstrations) = demonstrations {
+        config
+            .learn_from(demonstrations)
+            .map_err(|e| format!("--demos: {}", e.error))?;
+    }
+    Ok(config)
 }
 
 pub fn parse_seeds(text: &str) -> Result<Vec<u64>, String> {

@@ -24,6 +24,7 @@ fn request() -> RunRequest {
         algo: "ppo-clip".into(),
         params: [("total_steps".to_string(), STEPS)].into(),
         seed: 0,
+        demonstrations: None,
     }
 }
 

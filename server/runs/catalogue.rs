@@ -6,6 +6,7 @@ use labs::env::gridworld::{Features, GridLayout, GridMap, Gridworld};
 use labs::env::maps;
 use labs::imitation::job::{BcJob, DaggerJob};
 use labs::imitation::lab::{ImitationLab, Setting};
+use labs::imitation::trajectory::Trajectory;
 use labs::job::Job;
 use labs::params::{ParamError, ParamSpec, ParamValues};
 use labs::pg::job::PolicyGradientJob;
@@ -128,6 +129,21 @@ pub struct RunRequest {
     pub params: BTreeMap<String, f64>,
     #[serde(default)]
     pub seed: u64,
+    /// bc: the saved demonstrations (ids) the clone learns from, instead of the scripted
+    /// expert's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub demonstrations: Option<Vec<i64>>,
+}
+
+/// Demonstrations a behavioral-cloning run learns from: the file they export as (which a
+/// bundle carries, for `policylab train --demos`) and its trajectories.
+#[derive(Debug, Clone)]
+pub struct Demonstrations {
+    /// Where they were recorded, when the file says (a bare `{"trajectories": [...]}` does not).
+    pub env: Option<String>,
+    pub map_text: Option<String>,
+    pub file: Value,
+    pub trajectories: Vec<Trajectory>,
 }
 
 /// What was wrong with a request: the field, the value and what is allowed.
@@ -181,9 +197,48 @@ pub struct RunConfig {
     pub env: Environment,
     pub params: ParamValues,
     pub grid: Option<GridMap>,
+    pub demonstrations: Option<Demonstrations>,
 }
 
 impl RunConfig {
+    /// Gives a behavioral-cloning run the demonstrations it learns from, once they are known to
+    /// be of its environment and map.
+    pub fn learn_from(&mut self, demonstrations: Demonstrations) -> Result<(), FieldError> {
+        let refuse = |why: String| {
+            FieldError::new(
+                "demonstrations",
+                json!(self.request.demonstrations),
+                "demonstrations of the run's environment and map, for bc",
+                why,
+            )
+        };
+        if self.lab != Lab::Bc {
+            return Err(refuse(format!(
+                "{} does not learn from saved demonstrations; bc does",
+                self.lab.name()
+            )));
+        }
+        if let Some(env) = demonstrations.env.as_deref()
+            && env != self.env.name()
+        {
+            return Err(refuse(format!(
+                "they were recorded on {env}, and the run is on {}",
+                self.env.name()
+            )));
+        }
+        if let Some(text) = &demonstrations.map_text {
+            let recorded_on = GridMap::parse(text)
+                .map_err(|e| refuse(format!("their map does not parse: {e}")))?;
+            if Some(recorded_on) != self.grid {
+                return Err(refuse(
+                    "they were recorded on another map than the run's".to_string(),
+                ));
+            }
+        }
+        self.demonstrations = Some(demonstrations);
+        Ok(())
+    }
+
     /// The parameters that differ from the lab's defaults, as (name, value).
     pub fn changed_params(&self) -> Vec<(&'static str, f64)> {
         let defaults = self.lab.default_params(self.env);
@@ -241,14 +296,13 @@ impl RunConfig {
             }
             (lab @ (Lab::Bc | Lab::Dagger), map) => {
                 let layout = map.clone().map(GridLayout::new);
+                let demonstrations = self.demonstrations.as_ref().map(|d| d.trajectories.clone());
                 let setting = match &layout {
                     Some(layout) => Setting::Gridworld {
                         layout,
-                        demonstrations: None,
+                        demonstrations,
                     },
-                    None => Setting::CartPole {
-                        demonstrations: None,
-                    },
+                    None => Setting::CartPole { demonstrations },
                 };
                 if lab == Lab::Bc {
                     Box::new(BcJob::new(setting, params, seed)?)
@@ -294,6 +348,7 @@ impl RunRequest {
             env,
             params,
             grid,
+            demonstrations: None,
         })
     }
 

@@ -45,6 +45,9 @@ fn metrics_csv(run: &Run) -> String {
     csv
 }
 
+/// A run's demonstrations in its bundle, as an export file.
+const DEMONSTRATIONS_FILE: &str = "demonstrations.json";
+
 /// The `policylab train` command that replays a run: its starting parameters, its seed and
 /// every live change it received, at the update it took effect after.
 pub fn command_line(config: &RunConfig, changes: &[Value]) -> String {
@@ -56,9 +59,12 @@ pub fn command_line(config: &RunConfig, changes: &[Value]) -> String {
         words.push(format!("--map {}", config.map_name().unwrap_or("map.txt")));
     }
     words.push(format!("--algo {}", config.lab.name()));
+    words.push(format!("--seed {}", config.request.seed));
     if matches!(config.lab, Lab::PolicyGradient(_)) {
-        words.push(format!("--seed {}", config.request.seed));
         words.push(format!("--steps {}", config.params.get("total_steps")));
+    }
+    if config.demonstrations.is_some() {
+        words.push(format!("--demos {DEMONSTRATIONS_FILE}"));
     }
     for (name, value) in config.changed_params() {
         if name != "total_steps" {
@@ -117,6 +123,14 @@ pub fn bundle(runs: &[Arc<Run>], charts_png: Option<&[u8]>) -> Result<Vec<u8>, S
         )?;
         if let Some(map) = &run.config.grid {
             add(&mut zip, format!("{dir}/map.txt"), map.to_text().as_bytes())?;
+        }
+        if let Some(demonstrations) = &run.config.demonstrations {
+            let file = pretty(&demonstrations.file);
+            add(
+                &mut zip,
+                format!("{dir}/{DEMONSTRATIONS_FILE}"),
+                file.as_bytes(),
+            )?;
         }
         readme.push_str(&format!("{dir}: {command}\n"));
     }

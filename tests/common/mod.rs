@@ -104,6 +104,37 @@ impl Server {
             .0
     }
 
+    /// Starts the run `body` describes and returns every event of its WebSocket until it is over.
+    pub async fn run_to_its_end(&self, body: &serde_json::Value) -> Vec<serde_json::Value> {
+        let created = self.post_json("/api/runs", body).await;
+        let id = created["id"]
+            .as_str()
+            .unwrap_or_else(|| panic!("{created}"));
+        self.events_until_over(id).await
+    }
+
+    /// Every event of a run's WebSocket until the run is over.
+    pub async fn events_until_over(&self, id: &str) -> Vec<serde_json::Value> {
+        use futures_util::StreamExt;
+        let mut socket = self.socket(&format!("/api/runs/{id}/ws")).await;
+        let mut events = Vec::new();
+        loop {
+            let message = tokio::time::timeout(Duration::from_secs(60), socket.next())
+                .await
+                .expect("the run ends within a minute")
+                .unwrap()
+                .unwrap();
+            let event: serde_json::Value =
+                serde_json::from_str(message.to_text().unwrap()).unwrap();
+            let over = event["type"] == "state"
+                && ["finished", "failed", "stopped"].contains(&event["state"].as_str().unwrap());
+            events.push(event);
+            if over {
+                return events;
+            }
+        }
+    }
+
     /// Sends SIGTERM and waits for the process to exit by itself.
     pub fn terminate(mut self) {
         let _ = Command::new("kill")

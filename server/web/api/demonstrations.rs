@@ -6,7 +6,7 @@
 //! transaction: a rejected import touches nothing.
 
 use super::{ApiError, body_error, check_name, storage_error};
-use crate::runs::catalogue::{FieldError, find_map};
+use crate::runs::catalogue::{Demonstrations, FieldError, find_map};
 use crate::store::{Demonstration, NewDemonstration, Store};
 use crate::web::AppState;
 use axum::Json;
@@ -231,6 +231,31 @@ fn to_file(demonstrations: Vec<Demonstration>) -> Result<DemonstrationFile, ApiE
         map,
         map_text,
         trajectories,
+    })
+}
+
+/// Saved demonstrations, for a behavioral-cloning run to learn from.
+pub(super) async fn for_a_run(state: &AppState, ids: &[i64]) -> Result<Demonstrations, ApiError> {
+    if ids.is_empty() {
+        let error = "an empty list learns nothing; leave it out for the scripted expert";
+        return Err(FieldError::new(
+            "demonstrations",
+            json!(ids),
+            "ids of saved demonstrations",
+            error,
+        )
+        .into());
+    }
+    let file = to_file(fetch(state, ids.to_vec()).await?)?;
+    Ok(Demonstrations {
+        env: Some(file.env.clone()),
+        map_text: file.map_text.clone(),
+        file: json!(file),
+        trajectories: file
+            .trajectories
+            .into_iter()
+            .map(|n| n.trajectory)
+            .collect(),
     })
 }
 

@@ -281,6 +281,8 @@ async fn home_page_links_every_lab() {
             "/lab/theory/surrogate",
             "/lab/theory/clip",
             "/lab/demonstrate",
+            "/lab/bc",
+            "/lab/dagger",
             "/lab/compounding",
             "/lab/compare",
             "/lab/editor"
@@ -1091,6 +1093,38 @@ async fn gae_bias_lab_plots_the_engines_errors_beside_the_calculator() {
     finish(client, "theory-gae-bias").await;
 }
 
+/// On the recording page, the small map's shortest way by key presses (right, right, down four
+/// times, right, right), kept: the first demonstration saved.
+async fn record_the_shortest_way(client: &Client, server: &Server) {
+    client
+        .goto(&server.url("/lab/demonstrate?env=gridworld&map=small&seed=0"))
+        .await
+        .unwrap();
+    wait_for(
+        client,
+        "return document.getElementById('episode').dataset.steps === '0';",
+        "the episode's start",
+    )
+    .await;
+    let body = client.find(Locator::Css("body")).await.unwrap();
+    for key in ["d", "d", "s", "s", "s", "s", "d", "d"] {
+        body.send_keys(key).await.unwrap();
+    }
+    wait_for(
+        client,
+        "return !document.getElementById('keep').disabled;",
+        "the end of the episode",
+    )
+    .await;
+    click(client, "keep").await;
+    wait_for(
+        client,
+        "return document.querySelectorAll('#demonstrations tr[data-id]').length === 1;",
+        "the saved demonstration in the list",
+    )
+    .await;
+}
+
 #[tokio::test]
 async fn demonstrate_lab_records_key_presses_and_keeps_the_episode() {
     let Session {
@@ -1099,34 +1133,7 @@ async fn demonstrate_lab_records_key_presses_and_keeps_the_episode() {
         _driver,
         client,
     } = session().await;
-    client
-        .goto(&server.url("/lab/demonstrate?env=gridworld&map=small&seed=0"))
-        .await
-        .unwrap();
-    wait_for(
-        &client,
-        "return document.getElementById('episode').dataset.steps === '0';",
-        "the episode's start",
-    )
-    .await;
-    // The small map's shortest way: right, right, down four times, right, right.
-    let body = client.find(Locator::Css("body")).await.unwrap();
-    for key in ["d", "d", "s", "s", "s", "s", "d", "d"] {
-        body.send_keys(key).await.unwrap();
-    }
-    wait_for(
-        &client,
-        "return !document.getElementById('keep').disabled;",
-        "the end of the episode",
-    )
-    .await;
-    click(&client, "keep").await;
-    wait_for(
-        &client,
-        "return document.querySelectorAll('#demonstrations tr[data-id]').length === 1;",
-        "the saved demonstration in the list",
-    )
-    .await;
+    record_the_shortest_way(&client, &server).await;
     let saved = server.get_json("/api/demonstrations").await;
     let entry = &saved["demonstrations"][0];
     let row = text_of(&client, Locator::Css("#demonstrations tr[data-id]")).await;
@@ -1301,4 +1308,174 @@ async fn compounding_lab_plots_the_exact_mistakes_of_both_clones() {
     )
     .await;
     finish(client, "compounding").await;
+}
+
+/// Starts the imitation page's run at full speed and waits until it has finished; its id.
+async fn run_the_imitation_page(client: &Client) -> String {
+    eval(client, "const s = document.getElementById('train-delay'); s.value = '0'; s.dispatchEvent(new Event('change')); return true;").await;
+    click(client, "start").await;
+    wait_for(
+        client,
+        "return !!document.getElementById('imitation-lab').dataset.finished;",
+        "the run's end",
+    )
+    .await;
+    let id = eval(
+        client,
+        "return document.getElementById('imitation-lab').dataset.finished;",
+    )
+    .await;
+    id.as_str().unwrap().to_string()
+}
+
+/// The number the page's summary shows under `key`, against the server's, to the page's four
+/// significant digits.
+async fn assert_summary(client: &Client, key: &str, server_value: &Value) {
+    let shown = text_of(
+        client,
+        Locator::Css(&format!("#summary [data-key=\"{key}\"]")),
+    )
+    .await;
+    let expected = server_value
+        .as_f64()
+        .unwrap_or_else(|| panic!("{key}: {server_value}"));
+    let shown: f64 = shown
+        .parse()
+        .unwrap_or_else(|_| panic!("{key} shows '{shown}'"));
+    assert!(
+        (shown - expected).abs() <= 5e-4 * expected.abs().max(1e-9),
+        "{key}: page {shown}, server {expected}"
+    );
+}
+
+#[tokio::test]
+async fn bc_lab_clones_a_demonstration_recorded_by_key_presses() {
+    let Session {
+        _turn,
+        server,
+        _driver,
+        client,
+    } = session().await;
+    record_the_shortest_way(&client, &server).await;
+    let recorded = server.get_json("/api/demonstrations").await["demonstrations"][0].clone();
+    let demonstration = recorded["id"].as_i64().unwrap();
+    // A strong prior: off the demonstrated way the clone acts nearly at random.
+    client
+        .goto(&server.url("/lab/bc?env=gridworld&map=small&seed=1&prior=1"))
+        .await
+        .unwrap();
+    let tick = format!("[data-demonstration=\"{demonstration}\"]");
+    wait_for(
+        &client,
+        &format!("return !!document.querySelector('{tick}');"),
+        "the recorded demonstration in the list",
+    )
+    .await;
+    client
+        .find(Locator::Css(&tick))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    let id = run_the_imitation_page(&client).await;
+    let run = server.get_json(&format!("/api/runs/{id}")).await;
+    assert_eq!(run["config"]["demonstrations"], json!([demonstration]));
+    let metrics = run_metrics(&server, &id).await;
+    let last = &metrics.last().unwrap()["report"];
+    // It learned from the 8 recorded steps, whose return is the recording's.
+    assert_eq!(last["labels"], 8);
+    assert_eq!(last["demonstrator_return"], recorded["episode_return"]);
+    for key in [
+        "clone_return",
+        "demonstrator_return",
+        "disagreement",
+        "labels",
+        "clone_value",
+        "expert_value",
+    ] {
+        assert_summary(&client, key, &last[key]).await;
+    }
+    let uncovered = last["uncovered"].as_array().unwrap().len();
+    assert!(uncovered > 0, "a prior of 1 wanders off the way: {last}");
+    assert_summary(&client, "uncovered", &json!(uncovered)).await;
+    let framed = eval(
+        &client,
+        "return +document.getElementById('env-view').dataset.highlighted;",
+    )
+    .await;
+    assert_eq!(
+        framed,
+        json!(uncovered),
+        "every uncovered state framed on the map"
+    );
+    let rows = eval(
+        &client,
+        "return document.querySelectorAll('#details tr').length;",
+    )
+    .await;
+    assert_eq!(
+        rows,
+        json!(uncovered + 1),
+        "a row per uncovered state under a header"
+    );
+    let accuracy: Vec<Option<f64>> = metrics
+        .iter()
+        .map(|m| m["scalars"]["train_accuracy"].as_f64())
+        .collect();
+    assert_plotted(&client, "accuracy", 1, &accuracy).await;
+    finish(client, "bc").await;
+}
+
+#[tokio::test]
+async fn dagger_lab_shows_each_round_beside_cloning_on_as_many_labels() {
+    let Session {
+        _turn,
+        server,
+        _driver,
+        client,
+    } = session().await;
+    client
+        .goto(&server.url("/lab/dagger?env=gridworld&map=station&seed=2&rounds=4&beta=0.1"))
+        .await
+        .unwrap();
+    let id = run_the_imitation_page(&client).await;
+    let metrics = run_metrics(&server, &id).await;
+    assert_eq!(metrics.len(), 4);
+    let column = |name: &str| -> Vec<Option<f64>> {
+        metrics
+            .iter()
+            .map(|m| m["scalars"][name].as_f64())
+            .collect()
+    };
+    assert_plotted(&client, "return", 1, &column("learner_return")).await;
+    assert_plotted(&client, "return", 2, &column("bc_return")).await;
+    assert_plotted(&client, "labels", 1, &column("dataset_size")).await;
+    let table = eval(&client, "return [...document.querySelectorAll('#details tr')].slice(1).map((r) => [...r.cells].map((c) => +c.textContent));").await;
+    for (row, metric) in table.as_array().unwrap().iter().zip(&metrics) {
+        let report = &metric["report"];
+        assert_eq!(row[0], report["round"]);
+        assert_eq!(row[3], report["dataset_size"]);
+        let shown = row[4].as_f64().unwrap();
+        let learner = report["learner_return"].as_f64().unwrap();
+        assert!(
+            (shown - learner).abs() <= 5e-4 * learner.abs().max(1e-9),
+            "{row} {report}"
+        );
+    }
+    let last = &metrics.last().unwrap()["report"];
+    for key in ["learner_return", "bc_return", "dataset_size"] {
+        assert_summary(&client, key, &last[key]).await;
+    }
+    let framed = eval(
+        &client,
+        "return +document.getElementById('env-view').dataset.highlighted;",
+    )
+    .await;
+    let framed = framed.as_u64().unwrap();
+    assert!(
+        framed > 0 && framed <= last["dataset_size"].as_u64().unwrap(),
+        "{framed} labelled states framed"
+    );
+    finish(client, "dagger").await;
 }

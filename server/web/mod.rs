@@ -52,7 +52,7 @@ pub struct LabLink {
     pub idea: &'static str,
 }
 
-pub const LABS: [LabLink; 9] = [
+pub const LABS: [LabLink; 11] = [
     LabLink {
         href: "/lab/ppo",
         title: "Trust regions: VPG, PPO and TRPO",
@@ -82,6 +82,16 @@ pub const LABS: [LabLink; 9] = [
         href: "/lab/demonstrate",
         title: "Record demonstrations",
         idea: "Be the expert: play the gridworld or balance CartPole with the keyboard, and keep the episodes a clone will learn from.",
+    },
+    LabLink {
+        href: "/lab/bc",
+        title: "Behavioral cloning",
+        idea: "Train a clone on your own demonstrations or the expert's, and see where it goes that nobody showed it the way.",
+    },
+    LabLink {
+        href: "/lab/dagger",
+        title: "DAgger",
+        idea: "Let the learner drive, ask the expert what it should have done, and retrain: round by round beside cloning on as many labels.",
     },
     LabLink {
         href: "/lab/compounding",
@@ -122,6 +132,18 @@ struct GaePage {
     lab: &'static str,
     endpoint: String,
     schema: String,
+    maps: String,
+}
+
+/// A behavioral-cloning or DAgger page: a run of the lab, its schema on each environment.
+#[derive(Template)]
+#[template(path = "imitation.html")]
+struct ImitationPage {
+    title: &'static str,
+    sheet: String,
+    script: &'static str,
+    lab: &'static str,
+    schemas: String,
     maps: String,
 }
 
@@ -264,6 +286,43 @@ async fn demonstrate_lab(State(state): State<AppState>) -> Response {
     }
 }
 
+async fn imitation_lab(state: AppState, lab: Lab, title: &'static str) -> Response {
+    let schemas: serde_json::Map<String, serde_json::Value> = Environment::ALL
+        .iter()
+        .map(|&env| (env.name().to_string(), serde_json::json!(lab.schema(env))))
+        .collect();
+    let maps = match map_rows(&state) {
+        Ok(maps) => maps,
+        Err(error) => return error,
+    };
+    let name = lab.name();
+    render(ImitationPage {
+        title,
+        sheet: sheet(name),
+        script: if lab == Lab::Bc {
+            "bc_lab.js"
+        } else {
+            "dagger_lab.js"
+        },
+        lab: name,
+        schemas: serde_json::Value::Object(schemas).to_string(),
+        maps,
+    })
+}
+
+async fn bc_lab(State(state): State<AppState>) -> Response {
+    imitation_lab(state, Lab::Bc, "Behavioral cloning").await
+}
+
+async fn dagger_lab(State(state): State<AppState>) -> Response {
+    imitation_lab(
+        state,
+        Lab::Dagger,
+        "DAgger: labelling the learner's own states",
+    )
+    .await
+}
+
 async fn compounding_lab(State(state): State<AppState>) -> Response {
     let lab = ImitationLab::Compounding;
     let maps = match map_rows(&state) {
@@ -387,6 +446,8 @@ pub fn router(state: AppState) -> Router {
         .route("/lab/theory/{lab}", get(theory_lab))
         .route("/lab/demonstrate", get(demonstrate_lab))
         .route("/lab/compounding", get(compounding_lab))
+        .route("/lab/bc", get(bc_lab))
+        .route("/lab/dagger", get(dagger_lab))
         .route("/static/{*path}", get(asset))
         .route(
             "/api/runs",

@@ -41,7 +41,7 @@ function chartBox(container, title, className) {
 }
 
 // A chart of one or more series against env steps.
-export function createChart(container, title, seriesNames) {
+export function createChart(container, title, seriesNames, xLabel = 'env steps') {
   const box = chartBox(container, title, 'chart');
   const data = [[], ...seriesNames.map(() => [])];
   const marks = [];
@@ -49,7 +49,7 @@ export function createChart(container, title, seriesNames) {
     width: 330, height: 180,
     scales: { x: { time: false } },
     legend: { show: seriesNames.length > 1 },
-    series: [{ label: 'env steps' }, ...seriesNames.map((name, i) => ({ label: name, stroke: PALETTE[i % PALETTE.length], width: 2 }))],
+    series: [{ label: xLabel }, ...seriesNames.map((name, i) => ({ label: name, stroke: PALETTE[i % PALETTE.length], width: 2 }))],
     plugins: [markPlugin(marks)],
   }, data, box);
   // The plotted data, for tests that compare what is drawn with the server's numbers.

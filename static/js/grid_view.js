@@ -4,11 +4,17 @@ import { viridis } from '/static/js/colormap.js';
 
 const ARROWS = [[0, -1], [1, 0], [0, 1], [-1, 0]]; // up, right, down, left
 
-// `layout` is { rows: ["S..", ...] }; states number the non-wall cells row by row.
+// The [row, column] of each state: states number the non-wall cells row by row.
+export function cellsOf(rows) {
+  const cells = [];
+  rows.forEach((row, r) => [...row].forEach((c, col) => { if (c !== '#') cells.push([r, col]); }));
+  return cells;
+}
+
+// `layout` is { rows: ["S..", ...] }.
 export function createGridView(canvas, layout) {
   const ctx = canvas.getContext('2d');
-  const cells = [];
-  layout.rows.forEach((row, r) => [...row].forEach((c, col) => { if (c !== '#') cells.push([r, col]); }));
+  const cells = cellsOf(layout.rows);
   const view = { values: null, policy: null, highlighted: [], agent: null, frames: 0 };
   const draw = () => render(ctx, canvas, layout, cells, view);
   return {

@@ -207,13 +207,19 @@ impl Job for BcJob {
             .then(|| format!("stopped after {} epochs", epoch.epoch));
         if ended.is_some() {
             let summary = self.session.summary(&mut self.rng).map_err(JobError)?;
+            // The measures of the finished clone; the last three on a gridworld only.
             for name in [
                 "clone_return",
                 "demonstrator_return",
                 "disagreement",
                 "labels",
+                "clone_value",
+                "expert_value",
+                "uncovered",
             ] {
-                detail[name] = summary[name].clone();
+                if let Some(value) = summary.get(name) {
+                    detail[name] = value.clone();
+                }
             }
             if self.on_gridworld {
                 views.push((

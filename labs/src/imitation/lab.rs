@@ -291,7 +291,7 @@ impl GridLab {
     }
 
     /// The states the clone reaches within the time limit (by the model) that no demonstration
-    /// covered, with the clone's most likely action there: where it goes wrong.
+    /// covered, with how often it is expected there: where it goes wrong, acting at random.
     fn uncovered_visits(&self, clone: &TabularClone, table: &nalgebra::DMatrix<f64>) -> Vec<Value> {
         let mdp = &self.mdp;
         let transition = mdp.policy_transition(table);
@@ -302,11 +302,7 @@ impl GridLab {
         }
         (0..self.layout.n_states())
             .filter(|&s| reached[s] > 1e-9 && !clone.covers(s) && !mdp.terminal[s])
-            .map(|s| {
-                let row = table.row(s);
-                let action = (0..4).fold(0, |b, a| if row[a] > row[b] { a } else { b });
-                json!({ "state": s, "action": action, "visits": reached[s] })
-            })
+            .map(|s| json!({ "state": s, "visits": reached[s] }))
             .collect()
     }
 

@@ -112,6 +112,22 @@ struct Checked {
     map_text: Option<String>,
 }
 
+/// The shipped or saved map that is `map`, for a file that gave only its text: so that a page
+/// listing the demonstrations of a map finds imported ones too.
+fn name_of(state: &AppState, map: &GridMap) -> Option<String> {
+    let saved = state.store.maps().unwrap_or_default();
+    let shipped = labs::env::maps::NAMES
+        .iter()
+        .map(|&name| (name.to_string(), labs::env::maps::named(name)));
+    let saved = saved
+        .into_iter()
+        .map(|(name, text)| (name, GridMap::parse(&text).ok()));
+    shipped
+        .chain(saved)
+        .find(|(_, candidate)| candidate.as_ref() == Some(map))
+        .map(|(name, _)| name)
+}
+
 fn check(state: &AppState, file: &DemonstrationFile) -> Result<Checked, FieldError> {
     match file.env.as_str() {
         "cartpole" => {
@@ -125,10 +141,14 @@ fn check(state: &AppState, file: &DemonstrationFile) -> Result<Checked, FieldErr
         "gridworld" => {
             let map = map_of(state, file)?;
             let text = map.to_text();
-            check_all(file, &Gridworld::new(map, Features::OneHot))?;
+            check_all(file, &Gridworld::new(map.clone(), Features::OneHot))?;
+            let map_name = match &file.map {
+                Some(name) => Some(name.clone()),
+                None => name_of(state, &map),
+            };
             Ok(Checked {
                 env: "gridworld",
-                map_name: file.map.clone(),
+                map_name,
                 map_text: Some(text),
             })
         }

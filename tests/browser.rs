@@ -1429,18 +1429,14 @@ async fn bc_lab_clones_a_demonstration_recorded_by_key_presses() {
 
 #[tokio::test]
 async fn dagger_lab_shows_each_round_beside_cloning_on_as_many_labels() {
-    let Session {
-        _turn,
-        server,
-        _driver,
-        client,
-    } = session().await;
+    let session = session().await;
+    let (server, client) = (&session.server, session.client.clone());
     client
         .goto(&server.url("/lab/dagger?env=gridworld&map=station&seed=2&rounds=4&beta=0.1"))
         .await
         .unwrap();
     let id = run_the_imitation_page(&client).await;
-    let metrics = run_metrics(&server, &id).await;
+    let metrics = run_metrics(server, &id).await;
     assert_eq!(metrics.len(), 4);
     let column = |name: &str| -> Vec<Option<f64>> {
         metrics

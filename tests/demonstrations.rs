@@ -414,13 +414,7 @@ async fn a_clone_learns_from_saved_demonstrations_and_its_bundle_reruns_it() {
     assert_eq!(last["labels"], labels);
 
     // The bundle carries the demonstrations, and its command line reruns the same clone.
-    let response = reqwest::Client::new()
-        .post(server.url("/api/bundle"))
-        .json(&json!({"runs": [id]}))
-        .send()
-        .await
-        .unwrap();
-    let mut bundle = common::Bundle::new(response.bytes().await.unwrap().to_vec());
+    let mut bundle = server.bundle(&[&id]).await;
     let command = bundle.text(&format!("{id}/command.txt"));
     assert!(command.contains("--demos demonstrations.json"), "{command}");
     let carried = std::env::temp_dir().join(format!(

@@ -302,13 +302,7 @@ async fn value_iteration_is_a_run_like_training_streamed_recorded_and_exported()
     );
 
     // The bundle's command line reruns it to the same CSV.
-    let response = reqwest::Client::new()
-        .post(server.url("/api/bundle"))
-        .json(&json!({"runs": [id]}))
-        .send()
-        .await
-        .unwrap();
-    let mut bundle = common::Bundle::new(response.bytes().await.unwrap().to_vec());
+    let mut bundle = server.bundle(&[&id]).await;
     let command = bundle.text(&format!("{id}/command.txt"));
     let csv = bundle.text(&format!("{id}/metrics.csv"));
     assert!(csv.starts_with("update,sweeps,bellman_residual,start_value,policy_changes\n"));

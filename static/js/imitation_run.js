@@ -2,12 +2,11 @@
 // the URL, one run on the server per start, a chart per group of the scalars the job declares
 // (against its epochs or rounds), and its gridworld view (the learner's policy, states framed).
 import { readState, writeState } from '/static/js/url_state.js';
-import { createRunSession } from '/static/js/run_session.js';
+import { createRunSession, showStarted } from '/static/js/run_session.js';
 import { createChart } from '/static/js/charts.js';
 import { createControl } from '/static/js/sliders.js';
 import { createGridView } from '/static/js/grid_view.js';
 import { downloadBundle } from '/static/js/export.js';
-import { showRerunLink } from '/static/js/rerun_link.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -106,11 +105,8 @@ export function createImitationLab(lab) {
       if (state.env === 'gridworld') body.map = state.map;
       const created = await session.start(body, handlers);
       run = { id: created.id };
-      root.dataset.run = created.id;
-      $('export').disabled = false;
       $('stop').disabled = false;
-      showRerunLink($('open-rerun'), created.id);
-      session.control(run.id, 'train_delay_ms', +$('train-delay').value);
+      showStarted(root, session, created);
     } catch (error) {
       setStatus(error.message, true);
     }

@@ -1,13 +1,12 @@
 // The PPO lab: configure a run from the URL, train it on the server, and watch it live.
 import { readState, writeState } from '/static/js/url_state.js';
-import { createRunSession } from '/static/js/run_session.js';
+import { createRunSession, showStarted } from '/static/js/run_session.js';
 import { createChart } from '/static/js/charts.js';
 import { createControl } from '/static/js/sliders.js';
 import { createCartPoleView } from '/static/js/cartpole_view.js';
 import { createGridView } from '/static/js/grid_view.js';
 import { renderObjective } from '/static/js/equation.js';
 import { downloadBundle } from '/static/js/export.js';
-import { showRerunLink } from '/static/js/rerun_link.js';
 
 const root = document.getElementById('ppo-lab');
 const schemas = JSON.parse(root.dataset.schemas);
@@ -139,12 +138,9 @@ async function start() {
   try {
     const created = await session.start(body, handlers);
     run = { id: created.id };
-    root.dataset.run = created.id;
-    $('export').disabled = false;
-    showRerunLink($('open-rerun'), created.id);
     $('pause').disabled = false;
     $('step').disabled = false;
-    session.control(run.id, 'train_delay_ms', +$('train-delay').value);
+    showStarted(root, session, created);
   } catch (error) {
     setStatus(error.message, true);
   }

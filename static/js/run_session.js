@@ -1,6 +1,7 @@
 // The runs a page starts: create, connect, control, stop. Leaving or reloading the page stops
 // every run it started, unless the user ticked the page's "keep running" box (#keep-runs).
 import { connectRun, postJson } from '/static/js/ws_client.js';
+import { showRerunLink } from '/static/js/rerun_link.js';
 
 function stopOnServer(id) {
   // keepalive lets the request finish while the page unloads.
@@ -41,4 +42,14 @@ export function createRunSession() {
     },
     ids() { return [...sockets.keys()]; },
   };
+}
+
+// What a lab page shows once its run is created: the run id on `root`, the bundle button
+// (#export), the "Open in Rerun" link (#open-rerun), and the chosen training speed (#train-delay)
+// sent to the run.
+export function showStarted(root, session, created) {
+  root.dataset.run = created.id;
+  document.getElementById('export').disabled = false;
+  showRerunLink(document.getElementById('open-rerun'), created.id);
+  session.control(created.id, 'train_delay_ms', +document.getElementById('train-delay').value);
 }

@@ -135,6 +135,18 @@ impl Server {
         }
     }
 
+    /// The download bundle of these runs.
+    pub async fn bundle(&self, ids: &[&str]) -> Bundle {
+        let response = reqwest::Client::new()
+            .post(self.url("/api/bundle"))
+            .json(&serde_json::json!({ "runs": ids }))
+            .send()
+            .await
+            .unwrap();
+        assert_eq!(response.status(), 200, "the bundle of {ids:?}");
+        Bundle::new(response.bytes().await.unwrap().to_vec())
+    }
+
     /// Sends SIGTERM and waits for the process to exit by itself.
     pub fn terminate(mut self) {
         let _ = Command::new("kill")

@@ -1127,13 +1127,9 @@ async fn record_the_shortest_way(client: &Client, server: &Server) {
 
 #[tokio::test]
 async fn demonstrate_lab_records_key_presses_and_keeps_the_episode() {
-    let Session {
-        _turn,
-        server,
-        _driver,
-        client,
-    } = session().await;
-    record_the_shortest_way(&client, &server).await;
+    let session = session().await;
+    let (server, client) = (&session.server, session.client.clone());
+    record_the_shortest_way(&client, server).await;
     let saved = server.get_json("/api/demonstrations").await;
     let entry = &saved["demonstrations"][0];
     let row = text_of(&client, Locator::Css("#demonstrations tr[data-id]")).await;
@@ -1350,13 +1346,9 @@ async fn assert_summary(client: &Client, key: &str, server_value: &Value) {
 
 #[tokio::test]
 async fn bc_lab_clones_a_demonstration_recorded_by_key_presses() {
-    let Session {
-        _turn,
-        server,
-        _driver,
-        client,
-    } = session().await;
-    record_the_shortest_way(&client, &server).await;
+    let session = session().await;
+    let (server, client) = (&session.server, session.client.clone());
+    record_the_shortest_way(&client, server).await;
     let recorded = server.get_json("/api/demonstrations").await["demonstrations"][0].clone();
     let demonstration = recorded["id"].as_i64().unwrap();
     // A strong prior: off the demonstrated way the clone acts nearly at random.

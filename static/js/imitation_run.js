@@ -1,7 +1,7 @@
 // A behavioral-cloning or DAgger page: the environment, map, seed and the lab's parameters from
 // the URL, one run on the server per start, a chart per group of the scalars the job declares
 // (against its epochs or rounds), and its gridworld view (the learner's policy, states framed).
-import { readState, writeState } from '/static/js/url_state.js';
+import { readState, writeState, bindFields } from '/static/js/url_state.js';
 import { createRunSession, showStarted } from '/static/js/run_session.js';
 import { createChart } from '/static/js/charts.js';
 import { createControl } from '/static/js/sliders.js';
@@ -112,9 +112,9 @@ export function createImitationLab(lab) {
     }
   }
 
+  // A page runs one run at a time.
   function stop() {
-    if (!run) return;
-    session.stop(run.id);
+    session.stopAll();
     run = null;
   }
 
@@ -131,13 +131,7 @@ export function createImitationLab(lab) {
     lab.onSetup?.(state);
   }
 
-  for (const id of ['env', 'map', 'seed']) {
-    $(id).addEventListener('change', () => {
-      state[id] = $(id).value;
-      writeState(state);
-      loadForm();
-    });
-  }
+  bindFields(['env', 'map', 'seed'], state, loadForm);
   $('start').addEventListener('click', start);
   $('stop').addEventListener('click', stop);
   $('export').addEventListener('click', () => {

@@ -1,5 +1,5 @@
 // The PPO lab: configure a run from the URL, train it on the server, and watch it live.
-import { readState, writeState } from '/static/js/url_state.js';
+import { readState, writeState, bindFields } from '/static/js/url_state.js';
 import { createRunSession, showStarted } from '/static/js/run_session.js';
 import { createChart } from '/static/js/charts.js';
 import { createControl } from '/static/js/sliders.js';
@@ -168,13 +168,7 @@ function loadForm() {
   buildView();
 }
 
-for (const id of ['env', 'algo', 'map', 'seed']) {
-  $(id).addEventListener('change', () => {
-    state[id] = $(id).value;
-    writeState(state);
-    loadForm();
-  });
-}
+bindFields(['env', 'algo', 'map', 'seed'], state, loadForm);
 $('start').addEventListener('click', start);
 $('reset').addEventListener('click', start);
 $('new-seed').addEventListener('click', () => {

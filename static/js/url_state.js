@@ -16,3 +16,15 @@ export function writeState(state) {
   }
   history.replaceState(null, '', `${location.pathname}?${query}`);
 }
+
+// The form fields with these ids write their value into `state` (and the URL) on a change,
+// then call `onChange`.
+export function bindFields(ids, state, onChange) {
+  for (const id of ids) {
+    document.getElementById(id).addEventListener('change', (event) => {
+      state[id] = event.target.value;
+      writeState(state);
+      onChange();
+    });
+  }
+}

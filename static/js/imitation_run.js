@@ -35,13 +35,8 @@ export function createImitationLab(lab) {
   function onParam(name, value) {
     state[name] = value;
     writeState(state);
-    const spec = schema().find((s) => s.name === name);
-    if (run && spec.live) {
-      session.setParam(run.id, name, value);
-      setStatus(`asking to set ${name} = ${value}`);
-    } else if (run) {
-      setStatus(`${name} applies to the next run`);
-    }
+    const said = session.changeParam(run?.id, schema().find((s) => s.name === name), value);
+    if (said) setStatus(said);
   }
 
   function buildView() {

@@ -65,13 +65,8 @@ function buildSliders() {
 function onParam(name, value) {
   state[name] = value;
   writeState(state);
-  const spec = schema().find((s) => s.name === name);
-  if (run && spec.live) {
-    session.setParam(run.id, name, value);
-    setStatus(`asking to set ${name} = ${value}`);
-  } else if (run) {
-    setStatus(`${name} applies when the run is reset`);
-  }
+  const said = session.changeParam(run?.id, schema().find((s) => s.name === name), value);
+  if (said) setStatus(said);
   renderObjective($('objective'), state.algo, paramValues());
 }
 

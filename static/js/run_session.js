@@ -30,6 +30,14 @@ export function createRunSession() {
     setParam(id, name, value) {
       sockets.get(id)?.send({ action: 'set', name, value });
     },
+    // A slider moved while run `id` trains (none: no run): a live parameter goes to the run at
+    // once, any other waits for the next run. What happened, for the page's status line.
+    changeParam(id, spec, value) {
+      if (!id) return '';
+      if (!spec.live) return `${spec.name} applies to the next run`;
+      this.setParam(id, spec.name, value);
+      return `asking to set ${spec.name} = ${value}`;
+    },
     stop(id) {
       const socket = sockets.get(id);
       if (!socket) return;

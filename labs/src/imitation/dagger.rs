@@ -138,6 +138,36 @@ impl<E: Demonstrated, I: Imitator> Dagger<E, I> {
     }
 }
 
+/// The states `learner` visits driving alone for `steps` steps, a new episode whenever one
+/// ends or reaches `max_steps`: what a person labels, after the fact, in a round of DAgger with
+/// a person as the expert (who cannot act inside the rollout).
+pub fn learner_states<E: Demonstrated>(
+    env: &mut E,
+    learner: &mut dyn Imitator,
+    steps: usize,
+    max_steps: usize,
+    rng: &mut Rng,
+) -> Vec<Vec<f32>> {
+    let mut states = Vec::with_capacity(steps);
+    let mut episode_steps = max_steps;
+    while states.len() < steps {
+        if episode_steps >= max_steps {
+            env.reset(rng);
+            episode_steps = 0;
+        }
+        let obs = env.recorded_obs();
+        let action = learner.act(&obs, rng);
+        states.push(obs);
+        let outcome = env.step(action, rng).expect("actions in range");
+        episode_steps = if outcome.episode_ended() {
+            max_steps
+        } else {
+            episode_steps + 1
+        };
+    }
+    states
+}
+
 /// `learner` acting alone for `episodes`: its mean return, and the share of its steps where
 /// its action differs from the expert's answer.
 pub fn evaluate<E: Demonstrated>(

@@ -233,7 +233,7 @@ fn schedule(params: &ParamValues) -> BetaSchedule {
 }
 
 /// Every given demonstration checked against the environment; the first bad one named.
-fn checked<E: Demonstrated>(
+pub(super) fn checked<E: Demonstrated>(
     demonstrations: Vec<Trajectory>,
     env: &E,
 ) -> Result<Vec<Trajectory>, String> {
@@ -243,7 +243,7 @@ fn checked<E: Demonstrated>(
     Ok(demonstrations)
 }
 
-fn mean_return(demonstrations: &[Trajectory]) -> f64 {
+pub(super) fn mean_return(demonstrations: &[Trajectory]) -> f64 {
     demonstrations
         .iter()
         .map(Trajectory::episode_return)
@@ -251,16 +251,16 @@ fn mean_return(demonstrations: &[Trajectory]) -> f64 {
         / demonstrations.len().max(1) as f64
 }
 
-struct GridLab {
-    layout: GridLayout,
+pub(super) struct GridLab {
+    pub(super) layout: GridLayout,
     /// The map's exact model, built once for every measure of a clone.
     mdp: crate::tabular::mdp::TabularMdp,
-    env: Gridworld,
-    expert: GridExpert,
+    pub(super) env: Gridworld,
+    pub(super) expert: GridExpert,
 }
 
 impl GridLab {
-    fn new(layout: &GridLayout, params: &ParamValues) -> Result<Self, String> {
+    pub(super) fn new(layout: &GridLayout, params: &ParamValues) -> Result<Self, String> {
         let expert = GridExpert::new(layout, params.get("gamma"), params.get("expert_noise"))
             .map_err(|e| e.to_string())?;
         let env = Gridworld::new(layout.map.clone(), Features::OneHot);
@@ -307,7 +307,7 @@ impl GridLab {
     }
 
     /// Behavioral cloning on `labels` labels of the expert's own episodes: its mean return.
-    fn bc_on_the_same_labels(
+    pub(super) fn bc_on_the_same_labels(
         &self,
         env: &mut Gridworld,
         labels: usize,
@@ -340,6 +340,30 @@ fn expert_labels(
         }
     }
     data
+}
+
+/// Behavioral cloning on `labels` labels of the CartPole controller's episodes: its mean
+/// return.
+pub(super) fn cartpole_bc_on_the_same_labels(
+    labels: usize,
+    params: &ParamValues,
+    rng: &mut Rng,
+) -> f64 {
+    let data = expert_labels(labels, rng, |rng| {
+        demonstrate_cartpole(1, rng).pop().expect("one episode")
+    });
+    let (mut clone, _) = cartpole_clone(&data, params, rng);
+    let episodes = params.usize("evaluation_episodes");
+    let mut env = CartPole::default();
+    evaluate(
+        &mut env,
+        &mut clone,
+        &CartPoleController,
+        episodes,
+        500,
+        rng,
+    )
+    .0
 }
 
 fn cartpole_clone(
@@ -590,20 +614,7 @@ impl DaggerSession {
             }
             DaggerKind::CartPole { dagger } => {
                 let report = dagger.round(&CartPoleController, rng);
-                let data = expert_labels(report.dataset_size, rng, |rng| {
-                    demonstrate_cartpole(1, rng).pop().expect("one episode")
-                });
-                let (mut clone, _) = cartpole_clone(&data, params, rng);
-                let episodes = params.usize("evaluation_episodes");
-                let bc = evaluate(
-                    &mut CartPole::default(),
-                    &mut clone,
-                    &CartPoleController,
-                    episodes,
-                    500,
-                    rng,
-                )
-                .0;
+                let bc = cartpole_bc_on_the_same_labels(report.dataset_size, params, rng);
                 (report, bc)
             }
         }

@@ -7,4 +7,5 @@ pub mod dagger;
 pub mod experts;
 pub mod job;
 pub mod lab;
+pub mod student;
 pub mod trajectory;

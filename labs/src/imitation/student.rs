@@ -1,0 +1,299 @@
+//! DAgger with the student as the expert. A person cannot act inside a rollout, so the rounds
+//! follow Ross, Gordon and Bagnell's choice beta_i = 1 for i = 1 and 0 after: round 1 is the
+//! student's own demonstrations (behavioral cloning), and in each later round the learner,
+//! fitted to every label so far, drives alone for `labels_per_round` steps, and the student
+//! then labels the states it visited.
+//!
+//! Everything here is a function of the labels given so far and the seed, so a session is
+//! rebuilt from what the store holds after a closed tab or a restart: nothing lives only in
+//! memory.
+
+use super::bc::{Dataset, Imitator, MlpClone, TabularClone, mlp_schema, tabular_schema};
+use super::dagger::{RoundReport, evaluate, learner_states};
+use super::experts::CartPoleController;
+use super::lab::{GridLab, Setting, cartpole_bc_on_the_same_labels, checked, mean_return};
+use crate::Rng;
+use crate::env::cartpole::CartPole;
+use crate::params::{ParamSpec, ParamValues};
+use serde::Serialize;
+
+/// A session's parameters, shared by the page, the API and validation.
+pub fn schema(on_gridworld: bool) -> Vec<ParamSpec> {
+    let rounds = vec![
+        ParamSpec::integer(
+            "rounds",
+            5.0,
+            2.0,
+            100.0,
+            "rounds, the first being your demonstrations",
+        ),
+        ParamSpec::integer(
+            "labels_per_round",
+            if on_gridworld { 10.0 } else { 50.0 },
+            1.0,
+            1000.0,
+            "states of the learner's rollout you label in each round",
+        ),
+        ParamSpec::integer(
+            "evaluation_episodes",
+            20.0,
+            1.0,
+            10_000.0,
+            "episodes the learner plays after each round to measure its return",
+        ),
+    ];
+    let learner = if on_gridworld {
+        tabular_schema()
+    } else {
+        mlp_schema()
+    };
+    rounds.into_iter().chain(learner).collect()
+}
+
+/// One finished round, with the scripted expert as the yardstick: the learner's disagreement
+/// with it on the learner's own states, and behavioral cloning of it on as many labels.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct StudentRound {
+    #[serde(flatten)]
+    pub round: RoundReport,
+    pub bc_return: f64,
+    /// The mean return of the student's demonstrations.
+    pub demonstrator_return: f64,
+}
+
+enum Ground {
+    Grid(Box<GridLab>),
+    CartPole,
+}
+
+pub struct StudentDagger {
+    ground: Ground,
+    demonstrations: Dataset,
+    demonstrator_return: f64,
+    params: ParamValues,
+    seed: u64,
+}
+
+impl StudentDagger {
+    /// A session on the student's `demonstrations` (round 1), which the setting must carry.
+    pub fn new(setting: Setting, params: &ParamValues, seed: u64) -> Result<Self, String> {
+        let missing =
+            || "DAgger with you as the expert starts from your demonstrations".to_string();
+        let (ground, demonstrations) = match setting {
+            Setting::Gridworld {
+                layout,
+                demonstrations,
+            } => {
+                let lab = GridLab::new(layout, params)?;
+                let given = checked(demonstrations.ok_or_else(missing)?, &lab.env)?;
+                (Ground::Grid(Box::new(lab)), given)
+            }
+            Setting::CartPole { demonstrations } => {
+                let given = checked(demonstrations.ok_or_else(missing)?, &CartPole::default())?;
+                (Ground::CartPole, given)
+            }
+        };
+        if demonstrations.iter().all(|d| d.is_empty()) {
+            return Err(missing());
+        }
+        Ok(StudentDagger {
+            ground,
+            demonstrations: Dataset::from_trajectories(&demonstrations),
+            demonstrator_return: mean_return(&demonstrations),
+            params: params.clone(),
+            seed,
+        })
+    }
+
+    pub fn rounds(&self) -> usize {
+        self.params.usize("rounds")
+    }
+
+    pub fn n_actions(&self) -> usize {
+        match self.ground {
+            Ground::Grid(_) => 4,
+            Ground::CartPole => 2,
+        }
+    }
+
+    /// Each round draws from its own stream, so rebuilding a round repeats it exactly.
+    fn rng(&self, round: usize) -> Rng {
+        crate::seeded_rng(self.seed ^ (round as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15))
+    }
+
+    /// The demonstrations and then every label given so far.
+    fn aggregate(&self, labels: &Dataset) -> Dataset {
+        let mut data = self.demonstrations.clone();
+        for (obs, &action) in labels.obs.iter().zip(&labels.acts) {
+            data.push(obs.clone(), action);
+        }
+        data
+    }
+
+    fn learner(&self, data: &Dataset, rng: &mut Rng) -> Box<dyn Imitator> {
+        let mut learner: Box<dyn Imitator> = match &self.ground {
+            Ground::Grid(lab) => Box::new(TabularClone::new(
+                lab.layout.n_states(),
+                4,
+                self.params.get("prior"),
+            )),
+            Ground::CartPole => Box::new(MlpClone::new(4, 2, self.params.clone(), rng)),
+        };
+        learner.fit(data, rng);
+        learner
+    }
+
+    /// Round `round` (2, 3, ...): the learner fitted to the demonstrations and `labels` (all
+    /// the earlier rounds'), and the states it visits driving alone, for the student to label.
+    pub fn states_to_label(&self, round: usize, labels: &Dataset) -> Vec<Vec<f32>> {
+        let mut rng = self.rng(round);
+        let mut learner = self.learner(&self.aggregate(labels), &mut rng);
+        let steps = self.params.usize("labels_per_round");
+        match &self.ground {
+            Ground::Grid(lab) => {
+                let limit = lab.layout.map.time_limit as usize;
+                learner_states(
+                    &mut lab.env.clone(),
+                    learner.as_mut(),
+                    steps,
+                    limit,
+                    &mut rng,
+                )
+            }
+            Ground::CartPole => learner_states(
+                &mut CartPole::default(),
+                learner.as_mut(),
+                steps,
+                500,
+                &mut rng,
+            ),
+        }
+    }
+
+    /// Once round `round` is labelled (`labels` holding every round's labels so far, `asked`
+    /// of them this round's; round 1 asks none): the learner refitted and measured.
+    pub fn report(&self, round: usize, labels: &Dataset, asked: usize) -> StudentRound {
+        // Not the stream `states_to_label` uses for the next round.
+        let mut rng = self.rng(round + 1_000_000);
+        let data = self.aggregate(labels);
+        let mut learner = self.learner(&data, &mut rng);
+        let episodes = self.params.usize("evaluation_episodes");
+        let ((learner_return, disagreement), bc_return) = match &self.ground {
+            Ground::Grid(lab) => {
+                let limit = lab.layout.map.time_limit as usize;
+                let mut env = lab.env.clone();
+                let measured = evaluate(
+                    &mut env,
+                    learner.as_mut(),
+                    &lab.expert,
+                    episodes,
+                    limit,
+                    &mut rng,
+                );
+                let bc = lab.bc_on_the_same_labels(&mut env, data.len(), &self.params, &mut rng);
+                (measured, bc)
+            }
+            Ground::CartPole => {
+                let mut env = CartPole::default();
+                let measured = evaluate(
+                    &mut env,
+                    learner.as_mut(),
+                    &CartPoleController,
+                    episodes,
+                    500,
+                    &mut rng,
+                );
+                let bc = cartpole_bc_on_the_same_labels(data.len(), &self.params, &mut rng);
+                (measured, bc)
+            }
+        };
+        StudentRound {
+            round: RoundReport {
+                round,
+                beta: if round == 1 { 1.0 } else { 0.0 },
+                dataset_size: data.len(),
+                labels: asked,
+                learner_return,
+                disagreement,
+            },
+            bc_return,
+            demonstrator_return: self.demonstrator_return,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::env::gridworld::{Features, GridLayout, Gridworld};
+    use crate::env::maps;
+    use crate::imitation::experts::GridExpert;
+
+    fn station() -> GridLayout {
+        GridLayout::new(maps::named("station").unwrap())
+    }
+
+    /// A session on `episodes` of the scripted expert's demonstrations, `labels_per_round`
+    /// labels a round, measured over 200 episodes.
+    fn session(layout: &GridLayout, episodes: usize, labels_per_round: f64) -> StudentDagger {
+        let expert = GridExpert::new(layout, 0.98, 0.0).unwrap();
+        let mut env = Gridworld::new(layout.map.clone(), Features::OneHot);
+        let demonstrations = expert.demonstrate(&mut env, episodes, &mut crate::seeded_rng(9));
+        let mut params = ParamValues::defaults(schema(true));
+        params.set("labels_per_round", labels_per_round).unwrap();
+        params.set("evaluation_episodes", 200.0).unwrap();
+        let setting = Setting::Gridworld {
+            layout,
+            demonstrations: Some(demonstrations),
+        };
+        StudentDagger::new(setting, &params, 3).unwrap()
+    }
+
+    #[test]
+    fn a_round_rebuilt_from_the_same_labels_asks_for_the_same_states() {
+        let layout = station();
+        let (first, again) = (session(&layout, 1, 10.0), session(&layout, 1, 10.0));
+        let labels = Dataset::default();
+        let asked = first.states_to_label(2, &labels);
+        assert_eq!(asked.len(), 10);
+        assert_eq!(asked, again.states_to_label(2, &labels));
+        assert_ne!(asked, first.states_to_label(3, &labels), "rounds differ");
+    }
+
+    /// A student who answers as the optimal policy would: every round's states are the
+    /// learner's own, and the learner, taught there, disagrees with the expert on its own
+    /// states less than half as often as the clone of one demonstration.
+    #[test]
+    fn labels_on_the_learners_own_states_bring_it_closer_to_the_expert() {
+        let layout = station();
+        let dagger = session(&layout, 1, 100.0);
+        let expert = GridExpert::new(&layout, 0.98, 0.0).unwrap();
+        let mut labels = Dataset::default();
+        let first = dagger.report(1, &labels, 0);
+        for round in 2..=dagger.rounds() {
+            for obs in dagger.states_to_label(round, &labels) {
+                let state = obs[0] as usize;
+                assert!(state < layout.n_states());
+                labels.push(obs, expert.label(state));
+            }
+        }
+        let last = dagger.report(dagger.rounds(), &labels, 100);
+        assert_eq!(last.round.dataset_size, first.round.dataset_size + 400);
+        assert!(
+            last.round.disagreement < first.round.disagreement / 2.0,
+            "{first:?} {last:?}"
+        );
+    }
+
+    #[test]
+    fn a_session_needs_the_students_demonstrations() {
+        let layout = station();
+        let params = ParamValues::defaults(schema(true));
+        let setting = Setting::Gridworld {
+            layout: &layout,
+            demonstrations: None,
+        };
+        let error = StudentDagger::new(setting, &params, 0).err().unwrap();
+        assert!(error.contains("your demonstrations"), "{error}");
+    }
+}

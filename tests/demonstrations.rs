@@ -457,3 +457,96 @@ async fn a_clone_learns_from_saved_demonstrations_and_its_bundle_reruns_it() {
     let (status, error) = api.post_with("/api/runs", missing).await;
     assert_eq!(status, 404, "{error}");
 }
+
+/// Labels one state of a DAgger session: the status and the session as the reply shows it.
+async fn label(api: &Api<'_>, id: i64, round: u64, position: u64, action: u64) -> (u16, Value) {
+    let body = json!({"round": round, "position": position, "action": action});
+    api.post_with(&format!("/api/dagger/{id}/labels"), body)
+        .await
+}
+
+#[tokio::test]
+async fn a_students_dagger_labels_survive_kill_9_and_the_round_resumes_where_it_stopped() {
+    let data = std::env::temp_dir().join(format!("policylab-dagger-kill-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&data);
+    let server = Server::start_in(&data);
+    let api = Api::new(&server);
+    let file = policylab_json_lines(&["demonstrate", "--map", "station", "--demonstrations", "1"])
+        .remove(0);
+    let demonstrated = file["trajectories"][0]["acts"].as_array().unwrap().len();
+    let (_, saved) = api.post_with("/api/demonstrations", file).await;
+    let body = json!({"demonstrations": saved["saved"], "params": {"rounds": 3, "labels_per_round": 5}, "seed": 4});
+    let (status, session) = api.post_with("/api/dagger", body).await;
+    assert_eq!(status, 200, "{session}");
+    let id = session["id"].as_i64().unwrap();
+    // Round 1 is the demonstration itself; round 2 asks about 5 of the learner's own states.
+    assert_eq!(session["rounds"][0]["dataset_size"], demonstrated);
+    assert_eq!(session["pending"]["round"], 2);
+    assert_eq!(session["pending"]["asked"], 5);
+    let mut shown = session;
+    for position in 0..3 {
+        let (status, next) = label(&api, id, 2, position, position % 4).await;
+        assert_eq!(status, 200, "{next}");
+        shown = next;
+    }
+    let waiting = shown["pending"].clone();
+    assert_eq!(
+        (&waiting["position"], &waiting["labelled"]),
+        (&json!(3), &json!(3))
+    );
+
+    drop(server); // SIGKILL
+    let server = Server::start_in(&data);
+    let api = Api::new(&server);
+    let (_, resumed) = api.get(&format!("/api/dagger/{id}")).await;
+    assert_eq!(
+        resumed["pending"], waiting,
+        "the same state, with 3 labels kept"
+    );
+    for position in 3..5 {
+        label(&api, id, 2, position, 1).await;
+    }
+    let (_, after) = api.get(&format!("/api/dagger/{id}")).await;
+    let round = &after["rounds"][1];
+    assert_eq!((&round["round"], &round["labels"]), (&json!(2), &json!(5)));
+    assert_eq!(round["dataset_size"], demonstrated + 5);
+    assert_eq!(
+        (&after["pending"]["round"], &after["pending"]["position"]),
+        (&json!(3), &json!(0))
+    );
+
+    // Refused, naming the field: a finished round, a state never asked, an action that is not
+    // one; a state labelled twice is a conflict.
+    for (bad, field) in [
+        ((2, 0, 1), "round"),
+        ((3, 9, 1), "position"),
+        ((3, 0, 4), "action"),
+    ] {
+        let (status, error) = label(&api, id, bad.0, bad.1, bad.2).await;
+        assert_eq!(
+            (status, error["field"].as_str()),
+            (400, Some(field)),
+            "{error}"
+        );
+    }
+    label(&api, id, 3, 0, 2).await;
+    let (status, error) = label(&api, id, 3, 0, 2).await;
+    assert_eq!(status, 409, "{error}");
+    for position in 1..5 {
+        label(&api, id, 3, position, 0).await;
+    }
+    let (_, done) = api.get(&format!("/api/dagger/{id}")).await;
+    assert_eq!(done["rounds"].as_array().unwrap().len(), 3);
+    assert!(done["pending"].is_null(), "{done}");
+    let (status, _) = label(&api, id, 3, 0, 0).await;
+    assert_eq!(status, 409);
+    let (status, error) = api
+        .post_with("/api/dagger", json!({"demonstrations": []}))
+        .await;
+    assert_eq!(
+        (status, error["field"].as_str()),
+        (400, Some("demonstrations"))
+    );
+    let (status, _) = api.get("/api/dagger/987654").await;
+    assert_eq!(status, 404);
+}

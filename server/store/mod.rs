@@ -1,6 +1,7 @@
 //! What users save: gridworld maps and presets, in an embedded SQLite database in the data
 //! directory. Every write is committed with full sync before the caller is told it is saved.
 
+pub mod dagger;
 pub mod presets;
 
 use rusqlite::{Connection, OptionalExtension, params};
@@ -9,7 +10,7 @@ use std::sync::Mutex;
 
 /// The schema's history, oldest first: a database at `PRAGMA user_version = n` has had the
 /// first n applied. Never edit one that has shipped; add the next.
-const MIGRATIONS: [&str; 3] = [
+const MIGRATIONS: [&str; 4] = [
     "CREATE TABLE IF NOT EXISTS maps (name TEXT PRIMARY KEY, text TEXT NOT NULL, saved_at TEXT NOT NULL);
      CREATE TABLE IF NOT EXISTS presets (lab TEXT NOT NULL, name TEXT NOT NULL, query TEXT NOT NULL,
          saved_at TEXT NOT NULL, PRIMARY KEY (lab, name));
@@ -23,6 +24,14 @@ const MIGRATIONS: [&str; 3] = [
          recorded_by TEXT NOT NULL, env TEXT NOT NULL, map_name TEXT, map_text TEXT,
          steps INTEGER NOT NULL, episode_return REAL NOT NULL, trajectory TEXT NOT NULL,
          saved_at TEXT NOT NULL);",
+    "CREATE TABLE dagger_sessions (id INTEGER PRIMARY KEY AUTOINCREMENT, env TEXT NOT NULL,
+         map_name TEXT, map_text TEXT, demonstrations TEXT NOT NULL, params TEXT NOT NULL,
+         seed INTEGER NOT NULL, created_at TEXT NOT NULL);
+     CREATE TABLE dagger_labels (session INTEGER NOT NULL, round INTEGER NOT NULL,
+         position INTEGER NOT NULL, obs TEXT NOT NULL, action INTEGER, labelled_at TEXT,
+         PRIMARY KEY (session, round, position));
+     CREATE TABLE dagger_rounds (session INTEGER NOT NULL, round INTEGER NOT NULL,
+         report TEXT NOT NULL, PRIMARY KEY (session, round));",
 ];
 
 /// Applies the migrations the database has not had yet, each in one transaction.
@@ -68,6 +77,23 @@ impl Store {
         Ok(Store {
             connection: Mutex::new(connection),
         })
+    }
+
+    /// `work` in one transaction, committed (with full sync) only if all of it succeeds.
+    fn in_transaction<T>(
+        &self,
+        work: impl FnOnce(&rusqlite::Transaction) -> rusqlite::Result<T>,
+    ) -> Result<T, String> {
+        let mut connection = self
+            .connection
+            .lock()
+            .map_err(|_| "the database lock was poisoned".to_string())?;
+        let transaction = connection
+            .transaction()
+            .map_err(|e| format!("database: {e}"))?;
+        let done = work(&transaction).map_err(|e| format!("database: {e}"))?;
+        transaction.commit().map_err(|e| format!("database: {e}"))?;
+        Ok(done)
     }
 
     fn with<T>(&self, work: impl FnOnce(&Connection) -> rusqlite::Result<T>) -> Result<T, String> {
@@ -324,31 +350,28 @@ fn demonstration_row(row: &rusqlite::Row) -> rusqlite::Result<Demonstration> {
 impl Store {
     /// Saves demonstrations in one transaction, all or none; their ids, in order.
     pub fn add_demonstrations(&self, new: &[NewDemonstration]) -> Result<Vec<i64>, String> {
-        let mut connection = self
-            .connection
-            .lock()
-            .map_err(|_| "the database lock was poisoned".to_string())?;
-        let insert =
-            |transaction: &rusqlite::Transaction| -> rusqlite::Result<Vec<i64>> {
-                let mut ids = Vec::with_capacity(new.len());
-                for d in new {
-                    transaction.execute(
+        self.in_transaction(|transaction| {
+            let mut ids = Vec::with_capacity(new.len());
+            for d in new {
+                transaction.execute(
                     "INSERT INTO demonstrations (name, recorded_by, env, map_name, map_text, steps,
                          episode_return, trajectory, saved_at)
                      VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, datetime('now'))",
-                    params![d.name, d.recorded_by, d.env, d.map_name, d.map_text, d.steps as i64,
-                        d.episode_return, d.trajectory],
+                    params![
+                        d.name,
+                        d.recorded_by,
+                        d.env,
+                        d.map_name,
+                        d.map_text,
+                        d.steps as i64,
+                        d.episode_return,
+                        d.trajectory
+                    ],
                 )?;
-                    ids.push(transaction.last_insert_rowid());
-                }
-                Ok(ids)
-            };
-        let transaction = connection
-            .transaction()
-            .map_err(|e| format!("database: {e}"))?;
-        let ids = insert(&transaction).map_err(|e| format!("database: {e}"))?;
-        transaction.commit().map_err(|e| format!("database: {e}"))?;
-        Ok(ids)
+                ids.push(transaction.last_insert_rowid());
+            }
+            Ok(ids)
+        })
     }
 
     /// Every demonstration, newest first.

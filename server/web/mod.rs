@@ -465,6 +465,12 @@ pub fn router(state: AppState) -> Router {
         .route("/api/theory/{lab}", post(api::theory::compute))
         .route("/api/theory/{lab}/schema", get(api::theory::schema))
         .route("/api/imitation/{lab}", post(api::imitation::compute))
+        .route(
+            "/api/dagger",
+            get(api::dagger::list).post(api::dagger::create),
+        )
+        .route("/api/dagger/{id}", get(api::dagger::show))
+        .route("/api/dagger/{id}/labels", post(api::dagger::label))
         .route("/api/bundle", post(api::bundle::bundle))
         .route("/api/maps", get(api::maps::list_maps))
         .route(

@@ -10,6 +10,7 @@ use serde_json::{Value, json};
 
 pub mod bundle;
 pub mod compute;
+pub mod dagger;
 pub mod demonstrations;
 pub mod imitation;
 pub mod maps;
@@ -21,6 +22,8 @@ pub mod theory;
 pub enum ApiError {
     BadRequest(FieldError),
     NotFound(String),
+    /// The request is fine but the state of the thing it names does not allow it.
+    Conflict(String),
     /// The server failed (the database, an archive): the user is told what did not happen.
     Internal(String),
 }
@@ -33,6 +36,7 @@ impl IntoResponse for ApiError {
                 StatusCode::NOT_FOUND,
                 json!({ "error": format!("no {what}") }),
             ),
+            ApiError::Conflict(why) => (StatusCode::CONFLICT, json!({ "error": why })),
             ApiError::Internal(error) => {
                 (StatusCode::INTERNAL_SERVER_ERROR, json!({ "error": error }))
             }

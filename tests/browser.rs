@@ -1467,3 +1467,111 @@ async fn dagger_lab_shows_each_round_beside_cloning_on_as_many_labels() {
     );
     finish(client, "dagger").await;
 }
+
+/// Presses `key` on the page and waits until the state asked about is no longer `asked`.
+async fn answer(client: &Client, key: &str, asked: &Value) {
+    let body = client.find(Locator::Css("body")).await.unwrap();
+    body.send_keys(key).await.unwrap();
+    wait_for(
+        client,
+        &format!("return document.getElementById('imitation-lab').dataset.pending !== {asked};"),
+        "the next state to label",
+    )
+    .await;
+}
+
+#[tokio::test]
+async fn dagger_lab_asks_the_student_to_label_the_learners_states_and_resumes_after_a_reload() {
+    let session = session().await;
+    let (server, client) = (&session.server, session.client.clone());
+    record_the_shortest_way(&client, server).await;
+    let demonstration = server.get_json("/api/demonstrations").await["demonstrations"][0]["id"]
+        .as_i64()
+        .unwrap();
+    let page = "/lab/dagger?env=gridworld&map=small&expert=you&rounds=2&labels_per_round=3&seed=5";
+    client.goto(&server.url(page)).await.unwrap();
+    let tick = format!("[data-demonstration=\"{demonstration}\"]");
+    wait_for(
+        &client,
+        &format!("return !!document.querySelector('{tick}');"),
+        "the recorded demonstration to tick",
+    )
+    .await;
+    client
+        .find(Locator::Css(&tick))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    click(&client, "start").await;
+    let pending = "return document.getElementById('imitation-lab').dataset.pending || null;";
+    wait_for(
+        &client,
+        "return !!document.getElementById('imitation-lab').dataset.pending;",
+        "the first state to label",
+    )
+    .await;
+    let id = eval(
+        &client,
+        "return document.getElementById('imitation-lab').dataset.session;",
+    )
+    .await;
+    let id = id.as_str().unwrap().to_string();
+    let asked = |shown: &Value| {
+        json!(format!(
+            "{}:{}",
+            shown["pending"]["round"], shown["pending"]["position"]
+        ))
+    };
+    // What the page asks about is what the server asks about, and each key press is saved.
+    for answered in 0..2 {
+        let shown = server.get_json(&format!("/api/dagger/{id}")).await;
+        assert_eq!(eval(&client, pending).await, asked(&shown));
+        assert_eq!(shown["pending"]["labelled"], answered);
+        answer(&client, "d", &asked(&shown)).await;
+    }
+    let prompt = text_of(&client, Locator::Id("prompt")).await;
+    assert!(prompt.contains("state 3 of 3"), "{prompt}");
+    // A reload (or a closed tab) resumes at the same state.
+    let address = eval(&client, "return location.pathname + location.search;").await;
+    client
+        .goto(&server.url(address.as_str().unwrap()))
+        .await
+        .unwrap();
+    let shown = server.get_json(&format!("/api/dagger/{id}")).await;
+    assert_eq!(
+        shown["pending"]["labelled"], 2,
+        "both answers kept: {shown}"
+    );
+    wait_for(
+        &client,
+        &format!(
+            "return document.getElementById('imitation-lab').dataset.pending === {};",
+            asked(&shown)
+        ),
+        "the resumed state",
+    )
+    .await;
+    answer(&client, "s", &asked(&shown)).await;
+    let done = server.get_json(&format!("/api/dagger/{id}")).await;
+    assert!(done["pending"].is_null(), "{done}");
+    let round = &done["rounds"][1];
+    assert_eq!((&round["round"], &round["labels"]), (&json!(2), &json!(3)));
+    assert_eq!(round["dataset_size"], 8 + 3);
+    for key in [
+        "learner_return",
+        "bc_return",
+        "demonstrator_return",
+        "dataset_size",
+    ] {
+        assert_summary(&client, key, &round[key]).await;
+    }
+    let rows = eval(
+        &client,
+        "return document.querySelectorAll('#details tr').length;",
+    )
+    .await;
+    assert_eq!(rows, 3, "a header and both rounds");
+    finish(client, "dagger-student").await;
+}

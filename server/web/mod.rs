@@ -144,6 +144,8 @@ struct ImitationPage {
     script: &'static str,
     lab: &'static str,
     schemas: String,
+    /// DAgger with the student as the expert: its parameters on each environment.
+    student_schemas: String,
     maps: String,
 }
 
@@ -295,6 +297,13 @@ async fn imitation_lab(state: AppState, lab: Lab, title: &'static str) -> Respon
         Ok(maps) => maps,
         Err(error) => return error,
     };
+    let student_schemas: serde_json::Map<String, serde_json::Value> = Environment::ALL
+        .iter()
+        .map(|&env| {
+            let schema = labs::imitation::student::schema(env == Environment::Gridworld);
+            (env.name().to_string(), serde_json::json!(schema))
+        })
+        .collect();
     let name = lab.name();
     render(ImitationPage {
         title,
@@ -306,6 +315,11 @@ async fn imitation_lab(state: AppState, lab: Lab, title: &'static str) -> Respon
         },
         lab: name,
         schemas: serde_json::Value::Object(schemas).to_string(),
+        student_schemas: if lab == Lab::Dagger {
+            serde_json::Value::Object(student_schemas).to_string()
+        } else {
+            String::new()
+        },
         maps,
     })
 }

@@ -4,12 +4,11 @@ import { openSocket, postJson } from '/static/js/ws_client.js';
 import { readState, writeState } from '/static/js/url_state.js';
 import { createGridView } from '/static/js/grid_view.js';
 import { createCartPoleView } from '/static/js/cartpole_view.js';
+import { GRID_KEYS, CARTPOLE_KEYS } from '/static/js/action_keys.js';
 
 const root = document.getElementById('demonstrate-lab');
 const maps = JSON.parse(root.dataset.maps);
 const $ = (id) => document.getElementById(id);
-const GRID_KEYS = { ArrowUp: 0, w: 0, ArrowRight: 1, d: 1, ArrowDown: 2, s: 2, ArrowLeft: 3, a: 3 };
-const CARTPOLE_KEYS = { ArrowLeft: 0, a: 0, ArrowRight: 1, d: 1 };
 const CARTPOLE_HZ = 50;
 
 let state = readState({ env: 'gridworld', map: 'small', seed: '0', speed: '0.25' });

@@ -10,9 +10,10 @@ import { downloadBundle } from '/static/js/export.js';
 
 const $ = (id) => document.getElementById(id);
 
-// `lab` hooks: `defaults` (more URL keys), `body(state)` (more of the run request, or throws a
-// reason not to start), `onSetup(state)` (the form changed), `onReport(report, progress)`,
-// `onEnd(report)` (the last report of a finished run).
+// `lab` hooks: `defaults` (more URL keys), `body(state)` (more of the run request),
+// `onSetup(state)` (the form changed), `onReport(report, progress)`, `onEnd(report)` (the last
+// report of a finished run); optionally `schema(state)` (other parameters than the run's) and
+// `startsItself(state)` with `start(params)` (the start button begins something else than a run).
 export function createImitationLab(lab) {
   const root = $('imitation-lab');
   const schemas = JSON.parse(root.dataset.schemas);
@@ -24,7 +25,7 @@ export function createImitationLab(lab) {
   let view = null;
   let last = null;
 
-  const schema = () => schemas[state.env];
+  const schema = () => lab.schema?.(state) ?? schemas[state.env];
   const params = () => Object.fromEntries(schema().map((spec) => [spec.name, state[spec.name] !== undefined ? +state[spec.name] : spec.default]));
 
   function setStatus(text, isError = false) {
@@ -90,6 +91,10 @@ export function createImitationLab(lab) {
 
   async function start() {
     stop();
+    if (lab.startsItself?.(state)) {
+      lab.start(params());
+      return;
+    }
     buildView();
     last = null;
     $('summary').replaceChildren();
@@ -140,6 +145,8 @@ export function createImitationLab(lab) {
     state,
     rows: () => maps[state.map],
     save: () => writeState(state),
+    // The form again, after the page changed `state` itself.
+    refresh: loadForm,
   };
 }
 

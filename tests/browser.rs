@@ -1420,6 +1420,42 @@ async fn bc_lab_clones_a_demonstration_recorded_by_key_presses() {
 }
 
 #[tokio::test]
+async fn bc_lab_plays_a_cartpole_clone_marked_where_it_leaves_the_demonstrated_states() {
+    let session = session().await;
+    let (server, client) = (&session.server, session.client.clone());
+    let page = "/lab/bc?env=cartpole&demonstrations=1&epochs=15&evaluation_episodes=2&seed=3";
+    client.goto(&server.url(page)).await.unwrap();
+    let id = run_the_imitation_page(&client).await;
+    let metrics = run_metrics(server, &id).await;
+    let last = &metrics.last().unwrap()["report"];
+    let replays = last["replays"].as_array().unwrap();
+    for (e, replay) in replays.iter().enumerate() {
+        let steps = replay["states"].as_array().unwrap().len() - 1;
+        let first_outside = replay["leaves_at"]
+            .as_u64()
+            .map_or("never".to_string(), |t| (t + 1).to_string());
+        let key = format!("replay_{}", e + 1);
+        let shown = text_of(
+            &client,
+            Locator::Css(&format!("#summary [data-key=\"{key}\"]")),
+        )
+        .await;
+        assert_eq!(shown, format!("{steps} ({first_outside})"), "{replay}");
+    }
+    for key in ["clone_return", "demonstrator_return", "labels"] {
+        assert_summary(&client, key, &last[key]).await;
+    }
+    // The episodes play on the canvas, frame after frame.
+    wait_for(
+        &client,
+        "return +(document.getElementById('env-view').dataset.frames || 0) >= 25;",
+        "the replay under way",
+    )
+    .await;
+    finish(client, "bc-cartpole").await;
+}
+
+#[tokio::test]
 async fn dagger_lab_shows_each_round_beside_cloning_on_as_many_labels() {
     let session = session().await;
     let (server, client) = (&session.server, session.client.clone());

@@ -7,11 +7,12 @@ export function createCartPoleView(canvas) {
   let shown = null;
   let target = null;
   let label = '';
+  let note = '';
   let frame = null;
   const draw = () => {
     if (target) {
       shown = shown ? shown.map((v, i) => v + (target[i] - v) * 0.5) : target.slice();
-      render(ctx, canvas, shown, label);
+      render(ctx, canvas, shown, label, note);
     }
     frame = requestAnimationFrame(draw);
   };
@@ -25,13 +26,15 @@ export function createCartPoleView(canvas) {
       if (frame.step === 1) shown = null;
       target = frame.state;
       label = `episode ${frame.episode}, step ${frame.step}`;
+      note = frame.note || '';
       this.frames += 1;
       canvas.dataset.frames = String(this.frames);
     },
   };
 }
 
-function render(ctx, canvas, [x, , theta], label) {
+// `note`, when given, is drawn in red under the label: a moment the page wants seen.
+function render(ctx, canvas, [x, , theta], label, note) {
   const { width, height } = canvas;
   const scale = width / (2 * X_LIMIT + 1);
   const groundY = height * 0.75;
@@ -53,4 +56,8 @@ function render(ctx, canvas, [x, , theta], label) {
   ctx.fillStyle = '#1b1b1f';
   ctx.font = '16px system-ui';
   ctx.fillText(label, 10, 22);
+  if (note) {
+    ctx.fillStyle = '#d1495b';
+    ctx.fillText(note, 10, 44);
+  }
 }

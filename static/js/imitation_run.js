@@ -11,9 +11,10 @@ import { downloadBundle } from '/static/js/export.js';
 const $ = (id) => document.getElementById(id);
 
 // `lab` hooks: `defaults` (more URL keys), `body(state)` (more of the run request),
-// `onSetup(state)` (the form changed), `onReport(report, progress)`, `onEnd(report)` (the last
-// report of a finished run); optionally `schema(state)` (other parameters than the run's) and
-// `startsItself(state)` with `start(params)` (the start button begins something else than a run).
+// `onSetup(state)` (the form changed), `onStart()`, `onReport(report, progress)`,
+// `onEnd(report)` (the last report of a finished run); optionally `schema(state)` (other
+// parameters than the run's) and `startsItself(state)` with `start(params)` (the start button
+// begins something else than a run).
 export function createImitationLab(lab) {
   const root = $('imitation-lab');
   const schemas = JSON.parse(root.dataset.schemas);
@@ -95,6 +96,7 @@ export function createImitationLab(lab) {
       lab.start(params());
       return;
     }
+    lab.onStart?.();
     buildView();
     last = null;
     $('summary').replaceChildren();

@@ -207,7 +207,8 @@ impl Job for BcJob {
             .then(|| format!("stopped after {} epochs", epoch.epoch));
         if ended.is_some() {
             let summary = self.session.summary(&mut self.rng).map_err(JobError)?;
-            // The measures of the finished clone; the last three on a gridworld only.
+            // The measures of the finished clone; the values and uncovered states on a
+            // gridworld only, the demonstrated region and the clone's replays on CartPole only.
             for name in [
                 "clone_return",
                 "demonstrator_return",
@@ -216,6 +217,8 @@ impl Job for BcJob {
                 "clone_value",
                 "expert_value",
                 "uncovered",
+                "region",
+                "replays",
             ] {
                 if let Some(value) = summary.get(name) {
                     detail[name] = value.clone();

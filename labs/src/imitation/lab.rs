@@ -10,6 +10,7 @@ use super::dagger::{BetaSchedule, Dagger, RoundReport, evaluate};
 use super::experts::{CartPoleController, GridExpert, demonstrate_cartpole};
 use super::trajectory::{Demonstrated, Trajectory, validate};
 use crate::Rng;
+use crate::env::Env;
 use crate::env::cartpole::CartPole;
 use crate::env::gridworld::{Features, GridLayout, Gridworld};
 use crate::params::{ParamSpec, ParamValues};
@@ -495,6 +496,12 @@ impl BcSession {
                 measured
             }
             BcKind::CartPole { clone, .. } => {
+                let region = DemonstratedRegion::of(&self.data);
+                let replays: Vec<Value> = (0..REPLAYS)
+                    .map(|_| region.replay(clone.as_mut(), rng))
+                    .collect();
+                summary["region"] = json!(region);
+                summary["replays"] = json!(replays);
                 let mut env = CartPole::default();
                 evaluate(
                     &mut env,
@@ -509,6 +516,61 @@ impl BcSession {
         summary["clone_return"] = json!(clone_return);
         summary["disagreement"] = json!(disagreement);
         Ok(summary)
+    }
+}
+
+/// The CartPole episodes of the clone a page animates.
+const REPLAYS: usize = 3;
+
+/// Each component of a CartPole start state is drawn from [-START_RANGE, START_RANGE].
+const START_RANGE: f32 = 0.05;
+
+/// The box the demonstrated CartPole states span, component by component, widened to hold
+/// every start state (Gymnasium draws each component from [-0.05, 0.05], where every
+/// demonstration began too): outside it the clone is somewhere no demonstration showed it.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct DemonstratedRegion {
+    pub low: [f32; 4],
+    pub high: [f32; 4],
+}
+
+impl DemonstratedRegion {
+    pub fn of(data: &Dataset) -> Self {
+        let mut region = DemonstratedRegion {
+            low: [-START_RANGE; 4],
+            high: [START_RANGE; 4],
+        };
+        for obs in &data.obs {
+            for (i, &v) in obs.iter().enumerate().take(4) {
+                region.low[i] = region.low[i].min(v);
+                region.high[i] = region.high[i].max(v);
+            }
+        }
+        region
+    }
+
+    pub fn contains(&self, obs: &[f32]) -> bool {
+        obs.iter()
+            .zip(self.low.iter().zip(&self.high))
+            .all(|(v, (low, high))| (low..=high).contains(&v))
+    }
+
+    /// One episode of the clone: its observations, and the first step outside the region (or
+    /// null).
+    fn replay(&self, clone: &mut dyn Imitator, rng: &mut Rng) -> Value {
+        let mut env = CartPole::default();
+        env.reset(rng);
+        let mut states = vec![env.obs()];
+        while states.len() <= 500 {
+            let action = clone.act(states.last().expect("the start"), rng);
+            let outcome = env.step(action, rng).expect("actions in range");
+            states.push(env.obs());
+            if outcome.episode_ended() {
+                break;
+            }
+        }
+        let leaves_at = states.iter().position(|obs| !self.contains(obs));
+        json!({ "states": states, "leaves_at": leaves_at })
     }
 }
 
@@ -641,4 +703,54 @@ pub fn round_json(report: RoundReport, bc_return: f64) -> Value {
     let mut value = json!(report);
     value["bc_return"] = json!(bc_return);
     value
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A clone of one short demonstration: its replays are marked at the first state outside
+    /// the box the demonstration spans, and every state before it is inside.
+    #[test]
+    fn a_cartpole_clones_replays_are_marked_where_they_leave_the_demonstrated_box() {
+        let mut rng = crate::seeded_rng(6);
+        let mut demonstration = demonstrate_cartpole(1, &mut rng).remove(0);
+        demonstration.obs.truncate(41);
+        demonstration.acts.truncate(40);
+        demonstration.rews.truncate(40);
+        demonstration.terminal = false;
+        let mut params = ParamValues::defaults(ImitationLab::Bc.schema(false));
+        params.set("epochs", 20.0).unwrap();
+        params.set("evaluation_episodes", 1.0).unwrap();
+        let setting = Setting::CartPole {
+            demonstrations: Some(vec![demonstration.clone()]),
+        };
+        let summary = all_epochs(
+            BcSession::new(setting, &params, &mut rng).unwrap(),
+            &mut rng,
+        )
+        .unwrap();
+        let region: DemonstratedRegion = DemonstratedRegion {
+            low: serde_json::from_value(summary["region"]["low"].clone()).unwrap(),
+            high: serde_json::from_value(summary["region"]["high"].clone()).unwrap(),
+        };
+        assert!(demonstration.obs.iter().all(|obs| region.contains(obs)));
+        let replays = summary["replays"].as_array().unwrap();
+        assert_eq!(replays.len(), REPLAYS);
+        let mut marked = 0;
+        for replay in replays {
+            let states: Vec<Vec<f32>> = serde_json::from_value(replay["states"].clone()).unwrap();
+            let leaves = replay["leaves_at"].as_u64().map(|t| t as usize);
+            let inside = leaves.unwrap_or(states.len());
+            assert!(states[..inside].iter().all(|obs| region.contains(obs)));
+            if let Some(t) = leaves {
+                assert!(!region.contains(&states[t]));
+                marked += 1;
+            }
+        }
+        assert!(
+            marked > 0,
+            "40 demonstrated steps do not cover a whole episode"
+        );
+    }
 }

@@ -540,6 +540,12 @@ async fn a_students_dagger_labels_survive_kill_9_and_the_round_resumes_where_it_
     assert!(done["pending"].is_null(), "{done}");
     let (status, _) = label(&api, id, 3, 0, 0).await;
     assert_eq!(status, 409);
+    // The exported session replays on the command line to the same rounds.
+    let (_, exported) = api.get(&format!("/api/dagger/{id}/export")).await;
+    let file = data.join("session.json");
+    std::fs::write(&file, exported.to_string()).unwrap();
+    let replayed = policylab_json_lines(&["dagger", "--student", file.to_str().unwrap(), "--json"]);
+    assert_eq!(replayed[0]["rounds"], done["rounds"]);
     let (status, error) = api
         .post_with("/api/dagger", json!({"demonstrations": []}))
         .await;

@@ -8,6 +8,7 @@ use crate::runs::catalogue::Demonstrations;
 use clap::Arg;
 use labs::env::gridworld::{GridLayout, GridMap};
 use labs::imitation::lab::{ImitationLab, Setting};
+use labs::imitation::student::{self, StudentDagger};
 use labs::imitation::trajectory::Trajectory;
 
 #[derive(Debug, clap::Args)]
@@ -66,10 +67,107 @@ fn options() -> Vec<Arg> {
         Arg::new("demos")
             .long("demos")
             .help("a demonstrations file exported by the lab (default: the scripted expert's)"),
+        Arg::new("student").long("student").help(
+            "dagger: replay a session with you as the expert, as the lab exports it (its own parameters apply)",
+        ),
     ]
 }
 
+/// A DAgger session with a person as the expert, as `GET /api/dagger/{id}/export` writes it.
+#[derive(serde::Deserialize)]
+struct StudentSession {
+    env: String,
+    #[serde(default)]
+    map_text: Option<String>,
+    params: std::collections::BTreeMap<String, f64>,
+    seed: u64,
+    demonstrations: Vec<Trajectory>,
+    rounds: Vec<LabelledRound>,
+}
+
+#[derive(serde::Deserialize)]
+struct LabelledRound {
+    labels: Vec<StudentLabel>,
+}
+
+#[derive(serde::Deserialize)]
+struct StudentLabel {
+    obs: Vec<f32>,
+    action: usize,
+}
+
+/// `policylab dagger --student FILE`: the session's rounds again, from its labels.
+fn replay_student_session(path: &str) -> Result<(), String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("--student {path}: {e}"))?;
+    let session: StudentSession =
+        serde_json::from_str(&text).map_err(|e| format!("--student {path}: {e}"))?;
+    let on_gridworld = session.env == "gridworld";
+    let mut params = labs::params::ParamValues::defaults(student::schema(on_gridworld));
+    for (name, &value) in &session.params {
+        params
+            .set(name, value)
+            .map_err(|e| format!("--student {path}: params.{name}: {e}"))?;
+    }
+    let layout = match (&session.map_text, on_gridworld) {
+        (Some(text), true) => Some(GridLayout::new(
+            GridMap::parse(text).map_err(|e| format!("--student {path}: its map: {e}"))?,
+        )),
+        (None, true) => {
+            return Err(format!(
+                "--student {path}: a gridworld session needs map_text"
+            ));
+        }
+        _ => None,
+    };
+    let demonstrations = Some(session.demonstrations);
+    let setting = match &layout {
+        Some(layout) => Setting::Gridworld {
+            layout,
+            demonstrations,
+        },
+        None => Setting::CartPole { demonstrations },
+    };
+    let dagger = StudentDagger::new(setting, &params, session.seed)
+        .map_err(|e| format!("--student {path}: {e}"))?;
+    let labelled: Vec<Vec<(Vec<f32>, usize)>> = session
+        .rounds
+        .into_iter()
+        .map(|r| r.labels.into_iter().map(|l| (l.obs, l.action)).collect())
+        .collect();
+    let rounds = dagger
+        .replay(&labelled)
+        .map_err(|e| format!("--student {path}: {e}"))?;
+    println!("{}", serde_json::json!({ "rounds": rounds }));
+    Ok(())
+}
+
+/// The file after `--student`, when the options name one.
+fn student_file(options: &[String]) -> Option<&str> {
+    let at = options.iter().position(|o| o == "--student")?;
+    options.get(at + 1).map(String::as_str)
+}
+
 pub fn run(lab: ImitationLab, args: &ImitationArgs) -> Result<(), String> {
+    if let Some(path) = student_file(&args.options) {
+        if lab != ImitationLab::Dagger {
+            return Err(
+                "--student replays a DAgger session: policylab dagger --student FILE".into(),
+            );
+        }
+        let others: Vec<&str> = args
+            .options
+            .iter()
+            .map(String::as_str)
+            .filter(|&o| !["--student", path, "--json"].contains(&o))
+            .collect();
+        if !others.is_empty() {
+            return Err(format!(
+                "--student replays the session with its own parameters; leave out {}",
+                others.join(" ")
+            ));
+        }
+        return replay_student_session(path);
+    }
     // The environment decides the schema, so it is read before the rest.
     let on_gridworld = !args.options.windows(2).any(|w| w == ["--env", "cartpole"])
         && !args.options.iter().any(|o| o == "--env=cartpole");

@@ -484,6 +484,7 @@ pub fn router(state: AppState) -> Router {
             get(api::dagger::list).post(api::dagger::create),
         )
         .route("/api/dagger/{id}", get(api::dagger::show))
+        .route("/api/dagger/{id}/export", get(api::dagger::export))
         .route("/api/dagger/{id}/labels", post(api::dagger::label))
         .route("/api/bundle", post(api::bundle::bundle))
         .route("/api/maps", get(api::maps::list_maps))

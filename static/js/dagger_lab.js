@@ -23,6 +23,8 @@ expert.append(new Option('the scripted expert', 'scripted'), new Option('you', '
 const expertField = document.createElement('label');
 expertField.append('expert ', expert);
 $('source').before(expertField);
+const exportLink = Object.assign(document.createElement('a'), { id: 'export-session', hidden: true, textContent: 'export this session (for policylab dagger --student FILE)' });
+$('source').after(exportLink);
 const labelling = Object.assign(document.createElement('section'), { id: 'labelling', hidden: true });
 const prompt = Object.assign(document.createElement('p'), { id: 'prompt' });
 const stateView = Object.assign(document.createElement('canvas'), { id: 'label-view', width: 520, height: 260 });
@@ -66,6 +68,7 @@ function showSession(shown) {
   lab.state.session = String(shown.id);
   lab.save();
   root.dataset.session = String(shown.id);
+  Object.assign(exportLink, { href: `/api/dagger/${shown.id}/export`, download: `dagger-session-${shown.id}.json`, hidden: false });
   showRounds(shown.rounds);
   const pending = shown.pending;
   labelling.hidden = !pending;
@@ -141,6 +144,7 @@ const lab = createImitationLab({
     scriptedRounds.length = 0;
     drawer = null;
     labelling.hidden = true;
+    exportLink.hidden = !(studentMode(state) && session);
     $('source').hidden = !studentMode(state);
     // You label in the panel above; the map below is the scripted run's.
     if (studentMode(state)) $('env-view').hidden = true;

@@ -222,6 +222,42 @@ impl StudentDagger {
     }
 }
 
+impl StudentDagger {
+    /// A session again from its labels (`labelled[k]`: round k + 2's states and answers, in the
+    /// order asked): each round's states checked against those the learner visits, and every
+    /// round's report, round 1 first. What `policylab dagger --student FILE` prints.
+    pub fn replay(&self, labelled: &[Vec<(Vec<f32>, usize)>]) -> Result<Vec<StudentRound>, String> {
+        let mut labels = Dataset::default();
+        let mut reports = vec![self.report(1, &labels, 0)];
+        for (k, round) in labelled.iter().enumerate() {
+            let number = k + 2;
+            let asked = self.states_to_label(number, &labels);
+            let same = asked.len() == round.len()
+                && asked
+                    .iter()
+                    .zip(round)
+                    .all(|(state, (obs, _))| state == obs);
+            if !same {
+                return Err(format!(
+                    "round {number}: the states labelled are not those this session's learner \
+                     visits (the file was edited, or made by another version)"
+                ));
+            }
+            for (position, (obs, action)) in round.iter().enumerate() {
+                if *action >= self.n_actions() {
+                    return Err(format!(
+                        "round {number}, label {position}: action {action} is not one of 0 to {}",
+                        self.n_actions() - 1
+                    ));
+                }
+                labels.push(obs.clone(), *action);
+            }
+            reports.push(self.report(number, &labels, round.len()));
+        }
+        Ok(reports)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -283,6 +319,32 @@ mod tests {
             last.round.disagreement < first.round.disagreement / 2.0,
             "{first:?} {last:?}"
         );
+    }
+
+    #[test]
+    fn a_replayed_session_reports_what_it_did_and_refuses_states_it_never_asked() {
+        let layout = station();
+        let dagger = session(&layout, 1, 10.0);
+        let mut labels = Dataset::default();
+        let mut rounds = Vec::new();
+        let mut reports = vec![dagger.report(1, &labels, 0)];
+        for round in 2..=3 {
+            let answered: Vec<(Vec<f32>, usize)> = dagger
+                .states_to_label(round, &labels)
+                .into_iter()
+                .enumerate()
+                .map(|(i, obs)| (obs, i % 4))
+                .collect();
+            for (obs, action) in &answered {
+                labels.push(obs.clone(), *action);
+            }
+            reports.push(dagger.report(round, &labels, answered.len()));
+            rounds.push(answered);
+        }
+        assert_eq!(dagger.replay(&rounds).unwrap(), reports);
+        rounds[1][0].0 = vec![0.0];
+        let error = dagger.replay(&rounds).unwrap_err();
+        assert!(error.starts_with("round 3:"), "{error}");
     }
 
     #[test]

@@ -200,6 +200,42 @@ pub async fn show(
     Ok(Json(blocking(move || view(&store, id)).await?))
 }
 
+/// `GET /api/dagger/{id}/export`: the session as a file `policylab dagger --student FILE`
+/// replays: its environment, map, parameters, seed and demonstrations, and the states and
+/// answers of every finished round after the first.
+pub async fn export(
+    State(state): State<AppState>,
+    Path(id): Path<i64>,
+) -> Result<Json<Value>, ApiError> {
+    let store = Arc::clone(&state.store);
+    let file = blocking(move || {
+        let session = find(&store, id)?;
+        let queries = store.dagger_queries(id).map_err(storage_error)?;
+        let finished = store.dagger_reports(id).map_err(storage_error)?.len();
+        let rounds: Vec<Value> = (2..=finished)
+            .map(|round| {
+                let labels: Vec<Value> = queries
+                    .iter()
+                    .filter(|q| q.round == round)
+                    .map(|q| {
+                        let obs: Value = serde_json::from_str(&q.obs).unwrap_or(Value::Null);
+                        json!({ "obs": obs, "action": q.action })
+                    })
+                    .collect();
+                json!({ "round": round, "labels": labels })
+            })
+            .collect();
+        let parse = |text: &str| serde_json::from_str::<Value>(text).unwrap_or(Value::Null);
+        Ok(json!({
+            "env": session.env, "map": session.map_name, "map_text": session.map_text,
+            "params": parse(&session.params), "seed": session.seed,
+            "demonstrations": parse(&session.demonstrations), "rounds": rounds,
+        }))
+    })
+    .await?;
+    Ok(Json(file))
+}
+
 /// `GET /api/dagger`: every session, newest first.
 pub async fn list(State(state): State<AppState>) -> Result<Json<Value>, ApiError> {
     let store = Arc::clone(&state.store);

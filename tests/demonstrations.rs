@@ -540,6 +540,20 @@ async fn a_students_dagger_labels_survive_kill_9_and_the_round_resumes_where_it_
     assert!(done["pending"].is_null(), "{done}");
     let (status, _) = label(&api, id, 3, 0, 0).await;
     assert_eq!(status, 409);
+    // The finished session is a Rerun recording, listed with the runs'.
+    let (_, recordings) = api.get("/api/recordings").await;
+    let recorded = recordings["recordings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["recording"]["id"] == format!("dagger-session-{id}"))
+        .unwrap_or_else(|| panic!("{recordings}"));
+    assert_eq!(recorded["recording"]["steps"], 3, "{recorded}");
+    assert_eq!(
+        recorded["recording"]["final_return"],
+        done["rounds"][2]["learner_return"]
+    );
+    assert!(recorded["bytes"].as_u64().unwrap() > 0);
     // The exported session replays on the command line to the same rounds.
     let (_, exported) = api.get(&format!("/api/dagger/{id}/export")).await;
     let file = data.join("session.json");

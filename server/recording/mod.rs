@@ -284,6 +284,23 @@ fn mean_move(probs: &[f64]) -> (f32, f32) {
         })
 }
 
+impl RecordingTarget {
+    /// A whole recording at once, for work that happened outside a run (a DAgger session with
+    /// a person as the expert, recorded when its last round is done): one step per report.
+    pub fn record_all(
+        &self,
+        run: &RunDescription,
+        steps: &[labs::job::StepReport],
+    ) -> Result<(), String> {
+        let recorder = self.start(run)?;
+        for (index, step) in steps.iter().enumerate() {
+            recorder.log_step(index as u64 + 1, step, &run.outline.scalars);
+        }
+        recorder.finish();
+        Ok(())
+    }
+}
+
 pub fn recordings_dir(data_dir: &Path) -> PathBuf {
     data_dir.join("recordings")
 }

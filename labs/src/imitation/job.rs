@@ -6,7 +6,8 @@ use crate::Rng;
 use crate::job::{GridLayers, Job, JobError, ScalarSpec, StepReport, View, ViewKind, ViewSpec};
 use crate::params::{ParamError, ParamValues};
 
-const SCALARS: [ScalarSpec; 5] = [
+/// What a DAgger round reports, with the scripted expert or with a person as the expert.
+pub const SCALARS: [ScalarSpec; 5] = [
     ScalarSpec {
         name: "learner_return",
         label: "DAgger learner's return",

@@ -7,18 +7,22 @@
 use super::demonstrations::for_a_run;
 use super::theory::params_of;
 use super::{ApiError, body_error, storage_error};
+use crate::recording::{RecordingTarget, RunDescription};
+use crate::runs::JobOutline;
 use crate::runs::catalogue::FieldError;
-use crate::store::Store;
 use crate::store::dagger::{DaggerSession, NewDaggerSession, Query};
+use crate::store::{RunOutcome, Store};
 use crate::web::AppState;
 use axum::Json;
 use axum::extract::rejection::JsonRejection;
 use axum::extract::{Path, State};
 use labs::env::gridworld::{GridLayout, GridMap};
 use labs::imitation::bc::Dataset;
+use labs::imitation::job::SCALARS;
 use labs::imitation::lab::Setting;
 use labs::imitation::student::{self, StudentDagger};
 use labs::imitation::trajectory::Trajectory;
+use labs::job::StepReport;
 use labs::params::ParamValues;
 use serde::Deserialize;
 use serde_json::{Value, json};
@@ -293,6 +297,7 @@ pub async fn label(
 ) -> Result<Json<Value>, ApiError> {
     let Json(label) = body.map_err(body_error)?;
     let store = Arc::clone(&state.store);
+    let recording = state.runs.recording().cloned();
     let shown = blocking(move || {
         let session = find(&store, id)?;
         let dagger = rebuild(&session)?;
@@ -323,9 +328,80 @@ pub async fn label(
             store
                 .finish_dagger_round(id, label.round, &report, &next)
                 .map_err(storage_error)?;
+            if next.is_empty() {
+                record(&store, recording.as_ref(), &session)?;
+            }
         }
         view(&store, id)
     })
     .await?;
     Ok(Json(shown))
+}
+
+/// A finished session as a Rerun recording (`dagger-session-ID`), one step per round, listed
+/// with the runs' recordings.
+fn record(
+    store: &Store,
+    target: Option<&RecordingTarget>,
+    session: &DaggerSession,
+) -> Result<(), ApiError> {
+    let Some(target) = target else {
+        return Ok(());
+    };
+    let reports: Vec<Value> = store
+        .dagger_reports(session.id)
+        .map_err(storage_error)?
+        .iter()
+        .map(|r| serde_json::from_str(r).unwrap_or(Value::Null))
+        .collect();
+    let steps: Vec<StepReport> = reports
+        .iter()
+        .map(|report| StepReport {
+            progress: report["round"].as_u64().unwrap_or(0),
+            scalars: SCALARS.iter().map(|s| report[s.name].as_f64()).collect(),
+            detail: report.clone(),
+            views: Vec::new(),
+            logs: Vec::new(),
+            ended: None,
+        })
+        .collect();
+    let outline = JobOutline {
+        progress: "rounds",
+        scalars: SCALARS.to_vec(),
+        views: Vec::new(),
+    };
+    let (id, name) = (
+        format!("dagger-session-{}", session.id),
+        format!(
+            "{} dagger with you as the expert, session {}",
+            session.env, session.id
+        ),
+    );
+    let config = json!({ "session": session, "params": serde_json::from_str::<Value>(&session.params).unwrap_or(Value::Null) });
+    let grid = session
+        .map_text
+        .as_deref()
+        .and_then(|t| GridMap::parse(t).ok());
+    let description = RunDescription {
+        id: &id,
+        name: &name,
+        config: &config,
+        outline: &outline,
+        grid: grid.as_ref(),
+    };
+    target.record_all(&description, &steps).map_err(|e| {
+        ApiError::Internal(format!("the session is saved; its recording failed: {e}"))
+    })?;
+    let lab = format!("{} dagger (you as the expert)", session.env);
+    store
+        .add_recording(&id, &name, &lab, &config.to_string())
+        .and_then(|()| {
+            let outcome = RunOutcome {
+                state: "finished",
+                steps: Some(reports.len() as u64),
+                final_return: reports.last().and_then(|r| r["learner_return"].as_f64()),
+            };
+            store.finish_recording(&id, &outcome)
+        })
+        .map_err(storage_error)
 }

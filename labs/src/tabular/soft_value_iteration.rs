@@ -9,6 +9,49 @@
 
 use nalgebra::{DMatrix, DVector};
 
+/// P(s' | s, a) kept, for each (state, action), as its few successors: a gridworld step reaches
+/// at most five states, so both passes cost |S| |A| times a handful, not |S|^2 |A|.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SparseTransitions {
+    n_states: usize,
+    n_actions: usize,
+    /// At s * n_actions + a: (s', P(s' | s, a)) for every s' with P > 0.
+    successors: Vec<Vec<(usize, f64)>>,
+}
+
+impl SparseTransitions {
+    /// From one |S| x |S| matrix per action, `transition[a][(s, s')]`.
+    pub fn from_dense(transition: &[DMatrix<f64>]) -> Self {
+        let (n_states, n_actions) = (transition[0].nrows(), transition.len());
+        let mut successors = vec![Vec::new(); n_states * n_actions];
+        for (a, p_a) in transition.iter().enumerate() {
+            // Column-major: column s' holds P(s' | s, a) for every s.
+            for (next, column) in p_a.as_slice().chunks_exact(n_states).enumerate() {
+                for (s, &p) in column.iter().enumerate().filter(|&(_, &p)| p > 0.0) {
+                    successors[s * n_actions + a].push((next, p));
+                }
+            }
+        }
+        SparseTransitions {
+            n_states,
+            n_actions,
+            successors,
+        }
+    }
+
+    pub fn n_states(&self) -> usize {
+        self.n_states
+    }
+
+    pub fn n_actions(&self) -> usize {
+        self.n_actions
+    }
+
+    fn of(&self, s: usize, a: usize) -> &[(usize, f64)] {
+        &self.successors[s * self.n_actions + a]
+    }
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub struct SoftValues {
     /// `values[t][s]` = V_t(s), t in 0..H.
@@ -17,34 +60,34 @@ pub struct SoftValues {
     pub policy: Vec<DMatrix<f64>>,
 }
 
-fn log_sum_exp(row: impl Iterator<Item = f64> + Clone) -> f64 {
-    let max = row.clone().fold(f64::NEG_INFINITY, f64::max);
-    max + row.map(|q| (q - max).exp()).sum::<f64>().ln()
-}
-
 /// The backward pass: soft (log-sum-exp) Bellman backups from the horizon down to t = 0.
 pub fn soft_value_iteration(
-    transition: &[DMatrix<f64>],
+    transition: &SparseTransitions,
     state_reward: &DVector<f64>,
     horizon: usize,
     gamma: f64,
 ) -> SoftValues {
-    let (n_states, n_actions) = (state_reward.len(), transition.len());
+    let (n_states, n_actions) = (transition.n_states, transition.n_actions);
     let mut values = vec![DVector::zeros(n_states); horizon];
     let mut policy = vec![DMatrix::zeros(n_states, n_actions); horizon];
+    let mut q = vec![0.0; n_actions];
     for t in (0..horizon).rev() {
-        let mut q = DMatrix::from_fn(n_states, n_actions, |s, _| state_reward[s]);
-        if t + 1 < horizon {
-            for (a, p_a) in transition.iter().enumerate() {
-                let next = p_a * &values[t + 1];
-                q.column_mut(a).axpy(gamma, &next, 1.0);
-            }
-        }
+        let (now, later) = values.split_at_mut(t + 1);
+        let next = later.first();
         for s in 0..n_states {
-            let v = log_sum_exp(q.row(s).iter().copied());
-            values[t][s] = v;
-            for a in 0..n_actions {
-                policy[t][(s, a)] = (q[(s, a)] - v).exp();
+            for (a, q_a) in q.iter_mut().enumerate() {
+                let expected: f64 = next.map_or(0.0, |v| {
+                    transition.of(s, a).iter().map(|&(s2, p)| p * v[s2]).sum()
+                });
+                *q_a = state_reward[s] + gamma * expected;
+            }
+            // log sum_a exp Q, shifted by the largest Q so nothing overflows.
+            let max = q.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            let total: f64 = q.iter().map(|&q_a| (q_a - max).exp()).sum();
+            let v = max + total.ln();
+            now[t][s] = v;
+            for (a, &q_a) in q.iter().enumerate() {
+                policy[t][(s, a)] = (q_a - v).exp();
             }
         }
     }
@@ -54,7 +97,7 @@ pub fn soft_value_iteration(
 /// The forward pass: the state distribution at each of the H + 1 time steps, and their
 /// gamma-discounted sum.
 pub fn occupancy(
-    transition: &[DMatrix<f64>],
+    transition: &SparseTransitions,
     policy: &[DMatrix<f64>],
     start: &DVector<f64>,
     gamma: f64,
@@ -63,9 +106,13 @@ pub fn occupancy(
     for pi_t in policy {
         let current = per_step.last().unwrap();
         let mut next = DVector::zeros(current.len());
-        for (a, p_a) in transition.iter().enumerate() {
-            let flow = current.component_mul(&pi_t.column(a));
-            next += p_a.tr_mul(&flow);
+        for s in (0..transition.n_states).filter(|&s| current[s] > 0.0) {
+            for a in 0..transition.n_actions {
+                let flow = current[s] * pi_t[(s, a)];
+                for &(s2, p) in transition.of(s, a) {
+                    next[s2] += flow * p;
+                }
+            }
         }
         per_step.push(next);
     }
@@ -127,6 +174,7 @@ mod tests {
                 .map(|a| DMatrix::from_fn(n, n, |s, s2| case.transition[s][a][s2]))
                 .collect();
             let reward = DVector::from_vec(case.state_reward.clone());
+            let transition = SparseTransitions::from_dense(&transition);
             let soft = soft_value_iteration(&transition, &reward, case.horizon, case.discount);
             assert_eq!(soft.values.len(), case.soft_v.len());
             for t in 0..case.horizon {

@@ -110,11 +110,11 @@ fn open_400_states() -> Result<labs::env::gridworld::GridLayout, String> {
 }
 
 /// Behavioral cloning of the CartPole controller on 10,000 samples (20 episodes of 500 steps)
-/// to its stopping rule, and one DAgger round on the 400-state map: the seconds of ten rounds
-/// less those of one (which also solves for the expert), over nine. One thread.
+/// to its stopping rule, and one DAgger round on the 400-state map (the mean of ten rounds, with
+/// retraining, evaluation and the BC comparison). One thread.
 fn imitation_timings() -> Result<Value, String> {
     use labs::imitation::bc::{Dataset, Imitator, MlpClone, mlp_schema};
-    use labs::imitation::lab::{ImitationLab, Setting};
+    use labs::imitation::lab::{DaggerSession, ImitationLab, Setting};
     let mut rng = labs::seeded_rng(0);
     let data = Dataset::from_trajectories(&labs::imitation::experts::demonstrate_cartpole(
         20, &mut rng,
@@ -129,23 +129,24 @@ fn imitation_timings() -> Result<Value, String> {
     let epochs = clone.fit(&data, &mut rng).len();
     let bc_seconds = start.elapsed().as_secs_f64();
     let layout = open_400_states()?;
-    let dagger_seconds = |rounds: f64| -> Result<f64, String> {
-        let mut params = labs::params::ParamValues::defaults(ImitationLab::Dagger.schema(true));
-        params.set("rounds", rounds).map_err(|e| e.to_string())?;
-        let setting = Setting::Gridworld {
-            layout: &layout,
-            demonstrations: None,
-        };
-        let start = Instant::now();
-        ImitationLab::Dagger.run(setting, &params, 0)?;
-        Ok(start.elapsed().as_secs_f64())
+    let mut params = labs::params::ParamValues::defaults(ImitationLab::Dagger.schema(true));
+    params.set("rounds", 10.0).map_err(|e| e.to_string())?;
+    let setting = Setting::Gridworld {
+        layout: &layout,
+        demonstrations: None,
     };
-    let (one, ten) = (dagger_seconds(1.0)?, dagger_seconds(10.0)?);
+    // The session solves for the expert once; the rounds are what is timed.
+    let mut session = DaggerSession::new(setting, &params, &mut rng)?;
+    let start = Instant::now();
+    while !session.finished() {
+        session.round(&mut rng);
+    }
+    let round_seconds = start.elapsed().as_secs_f64() / session.rounds() as f64;
     Ok(json!({
         "bc_cartpole_samples": data.len(),
         "bc_cartpole_epochs": epochs,
         "bc_cartpole_seconds": bc_seconds,
-        "dagger_round_400_states_ms": 1000.0 * (ten - one) / 9.0,
+        "dagger_round_400_states_ms": 1000.0 * round_seconds,
     }))
 }
 

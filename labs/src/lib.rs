@@ -6,6 +6,7 @@
 
 pub mod env;
 pub mod imitation;
+pub mod irl;
 pub mod job;
 pub mod nn;
 pub mod params;

@@ -81,13 +81,16 @@ pub fn soft_value_iteration(
                 });
                 *q_a = state_reward[s] + gamma * expected;
             }
-            // log sum_a exp Q, shifted by the largest Q so nothing overflows.
+            // log sum_a exp Q, shifted by the largest Q so nothing overflows; pi_t(a|s) =
+            // exp(Q - V) is each shifted exponential over their sum.
             let max = q.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-            let total: f64 = q.iter().map(|&q_a| (q_a - max).exp()).sum();
-            let v = max + total.ln();
-            now[t][s] = v;
-            for (a, &q_a) in q.iter().enumerate() {
-                policy[t][(s, a)] = (q_a - v).exp();
+            for q_a in q.iter_mut() {
+                *q_a = (*q_a - max).exp();
+            }
+            let total: f64 = q.iter().sum();
+            now[t][s] = max + total.ln();
+            for (a, &e) in q.iter().enumerate() {
+                policy[t][(s, a)] = e / total;
             }
         }
     }

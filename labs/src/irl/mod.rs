@@ -1,0 +1,3 @@
+//! Inverse RL: recovering the reward behind demonstrations (MaxEnt IRL).
+
+pub mod maxent;

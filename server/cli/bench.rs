@@ -11,7 +11,16 @@ use labs::pg::schema::Algorithm;
 use serde_json::{Value, json};
 use std::time::{Duration, Instant};
 
-const GROUPS: [&str; 7] = ["ppo", "watch", "gae", "env", "nn", "theory", "imitation"];
+const GROUPS: [&str; 8] = [
+    "ppo",
+    "watch",
+    "gae",
+    "env",
+    "nn",
+    "theory",
+    "imitation",
+    "irl",
+];
 const SEEDS: u64 = 10;
 const BUDGET: u64 = 100_000;
 
@@ -65,6 +74,9 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
             }
             "imitation" => {
                 figures.insert("imitation".into(), imitation_timings()?);
+            }
+            "irl" => {
+                figures.insert("maxent_irl_1024_states".into(), irl_timings()?);
             }
             _ => {
                 figures.insert("nn_forward_backward".into(), nn_forward_backward());
@@ -147,6 +159,53 @@ fn imitation_timings() -> Result<Value, String> {
         "bc_cartpole_epochs": epochs,
         "bc_cartpole_seconds": bc_seconds,
         "dagger_round_400_states_ms": 1000.0 * round_seconds,
+    }))
+}
+
+/// MaxEnt IRL on a 32 x 32 open map with slip 0.1 (1024 states), horizon 100, one-hot features,
+/// from the exact visits of the soft-optimal expert under the map's reward (the goal in the
+/// far corner): milliseconds per iteration (both passes and the step, the mean of 20) and the
+/// seconds of a whole run to the default stopping rule. One thread.
+fn irl_timings() -> Result<Value, String> {
+    use labs::env::gridworld::{Features, GridLayout, GridMap};
+    use labs::irl::maxent::{MaxEntIrl, StoppingRule};
+    use labs::tabular::soft_value_iteration::{occupancy, soft_value_iteration};
+    const HORIZON: usize = 100;
+    let rows: Vec<String> = (0..32)
+        .map(|r| match r {
+            0 => format!("S{}", ".".repeat(31)),
+            31 => format!("{}G", ".".repeat(31)),
+            _ => ".".repeat(32),
+        })
+        .collect();
+    // A step costs 1 and the goal pays 10 a step: the soft-optimal expert heads for it rather
+    // than wander.
+    let text = format!(
+        "slip = 0.1\nstep_reward = -1\ngoal_reward = 10\n{}\n",
+        rows.join("\n")
+    );
+    let layout = GridLayout::new(GridMap::parse(&text).map_err(|e| e.to_string())?);
+    let start = layout.model().start;
+    let dynamics = std::sync::Arc::new(layout.slip_dynamics());
+    let expert = soft_value_iteration(&*dynamics, &layout.state_reward(), HORIZON, 1.0);
+    let (per_step, _) = occupancy(&*dynamics, &expert.policy, &start, 1.0);
+    let visits = per_step[..HORIZON].iter().sum();
+    let features = layout.feature_matrix(Features::OneHot);
+    let irl = MaxEntIrl::from_visitation(dynamics, features, start, visits, HORIZON, 1.0)?;
+    let mut timed = irl.clone();
+    let start = Instant::now();
+    for _ in 0..20 {
+        timed.step();
+    }
+    let iteration_ms = 1000.0 * start.elapsed().as_secs_f64() / 20.0;
+    let mut whole = irl;
+    let start = Instant::now();
+    let reports = whole.run(StoppingRule::for_horizon(HORIZON));
+    Ok(json!({
+        "iteration_ms": iteration_ms,
+        "run_seconds": start.elapsed().as_secs_f64(),
+        "run_iterations": reports.len(),
+        "final_visitation_gap": reports.last().map(|r| r.visitation_gap),
     }))
 }
 

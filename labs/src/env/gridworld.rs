@@ -324,6 +324,15 @@ impl GridLayout {
         self.positions.len()
     }
 
+    /// The map's reward as a function of the state alone: what entering it pays, the step
+    /// reward included. IRL's true reward, beside the one it recovers.
+    pub fn state_reward(&self) -> DVector<f64> {
+        DVector::from_iterator(
+            self.n_states(),
+            self.enter_reward.iter().map(|r| r + self.map.step_reward),
+        )
+    }
+
     pub fn state_at(&self, row: usize, col: usize) -> Option<usize> {
         self.state_of_cell
             .get(row * self.map.width + col)
@@ -404,6 +413,28 @@ impl GridLayout {
                 .for_each(|(m, &x)| *m = f64::from(x));
         }
         matrix
+    }
+
+    /// The model's dynamics as slips: where each executed action leads from each state (a
+    /// terminal state keeps its agent), and the chance that an intended action is executed as
+    /// another.
+    pub fn slip_dynamics(&self) -> crate::tabular::soft_value_iteration::SlipDynamics {
+        let n_actions = MOVES.len();
+        let next = (0..self.n_states())
+            .flat_map(|s| {
+                (0..n_actions).map(move |taken| {
+                    if self.is_terminal(s) {
+                        s
+                    } else {
+                        self.next_state(s, taken)
+                    }
+                })
+            })
+            .collect();
+        let mixing = DMatrix::from_fn(n_actions, n_actions, |a, taken| {
+            self.executed_probability(a, taken)
+        });
+        crate::tabular::soft_value_iteration::SlipDynamics::new(next, &mixing)
     }
 
     /// The exact model: P[s][a][s'], expected reward r(s, a), start distribution and terminal

@@ -14,11 +14,10 @@
 //! state stays there for the rest of the horizon, as the model's absorbing terminal states do.
 
 use crate::imitation::trajectory::Trajectory;
-use crate::tabular::soft_value_iteration::{
-    SoftValues, SparseTransitions, occupancy, soft_value_iteration,
-};
+use crate::tabular::soft_value_iteration::{Dynamics, SoftValues, occupancy, soft_value_iteration};
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
+use std::sync::Arc;
 
 /// What one iteration reached.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -41,11 +40,22 @@ pub struct StoppingRule {
     pub max_iterations: usize,
 }
 
+impl StoppingRule {
+    /// Visits matched in every state to a thousandth of the horizon (of an episode's steps), or
+    /// 300 iterations.
+    pub fn for_horizon(horizon: usize) -> Self {
+        StoppingRule {
+            gradient_norm: 1e-6,
+            visitation_gap: 1e-3 * horizon as f64,
+            max_iterations: 300,
+        }
+    }
+}
+
 #[derive(Clone)]
 pub struct MaxEntIrl {
-    transitions: SparseTransitions,
-    /// |S| x k: a row of features per state.
-    features: DMatrix<f64>,
+    dynamics: Arc<dyn Dynamics>,
+    features: SparseFeatures,
     start: DVector<f64>,
     horizon: usize,
     gamma: f64,
@@ -57,6 +67,54 @@ pub struct MaxEntIrl {
     learning_rate: f64,
     moments: (DVector<f64>, DVector<f64>),
     pub iteration: usize,
+}
+
+/// A row of features per state, kept as its nonzero entries: one-hot, coordinate and cell-type
+/// features have one or two a state.
+#[derive(Debug, Clone)]
+struct SparseFeatures {
+    dim: usize,
+    rows: Vec<Vec<(usize, f64)>>,
+}
+
+impl SparseFeatures {
+    fn of(matrix: &DMatrix<f64>) -> Self {
+        let rows = matrix
+            .row_iter()
+            .map(|row| {
+                row.iter()
+                    .enumerate()
+                    .filter(|&(_, &x)| x != 0.0)
+                    .map(|(j, &x)| (j, x))
+                    .collect()
+            })
+            .collect();
+        SparseFeatures {
+            dim: matrix.ncols(),
+            rows,
+        }
+    }
+
+    /// x(s)^T w for every state.
+    fn times(&self, w: &DVector<f64>) -> DVector<f64> {
+        DVector::from_iterator(
+            self.rows.len(),
+            self.rows
+                .iter()
+                .map(|row| row.iter().map(|&(j, x)| x * w[j]).sum()),
+        )
+    }
+
+    /// sum_s d(s) x(s).
+    fn weighted_sum(&self, d: &DVector<f64>) -> DVector<f64> {
+        let mut total = DVector::zeros(self.dim);
+        for (row, &weight) in self.rows.iter().zip(d.iter()) {
+            for &(j, x) in row {
+                total[j] += weight * x;
+            }
+        }
+        total
+    }
 }
 
 /// Expected visits per demonstration within the horizon, each step weighted gamma^t; a
@@ -87,7 +145,7 @@ fn demonstrated_visits(
 impl MaxEntIrl {
     /// Learning from demonstrations (gridworld trajectories: each observation a state index).
     pub fn from_demonstrations(
-        transitions: SparseTransitions,
+        dynamics: Arc<dyn Dynamics>,
         features: DMatrix<f64>,
         start: DVector<f64>,
         demonstrations: &[Trajectory],
@@ -97,7 +155,7 @@ impl MaxEntIrl {
         if demonstrations.is_empty() {
             return Err("MaxEnt IRL needs at least one demonstration".into());
         }
-        let n = transitions.n_states();
+        let n = dynamics.n_states();
         let visits = demonstrated_visits(demonstrations, n, horizon, gamma);
         let demonstrated = demonstrations
             .iter()
@@ -106,14 +164,14 @@ impl MaxEntIrl {
                 states.zip(d.acts.iter().copied()).take(horizon).collect()
             })
             .collect();
-        let mut irl = Self::from_visitation(transitions, features, start, visits, horizon, gamma)?;
+        let mut irl = Self::from_visitation(dynamics, features, start, visits, horizon, gamma)?;
         irl.demonstrated = demonstrated;
         Ok(irl)
     }
 
     /// Learning from an expert's exact expected visits D_E.
     pub fn from_visitation(
-        transitions: SparseTransitions,
+        dynamics: Arc<dyn Dynamics>,
         features: DMatrix<f64>,
         start: DVector<f64>,
         expert_visitation: DVector<f64>,
@@ -123,17 +181,18 @@ impl MaxEntIrl {
         if horizon == 0 {
             return Err("the horizon must be at least 1".into());
         }
-        if features.nrows() != transitions.n_states() {
+        if features.nrows() != dynamics.n_states() {
             return Err(format!(
                 "{} feature rows for {} states",
                 features.nrows(),
-                transitions.n_states()
+                dynamics.n_states()
             ));
         }
         let k = features.ncols();
+        let features = SparseFeatures::of(&features);
         Ok(MaxEntIrl {
-            expert_counts: features.tr_mul(&expert_visitation),
-            transitions,
+            expert_counts: features.weighted_sum(&expert_visitation),
+            dynamics,
             features,
             start,
             horizon,
@@ -141,7 +200,7 @@ impl MaxEntIrl {
             expert_visitation,
             demonstrated: Vec::new(),
             weights: DVector::zeros(k),
-            learning_rate: 0.1,
+            learning_rate: 0.3,
             moments: (DVector::zeros(k), DVector::zeros(k)),
             iteration: 0,
         })
@@ -154,7 +213,7 @@ impl MaxEntIrl {
 
     /// R(s) = w^T x(s).
     pub fn reward(&self) -> DVector<f64> {
-        &self.features * &self.weights
+        self.features.times(&self.weights)
     }
 
     pub fn expert_visitation(&self) -> &DVector<f64> {
@@ -163,15 +222,14 @@ impl MaxEntIrl {
 
     /// The soft-optimal policy under the current reward, and its expected visits.
     pub fn solve(&self) -> (SoftValues, DVector<f64>) {
-        let soft =
-            soft_value_iteration(&self.transitions, &self.reward(), self.horizon, self.gamma);
+        let soft = soft_value_iteration(&*self.dynamics, &self.reward(), self.horizon, self.gamma);
         let visits = self.visits_of(&soft);
         (soft, visits)
     }
 
     /// sum_{t<H} gamma^t D_t: the visits of the states where the policy acts.
     fn visits_of(&self, soft: &SoftValues) -> DVector<f64> {
-        let (per_step, _) = occupancy(&self.transitions, &soft.policy, &self.start, self.gamma);
+        let (per_step, _) = occupancy(&*self.dynamics, &soft.policy, &self.start, self.gamma);
         let mut visits = DVector::zeros(self.start.len());
         let mut weight = 1.0;
         for d in &per_step[..self.horizon] {
@@ -198,7 +256,7 @@ impl MaxEntIrl {
     /// mu_E - mu(pi) at the current reward, with the policy and visits it came from.
     pub fn gradient(&self) -> (DVector<f64>, SoftValues, DVector<f64>) {
         let (soft, visits) = self.solve();
-        let gradient = &self.expert_counts - self.features.tr_mul(&visits);
+        let gradient = &self.expert_counts - self.features.weighted_sum(&visits);
         (gradient, soft, visits)
     }
 
@@ -251,11 +309,10 @@ mod tests {
 
     /// A 5 x 5 room (slipping with probability `slip`) whose true reward (one-hot features, so
     /// in their span) pays most in the far corner.
-    fn room_with(slip: f64) -> (GridLayout, SparseTransitions, DMatrix<f64>, DVector<f64>) {
+    fn room_with(slip: f64) -> (GridLayout, Arc<dyn Dynamics>, DMatrix<f64>, DVector<f64>) {
         let text = format!("slip = {slip}\nS....\n.....\n..#..\n.....\n.....\n");
         let layout = GridLayout::new(GridMap::parse(&text).unwrap());
-        let model = layout.model();
-        let transitions = SparseTransitions::from_dense(&model.transition);
+        let transitions: Arc<dyn Dynamics> = Arc::new(layout.slip_dynamics());
         let features = layout.feature_matrix(Features::OneHot);
         let n = layout.n_states();
         let truth = DVector::from_fn(n, |s, _| {
@@ -265,12 +322,12 @@ mod tests {
         (layout, transitions, features, truth)
     }
 
-    fn room() -> (GridLayout, SparseTransitions, DMatrix<f64>, DVector<f64>) {
+    fn room() -> (GridLayout, Arc<dyn Dynamics>, DMatrix<f64>, DVector<f64>) {
         room_with(0.1)
     }
 
-    fn expert(transitions: &SparseTransitions, truth: &DVector<f64>) -> SoftValues {
-        soft_value_iteration(transitions, truth, HORIZON, 1.0)
+    fn expert(transitions: &Arc<dyn Dynamics>, truth: &DVector<f64>) -> SoftValues {
+        soft_value_iteration(&**transitions, truth, HORIZON, 1.0)
     }
 
     /// Episodes of the soft-optimal expert, sampled on the model.
@@ -325,14 +382,14 @@ mod tests {
     /// The expected true return over the horizon of the finite-horizon optimal (hard) policy
     /// under `reward`.
     fn true_return_of_optimal(
-        transitions: &SparseTransitions,
+        transitions: &Arc<dyn Dynamics>,
         start: &DVector<f64>,
         reward: &DVector<f64>,
         truth: &DVector<f64>,
     ) -> f64 {
         // A soft policy at a large inverse temperature is the hard optimal policy to rounding.
-        let sharp = soft_value_iteration(transitions, &(reward * 1e3), HORIZON, 1.0);
-        let (per_step, _) = occupancy(transitions, &sharp.policy, start, 1.0);
+        let sharp = soft_value_iteration(&**transitions, &(reward * 1e3), HORIZON, 1.0);
+        let (per_step, _) = occupancy(&**transitions, &sharp.policy, start, 1.0);
         per_step[..HORIZON].iter().map(|d| d.dot(truth)).sum()
     }
 
@@ -341,7 +398,7 @@ mod tests {
         let (layout, transitions, features, truth) = room();
         let model = layout.model();
         let soft = expert(&transitions, &truth);
-        let (per_step, _) = occupancy(&transitions, &soft.policy, &model.start, 1.0);
+        let (per_step, _) = occupancy(&*transitions, &soft.policy, &model.start, 1.0);
         let expert_visits: DVector<f64> = per_step[..HORIZON].iter().sum();
         let expert_return = expert_visits.dot(&truth);
         let mut irl = MaxEntIrl::from_visitation(
@@ -409,7 +466,7 @@ mod tests {
         let (layout, transitions, features, truth) = room();
         let model = layout.model();
         let soft = expert(&transitions, &truth);
-        let (per_step, _) = occupancy(&transitions, &soft.policy, &model.start, 1.0);
+        let (per_step, _) = occupancy(&*transitions, &soft.policy, &model.start, 1.0);
         let exact: DVector<f64> = per_step[..HORIZON].iter().sum();
         let gap_with = |episodes: usize| {
             let demonstrations = sampled(&layout, &soft, episodes, 2);

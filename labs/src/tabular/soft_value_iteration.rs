@@ -9,6 +9,16 @@
 
 use nalgebra::{DMatrix, DVector};
 
+/// The dynamics both passes need, a state at a time.
+pub trait Dynamics: Send + Sync {
+    fn n_states(&self) -> usize;
+    fn n_actions(&self) -> usize;
+    /// `expected[a]` = sum_s' P(s' | s, a) v(s'), for every action.
+    fn expected_next(&self, s: usize, v: &DVector<f64>, expected: &mut [f64]);
+    /// `out[s']` += sum_a flow[a] P(s' | s, a).
+    fn spread(&self, s: usize, flow: &[f64], out: &mut DVector<f64>);
+}
+
 /// P(s' | s, a) kept, for each (state, action), as its few successors: a gridworld step reaches
 /// at most five states, so both passes cost |S| |A| times a handful, not |S|^2 |A|.
 #[derive(Debug, Clone, PartialEq)]
@@ -38,17 +48,96 @@ impl SparseTransitions {
             successors,
         }
     }
+}
 
-    pub fn n_states(&self) -> usize {
+impl Dynamics for SparseTransitions {
+    fn n_states(&self) -> usize {
         self.n_states
     }
 
-    pub fn n_actions(&self) -> usize {
+    fn n_actions(&self) -> usize {
         self.n_actions
     }
 
-    fn of(&self, s: usize, a: usize) -> &[(usize, f64)] {
-        &self.successors[s * self.n_actions + a]
+    fn expected_next(&self, s: usize, v: &DVector<f64>, expected: &mut [f64]) {
+        for (a, e) in expected.iter_mut().enumerate() {
+            *e = self.successors[s * self.n_actions + a]
+                .iter()
+                .map(|&(s2, p)| p * v[s2])
+                .sum();
+        }
+    }
+
+    fn spread(&self, s: usize, flow: &[f64], out: &mut DVector<f64>) {
+        for (a, &f) in flow.iter().enumerate() {
+            for &(s2, p) in &self.successors[s * self.n_actions + a] {
+                out[s2] += f * p;
+            }
+        }
+    }
+}
+
+/// Slipping dynamics, as a gridworld's: the intended action a is executed as `taken` with
+/// probability `mixing[(a, taken)]`, the same in every state, and an executed action leads to
+/// one state. Each pass then gathers |A| values a state and mixes them, instead of visiting
+/// every successor of every action.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SlipDynamics {
+    n_actions: usize,
+    /// At s * n_actions + taken: the state the executed action leads to.
+    next: Vec<usize>,
+    /// At a * n_actions + taken: P(taken | a).
+    mixing: Vec<f64>,
+}
+
+/// The most actions slipping dynamics hold (a gridworld has 4), so a state's reached values
+/// fit on the stack.
+const MAX_SLIP_ACTIONS: usize = 8;
+
+impl SlipDynamics {
+    pub fn new(next: Vec<usize>, mixing: &DMatrix<f64>) -> Self {
+        let n_actions = mixing.nrows();
+        assert!(n_actions <= MAX_SLIP_ACTIONS, "{n_actions} actions");
+        SlipDynamics {
+            n_actions,
+            next,
+            mixing: (0..n_actions * n_actions)
+                .map(|i| mixing[(i / n_actions, i % n_actions)])
+                .collect(),
+        }
+    }
+}
+
+impl Dynamics for SlipDynamics {
+    fn n_states(&self) -> usize {
+        self.next.len() / self.n_actions
+    }
+
+    fn n_actions(&self) -> usize {
+        self.n_actions
+    }
+
+    fn expected_next(&self, s: usize, v: &DVector<f64>, expected: &mut [f64]) {
+        let n = self.n_actions;
+        let mut reached = [0.0; MAX_SLIP_ACTIONS];
+        for (r, &s2) in reached.iter_mut().zip(&self.next[s * n..(s + 1) * n]) {
+            *r = v[s2];
+        }
+        for (e, mixing) in expected.iter_mut().zip(self.mixing.chunks_exact(n)) {
+            *e = mixing.iter().zip(&reached).map(|(m, r)| m * r).sum();
+        }
+    }
+
+    fn spread(&self, s: usize, flow: &[f64], out: &mut DVector<f64>) {
+        let n = self.n_actions;
+        for (taken, &s2) in self.next[s * n..(s + 1) * n].iter().enumerate() {
+            let executed: f64 = flow
+                .iter()
+                .zip(self.mixing[taken..].iter().step_by(n))
+                .map(|(f, m)| f * m)
+                .sum();
+            out[s2] += executed;
+        }
     }
 }
 
@@ -62,24 +151,24 @@ pub struct SoftValues {
 
 /// The backward pass: soft (log-sum-exp) Bellman backups from the horizon down to t = 0.
 pub fn soft_value_iteration(
-    transition: &SparseTransitions,
+    dynamics: &dyn Dynamics,
     state_reward: &DVector<f64>,
     horizon: usize,
     gamma: f64,
 ) -> SoftValues {
-    let (n_states, n_actions) = (transition.n_states, transition.n_actions);
+    let (n_states, n_actions) = (dynamics.n_states(), dynamics.n_actions());
     let mut values = vec![DVector::zeros(n_states); horizon];
     let mut policy = vec![DMatrix::zeros(n_states, n_actions); horizon];
     let mut q = vec![0.0; n_actions];
     for t in (0..horizon).rev() {
         let (now, later) = values.split_at_mut(t + 1);
-        let next = later.first();
         for s in 0..n_states {
-            for (a, q_a) in q.iter_mut().enumerate() {
-                let expected: f64 = next.map_or(0.0, |v| {
-                    transition.of(s, a).iter().map(|&(s2, p)| p * v[s2]).sum()
-                });
-                *q_a = state_reward[s] + gamma * expected;
+            match later.first() {
+                Some(next) => dynamics.expected_next(s, next, &mut q),
+                None => q.fill(0.0),
+            }
+            for q_a in q.iter_mut() {
+                *q_a = state_reward[s] + gamma * *q_a;
             }
             // log sum_a exp Q, shifted by the largest Q so nothing overflows; pi_t(a|s) =
             // exp(Q - V) is each shifted exponential over their sum.
@@ -100,22 +189,21 @@ pub fn soft_value_iteration(
 /// The forward pass: the state distribution at each of the H + 1 time steps, and their
 /// gamma-discounted sum.
 pub fn occupancy(
-    transition: &SparseTransitions,
+    dynamics: &dyn Dynamics,
     policy: &[DMatrix<f64>],
     start: &DVector<f64>,
     gamma: f64,
 ) -> (Vec<DVector<f64>>, DVector<f64>) {
     let mut per_step = vec![start.clone()];
+    let mut flow = vec![0.0; dynamics.n_actions()];
     for pi_t in policy {
         let current = per_step.last().unwrap();
         let mut next = DVector::zeros(current.len());
-        for s in (0..transition.n_states).filter(|&s| current[s] > 0.0) {
-            for a in 0..transition.n_actions {
-                let flow = current[s] * pi_t[(s, a)];
-                for &(s2, p) in transition.of(s, a) {
-                    next[s2] += flow * p;
-                }
+        for s in (0..dynamics.n_states()).filter(|&s| current[s] > 0.0) {
+            for (a, f) in flow.iter_mut().enumerate() {
+                *f = current[s] * pi_t[(s, a)];
             }
+            dynamics.spread(s, &flow, &mut next);
         }
         per_step.push(next);
     }
@@ -162,6 +250,32 @@ mod tests {
             count += 1;
         }
         assert!(count > 0);
+    }
+
+    /// A gridworld's slips give the passes of its full model.
+    #[test]
+    fn slip_dynamics_are_the_models_transitions() {
+        use crate::env::gridworld::{GridLayout, GridMap};
+        let layout = GridLayout::new(GridMap::parse("slip = 0.3\nS..#\n.#.G\n...X\n").unwrap());
+        let model = layout.model();
+        let (sparse, slips) = (
+            SparseTransitions::from_dense(&model.transition),
+            layout.slip_dynamics(),
+        );
+        let reward = DVector::from_fn(layout.n_states(), |s, _| (s as f64 * 0.37).sin());
+        let (a, b) = (
+            soft_value_iteration(&sparse, &reward, 12, 0.95),
+            soft_value_iteration(&slips, &reward, 12, 0.95),
+        );
+        for t in 0..12 {
+            assert!((&a.values[t] - &b.values[t]).amax() < 1e-12);
+            assert!((&a.policy[t] - &b.policy[t]).amax() < 1e-12);
+        }
+        let (d_a, _) = occupancy(&sparse, &a.policy, &model.start, 0.95);
+        let (d_b, _) = occupancy(&slips, &b.policy, &model.start, 0.95);
+        for (x, y) in d_a.iter().zip(&d_b) {
+            assert!((x - y).amax() < 1e-12);
+        }
     }
 
     #[test]

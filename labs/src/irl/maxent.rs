@@ -216,6 +216,10 @@ impl MaxEntIrl {
         self.features.times(&self.weights)
     }
 
+    pub fn horizon(&self) -> usize {
+        self.horizon
+    }
+
     pub fn expert_visitation(&self) -> &DVector<f64> {
         &self.expert_visitation
     }

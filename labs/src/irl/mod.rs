@@ -1,3 +1,4 @@
 //! Inverse RL: recovering the reward behind demonstrations (MaxEnt IRL).
 
+pub mod lab;
 pub mod maxent;

@@ -1,0 +1,320 @@
+//! MaxEnt IRL as a lab: its parameters (one schema for the command line, the page and
+//! validation), a session stepped one iteration at a time, what it shows (the recovered reward
+//! and the true one on the map, expert and learner visits, the soft-optimal policy), and the
+//! transfer of the recovered reward to a changed map, beside a cloned policy on the same map.
+
+use super::maxent::{IterationReport, MaxEntIrl, StoppingRule};
+use crate::env::gridworld::{Features, GridLayout};
+use crate::imitation::bc::{Dataset, Imitator, TabularClone};
+use crate::imitation::trajectory::{Trajectory, validate};
+use crate::params::{ParamSpec, ParamValues};
+use crate::tabular::soft_value_iteration::{occupancy, soft_value_iteration};
+use nalgebra::{DMatrix, DVector};
+use serde_json::{Value, json};
+use std::sync::Arc;
+
+pub fn schema() -> Vec<ParamSpec> {
+    vec![
+        ParamSpec::integer(
+            "horizon",
+            50.0,
+            1.0,
+            1000.0,
+            "steps of the finite horizon H",
+        ),
+        ParamSpec::float(
+            "gamma",
+            1.0,
+            0.5,
+            1.0,
+            "discount of the visits (1: the finite-horizon form)",
+        ),
+        ParamSpec::float(
+            "learning_rate",
+            0.3,
+            0.001,
+            10.0,
+            "Adam's step size on the reward weights",
+        ),
+        ParamSpec::integer(
+            "max_iterations",
+            300.0,
+            1.0,
+            100_000.0,
+            "iterations at most",
+        ),
+        ParamSpec::integer(
+            "demonstrations",
+            20.0,
+            1.0,
+            10_000.0,
+            "episodes of the optimal policy, when no demonstrations are given",
+        ),
+        ParamSpec::float(
+            "expert_noise",
+            0.0,
+            0.0,
+            1.0,
+            "chance that the optimal demonstrator acts at random",
+        ),
+    ]
+}
+
+/// Feature sets by the names the command line and the page use.
+pub fn features_named(name: &str) -> Result<Features, String> {
+    match name {
+        "onehot" | "one_hot" => Ok(Features::OneHot),
+        "coords" | "coordinates" => Ok(Features::Coordinates),
+        "celltype" | "cell_type" => Ok(Features::CellType),
+        other => Err(format!(
+            "unknown feature set '{other}' (onehot, coords, celltype)"
+        )),
+    }
+}
+
+/// A vector over states as the map's rows, null on walls.
+pub fn on_the_map(layout: &GridLayout, values: &DVector<f64>) -> Vec<Vec<Option<f64>>> {
+    (0..layout.map.height)
+        .map(|r| {
+            (0..layout.map.width)
+                .map(|c| layout.state_at(r, c).map(|s| values[s]))
+                .collect()
+        })
+        .collect()
+}
+
+/// The gridworld demonstrations recorded on `layout`, checked; the optimal policy's when none
+/// are given.
+fn demonstrations_on(
+    layout: &GridLayout,
+    given: Option<Vec<Trajectory>>,
+    params: &ParamValues,
+    rng: &mut crate::Rng,
+) -> Result<Vec<Trajectory>, String> {
+    let mut env = crate::env::gridworld::Gridworld::new(layout.map.clone(), Features::OneHot);
+    match given {
+        Some(demonstrations) => {
+            for (i, d) in demonstrations.iter().enumerate() {
+                validate(d, &env).map_err(|e| format!("demonstration {i}: {e}"))?;
+            }
+            Ok(demonstrations)
+        }
+        None => {
+            let expert = crate::imitation::experts::GridExpert::new(
+                layout,
+                0.98,
+                params.get("expert_noise"),
+            )
+            .map_err(|e| e.to_string())?;
+            Ok(expert.demonstrate(&mut env, params.usize("demonstrations"), rng))
+        }
+    }
+}
+
+pub struct IrlSession {
+    layout: GridLayout,
+    features: Features,
+    irl: MaxEntIrl,
+    rule: StoppingRule,
+    demonstrations: Vec<Trajectory>,
+    last: Option<IterationReport>,
+}
+
+impl IrlSession {
+    pub fn new(
+        layout: &GridLayout,
+        features: Features,
+        demonstrations: Option<Vec<Trajectory>>,
+        params: &ParamValues,
+        seed: u64,
+    ) -> Result<Self, String> {
+        let mut rng = crate::seeded_rng(seed);
+        let demonstrations = demonstrations_on(layout, demonstrations, params, &mut rng)?;
+        let horizon = params.usize("horizon");
+        let irl = MaxEntIrl::from_demonstrations(
+            Arc::new(layout.slip_dynamics()),
+            layout.feature_matrix(features),
+            layout.model().start,
+            &demonstrations,
+            horizon,
+            params.get("gamma"),
+        )?
+        .with_learning_rate(params.get("learning_rate"));
+        let rule = StoppingRule {
+            max_iterations: params.usize("max_iterations"),
+            ..StoppingRule::for_horizon(horizon)
+        };
+        Ok(IrlSession {
+            layout: layout.clone(),
+            features,
+            irl,
+            rule,
+            demonstrations,
+            last: None,
+        })
+    }
+
+    pub fn step(&mut self) -> IterationReport {
+        let report = self.irl.step();
+        self.last = Some(report);
+        report
+    }
+
+    pub fn converged(&self) -> bool {
+        self.last.is_some_and(|r| {
+            r.gradient_norm <= self.rule.gradient_norm
+                || r.visitation_gap <= self.rule.visitation_gap
+        })
+    }
+
+    pub fn finished(&self) -> bool {
+        self.converged() || self.irl.iteration >= self.rule.max_iterations
+    }
+
+    /// The recovered reward, a row per state of the soft-optimal policy at t = 0, and the
+    /// learner's visits.
+    pub fn picture(&self) -> (DVector<f64>, Vec<Vec<f64>>, DVector<f64>) {
+        let (soft, visits) = self.irl.solve();
+        let policy = soft.policy[0]
+            .row_iter()
+            .map(|r| r.iter().copied().collect())
+            .collect();
+        (self.irl.reward(), policy, visits)
+    }
+
+    /// What `policylab irl` prints and the page draws at the end.
+    pub fn summary(&self) -> Value {
+        let (reward, policy, visits) = self.picture();
+        json!({
+            "weights": self.irl.weights.as_slice(),
+            "reward_map": on_the_map(&self.layout, &reward),
+            "true_reward_map": on_the_map(&self.layout, &self.layout.state_reward()),
+            "expert_visitation": on_the_map(&self.layout, self.irl.expert_visitation()),
+            "learner_visitation": on_the_map(&self.layout, &visits),
+            "policy": policy,
+            "iterations": self.irl.iteration,
+            "converged": self.converged(),
+            "demonstrations": self.demonstrations.len(),
+        })
+    }
+
+    /// The recovered reward on `changed` (walls or starts moved): a feature set of cells
+    /// (coordinates, cell types) is evaluated there; one-hot weights follow their cell, and a
+    /// cell the old map did not have earns 0.
+    fn reward_on(&self, changed: &GridLayout) -> DVector<f64> {
+        match self.features {
+            Features::OneHot => {
+                let reward = self.irl.reward();
+                DVector::from_fn(changed.n_states(), |s, _| {
+                    let (r, c) = changed.positions[s];
+                    self.layout.state_at(r, c).map_or(0.0, |old| reward[old])
+                })
+            }
+            _ => changed.feature_matrix(self.features) * &self.irl.weights,
+        }
+    }
+
+    /// The lecture's argument on a changed map: the optimal policy for the recovered reward,
+    /// the expert (optimal for the true reward there) and the behavioral clone of the same
+    /// demonstrations (its table followed cell by cell), each's true expected return over the
+    /// horizon, exactly.
+    pub fn transfer(&self, changed: &GridLayout) -> Value {
+        let horizon = self.irl.horizon();
+        let dynamics = changed.slip_dynamics();
+        let start = changed.model().start;
+        let truth = changed.state_reward();
+        let true_return = |policy: &[DMatrix<f64>]| -> f64 {
+            let (per_step, _) = occupancy(&dynamics, policy, &start, 1.0);
+            per_step[..horizon].iter().map(|d| d.dot(&truth)).sum()
+        };
+        // The optimal policy for a reward, as the soft one at a large inverse temperature.
+        let optimal_for = |reward: &DVector<f64>| {
+            soft_value_iteration(&dynamics, &(reward * 1e3), horizon, 1.0).policy
+        };
+        let irl_policy = optimal_for(&self.reward_on(changed));
+        let expert_policy = optimal_for(&truth);
+        let clone = self.clone_on(changed);
+        let clone_policy = vec![clone.clone(); horizon];
+        let stationary = |policy: &[DMatrix<f64>]| -> Vec<Vec<f64>> {
+            policy[0]
+                .row_iter()
+                .map(|r| r.iter().copied().collect())
+                .collect()
+        };
+        json!({
+            "reward_map": on_the_map(changed, &self.reward_on(changed)),
+            "irl_return": true_return(&irl_policy),
+            "expert_return": true_return(&expert_policy),
+            "clone_return": true_return(&clone_policy),
+            "irl_policy": stationary(&irl_policy),
+            "clone_policy": stationary(&clone_policy),
+        })
+    }
+
+    /// Behavioral cloning of the demonstrations, its table carried to `changed` cell by cell
+    /// (a cell it never saw: at random).
+    fn clone_on(&self, changed: &GridLayout) -> DMatrix<f64> {
+        let mut clone = TabularClone::new(self.layout.n_states(), 4, 0.01);
+        clone.fit(
+            &Dataset::from_trajectories(&self.demonstrations),
+            &mut crate::seeded_rng(0),
+        );
+        let table = clone.table();
+        DMatrix::from_fn(changed.n_states(), 4, |s, a| {
+            let (r, c) = changed.positions[s];
+            self.layout
+                .state_at(r, c)
+                .map_or(0.25, |old| table[(old, a)])
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::env::gridworld::GridMap;
+
+    fn layout(text: &str) -> GridLayout {
+        GridLayout::new(GridMap::parse(text).unwrap())
+    }
+
+    /// The lecture's argument: the map's start moves to the far side of a wall the
+    /// demonstrations never had to go round. The clone's table knows only the old way; the
+    /// recovered reward (coordinates, so it is defined on every cell) still says where the goal
+    /// is, and its policy earns far more than the clone's.
+    #[test]
+    fn a_recovered_reward_transfers_to_a_changed_map_where_the_clone_does_not() {
+        let old = layout("step_reward = -0.05\nS.......\n........\n........\n.......G\n");
+        let changed = layout("step_reward = -0.05\n........\n.######.\n.......S\n.......G\n");
+        let mut params = ParamValues::defaults(schema());
+        params.set("horizon", 30.0).unwrap();
+        let mut session = IrlSession::new(&old, Features::Coordinates, None, &params, 0).unwrap();
+        while !session.finished() {
+            session.step();
+        }
+        let moved = session.transfer(&changed);
+        let (irl, clone, expert) = (
+            moved["irl_return"].as_f64().unwrap(),
+            moved["clone_return"].as_f64().unwrap(),
+            moved["expert_return"].as_f64().unwrap(),
+        );
+        assert!(irl > clone + 0.5 * (expert - clone), "{moved}");
+        assert!(irl <= expert + 1e-9, "{moved}");
+    }
+
+    #[test]
+    fn a_demonstration_from_another_map_is_named() {
+        let small = layout("S..\n...\n..G\n");
+        let stray = Trajectory {
+            obs: vec![vec![0.0], vec![40.0]],
+            acts: vec![1],
+            rews: vec![0.0],
+            terminal: false,
+        };
+        let params = ParamValues::defaults(schema());
+        let error = IrlSession::new(&small, Features::OneHot, Some(vec![stray]), &params, 0)
+            .err()
+            .unwrap();
+        assert!(error.starts_with("demonstration 0: obs"), "{error}");
+    }
+}

@@ -76,6 +76,7 @@ fn help_lists_the_subcommands() {
         "dagger",
         "compounding",
         "demonstrate",
+        "irl",
         "bench",
     ] {
         assert!(
@@ -785,4 +786,99 @@ fn bc_on_cartpole_clones_the_controller() {
             > 0.9,
         "{epochs:?}"
     );
+}
+
+#[test]
+fn irl_recovers_a_reward_whose_visits_match_the_optimal_demonstrations() {
+    let run = succeeded_json(&[
+        "irl",
+        "--map",
+        "small",
+        "--expert",
+        "optimal",
+        "--episodes",
+        "10",
+        "--features",
+        "onehot",
+        "--horizon",
+        "20",
+        "--json",
+    ]);
+    assert_eq!(run["converged"], true, "{run}");
+    // The small map's second row is ".#.#.": walls are null on every map.
+    for name in [
+        "reward_map",
+        "true_reward_map",
+        "expert_visitation",
+        "learner_visitation",
+    ] {
+        let row = &run[name][1];
+        assert!(
+            row[1].is_null() && row[3].is_null() && row[0].is_number(),
+            "{name}: {row}"
+        );
+    }
+    let cells = |name: &str| -> Vec<f64> {
+        run[name]
+            .as_array()
+            .unwrap()
+            .iter()
+            .flat_map(|row| row.as_array().unwrap().iter().filter_map(Value::as_f64))
+            .collect()
+    };
+    let (expert, learner) = (cells("expert_visitation"), cells("learner_visitation"));
+    // Every one of the 20 steps is spent somewhere (the goal absorbs what reaches it).
+    assert!((expert.iter().sum::<f64>() - 20.0).abs() < 1e-9);
+    assert!((learner.iter().sum::<f64>() - 20.0).abs() < 1e-6);
+    let gap = expert
+        .iter()
+        .zip(&learner)
+        .map(|(e, l)| (e - l).abs())
+        .fold(0.0, f64::max);
+    assert!(gap <= 0.02 + 1e-12, "stopped at a gap of {gap}");
+    let last = run["history"].as_array().unwrap().last().unwrap().clone();
+    assert_eq!(run["iterations"], last["iteration"]);
+    assert_eq!(
+        run["weights"].as_array().unwrap().len(),
+        20,
+        "one weight per state"
+    );
+}
+
+#[test]
+fn irl_names_what_is_wrong() {
+    let maze = std::env::temp_dir().join(format!("policylab-irl-maze-{}.json", std::process::id()));
+    let file = succeeded_json(&["demonstrate", "--map", "maze", "--demonstrations", "1"]);
+    std::fs::write(&maze, file.to_string()).unwrap();
+    let startless =
+        std::env::temp_dir().join(format!("policylab-irl-nostart-{}.txt", std::process::id()));
+    std::fs::write(&startless, "...\n..G\n").unwrap();
+    assert_clear_errors(&[
+        (
+            &["irl", "--map", "small", "--features", "pixels"],
+            "--features: unknown feature set 'pixels'",
+        ),
+        (
+            &["irl", "--map", "small", "--horizon", "0"],
+            "--horizon: horizon = 0 is out of range",
+        ),
+        (
+            &["irl", "--map", "small", "--demos", maze.to_str().unwrap()],
+            "demonstration 0: obs",
+        ),
+        (
+            &["irl", "--map", startless.to_str().unwrap()],
+            "no start cell",
+        ),
+        (
+            &[
+                "irl",
+                "--expert",
+                "optimal",
+                "--demos",
+                maze.to_str().unwrap(),
+            ],
+            "choose one",
+        ),
+    ]);
 }

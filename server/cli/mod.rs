@@ -4,6 +4,7 @@
 mod bench;
 mod gae;
 mod imitation;
+mod irl;
 mod schema_options;
 mod serve;
 mod simulate;
@@ -45,6 +46,8 @@ pub enum Command {
     Compounding(imitation::ImitationArgs),
     /// The scripted expert's demonstrations, as a file that --demos and the lab import.
     Demonstrate(imitation::ImitationArgs),
+    /// MaxEnt IRL on a gridworld: the recovered reward, the visits, and its transfer, as JSON.
+    Irl(irl::IrlArgs),
     /// Measure the engine's speed and print the figures.
     Bench(bench::BenchArgs),
 }
@@ -64,6 +67,7 @@ pub fn run(cli: Cli) -> Result<(), String> {
         Command::Dagger(args) => imitation::run(ImitationLab::Dagger, &args),
         Command::Compounding(args) => imitation::run(ImitationLab::Compounding, &args),
         Command::Demonstrate(args) => imitation::run(ImitationLab::Demonstrate, &args),
+        Command::Irl(args) => irl::run(&args),
         Command::Bench(args) => bench::run(&args),
     }
 }

@@ -44,7 +44,7 @@ pub fn schema() -> Vec<ParamSpec> {
             "iterations at most",
         ),
         ParamSpec::integer(
-            "demonstrations",
+            "episodes",
             20.0,
             1.0,
             10_000.0,
@@ -106,7 +106,7 @@ fn demonstrations_on(
                 params.get("expert_noise"),
             )
             .map_err(|e| e.to_string())?;
-            Ok(expert.demonstrate(&mut env, params.usize("demonstrations"), rng))
+            Ok(expert.demonstrate(&mut env, params.usize("episodes"), rng))
         }
     }
 }

@@ -1,0 +1,95 @@
+//! `policylab irl`: MaxEnt IRL on a gridworld, headless, printed as one JSON object. The
+//! demonstrations are a file the lab exported (`--demos`) or episodes of the map's optimal
+//! policy (`--expert optimal`, the default); `--transfer-map` also takes the recovered reward to
+//! a changed map. The parameters are the page's (`--list` prints them).
+
+use super::imitation::read_demonstrations;
+use super::schema_options;
+use super::simulate::load_map;
+use clap::Arg;
+use labs::env::gridworld::{GridLayout, GridMap};
+use labs::irl::lab::{IrlSession, features_named, schema};
+
+#[derive(Debug, clap::Args)]
+pub struct IrlArgs {
+    /// --map, --demos or --expert optimal, --features, --transfer-map, --seed, --json, --list
+    /// and one --NAME VALUE per parameter.
+    #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
+    pub options: Vec<String>,
+}
+
+fn options() -> Vec<Arg> {
+    vec![
+        Arg::new("map").long("map").help(
+            "a shipped map's name or a map file (default: the demonstrations' map, or small)",
+        ),
+        Arg::new("demos")
+            .long("demos")
+            .help("a demonstrations file exported by the lab"),
+        Arg::new("expert")
+            .long("expert")
+            .value_parser(["optimal"])
+            .help(
+                "without --demos: demonstrations of the map's optimal policy (--episodes of them)",
+            ),
+        Arg::new("features")
+            .long("features")
+            .default_value("onehot")
+            .help("onehot, coords or celltype"),
+        Arg::new("transfer-map")
+            .long("transfer-map")
+            .help("a changed map (name or file) to take the recovered reward to"),
+    ]
+}
+
+pub fn run(args: &IrlArgs) -> Result<(), String> {
+    let command = schema_options::command("policylab irl".into(), options(), &schema());
+    let Some((matches, params, seed)) = schema_options::parse(command, &args.options, schema())?
+    else {
+        return Ok(());
+    };
+    let features = features_named(matches.get_one::<String>("features").expect("a default"))
+        .map_err(|e| format!("--features: {e}"))?;
+    let file = matches
+        .get_one::<String>("demos")
+        .map(|path| read_demonstrations(path))
+        .transpose()?;
+    if matches.contains_id("demos") && matches.contains_id("expert") {
+        return Err("--demos and --expert optimal each give the demonstrations: choose one".into());
+    }
+    if let Some(env) = file
+        .as_ref()
+        .and_then(|f| f.env.as_deref())
+        .filter(|&e| e != "gridworld")
+    {
+        return Err(format!(
+            "--demos: recorded on {env}; IRL runs on a gridworld"
+        ));
+    }
+    let map = match (
+        matches.get_one::<String>("map"),
+        file.as_ref().and_then(|f| f.map_text.as_deref()),
+    ) {
+        (Some(name), _) => load_map(Some(name))?,
+        (None, Some(text)) => GridMap::parse(text).map_err(|e| format!("--demos: its map: {e}"))?,
+        (None, None) => load_map(Some("small"))?,
+    };
+    let layout = GridLayout::new(map);
+    let demonstrations = file.map(|f| f.trajectories);
+    let mut session = IrlSession::new(&layout, features, demonstrations, &params, seed)
+        .map_err(|e| format!("--demos: {e}"))?;
+    let mut history = Vec::new();
+    while !session.finished() {
+        history.push(session.step());
+    }
+    let mut summary = session.summary();
+    summary["history"] = serde_json::json!(history);
+    if let Some(name) = matches.get_one::<String>("transfer-map") {
+        let changed = GridLayout::new(
+            load_map(Some(name)).map_err(|e| e.replace("--map", "--transfer-map"))?,
+        );
+        summary["transfer"] = session.transfer(&changed);
+    }
+    println!("{summary}");
+    Ok(())
+}

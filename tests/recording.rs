@@ -442,3 +442,63 @@ async fn a_gridworld_clone_shows_where_no_demonstration_went() {
     assert!(!uncovered.is_empty(), "{}", lines[0]);
     assert_eq!(highlighted, uncovered);
 }
+
+#[tokio::test]
+async fn irl_is_a_run_one_iteration_per_step_as_the_command_line_computes_it() {
+    let server = Server::start_with(&["--no-rerun"]);
+    let body = json!({"env": "gridworld", "map": "small", "algo": "irl", "features": "coords", "params": {"horizon": 20, "episodes": 10}, "seed": 3});
+    let events = server.run_to_its_end(&body).await;
+    let metrics: Vec<&Value> = events.iter().filter(|e| e["type"] == "metrics").collect();
+    let printed = policylab_json_lines(&[
+        "irl",
+        "--map",
+        "small",
+        "--features",
+        "coords",
+        "--horizon",
+        "20",
+        "--episodes",
+        "10",
+        "--seed",
+        "3",
+        "--json",
+    ])
+    .remove(0);
+    assert_eq!(
+        metrics.len() as u64,
+        printed["iterations"].as_u64().unwrap()
+    );
+    let summary = &metrics.last().unwrap()["report"]["summary"];
+    for field in [
+        "weights",
+        "reward_map",
+        "expert_visitation",
+        "learner_visitation",
+    ] {
+        assert_eq!(summary[field], printed[field], "{field}");
+    }
+    for (metric, line) in metrics.iter().zip(printed["history"].as_array().unwrap()) {
+        assert_eq!(metric["scalars"]["gradient_norm"], line["gradient_norm"]);
+    }
+    let reward = events
+        .iter()
+        .rfind(|e| e["type"] == "view" && e["name"] == "irl/reward")
+        .expect("the recovered reward on the map");
+    assert_eq!(reward["view"]["reward"].as_array().unwrap().len(), 20);
+    // The bundle's command line reruns it to the same CSV.
+    let id = events[0]["run"]["id"].as_str().unwrap().to_string();
+    let mut bundle = server.bundle(&[&id]).await;
+    let command = bundle.text(&format!("{id}/command.txt"));
+    assert!(
+        command.contains("--algo irl") && command.contains("--features coords"),
+        "{command}"
+    );
+    let out = std::env::temp_dir().join(format!("policylab-irl-{}", std::process::id()));
+    let mut args: Vec<&str> = command.split_whitespace().skip(1).collect();
+    args.extend(["--out", out.to_str().unwrap()]);
+    policylab_json_lines(&args);
+    assert_eq!(
+        std::fs::read_to_string(out.join("metrics.csv")).unwrap(),
+        bundle.text(&format!("{id}/metrics.csv"))
+    );
+}

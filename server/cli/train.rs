@@ -28,7 +28,7 @@ pub struct TrainArgs {
     /// Gridworld only: a shipped map name or a map file.
     #[arg(long)]
     pub map: Option<String>,
-    /// vpg, ppo-clip, ppo-kl, trpo or value-iteration.
+    /// vpg, ppo-clip, ppo-kl, trpo, value-iteration, bc, dagger or irl.
     #[arg(long, default_value = "ppo-clip")]
     pub algo: String,
     /// A parameter as name=value (repeatable); `policylab train --algo A --list` shows them.
@@ -59,7 +59,10 @@ pub struct TrainArgs {
     /// With --record: also stream to a Rerun viewer or proxy at this address.
     #[arg(long, value_name = "rerun+http://HOST:PORT/proxy")]
     pub rerun_url: Option<String>,
-    /// bc: learn from this demonstrations file (as the lab exports it, or as a bundle holds it)
+    /// irl: the state features the reward is linear in: onehot, coords or celltype.
+    #[arg(long, default_value = "onehot")]
+    pub features: String,
+    /// bc, irl: learn from this demonstrations file (as the lab exports it, or as a bundle holds it)
     /// instead of the scripted expert.
     #[arg(long)]
     pub demos: Option<String>,
@@ -122,6 +125,7 @@ fn build_config(args: &TrainArgs) -> Result<RunConfig, String> {
         params: params.iter().map(|(n, v)| (n.to_string(), v)).collect(),
         seed: args.seed,
         demonstrations: None,
+        features: (lab == Lab::Irl).then(|| args.features.clone()),
     };
     let mut config = RunConfig {
         request,
@@ -130,6 +134,8 @@ fn build_config(args: &TrainArgs) -> Result<RunConfig, String> {
         params,
         grid,
         demonstrations: None,
+        features: labs::irl::lab::features_named(&args.features)
+            .map_err(|e| format!("--features: {e}"))?,
     };
     if let Some(demonstrations) = demonstrations {
         config
@@ -173,7 +179,9 @@ pub fn run(args: &TrainArgs) -> Result<(), String> {
     }
     match config.lab {
         Lab::PolicyGradient(algorithm) => train_seeds(&config, algorithm, &changes, args),
-        Lab::ValueIteration | Lab::Bc | Lab::Dagger => run_lab_job(&config, &changes, args),
+        Lab::ValueIteration | Lab::Bc | Lab::Dagger | Lab::Irl => {
+            run_lab_job(&config, &changes, args)
+        }
     }
 }
 

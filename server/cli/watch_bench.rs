@@ -25,6 +25,7 @@ fn request() -> RunRequest {
         params: [("total_steps".to_string(), STEPS)].into(),
         seed: 0,
         demonstrations: None,
+        features: None,
     }
 }
 

@@ -7,6 +7,8 @@ use labs::env::maps;
 use labs::imitation::job::{BcJob, DaggerJob};
 use labs::imitation::lab::{ImitationLab, Setting};
 use labs::imitation::trajectory::Trajectory;
+use labs::irl::job::IrlJob;
+use labs::irl::lab as irl;
 use labs::job::Job;
 use labs::params::{ParamError, ParamSpec, ParamValues};
 use labs::pg::job::PolicyGradientJob;
@@ -55,6 +57,8 @@ pub enum Lab {
     Bc,
     /// DAgger with the scripted expert, one round per step.
     Dagger,
+    /// MaxEnt inverse RL on a gridworld, one iteration per step.
+    Irl,
 }
 
 impl Lab {
@@ -62,7 +66,7 @@ impl Lab {
 
     pub fn all() -> Vec<Lab> {
         let mut labs: Vec<Lab> = Algorithm::ALL.map(Lab::PolicyGradient).to_vec();
-        labs.extend([Lab::ValueIteration, Lab::Bc, Lab::Dagger]);
+        labs.extend([Lab::ValueIteration, Lab::Bc, Lab::Dagger, Lab::Irl]);
         labs
     }
 
@@ -72,6 +76,7 @@ impl Lab {
             Lab::ValueIteration => Self::VALUE_ITERATION,
             Lab::Bc => ImitationLab::Bc.name(),
             Lab::Dagger => ImitationLab::Dagger.name(),
+            Lab::Irl => "irl",
         }
     }
 
@@ -100,6 +105,7 @@ impl Lab {
             (Lab::ValueIteration, _) => value_iteration::schema(),
             (Lab::Bc, env) => ImitationLab::Bc.schema(env == Environment::Gridworld),
             (Lab::Dagger, env) => ImitationLab::Dagger.schema(env == Environment::Gridworld),
+            (Lab::Irl, _) => irl::schema(),
         }
     }
 
@@ -133,6 +139,10 @@ pub struct RunRequest {
     /// expert's.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub demonstrations: Option<Vec<i64>>,
+    /// irl: the state features the reward is linear in (onehot, coords, celltype; onehot when
+    /// not given).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub features: Option<String>,
 }
 
 /// Demonstrations a behavioral-cloning run learns from: the file they export as (which a
@@ -198,6 +208,8 @@ pub struct RunConfig {
     pub params: ParamValues,
     pub grid: Option<GridMap>,
     pub demonstrations: Option<Demonstrations>,
+    /// irl: the reward's features.
+    pub features: Features,
 }
 
 impl RunConfig {
@@ -212,9 +224,9 @@ impl RunConfig {
                 why,
             )
         };
-        if self.lab != Lab::Bc {
+        if !matches!(self.lab, Lab::Bc | Lab::Irl) {
             return Err(refuse(format!(
-                "{} does not learn from saved demonstrations; bc does",
+                "{} does not learn from saved demonstrations; bc and irl do",
                 self.lab.name()
             )));
         }
@@ -294,6 +306,17 @@ impl RunConfig {
                 let map = map.clone().expect("validation requires a gridworld");
                 Box::new(ValueIterationJob::new(GridLayout::new(map).model(), params))
             }
+            (Lab::Irl, map) => {
+                let layout = GridLayout::new(map.clone().expect("validation requires a gridworld"));
+                let demonstrations = self.demonstrations.as_ref().map(|d| d.trajectories.clone());
+                Box::new(IrlJob::new(
+                    &layout,
+                    self.features,
+                    demonstrations,
+                    params,
+                    seed,
+                )?)
+            }
             (lab @ (Lab::Bc | Lab::Dagger), map) => {
                 let layout = map.clone().map(GridLayout::new);
                 let demonstrations = self.demonstrations.as_ref().map(|d| d.trajectories.clone());
@@ -336,6 +359,15 @@ impl RunRequest {
             Environment::CartPole => None,
             Environment::Gridworld => Some(self.grid_map(saved_map)?),
         };
+        let features =
+            irl::features_named(self.features.as_deref().unwrap_or("onehot")).map_err(|e| {
+                FieldError::new(
+                    "features",
+                    json!(self.features),
+                    "onehot, coords, celltype",
+                    e,
+                )
+            })?;
         let mut params = lab.default_params(env);
         for (name, &value) in &self.params {
             params
@@ -349,6 +381,7 @@ impl RunRequest {
             params,
             grid,
             demonstrations: None,
+            features,
         })
     }
 

@@ -66,6 +66,14 @@ pub fn command_line(config: &RunConfig, changes: &[Value]) -> String {
     if config.demonstrations.is_some() {
         words.push(format!("--demos {DEMONSTRATIONS_FILE}"));
     }
+    if let Some(features) = config
+        .request
+        .features
+        .as_deref()
+        .filter(|_| config.lab == Lab::Irl)
+    {
+        words.push(format!("--features {features}"));
+    }
     for (name, value) in config.changed_params() {
         if name != "total_steps" {
             words.push(format!("--set {name}={value}"));

@@ -1,4 +1,5 @@
 //! Inverse RL: recovering the reward behind demonstrations (MaxEnt IRL).
 
+pub mod job;
 pub mod lab;
 pub mod maxent;

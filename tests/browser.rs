@@ -283,6 +283,7 @@ async fn home_page_links_every_lab() {
             "/lab/demonstrate",
             "/lab/bc",
             "/lab/dagger",
+            "/lab/irl",
             "/lab/compounding",
             "/lab/compare",
             "/lab/editor"
@@ -1610,4 +1611,42 @@ async fn dagger_lab_asks_the_student_to_label_the_learners_states_and_resumes_af
     .await;
     assert_eq!(rows, 3, "a header and both rounds");
     finish(client, "dagger-student").await;
+}
+
+#[tokio::test]
+async fn irl_lab_draws_the_recovered_reward_and_both_visits_with_the_servers_numbers() {
+    let session = session().await;
+    let (server, client) = (&session.server, session.client.clone());
+    let page = "/lab/irl?map=small&features=coords&horizon=20&episodes=10&seed=2";
+    client.goto(&server.url(page)).await.unwrap();
+    let id = run_the_imitation_page(&client).await;
+    let run = server.get_json(&format!("/api/runs/{id}")).await;
+    assert_eq!(run["config"]["features"], "coords");
+    let metrics = run_metrics(server, &id).await;
+    let column = |name: &str| -> Vec<Option<f64>> {
+        metrics
+            .iter()
+            .map(|m| m["scalars"][name].as_f64())
+            .collect()
+    };
+    assert_plotted(&client, "feature gap", 1, &column("gradient_norm")).await;
+    assert_plotted(&client, "visit gap", 1, &column("visitation_gap")).await;
+    let last = &metrics.last().unwrap()["report"];
+    for key in ["visitation_gap", "gradient_norm", "log_likelihood"] {
+        assert_summary(&client, key, &last[key]).await;
+    }
+    assert_summary(&client, "iterations", &last["summary"]["iterations"]).await;
+    // Four maps: the recovered reward, the true one, and both visits.
+    let canvases = eval(
+        &client,
+        "return document.querySelectorAll('#irl-maps canvas').length;",
+    )
+    .await;
+    assert_eq!(canvases, 4);
+    eval(
+        &client,
+        "document.getElementById('irl-maps').scrollIntoView(); return true;",
+    )
+    .await;
+    finish(client, "irl").await;
 }

@@ -52,7 +52,7 @@ pub struct LabLink {
     pub idea: &'static str,
 }
 
-pub const LABS: [LabLink; 11] = [
+pub const LABS: [LabLink; 12] = [
     LabLink {
         href: "/lab/ppo",
         title: "Trust regions: VPG, PPO and TRPO",
@@ -92,6 +92,11 @@ pub const LABS: [LabLink; 11] = [
         href: "/lab/dagger",
         title: "DAgger",
         idea: "Let the learner drive, ask the expert what it should have done, and retrain: round by round beside cloning on as many labels.",
+    },
+    LabLink {
+        href: "/lab/irl",
+        title: "MaxEnt inverse RL",
+        idea: "Recover the reward behind demonstrations, yours included: the reward map, the visits it explains, and a policy that follows it where the map changed.",
     },
     LabLink {
         href: "/lab/compounding",
@@ -308,10 +313,10 @@ async fn imitation_lab(state: AppState, lab: Lab, title: &'static str) -> Respon
     render(ImitationPage {
         title,
         sheet: sheet(name),
-        script: if lab == Lab::Bc {
-            "bc_lab.js"
-        } else {
-            "dagger_lab.js"
+        script: match lab {
+            Lab::Bc => "bc_lab.js",
+            Lab::Irl => "irl_lab.js",
+            _ => "dagger_lab.js",
         },
         lab: name,
         schemas: serde_json::Value::Object(schemas).to_string(),
@@ -326,6 +331,15 @@ async fn imitation_lab(state: AppState, lab: Lab, title: &'static str) -> Respon
 
 async fn bc_lab(State(state): State<AppState>) -> Response {
     imitation_lab(state, Lab::Bc, "Behavioral cloning").await
+}
+
+async fn irl_lab(State(state): State<AppState>) -> Response {
+    imitation_lab(
+        state,
+        Lab::Irl,
+        "MaxEnt inverse RL: the reward behind the demonstrations",
+    )
+    .await
 }
 
 async fn dagger_lab(State(state): State<AppState>) -> Response {
@@ -462,6 +476,7 @@ pub fn router(state: AppState) -> Router {
         .route("/lab/compounding", get(compounding_lab))
         .route("/lab/bc", get(bc_lab))
         .route("/lab/dagger", get(dagger_lab))
+        .route("/lab/irl", get(irl_lab))
         .route("/static/{*path}", get(asset))
         .route(
             "/api/runs",

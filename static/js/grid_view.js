@@ -1,6 +1,7 @@
-// Draws a gridworld: the value of each state as a viridis heatmap, the policy as arrows whose
+// Draws a gridworld: the value of each state as a viridis heatmap (or, for signed values such as
+// a reward, `diverging`: blue below zero, white at it, red above), the policy as arrows whose
 // length is the action's probability, highlighted states framed, and the agent of the animation.
-import { viridis } from '/static/js/colormap.js';
+import { viridis, diverging } from '/static/js/colormap.js';
 
 const ARROWS = [[0, -1], [1, 0], [0, 1], [-1, 0]]; // up, right, down, left
 
@@ -15,13 +16,14 @@ export function cellsOf(rows) {
 export function createGridView(canvas, layout) {
   const ctx = canvas.getContext('2d');
   const cells = cellsOf(layout.rows);
-  const view = { values: null, policy: null, highlighted: [], agent: null, frames: 0 };
+  const view = { values: null, policy: null, highlighted: [], diverging: false, agent: null, frames: 0 };
   const draw = () => render(ctx, canvas, layout, cells, view);
   return {
     showValues(event) {
       view.values = event.values;
       view.policy = event.policy;
       view.highlighted = event.highlighted || [];
+      view.diverging = !!event.diverging;
       canvas.dataset.highlighted = String(view.highlighted.length);
       draw();
     },
@@ -36,6 +38,8 @@ function render(ctx, canvas, layout, cells, view) {
   ctx.clearRect(0, 0, canvas.width, canvas.height);
   const values = view.values || [];
   const [lo, hi] = [Math.min(...values, 0), Math.max(...values, 0)];
+  const extent = Math.max(Math.abs(lo), Math.abs(hi));
+  const colour = (v) => (view.diverging ? diverging(extent > 0 ? v / extent : 0) : viridis(hi > lo ? (v - lo) / (hi - lo) : 0.5));
   layout.rows.forEach((row, r) => [...row].forEach((c, col) => {
     ctx.fillStyle = c === '#' ? '#333' : '#ddd';
     ctx.fillRect(col * size, r * size, size - 1, size - 1);
@@ -44,7 +48,7 @@ function render(ctx, canvas, layout, cells, view) {
     const x = col * size;
     const y = r * size;
     if (values.length) {
-      ctx.fillStyle = viridis(hi > lo ? (values[s] - lo) / (hi - lo) : 0.5);
+      ctx.fillStyle = colour(values[s]);
       ctx.fillRect(x, y, size - 1, size - 1);
     }
     const kind = layout.rows[r][col];

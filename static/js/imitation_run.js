@@ -14,12 +14,17 @@ const $ = (id) => document.getElementById(id);
 // `onSetup(state)` (the form changed), `onStart()`, `onReport(report, progress)`,
 // `onEnd(report)` (the last report of a finished run); optionally `schema(state)` (other
 // parameters than the run's) and `startsItself(state)` with `start(params)` (the start button
-// begins something else than a run).
+// begins something else than a run), `onView(event)` (the page draws the job's views itself) and
+// `gridworldOnly`.
 export function createImitationLab(lab) {
   const root = $('imitation-lab');
   const schemas = JSON.parse(root.dataset.schemas);
   const maps = JSON.parse(root.dataset.maps);
   const state = readState({ env: 'gridworld', map: 'small', seed: '0', ...lab.defaults });
+  if (lab.gridworldOnly) {
+    state.env = 'gridworld';
+    $('env').closest('label').hidden = true;
+  }
   const session = createRunSession();
   let run = null;
   let charts = [];
@@ -43,8 +48,9 @@ export function createImitationLab(lab) {
 
   function buildView() {
     const canvas = $('env-view');
-    canvas.hidden = state.env !== 'gridworld';
-    if (state.env !== 'gridworld') return;
+    // A page that draws the job's views itself has no use for the single run view.
+    canvas.hidden = state.env !== 'gridworld' || !!lab.onView;
+    if (canvas.hidden) return;
     const rows = maps[state.map];
     canvas.height = Math.round(canvas.width * rows.length / rows[0].length);
     view = createGridView(canvas, { rows });
@@ -76,7 +82,10 @@ export function createImitationLab(lab) {
       root.dataset.updates = String(event.index);
       lab.onReport?.(event.report, event.progress);
     },
-    view(event) { if (view && event.view.kind === 'grid') view.showValues(event.view); },
+    view(event) {
+      if (lab.onView) lab.onView(event);
+      else if (view && event.view.kind === 'grid') view.showValues(event.view);
+    },
     param(event) { setStatus(`${event.name} set to ${event.value} after ${event.update}`); },
     error(event) { setStatus(event.message, true); },
     state(event) {

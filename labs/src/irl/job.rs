@@ -1,7 +1,8 @@
 //! MaxEnt IRL as a job on the run interface: one iteration per step, streamed, recorded and
 //! exported like a policy-gradient run. The maps (the recovered reward with the soft-optimal
-//! policy, the learner's visits) are sent on the first step, every tenth and the last; the last
-//! step's detail is the whole summary.
+//! policy, the learner's visits) are sent on the first step, every tenth and the last; the
+//! first step's detail also holds the map's true reward and the demonstrations' visits, and the
+//! last step's the whole summary.
 
 use super::lab::IrlSession;
 use crate::env::gridworld::{Features, GridLayout};
@@ -113,6 +114,9 @@ impl Job for IrlJob {
             }
         });
         let mut detail = serde_json::json!(report);
+        if report.iteration == 1 {
+            detail["fixed"] = self.session.fixed_layers();
+        }
         if ended.is_some() {
             detail["summary"] = self.session.summary();
         }

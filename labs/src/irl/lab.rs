@@ -182,6 +182,15 @@ impl IrlSession {
         (self.irl.reward(), policy, visits)
     }
 
+    /// What stays the same while the reward is learned, a value per state: the map's own reward
+    /// and the demonstrations' visits.
+    pub fn fixed_layers(&self) -> Value {
+        json!({
+            "true_reward": self.layout.state_reward().as_slice(),
+            "expert_visitation": self.irl.expert_visitation().as_slice(),
+        })
+    }
+
     /// What `policylab irl` prints and the page draws at the end.
     pub fn summary(&self) -> Value {
         let (reward, policy, visits) = self.picture();

@@ -1,0 +1,64 @@
+// MaxEnt IRL as a run: the reward recovered from the demonstrations you tick (or from the map's
+// optimal policy) iteration by iteration, beside the map's own reward, both on a diverging
+// scale centred at zero, with the soft-optimal policy as arrows; the demonstrations' expected
+// visits beside the learner's; charts of the log-likelihood, the feature gap and the visit gap.
+import { createImitationLab, summaryLine } from '/static/js/imitation_run.js';
+import { chosenDemonstrations, showDemonstrationPicker } from '/static/js/demonstration_picker.js';
+import { createMapPanel } from '/static/js/grid_view.js';
+
+const $ = (id) => document.getElementById(id);
+const FEATURES = [['onehot', 'one-hot (a weight per cell)'], ['coords', 'row and column'], ['celltype', 'cell type']];
+
+const features = Object.assign(document.createElement('select'), { id: 'features' });
+for (const [value, text] of FEATURES) features.append(new Option(text, value));
+const featuresField = document.createElement('label');
+featuresField.append('features ', features);
+$('source').before(featuresField);
+
+// The four maps, in place of the single run view.
+const maps = Object.assign(document.createElement('div'), { className: 'map-view', id: 'irl-maps' });
+$('env-view').after(maps);
+const panels = {
+  reward: createMapPanel(maps, 'recovered reward and soft-optimal policy'),
+  truth: createMapPanel(maps, "the map's own reward"),
+  expert: createMapPanel(maps, "the demonstrations' expected visits"),
+  learner: createMapPanel(maps, "the learner's expected visits"),
+};
+
+const lab = createImitationLab({
+  gridworldOnly: true,
+  defaults: { features: 'onehot', demos: '' },
+  body: (state) => ({
+    features: state.features,
+    ...(chosenDemonstrations(state).length ? { demonstrations: chosenDemonstrations(state) } : {}),
+  }),
+  onSetup(state) {
+    features.value = state.features;
+    showDemonstrationPicker($('source'), state, () => lab.save(), {
+      some: 'Learn from these saved demonstrations (none ticked: the optimal policy, episodes below):',
+      none: 'No saved demonstrations of this map: the reward is recovered from the optimal policy.',
+    }).catch((error) => { $('source').textContent = error.message; });
+  },
+  onReport(report) {
+    if (!report.fixed) return;
+    panels.truth.show(lab.rows(), { values: report.fixed.true_reward, diverging: true });
+    panels.expert.show(lab.rows(), { values: report.fixed.expert_visitation });
+  },
+  onView(event) {
+    const layers = event.view;
+    if (event.name === 'irl/reward') panels.reward.show(lab.rows(), { values: layers.reward, policy: layers.policy, diverging: true });
+    if (event.name === 'irl/visitation') panels.learner.show(lab.rows(), { values: layers.visits });
+  },
+  onEnd(report) {
+    summaryLine('iterations', report.summary.iterations, 'iterations');
+    summaryLine('converged (visits matched to a thousandth of the horizon)', report.summary.converged ? 'yes' : 'no', 'converged');
+    summaryLine('largest visit gap', report.visitation_gap, 'visitation_gap');
+    summaryLine('feature gap ||mu_E - mu(pi)||', report.gradient_norm, 'gradient_norm');
+    if (report.log_likelihood !== null) summaryLine('log-likelihood of a demonstration', report.log_likelihood, 'log_likelihood');
+  },
+});
+
+features.addEventListener('change', () => {
+  lab.state.features = features.value;
+  lab.save();
+});

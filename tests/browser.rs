@@ -1617,7 +1617,8 @@ async fn dagger_lab_asks_the_student_to_label_the_learners_states_and_resumes_af
 async fn irl_lab_draws_the_recovered_reward_and_both_visits_with_the_servers_numbers() {
     let session = session().await;
     let (server, client) = (&session.server, session.client.clone());
-    let page = "/lab/irl?map=small&features=coords&horizon=20&episodes=10&seed=2";
+    let page =
+        "/lab/irl?map=small&features=coords&horizon=20&episodes=10&seed=2&transfer=two_goals";
     client.goto(&server.url(page)).await.unwrap();
     let id = run_the_imitation_page(&client).await;
     let run = server.get_json(&format!("/api/runs/{id}")).await;
@@ -1636,13 +1637,17 @@ async fn irl_lab_draws_the_recovered_reward_and_both_visits_with_the_servers_num
         assert_summary(&client, key, &last[key]).await;
     }
     assert_summary(&client, "iterations", &last["summary"]["iterations"]).await;
-    // Four maps: the recovered reward, the true one, and both visits.
+    let moved = &last["summary"]["transfer"];
+    for key in ["irl_return", "clone_return", "expert_return"] {
+        assert_summary(&client, key, &moved[key]).await;
+    }
+    // The recovered reward, the true one, both visits, and the changed map.
     let canvases = eval(
         &client,
         "return document.querySelectorAll('#irl-maps canvas').length;",
     )
     .await;
-    assert_eq!(canvases, 4);
+    assert_eq!(canvases, 5, "the four maps and the changed one");
     eval(
         &client,
         "document.getElementById('irl-maps').scrollIntoView(); return true;",

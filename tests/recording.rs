@@ -446,7 +446,7 @@ async fn a_gridworld_clone_shows_where_no_demonstration_went() {
 #[tokio::test]
 async fn irl_is_a_run_one_iteration_per_step_as_the_command_line_computes_it() {
     let server = Server::start_with(&["--no-rerun"]);
-    let body = json!({"env": "gridworld", "map": "small", "algo": "irl", "features": "coords", "params": {"horizon": 20, "episodes": 10}, "seed": 3});
+    let body = json!({"env": "gridworld", "map": "small", "algo": "irl", "features": "coords", "transfer_map": "two_goals", "params": {"horizon": 20, "episodes": 10}, "seed": 3});
     let events = server.run_to_its_end(&body).await;
     let metrics: Vec<&Value> = events.iter().filter(|e| e["type"] == "metrics").collect();
     let printed = policylab_json_lines(&[
@@ -461,6 +461,8 @@ async fn irl_is_a_run_one_iteration_per_step_as_the_command_line_computes_it() {
         "10",
         "--seed",
         "3",
+        "--transfer-map",
+        "two_goals",
         "--json",
     ])
     .remove(0);
@@ -474,9 +476,14 @@ async fn irl_is_a_run_one_iteration_per_step_as_the_command_line_computes_it() {
         "reward_map",
         "expert_visitation",
         "learner_visitation",
+        "transfer",
     ] {
         assert_eq!(summary[field], printed[field], "{field}");
     }
+    assert!(
+        summary["transfer"]["expert_return"].is_number(),
+        "{summary}"
+    );
     for (metric, line) in metrics.iter().zip(printed["history"].as_array().unwrap()) {
         assert_eq!(metric["scalars"]["gradient_norm"], line["gradient_norm"]);
     }
@@ -490,7 +497,9 @@ async fn irl_is_a_run_one_iteration_per_step_as_the_command_line_computes_it() {
     let mut bundle = server.bundle(&[&id]).await;
     let command = bundle.text(&format!("{id}/command.txt"));
     assert!(
-        command.contains("--algo irl") && command.contains("--features coords"),
+        command.contains("--algo irl")
+            && command.contains("--features coords")
+            && command.contains("--transfer-map two_goals"),
         "{command}"
     );
     let out = std::env::temp_dir().join(format!("policylab-irl-{}", std::process::id()));

@@ -62,6 +62,9 @@ pub struct TrainArgs {
     /// irl: the state features the reward is linear in: onehot, coords or celltype.
     #[arg(long, default_value = "onehot")]
     pub features: String,
+    /// irl: a changed map (name or file) to take the recovered reward to at the end.
+    #[arg(long)]
+    pub transfer_map: Option<String>,
     /// bc, irl: learn from this demonstrations file (as the lab exports it, or as a bundle holds it)
     /// instead of the scripted expert.
     #[arg(long)]
@@ -126,6 +129,7 @@ fn build_config(args: &TrainArgs) -> Result<RunConfig, String> {
         seed: args.seed,
         demonstrations: None,
         features: (lab == Lab::Irl).then(|| args.features.clone()),
+        transfer_map: args.transfer_map.clone(),
     };
     let mut config = RunConfig {
         request,
@@ -136,6 +140,11 @@ fn build_config(args: &TrainArgs) -> Result<RunConfig, String> {
         demonstrations: None,
         features: labs::irl::lab::features_named(&args.features)
             .map_err(|e| format!("--features: {e}"))?,
+        transfer: args
+            .transfer_map
+            .as_deref()
+            .map(|name| load_map(Some(name)).map_err(|e| e.replace("--map", "--transfer-map")))
+            .transpose()?,
     };
     if let Some(demonstrations) = demonstrations {
         config

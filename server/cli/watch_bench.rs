@@ -26,6 +26,7 @@ fn request() -> RunRequest {
         seed: 0,
         demonstrations: None,
         features: None,
+        transfer_map: None,
     }
 }
 

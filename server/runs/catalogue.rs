@@ -143,6 +143,10 @@ pub struct RunRequest {
     /// not given).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub features: Option<String>,
+    /// irl: a changed map (shipped or saved, by name) to take the recovered reward to at the
+    /// end.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub transfer_map: Option<String>,
 }
 
 /// Demonstrations a behavioral-cloning run learns from: the file they export as (which a
@@ -210,6 +214,8 @@ pub struct RunConfig {
     pub demonstrations: Option<Demonstrations>,
     /// irl: the reward's features.
     pub features: Features,
+    /// irl: the changed map the recovered reward is taken to.
+    pub transfer: Option<GridMap>,
 }
 
 impl RunConfig {
@@ -309,13 +315,9 @@ impl RunConfig {
             (Lab::Irl, map) => {
                 let layout = GridLayout::new(map.clone().expect("validation requires a gridworld"));
                 let demonstrations = self.demonstrations.as_ref().map(|d| d.trajectories.clone());
-                Box::new(IrlJob::new(
-                    &layout,
-                    self.features,
-                    demonstrations,
-                    params,
-                    seed,
-                )?)
+                let changed = self.transfer.clone().map(GridLayout::new);
+                let job = IrlJob::new(&layout, self.features, demonstrations, params, seed)?;
+                Box::new(job.transferred_to(changed))
             }
             (lab @ (Lab::Bc | Lab::Dagger), map) => {
                 let layout = map.clone().map(GridLayout::new);
@@ -382,6 +384,16 @@ impl RunRequest {
             grid,
             demonstrations: None,
             features,
+            transfer: self
+                .transfer_map
+                .as_deref()
+                .map(|name| {
+                    find_map(name, saved_map).map_err(|e| FieldError {
+                        field: "transfer_map".into(),
+                        ..e
+                    })
+                })
+                .transpose()?,
         })
     }
 

@@ -48,6 +48,9 @@ fn metrics_csv(run: &Run) -> String {
 /// A run's demonstrations in its bundle, as an export file.
 const DEMONSTRATIONS_FILE: &str = "demonstrations.json";
 
+/// An IRL run's changed map in its bundle, when it is not a shipped one.
+const TRANSFER_MAP_FILE: &str = "transfer_map.txt";
+
 /// The `policylab train` command that replays a run: its starting parameters, its seed and
 /// every live change it received, at the update it took effect after.
 pub fn command_line(config: &RunConfig, changes: &[Value]) -> String {
@@ -73,6 +76,11 @@ pub fn command_line(config: &RunConfig, changes: &[Value]) -> String {
         .filter(|_| config.lab == Lab::Irl)
     {
         words.push(format!("--features {features}"));
+    }
+    if let Some(name) = &config.request.transfer_map {
+        let shipped = labs::env::maps::named(name).is_some();
+        let map = if shipped { name } else { TRANSFER_MAP_FILE };
+        words.push(format!("--transfer-map {map}"));
     }
     for (name, value) in config.changed_params() {
         if name != "total_steps" {
@@ -131,6 +139,10 @@ pub fn bundle(runs: &[Arc<Run>], charts_png: Option<&[u8]>) -> Result<Vec<u8>, S
         )?;
         if let Some(map) = &run.config.grid {
             add(&mut zip, format!("{dir}/map.txt"), map.to_text().as_bytes())?;
+        }
+        if let Some(changed) = &run.config.transfer {
+            let file = format!("{dir}/{TRANSFER_MAP_FILE}");
+            add(&mut zip, file, changed.to_text().as_bytes())?;
         }
         if let Some(demonstrations) = &run.config.demonstrations {
             let file = pretty(&demonstrations.file);

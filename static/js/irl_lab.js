@@ -1,7 +1,9 @@
 // MaxEnt IRL as a run: the reward recovered from the demonstrations you tick (or from the map's
 // optimal policy) iteration by iteration, beside the map's own reward, both on a diverging
 // scale centred at zero, with the soft-optimal policy as arrows; the demonstrations' expected
-// visits beside the learner's; charts of the log-likelihood, the feature gap and the visit gap.
+// visits beside the learner's; charts of the log-likelihood, the feature gap and the visit gap;
+// and, when asked, the recovered reward taken to a changed map, its policy's true return there
+// beside the behavioral clone's and the expert's.
 import { createImitationLab, summaryLine } from '/static/js/imitation_run.js';
 import { chosenDemonstrations, showDemonstrationPicker } from '/static/js/demonstration_picker.js';
 import { createMapPanel } from '/static/js/grid_view.js';
@@ -14,6 +16,11 @@ for (const [value, text] of FEATURES) features.append(new Option(text, value));
 const featuresField = document.createElement('label');
 featuresField.append('features ', features);
 $('source').before(featuresField);
+const transfer = Object.assign(document.createElement('select'), { id: 'transfer' });
+transfer.append(new Option('nowhere', ''), ...Object.keys(JSON.parse($('imitation-lab').dataset.maps)).map((name) => new Option(name, name)));
+const transferField = document.createElement('label');
+transferField.append('then take the reward to ', transfer);
+featuresField.after(transferField);
 
 // The four maps, in place of the single run view.
 const maps = Object.assign(document.createElement('div'), { className: 'map-view', id: 'irl-maps' });
@@ -24,16 +31,30 @@ const panels = {
   expert: createMapPanel(maps, "the demonstrations' expected visits"),
   learner: createMapPanel(maps, "the learner's expected visits"),
 };
+let transferPanel = null;
+
+// The recovered reward on the changed map, the policy that follows it, and the three returns.
+function showTransfer(moved) {
+  const rows = JSON.parse($('imitation-lab').dataset.maps)[lab.state.transfer];
+  transferPanel = transferPanel || createMapPanel(maps, 'on the changed map: the recovered reward and the policy it gives');
+  const reward = moved.reward_map.flat().filter((v) => v !== null);
+  transferPanel.show(rows, { values: reward, policy: moved.irl_policy, diverging: true });
+  summaryLine(`on ${lab.state.transfer}: the true return of the recovered reward's policy`, moved.irl_return, 'irl_return');
+  summaryLine(`on ${lab.state.transfer}: the behavioral clone's`, moved.clone_return, 'clone_return');
+  summaryLine(`on ${lab.state.transfer}: the expert's (optimal there)`, moved.expert_return, 'expert_return');
+}
 
 const lab = createImitationLab({
   gridworldOnly: true,
-  defaults: { features: 'onehot', demos: '' },
+  defaults: { features: 'onehot', demos: '', transfer: '' },
   body: (state) => ({
     features: state.features,
+    ...(state.transfer ? { transfer_map: state.transfer } : {}),
     ...(chosenDemonstrations(state).length ? { demonstrations: chosenDemonstrations(state) } : {}),
   }),
   onSetup(state) {
     features.value = state.features;
+    transfer.value = state.transfer;
     showDemonstrationPicker($('source'), state, () => lab.save(), {
       some: 'Learn from these saved demonstrations (none ticked: the optimal policy, episodes below):',
       none: 'No saved demonstrations of this map: the reward is recovered from the optimal policy.',
@@ -55,10 +76,13 @@ const lab = createImitationLab({
     summaryLine('largest visit gap', report.visitation_gap, 'visitation_gap');
     summaryLine('feature gap ||mu_E - mu(pi)||', report.gradient_norm, 'gradient_norm');
     if (report.log_likelihood !== null) summaryLine('log-likelihood of a demonstration', report.log_likelihood, 'log_likelihood');
+    if (report.summary.transfer) showTransfer(report.summary.transfer);
   },
 });
 
-features.addEventListener('change', () => {
-  lab.state.features = features.value;
-  lab.save();
-});
+for (const [select, key] of [[features, 'features'], [transfer, 'transfer']]) {
+  select.addEventListener('change', () => {
+    lab.state[key] = select.value;
+    lab.save();
+  });
+}

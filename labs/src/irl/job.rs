@@ -47,6 +47,8 @@ const MAPS_EVERY: usize = 10;
 pub struct IrlJob {
     session: IrlSession,
     params: ParamValues,
+    /// A changed map the recovered reward is taken to when the iterations end.
+    transfer: Option<GridLayout>,
 }
 
 impl IrlJob {
@@ -58,7 +60,16 @@ impl IrlJob {
         seed: u64,
     ) -> Result<Self, String> {
         let session = IrlSession::new(layout, features, demonstrations, &params, seed)?;
-        Ok(IrlJob { session, params })
+        Ok(IrlJob {
+            session,
+            params,
+            transfer: None,
+        })
+    }
+
+    pub fn transferred_to(mut self, changed: Option<GridLayout>) -> Self {
+        self.transfer = changed;
+        self
     }
 
     fn maps(&self) -> Vec<(&'static str, View)> {
@@ -119,6 +130,9 @@ impl Job for IrlJob {
         }
         if ended.is_some() {
             detail["summary"] = self.session.summary();
+            if let Some(changed) = &self.transfer {
+                detail["summary"]["transfer"] = self.session.transfer(changed);
+            }
         }
         let views = if ended.is_some() || report.iteration % MAPS_EVERY == 1 {
             self.maps()

@@ -207,20 +207,27 @@ impl IrlSession {
         })
     }
 
-    /// The recovered reward on `changed` (walls or starts moved): a feature set of cells
-    /// (coordinates, cell types) is evaluated there; one-hot weights follow their cell, and a
-    /// cell the old map did not have earns 0.
+    /// The recovered reward on `changed` (walls or starts moved, or a map of another size):
+    /// one-hot weights follow their cell, coordinate weights their row and column, cell-type
+    /// weights the cell's type; a cell, row or column the old map did not have earns 0.
     fn reward_on(&self, changed: &GridLayout) -> DVector<f64> {
-        match self.features {
-            Features::OneHot => {
-                let reward = self.irl.reward();
-                DVector::from_fn(changed.n_states(), |s, _| {
-                    let (r, c) = changed.positions[s];
-                    self.layout.state_at(r, c).map_or(0.0, |old| reward[old])
-                })
+        let w = &self.irl.weights;
+        let (height, width) = (self.layout.map.height, self.layout.map.width);
+        DVector::from_fn(changed.n_states(), |s, _| {
+            let (r, c) = changed.positions[s];
+            match self.features {
+                Features::OneHot => self.layout.state_at(r, c).map_or(0.0, |old| w[old]),
+                Features::Coordinates => {
+                    (if r < height { w[r] } else { 0.0 })
+                        + (if c < width { w[height + c] } else { 0.0 })
+                }
+                Features::CellType => {
+                    let mut x = vec![0.0f32; 4];
+                    changed.write_features(s, Features::CellType, &mut x);
+                    x.iter().zip(w.iter()).map(|(&x, w)| f64::from(x) * w).sum()
+                }
             }
-            _ => changed.feature_matrix(self.features) * &self.irl.weights,
-        }
+        })
     }
 
     /// The lecture's argument on a changed map: the optimal policy for the recovered reward,
@@ -309,6 +316,24 @@ mod tests {
         );
         assert!(irl > clone + 0.5 * (expert - clone), "{moved}");
         assert!(irl <= expert + 1e-9, "{moved}");
+    }
+
+    /// Every feature set carries its reward to a map of another size.
+    #[test]
+    fn a_recovered_reward_is_defined_on_a_map_of_another_size() {
+        let old = layout("S..\n...\n..G\n");
+        let wider = layout("S....\n.....\n....G\n.....\n");
+        let mut params = ParamValues::defaults(schema());
+        params.set("horizon", 10.0).unwrap();
+        params.set("max_iterations", 5.0).unwrap();
+        for features in [Features::OneHot, Features::Coordinates, Features::CellType] {
+            let mut session = IrlSession::new(&old, features, None, &params, 0).unwrap();
+            session.step();
+            let moved = session.transfer(&wider);
+            let cells = moved["reward_map"].as_array().unwrap();
+            assert_eq!((cells.len(), cells[0].as_array().unwrap().len()), (4, 5));
+            assert!(moved["irl_return"].is_number(), "{features:?}: {moved}");
+        }
     }
 
     #[test]

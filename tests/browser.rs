@@ -1307,6 +1307,19 @@ async fn compounding_lab_plots_the_exact_mistakes_of_both_clones() {
     finish(client, "compounding").await;
 }
 
+/// Ticks a saved demonstration in the page's list, once the list shows it.
+async fn tick_demonstration(client: &Client, id: i64) {
+    let tick = format!("[data-demonstration=\"{id}\"]");
+    wait_for(
+        client,
+        &format!("return !!document.querySelector('{tick}');"),
+        "the demonstration in the list",
+    )
+    .await;
+    let checkbox = client.find(Locator::Css(&tick)).await.unwrap();
+    checkbox.click().await.unwrap();
+}
+
 /// Starts the imitation page's run at full speed and waits until it has finished; its id.
 async fn run_the_imitation_page(client: &Client) -> String {
     eval(client, "const s = document.getElementById('train-delay'); s.value = '0'; s.dispatchEvent(new Event('change')); return true;").await;
@@ -1357,20 +1370,7 @@ async fn bc_lab_clones_a_demonstration_recorded_by_key_presses() {
         .goto(&server.url("/lab/bc?env=gridworld&map=small&seed=1&prior=1"))
         .await
         .unwrap();
-    let tick = format!("[data-demonstration=\"{demonstration}\"]");
-    wait_for(
-        &client,
-        &format!("return !!document.querySelector('{tick}');"),
-        "the recorded demonstration in the list",
-    )
-    .await;
-    client
-        .find(Locator::Css(&tick))
-        .await
-        .unwrap()
-        .click()
-        .await
-        .unwrap();
+    tick_demonstration(&client, demonstration).await;
     let id = run_the_imitation_page(&client).await;
     let run = server.get_json(&format!("/api/runs/{id}")).await;
     assert_eq!(run["config"]["demonstrations"], json!([demonstration]));
@@ -1527,20 +1527,7 @@ async fn dagger_lab_asks_the_student_to_label_the_learners_states_and_resumes_af
         .unwrap();
     let page = "/lab/dagger?env=gridworld&map=small&expert=you&rounds=2&labels_per_round=3&seed=5";
     client.goto(&server.url(page)).await.unwrap();
-    let tick = format!("[data-demonstration=\"{demonstration}\"]");
-    wait_for(
-        &client,
-        &format!("return !!document.querySelector('{tick}');"),
-        "the recorded demonstration to tick",
-    )
-    .await;
-    client
-        .find(Locator::Css(&tick))
-        .await
-        .unwrap()
-        .click()
-        .await
-        .unwrap();
+    tick_demonstration(&client, demonstration).await;
     click(&client, "start").await;
     let pending = "return document.getElementById('imitation-lab').dataset.pending || null;";
     wait_for(

@@ -1001,6 +1001,20 @@ async fn surrogate_lab_draws_the_exact_path_the_bound_and_the_trainers_steps() {
     finish(client, "theory-surrogate").await;
 }
 
+/// A number with four significant digits, as JavaScript's `+x.toPrecision(4)` writes it.
+fn four_digits(value: f64) -> String {
+    let digits = 3 - value.abs().log10().floor() as i32;
+    let rounded = format!("{:.*}", digits.max(0) as usize, value);
+    if rounded.contains('.') {
+        rounded
+            .trim_end_matches('0')
+            .trim_end_matches('.')
+            .to_string()
+    } else {
+        rounded
+    }
+}
+
 /// A number with three significant digits, as the pages' equations write it.
 fn three_digits(value: f64) -> String {
     let digits = 2 - value.abs().log10().floor() as i32;
@@ -1635,6 +1649,22 @@ async fn irl_lab_draws_the_recovered_reward_and_both_visits_with_the_servers_num
     )
     .await;
     assert_eq!(canvases, 5, "the four maps and the changed one");
+    // The ambiguity: each candidate reward's caption carries the server's likelihood.
+    let captions = eval(
+        &client,
+        "return [...document.querySelectorAll('#irl-ambiguity figcaption')].map((c) => c.textContent);",
+    )
+    .await;
+    let candidates = last["summary"]["ambiguity"].as_array().unwrap();
+    assert_eq!(captions.as_array().unwrap().len(), candidates.len());
+    for (caption, candidate) in captions.as_array().unwrap().iter().zip(candidates) {
+        let likelihood = candidate["log_likelihood"].as_f64().unwrap();
+        let shown = format!("log-likelihood {}", four_digits(likelihood));
+        assert!(
+            caption.as_str().unwrap().contains(&shown),
+            "{caption} lacks {shown}"
+        );
+    }
     eval(
         &client,
         "document.getElementById('irl-maps').scrollIntoView(); return true;",

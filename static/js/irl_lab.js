@@ -32,6 +32,22 @@ const panels = {
   learner: createMapPanel(maps, "the learner's expected visits"),
 };
 let transferPanel = null;
+const ambiguity = Object.assign(document.createElement('div'), { className: 'map-view', id: 'irl-ambiguity' });
+maps.after(ambiguity);
+
+// Rewards under which the optimal demonstrator is optimal, beside MaxEnt's: each map with how
+// far the demonstrator falls short of the best under it, and how likely it makes the
+// demonstrations (MaxEnt's is the likeliest).
+function showAmbiguity(candidates) {
+  ambiguity.replaceChildren(Object.assign(document.createElement('h3'), { textContent: 'Which reward? Several make the optimal demonstrator optimal' }));
+  candidates.forEach((candidate, i) => {
+    const likelihood = candidate.log_likelihood === null ? 'n/a' : +candidate.log_likelihood.toPrecision(4);
+    const title = `${candidate.name}: shortfall ${+candidate.expert_shortfall.toPrecision(3)}, log-likelihood ${likelihood}`;
+    const panel = createMapPanel(ambiguity, title);
+    panel.show(lab.rows(), { values: candidate.reward_map.flat().filter((v) => v !== null), diverging: true });
+    ambiguity.lastChild.dataset.candidate = String(i);
+  });
+}
 
 // The recovered reward on the changed map, the policy that follows it, and the three returns.
 function showTransfer(moved) {
@@ -77,6 +93,7 @@ const lab = createImitationLab({
     summaryLine('feature gap ||mu_E - mu(pi)||', report.gradient_norm, 'gradient_norm');
     if (report.log_likelihood !== null) summaryLine('log-likelihood of a demonstration', report.log_likelihood, 'log_likelihood');
     if (report.summary.transfer) showTransfer(report.summary.transfer);
+    showAmbiguity(report.summary.ambiguity);
   },
 });
 

@@ -204,7 +204,43 @@ impl IrlSession {
             "iterations": self.irl.iteration,
             "converged": self.converged(),
             "demonstrations": self.demonstrations.len(),
+            "ambiguity": self.ambiguity(),
         })
+    }
+
+    /// The ambiguity of the problem: rewards under which the optimal demonstrator is optimal
+    /// (w = 0, under which every policy is; the map's own; ten times it), beside the one MaxEnt
+    /// recovered. For each: its map, how far the demonstrator's policy falls short of the best
+    /// return under it (0: optimal), and how likely it makes the demonstrations, which is what
+    /// MaxEnt maximises.
+    pub fn ambiguity(&self) -> Vec<Value> {
+        let horizon = self.irl.horizon();
+        let dynamics = self.irl.dynamics();
+        let start = self.layout.model().start;
+        let truth = self.layout.state_reward();
+        let expert = super::apprenticeship::optimal_policy(dynamics, &truth, horizon);
+        let return_of = |policy: &[DMatrix<f64>], reward: &DVector<f64>| -> f64 {
+            let (per_step, _) = occupancy(dynamics, policy, &start, 1.0);
+            per_step[..horizon].iter().map(|d| d.dot(reward)).sum()
+        };
+        let candidates = [
+            ("zero", DVector::zeros(self.layout.n_states())),
+            ("the map's own", truth.clone()),
+            ("ten times the map's own", &truth * 10.0),
+            ("recovered by MaxEnt", self.irl.reward()),
+        ];
+        candidates
+            .into_iter()
+            .map(|(name, reward)| {
+                let best = super::apprenticeship::optimal_policy(dynamics, &reward, horizon);
+                json!({
+                    "name": name,
+                    "reward_map": on_the_map(&self.layout, &reward),
+                    "expert_shortfall": return_of(&best, &reward) - return_of(&expert, &reward),
+                    "log_likelihood": self.irl.log_likelihood_under(&reward),
+                })
+            })
+            .collect()
     }
 
     /// The recovered reward on `changed` (walls or starts moved, or a map of another size):
@@ -334,6 +370,33 @@ mod tests {
             assert_eq!((cells.len(), cells[0].as_array().unwrap().len()), (4, 5));
             assert!(moved["irl_return"].is_number(), "{features:?}: {moved}");
         }
+    }
+
+    /// The optimal demonstrator is optimal under w = 0, the map's reward and ten times it, and
+    /// MaxEnt's reward explains the demonstrations better than any of them.
+    #[test]
+    fn several_rewards_make_the_expert_optimal_and_maxent_picks_the_likeliest() {
+        let small = layout("step_reward = -0.05\nS...\n.#..\n...G\n");
+        let mut params = ParamValues::defaults(schema());
+        params.set("horizon", 15.0).unwrap();
+        let mut session = IrlSession::new(&small, Features::OneHot, None, &params, 0).unwrap();
+        while !session.finished() {
+            session.step();
+        }
+        let candidates = session.ambiguity();
+        let likelihood = |i: usize| candidates[i]["log_likelihood"].as_f64().unwrap();
+        for candidate in &candidates[..3] {
+            let shortfall = candidate["expert_shortfall"].as_f64().unwrap();
+            assert!(shortfall.abs() < 1e-6, "{candidate}");
+        }
+        assert!(
+            (0..3).all(|i| likelihood(3) > likelihood(i)),
+            "{candidates:?}"
+        );
+        // Under w = 0 the soft policy is uniform: log 1/4 a step.
+        let steps: usize = session.demonstrations.iter().map(|d| d.len().min(15)).sum();
+        let uniform = steps as f64 / session.demonstrations.len() as f64 * 0.25f64.ln();
+        assert!((likelihood(0) - uniform).abs() < 1e-9);
     }
 
     #[test]

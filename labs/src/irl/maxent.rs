@@ -257,6 +257,17 @@ impl MaxEntIrl {
         Some(total / self.demonstrated.len() as f64)
     }
 
+    /// The demonstrations' mean log-likelihood under the soft-optimal policy of another state
+    /// reward: how well that reward explains them.
+    pub fn log_likelihood_under(&self, reward: &DVector<f64>) -> Option<f64> {
+        let soft = soft_value_iteration(&*self.dynamics, reward, self.horizon, self.gamma);
+        self.log_likelihood(&soft)
+    }
+
+    pub fn dynamics(&self) -> &dyn Dynamics {
+        &*self.dynamics
+    }
+
     /// mu_E - mu(pi) at the current reward, with the policy and visits it came from.
     pub fn gradient(&self) -> (DVector<f64>, SoftValues, DVector<f64>) {
         let (soft, visits) = self.solve();

@@ -77,6 +77,7 @@ fn help_lists_the_subcommands() {
         "compounding",
         "demonstrate",
         "irl",
+        "apprenticeship",
         "bench",
     ] {
         assert!(
@@ -881,4 +882,53 @@ fn irl_names_what_is_wrong() {
             "choose one",
         ),
     ]);
+}
+
+#[test]
+fn apprenticeship_projects_towards_the_demonstrations_features_and_earns_within_the_bound() {
+    let run = succeeded_json(&[
+        "apprenticeship",
+        "--map",
+        "station",
+        "--features",
+        "coords",
+        "--episodes",
+        "20",
+        "--horizon",
+        "50",
+        "--max_iterations",
+        "40",
+        "--json",
+    ]);
+    let margins: Vec<f64> = run["steps"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["margin"].as_f64().unwrap())
+        .collect();
+    assert!(
+        margins.windows(2).all(|w| w[1] <= w[0] + 1e-12),
+        "{margins:?}"
+    );
+    assert!(
+        margins.last().unwrap() < &(0.01 * margins[0]),
+        "{margins:?}"
+    );
+    let mixture: f64 = run["mixture"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|l| l.as_f64().unwrap())
+        .sum();
+    assert!((mixture - 1.0).abs() < 1e-9);
+    // The station's reward is 0.1 at most, so the return gap is at most 0.1 times the L1 gap.
+    let gap = run["mixture_return"].as_f64().unwrap() - run["expert_return"].as_f64().unwrap();
+    assert!(
+        gap.abs() <= 0.1 * run["l1_gap"].as_f64().unwrap() + 1e-12,
+        "{run}"
+    );
+    assert_clear_errors(&[(
+        &["apprenticeship", "--map", "small", "--transfer-map", "maze"],
+        "--transfer-map is irl's",
+    )]);
 }

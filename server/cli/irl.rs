@@ -1,14 +1,15 @@
-//! `policylab irl`: MaxEnt IRL on a gridworld, headless, printed as one JSON object. The
-//! demonstrations are a file the lab exported (`--demos`) or episodes of the map's optimal
-//! policy (`--expert optimal`, the default); `--transfer-map` also takes the recovered reward to
-//! a changed map. The parameters are the page's (`--list` prints them).
+//! `policylab irl` (MaxEnt IRL) and `policylab apprenticeship` (the projection method) on a
+//! gridworld, headless, each printed as one JSON object. The demonstrations are a file the lab
+//! exported (`--demos`) or episodes of the map's optimal policy (`--expert optimal`, the
+//! default); `irl --transfer-map` also takes the recovered reward to a changed map. The
+//! parameters are the page's (`--list` prints them).
 
 use super::imitation::read_demonstrations;
 use super::schema_options;
 use super::simulate::load_map;
 use clap::Arg;
 use labs::env::gridworld::{GridLayout, GridMap};
-use labs::irl::lab::{IrlSession, features_named, schema};
+use labs::irl::lab::{IrlSession, apprenticeship, apprenticeship_schema, features_named, schema};
 
 #[derive(Debug, clap::Args)]
 pub struct IrlArgs {
@@ -42,21 +43,35 @@ fn options() -> Vec<Arg> {
     ]
 }
 
-pub fn run(args: &IrlArgs) -> Result<(), String> {
-    let command = schema_options::command("policylab irl".into(), options(), &schema());
-    let Some((matches, params, seed)) = schema_options::parse(command, &args.options, schema())?
-    else {
-        return Ok(());
+/// What both inverse-RL commands read: the map, the feature set, the demonstrations (None:
+/// the optimal policy's), the parameters, the seed and the rest of the options.
+struct Inputs {
+    layout: GridLayout,
+    features: labs::env::gridworld::Features,
+    demonstrations: Option<Vec<labs::imitation::trajectory::Trajectory>>,
+    params: labs::params::ParamValues,
+    seed: u64,
+    matches: clap::ArgMatches,
+}
+
+fn inputs(
+    name: &str,
+    schema: Vec<labs::params::ParamSpec>,
+    options: &[String],
+) -> Result<Option<Inputs>, String> {
+    let command = schema_options::command(format!("policylab {name}"), self::options(), &schema);
+    let Some((matches, params, seed)) = schema_options::parse(command, options, schema)? else {
+        return Ok(None);
     };
     let features = features_named(matches.get_one::<String>("features").expect("a default"))
         .map_err(|e| format!("--features: {e}"))?;
+    if matches.contains_id("demos") && matches.contains_id("expert") {
+        return Err("--demos and --expert optimal each give the demonstrations: choose one".into());
+    }
     let file = matches
         .get_one::<String>("demos")
         .map(|path| read_demonstrations(path))
         .transpose()?;
-    if matches.contains_id("demos") && matches.contains_id("expert") {
-        return Err("--demos and --expert optimal each give the demonstrations: choose one".into());
-    }
     if let Some(env) = file
         .as_ref()
         .and_then(|f| f.env.as_deref())
@@ -66,30 +81,64 @@ pub fn run(args: &IrlArgs) -> Result<(), String> {
             "--demos: recorded on {env}; IRL runs on a gridworld"
         ));
     }
-    let map = match (
-        matches.get_one::<String>("map"),
-        file.as_ref().and_then(|f| f.map_text.as_deref()),
-    ) {
+    let recorded_on = file.as_ref().and_then(|f| f.map_text.as_deref());
+    let map = match (matches.get_one::<String>("map"), recorded_on) {
         (Some(name), _) => load_map(Some(name))?,
         (None, Some(text)) => GridMap::parse(text).map_err(|e| format!("--demos: its map: {e}"))?,
         (None, None) => load_map(Some("small"))?,
     };
-    let layout = GridLayout::new(map);
-    let demonstrations = file.map(|f| f.trajectories);
-    let mut session = IrlSession::new(&layout, features, demonstrations, &params, seed)
-        .map_err(|e| format!("--demos: {e}"))?;
+    Ok(Some(Inputs {
+        layout: GridLayout::new(map),
+        features,
+        demonstrations: file.map(|f| f.trajectories),
+        params,
+        seed,
+        matches,
+    }))
+}
+
+pub fn run(args: &IrlArgs) -> Result<(), String> {
+    let Some(input) = inputs("irl", schema(), &args.options)? else {
+        return Ok(());
+    };
+    let mut session = IrlSession::new(
+        &input.layout,
+        input.features,
+        input.demonstrations,
+        &input.params,
+        input.seed,
+    )
+    .map_err(|e| format!("--demos: {e}"))?;
     let mut history = Vec::new();
     while !session.finished() {
         history.push(session.step());
     }
     let mut summary = session.summary();
     summary["history"] = serde_json::json!(history);
-    if let Some(name) = matches.get_one::<String>("transfer-map") {
-        let changed = GridLayout::new(
-            load_map(Some(name)).map_err(|e| e.replace("--map", "--transfer-map"))?,
-        );
-        summary["transfer"] = session.transfer(&changed);
+    if let Some(name) = input.matches.get_one::<String>("transfer-map") {
+        let changed = load_map(Some(name)).map_err(|e| e.replace("--map", "--transfer-map"))?;
+        summary["transfer"] = session.transfer(&GridLayout::new(changed));
     }
     println!("{summary}");
+    Ok(())
+}
+
+/// `policylab apprenticeship`: the projection method from the same inputs as `irl`.
+pub fn run_apprenticeship(args: &IrlArgs) -> Result<(), String> {
+    let Some(input) = inputs("apprenticeship", apprenticeship_schema(), &args.options)? else {
+        return Ok(());
+    };
+    if input.matches.contains_id("transfer-map") {
+        return Err("--transfer-map is irl's: apprenticeship finds a mixture of policies, not a reward to carry".into());
+    }
+    let found = apprenticeship(
+        &input.layout,
+        input.features,
+        input.demonstrations,
+        &input.params,
+        input.seed,
+    )
+    .map_err(|e| format!("--demos: {e}"))?;
+    println!("{found}");
     Ok(())
 }

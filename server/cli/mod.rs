@@ -48,6 +48,9 @@ pub enum Command {
     Demonstrate(imitation::ImitationArgs),
     /// MaxEnt IRL on a gridworld: the recovered reward, the visits, and its transfer, as JSON.
     Irl(irl::IrlArgs),
+    /// Apprenticeship learning by projection (Abbeel and Ng): the mixture matching the
+    /// demonstrations' features, as JSON.
+    Apprenticeship(irl::IrlArgs),
     /// Measure the engine's speed and print the figures.
     Bench(bench::BenchArgs),
 }
@@ -68,6 +71,7 @@ pub fn run(cli: Cli) -> Result<(), String> {
         Command::Compounding(args) => imitation::run(ImitationLab::Compounding, &args),
         Command::Demonstrate(args) => imitation::run(ImitationLab::Demonstrate, &args),
         Command::Irl(args) => irl::run(&args),
+        Command::Apprenticeship(args) => irl::run_apprenticeship(&args),
         Command::Bench(args) => bench::run(&args),
     }
 }

@@ -17,16 +17,25 @@ use crate::tabular::soft_value_iteration::{Dynamics, occupancy, soft_value_itera
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
-/// The exact feature expectations of a (time-varying) policy from `start` over the horizon.
+/// The expected visits to each state of a (time-varying) policy from `start` over the
+/// horizon, one step per entry of `policy`.
+pub fn expected_visits(
+    dynamics: &dyn Dynamics,
+    start: &DVector<f64>,
+    policy: &[DMatrix<f64>],
+) -> DVector<f64> {
+    let (per_step, _) = occupancy(dynamics, policy, start, 1.0);
+    per_step[..policy.len()].iter().sum()
+}
+
+/// The exact feature expectations of a policy: sum_s D(s) x(s).
 pub fn feature_expectations(
     dynamics: &dyn Dynamics,
     features: &DMatrix<f64>,
     start: &DVector<f64>,
     policy: &[DMatrix<f64>],
 ) -> DVector<f64> {
-    let (per_step, _) = occupancy(dynamics, policy, start, 1.0);
-    let visits: DVector<f64> = per_step[..policy.len()].iter().sum();
-    features.tr_mul(&visits)
+    features.tr_mul(&expected_visits(dynamics, start, policy))
 }
 
 /// The finite-horizon optimal policy for the state reward `reward`: the soft-optimal one at an

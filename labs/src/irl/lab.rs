@@ -60,6 +60,71 @@ pub fn schema() -> Vec<ParamSpec> {
     ]
 }
 
+/// Apprenticeship learning's parameters.
+pub fn apprenticeship_schema() -> Vec<ParamSpec> {
+    let shared = schema()
+        .into_iter()
+        .filter(|s| ["horizon", "episodes", "expert_noise"].contains(&s.name));
+    shared
+        .chain([
+            ParamSpec::float(
+                "epsilon",
+                1e-3,
+                1e-9,
+                100.0,
+                "stop once t = ||mu_E - mu_bar||_2 is at most this",
+            ),
+            ParamSpec::integer("max_iterations", 100.0, 1.0, 10_000.0, "iterations at most"),
+        ])
+        .collect()
+}
+
+/// Apprenticeship learning by projection from the demonstrations (the optimal policy's when
+/// none are given): t per iteration, the mixture, and its feature expectations and true return
+/// beside the demonstrations'.
+pub fn apprenticeship(
+    layout: &GridLayout,
+    features: Features,
+    demonstrations: Option<Vec<Trajectory>>,
+    params: &ParamValues,
+    seed: u64,
+) -> Result<Value, String> {
+    let mut rng = crate::seeded_rng(seed);
+    let demonstrations = demonstrations_on(layout, demonstrations, params, &mut rng)?;
+    let horizon = params.usize("horizon");
+    let dynamics = layout.slip_dynamics();
+    let matrix = layout.feature_matrix(features);
+    let start = layout.model().start;
+    let visits =
+        super::maxent::demonstrated_visits(&demonstrations, layout.n_states(), horizon, 1.0);
+    let expert = matrix.tr_mul(&visits);
+    let found = super::apprenticeship::projection(
+        &dynamics,
+        &matrix,
+        &start,
+        &expert,
+        horizon,
+        params.get("epsilon"),
+        params.usize("max_iterations"),
+    );
+    let truth = layout.state_reward();
+    // The mixture's true return: each policy's, weighted by its chance of being picked.
+    let mixture_return: f64 = found
+        .policies
+        .iter()
+        .zip(&found.mixture)
+        .map(|(policy, lambda)| {
+            lambda * super::apprenticeship::expected_visits(&dynamics, &start, policy).dot(&truth)
+        })
+        .sum();
+    let mut answer = json!(found);
+    answer["expert_features"] = json!(expert.as_slice());
+    answer["expert_return"] = json!(visits.dot(&truth));
+    answer["mixture_return"] = json!(mixture_return);
+    answer["demonstrations"] = json!(demonstrations.len());
+    Ok(answer)
+}
+
 /// Feature sets by the names the command line and the page use.
 pub fn features_named(name: &str) -> Result<Features, String> {
     match name {

@@ -119,7 +119,7 @@ impl SparseFeatures {
 
 /// Expected visits per demonstration within the horizon, each step weighted gamma^t; a
 /// terminal demonstration's last state repeats to the horizon.
-fn demonstrated_visits(
+pub fn demonstrated_visits(
     demonstrations: &[Trajectory],
     n_states: usize,
     horizon: usize,

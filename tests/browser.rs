@@ -284,6 +284,7 @@ async fn home_page_links_every_lab() {
             "/lab/bc",
             "/lab/dagger",
             "/lab/irl",
+            "/lab/apprenticeship",
             "/lab/compounding",
             "/lab/compare",
             "/lab/editor"
@@ -1671,4 +1672,35 @@ async fn irl_lab_draws_the_recovered_reward_and_both_visits_with_the_servers_num
     )
     .await;
     finish(client, "irl").await;
+}
+
+#[tokio::test]
+async fn apprenticeship_lab_plots_the_margin_the_mixture_and_the_bound_from_the_server() {
+    let title = "margin t = ||mu_E - mu_bar||";
+    let endpoint = "/api/irl/apprenticeship";
+    let path =
+        "/lab/apprenticeship?map=station&features=coords&horizon=50&episodes=20&max_iterations=30";
+    let body = json!({"map": "station", "features": "coords", "params": {"horizon": 50, "episodes": 20, "max_iterations": 30}, "seed": 0});
+    let (session, engine) = theory_page(endpoint, path, (title, 30), body).await;
+    let client = session.client.clone();
+    let margins: Vec<Option<f64>> = column(&engine["steps"], &["margin"]);
+    assert_plotted(&client, title, 1, &margins).await;
+    let mixture: Vec<Option<f64>> = engine["mixture"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(Value::as_f64)
+        .collect();
+    assert_plotted(&client, "the mixture: chance of each policy", 1, &mixture).await;
+    // Every random reward's gap lies under the L1 bound the page draws beside it.
+    let (_, gaps) = plotted(&client, "return gap on random rewards", 1).await;
+    let l1 = engine["l1_gap"].as_f64().unwrap();
+    assert!(
+        gaps.iter().all(|g| g.unwrap() <= l1 + 1e-12),
+        "{gaps:?} > {l1}"
+    );
+    let equation = text_of(&client, Locator::Css("#theory-lab .equation .katex-html")).await;
+    let shown = three_digits(engine["mixture_return"].as_f64().unwrap());
+    assert!(equation.contains(&shown), "{shown} not in {equation}");
+    finish(client, "apprenticeship").await;
 }

@@ -52,7 +52,7 @@ pub struct LabLink {
     pub idea: &'static str,
 }
 
-pub const LABS: [LabLink; 12] = [
+pub const LABS: [LabLink; 13] = [
     LabLink {
         href: "/lab/ppo",
         title: "Trust regions: VPG, PPO and TRPO",
@@ -97,6 +97,11 @@ pub const LABS: [LabLink; 12] = [
         href: "/lab/irl",
         title: "MaxEnt inverse RL",
         idea: "Recover the reward behind demonstrations, yours included: the reward map, the visits it explains, and a policy that follows it where the map changed.",
+    },
+    LabLink {
+        href: "/lab/apprenticeship",
+        title: "Feature matching and apprenticeship learning",
+        idea: "Match the expert's feature expectations with a mixture of policies, and see why that bounds the return gap under every small reward.",
     },
     LabLink {
         href: "/lab/compounding",
@@ -351,6 +356,23 @@ async fn dagger_lab(State(state): State<AppState>) -> Response {
     .await
 }
 
+async fn apprenticeship_lab(State(state): State<AppState>) -> Response {
+    let maps = match map_rows(&state) {
+        Ok(maps) => maps,
+        Err(error) => return error,
+    };
+    render(TheoryPage {
+        title: "Feature matching and apprenticeship learning",
+        sheet: sheet("apprenticeship"),
+        script: "apprenticeship_lab.js",
+        section_id: "theory-lab",
+        lab: "apprenticeship",
+        endpoint: "/api/irl/apprenticeship".to_string(),
+        schema: serde_json::json!(labs::irl::lab::apprenticeship_schema()).to_string(),
+        maps,
+    })
+}
+
 async fn compounding_lab(State(state): State<AppState>) -> Response {
     let lab = ImitationLab::Compounding;
     let maps = match map_rows(&state) {
@@ -477,6 +499,7 @@ pub fn router(state: AppState) -> Router {
         .route("/lab/bc", get(bc_lab))
         .route("/lab/dagger", get(dagger_lab))
         .route("/lab/irl", get(irl_lab))
+        .route("/lab/apprenticeship", get(apprenticeship_lab))
         .route("/static/{*path}", get(asset))
         .route(
             "/api/runs",
@@ -494,6 +517,7 @@ pub fn router(state: AppState) -> Router {
         .route("/api/theory/{lab}", post(api::theory::compute))
         .route("/api/theory/{lab}/schema", get(api::theory::schema))
         .route("/api/imitation/{lab}", post(api::imitation::compute))
+        .route("/api/irl/apprenticeship", post(api::irl::compute))
         .route(
             "/api/dagger",
             get(api::dagger::list).post(api::dagger::create),

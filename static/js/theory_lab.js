@@ -8,9 +8,10 @@ import { createControl } from '/static/js/sliders.js';
 
 // `root` carries data-endpoint (where it POSTs), data-schema and, for labs on a map, data-maps
 // ({name: rows});
-// `prefix` keeps this lab's keys apart in a URL it shares with another part of the page.
+// `prefix` keeps this lab's keys apart in a URL it shares with another part of the page;
+// `choices` adds selects whose values go into the request as they are.
 // `draw(result, { params, rows })` shows an answer.
-export function createTheoryLab(root, draw, prefix = '') {
+export function createTheoryLab(root, draw, prefix = '', choices = {}) {
   const schema = JSON.parse(root.dataset.schema);
   const maps = root.dataset.maps ? JSON.parse(root.dataset.maps) : null;
   const key = (name) => prefix + name;
@@ -25,7 +26,8 @@ export function createTheoryLab(root, draw, prefix = '') {
   async function compute() {
     writeState(state);
     const request = ++latest;
-    const body = { params: params(), seed: +state[key('seed')], ...(maps ? { map: state[key('map')] } : {}) };
+    const chosen = Object.fromEntries(Object.keys(choices).map((name) => [name, state[key(name)]]));
+    const body = { params: params(), seed: +state[key('seed')], ...(maps ? { map: state[key('map')] } : {}), ...chosen };
     status.textContent = 'computing…';
     status.classList.remove('error');
     try {
@@ -57,6 +59,15 @@ export function createTheoryLab(root, draw, prefix = '') {
   }
   const seed = Object.assign(document.createElement('input'), { type: 'number', min: 0, step: 1, name: 'seed', value: state[key('seed')] });
   field('seed', seed);
+  // Choices that are not numbers (a feature set): { name: [[value, text], ...] }, first the default.
+  for (const [name, options] of Object.entries(choices)) {
+    if (state[key(name)] === undefined) state[key(name)] = options[0][0];
+    const select = document.createElement('select');
+    select.name = name;
+    for (const [value, text] of options) select.append(new Option(text, value));
+    select.value = state[key(name)];
+    field(name, select);
+  }
   const sliders = document.createElement('div');
   controls.append(sliders);
   for (const spec of schema) {

@@ -10,6 +10,7 @@ use crate::imitation::trajectory::{Trajectory, validate};
 use crate::params::{ParamSpec, ParamValues};
 use crate::tabular::soft_value_iteration::{occupancy, soft_value_iteration};
 use nalgebra::{DMatrix, DVector};
+use rand::Rng as _;
 use serde_json::{Value, json};
 use std::sync::Arc;
 
@@ -60,6 +61,9 @@ pub fn schema() -> Vec<ParamSpec> {
     ]
 }
 
+/// Random rewards the feature-matching bound is shown on.
+const BOUND_SAMPLES: usize = 200;
+
 /// Apprenticeship learning's parameters.
 pub fn apprenticeship_schema() -> Vec<ParamSpec> {
     let shared = schema()
@@ -76,6 +80,8 @@ pub fn apprenticeship_schema() -> Vec<ParamSpec> {
             ),
             ParamSpec::integer("max_iterations", 100.0, 1.0, 10_000.0, "iterations at most"),
         ])
+        // One computation a request: every change recomputes it.
+        .map(ParamSpec::live)
         .collect()
 }
 
@@ -117,7 +123,17 @@ pub fn apprenticeship(
             lambda * super::apprenticeship::expected_visits(&dynamics, &start, policy).dot(&truth)
         })
         .sum();
+    // The bound on random rewards: |w^T (mu_bar - mu_E)| <= ||mu_bar - mu_E||_1 when
+    // ||w||_inf <= 1.
+    let difference = DVector::from_vec(found.mixture_features.clone()) - &expert;
+    let bound_check: Vec<f64> = (0..BOUND_SAMPLES)
+        .map(|_| {
+            let w = DVector::from_fn(difference.len(), |_, _| rng.random_range(-1.0..=1.0));
+            w.dot(&difference).abs()
+        })
+        .collect();
     let mut answer = json!(found);
+    answer["bound_check"] = json!(bound_check);
     answer["expert_features"] = json!(expert.as_slice());
     answer["expert_return"] = json!(visits.dot(&truth));
     answer["mixture_return"] = json!(mixture_return);

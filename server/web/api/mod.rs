@@ -13,6 +13,7 @@ pub mod compute;
 pub mod dagger;
 pub mod demonstrations;
 pub mod imitation;
+pub mod irl;
 pub mod maps;
 pub mod presets;
 pub mod recordings;

@@ -25,6 +25,9 @@ pub struct ComputeRequest {
     map_text: Option<String>,
     #[serde(default)]
     pub(super) params: BTreeMap<String, f64>,
+    /// A lab on state features (apprenticeship learning): onehot, coords or celltype.
+    #[serde(default)]
+    pub(super) features: Option<String>,
     #[serde(default)]
     pub(super) seed: u64,
 }

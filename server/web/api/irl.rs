@@ -1,0 +1,27 @@
+//! `POST /api/irl/apprenticeship`: apprenticeship learning by projection on a map, the same JSON
+//! as `policylab apprenticeship`. (MaxEnt IRL trains as a run, `algo: "irl"`.)
+
+use super::theory::{ComputeRequest, map_of, off_the_runtime, params_of};
+use super::{ApiError, body_error};
+use crate::runs::catalogue::FieldError;
+use crate::web::AppState;
+use axum::Json;
+use axum::extract::State;
+use axum::extract::rejection::JsonRejection;
+use labs::env::gridworld::GridLayout;
+use labs::irl::lab::{apprenticeship, apprenticeship_schema, features_named};
+use serde_json::{Value, json};
+
+pub async fn compute(
+    State(state): State<AppState>,
+    body: Result<Json<ComputeRequest>, JsonRejection>,
+) -> Result<Json<Value>, ApiError> {
+    let Json(request) = body.map_err(body_error)?;
+    let params = params_of(apprenticeship_schema(), &request.params)?;
+    let name = request.features.as_deref().unwrap_or("onehot");
+    let features = features_named(name)
+        .map_err(|e| FieldError::new("features", json!(name), "onehot, coords, celltype", e))?;
+    let layout = GridLayout::new(map_of(&state, &request)?);
+    let seed = request.seed;
+    off_the_runtime(move || apprenticeship(&layout, features, None, &params, seed)).await
+}

@@ -96,7 +96,7 @@ pub fn apprenticeship(
     seed: u64,
 ) -> Result<Value, String> {
     let mut rng = crate::seeded_rng(seed);
-    let demonstrations = demonstrations_on(layout, demonstrations, params, &mut rng)?;
+    let (demonstrations, _) = demonstrations_on(layout, demonstrations, params, &mut rng)?;
     let horizon = params.usize("horizon");
     let dynamics = layout.slip_dynamics();
     let matrix = layout.feature_matrix(features);
@@ -166,28 +166,36 @@ pub fn on_the_map(layout: &GridLayout, values: &DVector<f64>) -> Vec<Vec<Option<
 
 /// The gridworld demonstrations recorded on `layout`, checked; the optimal policy's when none
 /// are given.
+/// The demonstrations, and the policy that produced them when it is known (the optimal
+/// demonstrator's, noise included, for the exact visits the samples estimate).
 fn demonstrations_on(
     layout: &GridLayout,
     given: Option<Vec<Trajectory>>,
     params: &ParamValues,
     rng: &mut crate::Rng,
-) -> Result<Vec<Trajectory>, String> {
+) -> Result<(Vec<Trajectory>, Option<DMatrix<f64>>), String> {
     let mut env = crate::env::gridworld::Gridworld::new(layout.map.clone(), Features::OneHot);
     match given {
         Some(demonstrations) => {
             for (i, d) in demonstrations.iter().enumerate() {
                 validate(d, &env).map_err(|e| format!("demonstration {i}: {e}"))?;
             }
-            Ok(demonstrations)
+            Ok((demonstrations, None))
         }
         None => {
-            let expert = crate::imitation::experts::GridExpert::new(
-                layout,
-                0.98,
-                params.get("expert_noise"),
-            )
-            .map_err(|e| e.to_string())?;
-            Ok(expert.demonstrate(&mut env, params.usize("episodes"), rng))
+            let noise = params.get("expert_noise");
+            let expert = crate::imitation::experts::GridExpert::new(layout, 0.98, noise)
+                .map_err(|e| e.to_string())?;
+            let policy = DMatrix::from_fn(layout.n_states(), 4, |s, a| {
+                noise / 4.0
+                    + if expert.label(s) == a {
+                        1.0 - noise
+                    } else {
+                        0.0
+                    }
+            });
+            let episodes = expert.demonstrate(&mut env, params.usize("episodes"), rng);
+            Ok((episodes, Some(policy)))
         }
     }
 }
@@ -198,6 +206,9 @@ pub struct IrlSession {
     irl: MaxEntIrl,
     rule: StoppingRule,
     demonstrations: Vec<Trajectory>,
+    /// The demonstrator's exact visits, when its policy is known: what the sampled
+    /// demonstrations estimate.
+    exact_expert: Option<DVector<f64>>,
     last: Option<IterationReport>,
 }
 
@@ -210,7 +221,8 @@ impl IrlSession {
         seed: u64,
     ) -> Result<Self, String> {
         let mut rng = crate::seeded_rng(seed);
-        let demonstrations = demonstrations_on(layout, demonstrations, params, &mut rng)?;
+        let (demonstrations, demonstrator) =
+            demonstrations_on(layout, demonstrations, params, &mut rng)?;
         let horizon = params.usize("horizon");
         let irl = MaxEntIrl::from_demonstrations(
             Arc::new(layout.slip_dynamics()),
@@ -225,12 +237,14 @@ impl IrlSession {
             max_iterations: params.usize("max_iterations"),
             ..StoppingRule::for_horizon(horizon)
         };
+        let exact_expert = demonstrator.map(|policy| irl.visits_under(&vec![policy; horizon]));
         Ok(IrlSession {
             layout: layout.clone(),
             features,
             irl,
             rule,
             demonstrations,
+            exact_expert,
             last: None,
         })
     }
@@ -275,7 +289,10 @@ impl IrlSession {
     /// What `policylab irl` prints and the page draws at the end.
     pub fn summary(&self) -> Value {
         let (reward, policy, visits) = self.picture();
+        let exact = self.exact_expert.as_ref();
         json!({
+            "exact_expert_visitation": exact.map(|d| on_the_map(&self.layout, d)),
+            "gap_to_exact_expert": exact.map(|d| (d - &visits).amax()),
             "weights": self.irl.weights.as_slice(),
             "reward_map": on_the_map(&self.layout, &reward),
             "true_reward_map": on_the_map(&self.layout, &self.layout.state_reward()),
@@ -478,6 +495,26 @@ mod tests {
         let steps: usize = session.demonstrations.iter().map(|d| d.len().min(15)).sum();
         let uniform = steps as f64 / session.demonstrations.len() as f64 * 0.25f64.ln();
         assert!((likelihood(0) - uniform).abs() < 1e-9);
+    }
+
+    /// The page's account of sampling: the fewer the demonstrations, the farther the learner's
+    /// visits from the demonstrator's exact ones.
+    #[test]
+    fn fewer_demonstrations_leave_the_learner_farther_from_the_exact_expert() {
+        let slippery = layout("slip = 0.2\nS....\n.....\n.....\n....G\n");
+        let gap_with = |episodes: f64| {
+            let mut params = ParamValues::defaults(schema());
+            params.set("horizon", 20.0).unwrap();
+            params.set("episodes", episodes).unwrap();
+            let mut session =
+                IrlSession::new(&slippery, Features::OneHot, None, &params, 1).unwrap();
+            while !session.finished() {
+                session.step();
+            }
+            session.summary()["gap_to_exact_expert"].as_f64().unwrap()
+        };
+        let (few, many) = (gap_with(2.0), gap_with(400.0));
+        assert!(many < 0.5 * few, "2 episodes: {few}, 400: {many}");
     }
 
     #[test]

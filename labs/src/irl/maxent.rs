@@ -227,13 +227,14 @@ impl MaxEntIrl {
     /// The soft-optimal policy under the current reward, and its expected visits.
     pub fn solve(&self) -> (SoftValues, DVector<f64>) {
         let soft = soft_value_iteration(&*self.dynamics, &self.reward(), self.horizon, self.gamma);
-        let visits = self.visits_of(&soft);
+        let visits = self.visits_under(&soft.policy);
         (soft, visits)
     }
 
-    /// sum_{t<H} gamma^t D_t: the visits of the states where the policy acts.
-    fn visits_of(&self, soft: &SoftValues) -> DVector<f64> {
-        let (per_step, _) = occupancy(&*self.dynamics, &soft.policy, &self.start, self.gamma);
+    /// sum_{t<H} gamma^t D_t under `policy` (one matrix per step): the visits of the states
+    /// where it acts, weighted as the expert's are.
+    pub fn visits_under(&self, policy: &[DMatrix<f64>]) -> DVector<f64> {
+        let (per_step, _) = occupancy(&*self.dynamics, policy, &self.start, self.gamma);
         let mut visits = DVector::zeros(self.start.len());
         let mut weight = 1.0;
         for d in &per_step[..self.horizon] {

@@ -1639,6 +1639,12 @@ async fn irl_lab_draws_the_recovered_reward_and_both_visits_with_the_servers_num
         assert_summary(&client, key, &last[key]).await;
     }
     assert_summary(&client, "iterations", &last["summary"]["iterations"]).await;
+    assert_summary(
+        &client,
+        "gap_to_exact_expert",
+        &last["summary"]["gap_to_exact_expert"],
+    )
+    .await;
     let moved = &last["summary"]["transfer"];
     for key in ["irl_return", "clone_return", "expert_return"] {
         assert_summary(&client, key, &moved[key]).await;

@@ -92,6 +92,10 @@ const lab = createImitationLab({
     summaryLine('largest visit gap', report.visitation_gap, 'visitation_gap');
     summaryLine('feature gap ||mu_E - mu(pi)||', report.gradient_norm, 'gradient_norm');
     if (report.log_likelihood !== null) summaryLine('log-likelihood of a demonstration', report.log_likelihood, 'log_likelihood');
+    if (report.summary.gap_to_exact_expert !== null) {
+      summaryLine(`largest gap to the demonstrator's exact visits (what ${report.summary.demonstrations} episodes could not show)`,
+        report.summary.gap_to_exact_expert, 'gap_to_exact_expert');
+    }
     if (report.summary.transfer) showTransfer(report.summary.transfer);
     showAmbiguity(report.summary.ambiguity);
   },

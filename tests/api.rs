@@ -495,3 +495,87 @@ async fn a_theory_lab_answers_over_http_as_on_the_command_line() {
         .collect();
     assert_eq!(names, ["clip_eps", "updates"]);
 }
+
+/// A request to `path` from a page at `origin`, as a browser would send it.
+async fn from_page(
+    server: &Server,
+    method: Method,
+    path: &str,
+    origin: &str,
+    body: Value,
+) -> (u16, Value) {
+    let response = reqwest::Client::new()
+        .request(method, server.url(path))
+        .header("origin", origin)
+        .json(&body)
+        .send()
+        .await
+        .unwrap();
+    status_and_json(response).await
+}
+
+#[tokio::test]
+async fn only_this_servers_own_pages_may_change_it() {
+    let server = Server::start_with(&["--no-rerun"]);
+    let own = server.base.trim_end_matches('/').to_string();
+    let elsewhere = "http://homework-helper.example";
+    let run = json!({"env": "cartpole", "algo": "ppo-clip", "params": {"total_steps": 2048}});
+    let (status, error) =
+        from_page(&server, Method::POST, "/api/runs", elsewhere, run.clone()).await;
+    assert_eq!(status, 403, "{error}");
+    assert!(
+        error["error"].as_str().unwrap().contains(elsewhere),
+        "{error}"
+    );
+    let (status, created) = from_page(&server, Method::POST, "/api/runs", &own, run).await;
+    assert_eq!(status, 201, "{created}");
+    let id = created["id"].as_str().unwrap();
+    // Reading is open; stopping, deleting and watching over a socket are not, from elsewhere.
+    let (status, _) = from_page(
+        &server,
+        Method::GET,
+        &format!("/api/runs/{id}"),
+        elsewhere,
+        Value::Null,
+    )
+    .await;
+    assert_eq!(status, 200);
+    let stop = json!({"action": "stop"});
+    let (status, _) = from_page(
+        &server,
+        Method::POST,
+        &format!("/api/runs/{id}/control"),
+        elsewhere,
+        stop,
+    )
+    .await;
+    assert_eq!(status, 403);
+    let (status, _) = from_page(
+        &server,
+        Method::DELETE,
+        &format!("/api/runs/{id}"),
+        elsewhere,
+        Value::Null,
+    )
+    .await;
+    assert_eq!(status, 403);
+    use tokio_tungstenite::tungstenite::client::IntoClientRequest;
+    let url = server
+        .url(&format!("/api/runs/{id}/ws"))
+        .replacen("http://", "ws://", 1);
+    let mut request = url.clone().into_client_request().unwrap();
+    request
+        .headers_mut()
+        .insert("origin", elsewhere.parse().unwrap());
+    let refused = tokio_tungstenite::connect_async(request).await;
+    assert!(
+        matches!(&refused, Err(tokio_tungstenite::tungstenite::Error::Http(r)) if r.status() == 403),
+        "{refused:?}"
+    );
+    let mut request = url.into_client_request().unwrap();
+    request.headers_mut().insert("origin", own.parse().unwrap());
+    assert!(tokio_tungstenite::connect_async(request).await.is_ok());
+    // The run is still there: nothing from elsewhere reached it.
+    let (status, _) = get(&server, &format!("/api/runs/{id}")).await;
+    assert_eq!(status, 200);
+}

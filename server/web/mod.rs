@@ -3,6 +3,7 @@
 use crate::runs::RunManager;
 
 pub mod api;
+mod origin;
 mod play;
 mod ws;
 use crate::runs::catalogue::{Environment, Lab};
@@ -557,6 +558,7 @@ pub fn router(state: AppState) -> Router {
             "/api/presets/{lab}",
             get(api::presets::list_presets).post(api::presets::save_preset),
         )
+        .layer(axum::middleware::from_fn(origin::same_origin_only))
         .with_state(state)
 }
 

@@ -579,3 +579,68 @@ async fn only_this_servers_own_pages_may_change_it() {
     let (status, _) = get(&server, &format!("/api/runs/{id}")).await;
     assert_eq!(status, 200);
 }
+
+#[tokio::test]
+async fn a_request_beyond_the_budget_is_refused_naming_the_parameters_and_the_limit() {
+    let server = Server::start_with(&["--no-rerun"]);
+    // 256 x 4096 samples through 1024-wide networks: terabytes of activations.
+    let huge = json!({"env": "cartpole", "algo": "ppo-clip", "params": {"num_envs": 256, "num_steps": 4096, "hidden_size": 1024}});
+    let (status, error) = post(&server, "/api/runs", huge).await;
+    assert_eq!(
+        (status, error["field"].as_str()),
+        (400, Some("params")),
+        "{error}"
+    );
+    let message = error["error"].as_str().unwrap();
+    assert!(
+        message.contains("num_envs x num_steps x hidden_size") && message.contains("134217728"),
+        "{message}"
+    );
+    // Each factor alone in range, and the product under the limit, is fine.
+    let fine = json!({"env": "cartpole", "algo": "ppo-clip", "params": {"num_envs": 64, "num_steps": 512, "hidden_size": 256, "total_steps": 1}});
+    let (status, created) = post(&server, "/api/runs", fine).await;
+    assert_eq!(status, 201, "{created}");
+    // A 40 x 40 room: 1600 states, over the 1024 the exact models allow, wherever a map goes.
+    let room = format!(
+        "S{}\n{}",
+        ".".repeat(39),
+        (1..40)
+            .map(|_| ".".repeat(40))
+            .collect::<Vec<_>>()
+            .join("\n")
+    );
+    let run = json!({"env": "gridworld", "map_text": room, "algo": "trpo"});
+    let (status, error) = post(&server, "/api/runs", run).await;
+    assert_eq!(
+        (status, error["field"].as_str()),
+        (400, Some("map_text")),
+        "{error}"
+    );
+    assert!(
+        error["error"].as_str().unwrap().contains("1600 cells"),
+        "{error}"
+    );
+    let (status, error) = post(&server, "/api/theory/surrogate", json!({"map_text": room})).await;
+    assert_eq!(
+        (status, error["field"].as_str()),
+        (400, Some("map_text")),
+        "{error}"
+    );
+    let (status, error) = put(&server, "/api/maps/big-room", json!({"text": room})).await;
+    assert_eq!(
+        (status, error["field"].as_str()),
+        (400, Some("text")),
+        "{error}"
+    );
+    let long = format!("S.G\n{}", "// padding\n".repeat(7000));
+    let (status, error) = put(&server, "/api/maps/long", json!({"text": long})).await;
+    assert_eq!(
+        (status, error["field"].as_str()),
+        (400, Some("text")),
+        "{error}"
+    );
+    assert!(
+        error["error"].as_str().unwrap().contains("65536"),
+        "{error}"
+    );
+}

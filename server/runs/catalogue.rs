@@ -376,6 +376,7 @@ impl RunRequest {
                 .set(name, value)
                 .map_err(|e| FieldError::from_param(name, value, e, &params))?;
         }
+        super::budget::check_run(lab, &params)?;
         Ok(RunConfig {
             request: self.clone(),
             lab,
@@ -408,9 +409,13 @@ impl RunRequest {
     }
 }
 
-fn parse_map(field: &str, text: &str) -> Result<GridMap, FieldError> {
-    GridMap::parse(text)
-        .map_err(|e| FieldError::new(field, json!(text), "a map of . # S G X", e.to_string()))
+/// A map a user sent (or saved), parsed and within the server's budget.
+pub fn parse_map(field: &str, text: &str) -> Result<GridMap, FieldError> {
+    super::budget::check_map_text(field, text)?;
+    let map = GridMap::parse(text)
+        .map_err(|e| FieldError::new(field, json!(text), "a map of . # S G X", e.to_string()))?;
+    super::budget::check_map(field, &map)?;
+    Ok(map)
 }
 
 /// A shipped map by name, or else the text `saved_map` finds under that name (a saved map on

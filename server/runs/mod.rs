@@ -4,6 +4,7 @@
 //! gone.
 
 mod animator;
+pub mod budget;
 pub mod catalogue;
 pub mod export;
 pub mod headless;

@@ -6,7 +6,7 @@
 //! transaction: a rejected import touches nothing.
 
 use super::{ApiError, body_error, check_name, storage_error};
-use crate::runs::catalogue::{Demonstrations, FieldError, find_map};
+use crate::runs::catalogue::{Demonstrations, FieldError, find_map, parse_map};
 use crate::store::{Demonstration, NewDemonstration, Store};
 use crate::web::AppState;
 use axum::Json;
@@ -56,9 +56,7 @@ async fn blocking<T: Send + 'static>(
 /// The gridworld the file's map names or spells out.
 fn map_of(state: &AppState, file: &DemonstrationFile) -> Result<GridMap, FieldError> {
     if let Some(text) = &file.map_text {
-        return GridMap::parse(text).map_err(|e| {
-            FieldError::new("map_text", json!(text), "a map of . # S G X", e.to_string())
-        });
+        return parse_map("map_text", text);
     }
     let name = file.map.as_deref().ok_or_else(|| {
         FieldError::new(

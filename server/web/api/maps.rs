@@ -52,14 +52,7 @@ pub async fn save_map(
         )
         .into());
     }
-    let map = labs::env::gridworld::GridMap::parse(&text).map_err(|e| {
-        FieldError::new(
-            "text",
-            json!(text),
-            "a map of . # S G X with a start",
-            e.to_string(),
-        )
-    })?;
+    let map = crate::runs::catalogue::parse_map("text", &text)?;
     state
         .store
         .save_map(&name, &map.to_text())

@@ -2,7 +2,7 @@
 //! The computation runs on a blocking thread, off the async runtime.
 
 use super::{ApiError, body_error};
-use crate::runs::catalogue::{FieldError, find_map};
+use crate::runs::catalogue::{FieldError, find_map, parse_map};
 use crate::web::AppState;
 use axum::Json;
 use axum::extract::rejection::JsonRejection;
@@ -41,9 +41,7 @@ fn lab_named(name: &str) -> Result<TheoryLab, FieldError> {
 
 pub(super) fn map_of(state: &AppState, request: &ComputeRequest) -> Result<GridMap, FieldError> {
     if let Some(text) = &request.map_text {
-        return GridMap::parse(text).map_err(|e| {
-            FieldError::new("map_text", json!(text), "a map of . # S G X", e.to_string())
-        });
+        return parse_map("map_text", text);
     }
     let saved = |name: &str| super::maps::saved_map(&state.store, name);
     find_map(request.map.as_deref().unwrap_or("small"), &saved)

@@ -108,26 +108,13 @@ fn replay_student_session(path: &str) -> Result<(), String> {
             .set(name, value)
             .map_err(|e| format!("--student {path}: params.{name}: {e}"))?;
     }
-    let layout = match (&session.map_text, on_gridworld) {
-        (Some(text), true) => Some(GridLayout::new(
-            GridMap::parse(text).map_err(|e| format!("--student {path}: its map: {e}"))?,
-        )),
-        (None, true) => {
-            return Err(format!(
-                "--student {path}: a gridworld session needs map_text"
-            ));
-        }
-        _ => None,
-    };
-    let demonstrations = Some(session.demonstrations);
-    let setting = match &layout {
-        Some(layout) => Setting::Gridworld {
-            layout,
-            demonstrations,
-        },
-        None => Setting::CartPole { demonstrations },
-    };
-    let dagger = StudentDagger::new(setting, &params, session.seed)
+    if on_gridworld && session.map_text.is_none() {
+        return Err(format!(
+            "--student {path}: a gridworld session needs map_text"
+        ));
+    }
+    let map_text = session.map_text.as_deref().filter(|_| on_gridworld);
+    let dagger = StudentDagger::on(map_text, session.demonstrations, &params, session.seed)
         .map_err(|e| format!("--student {path}: {e}"))?;
     let labelled: Vec<Vec<(Vec<f32>, usize)>> = session
         .rounds

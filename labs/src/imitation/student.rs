@@ -14,6 +14,8 @@ use super::experts::CartPoleController;
 use super::lab::{GridLab, Setting, cartpole_bc_on_the_same_labels, checked, mean_return};
 use crate::Rng;
 use crate::env::cartpole::CartPole;
+use crate::env::gridworld::{GridLayout, GridMap};
+use crate::imitation::trajectory::Trajectory;
 use crate::params::{ParamSpec, ParamValues};
 use serde::Serialize;
 
@@ -103,6 +105,29 @@ impl StudentDagger {
             params: params.clone(),
             seed,
         })
+    }
+
+    /// A session on CartPole (no map) or on the gridworld `map_text` spells out: how a stored
+    /// or exported session is rebuilt.
+    pub fn on(
+        map_text: Option<&str>,
+        demonstrations: Vec<Trajectory>,
+        params: &ParamValues,
+        seed: u64,
+    ) -> Result<Self, String> {
+        let layout = map_text
+            .map(|text| GridMap::parse(text).map(GridLayout::new))
+            .transpose()
+            .map_err(|e| format!("its map: {e}"))?;
+        let demonstrations = Some(demonstrations);
+        let setting = match &layout {
+            Some(layout) => Setting::Gridworld {
+                layout,
+                demonstrations,
+            },
+            None => Setting::CartPole { demonstrations },
+        };
+        StudentDagger::new(setting, params, seed)
     }
 
     pub fn rounds(&self) -> usize {

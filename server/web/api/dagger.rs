@@ -16,14 +16,11 @@ use crate::web::AppState;
 use axum::Json;
 use axum::extract::rejection::JsonRejection;
 use axum::extract::{Path, State};
-use labs::env::gridworld::{GridLayout, GridMap};
+use labs::env::gridworld::GridMap;
 use labs::imitation::bc::Dataset;
 use labs::imitation::job::SCALARS;
-use labs::imitation::lab::Setting;
 use labs::imitation::student::{self, StudentDagger};
-use labs::imitation::trajectory::Trajectory;
 use labs::job::StepReport;
-use labs::params::ParamValues;
 use serde::Deserialize;
 use serde_json::{Value, json};
 use std::collections::BTreeMap;
@@ -57,29 +54,6 @@ async fn blocking<T: Send + 'static>(
         .map_err(|e| ApiError::Internal(format!("the DAgger session stopped: {e}")))?
 }
 
-/// The engine's session: on CartPole, or on the gridworld `map_text` spells out.
-fn engine(
-    map_text: Option<&str>,
-    demonstrations: Vec<Trajectory>,
-    params: &ParamValues,
-    seed: u64,
-) -> Result<StudentDagger, String> {
-    let layout = map_text
-        .map(|text| GridMap::parse(text).map(GridLayout::new))
-        .transpose()
-        .map_err(|e| format!("the map: {e}"))?;
-    let setting = match &layout {
-        Some(layout) => Setting::Gridworld {
-            layout,
-            demonstrations: Some(demonstrations),
-        },
-        None => Setting::CartPole {
-            demonstrations: Some(demonstrations),
-        },
-    };
-    StudentDagger::new(setting, params, seed)
-}
-
 /// The engine's session for a stored one.
 fn rebuild(session: &DaggerSession) -> Result<StudentDagger, ApiError> {
     let unreadable =
@@ -94,7 +68,7 @@ fn rebuild(session: &DaggerSession) -> Result<StudentDagger, ApiError> {
         .map_text
         .as_deref()
         .filter(|_| session.env == "gridworld");
-    engine(map_text, demonstrations, &params, session.seed as u64).map_err(unreadable)
+    StudentDagger::on(map_text, demonstrations, &params, session.seed as u64).map_err(unreadable)
 }
 
 /// The labels given so far, in order.
@@ -165,13 +139,8 @@ pub async fn create(
     let id = blocking(move || {
         let trajectories = json!(demonstrations.trajectories).to_string();
         let map_text = demonstrations.map_text.as_deref();
-        let dagger = engine(
-            map_text,
-            demonstrations.trajectories.clone(),
-            &params,
-            request.seed,
-        )
-        .map_err(|e| {
+        let given = demonstrations.trajectories.clone();
+        let dagger = StudentDagger::on(map_text, given, &params, request.seed).map_err(|e| {
             let allowed = "demonstrations a learner can start from";
             FieldError::new("demonstrations", ids, allowed, e)
         })?;

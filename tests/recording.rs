@@ -511,3 +511,44 @@ async fn irl_is_a_run_one_iteration_per_step_as_the_command_line_computes_it() {
         bundle.text(&format!("{id}/metrics.csv"))
     );
 }
+
+#[tokio::test]
+async fn a_run_live_when_the_server_was_killed_is_marked_interrupted_at_the_next_start() {
+    let data = std::env::temp_dir().join(format!("policylab-interrupted-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&data);
+    let server = Server::start_in(&data);
+    let body =
+        json!({"env": "cartpole", "algo": "ppo-clip", "params": {"total_steps": 100_000_000}});
+    let id = server.post_json("/api/runs", &body).await["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let deadline = Instant::now() + Duration::from_secs(30);
+    while server.get_json(&format!("/api/runs/{id}")).await["updates"].as_u64() < Some(2) {
+        assert!(Instant::now() < deadline, "the run never trained");
+        tokio::time::sleep(Duration::from_millis(20)).await;
+    }
+    drop(server); // SIGKILL, mid-run
+    let server = Server::start_in(&data);
+    let listed = server.get_json("/api/recordings").await;
+    let entry = listed["recordings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["recording"]["id"] == id)
+        .unwrap_or_else(|| panic!("{listed}"));
+    assert_eq!(entry["recording"]["outcome"], "interrupted", "{entry}");
+    assert!(entry["recording"]["ended_at"].is_string(), "{entry}");
+    assert!(
+        entry["bytes"].as_u64().unwrap() > 0,
+        "what was flushed is kept: {entry}"
+    );
+    // What was flushed before the kill decodes, up to where the file was cut.
+    let path = data.join("recordings").join(format!("{id}.rrd"));
+    let file = std::io::BufReader::new(std::fs::File::open(&path).unwrap());
+    let decoded = DecoderApp::decode_lazy(file)
+        .map_while(Result::ok)
+        .filter(|m| matches!(m, LogMsg::ArrowMsg(..)))
+        .count();
+    assert!(decoded > 0, "nothing of {} decodes", path.display());
+}

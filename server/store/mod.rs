@@ -200,6 +200,18 @@ impl Store {
         })
     }
 
+    /// Runs that were live when the server last stopped without ending them (a crash, kill -9)
+    /// are marked interrupted; their recordings hold what was flushed. How many there were.
+    pub fn mark_interrupted(&self) -> Result<usize, String> {
+        self.with(|c| {
+            c.execute(
+                "UPDATE recordings SET ended_at = datetime('now'), outcome = 'interrupted'
+                 WHERE ended_at IS NULL",
+                [],
+            )
+        })
+    }
+
     pub fn finish_recording(&self, id: &str, outcome: &RunOutcome) -> Result<(), String> {
         self.with(|c| {
             c.execute(

@@ -648,6 +648,12 @@ pub fn serve(args: ServerOptions) -> Result<(), String> {
     // Runs are long-lived and a comparison starts several at once: allow more runs than cores.
     let workers = 4 * std::thread::available_parallelism().map_or(2, |n| n.get());
     let store = Arc::new(crate::store::Store::open(&args.data_dir)?);
+    let interrupted = store.mark_interrupted()?;
+    if interrupted > 0 {
+        eprintln!(
+            "{interrupted} run(s) were live when the server last stopped: marked interrupted"
+        );
+    }
     let recording = crate::runs::Recording {
         target,
         store: Some(store.clone()),

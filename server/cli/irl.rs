@@ -97,27 +97,42 @@ fn inputs(
     }))
 }
 
+impl Inputs {
+    /// `compute` (MaxEnt IRL's session, apprenticeship learning) on these inputs.
+    fn apply<T>(
+        &self,
+        compute: impl FnOnce(
+            &GridLayout,
+            labs::env::gridworld::Features,
+            Option<Vec<labs::imitation::trajectory::Trajectory>>,
+            &labs::params::ParamValues,
+            u64,
+        ) -> Result<T, String>,
+    ) -> Result<T, String> {
+        let demonstrations = self.demonstrations.clone();
+        compute(
+            &self.layout,
+            self.features,
+            demonstrations,
+            &self.params,
+            self.seed,
+        )
+        .map_err(|e| format!("--demos: {e}"))
+    }
+}
+
 pub fn run(args: &IrlArgs) -> Result<(), String> {
-    let Some(Inputs {
-        layout,
-        features,
-        demonstrations,
-        params,
-        seed,
-        matches,
-    }) = inputs("irl", schema(), &args.options)?
-    else {
+    let Some(input) = inputs("irl", schema(), &args.options)? else {
         return Ok(());
     };
-    let mut session = IrlSession::new(&layout, features, demonstrations, &params, seed)
-        .map_err(|e| format!("--demos: {e}"))?;
+    let mut session = input.apply(IrlSession::new)?;
     let mut history = Vec::new();
     while !session.finished() {
         history.push(session.step());
     }
     let mut summary = session.summary();
     summary["history"] = serde_json::json!(history);
-    if let Some(name) = matches.get_one::<String>("transfer-map") {
+    if let Some(name) = input.matches.get_one::<String>("transfer-map") {
         let changed = load_map(Some(name)).map_err(|e| e.replace("--map", "--transfer-map"))?;
         summary["transfer"] = session.transfer(&GridLayout::new(changed));
     }
@@ -127,22 +142,12 @@ pub fn run(args: &IrlArgs) -> Result<(), String> {
 
 /// `policylab apprenticeship`: the projection method from the same inputs as `irl`.
 pub fn run_apprenticeship(args: &IrlArgs) -> Result<(), String> {
-    let Some(Inputs {
-        layout,
-        features,
-        demonstrations,
-        params,
-        seed,
-        matches,
-    }) = inputs("apprenticeship", apprenticeship_schema(), &args.options)?
-    else {
+    let Some(input) = inputs("apprenticeship", apprenticeship_schema(), &args.options)? else {
         return Ok(());
     };
-    if matches.contains_id("transfer-map") {
+    if input.matches.contains_id("transfer-map") {
         return Err("--transfer-map is irl's: apprenticeship finds a mixture of policies, not a reward to carry".into());
     }
-    let found = apprenticeship(&layout, features, demonstrations, &params, seed)
-        .map_err(|e| format!("--demos: {e}"))?;
-    println!("{found}");
+    println!("{}", input.apply(apprenticeship)?);
     Ok(())
 }

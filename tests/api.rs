@@ -644,3 +644,38 @@ async fn a_request_beyond_the_budget_is_refused_naming_the_parameters_and_the_li
         "{error}"
     );
 }
+
+#[tokio::test]
+async fn a_socket_message_over_the_limit_closes_that_socket_only() {
+    let server = Server::start_with(&["--no-rerun"]);
+    let body =
+        json!({"env": "cartpole", "algo": "ppo-clip", "params": {"total_steps": 100_000_000}});
+    let id = server.post_json("/api/runs", &body).await["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let mut flooding = server.socket(&format!("/api/runs/{id}/ws")).await;
+    let huge =
+        json!({"action": "set", "name": "clip_eps", "value": 0.1, "padding": "x".repeat(100_000)});
+    let _ = flooding.send(Message::Text(huge.to_string().into())).await;
+    let closed = tokio::time::timeout(Duration::from_secs(10), async {
+        loop {
+            match flooding.next().await {
+                None | Some(Err(_)) | Some(Ok(Message::Close(_))) => return true,
+                Some(Ok(_)) => continue,
+            }
+        }
+    })
+    .await;
+    assert_eq!(closed, Ok(true), "a 100 kB message closes the socket");
+    // The run and the server go on: another viewer steers it as usual.
+    let mut viewer = server.socket(&format!("/api/runs/{id}/ws")).await;
+    send(&mut viewer, json!({"action": "stop"})).await;
+    let state = next_of_type(&mut viewer, "state").await;
+    let deadline = Instant::now() + Duration::from_secs(20);
+    let mut latest = state;
+    while latest["state"] != "stopped" {
+        assert!(Instant::now() < deadline, "{latest}");
+        latest = next_of_type(&mut viewer, "state").await;
+    }
+}

@@ -1,6 +1,7 @@
 //! What one request may ask of the server, checked as a whole before anything starts: a map's
-//! size (the exact models hold |S|^2 entries per action) and a policy-gradient run's network
-//! work (samples per rollout times the network's width and depth). Each rejection names the
+//! size (the exact models hold |S|^2 entries per action), a policy-gradient run's network
+//! work (samples per rollout times the network's width and depth), and a WebSocket message's
+//! size. Each rejection names the
 //! parameters and the limit, so no single request can exhaust the memory of a shared server.
 
 use super::catalogue::{FieldError, Lab};
@@ -15,6 +16,9 @@ pub const MAX_MAP_TEXT: usize = 65_536;
 /// num_envs x num_steps x hidden_size x (hidden_layers + 1): activations of one rollout's
 /// forward and backward passes, about 2 GiB of f32 at the limit.
 pub const MAX_NETWORK_WORK: f64 = 134_217_728.0;
+
+/// Bytes of one message a page sends over a WebSocket: a control or a key press is a few dozen.
+pub const MAX_SOCKET_MESSAGE: usize = 16_384;
 
 /// A map's text before it is parsed.
 pub fn check_map_text(field: &str, text: &str) -> Result<(), FieldError> {

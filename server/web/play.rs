@@ -114,7 +114,7 @@ pub async fn play_socket(
         }
     };
     let seed = query.seed;
-    Ok(ws.on_upgrade(move |socket| serve_player(socket, map, seed)))
+    Ok(super::ws::limited(ws).on_upgrade(move |socket| serve_player(socket, map, seed)))
 }
 
 async fn serve_player(mut socket: WebSocket, map: Option<GridMap>, seed: u64) {

@@ -11,13 +11,20 @@ use axum::response::{IntoResponse, Response};
 use serde_json::json;
 use std::sync::Arc;
 
+/// A socket whose incoming messages (and frames) are at most `MAX_SOCKET_MESSAGE` bytes: a
+/// larger one closes it.
+pub(super) fn limited(ws: WebSocketUpgrade) -> WebSocketUpgrade {
+    let max = crate::runs::budget::MAX_SOCKET_MESSAGE;
+    ws.max_message_size(max).max_frame_size(max)
+}
+
 pub async fn run_socket(
     ws: WebSocketUpgrade,
     State(state): State<AppState>,
     Path(id): Path<String>,
 ) -> Response {
     match state.runs.get(&id) {
-        Some(run) => ws.on_upgrade(move |socket| serve_viewer(socket, run)),
+        Some(run) => limited(ws).on_upgrade(move |socket| serve_viewer(socket, run)),
         None => (
             StatusCode::NOT_FOUND,
             axum::Json(json!({ "error": format!("no run '{id}'") })),

@@ -1389,7 +1389,7 @@ async fn bc_lab_clones_a_demonstration_recorded_by_key_presses() {
     let id = run_the_imitation_page(&client).await;
     let run = server.get_json(&format!("/api/runs/{id}")).await;
     assert_eq!(run["config"]["demonstrations"], json!([demonstration]));
-    let metrics = run_metrics(&server, &id).await;
+    let metrics = run_metrics(server, &id).await;
     let last = &metrics.last().unwrap()["report"];
     // It learned from the 8 recorded steps, whose return is the recording's.
     assert_eq!(last["labels"], 8);

@@ -650,10 +650,7 @@ async fn a_socket_message_over_the_limit_closes_that_socket_only() {
     let server = Server::start_with(&["--no-rerun"]);
     let body =
         json!({"env": "cartpole", "algo": "ppo-clip", "params": {"total_steps": 100_000_000}});
-    let id = server.post_json("/api/runs", &body).await["id"]
-        .as_str()
-        .unwrap()
-        .to_string();
+    let id = server.create_run(&body).await;
     let mut flooding = server.socket(&format!("/api/runs/{id}/ws")).await;
     let huge =
         json!({"action": "set", "name": "clip_eps", "value": 0.1, "padding": "x".repeat(100_000)});

@@ -209,10 +209,7 @@ fn stopping_the_server_finishes_open_recordings() {
 async fn value_iteration_is_a_run_like_training_streamed_recorded_and_exported() {
     let server = Server::start_with(&["--no-rerun"]);
     let body = json!({"env": "gridworld", "map": "maze", "algo": "value-iteration", "params": {"gamma": 0.9, "tolerance": 1e-8}});
-    let id = server.post_json("/api/runs", &body).await["id"]
-        .as_str()
-        .unwrap()
-        .to_string();
+    let id = server.create_run(&body).await;
     let events = server.events_until_over(&id).await;
     let hello = &events[0];
     let declared: Vec<&str> = hello["job"]["scalars"]
@@ -519,10 +516,7 @@ async fn a_run_live_when_the_server_was_killed_is_marked_interrupted_at_the_next
     let server = Server::start_in(&data);
     let body =
         json!({"env": "cartpole", "algo": "ppo-clip", "params": {"total_steps": 100_000_000}});
-    let id = server.post_json("/api/runs", &body).await["id"]
-        .as_str()
-        .unwrap()
-        .to_string();
+    let id = server.create_run(&body).await;
     let deadline = Instant::now() + Duration::from_secs(30);
     while server.get_json(&format!("/api/runs/{id}")).await["updates"].as_u64() < Some(2) {
         assert!(Instant::now() < deadline, "the run never trained");

@@ -104,13 +104,19 @@ impl Server {
             .0
     }
 
-    /// Starts the run `body` describes and returns every event of its WebSocket until it is over.
-    pub async fn run_to_its_end(&self, body: &serde_json::Value) -> Vec<serde_json::Value> {
+    /// Starts the run `body` describes; its id.
+    pub async fn create_run(&self, body: &serde_json::Value) -> String {
         let created = self.post_json("/api/runs", body).await;
         let id = created["id"]
             .as_str()
             .unwrap_or_else(|| panic!("{created}"));
-        self.events_until_over(id).await
+        id.to_string()
+    }
+
+    /// Starts the run `body` describes and returns every event of its WebSocket until it is over.
+    pub async fn run_to_its_end(&self, body: &serde_json::Value) -> Vec<serde_json::Value> {
+        let id = self.create_run(body).await;
+        self.events_until_over(&id).await
     }
 
     /// Every event of a run's WebSocket until the run is over.

@@ -8,15 +8,17 @@
 //! `mce_occupancy_measures`.
 
 use nalgebra::{DMatrix, DVector};
+use wide::f64x4;
 
-/// The dynamics both passes need, a state at a time.
+/// The dynamics both passes need, for every state at once. Per-action arrays are action-major:
+/// entry a * |S| + s belongs to state s and action a, so each pass runs down contiguous columns.
 pub trait Dynamics: Send + Sync {
     fn n_states(&self) -> usize;
     fn n_actions(&self) -> usize;
-    /// `expected[a]` = sum_s' P(s' | s, a) v(s'), for every action.
-    fn expected_next(&self, s: usize, v: &DVector<f64>, expected: &mut [f64]);
-    /// `out[s']` += sum_a flow[a] P(s' | s, a).
-    fn spread(&self, s: usize, flow: &[f64], out: &mut DVector<f64>);
+    /// `expected[a * |S| + s]` = sum_s' P(s' | s, a) v(s').
+    fn expected_next(&self, v: &[f64], expected: &mut [f64]);
+    /// `out[s']` += sum_{s, a} flow[a * |S| + s] P(s' | s, a).
+    fn spread(&self, flow: &[f64], out: &mut [f64]);
 }
 
 /// P(s' | s, a) kept, for each (state, action), as its few successors: a gridworld step reaches
@@ -25,7 +27,7 @@ pub trait Dynamics: Send + Sync {
 pub struct SparseTransitions {
     n_states: usize,
     n_actions: usize,
-    /// At s * n_actions + a: (s', P(s' | s, a)) for every s' with P > 0.
+    /// At a * n_states + s: (s', P(s' | s, a)) for every s' with P > 0.
     successors: Vec<Vec<(usize, f64)>>,
 }
 
@@ -38,7 +40,7 @@ impl SparseTransitions {
             // Column-major: column s' holds P(s' | s, a) for every s.
             for (next, column) in p_a.as_slice().chunks_exact(n_states).enumerate() {
                 for (s, &p) in column.iter().enumerate().filter(|&(_, &p)| p > 0.0) {
-                    successors[s * n_actions + a].push((next, p));
+                    successors[a * n_states + s].push((next, p));
                 }
             }
         }
@@ -59,18 +61,15 @@ impl Dynamics for SparseTransitions {
         self.n_actions
     }
 
-    fn expected_next(&self, s: usize, v: &DVector<f64>, expected: &mut [f64]) {
-        for (a, e) in expected.iter_mut().enumerate() {
-            *e = self.successors[s * self.n_actions + a]
-                .iter()
-                .map(|&(s2, p)| p * v[s2])
-                .sum();
+    fn expected_next(&self, v: &[f64], expected: &mut [f64]) {
+        for (e, successors) in expected.iter_mut().zip(&self.successors) {
+            *e = successors.iter().map(|&(s2, p)| p * v[s2]).sum();
         }
     }
 
-    fn spread(&self, s: usize, flow: &[f64], out: &mut DVector<f64>) {
-        for (a, &f) in flow.iter().enumerate() {
-            for &(s2, p) in &self.successors[s * self.n_actions + a] {
+    fn spread(&self, flow: &[f64], out: &mut [f64]) {
+        for (&f, successors) in flow.iter().zip(&self.successors) {
+            for &(s2, p) in successors {
                 out[s2] += f * p;
             }
         }
@@ -83,60 +82,74 @@ impl Dynamics for SparseTransitions {
 /// every successor of every action.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SlipDynamics {
+    n_states: usize,
     n_actions: usize,
-    /// At s * n_actions + taken: the state the executed action leads to.
+    /// At taken * n_states + s: the state the executed action leads to.
     next: Vec<usize>,
     /// At a * n_actions + taken: P(taken | a).
     mixing: Vec<f64>,
 }
 
-/// The most actions slipping dynamics hold (a gridworld has 4), so a state's reached values
-/// fit on the stack.
-const MAX_SLIP_ACTIONS: usize = 8;
-
 impl SlipDynamics {
+    /// `next[s * |A| + taken]` is the state that executing `taken` in s leads to.
     pub fn new(next: Vec<usize>, mixing: &DMatrix<f64>) -> Self {
         let n_actions = mixing.nrows();
-        assert!(n_actions <= MAX_SLIP_ACTIONS, "{n_actions} actions");
+        let n_states = next.len() / n_actions;
         SlipDynamics {
+            n_states,
             n_actions,
-            next,
+            next: (0..next.len())
+                .map(|i| next[(i % n_states) * n_actions + i / n_states])
+                .collect(),
             mixing: (0..n_actions * n_actions)
                 .map(|i| mixing[(i / n_actions, i % n_actions)])
                 .collect(),
         }
     }
+
+    fn reached_by(&self, taken: usize) -> &[usize] {
+        &self.next[taken * self.n_states..(taken + 1) * self.n_states]
+    }
 }
 
 impl Dynamics for SlipDynamics {
     fn n_states(&self) -> usize {
-        self.next.len() / self.n_actions
+        self.n_states
     }
 
     fn n_actions(&self) -> usize {
         self.n_actions
     }
 
-    fn expected_next(&self, s: usize, v: &DVector<f64>, expected: &mut [f64]) {
-        let n = self.n_actions;
-        let mut reached = [0.0; MAX_SLIP_ACTIONS];
-        for (r, &s2) in reached.iter_mut().zip(&self.next[s * n..(s + 1) * n]) {
-            *r = v[s2];
-        }
-        for (e, mixing) in expected.iter_mut().zip(self.mixing.chunks_exact(n)) {
-            *e = mixing.iter().zip(&reached).map(|(m, r)| m * r).sum();
+    fn expected_next(&self, v: &[f64], expected: &mut [f64]) {
+        expected.fill(0.0);
+        let mut reached = vec![0.0; self.n_states];
+        for taken in 0..self.n_actions {
+            for (r, &s2) in reached.iter_mut().zip(self.reached_by(taken)) {
+                *r = v[s2];
+            }
+            for (a, e_a) in expected.chunks_exact_mut(self.n_states).enumerate() {
+                let m = self.mixing[a * self.n_actions + taken];
+                for (e, r) in e_a.iter_mut().zip(&reached) {
+                    *e += m * r;
+                }
+            }
         }
     }
 
-    fn spread(&self, s: usize, flow: &[f64], out: &mut DVector<f64>) {
-        let n = self.n_actions;
-        for (taken, &s2) in self.next[s * n..(s + 1) * n].iter().enumerate() {
-            let executed: f64 = flow
-                .iter()
-                .zip(self.mixing[taken..].iter().step_by(n))
-                .map(|(f, m)| f * m)
-                .sum();
-            out[s2] += executed;
+    fn spread(&self, flow: &[f64], out: &mut [f64]) {
+        let mut executed = vec![0.0; self.n_states];
+        for taken in 0..self.n_actions {
+            executed.fill(0.0);
+            for (a, flow_a) in flow.chunks_exact(self.n_states).enumerate() {
+                let m = self.mixing[a * self.n_actions + taken];
+                for (x, f) in executed.iter_mut().zip(flow_a) {
+                    *x += m * f;
+                }
+            }
+            for (&x, &s2) in executed.iter().zip(self.reached_by(taken)) {
+                out[s2] += x;
+            }
         }
     }
 }
@@ -157,33 +170,88 @@ pub fn soft_value_iteration(
     gamma: f64,
 ) -> SoftValues {
     let (n_states, n_actions) = (dynamics.n_states(), dynamics.n_actions());
-    let mut values = vec![DVector::zeros(n_states); horizon];
-    let mut policy = vec![DMatrix::zeros(n_states, n_actions); horizon];
-    let mut q = vec![0.0; n_actions];
+    // Built one by one rather than cloned, so each is allocated zeroed, not copied.
+    let mut values: Vec<_> = (0..horizon).map(|_| DVector::zeros(n_states)).collect();
+    let mut policy: Vec<_> = (0..horizon)
+        .map(|_| DMatrix::zeros(n_states, n_actions))
+        .collect();
+    let mut expected = vec![0.0; n_states * n_actions];
     for t in (0..horizon).rev() {
         let (now, later) = values.split_at_mut(t + 1);
-        for s in 0..n_states {
-            match later.first() {
-                Some(next) => dynamics.expected_next(s, next, &mut q),
-                None => q.fill(0.0),
+        match later.first() {
+            Some(next) => dynamics.expected_next(next.as_slice(), &mut expected),
+            None => expected.fill(0.0),
+        }
+        let backup = SoftBackup {
+            reward: state_reward.as_slice(),
+            gamma,
+            expected: &expected,
+        };
+        backup.write(now[t].as_mut_slice(), policy[t].as_mut_slice());
+    }
+    SoftValues { values, policy }
+}
+
+/// One step of the backward pass: Q(s, a) = r(s) + gamma E_a(s), V(s) = log sum_a exp Q(s, a)
+/// and pi(a|s) = exp(Q(s, a) - V(s)), four states at a time (the exponentials dominate the
+/// pass, and a vector of them costs little more than one).
+struct SoftBackup<'a> {
+    reward: &'a [f64],
+    gamma: f64,
+    expected: &'a [f64],
+}
+
+/// The most actions a backup holds on the stack (a gridworld has 4).
+const MAX_ACTIONS: usize = 8;
+const LANES: usize = 4;
+
+impl SoftBackup<'_> {
+    fn write(&self, value: &mut [f64], policy: &mut [f64]) {
+        let n = self.reward.len();
+        let n_actions = self.expected.len() / n;
+        assert!(n_actions <= MAX_ACTIONS, "{n_actions} actions");
+        let gamma = f64x4::splat(self.gamma);
+        let mut q = [f64x4::ZERO; MAX_ACTIONS];
+        for first in (0..n).step_by(LANES) {
+            let reward = lanes(self.reward, first);
+            for (a, q_a) in q[..n_actions].iter_mut().enumerate() {
+                *q_a = reward + gamma * lanes(&self.expected[a * n..(a + 1) * n], first);
             }
-            for q_a in q.iter_mut() {
-                *q_a = state_reward[s] + gamma * *q_a;
-            }
-            // log sum_a exp Q, shifted by the largest Q so nothing overflows; pi_t(a|s) =
-            // exp(Q - V) is each shifted exponential over their sum.
-            let max = q.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-            for q_a in q.iter_mut() {
+            // Shifted by the largest Q so nothing overflows; pi is each shifted exponential
+            // over their sum.
+            let max = q[1..n_actions].iter().fold(q[0], |m, &x| m.max(x));
+            let mut total = f64x4::ZERO;
+            for q_a in &mut q[..n_actions] {
                 *q_a = (*q_a - max).exp();
+                total += *q_a;
             }
-            let total: f64 = q.iter().sum();
-            now[t][s] = max + total.ln();
-            for (a, &e) in q.iter().enumerate() {
-                policy[t][(s, a)] = e / total;
+            set_lanes(value, first, max + total.ln());
+            let inverse = f64x4::ONE / total;
+            for (a, &e) in q[..n_actions].iter().enumerate() {
+                set_lanes(&mut policy[a * n..(a + 1) * n], first, e * inverse);
             }
         }
     }
-    SoftValues { values, policy }
+}
+
+/// The four entries from `first` on, zero past the end.
+fn lanes(slice: &[f64], first: usize) -> f64x4 {
+    if let Some(&four) = slice[first..].first_chunk::<LANES>() {
+        return f64x4::from(four);
+    }
+    let mut four = [0.0; LANES];
+    let end = slice.len().min(first + LANES);
+    four[..end - first].copy_from_slice(&slice[first..end]);
+    f64x4::from(four)
+}
+
+fn set_lanes(slice: &mut [f64], first: usize, four: f64x4) {
+    if let Some(whole) = slice[first..].first_chunk_mut::<LANES>() {
+        *whole = four.to_array();
+        return;
+    }
+    let end = slice.len().min(first + LANES);
+    slice[first..end].copy_from_slice(&four.to_array()[..end - first]);
 }
 
 /// The forward pass: the state distribution at each of the H + 1 time steps, and their
@@ -194,17 +262,21 @@ pub fn occupancy(
     start: &DVector<f64>,
     gamma: f64,
 ) -> (Vec<DVector<f64>>, DVector<f64>) {
+    let n = dynamics.n_states();
     let mut per_step = vec![start.clone()];
-    let mut flow = vec![0.0; dynamics.n_actions()];
+    let mut flow = vec![0.0; n * dynamics.n_actions()];
     for pi_t in policy {
-        let current = per_step.last().unwrap();
-        let mut next = DVector::zeros(current.len());
-        for s in (0..dynamics.n_states()).filter(|&s| current[s] > 0.0) {
-            for (a, f) in flow.iter_mut().enumerate() {
-                *f = current[s] * pi_t[(s, a)];
+        let current = per_step.last().unwrap().as_slice();
+        for (flow_a, pi_a) in flow
+            .chunks_exact_mut(n)
+            .zip(pi_t.as_slice().chunks_exact(n))
+        {
+            for ((f, &p), &d) in flow_a.iter_mut().zip(pi_a).zip(current) {
+                *f = d * p;
             }
-            dynamics.spread(s, &flow, &mut next);
         }
+        let mut next = DVector::zeros(n);
+        dynamics.spread(&flow, next.as_mut_slice());
         per_step.push(next);
     }
     let mut discounted = DVector::zeros(start.len());

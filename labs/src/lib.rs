@@ -32,6 +32,10 @@ pub mod stream {
     pub const EVALUATION: u64 = 1;
     /// The animation a lab page plays.
     pub const ANIMATION: u64 = 2;
+    /// GAIL's discriminator: its initialisation and minibatches.
+    pub const DISCRIMINATOR: u64 = 3;
+    /// The scripted expert's demonstrations that GAIL imitates.
+    pub const EXPERT: u64 = 4;
     /// Environment i of a vectorized stepper draws from stream FIRST_ENVIRONMENT + i.
     pub const FIRST_ENVIRONMENT: u64 = 1 << 32;
 }

@@ -234,7 +234,7 @@ fn schedule(params: &ParamValues) -> BetaSchedule {
 }
 
 /// Every given demonstration checked against the environment; the first bad one named.
-pub(super) fn checked<E: Demonstrated>(
+pub(crate) fn checked<E: Demonstrated>(
     demonstrations: Vec<Trajectory>,
     env: &E,
 ) -> Result<Vec<Trajectory>, String> {

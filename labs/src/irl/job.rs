@@ -1,14 +1,26 @@
-//! MaxEnt IRL as a job on the run interface: one iteration per step, streamed, recorded and
-//! exported like a policy-gradient run. The maps (the recovered reward with the soft-optimal
+//! MaxEnt IRL and GAIL as jobs on the run interface: one iteration (IRL) or one PPO update
+//! (GAIL) per step, streamed, recorded and exported like a policy-gradient run.
+//!
+//! MaxEnt IRL: The maps (the recovered reward with the soft-optimal
 //! policy, the learner's visits) are sent on the first step, every tenth and the last; the
 //! first step's detail also holds the map's true reward and the demonstrations' visits, and the
 //! last step's the whole summary.
 
+use super::gail::{Gail, GailReport};
 use super::lab::IrlSession;
-use crate::env::gridworld::{Features, GridLayout};
+use crate::env::cartpole::CartPole;
+use crate::env::gridworld::{Features, GridLayout, Gridworld};
+use crate::imitation::experts::{GridExpert, demonstrate_cartpole};
+use crate::imitation::lab::checked;
 use crate::imitation::trajectory::Trajectory;
-use crate::job::{GridLayers, Job, JobError, ScalarSpec, StepReport, View, ViewKind, ViewSpec};
+use crate::job::{
+    Animation, EnvAnimation, GridLayers, Job, JobError, Policy, ScalarSpec, StepReport, View,
+    ViewKind, ViewSpec, Watchable,
+};
 use crate::params::{ParamError, ParamValues};
+use crate::pg::job::NetworkPolicy;
+use crate::{stream, stream_rng};
+use std::sync::Arc;
 
 const SCALARS: [ScalarSpec; 3] = [
     ScalarSpec {
@@ -151,5 +163,232 @@ impl Job for IrlJob {
             logs: Vec::new(),
             ended,
         })
+    }
+}
+
+/// What a GAIL update reports, besides the PPO update's own figures (which its detail keeps).
+const GAIL_SCALARS: [ScalarSpec; 8] = [
+    ScalarSpec::new("return", "the policy's true return", "return"),
+    ScalarSpec::new("expert_return", "the demonstrations' return", "return"),
+    ScalarSpec::new(
+        "discriminator_accuracy",
+        "discriminator accuracy (0.5 is chance)",
+        "discriminator accuracy",
+    ),
+    ScalarSpec::new("expert_d", "mean D on the expert's pairs", "D(s, a)"),
+    ScalarSpec::new("policy_d", "mean D on the policy's pairs", "D(s, a)"),
+    ScalarSpec::new(
+        "discriminator_loss",
+        "discriminator cross-entropy",
+        "discriminator loss",
+    ),
+    ScalarSpec::new(
+        "learned_reward",
+        "mean learned reward a step",
+        "learned reward",
+    ),
+    ScalarSpec::new("entropy", "policy entropy", "entropy"),
+];
+
+fn gail_scalars(report: &GailReport) -> Vec<Option<f64>> {
+    let fit = report.discriminator;
+    [
+        report.update.mean_return,
+        Some(report.expert_return),
+        Some(fit.accuracy),
+        Some(fit.expert_d),
+        Some(fit.policy_d),
+        Some(fit.loss),
+        Some(report.learned_reward),
+        Some(report.update.entropy),
+    ]
+    .map(|value| value.filter(|v| v.is_finite()))
+    .to_vec()
+}
+
+/// What an environment shows of a GAIL run after each update.
+pub trait GailViews: Watchable + Sized {
+    const MAPS: &'static [ViewSpec];
+    fn maps(gail: &mut Gail<Self>) -> Vec<(&'static str, View)>;
+}
+
+impl GailViews for Gridworld {
+    const MAPS: &'static [ViewSpec] = &[ViewSpec {
+        name: "gail/grid",
+        label: "the learned reward under the policy, and the policy",
+        kind: ViewKind::Grid,
+    }];
+
+    fn maps(gail: &mut Gail<Self>) -> Vec<(&'static str, View)> {
+        let (reward, policy) = gail.reward_under_policy();
+        let layers = GridLayers {
+            reward: Some(reward),
+            policy: Some(
+                policy
+                    .row_iter()
+                    .map(|row| row.iter().copied().collect())
+                    .collect(),
+            ),
+            ..GridLayers::default()
+        };
+        vec![(Self::MAPS[0].name, View::Grid(layers))]
+    }
+}
+
+impl GailViews for CartPole {
+    const MAPS: &'static [ViewSpec] = &[];
+
+    fn maps(_: &mut Gail<Self>) -> Vec<(&'static str, View)> {
+        Vec::new()
+    }
+}
+
+pub struct GailJob<E: GailViews> {
+    gail: Gail<E>,
+    prototype: E,
+    seed: u64,
+}
+
+/// GAIL on a gridworld, from the given demonstrations or else the optimal policy's.
+pub fn gail_on_gridworld(
+    layout: &GridLayout,
+    demonstrations: Option<Vec<Trajectory>>,
+    params: ParamValues,
+    seed: u64,
+) -> Result<GailJob<Gridworld>, String> {
+    let mut env = Gridworld::new(layout.map.clone(), Features::OneHot);
+    let demonstrations = match demonstrations {
+        Some(given) => checked(given, &env)?,
+        None => {
+            let expert = GridExpert::new(layout, params.get("gamma"), params.get("expert_noise"))
+                .map_err(|e| e.to_string())?;
+            let mut rng = stream_rng(seed, stream::EXPERT);
+            expert.demonstrate(&mut env, params.usize("expert_episodes"), &mut rng)
+        }
+    };
+    GailJob::new(env, &demonstrations, params, seed)
+}
+
+/// GAIL on CartPole, from the given demonstrations or else the scripted controller's.
+pub fn gail_on_cartpole(
+    demonstrations: Option<Vec<Trajectory>>,
+    params: ParamValues,
+    seed: u64,
+) -> Result<GailJob<CartPole>, String> {
+    let env = CartPole::default();
+    let demonstrations = match demonstrations {
+        Some(given) => checked(given, &env)?,
+        None => {
+            let mut rng = stream_rng(seed, stream::EXPERT);
+            demonstrate_cartpole(params.usize("expert_episodes"), &mut rng)
+        }
+    };
+    GailJob::new(env, &demonstrations, params, seed)
+}
+
+impl<E: GailViews> GailJob<E> {
+    fn new(
+        prototype: E,
+        demonstrations: &[Trajectory],
+        params: ParamValues,
+        seed: u64,
+    ) -> Result<Self, String> {
+        Ok(GailJob {
+            gail: Gail::new(prototype.clone(), demonstrations, params, seed)?,
+            prototype,
+            seed,
+        })
+    }
+}
+
+impl<E: GailViews> Job for GailJob<E> {
+    fn progress_name(&self) -> &'static str {
+        "env_steps"
+    }
+
+    fn scalars(&self) -> &[ScalarSpec] {
+        &GAIL_SCALARS
+    }
+
+    fn views(&self) -> &[ViewSpec] {
+        E::MAPS
+    }
+
+    fn params(&self) -> &ParamValues {
+        self.gail.params()
+    }
+
+    fn set_param(&mut self, name: &str, value: f64) -> Result<(), ParamError> {
+        self.gail.set_param(name, value)
+    }
+
+    /// One GAIL update; the last also measures the greedy policy's true return.
+    fn step(&mut self) -> Result<StepReport, JobError> {
+        let report = self.gail.step().map_err(|e| JobError(e.to_string()))?;
+        let total_steps = self.gail.params().get("total_steps");
+        let ended = (report.update.env_steps as f64 >= total_steps)
+            .then(|| format!("trained for {} environment steps", report.update.env_steps));
+        let mut detail = serde_json::json!(report);
+        if ended.is_some() {
+            let greedy = self.gail.evaluate(self.seed).map_err(JobError)?;
+            detail["evaluation"] = serde_json::json!({
+                "greedy_return": greedy,
+                "expert_return": report.expert_return,
+            });
+        }
+        Ok(StepReport {
+            progress: report.update.env_steps,
+            scalars: gail_scalars(&report),
+            detail,
+            views: E::maps(&mut self.gail),
+            logs: Vec::new(),
+            ended,
+        })
+    }
+
+    fn animation(&self) -> Option<Box<dyn Animation>> {
+        Some(Box::new(EnvAnimation::new(self.prototype.clone())))
+    }
+
+    fn policy(&mut self) -> Option<Arc<dyn Policy>> {
+        let network = self.gail.trainer().learner().policy.clone();
+        Some(Arc::new(NetworkPolicy(network)))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::env::maps;
+
+    #[test]
+    fn a_gail_run_reports_every_scalar_its_reward_map_and_at_the_end_the_greedy_return() {
+        let layout = GridLayout::new(maps::named("small").unwrap());
+        let mut params = ParamValues::defaults(super::super::gail::schema(true));
+        params.set("total_steps", 2048.0).unwrap();
+        let mut job = gail_on_gridworld(&layout, None, params, 4).unwrap();
+        let first = job.step().unwrap();
+        assert_eq!(first.scalars.len(), job.scalars().len());
+        assert!(first.scalars[1..].iter().all(Option::is_some), "{first:?}");
+        let View::Grid(layers) = &first.views[0].1 else {
+            panic!("{:?}", first.views[0]);
+        };
+        assert_eq!(layers.reward.as_ref().unwrap().len(), layout.n_states());
+        assert!(first.ended.is_none() && first.detail.get("evaluation").is_none());
+        let last = job.step().unwrap();
+        assert!(last.ended.is_some(), "2 x 1024 steps end the run");
+        let greedy = last.detail["evaluation"]["greedy_return"].as_f64().unwrap();
+        assert!((-1.0..=1.0).contains(&greedy), "{greedy}");
+    }
+
+    #[test]
+    fn demonstrations_of_another_environment_are_refused_by_number() {
+        let cartpole = demonstrate_cartpole(1, &mut crate::seeded_rng(0));
+        let layout = GridLayout::new(maps::named("small").unwrap());
+        let params = ParamValues::defaults(super::super::gail::schema(true));
+        let error = gail_on_gridworld(&layout, Some(cartpole), params, 0)
+            .err()
+            .expect("a CartPole episode is no gridworld demonstration");
+        assert!(error.starts_with("demonstration 0"), "{error}");
     }
 }

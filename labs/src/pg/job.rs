@@ -112,7 +112,7 @@ impl<E: TrainingViews> Job for PolicyGradientJob<E> {
 }
 
 /// A copy of the policy network, acting on its own.
-struct NetworkPolicy(Mlp<f32>);
+pub(crate) struct NetworkPolicy(pub(crate) Mlp<f32>);
 
 impl Policy for NetworkPolicy {
     fn log_probs(&self, obs: &[f32], out: &mut [f32]) {

@@ -198,6 +198,15 @@ impl<E: Env> PolicyGradient<E> {
 
     /// One rollout and one update.
     pub fn step(&mut self) -> Result<UpdateReport, TrainError> {
+        self.step_with_rewards(|_| {})
+    }
+
+    /// One rollout and one update, the rollout's rewards first replaced by `relabel`: GAIL
+    /// trains on a learned reward. The returns reported stay the environment's.
+    pub fn step_with_rewards(
+        &mut self,
+        relabel: impl FnOnce(&mut Rollout),
+    ) -> Result<UpdateReport, TrainError> {
         let params = &self.params;
         let learning_rate = self.annealed("learning_rate", "anneal_lr");
         let num_envs = self.venv.num_envs();
@@ -209,10 +218,11 @@ impl<E: Env> PolicyGradient<E> {
             &mut self.rng,
             &mut self.finished,
         )?;
+        relabel(&mut self.rollout);
         self.rollout.compute_advantages(
             num_envs,
-            params.get("gamma") as f32,
-            params.get("gae_lambda") as f32,
+            self.params.get("gamma") as f32,
+            self.params.get("gae_lambda") as f32,
         );
         let explained_variance = self.rollout.explained_variance();
         let clip_eps = (self.algorithm == Algorithm::PpoClip)

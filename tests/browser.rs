@@ -284,6 +284,7 @@ async fn home_page_links_every_lab() {
             "/lab/bc",
             "/lab/dagger",
             "/lab/irl",
+            "/lab/gail",
             "/lab/apprenticeship",
             "/lab/compounding",
             "/lab/compare",
@@ -1678,6 +1679,47 @@ async fn irl_lab_draws_the_recovered_reward_and_both_visits_with_the_servers_num
     )
     .await;
     finish(client, "irl").await;
+}
+
+#[tokio::test]
+async fn gail_lab_charts_the_discriminator_and_ends_with_the_servers_returns() {
+    let session = session().await;
+    let (server, client) = (&session.server, session.client.clone());
+    client
+        .goto(&server.url("/lab/gail?map=small&total_steps=3072&seed=3"))
+        .await
+        .unwrap();
+    let id = run_the_imitation_page(&client).await;
+    let metrics = run_metrics(server, &id).await;
+    assert_eq!(metrics.len(), 3);
+    let column = |name: &str| -> Vec<Option<f64>> {
+        metrics
+            .iter()
+            .map(|m| m["scalars"][name].as_f64())
+            .collect()
+    };
+    assert_plotted(
+        &client,
+        "discriminator accuracy",
+        1,
+        &column("discriminator_accuracy"),
+    )
+    .await;
+    assert_plotted(&client, "D(s, a)", 2, &column("policy_d")).await;
+    assert_plotted(&client, "learned reward", 1, &column("learned_reward")).await;
+    let last = &metrics.last().unwrap()["report"];
+    let evaluation = &last["evaluation"];
+    assert_summary(&client, "greedy_return", &evaluation["greedy_return"]).await;
+    assert_summary(&client, "expert_return", &evaluation["expert_return"]).await;
+    assert_summary(&client, "accuracy", &last["discriminator"]["accuracy"]).await;
+    assert_summary(&client, "learned_reward", &last["learned_reward"]).await;
+    let canvases = eval(
+        &client,
+        "return document.querySelectorAll('#gail-maps canvas').length;",
+    )
+    .await;
+    assert_eq!(canvases, 1, "the learned reward under the policy");
+    finish(client, "gail").await;
 }
 
 #[tokio::test]

@@ -78,6 +78,7 @@ fn help_lists_the_subcommands() {
         "demonstrate",
         "irl",
         "apprenticeship",
+        "gail",
         "bench",
     ] {
         assert!(
@@ -931,4 +932,59 @@ fn apprenticeship_projects_towards_the_demonstrations_features_and_earns_within_
         &["apprenticeship", "--map", "small", "--transfer-map", "maze"],
         "--transfer-map is irl's",
     )]);
+}
+
+/// A short GAIL run on the small map: a line per PPO update with the discriminator's figures,
+/// the greedy policy's true return at the end, and the learned reward on the map's rows.
+#[test]
+fn gail_prints_every_update_and_the_learned_reward_on_the_map() {
+    let summary = succeeded_json(&[
+        "gail",
+        "--map",
+        "small",
+        "--total_steps",
+        "3072",
+        "--seed",
+        "2",
+        "--json",
+    ]);
+    let updates = summary["updates"].as_array().unwrap();
+    assert_eq!(updates.len(), 3, "8 environments x 128 steps a rollout");
+    for (i, update) in updates.iter().enumerate() {
+        assert_eq!(update["env_steps"], 1024 * (i as u64 + 1));
+        let accuracy = update["discriminator_accuracy"].as_f64().unwrap();
+        assert!((0.0..=1.0).contains(&accuracy), "{update}");
+        // The default gridworld form, log D, is negative.
+        assert!(update["learned_reward"].as_f64().unwrap() < 0.0, "{update}");
+    }
+    let greedy = summary["evaluation"]["greedy_return"].as_f64().unwrap();
+    assert!(
+        (-1.0..=1.0).contains(&greedy),
+        "the small map pays 1 or -1: {greedy}"
+    );
+    let rows = summary["reward_map"].as_array().unwrap();
+    assert_eq!(rows.len(), 5);
+    // The small map's second row is ".#.#.": walls carry no reward.
+    let second: Vec<bool> = rows[1]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(Value::is_null)
+        .collect();
+    assert_eq!(second, [false, true, false, true, false]);
+}
+
+#[test]
+fn gail_names_what_is_wrong() {
+    assert_clear_errors(&[
+        (
+            &["gail", "--reward_form", "3"],
+            "reward_form = 3 is out of range",
+        ),
+        (
+            &["gail", "--env", "cartpole", "--disc_hidden_layers", "1.5"],
+            "disc_hidden_layers must be a whole number",
+        ),
+        (&["gail", "--map", "nowhere"], "nowhere"),
+    ]);
 }

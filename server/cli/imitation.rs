@@ -1,4 +1,5 @@
-//! `policylab bc`, `policylab dagger` and `policylab compounding`: the imitation labs headless,
+//! `policylab bc`, `policylab dagger`, `policylab compounding` and `policylab gail`: the
+//! imitation labs headless,
 //! printed as JSON, learning from the scripted expert or from demonstrations exported by the
 //! lab (`--demos FILE`). Each lab's options are built from its schema (`--list` prints it).
 
@@ -10,6 +11,10 @@ use labs::env::gridworld::{GridLayout, GridMap};
 use labs::imitation::lab::{ImitationLab, Setting};
 use labs::imitation::student::{self, StudentDagger};
 use labs::imitation::trajectory::Trajectory;
+use labs::irl::gail;
+use labs::irl::job::{gail_on_cartpole, gail_on_gridworld};
+use labs::irl::lab::on_the_map;
+use labs::params::{ParamSpec, ParamValues};
 
 #[derive(Debug, clap::Args)]
 pub struct ImitationArgs {
@@ -155,14 +160,45 @@ pub fn run(lab: ImitationLab, args: &ImitationArgs) -> Result<(), String> {
         }
         return replay_student_session(path);
     }
-    // The environment decides the schema, so it is read before the rest.
-    let on_gridworld = !args.options.windows(2).any(|w| w == ["--env", "cartpole"])
-        && !args.options.iter().any(|o| o == "--env=cartpole");
-    let schema = lab.schema(on_gridworld);
-    let command = schema_options::command(format!("policylab {}", lab.name()), options(), &schema);
-    let Some((matches, params, seed)) = schema_options::parse(command, &args.options, schema)?
-    else {
+    let Some(inputs) = parse_inputs(lab.name(), |g| lab.schema(g), &args.options)? else {
         return Ok(());
+    };
+    let setting = match &inputs.layout {
+        Some(layout) => Setting::Gridworld {
+            layout,
+            demonstrations: inputs.demonstrations,
+        },
+        None => Setting::CartPole {
+            demonstrations: inputs.demonstrations,
+        },
+    };
+    println!("{}", lab.run(setting, &inputs.params, inputs.seed)?);
+    Ok(())
+}
+
+/// What a lab's options ask for: its parameters and seed, the gridworld (None on CartPole) and
+/// the demonstrations of `--demos`.
+struct Inputs {
+    params: ParamValues,
+    seed: u64,
+    layout: Option<GridLayout>,
+    demonstrations: Option<Vec<Trajectory>>,
+}
+
+/// The options of `policylab NAME`, whose schema on a gridworld or on CartPole `schema_on`
+/// gives; None when they asked for help or the parameter list (printed).
+fn parse_inputs(
+    name: &str,
+    schema_on: impl Fn(bool) -> Vec<ParamSpec>,
+    given: &[String],
+) -> Result<Option<Inputs>, String> {
+    // The environment decides the schema, so it is read before the rest.
+    let on_gridworld = !given.windows(2).any(|w| w == ["--env", "cartpole"])
+        && !given.iter().any(|o| o == "--env=cartpole");
+    let schema = schema_on(on_gridworld);
+    let command = schema_options::command(format!("policylab {name}"), options(), &schema);
+    let Some((matches, params, seed)) = schema_options::parse(command, given, schema)? else {
+        return Ok(None);
     };
     let file = matches
         .get_one::<String>("demos")
@@ -182,19 +218,46 @@ pub fn run(lab: ImitationLab, args: &ImitationArgs) -> Result<(), String> {
             "--demos: the demonstrations were recorded on {recorded}, not {env} (--env)"
         ));
     }
-    let layout;
-    let setting = if on_gridworld {
-        layout = GridLayout::new(map_of(matches.get_one::<String>("map"), file.as_ref())?);
-        let demonstrations = file.map(|f| f.trajectories);
-        Setting::Gridworld {
-            layout: &layout,
-            demonstrations,
-        }
-    } else {
-        Setting::CartPole {
-            demonstrations: file.map(|f| f.trajectories),
-        }
+    let layout = on_gridworld
+        .then(|| map_of(matches.get_one::<String>("map"), file.as_ref()))
+        .transpose()?
+        .map(GridLayout::new);
+    Ok(Some(Inputs {
+        params,
+        seed,
+        layout,
+        demonstrations: file.map(|f| f.trajectories),
+    }))
+}
+
+/// `policylab gail`: a whole GAIL run, from the scripted expert or from `--demos`.
+pub fn run_gail(args: &ImitationArgs) -> Result<(), String> {
+    if student_file(&args.options).is_some() {
+        return Err("--student replays a DAgger session: policylab dagger --student FILE".into());
+    }
+    let Some(inputs) = parse_inputs("gail", gail::schema, &args.options)? else {
+        return Ok(());
     };
-    println!("{}", lab.run(setting, &params, seed)?);
+    let Inputs {
+        params,
+        seed,
+        layout,
+        demonstrations,
+    } = inputs;
+    let with_file = |e: String| format!("--demos: {e}");
+    let summary = match &layout {
+        Some(layout) => {
+            let job = gail_on_gridworld(layout, demonstrations, params, seed).map_err(with_file)?;
+            let mut summary = job.run_to_end()?;
+            let reward: Vec<f64> = serde_json::from_value(summary["learned_reward"].clone())
+                .map_err(|e| e.to_string())?;
+            summary["reward_map"] = serde_json::json!(on_the_map(layout, &reward.into()));
+            summary
+        }
+        None => gail_on_cartpole(demonstrations, params, seed)
+            .map_err(with_file)?
+            .run_to_end()?,
+    };
+    println!("{summary}");
     Ok(())
 }

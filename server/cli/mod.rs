@@ -51,6 +51,9 @@ pub enum Command {
     /// Apprenticeship learning by projection (Abbeel and Ng): the mixture matching the
     /// demonstrations' features, as JSON.
     Apprenticeship(irl::IrlArgs),
+    /// GAIL (Ho and Ermon): PPO on a discriminator's reward, imitating the scripted expert or
+    /// demonstrations, as JSON.
+    Gail(imitation::ImitationArgs),
     /// Measure the engine's speed and print the figures.
     Bench(bench::BenchArgs),
 }
@@ -72,6 +75,7 @@ pub fn run(cli: Cli) -> Result<(), String> {
         Command::Demonstrate(args) => imitation::run(ImitationLab::Demonstrate, &args),
         Command::Irl(args) => irl::run(&args),
         Command::Apprenticeship(args) => irl::run_apprenticeship(&args),
+        Command::Gail(args) => imitation::run_gail(&args),
         Command::Bench(args) => bench::run(&args),
     }
 }

@@ -188,7 +188,7 @@ pub fn run(args: &TrainArgs) -> Result<(), String> {
     }
     match config.lab {
         Lab::PolicyGradient(algorithm) => train_seeds(&config, algorithm, &changes, args),
-        Lab::ValueIteration | Lab::Bc | Lab::Dagger | Lab::Irl => {
+        Lab::ValueIteration | Lab::Bc | Lab::Dagger | Lab::Irl | Lab::Gail => {
             run_lab_job(&config, &changes, args)
         }
     }

@@ -61,9 +61,9 @@ pub fn check_map(field: &str, map: &GridMap) -> Result<(), FieldError> {
 
 /// A run's parameters taken together.
 pub fn check_run(lab: Lab, params: &ParamValues) -> Result<(), FieldError> {
-    let Lab::PolicyGradient(_) = lab else {
+    if !matches!(lab, Lab::PolicyGradient(_) | Lab::Gail) {
         return Ok(());
-    };
+    }
     let factors = ["num_envs", "num_steps", "hidden_size"];
     let work = factors.iter().map(|&n| params.get(n)).product::<f64>()
         * (params.get("hidden_layers") + 1.0);

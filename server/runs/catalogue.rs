@@ -7,7 +7,8 @@ use labs::env::maps;
 use labs::imitation::job::{BcJob, DaggerJob};
 use labs::imitation::lab::{ImitationLab, Setting};
 use labs::imitation::trajectory::Trajectory;
-use labs::irl::job::IrlJob;
+use labs::irl::gail;
+use labs::irl::job::{IrlJob, gail_on_cartpole, gail_on_gridworld};
 use labs::irl::lab as irl;
 use labs::job::Job;
 use labs::params::{ParamError, ParamSpec, ParamValues};
@@ -59,6 +60,8 @@ pub enum Lab {
     Dagger,
     /// MaxEnt inverse RL on a gridworld, one iteration per step.
     Irl,
+    /// GAIL: PPO on a discriminator's reward, one update per step.
+    Gail,
 }
 
 impl Lab {
@@ -66,7 +69,13 @@ impl Lab {
 
     pub fn all() -> Vec<Lab> {
         let mut labs: Vec<Lab> = Algorithm::ALL.map(Lab::PolicyGradient).to_vec();
-        labs.extend([Lab::ValueIteration, Lab::Bc, Lab::Dagger, Lab::Irl]);
+        labs.extend([
+            Lab::ValueIteration,
+            Lab::Bc,
+            Lab::Dagger,
+            Lab::Irl,
+            Lab::Gail,
+        ]);
         labs
     }
 
@@ -77,6 +86,7 @@ impl Lab {
             Lab::Bc => ImitationLab::Bc.name(),
             Lab::Dagger => ImitationLab::Dagger.name(),
             Lab::Irl => "irl",
+            Lab::Gail => "gail",
         }
     }
 
@@ -106,6 +116,7 @@ impl Lab {
             (Lab::Bc, env) => ImitationLab::Bc.schema(env == Environment::Gridworld),
             (Lab::Dagger, env) => ImitationLab::Dagger.schema(env == Environment::Gridworld),
             (Lab::Irl, _) => irl::schema(),
+            (Lab::Gail, env) => gail::schema(env == Environment::Gridworld),
         }
     }
 
@@ -115,8 +126,10 @@ impl Lab {
 
     /// Whether the lab runs on this environment.
     pub fn runs_on(self, env: Environment) -> bool {
-        matches!(self, Lab::PolicyGradient(_) | Lab::Bc | Lab::Dagger)
-            || env == Environment::Gridworld
+        matches!(
+            self,
+            Lab::PolicyGradient(_) | Lab::Bc | Lab::Dagger | Lab::Gail
+        ) || env == Environment::Gridworld
     }
 }
 
@@ -135,7 +148,7 @@ pub struct RunRequest {
     pub params: BTreeMap<String, f64>,
     #[serde(default)]
     pub seed: u64,
-    /// bc: the saved demonstrations (ids) the clone learns from, instead of the scripted
+    /// bc, irl and gail: the saved demonstrations (ids) to learn from, instead of the scripted
     /// expert's.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub demonstrations: Option<Vec<i64>>,
@@ -226,13 +239,13 @@ impl RunConfig {
             FieldError::new(
                 "demonstrations",
                 json!(self.request.demonstrations),
-                "demonstrations of the run's environment and map, for bc",
+                "demonstrations of the run's environment and map, for bc, irl and gail",
                 why,
             )
         };
-        if !matches!(self.lab, Lab::Bc | Lab::Irl) {
+        if !matches!(self.lab, Lab::Bc | Lab::Irl | Lab::Gail) {
             return Err(refuse(format!(
-                "{} does not learn from saved demonstrations; bc and irl do",
+                "{} does not learn from saved demonstrations; bc, irl and gail do",
                 self.lab.name()
             )));
         }
@@ -318,6 +331,16 @@ impl RunConfig {
                 let changed = self.transfer.clone().map(GridLayout::new);
                 let job = IrlJob::new(&layout, self.features, demonstrations, params, seed)?;
                 Box::new(job.transferred_to(changed))
+            }
+            (Lab::Gail, map) => {
+                let demonstrations = self.demonstrations.as_ref().map(|d| d.trajectories.clone());
+                match map {
+                    Some(map) => {
+                        let layout = GridLayout::new(map.clone());
+                        Box::new(gail_on_gridworld(&layout, demonstrations, params, seed)?)
+                    }
+                    None => Box::new(gail_on_cartpole(demonstrations, params, seed)?),
+                }
             }
             (lab @ (Lab::Bc | Lab::Dagger), map) => {
                 let layout = map.clone().map(GridLayout::new);

@@ -53,7 +53,7 @@ pub struct LabLink {
     pub idea: &'static str,
 }
 
-pub const LABS: [LabLink; 13] = [
+pub const LABS: [LabLink; 14] = [
     LabLink {
         href: "/lab/ppo",
         title: "Trust regions: VPG, PPO and TRPO",
@@ -98,6 +98,11 @@ pub const LABS: [LabLink; 13] = [
         href: "/lab/irl",
         title: "MaxEnt inverse RL",
         idea: "Recover the reward behind demonstrations, yours included: the reward map, the visits it explains, and a policy that follows it where the map changed.",
+    },
+    LabLink {
+        href: "/lab/gail",
+        title: "GAIL",
+        idea: "Imitate without a reward: PPO learns from a discriminator that tells your pairs from the expert's, and the sign of its reward decides whether ending an episode pays.",
     },
     LabLink {
         href: "/lab/apprenticeship",
@@ -322,6 +327,7 @@ async fn imitation_lab(state: AppState, lab: Lab, title: &'static str) -> Respon
         script: match lab {
             Lab::Bc => "bc_lab.js",
             Lab::Irl => "irl_lab.js",
+            Lab::Gail => "gail_lab.js",
             _ => "dagger_lab.js",
         },
         lab: name,
@@ -346,6 +352,10 @@ async fn irl_lab(State(state): State<AppState>) -> Response {
         "MaxEnt inverse RL: the reward behind the demonstrations",
     )
     .await
+}
+
+async fn gail_lab(State(state): State<AppState>) -> Response {
+    imitation_lab(state, Lab::Gail, "GAIL: imitation through a learned reward").await
 }
 
 async fn dagger_lab(State(state): State<AppState>) -> Response {
@@ -500,6 +510,7 @@ pub fn router(state: AppState) -> Router {
         .route("/lab/bc", get(bc_lab))
         .route("/lab/dagger", get(dagger_lab))
         .route("/lab/irl", get(irl_lab))
+        .route("/lab/gail", get(gail_lab))
         .route("/lab/apprenticeship", get(apprenticeship_lab))
         .route("/static/{*path}", get(asset))
         .route(

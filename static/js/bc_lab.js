@@ -6,7 +6,7 @@
 import { createImitationLab, summaryLine, fillTable } from '/static/js/imitation_run.js';
 import { cellsOf } from '/static/js/grid_view.js';
 import { createCartPoleView } from '/static/js/cartpole_view.js';
-import { chosenDemonstrations, showDemonstrationPicker } from '/static/js/demonstration_picker.js';
+import { demonstrationsField, offerDemonstrations } from '/static/js/demonstration_picker.js';
 
 const source = document.getElementById('source');
 const CARTPOLE_HZ = 50;
@@ -47,14 +47,14 @@ function showUncovered(report) {
 
 const lab = createImitationLab({
   defaults: { demos: '' },
-  body: (state) => (chosenDemonstrations(state).length ? { demonstrations: chosenDemonstrations(state) } : {}),
+  body: demonstrationsField,
   onStart: stopReplays,
   onSetup(state) {
     stopReplays();
-    showDemonstrationPicker(source, state, () => lab.save(), {
+    offerDemonstrations(source, state, () => lab.save(), {
       some: 'Learn from these saved demonstrations (none ticked: the scripted expert):',
       none: 'No saved demonstrations of this environment and map: the clone learns from the scripted expert.',
-    }).catch((error) => { source.textContent = error.message; });
+    });
   },
   onEnd(report) {
     summaryLine("the clone's return", report.clone_return, 'clone_return');

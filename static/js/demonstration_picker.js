@@ -2,6 +2,17 @@
 // live in `state.demos` (comma-separated, so in the URL); `save()` writes the state back.
 export const chosenDemonstrations = (state) => (state.demos ? state.demos.split(',').map(Number) : []);
 
+// What a run request adds for them: the ticked ids, or nothing (the scripted expert's).
+export function demonstrationsField(state) {
+  const ids = chosenDemonstrations(state);
+  return ids.length ? { demonstrations: ids } : {};
+}
+
+// The picker in `container`; if the list cannot be read, the container says why.
+export function offerDemonstrations(container, state, save, texts) {
+  showDemonstrationPicker(container, state, save, texts).catch((error) => { container.textContent = error.message; });
+}
+
 export async function showDemonstrationPicker(container, state, save, texts) {
   const response = await fetch('/api/demonstrations');
   const { demonstrations } = await response.json();

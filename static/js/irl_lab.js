@@ -5,7 +5,7 @@
 // and, when asked, the recovered reward taken to a changed map, its policy's true return there
 // beside the behavioral clone's and the expert's.
 import { createImitationLab, summaryLine } from '/static/js/imitation_run.js';
-import { chosenDemonstrations, showDemonstrationPicker } from '/static/js/demonstration_picker.js';
+import { demonstrationsField, offerDemonstrations } from '/static/js/demonstration_picker.js';
 import { createMapPanel } from '/static/js/grid_view.js';
 
 const $ = (id) => document.getElementById(id);
@@ -66,15 +66,15 @@ const lab = createImitationLab({
   body: (state) => ({
     features: state.features,
     ...(state.transfer ? { transfer_map: state.transfer } : {}),
-    ...(chosenDemonstrations(state).length ? { demonstrations: chosenDemonstrations(state) } : {}),
+    ...demonstrationsField(state),
   }),
   onSetup(state) {
     features.value = state.features;
     transfer.value = state.transfer;
-    showDemonstrationPicker($('source'), state, () => lab.save(), {
+    offerDemonstrations($('source'), state, () => lab.save(), {
       some: 'Learn from these saved demonstrations (none ticked: the optimal policy, episodes below):',
       none: 'No saved demonstrations of this map: the reward is recovered from the optimal policy.',
-    }).catch((error) => { $('source').textContent = error.message; });
+    });
   },
   onReport(report) {
     if (!report.fixed) return;

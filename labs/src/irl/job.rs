@@ -15,7 +15,7 @@ use crate::imitation::lab::checked;
 use crate::imitation::trajectory::Trajectory;
 use crate::job::{
     Animation, EnvAnimation, GridLayers, Job, JobError, Policy, ScalarSpec, StepReport, View,
-    ViewKind, ViewSpec, Watchable,
+    ViewKind, ViewSpec, Watchable, named_scalars,
 };
 use crate::params::{ParamError, ParamValues};
 use crate::pg::job::NetworkPolicy;
@@ -298,6 +298,34 @@ impl<E: GailViews> GailJob<E> {
             prototype,
             seed,
         })
+    }
+}
+
+impl<E: GailViews> GailJob<E> {
+    /// Every update to the end, as `policylab gail` prints it: each update's scalars by name,
+    /// the last update's evaluation, and on a gridworld the last learned reward of each state
+    /// (under the final policy) and the policy.
+    pub fn run_to_end(mut self) -> Result<serde_json::Value, String> {
+        let mut updates = Vec::new();
+        loop {
+            let step = self.step().map_err(|e| e.0)?;
+            let mut row = serde_json::json!({ "env_steps": step.progress });
+            for (name, value) in named_scalars(&GAIL_SCALARS, &step.scalars) {
+                row[name] = value.into();
+            }
+            updates.push(row);
+            if step.ended.is_some() {
+                let mut summary = serde_json::json!({
+                    "updates": updates,
+                    "evaluation": step.detail["evaluation"],
+                });
+                if let Some((_, View::Grid(layers))) = step.views.first() {
+                    summary["learned_reward"] = serde_json::json!(layers.reward);
+                    summary["policy"] = serde_json::json!(layers.policy);
+                }
+                return Ok(summary);
+            }
+        }
     }
 }
 

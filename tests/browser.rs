@@ -1620,12 +1620,11 @@ async fn dagger_lab_asks_the_student_to_label_the_learners_states_and_resumes_af
 async fn irl_lab_draws_the_recovered_reward_and_both_visits_with_the_servers_numbers() {
     let session = session().await;
     let (server, client) = (&session.server, session.client.clone());
-    let page =
-        "/lab/irl?map=small&features=coords&horizon=20&episodes=10&seed=2&transfer=two_goals";
+    let page = "/lab/irl?map=small&features=coords,celltype&horizon=20&episodes=10&seed=2&transfer=two_goals";
     client.goto(&server.url(page)).await.unwrap();
     let id = run_the_imitation_page(&client).await;
     let run = server.get_json(&format!("/api/runs/{id}")).await;
-    assert_eq!(run["config"]["features"], "coords");
+    assert_eq!(run["config"]["features"], "coords,celltype");
     let metrics = run_metrics(server, &id).await;
     let column = |name: &str| -> Vec<Option<f64>> {
         metrics

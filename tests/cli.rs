@@ -861,6 +861,16 @@ fn irl_names_what_is_wrong() {
             "--features: unknown feature set 'pixels'",
         ),
         (
+            &[
+                "irl",
+                "--map",
+                "small",
+                "--features",
+                "coords,celltype,coords",
+            ],
+            "--features: the feature set 'coords' is named twice",
+        ),
+        (
             &["irl", "--map", "small", "--horizon", "0"],
             "--horizon: horizon = 0 is out of range",
         ),

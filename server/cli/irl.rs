@@ -9,7 +9,7 @@ use super::schema_options;
 use super::simulate::load_map;
 use clap::Arg;
 use labs::env::gridworld::{GridLayout, GridMap};
-use labs::irl::lab::{IrlSession, apprenticeship, apprenticeship_schema, features_named, schema};
+use labs::irl::lab::{FeatureSet, IrlSession, apprenticeship, apprenticeship_schema, schema};
 
 #[derive(Debug, clap::Args)]
 pub struct IrlArgs {
@@ -36,7 +36,7 @@ fn options() -> Vec<Arg> {
         Arg::new("features")
             .long("features")
             .default_value("onehot")
-            .help("onehot, coords or celltype"),
+            .help("onehot, coords or celltype, or several joined by commas (coords,celltype)"),
         Arg::new("transfer-map")
             .long("transfer-map")
             .help("a changed map (name or file) to take the recovered reward to"),
@@ -47,7 +47,7 @@ fn options() -> Vec<Arg> {
 /// the optimal policy's), the parameters, the seed and the rest of the options.
 struct Inputs {
     layout: GridLayout,
-    features: labs::env::gridworld::Features,
+    features: FeatureSet,
     demonstrations: Option<Vec<labs::imitation::trajectory::Trajectory>>,
     params: labs::params::ParamValues,
     seed: u64,
@@ -63,7 +63,7 @@ fn inputs(
     let Some((matches, params, seed)) = schema_options::parse(command, options, schema)? else {
         return Ok(None);
     };
-    let features = features_named(matches.get_one::<String>("features").expect("a default"))
+    let features = FeatureSet::parse(matches.get_one::<String>("features").expect("a default"))
         .map_err(|e| format!("--features: {e}"))?;
     if matches.contains_id("demos") && matches.contains_id("expert") {
         return Err("--demos and --expert optimal each give the demonstrations: choose one".into());
@@ -103,7 +103,7 @@ impl Inputs {
         &self,
         compute: impl FnOnce(
             &GridLayout,
-            labs::env::gridworld::Features,
+            FeatureSet,
             Option<Vec<labs::imitation::trajectory::Trajectory>>,
             &labs::params::ParamValues,
             u64,
@@ -112,7 +112,7 @@ impl Inputs {
         let demonstrations = self.demonstrations.clone();
         compute(
             &self.layout,
-            self.features,
+            self.features.clone(),
             demonstrations,
             &self.params,
             self.seed,

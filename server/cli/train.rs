@@ -59,7 +59,8 @@ pub struct TrainArgs {
     /// With --record: also stream to a Rerun viewer or proxy at this address.
     #[arg(long, value_name = "rerun+http://HOST:PORT/proxy")]
     pub rerun_url: Option<String>,
-    /// irl: the state features the reward is linear in: onehot, coords or celltype.
+    /// irl: the state features the reward is linear in: onehot, coords or celltype, or several
+    /// joined by commas.
     #[arg(long, default_value = "onehot")]
     pub features: String,
     /// irl: a changed map (name or file) to take the recovered reward to at the end.
@@ -138,7 +139,7 @@ fn build_config(args: &TrainArgs) -> Result<RunConfig, String> {
         params,
         grid,
         demonstrations: None,
-        features: labs::irl::lab::features_named(&args.features)
+        features: labs::irl::lab::FeatureSet::parse(&args.features)
             .map_err(|e| format!("--features: {e}"))?,
         transfer: args
             .transfer_map

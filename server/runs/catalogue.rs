@@ -10,6 +10,7 @@ use labs::imitation::trajectory::Trajectory;
 use labs::irl::gail;
 use labs::irl::job::{IrlJob, gail_on_cartpole, gail_on_gridworld};
 use labs::irl::lab as irl;
+use labs::irl::lab::FeatureSet;
 use labs::job::Job;
 use labs::params::{ParamError, ParamSpec, ParamValues};
 use labs::pg::job::PolicyGradientJob;
@@ -152,8 +153,8 @@ pub struct RunRequest {
     /// expert's.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub demonstrations: Option<Vec<i64>>,
-    /// irl: the state features the reward is linear in (onehot, coords, celltype; onehot when
-    /// not given).
+    /// irl: the state features the reward is linear in (onehot, coords, celltype, or several
+    /// joined by commas; onehot when not given).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub features: Option<String>,
     /// irl: a changed map (shipped or saved, by name) to take the recovered reward to at the
@@ -226,7 +227,7 @@ pub struct RunConfig {
     pub grid: Option<GridMap>,
     pub demonstrations: Option<Demonstrations>,
     /// irl: the reward's features.
-    pub features: Features,
+    pub features: FeatureSet,
     /// irl: the changed map the recovered reward is taken to.
     pub transfer: Option<GridMap>,
 }
@@ -329,7 +330,8 @@ impl RunConfig {
                 let layout = GridLayout::new(map.clone().expect("validation requires a gridworld"));
                 let demonstrations = self.demonstrations.as_ref().map(|d| d.trajectories.clone());
                 let changed = self.transfer.clone().map(GridLayout::new);
-                let job = IrlJob::new(&layout, self.features, demonstrations, params, seed)?;
+                let job =
+                    IrlJob::new(&layout, self.features.clone(), demonstrations, params, seed)?;
                 Box::new(job.transferred_to(changed))
             }
             (Lab::Gail, map) => {
@@ -384,15 +386,8 @@ impl RunRequest {
             Environment::CartPole => None,
             Environment::Gridworld => Some(self.grid_map(saved_map)?),
         };
-        let features =
-            irl::features_named(self.features.as_deref().unwrap_or("onehot")).map_err(|e| {
-                FieldError::new(
-                    "features",
-                    json!(self.features),
-                    "onehot, coords, celltype",
-                    e,
-                )
-            })?;
+        let features = FeatureSet::parse(self.features.as_deref().unwrap_or("onehot"))
+            .map_err(|e| FieldError::new("features", json!(self.features), FeatureSet::NAMES, e))?;
         let mut params = lab.default_params(env);
         for (name, &value) in &self.params {
             params

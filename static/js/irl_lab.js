@@ -11,10 +11,15 @@ import { createMapPanel } from '/static/js/grid_view.js';
 const $ = (id) => document.getElementById(id);
 const FEATURES = [['onehot', 'one-hot (a weight per cell)'], ['coords', 'row and column'], ['celltype', 'cell type']];
 
-const features = Object.assign(document.createElement('select'), { id: 'features' });
-for (const [value, text] of FEATURES) features.append(new Option(text, value));
-const featuresField = document.createElement('label');
-featuresField.append('features ', features);
+// The feature sets to tick: one or several side by side (the reward has each set's weights).
+const featureBoxes = FEATURES.map(([value]) => Object.assign(document.createElement('input'), { type: 'checkbox', value }));
+const featuresField = Object.assign(document.createElement('fieldset'), { id: 'features' });
+featuresField.append(Object.assign(document.createElement('legend'), { textContent: 'features' }));
+featureBoxes.forEach((box, i) => {
+  const label = document.createElement('label');
+  label.append(box, ` ${FEATURES[i][1]}`);
+  featuresField.append(label);
+});
 $('source').before(featuresField);
 const transfer = Object.assign(document.createElement('select'), { id: 'transfer' });
 transfer.append(new Option('nowhere', ''), ...Object.keys(JSON.parse($('imitation-lab').dataset.maps)).map((name) => new Option(name, name)));
@@ -69,7 +74,8 @@ const lab = createImitationLab({
     ...demonstrationsField(state),
   }),
   onSetup(state) {
-    features.value = state.features;
+    const picked = state.features.split(',');
+    for (const box of featureBoxes) box.checked = picked.includes(box.value);
     transfer.value = state.transfer;
     offerDemonstrations($('source'), state, () => lab.save(), {
       some: 'Learn from these saved demonstrations (none ticked: the optimal policy, episodes below):',
@@ -101,9 +107,15 @@ const lab = createImitationLab({
   },
 });
 
-for (const [select, key] of [[features, 'features'], [transfer, 'transfer']]) {
-  select.addEventListener('change', () => {
-    lab.state[key] = select.value;
+for (const box of featureBoxes) {
+  box.addEventListener('change', () => {
+    // A reward needs one feature set at least: the last one stays ticked.
+    if (!featureBoxes.some((b) => b.checked)) box.checked = true;
+    lab.state.features = featureBoxes.filter((b) => b.checked).map((b) => b.value).join(',');
     lab.save();
   });
 }
+transfer.addEventListener('change', () => {
+  lab.state.transfer = transfer.value;
+  lab.save();
+});

@@ -7,6 +7,7 @@
 //! last step's the whole summary.
 
 use super::gail::{Gail, GailReport};
+use super::lab::FeatureSet;
 use super::lab::IrlSession;
 use crate::env::cartpole::CartPole;
 use crate::env::gridworld::{Features, GridLayout, Gridworld};
@@ -66,7 +67,7 @@ pub struct IrlJob {
 impl IrlJob {
     pub fn new(
         layout: &GridLayout,
-        features: Features,
+        features: FeatureSet,
         demonstrations: Option<Vec<Trajectory>>,
         params: ParamValues,
         seed: u64,

@@ -90,7 +90,7 @@ pub fn apprenticeship_schema() -> Vec<ParamSpec> {
 /// beside the demonstrations'.
 pub fn apprenticeship(
     layout: &GridLayout,
-    features: Features,
+    features: FeatureSet,
     demonstrations: Option<Vec<Trajectory>>,
     params: &ParamValues,
     seed: u64,
@@ -99,7 +99,7 @@ pub fn apprenticeship(
     let (demonstrations, _) = demonstrations_on(layout, demonstrations, params, &mut rng)?;
     let horizon = params.usize("horizon");
     let dynamics = layout.slip_dynamics();
-    let matrix = layout.feature_matrix(features);
+    let matrix = features.matrix(layout);
     let start = layout.model().start;
     let visits =
         super::maxent::demonstrated_visits(&demonstrations, layout.n_states(), horizon, 1.0);
@@ -141,15 +141,59 @@ pub fn apprenticeship(
     Ok(answer)
 }
 
-/// Feature sets by the names the command line and the page use.
-pub fn features_named(name: &str) -> Result<Features, String> {
-    match name {
-        "onehot" | "one_hot" => Ok(Features::OneHot),
-        "coords" | "coordinates" => Ok(Features::Coordinates),
-        "celltype" | "cell_type" => Ok(Features::CellType),
-        other => Err(format!(
-            "unknown feature set '{other}' (onehot, coords, celltype)"
-        )),
+/// The state features a reward is linear in: one set, or several side by side (the user picks
+/// them), each in the order given. The reward's weights are the sets' weights one after another.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct FeatureSet(Vec<Features>);
+
+impl FeatureSet {
+    pub const NAMES: &str = "onehot, coords, celltype, or several joined by commas";
+
+    pub fn one(features: Features) -> Self {
+        FeatureSet(vec![features])
+    }
+
+    /// `onehot`, `coords`, `celltype`, or several of them joined by commas (`coords,celltype`).
+    pub fn parse(names: &str) -> Result<Self, String> {
+        let mut sets = Vec::new();
+        for name in names.split(',').map(str::trim) {
+            let features = match name {
+                "onehot" | "one_hot" => Features::OneHot,
+                "coords" | "coordinates" => Features::Coordinates,
+                "celltype" | "cell_type" => Features::CellType,
+                other => {
+                    return Err(format!(
+                        "unknown feature set '{other}' (onehot, coords, celltype)"
+                    ));
+                }
+            };
+            if sets.contains(&features) {
+                return Err(format!("the feature set '{name}' is named twice"));
+            }
+            sets.push(features);
+        }
+        Ok(FeatureSet(sets))
+    }
+
+    /// One row per state: each set's columns, one set after another.
+    pub fn matrix(&self, layout: &GridLayout) -> DMatrix<f64> {
+        let blocks: Vec<DMatrix<f64>> = self.0.iter().map(|&f| layout.feature_matrix(f)).collect();
+        let columns: Vec<_> = blocks.iter().flat_map(|b| b.column_iter()).collect();
+        DMatrix::from_columns(&columns)
+    }
+
+    /// Each set with its slice of the weights, on `layout`.
+    fn blocks<'w>(
+        &self,
+        layout: &GridLayout,
+        w: &'w DVector<f64>,
+    ) -> impl Iterator<Item = (Features, &'w [f64])> {
+        let mut offset = 0;
+        self.0.iter().map(move |&f| {
+            let dim = layout.feature_dim(f);
+            offset += dim;
+            (f, &w.as_slice()[offset - dim..offset])
+        })
     }
 }
 
@@ -202,7 +246,7 @@ fn demonstrations_on(
 
 pub struct IrlSession {
     layout: GridLayout,
-    features: Features,
+    features: FeatureSet,
     irl: MaxEntIrl,
     rule: StoppingRule,
     demonstrations: Vec<Trajectory>,
@@ -215,7 +259,7 @@ pub struct IrlSession {
 impl IrlSession {
     pub fn new(
         layout: &GridLayout,
-        features: Features,
+        features: FeatureSet,
         demonstrations: Option<Vec<Trajectory>>,
         params: &ParamValues,
         seed: u64,
@@ -226,7 +270,7 @@ impl IrlSession {
         let horizon = params.usize("horizon");
         let irl = MaxEntIrl::from_demonstrations(
             Arc::new(layout.slip_dynamics()),
-            layout.feature_matrix(features),
+            features.matrix(layout),
             layout.model().start,
             &demonstrations,
             horizon,
@@ -343,13 +387,17 @@ impl IrlSession {
 
     /// The recovered reward on `changed` (walls or starts moved, or a map of another size):
     /// one-hot weights follow their cell, coordinate weights their row and column, cell-type
-    /// weights the cell's type; a cell, row or column the old map did not have earns 0.
+    /// weights the cell's type; a cell, row or column the old map did not have earns 0. Several
+    /// sets add their parts.
     fn reward_on(&self, changed: &GridLayout) -> DVector<f64> {
-        let w = &self.irl.weights;
         let (height, width) = (self.layout.map.height, self.layout.map.width);
+        let blocks: Vec<_> = self
+            .features
+            .blocks(&self.layout, &self.irl.weights)
+            .collect();
         DVector::from_fn(changed.n_states(), |s, _| {
             let (r, c) = changed.positions[s];
-            match self.features {
+            let part = |&(features, w): &(Features, &[f64])| match features {
                 Features::OneHot => self.layout.state_at(r, c).map_or(0.0, |old| w[old]),
                 Features::Coordinates => {
                     (if r < height { w[r] } else { 0.0 })
@@ -358,9 +406,10 @@ impl IrlSession {
                 Features::CellType => {
                     let mut x = vec![0.0f32; 4];
                     changed.write_features(s, Features::CellType, &mut x);
-                    x.iter().zip(w.iter()).map(|(&x, w)| f64::from(x) * w).sum()
+                    x.iter().zip(w).map(|(&x, w)| f64::from(x) * w).sum()
                 }
-            }
+            };
+            blocks.iter().map(part).sum()
         })
     }
 
@@ -438,7 +487,14 @@ mod tests {
         let changed = layout("step_reward = -0.05\n........\n.######.\n.......S\n.......G\n");
         let mut params = ParamValues::defaults(schema());
         params.set("horizon", 30.0).unwrap();
-        let mut session = IrlSession::new(&old, Features::Coordinates, None, &params, 0).unwrap();
+        let mut session = IrlSession::new(
+            &old,
+            FeatureSet::one(Features::Coordinates),
+            None,
+            &params,
+            0,
+        )
+        .unwrap();
         while !session.finished() {
             session.step();
         }
@@ -452,6 +508,46 @@ mod tests {
         assert!(irl <= expert + 1e-9, "{moved}");
     }
 
+    /// Coordinates give every row and column a weight, cell types every kind of cell: side by
+    /// side they explain the demonstrations better than either alone, and the recovered reward
+    /// has both sets' weights.
+    #[test]
+    fn two_feature_sets_side_by_side_explain_the_demonstrations_better_than_each() {
+        let small = GridLayout::new(crate::env::maps::named("small").unwrap());
+        let mut params = ParamValues::defaults(schema());
+        params.set("max_iterations", 200.0).unwrap();
+        let fitted = |names: &str| {
+            let features = FeatureSet::parse(names).unwrap();
+            let mut session = IrlSession::new(&small, features, None, &params, 0).unwrap();
+            while !session.finished() {
+                session.step();
+            }
+            let report = session.step();
+            (report.log_likelihood.unwrap(), session.irl.weights.len())
+        };
+        let (coords, celltype, both) = (
+            fitted("coords"),
+            fitted("celltype"),
+            fitted("coords,celltype"),
+        );
+        assert_eq!(both.1, coords.1 + celltype.1);
+        assert!(
+            both.0 > coords.0.max(celltype.0),
+            "log-likelihoods: coords {}, celltype {}, both {}",
+            coords.0,
+            celltype.0,
+            both.0
+        );
+    }
+
+    #[test]
+    fn a_feature_set_named_wrong_or_twice_is_refused_by_name() {
+        let unknown = FeatureSet::parse("coords,colour").unwrap_err();
+        assert!(unknown.contains("'colour'"), "{unknown}");
+        let twice = FeatureSet::parse("coords,coordinates").unwrap_err();
+        assert!(twice.contains("named twice"), "{twice}");
+    }
+
     /// Every feature set carries its reward to a map of another size.
     #[test]
     fn a_recovered_reward_is_defined_on_a_map_of_another_size() {
@@ -460,13 +556,14 @@ mod tests {
         let mut params = ParamValues::defaults(schema());
         params.set("horizon", 10.0).unwrap();
         params.set("max_iterations", 5.0).unwrap();
-        for features in [Features::OneHot, Features::Coordinates, Features::CellType] {
+        for names in ["onehot", "coords", "celltype", "coords,celltype"] {
+            let features = FeatureSet::parse(names).unwrap();
             let mut session = IrlSession::new(&old, features, None, &params, 0).unwrap();
             session.step();
             let moved = session.transfer(&wider);
             let cells = moved["reward_map"].as_array().unwrap();
             assert_eq!((cells.len(), cells[0].as_array().unwrap().len()), (4, 5));
-            assert!(moved["irl_return"].is_number(), "{features:?}: {moved}");
+            assert!(moved["irl_return"].is_number(), "{names}: {moved}");
         }
     }
 
@@ -477,7 +574,8 @@ mod tests {
         let small = layout("step_reward = -0.05\nS...\n.#..\n...G\n");
         let mut params = ParamValues::defaults(schema());
         params.set("horizon", 15.0).unwrap();
-        let mut session = IrlSession::new(&small, Features::OneHot, None, &params, 0).unwrap();
+        let mut session =
+            IrlSession::new(&small, FeatureSet::one(Features::OneHot), None, &params, 0).unwrap();
         while !session.finished() {
             session.step();
         }
@@ -506,8 +604,14 @@ mod tests {
             let mut params = ParamValues::defaults(schema());
             params.set("horizon", 20.0).unwrap();
             params.set("episodes", episodes).unwrap();
-            let mut session =
-                IrlSession::new(&slippery, Features::OneHot, None, &params, 1).unwrap();
+            let mut session = IrlSession::new(
+                &slippery,
+                FeatureSet::one(Features::OneHot),
+                None,
+                &params,
+                1,
+            )
+            .unwrap();
             while !session.finished() {
                 session.step();
             }
@@ -527,9 +631,15 @@ mod tests {
             terminal: false,
         };
         let params = ParamValues::defaults(schema());
-        let error = IrlSession::new(&small, Features::OneHot, Some(vec![stray]), &params, 0)
-            .err()
-            .unwrap();
+        let error = IrlSession::new(
+            &small,
+            FeatureSet::one(Features::OneHot),
+            Some(vec![stray]),
+            &params,
+            0,
+        )
+        .err()
+        .unwrap();
         assert!(error.starts_with("demonstration 0: obs"), "{error}");
     }
 }

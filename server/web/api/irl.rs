@@ -9,7 +9,7 @@ use axum::Json;
 use axum::extract::State;
 use axum::extract::rejection::JsonRejection;
 use labs::env::gridworld::GridLayout;
-use labs::irl::lab::{apprenticeship, apprenticeship_schema, features_named};
+use labs::irl::lab::{FeatureSet, apprenticeship, apprenticeship_schema};
 use serde_json::{Value, json};
 
 pub async fn compute(
@@ -19,8 +19,8 @@ pub async fn compute(
     let Json(request) = body.map_err(body_error)?;
     let params = params_of(apprenticeship_schema(), &request.params)?;
     let name = request.features.as_deref().unwrap_or("onehot");
-    let features = features_named(name)
-        .map_err(|e| FieldError::new("features", json!(name), "onehot, coords, celltype", e))?;
+    let features = FeatureSet::parse(name)
+        .map_err(|e| FieldError::new("features", json!(name), FeatureSet::NAMES, e))?;
     let layout = GridLayout::new(map_of(&state, &request)?);
     let seed = request.seed;
     off_the_runtime(move || apprenticeship(&layout, features, None, &params, seed)).await

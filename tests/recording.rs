@@ -510,6 +510,59 @@ async fn irl_is_a_run_one_iteration_per_step_as_the_command_line_computes_it() {
 }
 
 #[tokio::test]
+async fn apprenticeship_is_a_run_one_projection_per_step_as_the_command_line_computes_it() {
+    let server = Server::start_with(&["--no-rerun"]);
+    let body = json!({"env": "gridworld", "map": "station", "algo": "apprenticeship", "features": "coords,celltype", "params": {"horizon": 30, "max_iterations": 15}, "seed": 1});
+    let events = server.run_to_its_end(&body).await;
+    let metrics: Vec<&Value> = events.iter().filter(|e| e["type"] == "metrics").collect();
+    let printed = policylab_json_lines(&[
+        "apprenticeship",
+        "--map",
+        "station",
+        "--features",
+        "coords,celltype",
+        "--horizon",
+        "30",
+        "--max_iterations",
+        "15",
+        "--seed",
+        "1",
+        "--json",
+    ])
+    .remove(0);
+    let steps = printed["steps"].as_array().unwrap();
+    assert_eq!(metrics.len(), steps.len());
+    for (metric, step) in metrics.iter().zip(steps) {
+        assert_eq!(metric["scalars"]["margin"], step["margin"]);
+    }
+    let summary = &metrics.last().unwrap()["report"]["summary"];
+    for field in ["mixture", "mixture_features", "l1_gap", "mixture_return"] {
+        assert_eq!(summary[field], printed[field], "{field}");
+    }
+    let map = events
+        .iter()
+        .rfind(|e| e["type"] == "view" && e["name"] == "apprenticeship/grid")
+        .expect("the iteration's reward and policy on the map");
+    assert_eq!(map["view"]["policy"].as_array().unwrap().len(), 9 * 11, "every cell of station");
+    // The bundle's command line reruns it to the same CSV.
+    let id = events[0]["run"]["id"].as_str().unwrap().to_string();
+    let mut bundle = server.bundle(&[&id]).await;
+    let command = bundle.text(&format!("{id}/command.txt"));
+    assert!(
+        command.contains("--algo apprenticeship") && command.contains("--features coords,celltype"),
+        "{command}"
+    );
+    let out = std::env::temp_dir().join(format!("policylab-apprenticeship-{}", std::process::id()));
+    let mut args: Vec<&str> = command.split_whitespace().skip(1).collect();
+    args.extend(["--out", out.to_str().unwrap()]);
+    policylab_json_lines(&args);
+    assert_eq!(
+        std::fs::read_to_string(out.join("metrics.csv")).unwrap(),
+        bundle.text(&format!("{id}/metrics.csv"))
+    );
+}
+
+#[tokio::test]
 async fn a_run_live_when_the_server_was_killed_is_marked_interrupted_at_the_next_start() {
     let data = std::env::temp_dir().join(format!("policylab-interrupted-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&data);

@@ -129,7 +129,7 @@ fn build_config(args: &TrainArgs) -> Result<RunConfig, String> {
         params: params.iter().map(|(n, v)| (n.to_string(), v)).collect(),
         seed: args.seed,
         demonstrations: None,
-        features: (lab == Lab::Irl).then(|| args.features.clone()),
+        features: matches!(lab, Lab::Irl | Lab::Apprenticeship).then(|| args.features.clone()),
         transfer_map: args.transfer_map.clone(),
     };
     let mut config = RunConfig {
@@ -189,9 +189,12 @@ pub fn run(args: &TrainArgs) -> Result<(), String> {
     }
     match config.lab {
         Lab::PolicyGradient(algorithm) => train_seeds(&config, algorithm, &changes, args),
-        Lab::ValueIteration | Lab::Bc | Lab::Dagger | Lab::Irl | Lab::Gail => {
-            run_lab_job(&config, &changes, args)
-        }
+        Lab::ValueIteration
+        | Lab::Bc
+        | Lab::Dagger
+        | Lab::Irl
+        | Lab::Gail
+        | Lab::Apprenticeship => run_lab_job(&config, &changes, args),
     }
 }
 

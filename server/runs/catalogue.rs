@@ -8,7 +8,7 @@ use labs::imitation::job::{BcJob, DaggerJob};
 use labs::imitation::lab::{ImitationLab, Setting};
 use labs::imitation::trajectory::Trajectory;
 use labs::irl::gail;
-use labs::irl::job::{IrlJob, gail_on_cartpole, gail_on_gridworld};
+use labs::irl::job::{ApprenticeshipJob, IrlJob, gail_on_cartpole, gail_on_gridworld};
 use labs::irl::lab as irl;
 use labs::irl::lab::FeatureSet;
 use labs::job::Job;
@@ -63,6 +63,8 @@ pub enum Lab {
     Irl,
     /// GAIL: PPO on a discriminator's reward, one update per step.
     Gail,
+    /// Apprenticeship learning by projection on a gridworld, one iteration per step.
+    Apprenticeship,
 }
 
 impl Lab {
@@ -76,6 +78,7 @@ impl Lab {
             Lab::Dagger,
             Lab::Irl,
             Lab::Gail,
+            Lab::Apprenticeship,
         ]);
         labs
     }
@@ -88,6 +91,7 @@ impl Lab {
             Lab::Dagger => ImitationLab::Dagger.name(),
             Lab::Irl => "irl",
             Lab::Gail => "gail",
+            Lab::Apprenticeship => "apprenticeship",
         }
     }
 
@@ -118,6 +122,14 @@ impl Lab {
             (Lab::Dagger, env) => ImitationLab::Dagger.schema(env == Environment::Gridworld),
             (Lab::Irl, _) => irl::schema(),
             (Lab::Gail, env) => gail::schema(env == Environment::Gridworld),
+            // The page recomputes on every change; a run takes its parameters once.
+            (Lab::Apprenticeship, _) => irl::apprenticeship_schema()
+                .into_iter()
+                .map(|spec| ParamSpec {
+                    live: false,
+                    ..spec
+                })
+                .collect(),
         }
     }
 
@@ -153,7 +165,7 @@ pub struct RunRequest {
     /// expert's.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub demonstrations: Option<Vec<i64>>,
-    /// irl: the state features the reward is linear in (onehot, coords, celltype, or several
+    /// irl and apprenticeship: the state features the reward is linear in (onehot, coords, celltype, or several
     /// joined by commas; onehot when not given).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub features: Option<String>,
@@ -240,13 +252,16 @@ impl RunConfig {
             FieldError::new(
                 "demonstrations",
                 json!(self.request.demonstrations),
-                "demonstrations of the run's environment and map, for bc, irl and gail",
+                "demonstrations of the run's environment and map, for bc, irl, apprenticeship and gail",
                 why,
             )
         };
-        if !matches!(self.lab, Lab::Bc | Lab::Irl | Lab::Gail) {
+        if !matches!(
+            self.lab,
+            Lab::Bc | Lab::Irl | Lab::Gail | Lab::Apprenticeship
+        ) {
             return Err(refuse(format!(
-                "{} does not learn from saved demonstrations; bc, irl and gail do",
+                "{} does not learn from saved demonstrations; bc, irl, apprenticeship and gail do",
                 self.lab.name()
             )));
         }
@@ -333,6 +348,18 @@ impl RunConfig {
                 let job =
                     IrlJob::new(&layout, self.features.clone(), demonstrations, params, seed)?;
                 Box::new(job.transferred_to(changed))
+            }
+            (Lab::Apprenticeship, map) => {
+                let layout = GridLayout::new(map.clone().expect("validation requires a gridworld"));
+                let demonstrations = self.demonstrations.as_ref().map(|d| d.trajectories.clone());
+                let features = self.features.clone();
+                Box::new(ApprenticeshipJob::new(
+                    &layout,
+                    features,
+                    demonstrations,
+                    params,
+                    seed,
+                )?)
             }
             (Lab::Gail, map) => {
                 let demonstrations = self.demonstrations.as_ref().map(|d| d.trajectories.clone());

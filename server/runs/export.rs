@@ -73,7 +73,7 @@ pub fn command_line(config: &RunConfig, changes: &[Value]) -> String {
         .request
         .features
         .as_deref()
-        .filter(|_| config.lab == Lab::Irl)
+        .filter(|_| matches!(config.lab, Lab::Irl | Lab::Apprenticeship))
     {
         words.push(format!("--features {features}"));
     }

@@ -16,6 +16,7 @@
 use crate::tabular::soft_value_iteration::{Dynamics, occupancy, soft_value_iteration};
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
+use std::sync::Arc;
 
 /// The expected visits to each state of a (time-varying) policy from `start` over the
 /// horizon, one step per entry of `policy`.
@@ -73,54 +74,130 @@ pub struct Apprenticeship {
 /// The projection method from the expert's feature expectations `expert`, until t <= epsilon
 /// or `max_iterations`.
 pub fn projection(
-    dynamics: &dyn Dynamics,
-    features: &DMatrix<f64>,
-    start: &DVector<f64>,
-    expert: &DVector<f64>,
+    dynamics: Arc<dyn Dynamics>,
+    features: DMatrix<f64>,
+    start: DVector<f64>,
+    expert: DVector<f64>,
     horizon: usize,
     epsilon: f64,
     max_iterations: usize,
 ) -> Apprenticeship {
-    let (n, n_actions) = (dynamics.n_states(), dynamics.n_actions());
-    let uniform = vec![DMatrix::from_element(n, n_actions, 1.0 / n_actions as f64); horizon];
-    let mut mu_bar = feature_expectations(dynamics, features, start, &uniform);
-    let mut policies = vec![uniform];
-    let mut mixture = vec![1.0];
-    let mut steps = Vec::new();
-    for iteration in 1..=max_iterations {
-        let w = expert - &mu_bar;
-        let margin = w.norm();
-        steps.push(ProjectionStep {
-            iteration,
-            margin,
+    let stop = (epsilon, max_iterations);
+    let mut method = Projection::new(dynamics, features, start, expert, horizon, stop);
+    while !method.finished() {
+        method.step();
+    }
+    method.result()
+}
+
+/// The projection method one iteration at a time.
+pub struct Projection {
+    dynamics: Arc<dyn Dynamics>,
+    features: DMatrix<f64>,
+    start: DVector<f64>,
+    expert: DVector<f64>,
+    horizon: usize,
+    /// Stop at t <= epsilon, or after this many iterations.
+    epsilon: f64,
+    max_iterations: usize,
+    mu_bar: DVector<f64>,
+    mixture: Vec<f64>,
+    policies: Vec<Vec<DMatrix<f64>>>,
+    steps: Vec<ProjectionStep>,
+    /// t reached epsilon, or the last policy brought mu_bar no nearer.
+    done: bool,
+}
+
+impl Projection {
+    /// From the uniform policy, whose feature expectations are the first mu_bar.
+    pub fn new(
+        dynamics: Arc<dyn Dynamics>,
+        features: DMatrix<f64>,
+        start: DVector<f64>,
+        expert: DVector<f64>,
+        horizon: usize,
+        (epsilon, max_iterations): (f64, usize),
+    ) -> Self {
+        let (n, n_actions) = (dynamics.n_states(), dynamics.n_actions());
+        let uniform = vec![DMatrix::from_element(n, n_actions, 1.0 / n_actions as f64); horizon];
+        let mu_bar = feature_expectations(&*dynamics, &features, &start, &uniform);
+        Projection {
+            dynamics,
+            features,
+            start,
+            expert,
+            horizon,
+            epsilon,
+            max_iterations,
+            mu_bar,
+            mixture: vec![1.0],
+            policies: vec![uniform],
+            steps: Vec::new(),
+            done: false,
+        }
+    }
+
+    pub fn finished(&self) -> bool {
+        self.done || self.steps.len() >= self.max_iterations
+    }
+
+    /// One iteration: w and t; unless t <= epsilon, the optimal policy for w^T x, and mu_bar
+    /// projected towards its feature expectations.
+    pub fn step(&mut self) -> &ProjectionStep {
+        let w = &self.expert - &self.mu_bar;
+        self.steps.push(ProjectionStep {
+            iteration: self.steps.len() + 1,
+            margin: w.norm(),
             weights: w.iter().copied().collect(),
         });
-        if margin <= epsilon {
-            break;
+        if w.norm() <= self.epsilon {
+            self.done = true;
+            return self.steps.last().expect("just pushed");
         }
-        let policy = optimal_policy(dynamics, &(features * &w), horizon);
-        let mu = feature_expectations(dynamics, features, start, &policy);
-        let towards = &mu - &mu_bar;
+        let policy = optimal_policy(&*self.dynamics, &(&self.features * &w), self.horizon);
+        let mu = feature_expectations(&*self.dynamics, &self.features, &self.start, &policy);
+        let towards = &mu - &self.mu_bar;
         let length = towards.norm_squared();
         if length <= f64::EPSILON {
-            break;
+            self.done = true;
+        } else {
+            // The projection of mu_E onto the segment from mu_bar to mu (clamped to it, so the
+            // mixture's weights stay a distribution).
+            let alpha = (towards.dot(&w) / length).clamp(0.0, 1.0);
+            self.mu_bar += &towards * alpha;
+            for lambda in &mut self.mixture {
+                *lambda *= 1.0 - alpha;
+            }
+            self.mixture.push(alpha);
+            self.policies.push(policy);
         }
-        // The projection of mu_E onto the segment from mu_bar to mu (clamped to it, so the
-        // mixture's weights stay a distribution).
-        let alpha = (towards.dot(&w) / length).clamp(0.0, 1.0);
-        mu_bar += &towards * alpha;
-        for lambda in &mut mixture {
-            *lambda *= 1.0 - alpha;
-        }
-        mixture.push(alpha);
-        policies.push(policy);
+        self.steps.last().expect("just pushed")
     }
-    Apprenticeship {
-        steps,
-        l1_gap: (&mu_bar - expert).lp_norm(1),
-        mixture,
-        mixture_features: mu_bar.iter().copied().collect(),
-        policies,
+
+    /// The policies found, the uniform start first, and each one's chance in the mixture.
+    pub fn policies(&self) -> (&[Vec<DMatrix<f64>>], &[f64]) {
+        (&self.policies, &self.mixture)
+    }
+
+    /// The last iteration's reward w^T x(s) for every state.
+    pub fn last_reward(&self) -> Option<DVector<f64>> {
+        let w = DVector::from_column_slice(&self.steps.last()?.weights);
+        Some(&self.features * w)
+    }
+
+    /// ||mu_bar - mu_E||_1 now.
+    pub fn l1_gap(&self) -> f64 {
+        (&self.mu_bar - &self.expert).lp_norm(1)
+    }
+
+    pub fn result(&self) -> Apprenticeship {
+        Apprenticeship {
+            steps: self.steps.clone(),
+            l1_gap: self.l1_gap(),
+            mixture: self.mixture.clone(),
+            mixture_features: self.mu_bar.iter().copied().collect(),
+            policies: self.policies.clone(),
+        }
     }
 }
 
@@ -149,7 +226,15 @@ mod tests {
         let truth = layout.state_reward();
         let expert_policy = optimal_policy(&dynamics, &truth, HORIZON);
         let expert = feature_expectations(&dynamics, &features, &start, &expert_policy);
-        let found = projection(&dynamics, &features, &start, &expert, HORIZON, 1e-3, 200);
+        let found = projection(
+            Arc::new(dynamics.clone()),
+            features.clone(),
+            start.clone(),
+            expert.clone(),
+            HORIZON,
+            1e-3,
+            200,
+        );
         let margins: Vec<f64> = found.steps.iter().map(|s| s.margin).collect();
         assert!(
             margins.last().unwrap() < &(0.05 * margins[0]),

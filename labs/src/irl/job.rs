@@ -167,6 +167,95 @@ impl Job for IrlJob {
     }
 }
 
+const APPRENTICESHIP_SCALARS: [ScalarSpec; 4] = [
+    ScalarSpec::new("margin", "t = ||mu_E - mu_bar||", "margin"),
+    ScalarSpec::new("l1_gap", "||mu_bar - mu_E||_1 (the return bound)", "L1 gap"),
+    ScalarSpec::new("mixture_return", "the mixture's true return", "return"),
+    ScalarSpec::new("expert_return", "the demonstrations' return", "return"),
+];
+
+const APPRENTICESHIP_VIEWS: [ViewSpec; 1] = [ViewSpec {
+    name: "apprenticeship/grid",
+    label: "the iteration's reward w^T x and the optimal policy for it",
+    kind: ViewKind::Grid,
+}];
+
+/// Apprenticeship learning by projection as a run: one iteration per step, the iteration's
+/// reward and policy on the map, and the whole summary on the last step.
+pub struct ApprenticeshipJob {
+    session: super::lab::ApprenticeshipSession,
+    params: ParamValues,
+}
+
+impl ApprenticeshipJob {
+    pub fn new(
+        layout: &GridLayout,
+        features: FeatureSet,
+        demonstrations: Option<Vec<Trajectory>>,
+        params: ParamValues,
+        seed: u64,
+    ) -> Result<Self, String> {
+        let session = super::lab::ApprenticeshipSession::new(
+            layout,
+            features,
+            demonstrations,
+            &params,
+            seed,
+        )?;
+        Ok(ApprenticeshipJob { session, params })
+    }
+}
+
+impl Job for ApprenticeshipJob {
+    fn progress_name(&self) -> &'static str {
+        "iterations"
+    }
+
+    fn scalars(&self) -> &[ScalarSpec] {
+        &APPRENTICESHIP_SCALARS
+    }
+
+    fn views(&self) -> &[ViewSpec] {
+        &APPRENTICESHIP_VIEWS
+    }
+
+    fn params(&self) -> &ParamValues {
+        &self.params
+    }
+
+    fn set_param(&mut self, name: &str, value: f64) -> Result<(), ParamError> {
+        self.params.set_live(name, value)
+    }
+
+    fn step(&mut self) -> Result<StepReport, JobError> {
+        let report = self.session.step();
+        let mut detail = serde_json::json!(report);
+        let ended = self.session.finished().then(|| {
+            detail["summary"] = self.session.summary();
+            format!("stopped after {} iterations", report.iteration)
+        });
+        let (reward, policy) = self.session.picture();
+        let layers = GridLayers {
+            reward: Some(reward.iter().copied().collect()),
+            policy: Some(policy),
+            ..GridLayers::default()
+        };
+        Ok(StepReport {
+            progress: report.iteration as u64,
+            scalars: vec![
+                Some(report.margin),
+                Some(report.l1_gap),
+                Some(report.mixture_return),
+                Some(report.expert_return),
+            ],
+            detail,
+            views: vec![(APPRENTICESHIP_VIEWS[0].name, View::Grid(layers))],
+            logs: Vec::new(),
+            ended,
+        })
+    }
+}
+
 /// What a GAIL update reports, besides the PPO update's own figures (which its detail keeps).
 const GAIL_SCALARS: [ScalarSpec; 8] = [
     ScalarSpec::new("return", "the policy's true return", "return"),
@@ -408,6 +497,38 @@ mod tests {
         assert!(last.ended.is_some(), "2 x 1024 steps end the run");
         let greedy = last.detail["evaluation"]["greedy_return"].as_f64().unwrap();
         assert!((-1.0..=1.0).contains(&greedy), "{greedy}");
+    }
+
+    /// The run's iterations are the projection's: its margins step by step, and at the end
+    /// the same mixture as the whole computation.
+    #[test]
+    fn an_apprenticeship_run_iterates_the_projection_to_the_same_mixture() {
+        let layout = GridLayout::new(maps::named("station").unwrap());
+        let mut params = ParamValues::defaults(super::super::lab::apprenticeship_schema());
+        params.set("max_iterations", 12.0).unwrap();
+        params.set("horizon", 30.0).unwrap();
+        let features = || FeatureSet::parse("coords").unwrap();
+        let whole =
+            super::super::lab::apprenticeship(&layout, features(), None, &params, 3).unwrap();
+        let mut job = ApprenticeshipJob::new(&layout, features(), None, params, 3).unwrap();
+        let mut margins = Vec::new();
+        let last = loop {
+            let step = job.step().unwrap();
+            margins.push(step.scalars[0].unwrap());
+            if step.ended.is_some() {
+                break step;
+            }
+        };
+        let expected: Vec<f64> = whole["steps"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| s["margin"].as_f64().unwrap())
+            .collect();
+        assert_eq!(margins, expected);
+        assert_eq!(last.detail["summary"]["mixture"], whole["mixture"]);
+        let returned = last.scalars[2].unwrap();
+        assert!((returned - whole["mixture_return"].as_f64().unwrap()).abs() < 1e-12);
     }
 
     #[test]

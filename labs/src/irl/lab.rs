@@ -86,8 +86,8 @@ pub fn apprenticeship_schema() -> Vec<ParamSpec> {
 }
 
 /// Apprenticeship learning by projection from the demonstrations (the optimal policy's when
-/// none are given): t per iteration, the mixture, and its feature expectations and true return
-/// beside the demonstrations'.
+/// none are given) to its end: t per iteration, the mixture, and its feature expectations and
+/// true return beside the demonstrations'.
 pub fn apprenticeship(
     layout: &GridLayout,
     features: FeatureSet,
@@ -95,50 +95,154 @@ pub fn apprenticeship(
     params: &ParamValues,
     seed: u64,
 ) -> Result<Value, String> {
-    let mut rng = crate::seeded_rng(seed);
-    let (demonstrations, _) = demonstrations_on(layout, demonstrations, params, &mut rng)?;
-    let horizon = params.usize("horizon");
-    let dynamics = layout.slip_dynamics();
-    let matrix = features.matrix(layout);
-    let start = layout.model().start;
-    let visits =
-        super::maxent::demonstrated_visits(&demonstrations, layout.n_states(), horizon, 1.0);
-    let expert = matrix.tr_mul(&visits);
-    let found = super::apprenticeship::projection(
-        &dynamics,
-        &matrix,
-        &start,
-        &expert,
-        horizon,
-        params.get("epsilon"),
-        params.usize("max_iterations"),
-    );
-    let truth = layout.state_reward();
-    // The mixture's true return: each policy's, weighted by its chance of being picked.
-    let mixture_return: f64 = found
-        .policies
-        .iter()
-        .zip(&found.mixture)
-        .map(|(policy, lambda)| {
-            lambda * super::apprenticeship::expected_visits(&dynamics, &start, policy).dot(&truth)
-        })
-        .sum();
-    // The bound on random rewards: |w^T (mu_bar - mu_E)| <= ||mu_bar - mu_E||_1 when
-    // ||w||_inf <= 1.
-    let difference = DVector::from_vec(found.mixture_features.clone()) - &expert;
-    let bound_check: Vec<f64> = (0..BOUND_SAMPLES)
-        .map(|_| {
-            let w = DVector::from_fn(difference.len(), |_, _| rng.random_range(-1.0..=1.0));
-            w.dot(&difference).abs()
-        })
-        .collect();
-    let mut answer = json!(found);
-    answer["bound_check"] = json!(bound_check);
-    answer["expert_features"] = json!(expert.as_slice());
-    answer["expert_return"] = json!(visits.dot(&truth));
-    answer["mixture_return"] = json!(mixture_return);
-    answer["demonstrations"] = json!(demonstrations.len());
-    Ok(answer)
+    let mut session = ApprenticeshipSession::new(layout, features, demonstrations, params, seed)?;
+    while !session.finished() {
+        session.step();
+    }
+    Ok(session.summary())
+}
+
+/// Apprenticeship learning one projection iteration at a time, with the true returns of the
+/// policies it finds.
+pub struct ApprenticeshipSession {
+    layout: GridLayout,
+    dynamics: Arc<dyn crate::tabular::soft_value_iteration::Dynamics>,
+    start: DVector<f64>,
+    truth: DVector<f64>,
+    expert: DVector<f64>,
+    expert_return: f64,
+    method: super::apprenticeship::Projection,
+    /// The true return of each policy found so far, the uniform start first.
+    returns: Vec<f64>,
+    demonstrations: usize,
+    rng: crate::Rng,
+}
+
+/// What one projection iteration reached.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct ProjectionReport {
+    pub iteration: usize,
+    /// t = ||mu_E - mu_bar||_2 before the iteration's policy joined.
+    pub margin: f64,
+    /// ||mu_bar - mu_E||_1 after it: the bound on the return gap under any ||w||_inf <= 1.
+    pub l1_gap: f64,
+    /// The mixture's true return after it.
+    pub mixture_return: f64,
+    pub expert_return: f64,
+}
+
+impl ApprenticeshipSession {
+    pub fn new(
+        layout: &GridLayout,
+        features: FeatureSet,
+        demonstrations: Option<Vec<Trajectory>>,
+        params: &ParamValues,
+        seed: u64,
+    ) -> Result<Self, String> {
+        let mut rng = crate::seeded_rng(seed);
+        let (demonstrations, _) = demonstrations_on(layout, demonstrations, params, &mut rng)?;
+        let horizon = params.usize("horizon");
+        let dynamics: Arc<dyn crate::tabular::soft_value_iteration::Dynamics> =
+            Arc::new(layout.slip_dynamics());
+        let matrix = features.matrix(layout);
+        let start = layout.model().start;
+        let visits =
+            super::maxent::demonstrated_visits(&demonstrations, layout.n_states(), horizon, 1.0);
+        let expert = matrix.tr_mul(&visits);
+        let truth = layout.state_reward();
+        let stop = (params.get("epsilon"), params.usize("max_iterations"));
+        let method = super::apprenticeship::Projection::new(
+            dynamics.clone(),
+            matrix,
+            start.clone(),
+            expert.clone(),
+            horizon,
+            stop,
+        );
+        let mut session = ApprenticeshipSession {
+            layout: layout.clone(),
+            dynamics,
+            start,
+            expert_return: visits.dot(&truth),
+            truth,
+            expert,
+            method,
+            returns: Vec::new(),
+            demonstrations: demonstrations.len(),
+            rng,
+        };
+        session.measure_new_policies();
+        Ok(session)
+    }
+
+    pub fn finished(&self) -> bool {
+        self.method.finished()
+    }
+
+    fn measure_new_policies(&mut self) {
+        let (policies, _) = self.method.policies();
+        for policy in &policies[self.returns.len()..] {
+            let visits =
+                super::apprenticeship::expected_visits(&*self.dynamics, &self.start, policy);
+            self.returns.push(visits.dot(&self.truth));
+        }
+    }
+
+    /// The mixture's true return: each policy's, weighted by its chance of being picked.
+    fn mixture_return(&self) -> f64 {
+        let (_, mixture) = self.method.policies();
+        mixture.iter().zip(&self.returns).map(|(l, r)| l * r).sum()
+    }
+
+    pub fn step(&mut self) -> ProjectionReport {
+        let step = self.method.step().clone();
+        self.measure_new_policies();
+        ProjectionReport {
+            iteration: step.iteration,
+            margin: step.margin,
+            l1_gap: self.method.l1_gap(),
+            mixture_return: self.mixture_return(),
+            expert_return: self.expert_return,
+        }
+    }
+
+    /// The last iteration's reward w^T x and the newest policy (at t = 0), for the map.
+    pub fn picture(&self) -> (DVector<f64>, Vec<Vec<f64>>) {
+        let reward = self
+            .method
+            .last_reward()
+            .unwrap_or_else(|| DVector::zeros(self.layout.n_states()));
+        let (policies, _) = self.method.policies();
+        let newest = &policies.last().expect("the uniform policy at least")[0];
+        let arrows = newest
+            .row_iter()
+            .map(|r| r.iter().copied().collect())
+            .collect();
+        (reward, arrows)
+    }
+
+    /// Everything found: the steps, the mixture and its features, its true return beside the
+    /// demonstrations', and the bound checked on random rewards.
+    pub fn summary(&mut self) -> Value {
+        let found = self.method.result();
+        // The bound on random rewards: |w^T (mu_bar - mu_E)| <= ||mu_bar - mu_E||_1 when
+        // ||w||_inf <= 1.
+        let difference = DVector::from_vec(found.mixture_features.clone()) - &self.expert;
+        let rng = &mut self.rng;
+        let bound_check: Vec<f64> = (0..BOUND_SAMPLES)
+            .map(|_| {
+                let w = DVector::from_fn(difference.len(), |_, _| rng.random_range(-1.0..=1.0));
+                w.dot(&difference).abs()
+            })
+            .collect();
+        let mut answer = json!(found);
+        answer["bound_check"] = json!(bound_check);
+        answer["expert_features"] = json!(self.expert.as_slice());
+        answer["expert_return"] = json!(self.expert_return);
+        answer["mixture_return"] = json!(self.mixture_return());
+        answer["demonstrations"] = json!(self.demonstrations);
+        answer
+    }
 }
 
 /// The state features a reward is linear in: one set, or several side by side (the user picks

@@ -11,7 +11,7 @@ use tokio_tungstenite::tungstenite::Message;
 
 /// The status and JSON body (null when there is none) of a request with a JSON body.
 async fn request_json(server: &Server, method: Method, path: &str, body: Value) -> (u16, Value) {
-    let request = reqwest::Client::new().request(method, server.url(path));
+    let request = server.client().request(method, server.url(path));
     status_and_json(request.json(&body).send().await.unwrap()).await
 }
 
@@ -29,7 +29,7 @@ async fn put(server: &Server, path: &str, body: Value) -> (u16, Value) {
 }
 
 async fn get(server: &Server, path: &str) -> (u16, Value) {
-    status_and_json(reqwest::get(server.url(path)).await.unwrap()).await
+    status_and_json(server.client().get(server.url(path)).send().await.unwrap()).await
 }
 
 #[tokio::test]
@@ -237,7 +237,8 @@ async fn pause_and_single_step_advance_exactly_one_update() {
             .unwrap(),
         paused_at + 1
     );
-    let deleted = reqwest::Client::new()
+    let deleted = server
+        .client()
         .delete(server.url(&format!("/api/runs/{id}")))
         .send()
         .await
@@ -372,7 +373,8 @@ async fn a_bundle_reruns_from_its_command_line_with_the_same_metrics() {
         assert!(Instant::now() < deadline, "the run did not finish");
         tokio::time::sleep(Duration::from_millis(50)).await;
     }
-    let response = reqwest::Client::new()
+    let response = server
+        .client()
         .post(server.url("/api/bundle"))
         .json(&json!({"runs": [id], "charts_png": "data:image/png;base64,iVBORw0KGgo="}))
         .send()
@@ -504,7 +506,8 @@ async fn from_page(
     origin: &str,
     body: Value,
 ) -> (u16, Value) {
-    let response = reqwest::Client::new()
+    let response = server
+        .client()
         .request(method, server.url(path))
         .header("origin", origin)
         .json(&body)
@@ -574,6 +577,10 @@ async fn only_this_servers_own_pages_may_change_it() {
     );
     let mut request = url.into_client_request().unwrap();
     request.headers_mut().insert("origin", own.parse().unwrap());
+    let cookie = common::session_cookie(&server.session);
+    request
+        .headers_mut()
+        .insert("cookie", cookie.parse().unwrap());
     assert!(tokio_tungstenite::connect_async(request).await.is_ok());
     // The run is still there: nothing from elsewhere reached it.
     let (status, _) = get(&server, &format!("/api/runs/{id}")).await;
@@ -674,5 +681,98 @@ async fn a_socket_message_over_the_limit_closes_that_socket_only() {
     while latest["state"] != "stopped" {
         assert!(Instant::now() < deadline, "{latest}");
         latest = next_of_type(&mut viewer, "state").await;
+    }
+}
+
+/// A browser without a session is given one: a random id in an HttpOnly, SameSite=Lax cookie,
+/// and a browser that has one keeps it.
+#[tokio::test]
+async fn a_new_browser_is_given_a_private_session_cookie() {
+    let server = Server::start_with(&["--no-rerun"]);
+    let response = reqwest::get(server.url("/")).await.unwrap();
+    let cookie = response.headers()["set-cookie"]
+        .to_str()
+        .unwrap()
+        .to_string();
+    let value = cookie
+        .strip_prefix("policylab_session=")
+        .and_then(|rest| rest.split(';').next())
+        .unwrap_or_else(|| panic!("{cookie}"));
+    assert!(
+        value.len() == 32 && value.chars().all(|c| c.is_ascii_hexdigit()),
+        "{cookie}"
+    );
+    for attribute in ["HttpOnly", "SameSite=Lax", "Path=/"] {
+        assert!(cookie.contains(attribute), "{cookie} lacks {attribute}");
+    }
+    let again = server.client().get(server.url("/")).send().await.unwrap();
+    assert!(!again.headers().contains_key("set-cookie"));
+}
+
+/// A run is its session's: to another session it does not exist, over HTTP and over the
+/// WebSocket, and its id, a random one, cannot be found by counting.
+#[tokio::test]
+async fn another_session_is_told_a_run_does_not_exist_and_cannot_touch_it() {
+    let server = Server::start_with(&["--no-rerun"]);
+    let body =
+        json!({"env": "cartpole", "algo": "ppo-clip", "params": {"total_steps": 100_000_000}});
+    let (id, other) = (
+        server.create_run(&body).await,
+        server.create_run(&body).await,
+    );
+    for run in [&id, &other] {
+        let random = run.strip_prefix("run-").unwrap();
+        assert!(
+            random.len() == 32 && random.chars().all(|c| c.is_ascii_hexdigit()),
+            "{run}"
+        );
+    }
+    let stranger = common::client_of(&policylab::web::session::random_id());
+    let attempts = [
+        (Method::GET, format!("/api/runs/{id}"), None),
+        (
+            Method::POST,
+            format!("/api/runs/{id}/control"),
+            Some(json!({"action": "stop"})),
+        ),
+        (Method::DELETE, format!("/api/runs/{id}"), None),
+        (
+            Method::POST,
+            "/api/bundle".to_string(),
+            Some(json!({"runs": [id]})),
+        ),
+    ];
+    for (method, path, body) in attempts {
+        let mut request = stranger.request(method.clone(), server.url(&path));
+        if let Some(body) = body {
+            request = request.json(&body);
+        }
+        let (status, answer) = status_and_json(request.send().await.unwrap()).await;
+        assert_eq!(status, 404, "{method} {path}: {answer}");
+        assert_eq!(answer["error"], format!("no run '{id}'"), "{method} {path}");
+    }
+    let listed = stranger.get(server.url("/api/runs")).send().await.unwrap();
+    assert_eq!(listed.json::<Value>().await.unwrap()["runs"], json!([]));
+    let stranger_session = policylab::web::session::random_id();
+    let socket = server
+        .socket_of(&stranger_session, &format!("/api/runs/{id}/ws"))
+        .await;
+    assert_eq!(socket.err(), Some(404), "the stranger's socket is refused");
+    // Untouched: the owner still sees both runs going, and stops them.
+    let (_, mine) = get(&server, "/api/runs").await;
+    assert_eq!(mine["runs"].as_array().unwrap().len(), 2);
+    let (_, run) = get(&server, &format!("/api/runs/{id}")).await;
+    assert!(
+        ["queued", "running"].contains(&run["state"].as_str().unwrap()),
+        "{run}"
+    );
+    for run in [&id, &other] {
+        let deleted = server
+            .client()
+            .delete(server.url(&format!("/api/runs/{run}")))
+            .send()
+            .await
+            .unwrap();
+        assert_eq!(deleted.status(), 204);
     }
 }

@@ -64,10 +64,19 @@ struct Session {
     client: Client,
 }
 
+/// A server and a browser, the test's requests in the browser's session: what the page shows
+/// and what the test asks the server are the same session's.
 async fn session() -> Session {
     let turn = one_at_a_time().await;
-    let server = Server::start();
+    let mut server = Server::start();
     let (driver, client) = browser().await;
+    // The first page gives the browser its session; the test's own requests take it up.
+    client.goto(&server.url("/")).await.unwrap();
+    let cookie = client
+        .get_named_cookie(policylab::web::session::COOKIE)
+        .await
+        .expect("the server gave the browser a session");
+    server.session = cookie.value().to_string();
     Session {
         _turn: turn,
         server,
@@ -324,7 +333,8 @@ async fn gae_lab_shows_the_engines_advantages() {
     // Every row's lambda = 1 column is the engine's answer for the same rollout.
     let rollout = json!({"rewards": [1.0, 1.0, 1.0], "values": [0.0, 0.0, 0.0], "terminated": [false, false, true],
         "truncated": [false, false, false], "final_value": [0.0, 0.0, 0.0], "last_value": 0.0, "gamma": 0.5, "lambda": 1.0});
-    let engine: Value = reqwest::Client::new()
+    let engine: Value = server
+        .client()
         .post(server.url("/api/gae"))
         .json(&rollout)
         .send()
@@ -662,14 +672,17 @@ async fn compare_lab_draws_the_quartiles_of_its_runs() {
         wait_for_state(&server, run["id"].as_str().unwrap(), &["finished"]).await;
     }
     tokio::time::sleep(Duration::from_millis(1000)).await;
-    // Runs were started configuration by configuration, seed by seed; ids sort the same way.
-    let mut ids: Vec<String> = runs
-        .iter()
-        .map(|r| r["id"].as_str().unwrap().to_string())
-        .collect();
-    ids.sort_by_key(|id| id.rsplit('-').next().unwrap().parse::<u64>().unwrap());
+    // The page's configurations, in its order: each one's three runs.
+    let runs_with = |clip_eps: f64| -> Vec<String> {
+        runs.iter()
+            .filter(|r| r["params"]["clip_eps"] == json!(clip_eps))
+            .map(|r| r["id"].as_str().unwrap().to_string())
+            .collect()
+    };
+    let groups = [runs_with(0.1), runs_with(0.3)];
     let (xs, _) = plotted(&client, "mean return", 1).await;
-    for (group, group_ids) in ids.chunks(3).enumerate() {
+    for (group, group_ids) in groups.iter().enumerate() {
+        assert_eq!(group_ids.len(), 3, "configuration {group}");
         let mut last_returns = Vec::new();
         for id in group_ids {
             let metrics = run_metrics(&server, id).await;
@@ -844,7 +857,8 @@ async fn recordings_page_lists_what_the_server_recorded() {
 
 /// The server's own answer to an exact lab's request at `endpoint`.
 async fn compute_api(server: &Server, endpoint: &str, body: Value) -> Value {
-    let response = reqwest::Client::new()
+    let response = server
+        .client()
         .post(server.url(endpoint))
         .json(&body)
         .send()

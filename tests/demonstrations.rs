@@ -34,7 +34,7 @@ struct Api<'a> {
 impl<'a> Api<'a> {
     fn new(server: &'a Server) -> Self {
         Api {
-            client: reqwest::Client::new(),
+            client: server.client(),
             server,
         }
     }
@@ -182,8 +182,8 @@ async fn every_acknowledged_demonstration_survives_kill_9() {
     let acknowledged: Arc<Mutex<Vec<(i64, Value)>>> = Arc::default();
     let sender = {
         let acknowledged = Arc::clone(&acknowledged);
+        let client = server.client();
         tokio::spawn(async move {
-            let client = reqwest::Client::new();
             for moves in 0.. {
                 let walk = room_walk(moves % 40);
                 let file =

@@ -543,7 +543,11 @@ async fn apprenticeship_is_a_run_one_projection_per_step_as_the_command_line_com
         .iter()
         .rfind(|e| e["type"] == "view" && e["name"] == "apprenticeship/grid")
         .expect("the iteration's reward and policy on the map");
-    assert_eq!(map["view"]["policy"].as_array().unwrap().len(), 9 * 11, "every cell of station");
+    assert_eq!(
+        map["view"]["policy"].as_array().unwrap().len(),
+        9 * 11,
+        "every cell of station"
+    );
     // The bundle's command line reruns it to the same CSV.
     let id = events[0]["run"]["id"].as_str().unwrap().to_string();
     let mut bundle = server.bundle(&[&id]).await;

@@ -13,6 +13,7 @@ use serde_json::{Value, json};
 use std::sync::Arc;
 use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 use tokio_tungstenite::tungstenite::Message;
+use tokio_tungstenite::tungstenite::client::IntoClientRequest;
 
 const STEPS: f64 = 100_000.0;
 
@@ -58,7 +59,8 @@ pub fn watched_run() -> Result<Value, String> {
         .validate(&|_| Err("a saved map".into()))
         .map_err(|e| e.error)?;
 
-    let alone = state.runs.create(config.clone())?;
+    let session = crate::web::session::random_id();
+    let alone = state.runs.create(config.clone(), &session)?;
     wait_until_over(&alone);
     let unwatched = steps_per_second(&state.runs, &alone.id);
 
@@ -68,9 +70,15 @@ pub fn watched_run() -> Result<Value, String> {
             .map_err(|e| e.to_string())?;
         let address = listener.local_addr().map_err(|e| e.to_string())?;
         tokio::spawn(axum::serve(listener, router(state.clone())).into_future());
-        let run = state.runs.create(config)?;
-        let url = format!("ws://{address}/api/runs/{}/ws", run.id);
-        let (mut socket, _) = tokio_tungstenite::connect_async(url)
+        let run = state.runs.create(config, &session)?;
+        let mut request = format!("ws://{address}/api/runs/{}/ws", run.id)
+            .into_client_request()
+            .map_err(|e| e.to_string())?;
+        let cookie = format!("{}={session}", crate::web::session::COOKIE);
+        request
+            .headers_mut()
+            .insert("cookie", cookie.parse().map_err(|e| format!("{e}"))?);
+        let (mut socket, _) = tokio_tungstenite::connect_async(request)
             .await
             .map_err(|e| e.to_string())?;
         let started = Instant::now();
@@ -131,7 +139,7 @@ pub fn recorded_run() -> Result<Value, String> {
             store: None,
         });
         let runs = RunManager::new(1, recording);
-        let run = runs.create(config.clone())?;
+        let run = runs.create(config.clone(), "bench")?;
         wait_until_over(&run);
         while runs.recording().is_some() && !run.is_closed() {
             std::thread::sleep(Duration::from_millis(5));

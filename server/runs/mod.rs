@@ -21,7 +21,7 @@ use pool::WorkerPool;
 use serde::Serialize;
 use serde_json::{Value, json};
 use std::collections::BTreeMap;
-use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{Sender, channel};
 use std::sync::{Arc, Mutex, OnceLock, RwLock};
 use std::time::{Duration, Instant};
@@ -69,6 +69,8 @@ pub enum Control {
 
 pub struct Run {
     pub id: String,
+    /// The session that started it: no other may see or touch it.
+    pub owner: String,
     pub config: RunConfig,
     pub outline: JobOutline,
     pub created: std::time::SystemTime,
@@ -227,7 +229,6 @@ impl Run {
 pub struct RunManager {
     runs: RwLock<BTreeMap<String, Arc<Run>>>,
     pool: WorkerPool,
-    next_id: AtomicU64,
     recording: Option<Recording>,
 }
 
@@ -244,7 +245,6 @@ impl RunManager {
         RunManager {
             runs: RwLock::new(BTreeMap::new()),
             pool: WorkerPool::new(workers),
-            next_id: AtomicU64::new(1),
             recording,
         }
     }
@@ -265,16 +265,12 @@ impl RunManager {
         }
     }
 
-    /// Starts a run of `config`; an error when its job cannot be built.
-    pub fn create(&self, config: RunConfig) -> Result<Arc<Run>, String> {
-        // Unique across restarts, since recordings outlive the process.
-        let started = std::time::SystemTime::now()
-            .duration_since(std::time::UNIX_EPOCH)
-            .map_or(0, |d| d.as_secs());
-        let id = format!(
-            "run-{started:x}-{}",
-            self.next_id.fetch_add(1, Ordering::Relaxed)
-        );
+    /// Starts a run of `config` for the session `owner`; an error when its job cannot be
+    /// built.
+    pub fn create(&self, config: RunConfig, owner: &str) -> Result<Arc<Run>, String> {
+        // Random, so no one finds another's run (or its recording, named after it) by counting,
+        // and unique across restarts, since recordings outlive the process.
+        let id = format!("run-{}", crate::web::session::random_id());
         let (controls, receiver) = channel();
         let job = config.job()?;
         let params = config
@@ -284,6 +280,7 @@ impl RunManager {
             .collect();
         let run = Arc::new(Run {
             id: id.clone(),
+            owner: owner.to_string(),
             outline: JobOutline::of(job.as_ref()),
             config,
             created: std::time::SystemTime::now(),
@@ -323,13 +320,32 @@ impl RunManager {
         self.runs.read().unwrap().get(id).cloned()
     }
 
+    /// The run, if it is `owner`'s: another session's is as good as absent.
+    pub fn get_owned(&self, id: &str, owner: &str) -> Option<Arc<Run>> {
+        self.get(id).filter(|run| run.owner == owner)
+    }
+
     pub fn list(&self) -> Vec<Arc<Run>> {
         self.runs.read().unwrap().values().cloned().collect()
     }
 
-    /// Stops the run (if it is going) and forgets it.
-    pub fn delete(&self, id: &str) -> Option<Arc<Run>> {
-        let run = self.runs.write().unwrap().remove(id)?;
+    /// `owner`'s runs, oldest first.
+    pub fn list_owned(&self, owner: &str) -> Vec<Arc<Run>> {
+        let runs = self.runs.read().unwrap();
+        let mut owned: Vec<Arc<Run>> = runs
+            .values()
+            .filter(|r| r.owner == owner)
+            .cloned()
+            .collect();
+        owned.sort_by_key(|run| run.created);
+        owned
+    }
+
+    /// Stops `owner`'s run (if it is going) and forgets it.
+    pub fn delete(&self, id: &str, owner: &str) -> Option<Arc<Run>> {
+        let mut runs = self.runs.write().unwrap();
+        runs.get(id).filter(|run| run.owner == owner)?;
+        let run = runs.remove(id)?;
         let _ = run.controls.lock().unwrap().send(Control::Stop);
         Some(run)
     }

@@ -5,6 +5,7 @@ use crate::runs::RunManager;
 pub mod api;
 mod origin;
 mod play;
+pub mod session;
 mod ws;
 use crate::runs::catalogue::{Environment, Lab};
 use askama::Template;
@@ -570,6 +571,7 @@ pub fn router(state: AppState) -> Router {
             get(api::presets::list_presets).post(api::presets::save_preset),
         )
         .layer(axum::middleware::from_fn(origin::same_origin_only))
+        .layer(axum::middleware::from_fn(session::attach))
         .with_state(state)
 }
 

@@ -4,6 +4,8 @@
 use super::api::runs::ControlRequest;
 use crate::runs::Run;
 use crate::web::AppState;
+use crate::web::session::Session;
+use axum::Extension;
 use axum::extract::ws::{Message, WebSocket, WebSocketUpgrade};
 use axum::extract::{Path, State};
 use axum::http::StatusCode;
@@ -18,12 +20,14 @@ pub(super) fn limited(ws: WebSocketUpgrade) -> WebSocketUpgrade {
     ws.max_message_size(max).max_frame_size(max)
 }
 
+/// The session's run, over a socket; another session's is not found.
 pub async fn run_socket(
     ws: WebSocketUpgrade,
     State(state): State<AppState>,
+    Extension(session): Extension<Session>,
     Path(id): Path<String>,
 ) -> Response {
-    match state.runs.get(&id) {
+    match state.runs.get_owned(&id, &session.0) {
         Some(run) => limited(ws).on_upgrade(move |socket| serve_viewer(socket, run)),
         None => (
             StatusCode::NOT_FOUND,

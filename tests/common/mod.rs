@@ -9,11 +9,31 @@ use std::time::{Duration, Instant};
 pub type Socket =
     tokio_tungstenite::WebSocketStream<tokio_tungstenite::MaybeTlsStream<tokio::net::TcpStream>>;
 
-/// A `policylab serve` process with its own data directory, killed when dropped.
+/// A `policylab serve` process with its own data directory, killed when dropped. Its requests
+/// and sockets belong to one session, `session`, as a browser's would.
 pub struct Server {
     child: Child,
     pub base: String,
     pub data: PathBuf,
+    pub session: String,
+}
+
+/// The `Cookie` header of a session.
+pub fn session_cookie(session: &str) -> String {
+    format!("{}={session}", policylab::web::session::COOKIE)
+}
+
+/// An HTTP client of `session`.
+pub fn client_of(session: &str) -> reqwest::Client {
+    let mut headers = reqwest::header::HeaderMap::new();
+    headers.insert(
+        reqwest::header::COOKIE,
+        session_cookie(session).parse().unwrap(),
+    );
+    reqwest::Client::builder()
+        .default_headers(headers)
+        .build()
+        .unwrap()
 }
 
 fn next_server() -> usize {
@@ -72,7 +92,13 @@ impl Server {
             base: base.trim_end_matches('/').to_string(),
             child,
             data: data.to_path_buf(),
+            session: policylab::web::session::random_id(),
         }
+    }
+
+    /// An HTTP client of the server's session.
+    pub fn client(&self) -> reqwest::Client {
+        client_of(&self.session)
     }
 
     pub fn url(&self, path: &str) -> String {
@@ -81,13 +107,14 @@ impl Server {
 
     /// The JSON body of a GET, whatever its status.
     pub async fn get_json(&self, path: &str) -> serde_json::Value {
-        let response = reqwest::get(self.url(path)).await.unwrap();
+        let response = self.client().get(self.url(path)).send().await.unwrap();
         response.json().await.unwrap()
     }
 
     /// The JSON body of a POST of `body`, whatever its status.
     pub async fn post_json(&self, path: &str, body: &serde_json::Value) -> serde_json::Value {
-        let response = reqwest::Client::new()
+        let response = self
+            .client()
             .post(self.url(path))
             .json(body)
             .send()
@@ -97,11 +124,29 @@ impl Server {
     }
 
     pub async fn socket(&self, path: &str) -> Socket {
-        let url = self.url(path).replacen("http://", "ws://", 1);
-        tokio_tungstenite::connect_async(url)
+        self.socket_of(&self.session, path)
             .await
             .expect("the socket opens")
-            .0
+    }
+
+    /// A socket of `session`, or the status of the refusal.
+    pub async fn socket_of(&self, session: &str, path: &str) -> Result<Socket, u16> {
+        use tokio_tungstenite::tungstenite::client::IntoClientRequest;
+        let mut request = self
+            .url(path)
+            .replacen("http://", "ws://", 1)
+            .into_client_request()
+            .unwrap();
+        request
+            .headers_mut()
+            .insert("cookie", session_cookie(session).parse().unwrap());
+        match tokio_tungstenite::connect_async(request).await {
+            Ok((socket, _)) => Ok(socket),
+            Err(tokio_tungstenite::tungstenite::Error::Http(response)) => {
+                Err(response.status().as_u16())
+            }
+            Err(other) => panic!("the socket failed: {other}"),
+        }
     }
 
     /// Starts the run `body` describes; its id.
@@ -143,7 +188,8 @@ impl Server {
 
     /// The download bundle of these runs.
     pub async fn bundle(&self, ids: &[&str]) -> Bundle {
-        let response = reqwest::Client::new()
+        let response = self
+            .client()
             .post(self.url("/api/bundle"))
             .json(&serde_json::json!({ "runs": ids }))
             .send()

@@ -4,10 +4,11 @@ use super::runs::find;
 use super::{ApiError, body_error};
 use crate::runs::catalogue::FieldError;
 use crate::web::AppState;
-use axum::Json;
+use crate::web::session::Session;
 use axum::extract::State;
 use axum::extract::rejection::JsonRejection;
 use axum::response::{IntoResponse, Response};
+use axum::{Extension, Json};
 use serde::Deserialize;
 use serde_json::json;
 
@@ -22,6 +23,7 @@ pub struct BundleRequest {
 
 pub async fn bundle(
     State(state): State<AppState>,
+    Extension(session): Extension<Session>,
     body: Result<Json<BundleRequest>, JsonRejection>,
 ) -> Result<Response, ApiError> {
     let Json(request) = body.map_err(body_error)?;
@@ -37,7 +39,7 @@ pub async fn bundle(
     let runs = request
         .runs
         .iter()
-        .map(|id| find(&state.runs, id))
+        .map(|id| find(&state.runs, id, &session))
         .collect::<Result<Vec<_>, _>>()?;
     let png = match &request.charts_png {
         Some(url) => {

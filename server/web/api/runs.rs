@@ -5,16 +5,18 @@ use crate::runs::catalogue::FieldError;
 use crate::runs::catalogue::RunRequest;
 use crate::runs::{Control, RunManager};
 use crate::web::AppState;
-use axum::Json;
+use crate::web::session::Session;
 use axum::extract::rejection::JsonRejection;
 use axum::extract::{Path, State};
 use axum::http::StatusCode;
 use axum::response::{IntoResponse, Response};
+use axum::{Extension, Json};
 use serde::Deserialize;
 use serde_json::{Value, json};
 
 pub async fn create_run(
     State(state): State<AppState>,
+    Extension(session): Extension<Session>,
     body: Result<Json<RunRequest>, JsonRejection>,
 ) -> Result<Response, ApiError> {
     let Json(request) = body.map_err(body_error)?;
@@ -22,44 +24,52 @@ pub async fn create_run(
     if let Some(ids) = &request.demonstrations {
         config.learn_from(super::demonstrations::for_a_run(&state, ids).await?)?;
     }
-    let run = state.runs.create(config).map_err(|e| {
+    let run = state.runs.create(config, &session.0).map_err(|e| {
         FieldError::new("params", Value::Null, "parameters the lab can run with", e)
     })?;
     Ok((StatusCode::CREATED, Json(run.summary())).into_response())
 }
 
-pub async fn list_runs(State(state): State<AppState>) -> Json<Value> {
+/// The session's runs.
+pub async fn list_runs(
+    State(state): State<AppState>,
+    Extension(session): Extension<Session>,
+) -> Json<Value> {
     let runs: Vec<Value> = state
         .runs
-        .list()
+        .list_owned(&session.0)
         .iter()
         .map(|r| json!(r.summary()))
         .collect();
     Json(json!({ "runs": runs }))
 }
 
+/// The session's run `id`; another session's is not found, as one that never existed.
 pub(super) fn find(
     runs: &RunManager,
     id: &str,
+    session: &Session,
 ) -> Result<std::sync::Arc<crate::runs::Run>, ApiError> {
-    runs.get(id)
+    runs.get_owned(id, &session.0)
         .ok_or_else(|| ApiError::NotFound(format!("run '{id}'")))
 }
 
 pub async fn get_run(
     State(state): State<AppState>,
+    Extension(session): Extension<Session>,
     Path(id): Path<String>,
 ) -> Result<Json<Value>, ApiError> {
-    Ok(Json(json!(find(&state.runs, &id)?.summary())))
+    Ok(Json(json!(find(&state.runs, &id, &session)?.summary())))
 }
 
 pub async fn delete_run(
     State(state): State<AppState>,
+    Extension(session): Extension<Session>,
     Path(id): Path<String>,
 ) -> Result<StatusCode, ApiError> {
     state
         .runs
-        .delete(&id)
+        .delete(&id, &session.0)
         .map(|_| StatusCode::NO_CONTENT)
         .ok_or_else(|| ApiError::NotFound(format!("run '{id}'")))
 }
@@ -137,10 +147,11 @@ impl ControlRequest {
 
 pub async fn control_run(
     State(state): State<AppState>,
+    Extension(session): Extension<Session>,
     Path(id): Path<String>,
     body: Result<Json<ControlRequest>, JsonRejection>,
 ) -> Result<Json<Value>, ApiError> {
-    let run = find(&state.runs, &id)?;
+    let run = find(&state.runs, &id, &session)?;
     let Json(request) = body.map_err(body_error)?;
     run.control(request.to_control()?)?;
     Ok(Json(json!({ "ok": true, "action": request.action })))

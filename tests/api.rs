@@ -776,3 +776,169 @@ async fn another_session_is_told_a_run_does_not_exist_and_cannot_touch_it() {
         assert_eq!(deleted.status(), 204);
     }
 }
+
+/// What one session saved (a map, a preset, demonstrations, a DAgger session, a recording) is
+/// not another's: its lists leave them out, and asking for any of them by id or name is a 404
+/// (over HTTP, and for the play socket of a saved map). A recording's key, which the owner's
+/// list gives, opens its file without the cookie, as the Rerun viewer needs.
+#[tokio::test]
+async fn another_session_cannot_see_or_touch_what_a_session_saved() {
+    let server = Server::start_with(&["--no-rerun"]);
+    let (status, _) = put(&server, "/api/maps/mine", json!({"text": "S..\n..G\n"})).await;
+    assert_eq!(status, 200);
+    let (status, _) = post(
+        &server,
+        "/api/presets/ppo",
+        json!({"name": "mine", "query": "clip_eps=0.3"}),
+    )
+    .await;
+    assert_eq!(status, 200);
+    let file = common::policylab_json_lines(&[
+        "demonstrate",
+        "--map",
+        "small",
+        "--demonstrations",
+        "2",
+        "--json",
+    ])
+    .remove(0);
+    let (status, saved) = post(&server, "/api/demonstrations", file).await;
+    assert_eq!(status, 200, "{saved}");
+    let demo = saved["saved"][0].as_i64().unwrap();
+    let (status, dagger) = post(&server, "/api/dagger", json!({"demonstrations": [demo]})).await;
+    assert_eq!(status, 200, "{dagger}");
+    let session = dagger["id"].as_i64().unwrap();
+    let events = server
+        .run_to_its_end(&json!({"env": "gridworld", "map": "mine", "algo": "value-iteration"}))
+        .await;
+    let run = events[0]["run"]["id"].as_str().unwrap().to_string();
+    let (_, listed) = get(&server, "/api/recordings").await;
+    let recording = listed["recordings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["recording"]["id"] == json!(run))
+        .expect("the run's recording is listed to its session")["recording"]
+        .clone();
+    let key = recording["key"].as_str().unwrap();
+
+    let stranger = common::client_of(&policylab::web::session::random_id());
+    let ask = |method: Method, path: String, body: Option<Value>| {
+        let mut request = stranger.request(method, server.url(&path));
+        if let Some(body) = body {
+            request = request.json(&body);
+        }
+        async move { status_and_json(request.send().await.unwrap()).await }
+    };
+    let refused = [
+        (Method::GET, format!("/api/demonstrations/{demo}"), None),
+        (
+            Method::GET,
+            format!("/api/demonstrations/export?ids={demo}"),
+            None,
+        ),
+        (
+            Method::PATCH,
+            format!("/api/demonstrations/{demo}"),
+            Some(json!({"name": "taken"})),
+        ),
+        (Method::DELETE, format!("/api/demonstrations/{demo}"), None),
+        (
+            Method::POST,
+            "/api/runs".into(),
+            Some(
+                json!({"env": "gridworld", "map": "small", "algo": "bc", "demonstrations": [demo]}),
+            ),
+        ),
+        (
+            Method::POST,
+            "/api/dagger".into(),
+            Some(json!({"demonstrations": [demo]})),
+        ),
+        (Method::GET, format!("/api/dagger/{session}"), None),
+        (Method::GET, format!("/api/dagger/{session}/export"), None),
+        (
+            Method::POST,
+            format!("/api/dagger/{session}/labels"),
+            Some(json!({"round": 2, "position": 0, "action": 0})),
+        ),
+        (Method::GET, format!("/recordings/{run}.rrd"), None),
+        (Method::DELETE, format!("/api/recordings/{run}"), None),
+    ];
+    for (method, path, body) in refused {
+        let (status, answer) = ask(method.clone(), path.clone(), body).await;
+        assert_eq!(status, 404, "{method} {path}: {answer}");
+    }
+    // A saved map's name means nothing to another session.
+    let (status, answer) = ask(
+        Method::POST,
+        "/api/runs".into(),
+        Some(json!({"env": "gridworld", "map": "mine", "algo": "value-iteration"})),
+    )
+    .await;
+    assert_eq!(
+        (status, answer["field"].as_str()),
+        (400, Some("map")),
+        "{answer}"
+    );
+    let play = server
+        .socket_of(
+            &policylab::web::session::random_id(),
+            "/api/play/ws?env=gridworld&map=mine",
+        )
+        .await;
+    assert_eq!(play.err(), Some(400), "another's saved map is not played");
+    for (path, list) in [
+        ("/api/demonstrations", "demonstrations"),
+        ("/api/dagger", "sessions"),
+        ("/api/recordings", "recordings"),
+    ] {
+        let (_, answer) = ask(Method::GET, path.into(), None).await;
+        assert_eq!(answer[list], json!([]), "{path}");
+    }
+    let (_, maps) = ask(Method::GET, "/api/maps".into(), None).await;
+    assert!(
+        maps["maps"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|m| m["name"] != "mine"),
+        "{maps}"
+    );
+    let (_, presets) = ask(Method::GET, "/api/presets/ppo".into(), None).await;
+    assert!(
+        presets["presets"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|p| p["name"] != "mine"),
+        "{presets}"
+    );
+    // The key opens the file, as the viewer fetches it; a wrong one does not.
+    let (status, _) = ask(
+        Method::GET,
+        format!("/recordings/{run}.rrd?key={}", "0".repeat(32)),
+        None,
+    )
+    .await;
+    assert_eq!(status, 404);
+    let opened = stranger
+        .get(server.url(&format!("/recordings/{run}.rrd?key={key}")))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(opened.status(), 200);
+    // The owner still has everything.
+    let (status, _) = get(&server, &format!("/api/demonstrations/{demo}")).await;
+    assert_eq!(status, 200);
+    let (status, _) = get(&server, &format!("/api/dagger/{session}")).await;
+    assert_eq!(status, 200);
+    let (_, maps) = get(&server, "/api/maps").await;
+    assert!(
+        maps["maps"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|m| m["name"] == "mine")
+    );
+}

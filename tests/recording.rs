@@ -176,7 +176,10 @@ async fn watching_a_run_and_recording_it_change_no_metric() {
     assert_eq!(decode(&file).0["/train/return"], 16 + 1);
     let listed: Value = server.get_json("/api/recordings").await;
     assert_eq!(listed["recordings"].as_array().unwrap().len(), 2);
-    let download = reqwest::get(server.url(&format!("/recordings/{watched}.rrd")))
+    let download = server
+        .client()
+        .get(server.url(&format!("/recordings/{watched}.rrd")))
+        .send()
         .await
         .unwrap();
     assert_eq!(

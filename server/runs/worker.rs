@@ -39,7 +39,14 @@ fn open_recording(run: &Run, recording: Option<&Recording>) {
     }
     if let Some(store) = store {
         let lab = format!("{} {}", run.config.request.env, run.config.lab.name());
-        if let Err(error) = store.add_recording(&run.id, &name, &lab, &config.to_string()) {
+        let config = config.to_string();
+        let new = crate::store::NewRecording {
+            id: &run.id,
+            name: &name,
+            lab: &lab,
+            config: &config,
+        };
+        if let Err(error) = store.add_recording(&run.owner, &new) {
             publish_error(run, format!("the recording is not listed: {error}"));
         }
     }

@@ -84,6 +84,7 @@ impl Store {
     /// A new session with round 1 (the demonstrations) reported and round 2's states to label.
     pub fn create_dagger_session(
         &self,
+        owner: &str,
         new: &NewDaggerSession,
         first_report: &str,
         to_label: &[String],
@@ -91,15 +92,16 @@ impl Store {
         self.in_transaction(|transaction| {
             transaction.execute(
                 "INSERT INTO dagger_sessions (env, map_name, map_text, demonstrations, params,
-                     seed, created_at)
-                 VALUES (?1, ?2, ?3, ?4, ?5, ?6, datetime('now'))",
+                     seed, created_at, owner)
+                 VALUES (?1, ?2, ?3, ?4, ?5, ?6, datetime('now'), ?7)",
                 params![
                     new.env,
                     new.map_name,
                     new.map_text,
                     new.demonstrations,
                     new.params,
-                    new.seed
+                    new.seed,
+                    owner
                 ],
             )?;
             let id = transaction.last_insert_rowid();
@@ -108,24 +110,27 @@ impl Store {
         })
     }
 
-    pub fn dagger_session(&self, id: i64) -> Result<Option<DaggerSession>, String> {
+    /// `owner`'s DAgger session `id` (or one from before sessions).
+    pub fn dagger_session(&self, id: i64, owner: &str) -> Result<Option<DaggerSession>, String> {
         self.with(|c| {
             c.query_row(
-                &format!("SELECT {SESSION_COLUMNS} FROM dagger_sessions WHERE id = ?1"),
-                [id],
+                &format!(
+                    "SELECT {SESSION_COLUMNS} FROM dagger_sessions WHERE id = ?1 AND owner IN (?2, '')"
+                ),
+                params![id, owner],
                 session_row,
             )
             .optional()
         })
     }
 
-    /// Every session, newest first.
-    pub fn dagger_sessions(&self) -> Result<Vec<DaggerSession>, String> {
+    /// `owner`'s DAgger sessions (and those from before sessions), newest first.
+    pub fn dagger_sessions(&self, owner: &str) -> Result<Vec<DaggerSession>, String> {
         self.with(|c| {
             let mut statement = c.prepare(&format!(
-                "SELECT {SESSION_COLUMNS} FROM dagger_sessions ORDER BY id DESC"
+                "SELECT {SESSION_COLUMNS} FROM dagger_sessions WHERE owner IN (?1, '') ORDER BY id DESC"
             ))?;
-            let rows = statement.query_map([], session_row)?;
+            let rows = statement.query_map([owner], session_row)?;
             rows.collect()
         })
     }

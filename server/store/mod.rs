@@ -10,7 +10,7 @@ use std::sync::Mutex;
 
 /// The schema's history, oldest first: a database at `PRAGMA user_version = n` has had the
 /// first n applied. Never edit one that has shipped; add the next.
-const MIGRATIONS: [&str; 4] = [
+const MIGRATIONS: [&str; 5] = [
     "CREATE TABLE IF NOT EXISTS maps (name TEXT PRIMARY KEY, text TEXT NOT NULL, saved_at TEXT NOT NULL);
      CREATE TABLE IF NOT EXISTS presets (lab TEXT NOT NULL, name TEXT NOT NULL, query TEXT NOT NULL,
          saved_at TEXT NOT NULL, PRIMARY KEY (lab, name));
@@ -32,6 +32,23 @@ const MIGRATIONS: [&str; 4] = [
          PRIMARY KEY (session, round, position));
      CREATE TABLE dagger_rounds (session INTEGER NOT NULL, round INTEGER NOT NULL,
          report TEXT NOT NULL, PRIMARY KEY (session, round));",
+    // Everything belongs to a session ('' for what was saved before sessions: everyone's, and
+    // read-only); maps and presets are named within their session; recordings have a key that
+    // opens them without the session's cookie (for the Rerun viewer, on another port).
+    "ALTER TABLE recordings ADD COLUMN owner TEXT NOT NULL DEFAULT '';
+     ALTER TABLE recordings ADD COLUMN key TEXT;
+     ALTER TABLE demonstrations ADD COLUMN owner TEXT NOT NULL DEFAULT '';
+     ALTER TABLE dagger_sessions ADD COLUMN owner TEXT NOT NULL DEFAULT '';
+     CREATE TABLE owned_maps (owner TEXT NOT NULL, name TEXT NOT NULL, text TEXT NOT NULL,
+         saved_at TEXT NOT NULL, PRIMARY KEY (owner, name));
+     INSERT INTO owned_maps SELECT '', name, text, saved_at FROM maps;
+     DROP TABLE maps;
+     ALTER TABLE owned_maps RENAME TO maps;
+     CREATE TABLE owned_presets (owner TEXT NOT NULL, lab TEXT NOT NULL, name TEXT NOT NULL,
+         query TEXT NOT NULL, saved_at TEXT NOT NULL, PRIMARY KEY (owner, lab, name));
+     INSERT INTO owned_presets SELECT '', lab, name, query, saved_at FROM presets;
+     DROP TABLE presets;
+     ALTER TABLE owned_presets RENAME TO presets;",
 ];
 
 /// Applies the migrations the database has not had yet, each in one transaction.
@@ -104,50 +121,69 @@ impl Store {
         work(&connection).map_err(|e| format!("database: {e}"))
     }
 
-    pub fn save_map(&self, name: &str, text: &str) -> Result<(), String> {
+    pub fn save_map(&self, owner: &str, name: &str, text: &str) -> Result<(), String> {
         self.with(|c| {
             c.execute(
-                "INSERT INTO maps (name, text, saved_at) VALUES (?1, ?2, datetime('now'))
-                 ON CONFLICT (name) DO UPDATE SET text = excluded.text, saved_at = excluded.saved_at",
-                params![name, text],
+                "INSERT INTO maps (owner, name, text, saved_at) VALUES (?1, ?2, ?3, datetime('now'))
+                 ON CONFLICT (owner, name) DO UPDATE SET text = excluded.text, saved_at = excluded.saved_at",
+                params![owner, name, text],
             )
             .map(|_| ())
         })
     }
 
-    pub fn map(&self, name: &str) -> Result<Option<String>, String> {
+    /// `owner`'s map of that name, or else the one saved under it before sessions.
+    pub fn map(&self, owner: &str, name: &str) -> Result<Option<String>, String> {
         self.with(|c| {
-            c.query_row("SELECT text FROM maps WHERE name = ?1", [name], |row| {
-                row.get(0)
-            })
+            c.query_row(
+                "SELECT text FROM maps WHERE name = ?2 AND owner IN (?1, '')
+                 ORDER BY owner = '' LIMIT 1",
+                [owner, name],
+                |row| row.get(0),
+            )
             .optional()
         })
     }
 
-    pub fn maps(&self) -> Result<Vec<(String, String)>, String> {
-        self.with(|c| {
-            let mut statement = c.prepare("SELECT name, text FROM maps ORDER BY name")?;
-            let rows = statement.query_map([], |row| Ok((row.get(0)?, row.get(1)?)))?;
+    /// The maps `owner` sees, by name: its own, and those saved before sessions that it has no
+    /// map of the same name for.
+    pub fn maps(&self, owner: &str) -> Result<Vec<(String, String)>, String> {
+        let mut maps: Vec<(String, String)> = self.with(|c| {
+            let mut statement = c.prepare(
+                "SELECT name, text FROM maps WHERE owner IN (?1, '') ORDER BY name, owner = ''",
+            )?;
+            let rows = statement.query_map([owner], |row| Ok((row.get(0)?, row.get(1)?)))?;
             rows.collect()
-        })
+        })?;
+        maps.dedup_by(|later, first| later.0 == first.0);
+        Ok(maps)
     }
 
-    pub fn save_preset(&self, lab: &str, name: &str, query: &str) -> Result<(), String> {
+    pub fn save_preset(
+        &self,
+        owner: &str,
+        lab: &str,
+        name: &str,
+        query: &str,
+    ) -> Result<(), String> {
         self.with(|c| {
             c.execute(
-                "INSERT INTO presets (lab, name, query, saved_at) VALUES (?1, ?2, ?3, datetime('now'))
-                 ON CONFLICT (lab, name) DO UPDATE SET query = excluded.query, saved_at = excluded.saved_at",
-                params![lab, name, query],
+                "INSERT INTO presets (owner, lab, name, query, saved_at) VALUES (?1, ?2, ?3, ?4, datetime('now'))
+                 ON CONFLICT (owner, lab, name) DO UPDATE SET query = excluded.query, saved_at = excluded.saved_at",
+                params![owner, lab, name, query],
             )
             .map(|_| ())
         })
     }
 
-    pub fn presets(&self, lab: &str) -> Result<Vec<Preset>, String> {
+    /// The presets of `lab` that `owner` sees: its own and those saved before sessions.
+    pub fn presets(&self, owner: &str, lab: &str) -> Result<Vec<Preset>, String> {
         self.with(|c| {
-            let mut statement =
-                c.prepare("SELECT name, query FROM presets WHERE lab = ?1 ORDER BY name")?;
-            let rows = statement.query_map([lab], |row| {
+            let mut statement = c.prepare(
+                "SELECT name, query FROM presets WHERE lab = ?2 AND owner IN (?1, '')
+                 ORDER BY name, owner = ''",
+            )?;
+            let rows = statement.query_map([owner, lab], |row| {
                 Ok(Preset {
                     lab: lab.to_string(),
                     name: row.get(0)?,
@@ -164,6 +200,9 @@ impl Store {
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct RecordingEntry {
     pub id: String,
+    /// Opens the recording's file without its session's cookie (None for recordings from
+    /// before sessions, which are everyone's).
+    pub key: Option<String>,
     pub name: String,
     pub lab: String,
     pub config: String,
@@ -176,6 +215,14 @@ pub struct RecordingEntry {
     pub final_return: Option<f64>,
 }
 
+/// What a new recording is.
+pub struct NewRecording<'a> {
+    pub id: &'a str,
+    pub name: &'a str,
+    pub lab: &'a str,
+    pub config: &'a str,
+}
+
 /// How a run ended, for its recording's entry.
 pub struct RunOutcome<'a> {
     pub state: &'a str,
@@ -184,20 +231,38 @@ pub struct RunOutcome<'a> {
 }
 
 impl Store {
-    pub fn add_recording(
-        &self,
-        id: &str,
-        name: &str,
-        lab: &str,
-        config: &str,
-    ) -> Result<(), String> {
+    /// Lists a new recording of `owner`'s, with a random key that opens its file.
+    pub fn add_recording(&self, owner: &str, new: &NewRecording) -> Result<(), String> {
+        let key = crate::web::session::random_id();
         self.with(|c| {
             c.execute(
-                "INSERT OR REPLACE INTO recordings (id, name, lab, config, started_at) VALUES (?1, ?2, ?3, ?4, datetime('now'))",
-                params![id, name, lab, config],
+                "INSERT OR REPLACE INTO recordings (id, name, lab, config, started_at, owner, key)
+                 VALUES (?1, ?2, ?3, ?4, datetime('now'), ?5, ?6)",
+                params![new.id, new.name, new.lab, new.config, owner, key],
             )
             .map(|_| ())
         })
+    }
+
+    /// Whether the recording `id` may be opened by `owner` or with `key`: its owner's, one from
+    /// before sessions, or the right key.
+    pub fn may_open_recording(
+        &self,
+        id: &str,
+        owner: &str,
+        key: Option<&str>,
+    ) -> Result<bool, String> {
+        let found: Option<(String, Option<String>)> = self.with(|c| {
+            c.query_row(
+                "SELECT owner, key FROM recordings WHERE id = ?1",
+                [id],
+                |row| Ok((row.get(0)?, row.get(1)?)),
+            )
+            .optional()
+        })?;
+        Ok(found.is_some_and(|(by, right_key)| {
+            by.is_empty() || by == owner || (key.is_some() && key == right_key.as_deref())
+        }))
     }
 
     /// Runs that were live when the server last stopped without ending them (a crash, kill -9)
@@ -222,15 +287,17 @@ impl Store {
         })
     }
 
-    pub fn recordings(&self) -> Result<Vec<RecordingEntry>, String> {
+    /// The recordings `owner` sees, newest first: its own and those from before sessions.
+    pub fn recordings(&self, owner: &str) -> Result<Vec<RecordingEntry>, String> {
         self.with(|c| {
             let mut statement = c.prepare(
-                "SELECT id, name, lab, config, started_at, ended_at, outcome, steps, final_return
-                 FROM recordings ORDER BY started_at DESC, id DESC",
+                "SELECT id, name, lab, config, started_at, ended_at, outcome, steps, final_return, key
+                 FROM recordings WHERE owner IN (?1, '') ORDER BY started_at DESC, id DESC",
             )?;
-            let rows = statement.query_map([], |row| {
+            let rows = statement.query_map([owner], |row| {
                 Ok(RecordingEntry {
                     id: row.get(0)?,
+                    key: row.get(9)?,
                     name: row.get(1)?,
                     lab: row.get(2)?,
                     config: row.get(3)?,
@@ -245,10 +312,14 @@ impl Store {
         })
     }
 
-    pub fn remove_recording(&self, id: &str) -> Result<bool, String> {
+    /// Removes `owner`'s recording from the list; false when it has none of that id.
+    pub fn remove_recording(&self, id: &str, owner: &str) -> Result<bool, String> {
         self.with(|c| {
-            c.execute("DELETE FROM recordings WHERE id = ?1", [id])
-                .map(|n| n > 0)
+            c.execute(
+                "DELETE FROM recordings WHERE id = ?1 AND owner = ?2",
+                [id, owner],
+            )
+            .map(|n| n > 0)
         })
     }
 }
@@ -263,22 +334,25 @@ mod tests {
         let _ = std::fs::remove_dir_all(&dir);
         {
             let store = Store::open(&dir).unwrap();
-            store.save_map("room", "S.G\n").unwrap();
-            store.save_map("room", "S..G\n").unwrap();
+            store.save_map("me", "room", "S.G\n").unwrap();
+            store.save_map("me", "room", "S..G\n").unwrap();
             store
-                .save_preset("ppo", "wide clip", "clip_eps=0.8")
+                .save_preset("me", "ppo", "wide clip", "clip_eps=0.8")
                 .unwrap();
         }
         let store = Store::open(&dir).unwrap();
         assert_eq!(
-            store.map("room").unwrap().as_deref(),
+            store.map("me", "room").unwrap().as_deref(),
             Some("S..G\n"),
             "the last save wins"
         );
-        assert_eq!(store.maps().unwrap().len(), 1);
-        assert_eq!(store.map("hall").unwrap(), None);
-        assert_eq!(store.presets("ppo").unwrap()[0].query, "clip_eps=0.8");
-        assert!(store.presets("gae").unwrap().is_empty());
+        assert_eq!(store.maps("me").unwrap().len(), 1);
+        assert_eq!(store.map("me", "hall").unwrap(), None);
+        assert_eq!(store.presets("me", "ppo").unwrap()[0].query, "clip_eps=0.8");
+        assert!(store.presets("me", "gae").unwrap().is_empty());
+        // Another session has the same names to itself.
+        assert_eq!(store.map("you", "room").unwrap(), None);
+        assert!(store.presets("you", "ppo").unwrap().is_empty());
     }
 
     #[test]
@@ -294,6 +368,11 @@ mod tests {
                 [],
             )
             .unwrap();
+            old.execute(
+                "INSERT INTO maps VALUES ('hall', 'S.G\n', '2026-12-01 10:00:00')",
+                [],
+            )
+            .unwrap();
         }
         let store = Store::open(&dir).unwrap();
         let outcome = RunOutcome {
@@ -302,13 +381,33 @@ mod tests {
             final_return: Some(87.5),
         };
         store.finish_recording("run-1", &outcome).unwrap();
-        let entry = &store.recordings().unwrap()[0];
+        // A recording from before sessions is everyone's.
+        let entry = &store.recordings("anyone").unwrap()[0];
         assert_eq!(entry.started_at, "2026-12-01 10:00:00");
         assert_eq!((entry.steps, entry.final_return), (Some(4096), Some(87.5)));
         assert_eq!(entry.outcome.as_deref(), Some("finished"));
+        // So is a map from before sessions, until a session saves its own under that name.
+        assert_eq!(
+            store.map("anyone", "hall").unwrap().as_deref(),
+            Some("S.G\n")
+        );
+        store.save_map("me", "hall", "S..G\n").unwrap();
+        assert_eq!(store.map("me", "hall").unwrap().as_deref(), Some("S..G\n"));
+        assert_eq!(
+            store.maps("me").unwrap(),
+            [("hall".into(), "S..G\n".into())]
+        );
+        assert_eq!(store.map("you", "hall").unwrap().as_deref(), Some("S.G\n"));
         drop(store);
         // Opening again applies nothing twice.
-        assert_eq!(Store::open(&dir).unwrap().recordings().unwrap().len(), 1);
+        assert_eq!(
+            Store::open(&dir)
+                .unwrap()
+                .recordings("anyone")
+                .unwrap()
+                .len(),
+            1
+        );
     }
 }
 
@@ -361,14 +460,18 @@ fn demonstration_row(row: &rusqlite::Row) -> rusqlite::Result<Demonstration> {
 
 impl Store {
     /// Saves demonstrations in one transaction, all or none; their ids, in order.
-    pub fn add_demonstrations(&self, new: &[NewDemonstration]) -> Result<Vec<i64>, String> {
+    pub fn add_demonstrations(
+        &self,
+        owner: &str,
+        new: &[NewDemonstration],
+    ) -> Result<Vec<i64>, String> {
         self.in_transaction(|transaction| {
             let mut ids = Vec::with_capacity(new.len());
             for d in new {
                 transaction.execute(
                     "INSERT INTO demonstrations (name, recorded_by, env, map_name, map_text, steps,
-                         episode_return, trajectory, saved_at)
-                     VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, datetime('now'))",
+                         episode_return, trajectory, saved_at, owner)
+                     VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, datetime('now'), ?9)",
                     params![
                         d.name,
                         d.recorded_by,
@@ -377,7 +480,8 @@ impl Store {
                         d.map_text,
                         d.steps as i64,
                         d.episode_return,
-                        d.trajectory
+                        d.trajectory,
+                        owner
                     ],
                 )?;
                 ids.push(transaction.last_insert_rowid());
@@ -386,44 +490,51 @@ impl Store {
         })
     }
 
-    /// Every demonstration, newest first.
-    pub fn demonstrations(&self) -> Result<Vec<Demonstration>, String> {
+    /// The demonstrations `owner` sees (its own and those from before sessions), newest first.
+    pub fn demonstrations(&self, owner: &str) -> Result<Vec<Demonstration>, String> {
         self.with(|c| {
             let mut statement = c.prepare(&format!(
-                "SELECT {DEMONSTRATION_COLUMNS} FROM demonstrations ORDER BY id DESC"
+                "SELECT {DEMONSTRATION_COLUMNS} FROM demonstrations WHERE owner IN (?1, '')
+                 ORDER BY id DESC"
             ))?;
-            let rows = statement.query_map([], demonstration_row)?;
+            let rows = statement.query_map([owner], demonstration_row)?;
             rows.collect()
         })
     }
 
-    pub fn demonstration(&self, id: i64) -> Result<Option<Demonstration>, String> {
+    pub fn demonstration(&self, id: i64, owner: &str) -> Result<Option<Demonstration>, String> {
         self.with(|c| {
             c.query_row(
-                &format!("SELECT {DEMONSTRATION_COLUMNS} FROM demonstrations WHERE id = ?1"),
-                [id],
+                &format!(
+                    "SELECT {DEMONSTRATION_COLUMNS} FROM demonstrations
+                     WHERE id = ?1 AND owner IN (?2, '')"
+                ),
+                params![id, owner],
                 demonstration_row,
             )
             .optional()
         })
     }
 
-    /// Renames a demonstration; false when there is none with that id.
-    pub fn rename_demonstration(&self, id: i64, name: &str) -> Result<bool, String> {
+    /// Renames `owner`'s demonstration; false when it has none with that id.
+    pub fn rename_demonstration(&self, id: i64, owner: &str, name: &str) -> Result<bool, String> {
         self.with(|c| {
             c.execute(
-                "UPDATE demonstrations SET name = ?2 WHERE id = ?1",
-                params![id, name],
+                "UPDATE demonstrations SET name = ?3 WHERE id = ?1 AND owner = ?2",
+                params![id, owner, name],
             )
             .map(|changed| changed > 0)
         })
     }
 
-    /// Deletes a demonstration; false when there is none with that id.
-    pub fn delete_demonstration(&self, id: i64) -> Result<bool, String> {
+    /// Deletes `owner`'s demonstration; false when it has none with that id.
+    pub fn delete_demonstration(&self, id: i64, owner: &str) -> Result<bool, String> {
         self.with(|c| {
-            c.execute("DELETE FROM demonstrations WHERE id = ?1", [id])
-                .map(|changed| changed > 0)
+            c.execute(
+                "DELETE FROM demonstrations WHERE id = ?1 AND owner = ?2",
+                params![id, owner],
+            )
+            .map(|changed| changed > 0)
         })
     }
 }

@@ -7,8 +7,10 @@ mod origin;
 mod play;
 pub mod session;
 mod ws;
+
 use crate::runs::catalogue::{Environment, Lab};
 use askama::Template;
+use axum::Extension;
 use axum::Router;
 use axum::extract::{Path, State};
 use axum::http::{StatusCode, header};
@@ -17,6 +19,7 @@ use axum::routing::{get, post};
 use labs::imitation::lab::ImitationLab;
 use labs::pg::schema::Algorithm;
 use labs::theory::TheoryLab;
+use session::Session;
 use std::sync::Arc;
 
 /// How the server is set up: where it listens, where it keeps data, the Rerun ports.
@@ -223,7 +226,10 @@ async fn home() -> Response {
     render(HomePage { labs: &LABS })
 }
 
-async fn ppo_lab(State(state): State<AppState>) -> Response {
+async fn ppo_lab(
+    State(state): State<AppState>,
+    Extension(session): Extension<Session>,
+) -> Response {
     // Per environment, per algorithm: the defaults differ between CartPole and a gridworld.
     let schemas: serde_json::Map<String, serde_json::Value> = Environment::ALL
         .iter()
@@ -243,7 +249,7 @@ async fn ppo_lab(State(state): State<AppState>) -> Response {
             )
         })
         .collect();
-    let maps = match map_rows(&state) {
+    let maps = match map_rows(&state, &session) {
         Ok(maps) => maps,
         Err(error) => return error,
     };
@@ -255,8 +261,8 @@ async fn ppo_lab(State(state): State<AppState>) -> Response {
 }
 
 /// Every map, shipped and saved, as {name: rows}, for a page's map chooser.
-fn map_rows(state: &AppState) -> Result<String, Response> {
-    let maps = api::maps::all_maps(&state.store)
+fn map_rows(state: &AppState, session: &Session) -> Result<String, Response> {
+    let maps = api::maps::all_maps(&state.store, session)
         .map_err(|error| (StatusCode::INTERNAL_SERVER_ERROR, error).into_response())?;
     let rows: serde_json::Map<String, serde_json::Value> = maps
         .into_iter()
@@ -271,17 +277,24 @@ fn map_rows(state: &AppState) -> Result<String, Response> {
 }
 
 /// The schema and, for a lab on a map, the maps of a theory lab's section.
-fn theory_section(state: &AppState, lab: TheoryLab) -> Result<(String, String), Response> {
+fn theory_section(
+    state: &AppState,
+    session: &Session,
+    lab: TheoryLab,
+) -> Result<(String, String), Response> {
     let maps = if lab.needs_map() {
-        map_rows(state)?
+        map_rows(state, session)?
     } else {
         String::new()
     };
     Ok((serde_json::json!(lab.schema()).to_string(), maps))
 }
 
-async fn gae_lab(State(state): State<AppState>) -> Response {
-    let (schema, maps) = match theory_section(&state, TheoryLab::GaeBias) {
+async fn gae_lab(
+    State(state): State<AppState>,
+    Extension(session): Extension<Session>,
+) -> Response {
+    let (schema, maps) = match theory_section(&state, &session, TheoryLab::GaeBias) {
         Ok(section) => section,
         Err(error) => return error,
     };
@@ -295,8 +308,11 @@ async fn gae_lab(State(state): State<AppState>) -> Response {
     })
 }
 
-async fn demonstrate_lab(State(state): State<AppState>) -> Response {
-    match map_rows(&state) {
+async fn demonstrate_lab(
+    State(state): State<AppState>,
+    Extension(session): Extension<Session>,
+) -> Response {
+    match map_rows(&state, &session) {
         Ok(maps) => render(DemonstratePage {
             sheet: sheet("demonstrate"),
             maps,
@@ -305,12 +321,17 @@ async fn demonstrate_lab(State(state): State<AppState>) -> Response {
     }
 }
 
-async fn imitation_lab(state: AppState, lab: Lab, title: &'static str) -> Response {
+async fn imitation_lab(
+    state: AppState,
+    session: Session,
+    lab: Lab,
+    title: &'static str,
+) -> Response {
     let schemas: serde_json::Map<String, serde_json::Value> = Environment::ALL
         .iter()
         .map(|&env| (env.name().to_string(), serde_json::json!(lab.schema(env))))
         .collect();
-    let maps = match map_rows(&state) {
+    let maps = match map_rows(&state, &session) {
         Ok(maps) => maps,
         Err(error) => return error,
     };
@@ -342,34 +363,54 @@ async fn imitation_lab(state: AppState, lab: Lab, title: &'static str) -> Respon
     })
 }
 
-async fn bc_lab(State(state): State<AppState>) -> Response {
-    imitation_lab(state, Lab::Bc, "Behavioral cloning").await
+async fn bc_lab(State(state): State<AppState>, Extension(session): Extension<Session>) -> Response {
+    imitation_lab(state, session, Lab::Bc, "Behavioral cloning").await
 }
 
-async fn irl_lab(State(state): State<AppState>) -> Response {
+async fn irl_lab(
+    State(state): State<AppState>,
+    Extension(session): Extension<Session>,
+) -> Response {
     imitation_lab(
         state,
+        session,
         Lab::Irl,
         "MaxEnt inverse RL: the reward behind the demonstrations",
     )
     .await
 }
 
-async fn gail_lab(State(state): State<AppState>) -> Response {
-    imitation_lab(state, Lab::Gail, "GAIL: imitation through a learned reward").await
-}
-
-async fn dagger_lab(State(state): State<AppState>) -> Response {
+async fn gail_lab(
+    State(state): State<AppState>,
+    Extension(session): Extension<Session>,
+) -> Response {
     imitation_lab(
         state,
+        session,
+        Lab::Gail,
+        "GAIL: imitation through a learned reward",
+    )
+    .await
+}
+
+async fn dagger_lab(
+    State(state): State<AppState>,
+    Extension(session): Extension<Session>,
+) -> Response {
+    imitation_lab(
+        state,
+        session,
         Lab::Dagger,
         "DAgger: labelling the learner's own states",
     )
     .await
 }
 
-async fn apprenticeship_lab(State(state): State<AppState>) -> Response {
-    let maps = match map_rows(&state) {
+async fn apprenticeship_lab(
+    State(state): State<AppState>,
+    Extension(session): Extension<Session>,
+) -> Response {
+    let maps = match map_rows(&state, &session) {
         Ok(maps) => maps,
         Err(error) => return error,
     };
@@ -385,9 +426,12 @@ async fn apprenticeship_lab(State(state): State<AppState>) -> Response {
     })
 }
 
-async fn compounding_lab(State(state): State<AppState>) -> Response {
+async fn compounding_lab(
+    State(state): State<AppState>,
+    Extension(session): Extension<Session>,
+) -> Response {
     let lab = ImitationLab::Compounding;
-    let maps = match map_rows(&state) {
+    let maps = match map_rows(&state, &session) {
         Ok(maps) => maps,
         Err(error) => return error,
     };
@@ -403,7 +447,11 @@ async fn compounding_lab(State(state): State<AppState>) -> Response {
     })
 }
 
-async fn theory_lab(State(state): State<AppState>, Path(name): Path<String>) -> Response {
+async fn theory_lab(
+    State(state): State<AppState>,
+    Extension(session): Extension<Session>,
+    Path(name): Path<String>,
+) -> Response {
     let (lab, title, sheet_name, script) = match name.as_str() {
         "is" => (
             TheoryLab::ImportanceSampling,
@@ -432,7 +480,7 @@ async fn theory_lab(State(state): State<AppState>, Path(name): Path<String>) -> 
                 .into_response();
         }
     };
-    let (schema, maps) = match theory_section(&state, lab) {
+    let (schema, maps) = match theory_section(&state, &session, lab) {
         Ok(section) => section,
         Err(error) => return error,
     };

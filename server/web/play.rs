@@ -7,6 +7,7 @@
 use crate::runs::catalogue::{Environment, FieldError, find_map};
 use crate::web::AppState;
 use crate::web::api::ApiError;
+use axum::Extension;
 use axum::extract::ws::{Message, WebSocket, WebSocketUpgrade};
 use axum::extract::{Query, State};
 use axum::response::Response;
@@ -100,6 +101,7 @@ enum PlayMessage {
 pub async fn play_socket(
     ws: WebSocketUpgrade,
     State(state): State<AppState>,
+    Extension(session): Extension<super::session::Session>,
     Query(query): Query<PlayQuery>,
 ) -> Result<Response, ApiError> {
     let env = Environment::parse(&query.env)
@@ -109,7 +111,7 @@ pub async fn play_socket(
         Environment::Gridworld => {
             let name = query.map.as_deref().unwrap_or("small");
             Some(find_map(name, &|name: &str| {
-                super::api::maps::saved_map(&state.store, name)
+                super::api::maps::saved_map(&state.store, &session, name)
             })?)
         }
     };

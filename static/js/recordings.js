@@ -40,7 +40,8 @@ async function load() {
   const rows = recordings.map(({ recording, bytes }) => {
     const row = document.createElement('tr');
     row.dataset.recording = recording.id;
-    const file = `/recordings/${recording.id}.rrd`;
+    // The key opens the file without this browser's cookie, as the Rerun viewer fetches it.
+    const file = `/recordings/${recording.id}.rrd${recording.key ? `?key=${recording.key}` : ''}`;
     const actions = document.createElement('span');
     actions.append(link('download', file));
     if (viewer) actions.append(' ', link('open in Rerun', `${viewer}/?url=${encodeURIComponent(location.origin + file)}`));

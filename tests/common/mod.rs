@@ -18,6 +18,18 @@ pub struct Server {
     pub session: String,
 }
 
+/// The session of the servers on `data`: a server restarted on the same data is visited by the
+/// same browser again.
+fn session_of(data: &Path) -> String {
+    use std::hash::{DefaultHasher, Hash, Hasher};
+    let half = |salt: u8| {
+        let mut hasher = DefaultHasher::new();
+        (salt, data).hash(&mut hasher);
+        hasher.finish()
+    };
+    format!("{:016x}{:016x}", half(0), half(1))
+}
+
 /// The `Cookie` header of a session.
 pub fn session_cookie(session: &str) -> String {
     format!("{}={session}", policylab::web::session::COOKIE)
@@ -92,7 +104,7 @@ impl Server {
             base: base.trim_end_matches('/').to_string(),
             child,
             data: data.to_path_buf(),
-            session: policylab::web::session::random_id(),
+            session: session_of(data),
         }
     }
 

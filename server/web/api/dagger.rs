@@ -13,9 +13,10 @@ use crate::runs::catalogue::FieldError;
 use crate::store::dagger::{DaggerSession, NewDaggerSession, Query};
 use crate::store::{RunOutcome, Store};
 use crate::web::AppState;
-use axum::Json;
+use crate::web::session::Session;
 use axum::extract::rejection::JsonRejection;
 use axum::extract::{Path, State};
+use axum::{Extension, Json};
 use labs::env::gridworld::GridMap;
 use labs::imitation::bc::Dataset;
 use labs::imitation::job::SCALARS;
@@ -88,17 +89,18 @@ fn as_json(states: &[Vec<f32>]) -> Vec<String> {
     states.iter().map(|s| json!(s).to_string()).collect()
 }
 
-fn find(store: &Store, id: i64) -> Result<DaggerSession, ApiError> {
+/// The requesting session's DAgger session `id`; another's is not found.
+fn find(store: &Store, owner: &str, id: i64) -> Result<DaggerSession, ApiError> {
     store
-        .dagger_session(id)
+        .dagger_session(id, owner)
         .map_err(storage_error)?
         .ok_or_else(|| ApiError::NotFound(format!("DAgger session {id}")))
 }
 
 /// What a page shows: the session, its finished rounds, and the next state to label (null when
 /// every round is done).
-fn view(store: &Store, id: i64) -> Result<Value, ApiError> {
-    let session = find(store, id)?;
+fn view(store: &Store, owner: &str, id: i64) -> Result<Value, ApiError> {
+    let session = find(store, owner, id)?;
     let queries = store.dagger_queries(id).map_err(storage_error)?;
     let rounds: Vec<Value> = store
         .dagger_reports(id)
@@ -127,10 +129,12 @@ fn view(store: &Store, id: i64) -> Result<Value, ApiError> {
 /// of them) reported and round 2's states to label.
 pub async fn create(
     State(state): State<AppState>,
+    Extension(visitor): Extension<Session>,
     body: Result<Json<NewSession>, JsonRejection>,
 ) -> Result<Json<Value>, ApiError> {
     let Json(request) = body.map_err(body_error)?;
-    let demonstrations = for_a_run(&state, &request.demonstrations).await?;
+    let demonstrations = for_a_run(&state, &visitor, &request.demonstrations).await?;
+    let owner = visitor.0.clone();
     let env = demonstrations.env.clone().unwrap_or_default();
     let params = params_of(student::schema(env == "gridworld"), &request.params)?;
     let store = Arc::clone(&state.store);
@@ -157,20 +161,21 @@ pub async fn create(
             seed: request.seed as i64,
         };
         store
-            .create_dagger_session(&new, &first, &to_label)
+            .create_dagger_session(&owner, &new, &first, &to_label)
             .map_err(storage_error)
     })
     .await?;
-    Ok(Json(view(&state.store, id)?))
+    Ok(Json(view(&state.store, &visitor.0, id)?))
 }
 
 /// `GET /api/dagger/{id}`.
 pub async fn show(
     State(state): State<AppState>,
+    Extension(visitor): Extension<Session>,
     Path(id): Path<i64>,
 ) -> Result<Json<Value>, ApiError> {
     let store = Arc::clone(&state.store);
-    Ok(Json(blocking(move || view(&store, id)).await?))
+    Ok(Json(blocking(move || view(&store, &visitor.0, id)).await?))
 }
 
 /// `GET /api/dagger/{id}/export`: the session as a file `policylab dagger --student FILE`
@@ -178,11 +183,12 @@ pub async fn show(
 /// answers of every finished round after the first.
 pub async fn export(
     State(state): State<AppState>,
+    Extension(visitor): Extension<Session>,
     Path(id): Path<i64>,
 ) -> Result<Json<Value>, ApiError> {
     let store = Arc::clone(&state.store);
     let file = blocking(move || {
-        let session = find(&store, id)?;
+        let session = find(&store, &visitor.0, id)?;
         let queries = store.dagger_queries(id).map_err(storage_error)?;
         let finished = store.dagger_reports(id).map_err(storage_error)?.len();
         let rounds: Vec<Value> = (2..=finished)
@@ -209,10 +215,14 @@ pub async fn export(
     Ok(Json(file))
 }
 
-/// `GET /api/dagger`: every session, newest first.
-pub async fn list(State(state): State<AppState>) -> Result<Json<Value>, ApiError> {
+/// `GET /api/dagger`: the requesting session's DAgger sessions, newest first.
+pub async fn list(
+    State(state): State<AppState>,
+    Extension(visitor): Extension<Session>,
+) -> Result<Json<Value>, ApiError> {
     let store = Arc::clone(&state.store);
-    let sessions = blocking(move || store.dagger_sessions().map_err(storage_error)).await?;
+    let sessions =
+        blocking(move || store.dagger_sessions(&visitor.0).map_err(storage_error)).await?;
     Ok(Json(json!({ "sessions": sessions })))
 }
 
@@ -261,6 +271,7 @@ fn check_label(dagger: &StudentDagger, queries: &[Query], label: &Label) -> Resu
 /// also retrains and measures the learner and asks about the next round.
 pub async fn label(
     State(state): State<AppState>,
+    Extension(visitor): Extension<Session>,
     Path(id): Path<i64>,
     body: Result<Json<Label>, JsonRejection>,
 ) -> Result<Json<Value>, ApiError> {
@@ -268,7 +279,8 @@ pub async fn label(
     let store = Arc::clone(&state.store);
     let recording = state.runs.recording().cloned();
     let shown = blocking(move || {
-        let session = find(&store, id)?;
+        let owner = &visitor.0;
+        let session = find(&store, owner, id)?;
         let dagger = rebuild(&session)?;
         let queries = store.dagger_queries(id).map_err(storage_error)?;
         check_label(&dagger, &queries, &label)?;
@@ -298,10 +310,10 @@ pub async fn label(
                 .finish_dagger_round(id, label.round, &report, &next)
                 .map_err(storage_error)?;
             if next.is_empty() {
-                record(&store, recording.as_ref(), &session)?;
+                record(&store, recording.as_ref(), owner, &session)?;
             }
         }
-        view(&store, id)
+        view(&store, owner, id)
     })
     .await?;
     Ok(Json(shown))
@@ -312,6 +324,7 @@ pub async fn label(
 fn record(
     store: &Store,
     target: Option<&RecordingTarget>,
+    owner: &str,
     session: &DaggerSession,
 ) -> Result<(), ApiError> {
     let Some(target) = target else {
@@ -362,8 +375,15 @@ fn record(
         ApiError::Internal(format!("the session is saved; its recording failed: {e}"))
     })?;
     let lab = format!("{} dagger (you as the expert)", session.env);
+    let config = config.to_string();
+    let new = crate::store::NewRecording {
+        id: &id,
+        name: &name,
+        lab: &lab,
+        config: &config,
+    };
     store
-        .add_recording(&id, &name, &lab, &config.to_string())
+        .add_recording(owner, &new)
         .and_then(|()| {
             let outcome = RunOutcome {
                 state: "finished",

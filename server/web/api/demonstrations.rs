@@ -9,9 +9,10 @@ use super::{ApiError, body_error, check_name, storage_error};
 use crate::runs::catalogue::{Demonstrations, FieldError, find_map, parse_map};
 use crate::store::{Demonstration, NewDemonstration, Store};
 use crate::web::AppState;
-use axum::Json;
+use crate::web::session::Session;
 use axum::extract::rejection::JsonRejection;
 use axum::extract::{Path, Query, State};
+use axum::{Extension, Json};
 use labs::env::cartpole::CartPole;
 use labs::env::gridworld::{Features, GridMap, Gridworld};
 use labs::imitation::trajectory::{Trajectory, validate};
@@ -54,7 +55,11 @@ async fn blocking<T: Send + 'static>(
 }
 
 /// The gridworld the file's map names or spells out.
-fn map_of(state: &AppState, file: &DemonstrationFile) -> Result<GridMap, FieldError> {
+fn map_of(
+    state: &AppState,
+    session: &Session,
+    file: &DemonstrationFile,
+) -> Result<GridMap, FieldError> {
     if let Some(text) = &file.map_text {
         return parse_map("map_text", text);
     }
@@ -67,7 +72,7 @@ fn map_of(state: &AppState, file: &DemonstrationFile) -> Result<GridMap, FieldEr
         )
     })?;
     find_map(name, &|name: &str| {
-        super::maps::saved_map(&state.store, name)
+        super::maps::saved_map(&state.store, session, name)
     })
 }
 
@@ -112,8 +117,8 @@ struct Checked {
 
 /// The shipped or saved map that is `map`, for a file that gave only its text: so that a page
 /// listing the demonstrations of a map finds imported ones too.
-fn name_of(state: &AppState, map: &GridMap) -> Option<String> {
-    let saved = state.store.maps().unwrap_or_default();
+fn name_of(state: &AppState, session: &Session, map: &GridMap) -> Option<String> {
+    let saved = state.store.maps(&session.0).unwrap_or_default();
     let shipped = labs::env::maps::NAMES
         .iter()
         .map(|&name| (name.to_string(), labs::env::maps::named(name)));
@@ -126,7 +131,11 @@ fn name_of(state: &AppState, map: &GridMap) -> Option<String> {
         .map(|(name, _)| name)
 }
 
-fn check(state: &AppState, file: &DemonstrationFile) -> Result<Checked, FieldError> {
+fn check(
+    state: &AppState,
+    session: &Session,
+    file: &DemonstrationFile,
+) -> Result<Checked, FieldError> {
     match file.env.as_str() {
         "cartpole" => {
             check_all(file, &CartPole::default())?;
@@ -137,12 +146,12 @@ fn check(state: &AppState, file: &DemonstrationFile) -> Result<Checked, FieldErr
             })
         }
         "gridworld" => {
-            let map = map_of(state, file)?;
+            let map = map_of(state, session, file)?;
             let text = map.to_text();
             check_all(file, &Gridworld::new(map.clone(), Features::OneHot))?;
             let map_name = match &file.map {
                 Some(name) => Some(name.clone()),
-                None => name_of(state, &map),
+                None => name_of(state, session, &map),
             };
             Ok(Checked {
                 env: "gridworld",
@@ -162,10 +171,11 @@ fn check(state: &AppState, file: &DemonstrationFile) -> Result<Checked, FieldErr
 /// POST /api/demonstrations: one trajectory from the recording page, or a whole file.
 pub async fn save(
     State(state): State<AppState>,
+    Extension(session): Extension<Session>,
     body: Result<Json<DemonstrationFile>, JsonRejection>,
 ) -> Result<Json<Value>, ApiError> {
     let Json(file) = body.map_err(body_error)?;
-    let checked = check(&state, &file)?;
+    let checked = check(&state, &session, &file)?;
     let ids = blocking(&state.store, move |store| {
         let rows: Vec<(String, String, String)> = file
             .trajectories
@@ -199,14 +209,18 @@ pub async fn save(
                 trajectory,
             })
             .collect();
-        store.add_demonstrations(&new)
+        store.add_demonstrations(&session.0, &new)
     })
     .await?;
     Ok(Json(json!({ "saved": ids })))
 }
 
-pub async fn list(State(state): State<AppState>) -> Result<Json<Value>, ApiError> {
-    let all = blocking(&state.store, |store| store.demonstrations()).await?;
+/// The session's demonstrations (and those from before sessions).
+pub async fn list(
+    State(state): State<AppState>,
+    Extension(session): Extension<Session>,
+) -> Result<Json<Value>, ApiError> {
+    let all = blocking(&state.store, move |store| store.demonstrations(&session.0)).await?;
     Ok(Json(json!({ "demonstrations": all })))
 }
 
@@ -253,7 +267,11 @@ fn to_file(demonstrations: Vec<Demonstration>) -> Result<DemonstrationFile, ApiE
 }
 
 /// Saved demonstrations, for a behavioral-cloning run to learn from.
-pub(super) async fn for_a_run(state: &AppState, ids: &[i64]) -> Result<Demonstrations, ApiError> {
+pub(super) async fn for_a_run(
+    state: &AppState,
+    session: &Session,
+    ids: &[i64],
+) -> Result<Demonstrations, ApiError> {
     if ids.is_empty() {
         let error = "an empty list learns nothing; leave it out for the scripted expert";
         return Err(FieldError::new(
@@ -264,7 +282,7 @@ pub(super) async fn for_a_run(state: &AppState, ids: &[i64]) -> Result<Demonstra
         )
         .into());
     }
-    let file = to_file(fetch(state, ids.to_vec()).await?)?;
+    let file = to_file(fetch(state, session, ids.to_vec()).await?)?;
     Ok(Demonstrations {
         env: Some(file.env.clone()),
         map_text: file.map_text.clone(),
@@ -277,10 +295,16 @@ pub(super) async fn for_a_run(state: &AppState, ids: &[i64]) -> Result<Demonstra
     })
 }
 
-async fn fetch(state: &AppState, ids: Vec<i64>) -> Result<Vec<Demonstration>, ApiError> {
+/// The session's demonstrations of these ids; another session's are not found.
+async fn fetch(
+    state: &AppState,
+    session: &Session,
+    ids: Vec<i64>,
+) -> Result<Vec<Demonstration>, ApiError> {
+    let owner = session.0.clone();
     let found = blocking(&state.store, move |store| {
         ids.iter()
-            .map(|&id| store.demonstration(id).map(|d| (id, d)))
+            .map(|&id| store.demonstration(id, &owner).map(|d| (id, d)))
             .collect::<Result<Vec<_>, _>>()
     })
     .await?;
@@ -293,9 +317,10 @@ async fn fetch(state: &AppState, ids: Vec<i64>) -> Result<Vec<Demonstration>, Ap
 /// GET /api/demonstrations/{id}: one demonstration as an export file.
 pub async fn get_one(
     State(state): State<AppState>,
+    Extension(session): Extension<Session>,
     Path(id): Path<i64>,
 ) -> Result<Json<Value>, ApiError> {
-    let file = to_file(fetch(&state, vec![id]).await?)?;
+    let file = to_file(fetch(&state, &session, vec![id]).await?)?;
     Ok(Json(json!(file)))
 }
 
@@ -308,6 +333,7 @@ pub struct ExportQuery {
 /// GET /api/demonstrations/export?ids=1,2: those demonstrations as one file.
 pub async fn export(
     State(state): State<AppState>,
+    Extension(session): Extension<Session>,
     Query(query): Query<ExportQuery>,
 ) -> Result<Json<Value>, ApiError> {
     let ids = query
@@ -323,7 +349,7 @@ pub async fn export(
                 e.to_string(),
             )
         })?;
-    let file = to_file(fetch(&state, ids).await?)?;
+    let file = to_file(fetch(&state, &session, ids).await?)?;
     Ok(Json(json!(file)))
 }
 
@@ -335,6 +361,7 @@ pub struct Rename {
 
 pub async fn rename(
     State(state): State<AppState>,
+    Extension(session): Extension<Session>,
     Path(id): Path<i64>,
     body: Result<Json<Rename>, JsonRejection>,
 ) -> Result<Json<Value>, ApiError> {
@@ -342,7 +369,7 @@ pub async fn rename(
     check_name("name", &name)?;
     let renamed = name.clone();
     let found = blocking(&state.store, move |store| {
-        store.rename_demonstration(id, &name)
+        store.rename_demonstration(id, &session.0, &name)
     })
     .await?;
     if !found {
@@ -353,9 +380,13 @@ pub async fn rename(
 
 pub async fn delete(
     State(state): State<AppState>,
+    Extension(session): Extension<Session>,
     Path(id): Path<i64>,
 ) -> Result<Json<Value>, ApiError> {
-    let found = blocking(&state.store, move |store| store.delete_demonstration(id)).await?;
+    let found = blocking(&state.store, move |store| {
+        store.delete_demonstration(id, &session.0)
+    })
+    .await?;
     if !found {
         return Err(ApiError::NotFound(format!("demonstration {id}")));
     }

@@ -5,15 +5,17 @@ use super::ApiError;
 use super::theory::{ComputeRequest, map_of, off_the_runtime, params_of};
 use crate::runs::catalogue::FieldError;
 use crate::web::AppState;
-use axum::Json;
+use crate::web::session::Session;
 use axum::extract::rejection::JsonRejection;
 use axum::extract::{Path, State};
+use axum::{Extension, Json};
 use labs::env::gridworld::GridLayout;
 use labs::imitation::lab::{ImitationLab, Setting};
 use serde_json::{Value, json};
 
 pub async fn compute(
     State(state): State<AppState>,
+    Extension(session): Extension<Session>,
     Path(name): Path<String>,
     body: Result<Json<ComputeRequest>, JsonRejection>,
 ) -> Result<Json<Value>, ApiError> {
@@ -24,7 +26,7 @@ pub async fn compute(
     }
     let Json(request) = body.map_err(super::body_error)?;
     let params = params_of(lab.schema(true), &request.params)?;
-    let layout = GridLayout::new(map_of(&state, &request)?);
+    let layout = GridLayout::new(map_of(&state, &session, &request)?);
     off_the_runtime(move || {
         let setting = Setting::Gridworld {
             layout: &layout,

@@ -5,15 +5,17 @@ use super::theory::{ComputeRequest, map_of, off_the_runtime, params_of};
 use super::{ApiError, body_error};
 use crate::runs::catalogue::FieldError;
 use crate::web::AppState;
-use axum::Json;
+use crate::web::session::Session;
 use axum::extract::State;
 use axum::extract::rejection::JsonRejection;
+use axum::{Extension, Json};
 use labs::env::gridworld::GridLayout;
 use labs::irl::lab::{FeatureSet, apprenticeship, apprenticeship_schema};
 use serde_json::{Value, json};
 
 pub async fn compute(
     State(state): State<AppState>,
+    Extension(session): Extension<Session>,
     body: Result<Json<ComputeRequest>, JsonRejection>,
 ) -> Result<Json<Value>, ApiError> {
     let Json(request) = body.map_err(body_error)?;
@@ -21,7 +23,7 @@ pub async fn compute(
     let name = request.features.as_deref().unwrap_or("onehot");
     let features = FeatureSet::parse(name)
         .map_err(|e| FieldError::new("features", json!(name), FeatureSet::NAMES, e))?;
-    let layout = GridLayout::new(map_of(&state, &request)?);
+    let layout = GridLayout::new(map_of(&state, &session, &request)?);
     let seed = request.seed;
     off_the_runtime(move || apprenticeship(&layout, features, None, &params, seed)).await
 }

@@ -3,19 +3,20 @@
 use super::{ApiError, body_error, check_name, storage_error};
 use crate::runs::catalogue::FieldError;
 use crate::web::AppState;
-use axum::Json;
+use crate::web::session::Session;
 use axum::extract::rejection::JsonRejection;
 use axum::extract::{Path, State};
+use axum::{Extension, Json};
 use serde::Deserialize;
 use serde_json::{Value, json};
 
-/// The shipped maps, then the saved ones: name, rows and whether it shipped.
-pub fn all_maps(store: &crate::store::Store) -> Result<Vec<Value>, String> {
+/// The shipped maps, then those the session sees saved: name, rows and whether it shipped.
+pub fn all_maps(store: &crate::store::Store, session: &Session) -> Result<Vec<Value>, String> {
     let mut maps: Vec<Value> = labs::env::maps::NAMES
         .iter()
         .map(|&name| json!({ "name": name, "rows": labs::env::maps::named(name).expect("shipped").rows(), "builtin": true }))
         .collect();
-    for (name, text) in store.maps()? {
+    for (name, text) in store.maps(&session.0)? {
         let rows = labs::env::gridworld::GridMap::parse(&text)
             .map(|m| m.rows())
             .unwrap_or_default();
@@ -24,10 +25,12 @@ pub fn all_maps(store: &crate::store::Store) -> Result<Vec<Value>, String> {
     Ok(maps)
 }
 
-pub async fn list_maps(State(state): State<AppState>) -> Result<Json<Value>, ApiError> {
-    Ok(Json(
-        json!({ "maps": all_maps(&state.store).map_err(storage_error)? }),
-    ))
+pub async fn list_maps(
+    State(state): State<AppState>,
+    Extension(session): Extension<Session>,
+) -> Result<Json<Value>, ApiError> {
+    let maps = all_maps(&state.store, &session).map_err(storage_error)?;
+    Ok(Json(json!({ "maps": maps })))
 }
 
 #[derive(Debug, Deserialize)]
@@ -38,6 +41,7 @@ pub struct SaveMap {
 
 pub async fn save_map(
     State(state): State<AppState>,
+    Extension(session): Extension<Session>,
     Path(name): Path<String>,
     body: Result<Json<SaveMap>, JsonRejection>,
 ) -> Result<Json<Value>, ApiError> {
@@ -55,14 +59,19 @@ pub async fn save_map(
     let map = crate::runs::catalogue::parse_map("text", &text)?;
     state
         .store
-        .save_map(&name, &map.to_text())
+        .save_map(&session.0, &name, &map.to_text())
         .map_err(storage_error)?;
     Ok(Json(json!({ "saved": name })))
 }
 
-/// A saved map's text for `find_map`, or what the name is not (in the words of its error).
-pub fn saved_map(store: &crate::store::Store, name: &str) -> Result<String, String> {
-    match store.map(name) {
+/// A map the session saved, as text for `find_map`, or what the name is not (in the words of
+/// its error).
+pub fn saved_map(
+    store: &crate::store::Store,
+    session: &Session,
+    name: &str,
+) -> Result<String, String> {
+    match store.map(&session.0, name) {
         Ok(Some(text)) => Ok(text),
         Ok(None) => Err("a saved map".to_string()),
         Err(e) => Err(format!("readable from the database ({e})")),

@@ -3,9 +3,10 @@
 use super::{ApiError, body_error, check_name, storage_error};
 use crate::runs::catalogue::FieldError;
 use crate::web::AppState;
-use axum::Json;
+use crate::web::session::Session;
 use axum::extract::rejection::JsonRejection;
 use axum::extract::{Path, State};
+use axum::{Extension, Json};
 use serde::Deserialize;
 use serde_json::{Value, json};
 
@@ -24,11 +25,13 @@ fn check_lab(lab: &str) -> Result<(), FieldError> {
 
 pub async fn list_presets(
     State(state): State<AppState>,
+    Extension(session): Extension<Session>,
     Path(lab): Path<String>,
 ) -> Result<Json<Value>, ApiError> {
     check_lab(&lab)?;
     let mut presets = crate::store::presets::builtin(&lab);
-    presets.extend(state.store.presets(&lab).map_err(storage_error)?);
+    let saved = state.store.presets(&session.0, &lab);
+    presets.extend(saved.map_err(storage_error)?);
     Ok(Json(json!({ "presets": presets })))
 }
 
@@ -41,6 +44,7 @@ pub struct SavePreset {
 
 pub async fn save_preset(
     State(state): State<AppState>,
+    Extension(session): Extension<Session>,
     Path(lab): Path<String>,
     body: Result<Json<SavePreset>, JsonRejection>,
 ) -> Result<Json<Value>, ApiError> {
@@ -58,7 +62,12 @@ pub async fn save_preset(
     }
     state
         .store
-        .save_preset(&lab, &preset.name, preset.query.trim_start_matches('?'))
+        .save_preset(
+            &session.0,
+            &lab,
+            &preset.name,
+            preset.query.trim_start_matches('?'),
+        )
         .map_err(storage_error)?;
     Ok(Json(json!({ "saved": preset.name })))
 }

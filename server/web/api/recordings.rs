@@ -3,10 +3,11 @@
 use super::{ApiError, storage_error};
 use crate::runs::catalogue::FieldError;
 use crate::web::AppState;
-use axum::Json;
-use axum::extract::{Path, State};
+use crate::web::session::Session;
+use axum::extract::{Path, Query, State};
 use axum::http::StatusCode;
 use axum::response::{IntoResponse, Response};
+use axum::{Extension, Json};
 use serde_json::{Value, json};
 
 /// Recording ids are run ids: letters, digits and dashes, nothing that walks the file system.
@@ -21,8 +22,12 @@ fn recording_path(state: &AppState, id: &str) -> Result<std::path::PathBuf, ApiE
     Ok(target.path_of(id))
 }
 
-pub async fn list_recordings(State(state): State<AppState>) -> Result<Json<Value>, ApiError> {
-    let entries = state.store.recordings().map_err(storage_error)?;
+/// The session's recordings (and those from before sessions).
+pub async fn list_recordings(
+    State(state): State<AppState>,
+    Extension(session): Extension<Session>,
+) -> Result<Json<Value>, ApiError> {
+    let entries = state.store.recordings(&session.0).map_err(storage_error)?;
     let mut listed = Vec::new();
     for entry in entries {
         let size = recording_path(&state, &entry.id)
@@ -34,12 +39,35 @@ pub async fn list_recordings(State(state): State<AppState>) -> Result<Json<Value
     Ok(Json(json!({ "recordings": listed })))
 }
 
+/// `?key=` opens a recording without its session's cookie: the Rerun viewer, on another port,
+/// fetches it with none.
+#[derive(Debug, serde::Deserialize)]
+pub struct RecordingKey {
+    #[serde(default)]
+    key: Option<String>,
+}
+
+/// The recording's file, to its session or to whoever has its key; to anyone else it does not
+/// exist.
 pub async fn download_recording(
     State(state): State<AppState>,
+    Extension(session): Extension<Session>,
     Path(file): Path<String>,
+    Query(RecordingKey { key }): Query<RecordingKey>,
 ) -> Result<Response, ApiError> {
     let id = file.strip_suffix(".rrd").unwrap_or(&file).to_string();
     let path = recording_path(&state, &id)?;
+    let store = state.store.clone();
+    let (asked, owner) = (id.clone(), session.0.clone());
+    let may_open = tokio::task::spawn_blocking(move || {
+        store.may_open_recording(&asked, &owner, key.as_deref())
+    })
+    .await
+    .map_err(|e| ApiError::Internal(e.to_string()))?
+    .map_err(storage_error)?;
+    if !may_open {
+        return Err(ApiError::NotFound(format!("recording '{id}'")));
+    }
     let bytes = tokio::fs::read(&path)
         .await
         .map_err(|_| ApiError::NotFound(format!("recording '{id}'")))?;
@@ -61,12 +89,14 @@ pub async fn download_recording(
     Ok((headers, bytes).into_response())
 }
 
+/// Deletes one of the session's recordings (the list entry and the file).
 pub async fn delete_recording(
     State(state): State<AppState>,
+    Extension(session): Extension<Session>,
     Path(id): Path<String>,
 ) -> Result<StatusCode, ApiError> {
     let path = recording_path(&state, &id)?;
-    if let Some(run) = state.runs.get(&id)
+    if let Some(run) = state.runs.get_owned(&id, &session.0)
         && !run.is_closed()
     {
         let allowed = "a recording whose run is over";
@@ -78,11 +108,13 @@ pub async fn delete_recording(
         )
         .into());
     }
-    let listed = state.store.remove_recording(&id).map_err(storage_error)?;
-    let removed = tokio::fs::remove_file(&path).await.is_ok();
-    if listed || removed {
-        Ok(StatusCode::NO_CONTENT)
-    } else {
-        Err(ApiError::NotFound(format!("recording '{id}'")))
+    let listed = state
+        .store
+        .remove_recording(&id, &session.0)
+        .map_err(storage_error)?;
+    if !listed {
+        return Err(ApiError::NotFound(format!("recording '{id}'")));
     }
+    let _ = tokio::fs::remove_file(&path).await;
+    Ok(StatusCode::NO_CONTENT)
 }

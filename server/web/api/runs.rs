@@ -20,9 +20,10 @@ pub async fn create_run(
     body: Result<Json<RunRequest>, JsonRejection>,
 ) -> Result<Response, ApiError> {
     let Json(request) = body.map_err(body_error)?;
-    let mut config = request.validate(&|name| super::maps::saved_map(&state.store, name))?;
+    let mut config =
+        request.validate(&|name| super::maps::saved_map(&state.store, &session, name))?;
     if let Some(ids) = &request.demonstrations {
-        config.learn_from(super::demonstrations::for_a_run(&state, ids).await?)?;
+        config.learn_from(super::demonstrations::for_a_run(&state, &session, ids).await?)?;
     }
     let run = state.runs.create(config, &session.0).map_err(|e| {
         FieldError::new("params", Value::Null, "parameters the lab can run with", e)

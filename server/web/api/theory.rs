@@ -4,9 +4,10 @@
 use super::{ApiError, body_error};
 use crate::runs::catalogue::{FieldError, find_map, parse_map};
 use crate::web::AppState;
-use axum::Json;
+use crate::web::session::Session;
 use axum::extract::rejection::JsonRejection;
 use axum::extract::{Path, State};
+use axum::{Extension, Json};
 use labs::env::gridworld::{GridLayout, GridMap};
 use labs::params::ParamValues;
 use labs::theory::TheoryLab;
@@ -39,16 +40,21 @@ fn lab_named(name: &str) -> Result<TheoryLab, FieldError> {
     })
 }
 
-pub(super) fn map_of(state: &AppState, request: &ComputeRequest) -> Result<GridMap, FieldError> {
+pub(super) fn map_of(
+    state: &AppState,
+    session: &Session,
+    request: &ComputeRequest,
+) -> Result<GridMap, FieldError> {
     if let Some(text) = &request.map_text {
         return parse_map("map_text", text);
     }
-    let saved = |name: &str| super::maps::saved_map(&state.store, name);
+    let saved = |name: &str| super::maps::saved_map(&state.store, session, name);
     find_map(request.map.as_deref().unwrap_or("small"), &saved)
 }
 
 pub async fn compute(
     State(state): State<AppState>,
+    Extension(session): Extension<Session>,
     Path(name): Path<String>,
     body: Result<Json<ComputeRequest>, JsonRejection>,
 ) -> Result<Json<Value>, ApiError> {
@@ -57,7 +63,7 @@ pub async fn compute(
     let params = params_of(lab.schema(), &request.params)?;
     let map = lab
         .needs_map()
-        .then(|| map_of(&state, &request))
+        .then(|| map_of(&state, &session, &request))
         .transpose()?;
     let seed = request.seed;
     off_the_runtime(move || {

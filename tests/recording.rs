@@ -208,6 +208,39 @@ fn stopping_the_server_finishes_open_recordings() {
     );
 }
 
+/// SIGTERM with runs going, paused, queued behind them and watched: the server ends every run,
+/// finishes each recording and exits at once, not after its ten seconds of patience.
+#[test]
+fn stopping_the_server_ends_every_run_and_returns_when_that_is_done() {
+    let server = Server::start_with(&["--no-rerun"]);
+    let runtime = tokio::runtime::Runtime::new().unwrap();
+    let body = json!({"env": "cartpole", "algo": "ppo-clip", "params": {"total_steps": 100000000}});
+    // More runs than the machine has cores: some wait in the queue.
+    let cores = std::thread::available_parallelism().unwrap().get();
+    let ids: Vec<String> = (0..cores + 2)
+        .map(|_| runtime.block_on(server.create_run(&body)))
+        .collect();
+    std::thread::sleep(Duration::from_millis(500));
+    let pause = json!({"action": "pause"});
+    runtime.block_on(server.post_json(&format!("/api/runs/{}/control", ids[0]), &pause));
+    let _viewer = runtime.block_on(server.socket(&format!("/api/runs/{}/ws", ids[1])));
+    let data = server.data.clone();
+    let asked = Instant::now();
+    server.terminate();
+    let took = asked.elapsed();
+    assert!(
+        took < Duration::from_secs(5),
+        "the server took {took:?} to stop"
+    );
+    for id in &ids {
+        let (_, text) = decode(&data.join("recordings").join(format!("{id}.rrd")));
+        assert!(
+            text.contains("run stopped"),
+            "{id}'s recording ends with its stop"
+        );
+    }
+}
+
 #[tokio::test]
 async fn value_iteration_is_a_run_like_training_streamed_recorded_and_exported() {
     let server = Server::start_with(&["--no-rerun"]);

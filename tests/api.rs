@@ -942,3 +942,125 @@ async fn another_session_cannot_see_or_touch_what_a_session_saved() {
             .any(|m| m["name"] == "mine")
     );
 }
+
+/// Polls the run until `ready` holds of its summary (30 s at most).
+async fn wait_until(
+    server: &Server,
+    id: &str,
+    what: &str,
+    ready: impl Fn(&Value) -> bool,
+) -> Value {
+    let deadline = Instant::now() + Duration::from_secs(30);
+    loop {
+        let (_, run) = get(server, &format!("/api/runs/{id}")).await;
+        if ready(&run) {
+            return run;
+        }
+        assert!(Instant::now() < deadline, "{id} never became {what}: {run}");
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+}
+
+/// With one worker: a queued run says how many wait ahead of it; a paused run gives the
+/// worker back, so the run queued behind it trains and finishes; resumed, the paused run goes
+/// on from where it stopped.
+#[tokio::test]
+async fn a_paused_run_gives_its_worker_to_the_next_in_the_queue() {
+    let server = Server::start_with(&["--no-rerun", "--max-concurrent-runs", "1"]);
+    let long =
+        json!({"env": "cartpole", "algo": "ppo-clip", "params": {"total_steps": 100_000_000}});
+    let first = server.create_run(&long).await;
+    wait_until(&server, &first, "running", |r| r["state"] == "running").await;
+    let (_, second) = post(
+        &server,
+        "/api/runs",
+        json!({"env": "gridworld", "map": "small", "algo": "value-iteration"}),
+    )
+    .await;
+    let (_, third) = post(
+        &server,
+        "/api/runs",
+        json!({"env": "gridworld", "map": "small", "algo": "value-iteration"}),
+    )
+    .await;
+    assert_eq!(
+        (second["state"].as_str(), second["queue_position"].as_u64()),
+        (Some("queued"), Some(0)),
+        "{second}"
+    );
+    assert_eq!(third["queue_position"], 1, "{third}");
+    let (status, _) = post(
+        &server,
+        &format!("/api/runs/{first}/control"),
+        json!({"action": "pause"}),
+    )
+    .await;
+    assert_eq!(status, 200);
+    let paused = wait_until(&server, &first, "paused", |r| r["state"] == "paused").await;
+    for queued in [&second, &third] {
+        let id = queued["id"].as_str().unwrap();
+        wait_until(&server, id, "finished", |r| r["state"] == "finished").await;
+    }
+    let (_, still) = get(&server, &format!("/api/runs/{first}")).await;
+    assert_eq!(
+        still["updates"], paused["updates"],
+        "a parked run does not train"
+    );
+    let (status, _) = post(
+        &server,
+        &format!("/api/runs/{first}/control"),
+        json!({"action": "resume"}),
+    )
+    .await;
+    assert_eq!(status, 200);
+    let at_pause = paused["updates"].as_u64().unwrap();
+    wait_until(&server, &first, "training again", |r| {
+        r["state"] == "running" && r["updates"].as_u64().unwrap() > at_pause
+    })
+    .await;
+    let (status, _) = post(
+        &server,
+        &format!("/api/runs/{first}/control"),
+        json!({"action": "stop"}),
+    )
+    .await;
+    assert_eq!(status, 200);
+}
+
+/// One session may have so many runs going; the next is refused with the limit's name, while
+/// another session still starts its own, and a stopped run makes room.
+#[tokio::test]
+async fn a_session_at_its_cap_is_refused_a_run_and_told_which_limit() {
+    let server = Server::start_with(&["--no-rerun", "--max-runs-per-session", "2"]);
+    let long =
+        json!({"env": "cartpole", "algo": "ppo-clip", "params": {"total_steps": 100_000_000}});
+    let first = server.create_run(&long).await;
+    server.create_run(&long).await;
+    let (status, refused) = post(&server, "/api/runs", long.clone()).await;
+    assert_eq!(status, 429, "{refused}");
+    assert!(
+        refused["error"]
+            .as_str()
+            .unwrap()
+            .contains("--max-runs-per-session"),
+        "{refused}"
+    );
+    let other = common::client_of(&policylab::web::session::random_id());
+    let theirs = other
+        .post(server.url("/api/runs"))
+        .json(&long)
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(theirs.status(), 201, "another session has its own cap");
+    let (status, _) = post(
+        &server,
+        &format!("/api/runs/{first}/control"),
+        json!({"action": "stop"}),
+    )
+    .await;
+    assert_eq!(status, 200);
+    wait_until(&server, &first, "stopped", |r| r["state"] == "stopped").await;
+    let (status, _) = post(&server, "/api/runs", long).await;
+    assert_eq!(status, 201, "a stopped run makes room");
+}

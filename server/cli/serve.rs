@@ -27,6 +27,14 @@ pub struct ServeArgs {
     /// Host neither the Rerun proxy nor the web viewer (runs are still recorded to files).
     #[arg(long)]
     pub no_rerun: bool,
+    /// Runs training at once, over all sessions (default: the number of cores); the rest wait
+    /// their turn, and a paused run waits off the list.
+    #[arg(long)]
+    pub max_concurrent_runs: Option<usize>,
+    /// Runs one session may have going, queued or paused at once (a comparison of four
+    /// configurations over eight seeds is 32).
+    #[arg(long, default_value_t = 32)]
+    pub max_runs_per_session: usize,
 }
 
 pub fn run(args: ServeArgs) -> Result<(), String> {
@@ -38,5 +46,9 @@ pub fn run(args: ServeArgs) -> Result<(), String> {
         viewer_port: args.viewer_port,
         rerun_memory_mb: args.rerun_memory_mb,
         no_rerun: args.no_rerun,
+        max_concurrent_runs: args
+            .max_concurrent_runs
+            .unwrap_or_else(|| std::thread::available_parallelism().map_or(2, |n| n.get())),
+        max_runs_per_session: args.max_runs_per_session,
     })
 }

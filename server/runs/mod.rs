@@ -87,6 +87,11 @@ pub struct Run {
     recorder: OnceLock<Recorder>,
     /// Set once the worker is done and the recording is complete.
     closed: AtomicBool,
+    /// The job of a run that stayed paused, off the pool until a control comes.
+    parked: Mutex<Option<worker::Execution>>,
+    pool: WorkerPool,
+    /// The run itself, for putting a parked run back on the pool.
+    me: std::sync::Weak<Run>,
 }
 
 /// What a run's job declared it reports: the names every viewer, file and recording use.
@@ -220,9 +225,51 @@ impl Run {
                 "the run has ended",
             ));
         }
-        // The worker only hangs up when the run is over, which was checked above.
-        let _ = self.controls.lock().unwrap().send(control);
+        self.send(control);
         Ok(())
+    }
+
+    /// Hands a control to the worker, putting the run back on the pool if it was parked.
+    fn send(&self, control: Control) {
+        // The worker only hangs up when the run is over; nothing is left to tell it then.
+        let _ = self.controls.lock().unwrap().send(control);
+        let parked = self.parked.lock().unwrap().take();
+        if let (Some(execution), Some(run)) = (parked, self.me.upgrade()) {
+            run.on_pool(move |run| worker::proceed(run, execution));
+        }
+    }
+
+    /// Parks a paused run's job, giving its thread back, unless a control came in meanwhile:
+    /// then it is handed back, with that control, to go on at once. Both happen under the
+    /// parking lock that `send` takes after sending, so no control is left unanswered.
+    fn park(&self, mut execution: worker::Execution) -> Option<worker::Execution> {
+        let mut parked = self.parked.lock().unwrap();
+        match execution.controls.try_recv() {
+            Ok(control) => {
+                execution.pending = Some(control);
+                Some(execution)
+            }
+            Err(_) => {
+                *parked = Some(execution);
+                None
+            }
+        }
+    }
+
+    /// Runs `work` for this run on the pool: a bug in it ends this run, visibly, and nothing
+    /// else.
+    fn on_pool(self: &Arc<Self>, work: impl FnOnce(&Arc<Run>) + Send + 'static) {
+        let run = self.clone();
+        self.pool.submit(move || {
+            let ran = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| work(&run)));
+            if ran.is_err() {
+                run.set_state(
+                    RunState::Failed,
+                    Some("internal error: the run stopped unexpectedly".into()),
+                );
+                run.closed.store(true, Ordering::Release);
+            }
+        });
     }
 }
 
@@ -230,6 +277,8 @@ pub struct RunManager {
     runs: RwLock<BTreeMap<String, Arc<Run>>>,
     pool: WorkerPool,
     recording: Option<Recording>,
+    /// Runs one session may have going, queued or paused at once.
+    session_cap: usize,
 }
 
 /// Where runs are recorded: the files, and the store that lists them.
@@ -246,7 +295,37 @@ impl RunManager {
             runs: RwLock::new(BTreeMap::new()),
             pool: WorkerPool::new(workers),
             recording,
+            session_cap: usize::MAX,
         }
+    }
+
+    pub fn with_session_cap(mut self, runs: usize) -> Self {
+        self.session_cap = runs;
+        self
+    }
+
+    /// Why `owner` may not start another run now, if it may not: the runs it has going.
+    pub fn refuse_another(&self, owner: &str) -> Option<String> {
+        let live = self
+            .list_owned(owner)
+            .iter()
+            .filter(|run| !run.state().is_over())
+            .count();
+        (live >= self.session_cap).then(|| {
+            format!(
+                "this browser already has {live} runs going, queued or paused, the most one may have (the server's --max-runs-per-session); stop one and start again"
+            )
+        })
+    }
+
+    /// How many runs wait for a worker ahead of a queued one (None when it is not queued).
+    pub fn queue_position(&self, run: &Run) -> Option<usize> {
+        (run.state() == RunState::Queued).then(|| {
+            let runs = self.runs.read().unwrap();
+            runs.values()
+                .filter(|other| other.state() == RunState::Queued && other.created < run.created)
+                .count()
+        })
     }
 
     pub fn recording(&self) -> Option<&RecordingTarget> {
@@ -257,7 +336,7 @@ impl RunManager {
     pub fn shutdown(&self, patience: Duration) {
         let runs = self.list();
         for run in &runs {
-            let _ = run.controls.lock().unwrap().send(Control::Stop);
+            run.send(Control::Stop);
         }
         let deadline = Instant::now() + patience;
         while runs.iter().any(|r| !r.is_closed()) && Instant::now() < deadline {
@@ -278,7 +357,10 @@ impl RunManager {
             .iter()
             .map(|(n, v)| (n.to_string(), v))
             .collect();
-        let run = Arc::new(Run {
+        let run = Arc::new_cyclic(|me| Run {
+            me: me.clone(),
+            parked: Mutex::new(None),
+            pool: self.pool.clone(),
             id: id.clone(),
             owner: owner.to_string(),
             outline: JobOutline::of(job.as_ref()),
@@ -298,21 +380,8 @@ impl RunManager {
             closed: AtomicBool::new(false),
         });
         self.runs.write().unwrap().insert(id, run.clone());
-        let worker_run = run.clone();
         let recording = self.recording.clone();
-        self.pool.submit(move || {
-            let ran = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-                worker::execute(&worker_run, job, &receiver, recording.as_ref())
-            }));
-            // A bug in a run ends that run, visibly, and nothing else.
-            if ran.is_err() {
-                worker_run.set_state(
-                    RunState::Failed,
-                    Some("internal error: the run stopped unexpectedly".into()),
-                );
-                worker_run.closed.store(true, Ordering::Release);
-            }
-        });
+        run.on_pool(move |run| worker::execute(run, job, receiver, recording));
         Ok(run)
     }
 
@@ -346,7 +415,7 @@ impl RunManager {
         let mut runs = self.runs.write().unwrap();
         runs.get(id).filter(|run| run.owner == owner)?;
         let run = runs.remove(id)?;
-        let _ = run.controls.lock().unwrap().send(Control::Stop);
+        run.send(Control::Stop);
         Some(run)
     }
 }

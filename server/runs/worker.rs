@@ -1,5 +1,7 @@
 //! A run's worker: steps its job until the job ends, fails or is stopped, applying controls
-//! between steps, and publishes every step to the hub and the recording.
+//! between steps, and publishes every step to the hub and the recording. A run that stays
+//! paused parks its job and gives its thread back to the pool; the next control puts it back
+//! in the queue.
 
 use super::{Control, Recording, Run, RunState, animator};
 use crate::recording::RunDescription;
@@ -77,7 +79,7 @@ enum Next {
 }
 
 /// The worker's own view of the controls: paused or not, single steps owed, the delay.
-struct Pacing {
+pub(super) struct Pacing {
     paused: bool,
     single_steps: u32,
     delay: Duration,
@@ -89,32 +91,70 @@ impl Pacing {
     }
 }
 
+/// Everything a run's worker carries from step to step: what a paused run parks.
+pub(super) struct Execution {
+    pub(super) job: Box<dyn Job>,
+    pub(super) controls: Receiver<Control>,
+    pub(super) pacing: Pacing,
+    pub(super) started: Instant,
+    pub(super) recording: Option<Recording>,
+    /// A control taken while the run was about to park, handled first.
+    pub(super) pending: Option<Control>,
+}
+
+/// How long a paused run keeps its thread before it parks: a pause and a quick resume (or
+/// single steps clicked one after another) do not go back through the queue.
+const PARK_AFTER: Duration = Duration::from_millis(200);
+
+/// The start of a run: its recording opened, its animation started, then its steps.
 pub(super) fn execute(
     run: &Arc<Run>,
-    mut job: Box<dyn Job>,
-    controls: &Receiver<Control>,
-    recording: Option<&Recording>,
+    job: Box<dyn Job>,
+    controls: Receiver<Control>,
+    recording: Option<Recording>,
 ) {
-    open_recording(run, recording);
-    let started = Instant::now();
-    let mut pacing = Pacing {
-        paused: false,
-        single_steps: 0,
-        delay: Duration::ZERO,
-    };
+    open_recording(run, recording.as_ref());
     run.set_state(RunState::Running, None);
     if let Some(animation) = job.animation() {
         animator::spawn(run.clone(), animation);
     }
+    let pacing = Pacing {
+        paused: false,
+        single_steps: 0,
+        delay: Duration::ZERO,
+    };
+    proceed(
+        run,
+        Execution {
+            job,
+            controls,
+            pacing,
+            started: Instant::now(),
+            recording,
+            pending: None,
+        },
+    );
+}
+
+/// Steps the run until it ends, or parks it while it stays paused.
+pub(super) fn proceed(run: &Arc<Run>, mut execution: Execution) {
     let outcome = loop {
-        match next_control(run, job.as_mut(), controls, &mut pacing) {
+        match next_control(run, &mut execution) {
+            Next::Wait if execution.pacing.waiting() => match run.park(execution) {
+                Some(called) => {
+                    execution = called;
+                    continue;
+                }
+                None => return,
+            },
             Next::Wait => continue,
             Next::End(state, message) => break (state, message),
             Next::Step => {}
         }
-        if pacing.paused {
-            pacing.single_steps -= 1;
+        if execution.pacing.paused {
+            execution.pacing.single_steps -= 1;
         }
+        let (job, started) = (&mut execution.job, execution.started);
         match job.step() {
             Ok(step) => {
                 publish_step(run, job.as_mut(), &step, started.elapsed().as_secs_f64());
@@ -124,8 +164,8 @@ pub(super) fn execute(
             }
             Err(error) => break (RunState::Failed, Some(error.to_string())),
         }
-        if !pacing.delay.is_zero() {
-            std::thread::sleep(pacing.delay);
+        if !execution.pacing.delay.is_zero() {
+            std::thread::sleep(execution.pacing.delay);
         }
     };
     if let Some(recorder) = run.recorder.get() {
@@ -136,21 +176,26 @@ pub(super) fn execute(
         recorder.log_text(run.updates() as u64, &ending.to_lowercase());
         recorder.clone().finish();
     }
-    list_outcome(run, recording, outcome.0);
+    list_outcome(run, execution.recording.as_ref(), outcome.0);
     run.set_state(outcome.0, outcome.1);
     run.closed.store(true, Ordering::Release);
 }
 
-/// Takes the next control, waiting for one while paused, and applies it.
-fn next_control(
-    run: &Run,
-    job: &mut dyn Job,
-    controls: &Receiver<Control>,
-    pacing: &mut Pacing,
-) -> Next {
-    let control = if pacing.waiting() {
+/// Takes the next control, waiting a while for one when paused, and applies it.
+fn next_control(run: &Run, execution: &mut Execution) -> Next {
+    let Execution {
+        job,
+        controls,
+        pacing,
+        pending,
+        ..
+    } = execution;
+    let job = job.as_mut();
+    let control = if let Some(control) = pending.take() {
+        Ok(control)
+    } else if pacing.waiting() {
         controls
-            .recv_timeout(Duration::from_millis(200))
+            .recv_timeout(PARK_AFTER)
             .map_err(|e| e == RecvTimeoutError::Disconnected)
     } else {
         controls

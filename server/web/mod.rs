@@ -32,6 +32,8 @@ pub struct ServerOptions {
     pub viewer_port: u16,
     pub rerun_memory_mb: u64,
     pub no_rerun: bool,
+    pub max_concurrent_runs: usize,
+    pub max_runs_per_session: usize,
 }
 
 #[derive(Clone)]
@@ -706,8 +708,6 @@ pub fn serve(args: ServerOptions) -> Result<(), String> {
         directory: crate::recording::recordings_dir(&args.data_dir),
         proxy_url: rerun.as_ref().map(|links| links.proxy.clone()),
     };
-    // Runs are long-lived and a comparison starts several at once: allow more runs than cores.
-    let workers = 4 * std::thread::available_parallelism().map_or(2, |n| n.get());
     let store = Arc::new(crate::store::Store::open(&args.data_dir)?);
     let interrupted = store.mark_interrupted()?;
     if interrupted > 0 {
@@ -720,7 +720,10 @@ pub fn serve(args: ServerOptions) -> Result<(), String> {
         store: Some(store.clone()),
     };
     let state = AppState {
-        runs: Arc::new(RunManager::new(workers, Some(recording))),
+        runs: Arc::new(
+            RunManager::new(args.max_concurrent_runs, Some(recording))
+                .with_session_cap(args.max_runs_per_session),
+        ),
         store,
         rerun,
     };

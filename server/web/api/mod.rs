@@ -25,6 +25,8 @@ pub enum ApiError {
     NotFound(String),
     /// The request is fine but the state of the thing it names does not allow it.
     Conflict(String),
+    /// The requester has reached a limit of the server's; it says which.
+    TooMany(String),
     /// The server failed (the database, an archive): the user is told what did not happen.
     Internal(String),
 }
@@ -38,6 +40,7 @@ impl IntoResponse for ApiError {
                 json!({ "error": format!("no {what}") }),
             ),
             ApiError::Conflict(why) => (StatusCode::CONFLICT, json!({ "error": why })),
+            ApiError::TooMany(why) => (StatusCode::TOO_MANY_REQUESTS, json!({ "error": why })),
             ApiError::Internal(error) => {
                 (StatusCode::INTERNAL_SERVER_ERROR, json!({ "error": error }))
             }

@@ -20,6 +20,9 @@ pub async fn create_run(
     body: Result<Json<RunRequest>, JsonRejection>,
 ) -> Result<Response, ApiError> {
     let Json(request) = body.map_err(body_error)?;
+    if let Some(why) = state.runs.refuse_another(&session.0) {
+        return Err(ApiError::TooMany(why));
+    }
     let mut config =
         request.validate(&|name| super::maps::saved_map(&state.store, &session, name))?;
     if let Some(ids) = &request.demonstrations {
@@ -28,7 +31,14 @@ pub async fn create_run(
     let run = state.runs.create(config, &session.0).map_err(|e| {
         FieldError::new("params", Value::Null, "parameters the lab can run with", e)
     })?;
-    Ok((StatusCode::CREATED, Json(run.summary())).into_response())
+    Ok((StatusCode::CREATED, Json(shown(&state.runs, &run))).into_response())
+}
+
+/// A run's summary, with how many runs wait ahead of it when it is queued.
+fn shown(runs: &RunManager, run: &crate::runs::Run) -> Value {
+    let mut summary = json!(run.summary());
+    summary["queue_position"] = json!(runs.queue_position(run));
+    summary
 }
 
 /// The session's runs.
@@ -40,7 +50,7 @@ pub async fn list_runs(
         .runs
         .list_owned(&session.0)
         .iter()
-        .map(|r| json!(r.summary()))
+        .map(|r| shown(&state.runs, r))
         .collect();
     Json(json!({ "runs": runs }))
 }
@@ -60,7 +70,8 @@ pub async fn get_run(
     Extension(session): Extension<Session>,
     Path(id): Path<String>,
 ) -> Result<Json<Value>, ApiError> {
-    Ok(Json(json!(find(&state.runs, &id, &session)?.summary())))
+    let run = find(&state.runs, &id, &session)?;
+    Ok(Json(shown(&state.runs, &run)))
 }
 
 pub async fn delete_run(

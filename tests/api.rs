@@ -961,9 +961,9 @@ async fn wait_until(
     }
 }
 
-/// With one worker: a queued run says how many wait ahead of it; a paused run gives the
-/// worker back, so the run queued behind it trains and finishes; resumed, the paused run goes
-/// on from where it stopped.
+/// With one worker: a queued run says how many start before it, turns going round the
+/// sessions; a paused run gives the worker back, so the runs queued behind it train and
+/// finish; resumed, the paused run goes on from where it stopped.
 #[tokio::test]
 async fn a_paused_run_gives_its_worker_to_the_next_in_the_queue() {
     let server = Server::start_with(&["--no-rerun", "--max-concurrent-runs", "1"]);
@@ -989,6 +989,25 @@ async fn a_paused_run_gives_its_worker_to_the_next_in_the_queue() {
         "{second}"
     );
     assert_eq!(third["queue_position"], 1, "{third}");
+    // Another session's run does not wait behind all of this one's: turns go round.
+    let other = common::client_of(&policylab::web::session::random_id());
+    let theirs = other
+        .post(server.url("/api/runs"))
+        .json(&json!({"env": "gridworld", "map": "small", "algo": "value-iteration"}))
+        .send()
+        .await
+        .unwrap();
+    let theirs: Value = theirs.json().await.unwrap();
+    assert_eq!(theirs["queue_position"], 1, "{theirs}");
+    let (_, third) = get(
+        &server,
+        &format!("/api/runs/{}", third["id"].as_str().unwrap()),
+    )
+    .await;
+    assert_eq!(
+        third["queue_position"], 2,
+        "behind the other session's: {third}"
+    );
     let (status, _) = post(
         &server,
         &format!("/api/runs/{first}/control"),

@@ -90,6 +90,8 @@ pub struct Run {
     /// The job of a run that stayed paused, off the pool until a control comes.
     parked: Mutex<Option<worker::Execution>>,
     pool: WorkerPool,
+    /// Its place in the pool's queue, the last time it was queued.
+    ticket: Mutex<Option<u64>>,
     /// The run itself, for putting a parked run back on the pool.
     me: std::sync::Weak<Run>,
 }
@@ -260,7 +262,8 @@ impl Run {
     /// else.
     fn on_pool(self: &Arc<Self>, work: impl FnOnce(&Arc<Run>) + Send + 'static) {
         let run = self.clone();
-        self.pool.submit(move || {
+        let mut ticket = self.ticket.lock().unwrap();
+        *ticket = Some(self.pool.submit(&self.owner, move || {
             let ran = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| work(&run)));
             if ran.is_err() {
                 run.set_state(
@@ -269,7 +272,7 @@ impl Run {
                 );
                 run.closed.store(true, Ordering::Release);
             }
-        });
+        }));
     }
 }
 
@@ -318,14 +321,14 @@ impl RunManager {
         })
     }
 
-    /// How many runs wait for a worker ahead of a queued one (None when it is not queued).
+    /// How many runs start before a queued one, as the turns stand (None when it is not
+    /// queued).
     pub fn queue_position(&self, run: &Run) -> Option<usize> {
-        (run.state() == RunState::Queued).then(|| {
-            let runs = self.runs.read().unwrap();
-            runs.values()
-                .filter(|other| other.state() == RunState::Queued && other.created < run.created)
-                .count()
-        })
+        if run.state() != RunState::Queued {
+            return None;
+        }
+        let ticket = (*run.ticket.lock().unwrap())?;
+        self.pool.ahead_of(ticket)
     }
 
     pub fn recording(&self) -> Option<&RecordingTarget> {
@@ -361,6 +364,7 @@ impl RunManager {
             me: me.clone(),
             parked: Mutex::new(None),
             pool: self.pool.clone(),
+            ticket: Mutex::new(None),
             id: id.clone(),
             owner: owner.to_string(),
             outline: JobOutline::of(job.as_ref()),

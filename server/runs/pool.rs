@@ -1,21 +1,79 @@
 //! A bounded pool of worker threads for training runs: at most `size` runs train at once, the
-//! rest wait their turn. Training never runs on the async runtime's threads.
+//! rest wait their turn. Turns go round the sessions with runs waiting, one run each, so one
+//! session's comparison of 32 runs does not hold everybody else's single run back. Training
+//! never runs on the async runtime's threads.
 
-use std::collections::VecDeque;
+use std::collections::{BTreeMap, VecDeque};
 use std::sync::{Arc, Condvar, Mutex};
 
 type Job = Box<dyn FnOnce() + Send>;
 
+/// The runs waiting, by session, and the order in which the sessions get their next turn.
+#[derive(Default)]
+struct Queue {
+    waiting: BTreeMap<String, VecDeque<(u64, Job)>>,
+    turns: VecDeque<String>,
+    next_ticket: u64,
+}
+
+impl Queue {
+    fn push(&mut self, owner: &str, job: Job) -> u64 {
+        let ticket = self.next_ticket;
+        self.next_ticket += 1;
+        let queue = self.waiting.entry(owner.to_string()).or_default();
+        if queue.is_empty() {
+            self.turns.push_back(owner.to_string());
+        }
+        queue.push_back((ticket, job));
+        ticket
+    }
+
+    /// The job whose turn it is: the first of the session whose turn it is.
+    fn pop(&mut self) -> Option<Job> {
+        let owner = self.turns.pop_front()?;
+        let queue = self.waiting.get_mut(&owner)?;
+        let (_, job) = queue.pop_front()?;
+        if queue.is_empty() {
+            self.waiting.remove(&owner);
+        } else {
+            self.turns.push_back(owner);
+        }
+        Some(job)
+    }
+
+    /// How many jobs go before `ticket`, taking the turns as they stand.
+    fn ahead_of(&self, ticket: u64) -> Option<usize> {
+        let mut remaining: BTreeMap<&str, VecDeque<u64>> = self
+            .waiting
+            .iter()
+            .map(|(owner, jobs)| (owner.as_str(), jobs.iter().map(|(t, _)| *t).collect()))
+            .collect();
+        let mut turns: VecDeque<&str> = self.turns.iter().map(String::as_str).collect();
+        let mut ahead = 0;
+        while let Some(owner) = turns.pop_front() {
+            let tickets = remaining.get_mut(owner)?;
+            if tickets.pop_front()? == ticket {
+                return Some(ahead);
+            }
+            ahead += 1;
+            if !tickets.is_empty() {
+                turns.push_back(owner);
+            }
+        }
+        None
+    }
+}
+
 #[derive(Clone)]
 pub struct WorkerPool {
-    queue: Arc<(Mutex<VecDeque<Job>>, Condvar)>,
+    queue: Arc<(Mutex<Queue>, Condvar)>,
     size: usize,
 }
 
 impl WorkerPool {
     pub fn new(size: usize) -> Self {
         let pool = WorkerPool {
-            queue: Arc::new((Mutex::new(VecDeque::new()), Condvar::new())),
+            queue: Arc::new((Mutex::new(Queue::default()), Condvar::new())),
             size: size.max(1),
         };
         for index in 0..pool.size {
@@ -32,22 +90,34 @@ impl WorkerPool {
         self.size
     }
 
-    pub fn submit(&self, job: impl FnOnce() + Send + 'static) {
-        let (jobs, ready) = &*self.queue;
-        jobs.lock()
+    /// Queues `job` for the session `owner`; its ticket, for `ahead_of`.
+    pub fn submit(&self, owner: &str, job: impl FnOnce() + Send + 'static) -> u64 {
+        let (queue, ready) = &*self.queue;
+        let ticket = queue
+            .lock()
             .expect("the job queue is never poisoned")
-            .push_back(Box::new(job));
+            .push(owner, Box::new(job));
         ready.notify_one();
+        ticket
+    }
+
+    /// How many queued jobs start before the one with `ticket` (None once it has started).
+    pub fn ahead_of(&self, ticket: u64) -> Option<usize> {
+        let (queue, _) = &*self.queue;
+        queue
+            .lock()
+            .expect("the job queue is never poisoned")
+            .ahead_of(ticket)
     }
 }
 
-fn work(queue: &(Mutex<VecDeque<Job>>, Condvar)) {
+fn work(queue: &(Mutex<Queue>, Condvar)) {
     let (jobs, ready) = queue;
     loop {
         let job = {
             let mut waiting = jobs.lock().expect("the job queue is never poisoned");
             loop {
-                if let Some(job) = waiting.pop_front() {
+                if let Some(job) = waiting.pop() {
                     break job;
                 }
                 waiting = ready
@@ -57,5 +127,35 @@ fn work(queue: &(Mutex<VecDeque<Job>>, Condvar)) {
         };
         // A panicking job must not take the worker down with it.
         let _ = std::panic::catch_unwind(std::panic::AssertUnwindSafe(job));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Session a queues three jobs, then b one: b's goes second, not fourth, and each job's
+    /// place is the order they are taken in.
+    #[test]
+    fn turns_go_round_the_sessions_and_places_are_the_order_jobs_are_taken() {
+        let mut queue = Queue::default();
+        let taken = Arc::new(Mutex::new(Vec::new()));
+        let job = |name: &'static str| -> Job {
+            let taken = taken.clone();
+            Box::new(move || taken.lock().unwrap().push(name))
+        };
+        let tickets = [
+            queue.push("a", job("a1")),
+            queue.push("a", job("a2")),
+            queue.push("a", job("a3")),
+            queue.push("b", job("b1")),
+        ];
+        let places: Vec<Option<usize>> = tickets.iter().map(|&t| queue.ahead_of(t)).collect();
+        assert_eq!(places, [Some(0), Some(2), Some(3), Some(1)]);
+        while let Some(job) = queue.pop() {
+            job();
+        }
+        assert_eq!(*taken.lock().unwrap(), ["a1", "b1", "a2", "a3"]);
+        assert_eq!(queue.ahead_of(tickets[0]), None, "a job taken has no place");
     }
 }

@@ -1083,3 +1083,46 @@ async fn a_session_at_its_cap_is_refused_a_run_and_told_which_limit() {
     let (status, _) = post(&server, "/api/runs", long).await;
     assert_eq!(status, 201, "a stopped run makes room");
 }
+
+/// A run that has trained for the server's limit is stopped, and says so.
+#[tokio::test]
+async fn a_run_over_the_training_time_limit_is_stopped_saying_which_limit() {
+    let server = Server::start_with(&["--no-rerun", "--max-run-seconds", "1"]);
+    let long =
+        json!({"env": "cartpole", "algo": "ppo-clip", "params": {"total_steps": 100_000_000}});
+    let id = server.create_run(&long).await;
+    let run = wait_until(&server, &id, "stopped", |r| r["state"] == "stopped").await;
+    assert!(run["updates"].as_u64().unwrap() > 0, "{run}");
+    let message = run["message"].as_str().unwrap_or_default();
+    assert!(
+        message.contains("1 s of training") && message.contains("--max-run-seconds"),
+        "{run}"
+    );
+}
+
+/// A body over the server's size limit is refused before it is read, naming the limit; one
+/// under it is served as always.
+#[tokio::test]
+async fn a_request_body_over_the_size_limit_is_refused_naming_the_limit() {
+    let server = Server::start_with(&["--no-rerun", "--max-request-kb", "1"]);
+    let padding = "x".repeat(2048);
+    let (status, refused) = post(
+        &server,
+        "/api/demonstrations",
+        json!({"env": "cartpole", "padding": padding}),
+    )
+    .await;
+    assert_eq!(status, 413, "{refused}");
+    let message = refused["error"].as_str().unwrap();
+    assert!(
+        message.contains("1 KiB") && message.contains("--max-request-kb"),
+        "{message}"
+    );
+    let (status, created) = post(
+        &server,
+        "/api/runs",
+        json!({"env": "gridworld", "map": "small", "algo": "value-iteration"}),
+    )
+    .await;
+    assert_eq!(status, 201, "{created}");
+}

@@ -35,6 +35,12 @@ pub struct ServeArgs {
     /// configurations over eight seeds is 32).
     #[arg(long, default_value_t = 32)]
     pub max_runs_per_session: usize,
+    /// Seconds of training after which a run is stopped (its recording and metrics stay).
+    #[arg(long, default_value_t = 7200)]
+    pub max_run_seconds: u64,
+    /// Largest request body, in KiB (a file of demonstrations is the largest thing sent).
+    #[arg(long, default_value_t = 8192)]
+    pub max_request_kb: usize,
 }
 
 pub fn run(args: ServeArgs) -> Result<(), String> {
@@ -50,5 +56,7 @@ pub fn run(args: ServeArgs) -> Result<(), String> {
             .max_concurrent_runs
             .unwrap_or_else(|| std::thread::available_parallelism().map_or(2, |n| n.get())),
         max_runs_per_session: args.max_runs_per_session,
+        max_run_seconds: args.max_run_seconds,
+        max_request_kb: args.max_request_kb,
     })
 }

@@ -92,6 +92,8 @@ pub struct Run {
     pool: WorkerPool,
     /// Its place in the pool's queue, the last time it was queued.
     ticket: Mutex<Option<u64>>,
+    /// Training time after which it is stopped.
+    training_cap: Duration,
     /// The run itself, for putting a parked run back on the pool.
     me: std::sync::Weak<Run>,
 }
@@ -282,6 +284,8 @@ pub struct RunManager {
     recording: Option<Recording>,
     /// Runs one session may have going, queued or paused at once.
     session_cap: usize,
+    /// Training time after which a run is stopped.
+    training_cap: Duration,
 }
 
 /// Where runs are recorded: the files, and the store that lists them.
@@ -299,7 +303,13 @@ impl RunManager {
             pool: WorkerPool::new(workers),
             recording,
             session_cap: usize::MAX,
+            training_cap: Duration::MAX,
         }
+    }
+
+    pub fn with_training_cap(mut self, cap: Duration) -> Self {
+        self.training_cap = cap;
+        self
     }
 
     pub fn with_session_cap(mut self, runs: usize) -> Self {
@@ -365,6 +375,7 @@ impl RunManager {
             parked: Mutex::new(None),
             pool: self.pool.clone(),
             ticket: Mutex::new(None),
+            training_cap: self.training_cap,
             id: id.clone(),
             owner: owner.to_string(),
             outline: JobOutline::of(job.as_ref()),

@@ -100,6 +100,8 @@ pub(super) struct Execution {
     pub(super) recording: Option<Recording>,
     /// A control taken while the run was about to park, handled first.
     pub(super) pending: Option<Control>,
+    /// Time spent in the job's steps, which the server caps.
+    pub(super) trained: Duration,
 }
 
 /// How long a paused run keeps its thread before it parks: a pause and a quick resume (or
@@ -132,6 +134,7 @@ pub(super) fn execute(
             started: Instant::now(),
             recording,
             pending: None,
+            trained: Duration::ZERO,
         },
     );
 }
@@ -155,7 +158,10 @@ pub(super) fn proceed(run: &Arc<Run>, mut execution: Execution) {
             execution.pacing.single_steps -= 1;
         }
         let (job, started) = (&mut execution.job, execution.started);
-        match job.step() {
+        let stepping = Instant::now();
+        let stepped = job.step();
+        execution.trained += stepping.elapsed();
+        match stepped {
             Ok(step) => {
                 publish_step(run, job.as_mut(), &step, started.elapsed().as_secs_f64());
                 if let Some(reason) = step.ended {
@@ -163,6 +169,13 @@ pub(super) fn proceed(run: &Arc<Run>, mut execution: Execution) {
                 }
             }
             Err(error) => break (RunState::Failed, Some(error.to_string())),
+        }
+        if execution.trained > run.training_cap {
+            let limit = run.training_cap.as_secs();
+            let why = format!(
+                "stopped after {limit} s of training, the server's limit (--max-run-seconds)"
+            );
+            break (RunState::Stopped, Some(why));
         }
         if !execution.pacing.delay.is_zero() {
             std::thread::sleep(execution.pacing.delay);

@@ -34,6 +34,8 @@ pub struct ServerOptions {
     pub no_rerun: bool,
     pub max_concurrent_runs: usize,
     pub max_runs_per_session: usize,
+    pub max_run_seconds: u64,
+    pub max_request_kb: usize,
 }
 
 #[derive(Clone)]
@@ -722,7 +724,8 @@ pub fn serve(args: ServerOptions) -> Result<(), String> {
     let state = AppState {
         runs: Arc::new(
             RunManager::new(args.max_concurrent_runs, Some(recording))
-                .with_session_cap(args.max_runs_per_session),
+                .with_session_cap(args.max_runs_per_session)
+                .with_training_cap(std::time::Duration::from_secs(args.max_run_seconds)),
         ),
         store,
         rerun,
@@ -738,7 +741,14 @@ pub fn serve(args: ServerOptions) -> Result<(), String> {
         if let Some(links) = &state.rerun {
             println!("Rerun: web viewer {} , proxy {}", links.viewer, links.proxy);
         }
-        axum::serve(listener, router(state))
+        let limit = args.max_request_kb * 1024;
+        let app = router(state)
+            .layer(axum::extract::DefaultBodyLimit::max(limit))
+            .layer(axum::middleware::from_fn_with_state(
+                limit,
+                api::refuse_large_bodies,
+            ));
+        axum::serve(listener, app)
             .with_graceful_shutdown(shutdown_signal())
             .await
             .map_err(|e| format!("the server stopped: {e}"))

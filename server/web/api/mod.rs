@@ -27,6 +27,8 @@ pub enum ApiError {
     Conflict(String),
     /// The requester has reached a limit of the server's; it says which.
     TooMany(String),
+    /// The request's body is over the server's size limit.
+    TooLarge(String),
     /// The server failed (the database, an archive): the user is told what did not happen.
     Internal(String),
 }
@@ -41,6 +43,7 @@ impl IntoResponse for ApiError {
             ),
             ApiError::Conflict(why) => (StatusCode::CONFLICT, json!({ "error": why })),
             ApiError::TooMany(why) => (StatusCode::TOO_MANY_REQUESTS, json!({ "error": why })),
+            ApiError::TooLarge(why) => (StatusCode::PAYLOAD_TOO_LARGE, json!({ "error": why })),
             ApiError::Internal(error) => {
                 (StatusCode::INTERNAL_SERVER_ERROR, json!({ "error": error }))
             }
@@ -55,8 +58,39 @@ impl From<FieldError> for ApiError {
     }
 }
 
+/// Refuses a request whose body is announced over `limit` bytes, before reading it: 413 with
+/// the limit's name. (A body of unannounced length meets the same limit as it is read, through
+/// `DefaultBodyLimit`.)
+pub async fn refuse_large_bodies(
+    axum::extract::State(limit): axum::extract::State<usize>,
+    request: axum::extract::Request,
+    next: axum::middleware::Next,
+) -> Response {
+    let announced = request
+        .headers()
+        .get(axum::http::header::CONTENT_LENGTH)
+        .and_then(|v| v.to_str().ok()?.parse::<usize>().ok());
+    if announced.is_some_and(|length| length > limit) {
+        return too_large(limit).into_response();
+    }
+    next.run(request).await
+}
+
+fn too_large(limit: usize) -> ApiError {
+    ApiError::TooLarge(format!(
+        "the request is over the server's limit of {} KiB (--max-request-kb)",
+        limit / 1024
+    ))
+}
+
 /// A body that is not the expected JSON, named as an error of the whole body.
 pub(crate) fn body_error(rejection: JsonRejection) -> ApiError {
+    if rejection.status() == StatusCode::PAYLOAD_TOO_LARGE {
+        return ApiError::TooLarge(format!(
+            "the request is over the server's size limit (--max-request-kb): {}",
+            rejection.body_text()
+        ));
+    }
     ApiError::BadRequest(FieldError::new(
         "body",
         Value::Null,

@@ -1126,3 +1126,59 @@ async fn a_request_body_over_the_size_limit_is_refused_naming_the_limit() {
     .await;
     assert_eq!(status, 201, "{created}");
 }
+
+/// A run over for longer than the server keeps runs leaves memory: asked for, it is gone, and
+/// its recording is still listed.
+#[tokio::test]
+async fn a_run_over_for_a_while_leaves_memory_and_its_recording_stays_listed() {
+    let server = Server::start_with(&["--no-rerun", "--forget-runs-after-seconds", "1"]);
+    let quick = json!({"env": "gridworld", "map": "small", "algo": "value-iteration"});
+    let events = server.run_to_its_end(&quick).await;
+    let id = events[0]["run"]["id"].as_str().unwrap().to_string();
+    let (status, _) = get(&server, &format!("/api/runs/{id}")).await;
+    assert_eq!(status, 200, "just over, it is still there");
+    tokio::time::sleep(Duration::from_millis(1500)).await;
+    // Runs are forgotten when another starts.
+    server.create_run(&quick).await;
+    let (status, _) = get(&server, &format!("/api/runs/{id}")).await;
+    assert_eq!(status, 404);
+    let (_, listed) = get(&server, "/api/recordings").await;
+    let recordings = listed["recordings"].as_array().unwrap();
+    assert!(
+        recordings
+            .iter()
+            .any(|r| r["recording"]["id"] == json!(id) && r["recording"]["outcome"] == "finished"),
+        "{listed}"
+    );
+}
+
+/// A run takes so many live changes, then refuses more, saying so.
+#[tokio::test]
+async fn a_run_refuses_live_changes_past_its_limit() {
+    let server = Server::start_with(&["--no-rerun"]);
+    let long =
+        json!({"env": "cartpole", "algo": "ppo-clip", "params": {"total_steps": 100_000_000}});
+    let id = server.create_run(&long).await;
+    let path = format!("/api/runs/{id}/control");
+    let change = json!({"action": "set", "name": "clip_eps", "value": 0.25});
+    let limit = 1000;
+    for _ in 0..limit {
+        let (status, answer) = post(&server, &path, change.clone()).await;
+        assert_eq!(status, 200, "{answer}");
+    }
+    wait_until(&server, &id, "changed 1000 times", |r| {
+        r["changes"].as_array().unwrap().len() == limit
+    })
+    .await;
+    let (status, refused) = post(&server, &path, change).await;
+    assert_eq!(status, 400, "{refused}");
+    assert!(
+        refused["error"]
+            .as_str()
+            .unwrap()
+            .contains("1000 live changes"),
+        "{refused}"
+    );
+    let (status, _) = post(&server, &path, json!({"action": "stop"})).await;
+    assert_eq!(status, 200);
+}

@@ -38,6 +38,9 @@ pub struct ServeArgs {
     /// Seconds of training after which a run is stopped (its recording and metrics stay).
     #[arg(long, default_value_t = 7200)]
     pub max_run_seconds: u64,
+    /// Seconds a run stays in memory once it is over (its recording stays listed).
+    #[arg(long, default_value_t = 3600)]
+    pub forget_runs_after_seconds: u64,
     /// Largest request body, in KiB (a file of demonstrations is the largest thing sent).
     #[arg(long, default_value_t = 8192)]
     pub max_request_kb: usize,
@@ -58,5 +61,6 @@ pub fn run(args: ServeArgs) -> Result<(), String> {
         max_runs_per_session: args.max_runs_per_session,
         max_run_seconds: args.max_run_seconds,
         max_request_kb: args.max_request_kb,
+        forget_runs_after_seconds: args.forget_runs_after_seconds,
     })
 }

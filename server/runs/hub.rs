@@ -1,23 +1,68 @@
 //! One run's fan-out to its viewers. Metrics are numbered and kept; the latest of each view is
-//! kept for viewers who join later; every other event (frames, state) is broadcast once. A viewer that falls behind loses frames, never metrics: it
-//! is sent every metric exactly once and in order, from the history where the broadcast
-//! dropped them.
+//! kept for viewers who join later; every other event (frames, state) is broadcast once. A
+//! viewer that falls behind loses frames, never metrics: it is sent every metric exactly once
+//! and in order, from the history where the broadcast dropped them.
+//!
+//! The history is bounded: past `KEPT_AT_MOST` metrics, every other one older than the newest
+//! `KEPT_WHOLE` is dropped, again each time it fills. A viewer that joins late sees the whole
+//! curve, coarser the older it is; a viewer less than `KEPT_WHOLE` metrics behind still gets
+//! every metric. The recording keeps them all.
 
 use std::collections::BTreeMap;
 use std::sync::{Arc, Mutex, RwLock};
 use tokio::sync::broadcast;
 use tokio::sync::broadcast::error::RecvError;
 
+/// The most metrics a run's history holds.
+const KEPT_AT_MOST: usize = 4096;
+/// The newest metrics thinning never touches.
+const KEPT_WHOLE: usize = 2048;
+
 #[derive(Debug, Clone)]
 enum HubEvent {
-    /// The metric at this position of the history.
+    /// The metric of this number (from 0, in publishing order).
     Metric(usize),
     Other(Arc<str>),
 }
 
+/// The metrics kept, each with its number, in order; numbers are missing where it was thinned.
+#[derive(Default)]
+struct History {
+    kept: Vec<(usize, Arc<str>)>,
+    published: usize,
+}
+
+impl History {
+    fn push(&mut self, text: Arc<str>) -> usize {
+        let number = self.published;
+        self.kept.push((number, text));
+        self.published += 1;
+        if self.kept.len() > KEPT_AT_MOST {
+            self.thin();
+        }
+        number
+    }
+
+    /// Every other metric of those older than the newest `KEPT_WHOLE`, the first one kept.
+    fn thin(&mut self) {
+        let older = self.kept.len() - KEPT_WHOLE;
+        let mut position = 0;
+        self.kept.retain(|_| {
+            position += 1;
+            position > older || position % 2 == 1
+        });
+    }
+
+    /// The kept metrics numbered `from` on.
+    fn since(&self, from: usize) -> Vec<Arc<str>> {
+        let start = self.kept.partition_point(|(n, _)| *n < from);
+        self.kept[start..].iter().map(|(_, t)| t.clone()).collect()
+    }
+}
+
 pub struct Hub {
     sender: broadcast::Sender<HubEvent>,
-    history: RwLock<Vec<Arc<str>>>,
+    history: RwLock<History>,
     latest_views: Mutex<BTreeMap<String, Arc<str>>>,
 }
 
@@ -27,7 +72,7 @@ impl Hub {
     pub fn new(capacity: usize) -> Arc<Hub> {
         Arc::new(Hub {
             sender: broadcast::channel(capacity).0,
-            history: RwLock::new(Vec::new()),
+            history: RwLock::new(History::default()),
             latest_views: Mutex::new(BTreeMap::new()),
         })
     }
@@ -35,9 +80,9 @@ impl Hub {
     /// Keeps a metrics event and tells the viewers; the history's order is the send order.
     pub fn publish_metric(&self, text: String) {
         let mut history = self.history.write().unwrap();
-        history.push(text.into());
+        let number = history.push(text.into());
         // No viewer is no error: the history keeps the metric.
-        let _ = self.sender.send(HubEvent::Metric(history.len() - 1));
+        let _ = self.sender.send(HubEvent::Metric(number));
     }
 
     /// A view event, also kept as the view's latest state.
@@ -54,16 +99,19 @@ impl Hub {
         let _ = self.sender.send(HubEvent::Other(text.into()));
     }
 
+    /// The metrics kept (every one, unless the run is long enough to be thinned).
     pub fn metrics(&self) -> Vec<Arc<str>> {
-        self.history.read().unwrap().clone()
+        self.history.read().unwrap().since(0)
     }
 
+    /// How many metrics were published, kept or not.
     pub fn metric_count(&self) -> usize {
-        self.history.read().unwrap().len()
+        self.history.read().unwrap().published
     }
 
     pub fn last_metric(&self) -> Option<Arc<str>> {
-        self.history.read().unwrap().last().cloned()
+        let history = self.history.read().unwrap();
+        history.kept.last().map(|(_, t)| t.clone())
     }
 
     pub fn viewer_count(&self) -> usize {
@@ -98,8 +146,8 @@ impl Viewer {
     /// The metrics this viewer has not been sent yet, up to the newest.
     pub fn catch_up(&mut self) -> Vec<Arc<str>> {
         let history = self.hub.history.read().unwrap();
-        let missed = history.get(self.next_metric..).unwrap_or_default().to_vec();
-        self.next_metric = history.len();
+        let missed = history.since(self.next_metric);
+        self.next_metric = history.published;
         missed
     }
 
@@ -165,5 +213,39 @@ mod tests {
             all.extend(metric_numbers(&early.next().await.unwrap()));
         }
         assert_eq!(all, (1..=200).collect::<Vec<_>>());
+    }
+
+    /// Ten thousand metrics: the history stays bounded and still spans the whole run, coarser
+    /// the older; a viewer that kept up throughout got every one; a late one gets the kept
+    /// ones, in order.
+    #[tokio::test]
+    async fn a_long_run_keeps_a_bounded_thinned_history_and_a_live_viewer_misses_nothing() {
+        let hub = Hub::new(64);
+        let mut live = hub.subscribe();
+        let mut received = Vec::new();
+        for n in 1..=10_000u64 {
+            hub.publish_metric(format!("metric {n}"));
+            if n % 32 == 0 {
+                received.extend(metric_numbers(&live.next().await.unwrap()));
+            }
+        }
+        while received.len() < 10_000 {
+            received.extend(metric_numbers(&live.next().await.unwrap()));
+        }
+        assert_eq!(received, (1..=10_000).collect::<Vec<_>>());
+        assert_eq!(hub.metric_count(), 10_000);
+        let kept = metric_numbers(&hub.subscribe().catch_up());
+        assert!(kept.len() <= KEPT_AT_MOST, "{} kept", kept.len());
+        assert_eq!(kept[0], 1, "the start of the curve is kept");
+        assert!(kept.windows(2).all(|w| w[0] < w[1]));
+        let newest: Vec<u64> = (10_000 - KEPT_WHOLE as u64 + 1..=10_000).collect();
+        assert_eq!(
+            kept[kept.len() - KEPT_WHOLE..],
+            newest[..],
+            "the newest are whole"
+        );
+        // Older metrics are spaced wider than newer ones.
+        let gap = |i: usize| kept[i + 1] - kept[i];
+        assert!(gap(0) > gap(kept.len() - KEPT_WHOLE - 2), "{kept:?}");
     }
 }

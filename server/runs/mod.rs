@@ -29,6 +29,10 @@ use std::time::{Duration, Instant};
 /// Events a lagging viewer may miss before it resynchronises from the history.
 const HUB_CAPACITY: usize = 1024;
 
+/// Live parameter changes one run may take: each is kept (for the viewers and the bundle's
+/// command line), so they are bounded too.
+pub const MAX_CHANGES: usize = 1000;
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum RunState {
@@ -87,6 +91,8 @@ pub struct Run {
     recorder: OnceLock<Recorder>,
     /// Set once the worker is done and the recording is complete.
     closed: AtomicBool,
+    /// When that happened.
+    closed_at: Mutex<Option<Instant>>,
     /// The job of a run that stayed paused, off the pool until a control comes.
     parked: Mutex<Option<worker::Execution>>,
     pool: WorkerPool,
@@ -156,6 +162,19 @@ impl Run {
         self.closed.load(Ordering::Acquire)
     }
 
+    fn close(&self) {
+        *self.closed_at.lock().unwrap() = Some(Instant::now());
+        self.closed.store(true, Ordering::Release);
+    }
+
+    /// Over and closed for longer than `period`.
+    fn closed_longer_than(&self, period: Duration) -> bool {
+        self.closed_at
+            .lock()
+            .unwrap()
+            .is_some_and(|at| at.elapsed() > period)
+    }
+
     pub fn hub(&self) -> &Arc<Hub> {
         &self.hub
     }
@@ -194,6 +213,16 @@ impl Run {
     /// Checks a control against the run's schema and state, then hands it to the worker.
     pub fn control(&self, control: Control) -> Result<(), FieldError> {
         if let Control::Set { name, value } = &control {
+            if self.changes.read().unwrap().len() >= MAX_CHANGES {
+                return Err(FieldError::new(
+                    "name",
+                    json!(name),
+                    format!("at most {MAX_CHANGES} live changes a run"),
+                    format!(
+                        "this run has had {MAX_CHANGES} live changes; start a new run to change more"
+                    ),
+                ));
+            }
             let mut check = self.config.params.clone();
             check
                 .set_live(name, *value)
@@ -272,7 +301,7 @@ impl Run {
                     RunState::Failed,
                     Some("internal error: the run stopped unexpectedly".into()),
                 );
-                run.closed.store(true, Ordering::Release);
+                run.close();
             }
         }));
     }
@@ -286,6 +315,8 @@ pub struct RunManager {
     session_cap: usize,
     /// Training time after which a run is stopped.
     training_cap: Duration,
+    /// How long a run stays in memory once it is over.
+    kept_after_end: Duration,
 }
 
 /// Where runs are recorded: the files, and the store that lists them.
@@ -304,7 +335,22 @@ impl RunManager {
             recording,
             session_cap: usize::MAX,
             training_cap: Duration::MAX,
+            kept_after_end: Duration::MAX,
         }
+    }
+
+    /// Runs over for longer than `period` leave memory (their recordings stay listed).
+    pub fn forgetting_after(mut self, period: Duration) -> Self {
+        self.kept_after_end = period;
+        self
+    }
+
+    fn forget_ended(&self) {
+        let period = self.kept_after_end;
+        self.runs
+            .write()
+            .unwrap()
+            .retain(|_, run| !run.closed_longer_than(period));
     }
 
     pub fn with_training_cap(mut self, cap: Duration) -> Self {
@@ -364,6 +410,7 @@ impl RunManager {
         // and unique across restarts, since recordings outlive the process.
         let id = format!("run-{}", crate::web::session::random_id());
         let (controls, receiver) = channel();
+        self.forget_ended();
         let job = config.job()?;
         let params = config
             .params
@@ -393,6 +440,7 @@ impl RunManager {
             }),
             recorder: OnceLock::new(),
             closed: AtomicBool::new(false),
+            closed_at: Mutex::new(None),
         });
         self.runs.write().unwrap().insert(id, run.clone());
         let recording = self.recording.clone();

@@ -9,7 +9,6 @@ use crate::store::RunOutcome;
 use labs::job::{Job, StepReport, named_scalars};
 use serde_json::{Map, Value, json};
 use std::sync::Arc;
-use std::sync::atomic::Ordering;
 use std::sync::mpsc::{Receiver, RecvTimeoutError, TryRecvError};
 use std::time::{Duration, Instant};
 
@@ -191,7 +190,7 @@ pub(super) fn proceed(run: &Arc<Run>, mut execution: Execution) {
     }
     list_outcome(run, execution.recording.as_ref(), outcome.0);
     run.set_state(outcome.0, outcome.1);
-    run.closed.store(true, Ordering::Release);
+    run.close();
 }
 
 /// Takes the next control, waiting a while for one when paused, and applies it.

@@ -36,6 +36,7 @@ pub struct ServerOptions {
     pub max_runs_per_session: usize,
     pub max_run_seconds: u64,
     pub max_request_kb: usize,
+    pub forget_runs_after_seconds: u64,
 }
 
 #[derive(Clone)]
@@ -253,7 +254,7 @@ async fn ppo_lab(
             )
         })
         .collect();
-    let maps = match map_rows(&state, &session) {
+    let maps = match map_rows(&state, &session).await {
         Ok(maps) => maps,
         Err(error) => return error,
     };
@@ -265,8 +266,12 @@ async fn ppo_lab(
 }
 
 /// Every map, shipped and saved, as {name: rows}, for a page's map chooser.
-fn map_rows(state: &AppState, session: &Session) -> Result<String, Response> {
-    let maps = api::maps::all_maps(&state.store, session)
+async fn map_rows(state: &AppState, session: &Session) -> Result<String, Response> {
+    let (store, session) = (state.store.clone(), session.clone());
+    let maps = tokio::task::spawn_blocking(move || api::maps::all_maps(&store, &session))
+        .await
+        .map_err(|e| e.to_string())
+        .and_then(|listed| listed)
         .map_err(|error| (StatusCode::INTERNAL_SERVER_ERROR, error).into_response())?;
     let rows: serde_json::Map<String, serde_json::Value> = maps
         .into_iter()
@@ -281,13 +286,13 @@ fn map_rows(state: &AppState, session: &Session) -> Result<String, Response> {
 }
 
 /// The schema and, for a lab on a map, the maps of a theory lab's section.
-fn theory_section(
+async fn theory_section(
     state: &AppState,
     session: &Session,
     lab: TheoryLab,
 ) -> Result<(String, String), Response> {
     let maps = if lab.needs_map() {
-        map_rows(state, session)?
+        map_rows(state, session).await?
     } else {
         String::new()
     };
@@ -298,7 +303,7 @@ async fn gae_lab(
     State(state): State<AppState>,
     Extension(session): Extension<Session>,
 ) -> Response {
-    let (schema, maps) = match theory_section(&state, &session, TheoryLab::GaeBias) {
+    let (schema, maps) = match theory_section(&state, &session, TheoryLab::GaeBias).await {
         Ok(section) => section,
         Err(error) => return error,
     };
@@ -316,7 +321,7 @@ async fn demonstrate_lab(
     State(state): State<AppState>,
     Extension(session): Extension<Session>,
 ) -> Response {
-    match map_rows(&state, &session) {
+    match map_rows(&state, &session).await {
         Ok(maps) => render(DemonstratePage {
             sheet: sheet("demonstrate"),
             maps,
@@ -335,7 +340,7 @@ async fn imitation_lab(
         .iter()
         .map(|&env| (env.name().to_string(), serde_json::json!(lab.schema(env))))
         .collect();
-    let maps = match map_rows(&state, &session) {
+    let maps = match map_rows(&state, &session).await {
         Ok(maps) => maps,
         Err(error) => return error,
     };
@@ -414,7 +419,7 @@ async fn apprenticeship_lab(
     State(state): State<AppState>,
     Extension(session): Extension<Session>,
 ) -> Response {
-    let maps = match map_rows(&state, &session) {
+    let maps = match map_rows(&state, &session).await {
         Ok(maps) => maps,
         Err(error) => return error,
     };
@@ -435,7 +440,7 @@ async fn compounding_lab(
     Extension(session): Extension<Session>,
 ) -> Response {
     let lab = ImitationLab::Compounding;
-    let maps = match map_rows(&state, &session) {
+    let maps = match map_rows(&state, &session).await {
         Ok(maps) => maps,
         Err(error) => return error,
     };
@@ -484,7 +489,7 @@ async fn theory_lab(
                 .into_response();
         }
     };
-    let (schema, maps) = match theory_section(&state, &session, lab) {
+    let (schema, maps) = match theory_section(&state, &session, lab).await {
         Ok(section) => section,
         Err(error) => return error,
     };
@@ -725,7 +730,10 @@ pub fn serve(args: ServerOptions) -> Result<(), String> {
         runs: Arc::new(
             RunManager::new(args.max_concurrent_runs, Some(recording))
                 .with_session_cap(args.max_runs_per_session)
-                .with_training_cap(std::time::Duration::from_secs(args.max_run_seconds)),
+                .with_training_cap(std::time::Duration::from_secs(args.max_run_seconds))
+                .forgetting_after(std::time::Duration::from_secs(
+                    args.forget_runs_after_seconds,
+                )),
         ),
         store,
         rerun,

@@ -60,8 +60,12 @@ pub async fn bundle(
         }
         None => None,
     };
-    let zip = crate::runs::export::bundle(&runs, png.as_deref())
-        .map_err(|e| ApiError::Internal(format!("the bundle failed: {e}")))?;
+    let zipped = runs.clone();
+    let zip = super::blocking(move || {
+        crate::runs::export::bundle(&zipped, png.as_deref())
+            .map_err(|e| ApiError::Internal(format!("the bundle failed: {e}")))
+    })
+    .await?;
     let name = if runs.len() == 1 {
         runs[0].id.clone()
     } else {

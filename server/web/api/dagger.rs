@@ -6,7 +6,7 @@
 
 use super::demonstrations::for_a_run;
 use super::theory::params_of;
-use super::{ApiError, body_error, storage_error};
+use super::{ApiError, blocking, body_error, storage_error};
 use crate::recording::{RecordingTarget, RunDescription};
 use crate::runs::JobOutline;
 use crate::runs::catalogue::FieldError;
@@ -44,15 +44,6 @@ pub struct Label {
     round: usize,
     position: usize,
     action: usize,
-}
-
-/// Work on a blocking thread: training and synced writes stay off the async runtime.
-async fn blocking<T: Send + 'static>(
-    work: impl FnOnce() -> Result<T, ApiError> + Send + 'static,
-) -> Result<T, ApiError> {
-    tokio::task::spawn_blocking(work)
-        .await
-        .map_err(|e| ApiError::Internal(format!("the DAgger session stopped: {e}")))?
 }
 
 /// The engine's session for a stored one.

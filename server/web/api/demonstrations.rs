@@ -42,16 +42,13 @@ pub struct DemonstrationFile {
     pub trajectories: Vec<NamedTrajectory>,
 }
 
-/// Runs a store call on a blocking thread: SQLite's synced writes stay off the async runtime.
-async fn blocking<T: Send + 'static>(
+/// A store call on a blocking thread.
+async fn with_store<T: Send + 'static>(
     store: &Arc<Store>,
     work: impl FnOnce(&Store) -> Result<T, String> + Send + 'static,
 ) -> Result<T, ApiError> {
     let store = Arc::clone(store);
-    tokio::task::spawn_blocking(move || work(&store))
-        .await
-        .map_err(|e| ApiError::Internal(format!("the database call stopped: {e}")))?
-        .map_err(storage_error)
+    super::blocking(move || work(&store).map_err(storage_error)).await
 }
 
 /// The gridworld the file's map names or spells out.
@@ -176,7 +173,7 @@ pub async fn save(
 ) -> Result<Json<Value>, ApiError> {
     let Json(file) = body.map_err(body_error)?;
     let checked = check(&state, &session, &file)?;
-    let ids = blocking(&state.store, move |store| {
+    let ids = with_store(&state.store, move |store| {
         let rows: Vec<(String, String, String)> = file
             .trajectories
             .iter()
@@ -220,7 +217,7 @@ pub async fn list(
     State(state): State<AppState>,
     Extension(session): Extension<Session>,
 ) -> Result<Json<Value>, ApiError> {
-    let all = blocking(&state.store, move |store| store.demonstrations(&session.0)).await?;
+    let all = with_store(&state.store, move |store| store.demonstrations(&session.0)).await?;
     Ok(Json(json!({ "demonstrations": all })))
 }
 
@@ -302,7 +299,7 @@ async fn fetch(
     ids: Vec<i64>,
 ) -> Result<Vec<Demonstration>, ApiError> {
     let owner = session.0.clone();
-    let found = blocking(&state.store, move |store| {
+    let found = with_store(&state.store, move |store| {
         ids.iter()
             .map(|&id| store.demonstration(id, &owner).map(|d| (id, d)))
             .collect::<Result<Vec<_>, _>>()
@@ -368,7 +365,7 @@ pub async fn rename(
     let Json(Rename { name }) = body.map_err(body_error)?;
     check_name("name", &name)?;
     let renamed = name.clone();
-    let found = blocking(&state.store, move |store| {
+    let found = with_store(&state.store, move |store| {
         store.rename_demonstration(id, &session.0, &name)
     })
     .await?;
@@ -383,7 +380,7 @@ pub async fn delete(
     Extension(session): Extension<Session>,
     Path(id): Path<i64>,
 ) -> Result<Json<Value>, ApiError> {
-    let found = blocking(&state.store, move |store| {
+    let found = with_store(&state.store, move |store| {
         store.delete_demonstration(id, &session.0)
     })
     .await?;

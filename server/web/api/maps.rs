@@ -1,6 +1,6 @@
 //! Gridworld maps: the shipped ones and those users saved.
 
-use super::{ApiError, body_error, check_name, storage_error};
+use super::{ApiError, blocking, body_error, check_name, storage_error};
 use crate::runs::catalogue::FieldError;
 use crate::web::AppState;
 use crate::web::session::Session;
@@ -29,7 +29,8 @@ pub async fn list_maps(
     State(state): State<AppState>,
     Extension(session): Extension<Session>,
 ) -> Result<Json<Value>, ApiError> {
-    let maps = all_maps(&state.store, &session).map_err(storage_error)?;
+    let store = state.store.clone();
+    let maps = blocking(move || all_maps(&store, &session).map_err(storage_error)).await?;
     Ok(Json(json!({ "maps": maps })))
 }
 
@@ -56,12 +57,16 @@ pub async fn save_map(
         )
         .into());
     }
-    let map = crate::runs::catalogue::parse_map("text", &text)?;
-    state
-        .store
-        .save_map(&session.0, &name, &map.to_text())
-        .map_err(storage_error)?;
-    Ok(Json(json!({ "saved": name })))
+    let store = state.store.clone();
+    let saved = name.clone();
+    blocking(move || {
+        let map = crate::runs::catalogue::parse_map("text", &text)?;
+        store
+            .save_map(&session.0, &name, &map.to_text())
+            .map_err(storage_error)
+    })
+    .await?;
+    Ok(Json(json!({ "saved": saved })))
 }
 
 /// A map the session saved, as text for `find_map`, or what the name is not (in the words of

@@ -117,6 +117,16 @@ pub(crate) fn check_name(field: &str, name: &str) -> Result<(), FieldError> {
     }
 }
 
+/// Work on a blocking thread: SQLite's synced writes, map parsing, building a run's job and
+/// zipping a bundle stay off the async runtime's threads.
+pub(crate) async fn blocking<T: Send + 'static>(
+    work: impl FnOnce() -> Result<T, ApiError> + Send + 'static,
+) -> Result<T, ApiError> {
+    tokio::task::spawn_blocking(work)
+        .await
+        .map_err(|e| ApiError::Internal(format!("the server's work on the request stopped: {e}")))?
+}
+
 pub(crate) fn storage_error(error: String) -> ApiError {
     ApiError::Internal(error)
 }

@@ -1,6 +1,6 @@
 //! Presets: the shipped ones of each lab and those users saved.
 
-use super::{ApiError, body_error, check_name, storage_error};
+use super::{ApiError, blocking, body_error, check_name, storage_error};
 use crate::runs::catalogue::FieldError;
 use crate::web::AppState;
 use crate::web::session::Session;
@@ -30,8 +30,9 @@ pub async fn list_presets(
 ) -> Result<Json<Value>, ApiError> {
     check_lab(&lab)?;
     let mut presets = crate::store::presets::builtin(&lab);
-    let saved = state.store.presets(&session.0, &lab);
-    presets.extend(saved.map_err(storage_error)?);
+    let store = state.store.clone();
+    let saved = blocking(move || store.presets(&session.0, &lab).map_err(storage_error)).await?;
+    presets.extend(saved);
     Ok(Json(json!({ "presets": presets })))
 }
 
@@ -60,14 +61,14 @@ pub async fn save_preset(
         )
         .into());
     }
-    state
-        .store
-        .save_preset(
-            &session.0,
-            &lab,
-            &preset.name,
-            preset.query.trim_start_matches('?'),
-        )
-        .map_err(storage_error)?;
-    Ok(Json(json!({ "saved": preset.name })))
+    let store = state.store.clone();
+    let name = preset.name.clone();
+    blocking(move || {
+        let query = preset.query.trim_start_matches('?');
+        store
+            .save_preset(&session.0, &lab, &preset.name, query)
+            .map_err(storage_error)
+    })
+    .await?;
+    Ok(Json(json!({ "saved": name })))
 }

@@ -1,6 +1,6 @@
 //! Recordings: list, download, delete.
 
-use super::{ApiError, storage_error};
+use super::{ApiError, blocking, storage_error};
 use crate::runs::catalogue::FieldError;
 use crate::web::AppState;
 use crate::web::session::Session;
@@ -27,7 +27,8 @@ pub async fn list_recordings(
     State(state): State<AppState>,
     Extension(session): Extension<Session>,
 ) -> Result<Json<Value>, ApiError> {
-    let entries = state.store.recordings(&session.0).map_err(storage_error)?;
+    let store = state.store.clone();
+    let entries = blocking(move || store.recordings(&session.0).map_err(storage_error)).await?;
     let mut listed = Vec::new();
     for entry in entries {
         let size = recording_path(&state, &entry.id)
@@ -59,12 +60,12 @@ pub async fn download_recording(
     let path = recording_path(&state, &id)?;
     let store = state.store.clone();
     let (asked, owner) = (id.clone(), session.0.clone());
-    let may_open = tokio::task::spawn_blocking(move || {
-        store.may_open_recording(&asked, &owner, key.as_deref())
+    let may_open = blocking(move || {
+        store
+            .may_open_recording(&asked, &owner, key.as_deref())
+            .map_err(storage_error)
     })
-    .await
-    .map_err(|e| ApiError::Internal(e.to_string()))?
-    .map_err(storage_error)?;
+    .await?;
     if !may_open {
         return Err(ApiError::NotFound(format!("recording '{id}'")));
     }
@@ -108,10 +109,13 @@ pub async fn delete_recording(
         )
         .into());
     }
-    let listed = state
-        .store
-        .remove_recording(&id, &session.0)
-        .map_err(storage_error)?;
+    let (store, removing) = (state.store.clone(), id.clone());
+    let listed = blocking(move || {
+        store
+            .remove_recording(&removing, &session.0)
+            .map_err(storage_error)
+    })
+    .await?;
     if !listed {
         return Err(ApiError::NotFound(format!("recording '{id}'")));
     }

@@ -1,6 +1,6 @@
 //! Runs: create, list, inspect, control and delete.
 
-use super::{ApiError, body_error};
+use super::{ApiError, blocking, body_error};
 use crate::runs::catalogue::FieldError;
 use crate::runs::catalogue::RunRequest;
 use crate::runs::{Control, RunManager};
@@ -23,14 +23,24 @@ pub async fn create_run(
     if let Some(why) = state.runs.refuse_another(&session.0) {
         return Err(ApiError::TooMany(why));
     }
-    let mut config =
-        request.validate(&|name| super::maps::saved_map(&state.store, &session, name))?;
+    let (store, visitor) = (state.store.clone(), session.clone());
+    let checked = request.clone();
+    let mut config = blocking(move || {
+        let saved = |name: &str| super::maps::saved_map(&store, &visitor, name);
+        Ok(checked.validate(&saved)?)
+    })
+    .await?;
     if let Some(ids) = &request.demonstrations {
         config.learn_from(super::demonstrations::for_a_run(&state, &session, ids).await?)?;
     }
-    let run = state.runs.create(config, &session.0).map_err(|e| {
-        FieldError::new("params", Value::Null, "parameters the lab can run with", e)
-    })?;
+    let (runs, owner) = (state.runs.clone(), session.0.clone());
+    // Building the job (its networks, its map's model) is work too.
+    let run = blocking(move || {
+        runs.create(config, &owner).map_err(|e| {
+            FieldError::new("params", Value::Null, "parameters the lab can run with", e).into()
+        })
+    })
+    .await?;
     Ok((StatusCode::CREATED, Json(shown(&state.runs, &run))).into_response())
 }
 

@@ -627,6 +627,7 @@ pub fn router(state: AppState) -> Router {
             "/api/presets/{lab}",
             get(api::presets::list_presets).post(api::presets::save_preset),
         )
+        .layer(axum::middleware::from_fn(api::json_errors))
         .layer(axum::middleware::from_fn(origin::same_origin_only))
         .layer(axum::middleware::from_fn(session::attach))
         .with_state(state)

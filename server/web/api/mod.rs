@@ -117,6 +117,43 @@ pub(crate) fn check_name(field: &str, name: &str) -> Result<(), FieldError> {
     }
 }
 
+/// Every error of the API is JSON that says what was wrong: the few that axum writes itself as
+/// text (a path segment of the wrong type, a route that does not exist, a method it does not
+/// take) are rewritten so, a 400 naming the path as its field.
+pub async fn json_errors(
+    request: axum::extract::Request,
+    next: axum::middleware::Next,
+) -> Response {
+    if !request.uri().path().starts_with("/api/") {
+        return next.run(request).await;
+    }
+    let path = request.uri().path().to_string();
+    let response = next.run(request).await;
+    let status = response.status();
+    let is_json = response
+        .headers()
+        .get(axum::http::header::CONTENT_TYPE)
+        .is_some_and(|t| t.as_bytes().starts_with(b"application/json"));
+    if !(status.is_client_error() || status.is_server_error()) || is_json {
+        return response;
+    }
+    let text = axum::body::to_bytes(response.into_body(), 64 * 1024)
+        .await
+        .map(|bytes| String::from_utf8_lossy(&bytes).into_owned())
+        .unwrap_or_default();
+    let error = if text.is_empty() {
+        format!("{path}: {}", status.canonical_reason().unwrap_or("refused"))
+    } else {
+        text
+    };
+    let mut body = json!({ "error": error });
+    if status == StatusCode::BAD_REQUEST {
+        body["field"] = json!("path");
+        body["value"] = json!(path);
+    }
+    (status, Json(body)).into_response()
+}
+
 /// Work on a blocking thread: SQLite's synced writes, map parsing, building a run's job and
 /// zipping a bundle stay off the async runtime's threads.
 pub(crate) async fn blocking<T: Send + 'static>(

@@ -21,6 +21,8 @@ const GROUPS: [&str; 8] = [
     "imitation",
     "irl",
 ];
+/// Not part of a plain `policylab bench`: it takes a minute and the whole machine.
+const LOAD: &str = "load";
 const SEEDS: u64 = 10;
 const BUDGET: u64 = 100_000;
 
@@ -32,15 +34,18 @@ pub struct BenchArgs {
     /// Print JSON figures instead of a table.
     #[arg(long)]
     pub json: bool,
+    /// How long `--only load` keeps its classroom going.
+    #[arg(long, default_value_t = 60)]
+    pub seconds: u64,
 }
 
 pub fn run(args: &BenchArgs) -> Result<(), String> {
     let groups: Vec<&str> = match args.only.as_deref() {
         None => GROUPS.to_vec(),
-        Some(group) if GROUPS.contains(&group) => vec![group],
+        Some(group) if GROUPS.contains(&group) || group == LOAD => vec![group],
         Some(other) => {
             return Err(format!(
-                "--only: unknown benchmark group '{other}' ({})",
+                "--only: unknown benchmark group '{other}' ({}, {LOAD})",
                 GROUPS.join(", ")
             ));
         }
@@ -77,6 +82,10 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
             }
             "irl" => {
                 figures.insert("maxent_irl_1024_states".into(), irl_timings()?);
+            }
+            LOAD => {
+                let classroom = super::load_bench::classroom(args.seconds)?;
+                figures.insert("classroom_load".into(), classroom);
             }
             _ => {
                 figures.insert("nn_forward_backward".into(), nn_forward_backward());

@@ -5,6 +5,7 @@ mod bench;
 mod gae;
 mod imitation;
 mod irl;
+mod load_bench;
 mod schema_options;
 mod serve;
 mod simulate;

@@ -9,7 +9,10 @@ use std::sync::Arc;
 use std::time::Duration;
 
 pub(super) fn spawn(run: Arc<Run>, animation: Box<dyn Animation>) {
-    std::thread::spawn(move || animate(&run, animation));
+    std::thread::spawn(move || {
+        super::pool::yield_to_the_pages();
+        animate(&run, animation)
+    });
 }
 
 fn keeps_animating(run: &Run) -> bool {

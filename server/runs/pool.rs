@@ -80,7 +80,10 @@ impl WorkerPool {
             let queue = pool.queue.clone();
             std::thread::Builder::new()
                 .name(format!("policylab-worker-{index}"))
-                .spawn(move || work(&queue))
+                .spawn(move || {
+                    yield_to_the_pages();
+                    work(&queue)
+                })
                 .expect("the operating system starts a worker thread");
         }
         pool
@@ -108,6 +111,17 @@ impl WorkerPool {
             .lock()
             .expect("the job queue is never poisoned")
             .ahead_of(ticket)
+    }
+}
+
+/// Lowers the calling thread's priority to the least (Linux nice 19, a thread's own): training and
+/// animation take what the server's threads leave, so pages and sockets answer at once however
+/// many runs train.
+pub fn yield_to_the_pages() {
+    // Safe: setpriority only reads its arguments; on Linux, who = 0 is the calling thread.
+    #[cfg(target_os = "linux")]
+    unsafe {
+        libc::setpriority(libc::PRIO_PROCESS, 0, 19);
     }
 }
 

@@ -1,0 +1,223 @@
+//! `policylab bench --only load`: a classroom on loopback. 50 sessions each start a CartPole
+//! PPO run (all 50 train at once), 200 viewers watch them over the real WebSocket (four a run,
+//! each with its run's session), and pages are loaded throughout, for `--seconds`. The figures:
+//! errors, metrics that arrived out of order (dropped or repeated), how late metrics reach a
+//! viewer, how long a page takes, and the process's peak memory.
+
+use super::watch_bench::now_ms;
+use crate::runs::RunManager;
+use crate::runs::catalogue::RunRequest;
+use crate::runs::headless::quantile;
+use crate::store::Store;
+use crate::web::session::{COOKIE, random_id};
+use crate::web::{AppState, router};
+use futures_util::StreamExt;
+use serde_json::{Value, json};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::time::{Duration, Instant};
+use tokio::io::{AsyncReadExt, AsyncWriteExt};
+use tokio_tungstenite::tungstenite::Message;
+use tokio_tungstenite::tungstenite::client::IntoClientRequest;
+
+const SESSIONS: usize = 50;
+const VIEWERS_PER_RUN: usize = 4;
+
+/// What one viewer saw.
+#[derive(Default)]
+struct Watched {
+    metrics: u64,
+    out_of_order: u64,
+    /// Milliseconds from publication to arrival, of the metrics published after it connected.
+    latencies: Vec<f64>,
+}
+
+/// Counts every metric of one run's socket until `deadline`, checking they come one after
+/// another.
+async fn watch(
+    address: std::net::SocketAddr,
+    run: String,
+    session: String,
+    deadline: Instant,
+) -> Result<Watched, String> {
+    let mut request = format!("ws://{address}/api/runs/{run}/ws")
+        .into_client_request()
+        .map_err(|e| e.to_string())?;
+    let cookie = format!("{COOKIE}={session}");
+    request
+        .headers_mut()
+        .insert("cookie", cookie.parse().map_err(|e| format!("{e}"))?);
+    let (mut socket, _) = tokio_tungstenite::connect_async(request)
+        .await
+        .map_err(|e| e.to_string())?;
+    let connected_ms = now_ms();
+    let mut watched = Watched::default();
+    let mut last_index = 0;
+    loop {
+        let left = deadline.saturating_duration_since(Instant::now());
+        let message = match tokio::time::timeout(left, socket.next()).await {
+            Err(_) => return Ok(watched),
+            Ok(Some(Ok(message))) => message,
+            Ok(other) => return Err(format!("the socket of {run} ended: {other:?}")),
+        };
+        let Message::Text(text) = message else {
+            continue;
+        };
+        let event: Value = serde_json::from_str(&text).map_err(|e| e.to_string())?;
+        if event["type"] != "metrics" {
+            continue;
+        }
+        let index = event["index"].as_u64().unwrap_or(0);
+        watched.metrics += 1;
+        watched.out_of_order += u64::from(index != last_index + 1);
+        last_index = index;
+        let sent = event["sent_at_ms"].as_u64().unwrap_or(0);
+        if sent >= connected_ms {
+            watched.latencies.push(now_ms().saturating_sub(sent) as f64);
+        }
+    }
+}
+
+/// One page load over a fresh connection: milliseconds to the last byte, or why it failed.
+async fn load_page(address: std::net::SocketAddr, session: &str) -> Result<f64, String> {
+    let started = Instant::now();
+    let mut stream = tokio::net::TcpStream::connect(address)
+        .await
+        .map_err(|e| e.to_string())?;
+    let request = format!(
+        "GET /lab/ppo HTTP/1.1\r\nHost: {address}\r\nCookie: {COOKIE}={session}\r\nConnection: close\r\n\r\n"
+    );
+    stream
+        .write_all(request.as_bytes())
+        .await
+        .map_err(|e| e.to_string())?;
+    let mut response = Vec::new();
+    stream
+        .read_to_end(&mut response)
+        .await
+        .map_err(|e| e.to_string())?;
+    if !response.starts_with(b"HTTP/1.1 200") {
+        return Err(String::from_utf8_lossy(&response[..response.len().min(80)]).into_owned());
+    }
+    Ok(started.elapsed().as_secs_f64() * 1000.0)
+}
+
+/// Kilobytes of the process's peak resident memory (Linux), if it can be read.
+fn peak_memory_kib() -> Option<u64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    line.split_whitespace().nth(1)?.parse().ok()
+}
+
+fn summary(mut values: Vec<f64>) -> Value {
+    values.sort_by(f64::total_cmp);
+    json!({
+        "p50": quantile(&values, 0.5),
+        "p99": quantile(&values, 0.99),
+        "max": values.last(),
+        "count": values.len(),
+    })
+}
+
+pub fn classroom(seconds: u64) -> Result<Value, String> {
+    let runtime = tokio::runtime::Runtime::new().map_err(|e| e.to_string())?;
+    let data = std::env::temp_dir().join(format!("policylab-load-{}", std::process::id()));
+    let store = Arc::new(Store::open(&data)?);
+    let recording = crate::runs::Recording {
+        target: crate::recording::RecordingTarget {
+            directory: crate::recording::recordings_dir(&data),
+            proxy_url: None,
+        },
+        store: Some(store.clone()),
+    };
+    let state = AppState {
+        runs: Arc::new(RunManager::new(SESSIONS, Some(recording))),
+        store,
+        rerun: None,
+    };
+    let request = RunRequest {
+        env: "cartpole".into(),
+        map: None,
+        map_text: None,
+        algo: "ppo-clip".into(),
+        params: [("total_steps".to_string(), 1e9)].into(),
+        seed: 0,
+        demonstrations: None,
+        features: None,
+        transfer_map: None,
+    };
+    let config = request
+        .validate(&|_| Err("a saved map".into()))
+        .map_err(|e| e.error)?;
+    let sessions: Vec<String> = (0..SESSIONS).map(|_| random_id()).collect();
+    let runs = sessions
+        .iter()
+        .map(|session| state.runs.create(config.clone(), session))
+        .collect::<Result<Vec<_>, _>>()?;
+    let deadline = Instant::now() + Duration::from_secs(seconds);
+    let figures = runtime.block_on(async {
+        let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
+            .await
+            .map_err(|e| e.to_string())?;
+        let address = listener.local_addr().map_err(|e| e.to_string())?;
+        tokio::spawn(axum::serve(listener, router(state.clone())).into_future());
+        let viewers: Vec<_> = (0..SESSIONS * VIEWERS_PER_RUN)
+            .map(|i| {
+                let (run, session) = (
+                    runs[i % SESSIONS].id.clone(),
+                    sessions[i % SESSIONS].clone(),
+                );
+                tokio::spawn(watch(address, run, session, deadline))
+            })
+            .collect();
+        let page_errors = Arc::new(AtomicU64::new(0));
+        let pages = {
+            let (errors, session) = (page_errors.clone(), sessions[0].clone());
+            tokio::spawn(async move {
+                let mut times = Vec::new();
+                while Instant::now() < deadline {
+                    match load_page(address, &session).await {
+                        Ok(ms) => times.push(ms),
+                        Err(_) => {
+                            errors.fetch_add(1, Ordering::Relaxed);
+                        }
+                    }
+                    tokio::time::sleep(Duration::from_millis(100)).await;
+                }
+                times
+            })
+        };
+        let (mut errors, mut metrics, mut out_of_order) = (0u64, 0u64, 0u64);
+        let mut latencies = Vec::new();
+        for viewer in viewers {
+            match viewer.await {
+                Ok(Ok(watched)) => {
+                    metrics += watched.metrics;
+                    out_of_order += watched.out_of_order;
+                    latencies.extend(watched.latencies);
+                }
+                _ => errors += 1,
+            }
+        }
+        let page_times = pages.await.map_err(|e| e.to_string())?;
+        Ok::<_, String>(json!({
+            "viewer_errors": errors,
+            "page_errors": page_errors.load(Ordering::Relaxed),
+            "metrics_received": metrics,
+            "metrics_dropped_or_repeated": out_of_order,
+            "metric_latency_ms": summary(latencies),
+            "page_load_ms": summary(page_times),
+        }))
+    })?;
+    let updates: usize = runs.iter().map(|run| run.updates()).sum();
+    state.runs.shutdown(Duration::from_secs(10));
+    let _ = std::fs::remove_dir_all(&data);
+    let mut figures = figures;
+    figures["sessions"] = json!(SESSIONS);
+    figures["runs_training_at_once"] = json!(SESSIONS);
+    figures["viewers"] = json!(SESSIONS * VIEWERS_PER_RUN);
+    figures["seconds"] = json!(seconds);
+    figures["updates_trained"] = json!(updates);
+    figures["peak_memory_mib"] = json!(peak_memory_kib().map(|k| k / 1024));
+    Ok(figures)
+}

@@ -1182,3 +1182,31 @@ async fn a_run_refuses_live_changes_past_its_limit() {
     let (status, _) = post(&server, &path, json!({"action": "stop"})).await;
     assert_eq!(status, 200);
 }
+
+/// A session may name itself; the name is its own, and a bad one is refused by field.
+#[tokio::test]
+async fn a_session_names_itself_and_keeps_the_name_to_itself() {
+    let server = Server::start_with(&["--no-rerun"]);
+    let (_, unnamed) = get(&server, "/api/session").await;
+    assert_eq!(unnamed["display_name"], Value::Null);
+    let (status, _) = put(&server, "/api/session", json!({"display_name": "Ada L."})).await;
+    assert_eq!(status, 200);
+    let (_, named) = get(&server, "/api/session").await;
+    assert_eq!(named["display_name"], "Ada L.");
+    let (status, refused) = put(&server, "/api/session", json!({"display_name": "<script>"})).await;
+    assert_eq!(
+        (status, refused["field"].as_str()),
+        (400, Some("display_name")),
+        "{refused}"
+    );
+    let stranger = common::client_of(&policylab::web::session::random_id());
+    let theirs: Value = stranger
+        .get(server.url("/api/session"))
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    assert_eq!(theirs["display_name"], Value::Null);
+}

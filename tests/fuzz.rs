@@ -221,6 +221,11 @@ async fn mutated_json_inputs_are_refused_by_field_and_never_break_the_server() {
             json!({"text": "S..\n..G\n"}),
         ),
         (
+            Method::PUT,
+            "/api/session".into(),
+            json!({"display_name": "fuzzed"}),
+        ),
+        (
             Method::POST,
             "/api/presets/ppo".into(),
             json!({"name": "fuzzed", "query": "clip_eps=0.3"}),

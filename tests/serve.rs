@@ -29,3 +29,45 @@ async fn serve_prints_its_url_and_serves_pages_and_embedded_assets() {
         404
     );
 }
+
+/// Bound to every interface, the server says that it is open to the network; on loopback,
+/// that only this machine reaches it and how to open it.
+#[test]
+fn the_start_message_says_who_can_reach_the_server() {
+    use std::io::{BufRead, BufReader};
+    let data = std::env::temp_dir().join(format!("policylab-host-{}", std::process::id()));
+    let ports = [
+        common::free_port().to_string(),
+        common::free_port().to_string(),
+    ];
+    for (host, expected) in [
+        ("0.0.0.0", "Open to the network"),
+        ("127.0.0.1", "--host 0.0.0.0 opens it to a classroom"),
+    ] {
+        let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_policylab"))
+            .args([
+                "serve",
+                "--host",
+                host,
+                "--port",
+                "0",
+                "--no-rerun",
+                "--data-dir",
+            ])
+            .arg(&data)
+            .args(["--rerun-port", &ports[0], "--viewer-port", &ports[1]])
+            .stdout(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        let mut lines = BufReader::new(child.stdout.take().unwrap()).lines();
+        let first = lines.next().unwrap().unwrap();
+        let second = lines.next().unwrap().unwrap();
+        child.kill().unwrap();
+        child.wait().unwrap();
+        assert!(
+            first.starts_with("policylab is serving on http://"),
+            "{first}"
+        );
+        assert!(second.contains(expected), "{host}: {second}");
+    }
+}

@@ -10,7 +10,7 @@ use std::sync::Mutex;
 
 /// The schema's history, oldest first: a database at `PRAGMA user_version = n` has had the
 /// first n applied. Never edit one that has shipped; add the next.
-const MIGRATIONS: [&str; 5] = [
+const MIGRATIONS: [&str; 6] = [
     "CREATE TABLE IF NOT EXISTS maps (name TEXT PRIMARY KEY, text TEXT NOT NULL, saved_at TEXT NOT NULL);
      CREATE TABLE IF NOT EXISTS presets (lab TEXT NOT NULL, name TEXT NOT NULL, query TEXT NOT NULL,
          saved_at TEXT NOT NULL, PRIMARY KEY (lab, name));
@@ -49,6 +49,8 @@ const MIGRATIONS: [&str; 5] = [
      INSERT INTO owned_presets SELECT '', lab, name, query, saved_at FROM presets;
      DROP TABLE presets;
      ALTER TABLE owned_presets RENAME TO presets;",
+    "CREATE TABLE sessions (id TEXT PRIMARY KEY, display_name TEXT NOT NULL,
+         named_at TEXT NOT NULL);",
 ];
 
 /// Applies the migrations the database has not had yet, each in one transaction.
@@ -119,6 +121,30 @@ impl Store {
             .lock()
             .map_err(|_| "the database lock was poisoned".to_string())?;
         work(&connection).map_err(|e| format!("database: {e}"))
+    }
+
+    /// The name a session goes by, replacing the one it had.
+    pub fn set_display_name(&self, session: &str, name: &str) -> Result<(), String> {
+        self.with(|c| {
+            c.execute(
+                "INSERT INTO sessions (id, display_name, named_at) VALUES (?1, ?2, datetime('now'))
+                 ON CONFLICT (id) DO UPDATE SET display_name = excluded.display_name,
+                     named_at = excluded.named_at",
+                [session, name],
+            )
+            .map(|_| ())
+        })
+    }
+
+    pub fn display_name(&self, session: &str) -> Result<Option<String>, String> {
+        self.with(|c| {
+            c.query_row(
+                "SELECT display_name FROM sessions WHERE id = ?1",
+                [session],
+                |row| row.get(0),
+            )
+            .optional()
+        })
     }
 
     pub fn save_map(&self, owner: &str, name: &str, text: &str) -> Result<(), String> {

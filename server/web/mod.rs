@@ -622,6 +622,10 @@ pub fn router(state: AppState) -> Router {
         )
         .route("/recordings", get(recordings_page))
         .route("/api/rerun", get(rerun_links))
+        .route(
+            "/api/session",
+            get(api::session::show).put(api::session::name),
+        )
         .route("/api/maps/{name}", axum::routing::put(api::maps::save_map))
         .route(
             "/api/presets/{lab}",
@@ -747,6 +751,14 @@ pub fn serve(args: ServerOptions) -> Result<(), String> {
             .map_err(|e| format!("cannot listen on {address}: {e} (try --port)"))?;
         let local = listener.local_addr().map_err(|e| e.to_string())?;
         println!("policylab is serving on http://{local}/");
+        if local.ip().is_loopback() {
+            println!("Only this machine can reach it; --host 0.0.0.0 opens it to a classroom.");
+        } else {
+            println!(
+                "Open to the network: every machine that can reach this one on port {} may use the labs (each browser gets a private session).",
+                local.port()
+            );
+        }
         if let Some(links) = &state.rerun {
             println!("Rerun: web viewer {} , proxy {}", links.viewer, links.proxy);
         }

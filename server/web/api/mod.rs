@@ -18,6 +18,7 @@ pub mod maps;
 pub mod presets;
 pub mod recordings;
 pub mod runs;
+pub mod session;
 pub mod theory;
 
 pub enum ApiError {

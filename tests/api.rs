@@ -28,6 +28,11 @@ async fn put(server: &Server, path: &str, body: Value) -> (u16, Value) {
     request_json(server, Method::PUT, path, body).await
 }
 
+/// A CartPole run that trains until it is stopped.
+fn long_run() -> Value {
+    json!({"env": "cartpole", "algo": "ppo-clip", "params": {"total_steps": 100_000_000}})
+}
+
 async fn get(server: &Server, path: &str) -> (u16, Value) {
     status_and_json(server.client().get(server.url(path)).send().await.unwrap()).await
 }
@@ -655,8 +660,7 @@ async fn a_request_beyond_the_budget_is_refused_naming_the_parameters_and_the_li
 #[tokio::test]
 async fn a_socket_message_over_the_limit_closes_that_socket_only() {
     let server = Server::start_with(&["--no-rerun"]);
-    let body =
-        json!({"env": "cartpole", "algo": "ppo-clip", "params": {"total_steps": 100_000_000}});
+    let body = long_run();
     let id = server.create_run(&body).await;
     let mut flooding = server.socket(&format!("/api/runs/{id}/ws")).await;
     let huge =
@@ -714,8 +718,7 @@ async fn a_new_browser_is_given_a_private_session_cookie() {
 #[tokio::test]
 async fn another_session_is_told_a_run_does_not_exist_and_cannot_touch_it() {
     let server = Server::start_with(&["--no-rerun"]);
-    let body =
-        json!({"env": "cartpole", "algo": "ppo-clip", "params": {"total_steps": 100_000_000}});
+    let body = long_run();
     let (id, other) = (
         server.create_run(&body).await,
         server.create_run(&body).await,
@@ -967,8 +970,7 @@ async fn wait_until(
 #[tokio::test]
 async fn a_paused_run_gives_its_worker_to_the_next_in_the_queue() {
     let server = Server::start_with(&["--no-rerun", "--max-concurrent-runs", "1"]);
-    let long =
-        json!({"env": "cartpole", "algo": "ppo-clip", "params": {"total_steps": 100_000_000}});
+    let long = long_run();
     let first = server.create_run(&long).await;
     wait_until(&server, &first, "running", |r| r["state"] == "running").await;
     let (_, second) = post(
@@ -1051,8 +1053,7 @@ async fn a_paused_run_gives_its_worker_to_the_next_in_the_queue() {
 #[tokio::test]
 async fn a_session_at_its_cap_is_refused_a_run_and_told_which_limit() {
     let server = Server::start_with(&["--no-rerun", "--max-runs-per-session", "2"]);
-    let long =
-        json!({"env": "cartpole", "algo": "ppo-clip", "params": {"total_steps": 100_000_000}});
+    let long = long_run();
     let first = server.create_run(&long).await;
     server.create_run(&long).await;
     let (status, refused) = post(&server, "/api/runs", long.clone()).await;
@@ -1088,8 +1089,7 @@ async fn a_session_at_its_cap_is_refused_a_run_and_told_which_limit() {
 #[tokio::test]
 async fn a_run_over_the_training_time_limit_is_stopped_saying_which_limit() {
     let server = Server::start_with(&["--no-rerun", "--max-run-seconds", "1"]);
-    let long =
-        json!({"env": "cartpole", "algo": "ppo-clip", "params": {"total_steps": 100_000_000}});
+    let long = long_run();
     let id = server.create_run(&long).await;
     let run = wait_until(&server, &id, "stopped", |r| r["state"] == "stopped").await;
     assert!(run["updates"].as_u64().unwrap() > 0, "{run}");
@@ -1156,8 +1156,7 @@ async fn a_run_over_for_a_while_leaves_memory_and_its_recording_stays_listed() {
 #[tokio::test]
 async fn a_run_refuses_live_changes_past_its_limit() {
     let server = Server::start_with(&["--no-rerun"]);
-    let long =
-        json!({"env": "cartpole", "algo": "ppo-clip", "params": {"total_steps": 100_000_000}});
+    let long = long_run();
     let id = server.create_run(&long).await;
     let path = format!("/api/runs/{id}/control");
     let change = json!({"action": "set", "name": "clip_eps", "value": 0.25});

@@ -188,6 +188,16 @@ async fn watching_a_run_and_recording_it_change_no_metric() {
     );
 }
 
+/// Runs a bundle's command line (its `command.txt`) into a fresh directory: the metrics CSV it
+/// writes.
+fn rerun_csv(command: &str, name: &str) -> String {
+    let out = std::env::temp_dir().join(format!("policylab-{name}-{}", std::process::id()));
+    let mut args: Vec<&str> = command.split_whitespace().skip(1).collect();
+    args.extend(["--out", out.to_str().unwrap()]);
+    policylab_json_lines(&args);
+    std::fs::read_to_string(out.join("metrics.csv")).unwrap()
+}
+
 #[test]
 fn stopping_the_server_finishes_open_recordings() {
     let server = Server::start_with(&["--no-rerun"]);
@@ -340,14 +350,7 @@ async fn value_iteration_is_a_run_like_training_streamed_recorded_and_exported()
     let csv = bundle.text(&format!("{id}/metrics.csv"));
     assert!(csv.starts_with("update,sweeps,bellman_residual,start_value,policy_changes\n"));
     assert_eq!(csv.lines().count(), metrics.len() + 1);
-    let out = std::env::temp_dir().join(format!("policylab-vi-{}", std::process::id()));
-    let mut args: Vec<&str> = command.split_whitespace().skip(1).collect();
-    args.extend(["--out", out.to_str().unwrap()]);
-    policylab_json_lines(&args);
-    assert_eq!(
-        std::fs::read_to_string(out.join("metrics.csv")).unwrap(),
-        csv
-    );
+    assert_eq!(rerun_csv(&command, "vi"), csv);
 }
 
 #[tokio::test]
@@ -535,12 +538,8 @@ async fn irl_is_a_run_one_iteration_per_step_as_the_command_line_computes_it() {
             && command.contains("--transfer-map two_goals"),
         "{command}"
     );
-    let out = std::env::temp_dir().join(format!("policylab-irl-{}", std::process::id()));
-    let mut args: Vec<&str> = command.split_whitespace().skip(1).collect();
-    args.extend(["--out", out.to_str().unwrap()]);
-    policylab_json_lines(&args);
     assert_eq!(
-        std::fs::read_to_string(out.join("metrics.csv")).unwrap(),
+        rerun_csv(&command, "irl"),
         bundle.text(&format!("{id}/metrics.csv"))
     );
 }
@@ -592,12 +591,8 @@ async fn apprenticeship_is_a_run_one_projection_per_step_as_the_command_line_com
         command.contains("--algo apprenticeship") && command.contains("--features coords,celltype"),
         "{command}"
     );
-    let out = std::env::temp_dir().join(format!("policylab-apprenticeship-{}", std::process::id()));
-    let mut args: Vec<&str> = command.split_whitespace().skip(1).collect();
-    args.extend(["--out", out.to_str().unwrap()]);
-    policylab_json_lines(&args);
     assert_eq!(
-        std::fs::read_to_string(out.join("metrics.csv")).unwrap(),
+        rerun_csv(&command, "apprenticeship"),
         bundle.text(&format!("{id}/metrics.csv"))
     );
 }

@@ -4,7 +4,7 @@
 //! errors, metrics that arrived out of order (dropped or repeated), how late metrics reach a
 //! viewer, how long a page takes, and the process's peak memory.
 
-use super::watch_bench::now_ms;
+use super::watch_bench::{now_ms, open_viewer};
 use crate::runs::RunManager;
 use crate::runs::catalogue::RunRequest;
 use crate::runs::headless::quantile;
@@ -18,7 +18,6 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::{Duration, Instant};
 use tokio::io::{AsyncReadExt, AsyncWriteExt};
 use tokio_tungstenite::tungstenite::Message;
-use tokio_tungstenite::tungstenite::client::IntoClientRequest;
 
 const SESSIONS: usize = 50;
 const VIEWERS_PER_RUN: usize = 4;
@@ -40,16 +39,7 @@ async fn watch(
     session: String,
     deadline: Instant,
 ) -> Result<Watched, String> {
-    let mut request = format!("ws://{address}/api/runs/{run}/ws")
-        .into_client_request()
-        .map_err(|e| e.to_string())?;
-    let cookie = format!("{COOKIE}={session}");
-    request
-        .headers_mut()
-        .insert("cookie", cookie.parse().map_err(|e| format!("{e}"))?);
-    let (mut socket, _) = tokio_tungstenite::connect_async(request)
-        .await
-        .map_err(|e| e.to_string())?;
+    let mut socket = open_viewer(address, &run, &session).await?;
     let connected_ms = now_ms();
     let mut watched = Watched::default();
     let mut last_index = 0;

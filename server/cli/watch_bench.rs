@@ -31,6 +31,28 @@ fn request() -> RunRequest {
     }
 }
 
+pub(super) type Socket =
+    tokio_tungstenite::WebSocketStream<tokio_tungstenite::MaybeTlsStream<tokio::net::TcpStream>>;
+
+/// A viewer's WebSocket on the run `id`, in the run's session.
+pub(super) async fn open_viewer(
+    address: std::net::SocketAddr,
+    id: &str,
+    session: &str,
+) -> Result<Socket, String> {
+    let mut request = format!("ws://{address}/api/runs/{id}/ws")
+        .into_client_request()
+        .map_err(|e| e.to_string())?;
+    let cookie = format!("{}={session}", crate::web::session::COOKIE);
+    request
+        .headers_mut()
+        .insert("cookie", cookie.parse().map_err(|e| format!("{e}"))?);
+    let (socket, _) = tokio_tungstenite::connect_async(request)
+        .await
+        .map_err(|e| e.to_string())?;
+    Ok(socket)
+}
+
 pub(super) fn now_ms() -> u64 {
     SystemTime::now()
         .duration_since(UNIX_EPOCH)
@@ -71,16 +93,7 @@ pub fn watched_run() -> Result<Value, String> {
         let address = listener.local_addr().map_err(|e| e.to_string())?;
         tokio::spawn(axum::serve(listener, router(state.clone())).into_future());
         let run = state.runs.create(config, &session)?;
-        let mut request = format!("ws://{address}/api/runs/{}/ws", run.id)
-            .into_client_request()
-            .map_err(|e| e.to_string())?;
-        let cookie = format!("{}={session}", crate::web::session::COOKIE);
-        request
-            .headers_mut()
-            .insert("cookie", cookie.parse().map_err(|e| format!("{e}"))?);
-        let (mut socket, _) = tokio_tungstenite::connect_async(request)
-            .await
-            .map_err(|e| e.to_string())?;
+        let mut socket = open_viewer(address, &run.id, &session).await?;
         let started = Instant::now();
         let (mut latencies, mut frames) = (Vec::new(), 0u64);
         while let Some(Ok(Message::Text(text))) = socket.next().await {

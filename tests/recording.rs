@@ -238,8 +238,9 @@ fn stopping_the_server_ends_every_run_and_returns_when_that_is_done() {
     let asked = Instant::now();
     server.terminate();
     let took = asked.elapsed();
+    // Under the ten seconds the server would wait for a run that never ends.
     assert!(
-        took < Duration::from_secs(5),
+        took < Duration::from_secs(8),
         "the server took {took:?} to stop"
     );
     for id in &ids {

@@ -1209,3 +1209,37 @@ async fn a_session_names_itself_and_keeps_the_name_to_itself() {
         .unwrap();
     assert_eq!(theirs["display_name"], Value::Null);
 }
+
+/// A session that sends more than its ration is told to slow down, naming the setting; other
+/// sessions, and pages, are served as always.
+#[tokio::test]
+async fn a_session_over_its_request_rate_is_told_to_slow_down() {
+    let server = Server::start_with(&["--no-rerun", "--max-requests-per-second", "2"]);
+    // A burst of ten times the rate is served.
+    for _ in 0..20 {
+        let (status, _) = get(&server, "/api/runs").await;
+        assert_eq!(status, 200);
+    }
+    let (status, refused) = get(&server, "/api/runs").await;
+    assert_eq!(status, 429, "{refused}");
+    assert!(
+        refused["error"]
+            .as_str()
+            .unwrap()
+            .contains("--max-requests-per-second"),
+        "{refused}"
+    );
+    let page = server
+        .client()
+        .get(server.url("/lab/ppo"))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(page.status(), 200, "pages are not rationed");
+    let other = common::client_of(&policylab::web::session::random_id());
+    let theirs = other.get(server.url("/api/runs")).send().await.unwrap();
+    assert_eq!(theirs.status(), 200, "another session has its own ration");
+    tokio::time::sleep(Duration::from_millis(600)).await;
+    let (status, _) = get(&server, "/api/runs").await;
+    assert_eq!(status, 200, "the ration refills");
+}

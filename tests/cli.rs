@@ -153,7 +153,11 @@ fn simulate_walks_a_gridworld_into_its_pit() {
 
 #[test]
 fn bad_input_is_a_clear_error_not_a_panic() {
-    let cases: [(&[&str], &str); 6] = [
+    let cases: [(&[&str], &str); 7] = [
+        (
+            &["serve", "--max-requests-per-second", "0"],
+            "--max-requests-per-second must be above 0",
+        ),
         (
             &[
                 "simulate",

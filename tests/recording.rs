@@ -611,6 +611,13 @@ async fn a_run_live_when_the_server_was_killed_is_marked_interrupted_at_the_next
         assert!(Instant::now() < deadline, "the run never trained");
         tokio::time::sleep(Duration::from_millis(20)).await;
     }
+    // Kill it once part of the recording has reached the disk (the flush takes its time on a
+    // busy machine, its thread at the training threads' low priority).
+    let path = data.join("recordings").join(format!("{id}.rrd"));
+    while decoded_messages(&path) == 0 {
+        assert!(Instant::now() < deadline, "the recording never flushed");
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
     drop(server); // SIGKILL, mid-run
     let server = Server::start_in(&data);
     let listed = server.get_json("/api/recordings").await;
@@ -627,11 +634,20 @@ async fn a_run_live_when_the_server_was_killed_is_marked_interrupted_at_the_next
         "what was flushed is kept: {entry}"
     );
     // What was flushed before the kill decodes, up to where the file was cut.
-    let path = data.join("recordings").join(format!("{id}.rrd"));
-    let file = std::io::BufReader::new(std::fs::File::open(&path).unwrap());
-    let decoded = DecoderApp::decode_lazy(file)
+    assert!(
+        decoded_messages(&path) > 0,
+        "nothing of {} decodes",
+        path.display()
+    );
+}
+
+/// How many data messages of a recording decode, up to where the file ends or is cut.
+fn decoded_messages(path: &Path) -> usize {
+    let Ok(file) = std::fs::File::open(path) else {
+        return 0;
+    };
+    DecoderApp::decode_lazy(std::io::BufReader::new(file))
         .map_while(Result::ok)
         .filter(|m| matches!(m, LogMsg::ArrowMsg(..)))
-        .count();
-    assert!(decoded > 0, "nothing of {} decodes", path.display());
+        .count()
 }

@@ -124,6 +124,7 @@ pub fn classroom(seconds: u64) -> Result<Value, String> {
         runs: Arc::new(RunManager::new(SESSIONS, Some(recording))),
         store,
         rerun: None,
+        rate: crate::web::rate::RateLimit::per_second(1e9),
     };
     let request = RunRequest {
         env: "cartpole".into(),

@@ -41,12 +41,21 @@ pub struct ServeArgs {
     /// Seconds a run stays in memory once it is over (its recording stays listed).
     #[arg(long, default_value_t = 3600)]
     pub forget_runs_after_seconds: u64,
+    /// API requests a second one session may send, in bursts of ten times as many.
+    #[arg(long, default_value_t = 200.0)]
+    pub max_requests_per_second: f64,
     /// Largest request body, in KiB (a file of demonstrations is the largest thing sent).
     #[arg(long, default_value_t = 8192)]
     pub max_request_kb: usize,
 }
 
 pub fn run(args: ServeArgs) -> Result<(), String> {
+    if !(args.max_requests_per_second > 0.0) {
+        return Err(format!(
+            "--max-requests-per-second must be above 0, got {}",
+            args.max_requests_per_second
+        ));
+    }
     crate::web::serve(ServerOptions {
         host: args.host,
         port: args.port,
@@ -62,5 +71,6 @@ pub fn run(args: ServeArgs) -> Result<(), String> {
         max_run_seconds: args.max_run_seconds,
         max_request_kb: args.max_request_kb,
         forget_runs_after_seconds: args.forget_runs_after_seconds,
+        max_requests_per_second: args.max_requests_per_second,
     })
 }

@@ -76,6 +76,7 @@ pub fn watched_run() -> Result<Value, String> {
         runs: Arc::new(RunManager::new(2, None)),
         store: Arc::new(Store::open(&data)?),
         rerun: None,
+        rate: crate::web::rate::RateLimit::per_second(1e9),
     };
     let config = request()
         .validate(&|_| Err("a saved map".into()))

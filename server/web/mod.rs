@@ -5,6 +5,7 @@ use crate::runs::RunManager;
 pub mod api;
 mod origin;
 mod play;
+pub mod rate;
 pub mod session;
 mod ws;
 
@@ -37,6 +38,7 @@ pub struct ServerOptions {
     pub max_run_seconds: u64,
     pub max_request_kb: usize,
     pub forget_runs_after_seconds: u64,
+    pub max_requests_per_second: f64,
 }
 
 #[derive(Clone)]
@@ -45,6 +47,8 @@ pub struct AppState {
     pub store: Arc<crate::store::Store>,
     /// The hosted Rerun proxy and viewer, unless `--no-rerun`.
     pub rerun: Option<RerunLinks>,
+    /// Each session's ration of API requests.
+    pub rate: Arc<rate::RateLimit>,
 }
 
 #[derive(rust_embed::Embed)]
@@ -633,6 +637,10 @@ pub fn router(state: AppState) -> Router {
         )
         .layer(axum::middleware::from_fn(api::json_errors))
         .layer(axum::middleware::from_fn(origin::same_origin_only))
+        .layer(axum::middleware::from_fn_with_state(
+            state.rate.clone(),
+            rate::ration,
+        ))
         .layer(axum::middleware::from_fn(session::attach))
         .with_state(state)
 }
@@ -742,6 +750,7 @@ pub fn serve(args: ServerOptions) -> Result<(), String> {
         ),
         store,
         rerun,
+        rate: rate::RateLimit::per_second(args.max_requests_per_second),
     };
     let runs = state.runs.clone();
     runtime.block_on(async move {

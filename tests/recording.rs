@@ -651,3 +651,48 @@ fn decoded_messages(path: &Path) -> usize {
         .filter(|m| matches!(m, LogMsg::ArrowMsg(..)))
         .count()
 }
+
+/// A run whose recording reaches the server's size limit goes on unrecorded, and its viewers
+/// are told: the file stays near the limit while the run trains on.
+#[tokio::test]
+async fn a_recording_over_the_size_limit_stops_and_the_run_goes_on() {
+    use futures_util::StreamExt;
+    let server = Server::start_with(&["--no-rerun", "--max-recording-kb", "64"]);
+    let body = json!({"env": "cartpole", "algo": "ppo-clip", "params": {"total_steps": 100000000}});
+    let id = server.create_run(&body).await;
+    let mut socket = server.socket(&format!("/api/runs/{id}/ws")).await;
+    let told = loop {
+        let message = tokio::time::timeout(Duration::from_secs(60), socket.next())
+            .await
+            .expect("the limit is reached within a minute")
+            .unwrap()
+            .unwrap();
+        let event: Value = serde_json::from_str(message.to_text().unwrap()).unwrap();
+        if event["type"] == "error" {
+            break event["message"].as_str().unwrap().to_string();
+        }
+    };
+    assert!(
+        told.contains("--max-recording-kb") && told.contains("goes on"),
+        "{told}"
+    );
+    // About 640 KiB of recording for 500 updates of 256 steps, were it not capped.
+    let deadline = Instant::now() + Duration::from_secs(60);
+    while server.get_json(&format!("/api/runs/{id}")).await["updates"].as_u64() < Some(500) {
+        assert!(Instant::now() < deadline, "the run stopped training");
+        tokio::time::sleep(Duration::from_millis(100)).await;
+    }
+    let stop = json!({"action": "stop"});
+    server
+        .post_json(&format!("/api/runs/{id}/control"), &stop)
+        .await;
+    let data = server.data.clone();
+    server.terminate();
+    let size = std::fs::metadata(data.join("recordings").join(format!("{id}.rrd")))
+        .unwrap()
+        .len();
+    assert!(
+        size < 4 * 64 * 1024,
+        "the recording kept growing: {size} bytes"
+    );
+}

@@ -44,6 +44,9 @@ pub struct ServeArgs {
     /// API requests a second one session may send, in bursts of ten times as many.
     #[arg(long, default_value_t = 200.0)]
     pub max_requests_per_second: f64,
+    /// The size a run's recording may reach, in KiB; past it, the run goes on unrecorded.
+    #[arg(long, default_value_t = 512 * 1024)]
+    pub max_recording_kb: u64,
     /// Largest request body, in KiB (a file of demonstrations is the largest thing sent).
     #[arg(long, default_value_t = 8192)]
     pub max_request_kb: usize,
@@ -72,5 +75,6 @@ pub fn run(args: ServeArgs) -> Result<(), String> {
         max_request_kb: args.max_request_kb,
         forget_runs_after_seconds: args.forget_runs_after_seconds,
         max_requests_per_second: args.max_requests_per_second,
+        max_recording_kb: args.max_recording_kb,
     })
 }

@@ -52,7 +52,7 @@ fn animate(run: &Run, mut animation: Box<dyn Animation>) {
         event["step"] = json!(step);
         event["action"] = json!(frame.action);
         run.hub.publish(event.to_string());
-        if let Some(recorder) = run.recorder.get().filter(|_| !run.state().is_over()) {
+        if let Some(recorder) = run.recording().filter(|_| !run.state().is_over()) {
             frames_logged += 1;
             recorder.log_frame(
                 frames_logged,

@@ -100,6 +100,9 @@ pub struct Run {
     ticket: Mutex<Option<u64>>,
     /// Training time after which it is stopped.
     training_cap: Duration,
+    /// The size its recording may reach, in bytes; past it, nothing more is recorded.
+    recording_cap: u64,
+    recording_full: AtomicBool,
     /// The run itself, for putting a parked run back on the pool.
     me: std::sync::Weak<Run>,
 }
@@ -160,6 +163,32 @@ impl Run {
     /// The worker is done and the recording, if any, is complete.
     pub fn is_closed(&self) -> bool {
         self.closed.load(Ordering::Acquire)
+    }
+
+    /// The recording, while it is under the server's size limit.
+    pub fn recording(&self) -> Option<&Recorder> {
+        self.recorder
+            .get()
+            .filter(|_| !self.recording_full.load(Ordering::Relaxed))
+    }
+
+    /// Stops recording once the file at `path` is over the limit, saying so in the recording
+    /// and to the viewers; the run goes on.
+    pub(super) fn check_recording_size(&self, path: &std::path::Path) {
+        let size = std::fs::metadata(path).map_or(0, |m| m.len());
+        if size <= self.recording_cap || self.recording_full.load(Ordering::Relaxed) {
+            return;
+        }
+        let why = format!(
+            "the recording stopped at {} KiB, the server's limit (--max-recording-kb); the run goes on",
+            size / 1024
+        );
+        if let Some(recorder) = self.recorder.get() {
+            recorder.log_text(self.updates() as u64, &why);
+        }
+        self.recording_full.store(true, Ordering::Relaxed);
+        self.hub
+            .publish(json!({ "type": "error", "message": why }).to_string());
     }
 
     fn close(&self) {
@@ -317,6 +346,8 @@ pub struct RunManager {
     training_cap: Duration,
     /// How long a run stays in memory once it is over.
     kept_after_end: Duration,
+    /// The size a run's recording may reach, in bytes.
+    recording_cap: u64,
 }
 
 /// Where runs are recorded: the files, and the store that lists them.
@@ -336,7 +367,13 @@ impl RunManager {
             session_cap: usize::MAX,
             training_cap: Duration::MAX,
             kept_after_end: Duration::MAX,
+            recording_cap: u64::MAX,
         }
+    }
+
+    pub fn with_recording_cap(mut self, bytes: u64) -> Self {
+        self.recording_cap = bytes;
+        self
     }
 
     /// Runs over for longer than `period` leave memory (their recordings stay listed).
@@ -423,6 +460,8 @@ impl RunManager {
             pool: self.pool.clone(),
             ticket: Mutex::new(None),
             training_cap: self.training_cap,
+            recording_cap: self.recording_cap,
+            recording_full: AtomicBool::new(false),
             id: id.clone(),
             owner: owner.to_string(),
             outline: JobOutline::of(job.as_ref()),

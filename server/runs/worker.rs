@@ -107,6 +107,9 @@ pub(super) struct Execution {
 /// single steps clicked one after another) do not go back through the queue.
 const PARK_AFTER: Duration = Duration::from_millis(200);
 
+/// Updates between two looks at the size of a run's recording.
+const SIZE_CHECK_EVERY: usize = 20;
+
 /// The start of a run: its recording opened, its animation started, then its steps.
 pub(super) fn execute(
     run: &Arc<Run>,
@@ -163,6 +166,11 @@ pub(super) fn proceed(run: &Arc<Run>, mut execution: Execution) {
         match stepped {
             Ok(step) => {
                 publish_step(run, job.as_mut(), &step, started.elapsed().as_secs_f64());
+                if let Some(recording) = &execution.recording
+                    && run.updates() % SIZE_CHECK_EVERY == 0
+                {
+                    run.check_recording_size(&recording.target.path_of(&run.id));
+                }
                 if let Some(reason) = step.ended {
                     break (RunState::Finished, Some(reason));
                 }
@@ -249,7 +257,7 @@ fn apply_change(run: &Run, job: &mut dyn Job, name: &str, value: f64) {
                 json!({ "type": "param", "name": name, "value": value, "update": run.updates() });
             run.changes.write().unwrap().push(change.clone());
             run.hub.publish(change.to_string());
-            if let Some(recorder) = run.recorder.get() {
+            if let Some(recorder) = run.recording() {
                 recorder.log_text(
                     run.updates() as u64,
                     &format!("{name} = {value} from update {}", run.updates() + 1),
@@ -289,7 +297,7 @@ fn publish_step(run: &Run, job: &mut dyn Job, step: &StepReport, seconds: f64) {
         run.hub
             .publish(json!({ "type": "log", "index": index, "text": text }).to_string());
     }
-    if let Some(recorder) = run.recorder.get() {
+    if let Some(recorder) = run.recording() {
         recorder.log_step(index as u64, step, &run.outline.scalars);
         for text in &step.logs {
             recorder.log_text(index as u64, text);

@@ -39,6 +39,7 @@ pub struct ServerOptions {
     pub max_request_kb: usize,
     pub forget_runs_after_seconds: u64,
     pub max_requests_per_second: f64,
+    pub max_recording_kb: u64,
 }
 
 #[derive(Clone)]
@@ -744,6 +745,7 @@ pub fn serve(args: ServerOptions) -> Result<(), String> {
             RunManager::new(args.max_concurrent_runs, Some(recording))
                 .with_session_cap(args.max_runs_per_session)
                 .with_training_cap(std::time::Duration::from_secs(args.max_run_seconds))
+                .with_recording_cap(args.max_recording_kb * 1024)
                 .forgetting_after(std::time::Duration::from_secs(
                     args.forget_runs_after_seconds,
                 )),

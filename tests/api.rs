@@ -1243,3 +1243,91 @@ async fn a_session_over_its_request_rate_is_told_to_slow_down() {
     let (status, _) = get(&server, "/api/runs").await;
     assert_eq!(status, 200, "the ration refills");
 }
+
+/// The instructor's link (printed at start) opens the class's runs, every session's with the
+/// name it goes by, and ends any of them; without the token none of it is there.
+#[tokio::test]
+async fn the_instructor_sees_every_sessions_runs_and_ends_any_and_nobody_else_can() {
+    let server = Server::start_with(&["--no-rerun"]);
+    let (status, _) = put(&server, "/api/session", json!({"display_name": "Ada"})).await;
+    assert_eq!(status, 200);
+    let mine = server.create_run(&long_run()).await;
+    let other = common::client_of(&policylab::web::session::random_id());
+    let theirs: Value = other
+        .post(server.url("/api/runs"))
+        .json(&json!({"env": "gridworld", "map": "small", "algo": "value-iteration"}))
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    // A student, even with a wrong token, finds nothing there.
+    for (path, token) in [
+        ("/api/instructor/runs", None),
+        ("/api/instructor/runs", Some("0".repeat(32))),
+    ] {
+        let mut request = server.client().get(server.url(path));
+        if let Some(token) = token {
+            request = request.header("x-instructor-token", token);
+        }
+        assert_eq!(request.send().await.unwrap().status(), 404);
+    }
+    let (status, _) = post(
+        &server,
+        &format!("/api/instructor/runs/{mine}/stop"),
+        json!({}),
+    )
+    .await;
+    assert_eq!(status, 404);
+    let wrong = reqwest::get(server.url("/instructor?token=nope"))
+        .await
+        .unwrap();
+    assert_eq!(wrong.status(), 404);
+    // The link gives the instructor's cookie; with it the class's runs are listed.
+    let entered =
+        reqwest::get(server.url(&format!("/instructor?token={}", server.instructor_token)))
+            .await
+            .unwrap();
+    assert_eq!(entered.status(), 200);
+    let cookie = entered.headers()["set-cookie"]
+        .to_str()
+        .unwrap()
+        .split(';')
+        .next()
+        .unwrap()
+        .to_string();
+    assert!(
+        entered.headers()["set-cookie"]
+            .to_str()
+            .unwrap()
+            .contains("HttpOnly")
+    );
+    let instructor = reqwest::Client::new();
+    let class: Value = instructor
+        .get(server.url("/api/instructor/runs"))
+        .header("cookie", &cookie)
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    let runs = class["runs"].as_array().unwrap();
+    assert_eq!(runs.len(), 2, "{class}");
+    assert_eq!(
+        (runs[0]["id"].as_str(), runs[0]["student"].as_str()),
+        (Some(mine.as_str()), Some("Ada"))
+    );
+    assert_eq!(runs[1]["id"], theirs["id"]);
+    assert_eq!(runs[1]["student"], Value::Null, "that session has no name");
+    assert_eq!(runs[0]["params"]["total_steps"], 100_000_000.0);
+    let stopped = instructor
+        .post(server.url(&format!("/api/instructor/runs/{mine}/stop")))
+        .header("x-instructor-token", &server.instructor_token)
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(stopped.status(), 200);
+    wait_until(&server, &mine, "stopped", |r| r["state"] == "stopped").await;
+}

@@ -125,6 +125,7 @@ pub fn classroom(seconds: u64) -> Result<Value, String> {
         store,
         rerun: None,
         rate: crate::web::rate::RateLimit::per_second(1e9),
+        instructor: None,
     };
     let request = RunRequest {
         env: "cartpole".into(),

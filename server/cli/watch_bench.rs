@@ -77,6 +77,7 @@ pub fn watched_run() -> Result<Value, String> {
         store: Arc::new(Store::open(&data)?),
         rerun: None,
         rate: crate::web::rate::RateLimit::per_second(1e9),
+        instructor: None,
     };
     let config = request()
         .validate(&|_| Err("a saved map".into()))

@@ -3,6 +3,7 @@
 use crate::runs::RunManager;
 
 pub mod api;
+pub mod instructor;
 mod origin;
 mod play;
 pub mod rate;
@@ -50,6 +51,8 @@ pub struct AppState {
     pub rerun: Option<RerunLinks>,
     /// Each session's ration of API requests.
     pub rate: Arc<rate::RateLimit>,
+    /// The instructor's token, printed at start (None: no instructor mode).
+    pub instructor: Option<Arc<str>>,
 }
 
 #[derive(rust_embed::Embed)]
@@ -627,6 +630,9 @@ pub fn router(state: AppState) -> Router {
         )
         .route("/recordings", get(recordings_page))
         .route("/api/rerun", get(rerun_links))
+        .route("/instructor", get(instructor::enter))
+        .route("/api/instructor/runs", get(instructor::class_runs))
+        .route("/api/instructor/runs/{id}/stop", post(instructor::stop_run))
         .route(
             "/api/session",
             get(api::session::show).put(api::session::name),
@@ -753,6 +759,7 @@ pub fn serve(args: ServerOptions) -> Result<(), String> {
         store,
         rerun,
         rate: rate::RateLimit::per_second(args.max_requests_per_second),
+        instructor: Some(session::random_id().into()),
     };
     let runs = state.runs.clone();
     runtime.block_on(async move {
@@ -772,6 +779,9 @@ pub fn serve(args: ServerOptions) -> Result<(), String> {
         }
         if let Some(links) = &state.rerun {
             println!("Rerun: web viewer {} , proxy {}", links.viewer, links.proxy);
+        }
+        if let Some(token) = &state.instructor {
+            println!("Instructor (keep this link to yourself): http://{local}/instructor?token={token}");
         }
         let limit = args.max_request_kb * 1024;
         let app = router(state)

@@ -16,6 +16,8 @@ pub struct Server {
     pub base: String,
     pub data: PathBuf,
     pub session: String,
+    /// The token of the instructor's link the server printed.
+    pub instructor_token: String,
 }
 
 /// The session of the servers on `data`: a server restarted on the same data is visited by the
@@ -94,6 +96,13 @@ impl Server {
         let mut line = String::new();
         let mut stdout = BufReader::new(child.stdout.take().unwrap());
         stdout.read_line(&mut line).unwrap();
+        let instructor_token = (0..3)
+            .find_map(|_| {
+                let mut next = String::new();
+                stdout.read_line(&mut next).unwrap();
+                next.split("token=").nth(1).map(|t| t.trim().to_string())
+            })
+            .expect("the instructor's link among the first lines");
         // Keep reading, so the server never writes into a closed pipe.
         std::thread::spawn(move || std::io::copy(&mut stdout, &mut std::io::sink()));
         let base = line
@@ -105,6 +114,7 @@ impl Server {
             child,
             data: data.to_path_buf(),
             session: session_of(data),
+            instructor_token,
         }
     }
 

@@ -1242,6 +1242,17 @@ async fn a_session_over_its_request_rate_is_told_to_slow_down() {
     tokio::time::sleep(Duration::from_millis(600)).await;
     let (status, _) = get(&server, "/api/runs").await;
     assert_eq!(status, 200, "the ration refills");
+    // Without a cookie every request would start a fresh session: such requests share the
+    // ration of their address instead.
+    let statuses: Vec<u16> = futures_util::future::join_all((0..25).map(|_| async {
+        reqwest::get(server.url("/api/runs"))
+            .await
+            .unwrap()
+            .status()
+            .as_u16()
+    }))
+    .await;
+    assert!(statuses.contains(&429), "{statuses:?}");
 }
 
 /// The instructor's link (printed at start) opens the class's runs, every session's with the

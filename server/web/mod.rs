@@ -790,7 +790,10 @@ pub fn serve(args: ServerOptions) -> Result<(), String> {
                 limit,
                 api::refuse_large_bodies,
             ));
-        axum::serve(listener, app)
+        axum::serve(
+            listener,
+            app.into_make_service_with_connect_info::<std::net::SocketAddr>(),
+        )
             .with_graceful_shutdown(shutdown_signal())
             .await
             .map_err(|e| format!("the server stopped: {e}"))

@@ -2,7 +2,7 @@
 //! second. A page's bursts (a comparison starting 32 runs, a slider dragged) fit in it; a
 //! script looping on the API is told to slow down, and nobody else notices.
 
-use super::session::Session;
+use super::session::{Fresh, Session};
 use axum::extract::{Request, State};
 use axum::http::StatusCode;
 use axum::middleware::Next;
@@ -61,11 +61,22 @@ impl RateLimit {
     }
 }
 
+/// Whose bucket a request draws on: its session's, or, for a request that came without one
+/// (and so would start with a full bucket each time), its address's.
+fn ration_of(request: &Request) -> Option<String> {
+    let peer = request
+        .extensions()
+        .get::<axum::extract::ConnectInfo<std::net::SocketAddr>>();
+    match (request.extensions().get::<Fresh>(), peer) {
+        (Some(Fresh), Some(peer)) => Some(format!("address {}", peer.0.ip())),
+        _ => request.extensions().get::<Session>().map(|s| s.0.clone()),
+    }
+}
+
 /// Refuses a session's API request when its bucket is empty: 429 naming the setting.
 pub async fn ration(State(limit): State<Arc<RateLimit>>, request: Request, next: Next) -> Response {
-    let session = request.extensions().get::<Session>().map(|s| s.0.clone());
     let api = request.uri().path().starts_with("/api/");
-    if api && session.is_some_and(|s| !limit.take(&s)) {
+    if api && ration_of(&request).is_some_and(|key| !limit.take(&key)) {
         let error = format!(
             "too many requests from this browser: at most {} a second (the server's --max-requests-per-second); wait a moment",
             limit.per_second

@@ -19,6 +19,10 @@ const MAX_AGE_DAYS: i64 = 180;
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Session(pub String);
 
+/// Marks a request that came without a session: its session is new with this response.
+#[derive(Debug, Clone, Copy)]
+pub struct Fresh;
+
 /// 32 lowercase hex digits from the operating system's generator: 128 bits.
 pub fn random_id() -> String {
     format!("{:032x}", rand::rng().random::<u128>())
@@ -51,6 +55,9 @@ pub async fn attach(mut request: Request, next: Next) -> Response {
         None => (random_id(), true),
     };
     request.extensions_mut().insert(Session(id.clone()));
+    if issued {
+        request.extensions_mut().insert(Fresh);
+    }
     let mut response = next.run(request).await;
     if issued {
         let cookie = cookie::Cookie::build((COOKIE, id))

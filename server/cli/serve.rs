@@ -53,7 +53,8 @@ pub struct ServeArgs {
 }
 
 pub fn run(args: ServeArgs) -> Result<(), String> {
-    if !(args.max_requests_per_second > 0.0) {
+    // NaN is refused too: it is not above 0.
+    if args.max_requests_per_second.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
         return Err(format!(
             "--max-requests-per-second must be above 0, got {}",
             args.max_requests_per_second

@@ -167,7 +167,7 @@ pub(super) fn proceed(run: &Arc<Run>, mut execution: Execution) {
             Ok(step) => {
                 publish_step(run, job.as_mut(), &step, started.elapsed().as_secs_f64());
                 if let Some(recording) = &execution.recording
-                    && run.updates() % SIZE_CHECK_EVERY == 0
+                    && run.updates().is_multiple_of(SIZE_CHECK_EVERY)
                 {
                     run.check_recording_size(&recording.target.path_of(&run.id));
                 }

@@ -730,7 +730,7 @@ async fn another_session_is_told_a_run_does_not_exist_and_cannot_touch_it() {
             "{run}"
         );
     }
-    let stranger = common::client_of(&policylab::web::session::random_id());
+    let stranger = common::client_of(&policylab::random_id());
     let attempts = [
         (Method::GET, format!("/api/runs/{id}"), None),
         (
@@ -756,7 +756,7 @@ async fn another_session_is_told_a_run_does_not_exist_and_cannot_touch_it() {
     }
     let listed = stranger.get(server.url("/api/runs")).send().await.unwrap();
     assert_eq!(listed.json::<Value>().await.unwrap()["runs"], json!([]));
-    let stranger_session = policylab::web::session::random_id();
+    let stranger_session = policylab::random_id();
     let socket = server
         .socket_of(&stranger_session, &format!("/api/runs/{id}/ws"))
         .await;
@@ -825,7 +825,7 @@ async fn another_session_cannot_see_or_touch_what_a_session_saved() {
         .clone();
     let key = recording["key"].as_str().unwrap();
 
-    let stranger = common::client_of(&policylab::web::session::random_id());
+    let stranger = common::client_of(&policylab::random_id());
     let ask = |method: Method, path: String, body: Option<Value>| {
         let mut request = stranger.request(method, server.url(&path));
         if let Some(body) = body {
@@ -886,7 +886,7 @@ async fn another_session_cannot_see_or_touch_what_a_session_saved() {
     );
     let play = server
         .socket_of(
-            &policylab::web::session::random_id(),
+            &policylab::random_id(),
             "/api/play/ws?env=gridworld&map=mine",
         )
         .await;
@@ -992,7 +992,7 @@ async fn a_paused_run_gives_its_worker_to_the_next_in_the_queue() {
     );
     assert_eq!(third["queue_position"], 1, "{third}");
     // Another session's run does not wait behind all of this one's: turns go round.
-    let other = common::client_of(&policylab::web::session::random_id());
+    let other = common::client_of(&policylab::random_id());
     let theirs = other
         .post(server.url("/api/runs"))
         .json(&json!({"env": "gridworld", "map": "small", "algo": "value-iteration"}))
@@ -1065,7 +1065,7 @@ async fn a_session_at_its_cap_is_refused_a_run_and_told_which_limit() {
             .contains("--max-runs-per-session"),
         "{refused}"
     );
-    let other = common::client_of(&policylab::web::session::random_id());
+    let other = common::client_of(&policylab::random_id());
     let theirs = other
         .post(server.url("/api/runs"))
         .json(&long)
@@ -1198,7 +1198,7 @@ async fn a_session_names_itself_and_keeps_the_name_to_itself() {
         (400, Some("display_name")),
         "{refused}"
     );
-    let stranger = common::client_of(&policylab::web::session::random_id());
+    let stranger = common::client_of(&policylab::random_id());
     let theirs: Value = stranger
         .get(server.url("/api/session"))
         .send()
@@ -1236,7 +1236,7 @@ async fn a_session_over_its_request_rate_is_told_to_slow_down() {
         .await
         .unwrap();
     assert_eq!(page.status(), 200, "pages are not rationed");
-    let other = common::client_of(&policylab::web::session::random_id());
+    let other = common::client_of(&policylab::random_id());
     let theirs = other.get(server.url("/api/runs")).send().await.unwrap();
     assert_eq!(theirs.status(), 200, "another session has its own ration");
     tokio::time::sleep(Duration::from_millis(600)).await;
@@ -1263,7 +1263,7 @@ async fn the_instructor_sees_every_sessions_runs_and_ends_any_and_nobody_else_ca
     let (status, _) = put(&server, "/api/session", json!({"display_name": "Ada"})).await;
     assert_eq!(status, 200);
     let mine = server.create_run(&long_run()).await;
-    let other = common::client_of(&policylab::web::session::random_id());
+    let other = common::client_of(&policylab::random_id());
     let theirs: Value = other
         .post(server.url("/api/runs"))
         .json(&json!({"env": "gridworld", "map": "small", "algo": "value-iteration"}))

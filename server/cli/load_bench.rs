@@ -5,11 +5,12 @@
 //! viewer, how long a page takes, and the process's peak memory.
 
 use super::watch_bench::{now_ms, open_viewer};
+use crate::random_id;
 use crate::runs::RunManager;
 use crate::runs::catalogue::RunRequest;
 use crate::runs::headless::quantile;
 use crate::store::Store;
-use crate::web::session::{COOKIE, random_id};
+use crate::web::session::COOKIE;
 use crate::web::{AppState, router};
 use futures_util::StreamExt;
 use serde_json::{Value, json};

@@ -83,7 +83,7 @@ pub fn watched_run() -> Result<Value, String> {
         .validate(&|_| Err("a saved map".into()))
         .map_err(|e| e.error)?;
 
-    let session = crate::web::session::random_id();
+    let session = crate::random_id();
     let alone = state.runs.create(config.clone(), &session)?;
     wait_until_over(&alone);
     let unwatched = steps_per_second(&state.runs, &alone.id);

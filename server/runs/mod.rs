@@ -445,7 +445,7 @@ impl RunManager {
     pub fn create(&self, config: RunConfig, owner: &str) -> Result<Arc<Run>, String> {
         // Random, so no one finds another's run (or its recording, named after it) by counting,
         // and unique across restarts, since recordings outlive the process.
-        let id = format!("run-{}", crate::web::session::random_id());
+        let id = format!("run-{}", crate::random_id());
         let (controls, receiver) = channel();
         self.forget_ended();
         let job = config.job()?;

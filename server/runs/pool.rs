@@ -89,10 +89,6 @@ impl WorkerPool {
         pool
     }
 
-    pub fn size(&self) -> usize {
-        self.size
-    }
-
     /// Queues `job` for the session `owner`; its ticket, for `ahead_of`.
     pub fn submit(&self, owner: &str, job: impl FnOnce() + Send + 'static) -> u64 {
         let (queue, ready) = &*self.queue;

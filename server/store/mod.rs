@@ -259,7 +259,7 @@ pub struct RunOutcome<'a> {
 impl Store {
     /// Lists a new recording of `owner`'s, with a random key that opens its file.
     pub fn add_recording(&self, owner: &str, new: &NewRecording) -> Result<(), String> {
-        let key = crate::web::session::random_id();
+        let key = crate::random_id();
         self.with(|c| {
             c.execute(
                 "INSERT OR REPLACE INTO recordings (id, name, lab, config, started_at, owner, key)

@@ -759,7 +759,7 @@ pub fn serve(args: ServerOptions) -> Result<(), String> {
         store,
         rerun,
         rate: rate::RateLimit::per_second(args.max_requests_per_second),
-        instructor: Some(session::random_id().into()),
+        instructor: Some(crate::random_id().into()),
     };
     let runs = state.runs.clone();
     runtime.block_on(async move {

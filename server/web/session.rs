@@ -4,11 +4,11 @@
 //! server keeps no list of them: any well-formed id names a session, and a browser without one
 //! (or with a malformed one) is given a new one with the response.
 
+use crate::random_id;
 use axum::extract::Request;
 use axum::http::header;
 use axum::middleware::Next;
 use axum::response::Response;
-use rand::Rng as _;
 
 pub const COOKIE: &str = "policylab_session";
 
@@ -22,11 +22,6 @@ pub struct Session(pub String);
 /// Marks a request that came without a session: its session is new with this response.
 #[derive(Debug, Clone, Copy)]
 pub struct Fresh;
-
-/// 32 lowercase hex digits from the operating system's generator: 128 bits.
-pub fn random_id() -> String {
-    format!("{:032x}", rand::rng().random::<u128>())
-}
 
 fn well_formed(id: &str) -> bool {
     id.len() == 32

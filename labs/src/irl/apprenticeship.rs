@@ -71,25 +71,6 @@ pub struct Apprenticeship {
     pub policies: Vec<Vec<DMatrix<f64>>>,
 }
 
-/// The projection method from the expert's feature expectations `expert`, until t <= epsilon
-/// or `max_iterations`.
-pub fn projection(
-    dynamics: Arc<dyn Dynamics>,
-    features: DMatrix<f64>,
-    start: DVector<f64>,
-    expert: DVector<f64>,
-    horizon: usize,
-    epsilon: f64,
-    max_iterations: usize,
-) -> Apprenticeship {
-    let stop = (epsilon, max_iterations);
-    let mut method = Projection::new(dynamics, features, start, expert, horizon, stop);
-    while !method.finished() {
-        method.step();
-    }
-    method.result()
-}
-
 /// The projection method one iteration at a time.
 pub struct Projection {
     dynamics: Arc<dyn Dynamics>,
@@ -226,15 +207,18 @@ mod tests {
         let truth = layout.state_reward();
         let expert_policy = optimal_policy(&dynamics, &truth, HORIZON);
         let expert = feature_expectations(&dynamics, &features, &start, &expert_policy);
-        let found = projection(
+        let mut method = Projection::new(
             Arc::new(dynamics.clone()),
             features.clone(),
             start.clone(),
             expert.clone(),
             HORIZON,
-            1e-3,
-            200,
+            (1e-3, 200),
         );
+        while !method.finished() {
+            method.step();
+        }
+        let found = method.result();
         let margins: Vec<f64> = found.steps.iter().map(|s| s.margin).collect();
         assert!(
             margins.last().unwrap() < &(0.05 * margins[0]),

@@ -431,10 +431,7 @@ impl GridLayout {
                 })
             })
             .collect();
-        let mixing = DMatrix::from_fn(n_actions, n_actions, |a, taken| {
-            self.executed_probability(a, taken)
-        });
-        crate::tabular::soft_value_iteration::SlipDynamics::new(next, &mixing)
+        crate::tabular::soft_value_iteration::SlipDynamics::new(next, n_actions, self.map.slip)
     }
 
     /// The exact model: P[s][a][s'], expected reward r(s, a), start distribution and terminal

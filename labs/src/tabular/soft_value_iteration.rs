@@ -8,17 +8,27 @@
 //! `mce_occupancy_measures`.
 
 use nalgebra::{DMatrix, DVector};
-use wide::f64x4;
+use simdeez::math::SimdMathF64Core;
+use simdeez::prelude::*;
+use simdeez::simd_runtime_generate;
 
 /// The dynamics both passes need, for every state at once. Per-action arrays are action-major:
 /// entry a * |S| + s belongs to state s and action a, so each pass runs down contiguous columns.
 pub trait Dynamics: Send + Sync {
     fn n_states(&self) -> usize;
     fn n_actions(&self) -> usize;
-    /// `expected[a * |S| + s]` = sum_s' P(s' | s, a) v(s').
-    fn expected_next(&self, v: &[f64], expected: &mut [f64]);
-    /// `out[s']` += sum_{s, a} flow[a * |S| + s] P(s' | s, a).
-    fn spread(&self, flow: &[f64], out: &mut [f64]);
+    /// One step of the backward pass: V_t into `value` and pi_t into `policy` from V_{t+1}
+    /// (`later`; None at the last step, where Q = r).
+    fn soft_backup(
+        &self,
+        reward: &[f64],
+        gamma: f64,
+        later: Option<&[f64]>,
+        value: &mut [f64],
+        policy: &mut [f64],
+    );
+    /// One step of the forward pass: `next[s']` += sum_{s, a} d(s) pi(a|s) P(s' | s, a).
+    fn advance(&self, d: &[f64], policy: &[f64], next: &mut [f64]);
 }
 
 /// P(s' | s, a) kept, for each (state, action), as its few successors: a gridworld step reaches
@@ -61,39 +71,59 @@ impl Dynamics for SparseTransitions {
         self.n_actions
     }
 
-    fn expected_next(&self, v: &[f64], expected: &mut [f64]) {
-        for (e, successors) in expected.iter_mut().zip(&self.successors) {
-            *e = successors.iter().map(|&(s2, p)| p * v[s2]).sum();
-        }
+    fn soft_backup(
+        &self,
+        reward: &[f64],
+        gamma: f64,
+        later: Option<&[f64]>,
+        value: &mut [f64],
+        policy: &mut [f64],
+    ) {
+        // E_a(s) = sum_s' P(s'|s, a) V_{t+1}(s').
+        let expected: Vec<f64> = match later {
+            Some(v) => self
+                .successors
+                .iter()
+                .map(|successors| successors.iter().map(|&(s2, p)| p * v[s2]).sum())
+                .collect(),
+            None => vec![0.0; self.successors.len()],
+        };
+        let backup = SoftBackup {
+            reward,
+            gamma,
+            expected: &expected,
+        };
+        backup.write(value, policy);
     }
 
-    fn spread(&self, flow: &[f64], out: &mut [f64]) {
-        for (&f, successors) in flow.iter().zip(&self.successors) {
+    fn advance(&self, d: &[f64], policy: &[f64], next: &mut [f64]) {
+        let flow = policy
+            .chunks_exact(self.n_states)
+            .flat_map(|pi_a| pi_a.iter().zip(d));
+        for ((&p_a, &d_s), successors) in flow.zip(&self.successors) {
             for &(s2, p) in successors {
-                out[s2] += f * p;
+                next[s2] += d_s * p_a * p;
             }
         }
     }
 }
 
-/// Slipping dynamics, as a gridworld's: the intended action a is executed as `taken` with
-/// probability `mixing[(a, taken)]`, the same in every state, and an executed action leads to
-/// one state. Each pass then gathers |A| values a state and mixes them, instead of visiting
-/// every successor of every action.
+/// Slipping dynamics, as a gridworld's: with probability `slip` the chosen action is replaced
+/// by one drawn uniformly from all of them, and an executed action leads to one state. So
+/// P(taken | a) = slip / |A| + (1 - slip) [taken = a]: a part every action shares and a part
+/// of its own, which lets the backup take one exponential a state instead of one an action.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SlipDynamics {
     n_states: usize,
     n_actions: usize,
     /// At taken * n_states + s: the state the executed action leads to.
     next: Vec<usize>,
-    /// At a * n_actions + taken: P(taken | a).
-    mixing: Vec<f64>,
+    slip: f64,
 }
 
 impl SlipDynamics {
     /// `next[s * |A| + taken]` is the state that executing `taken` in s leads to.
-    pub fn new(next: Vec<usize>, mixing: &DMatrix<f64>) -> Self {
-        let n_actions = mixing.nrows();
+    pub fn new(next: Vec<usize>, n_actions: usize, slip: f64) -> Self {
         let n_states = next.len() / n_actions;
         SlipDynamics {
             n_states,
@@ -101,16 +131,24 @@ impl SlipDynamics {
             next: (0..next.len())
                 .map(|i| next[(i % n_states) * n_actions + i / n_states])
                 .collect(),
-            mixing: (0..n_actions * n_actions)
-                .map(|i| mixing[(i / n_actions, i % n_actions)])
-                .collect(),
+            slip,
         }
     }
 
     fn reached_by(&self, taken: usize) -> &[usize] {
         &self.next[taken * self.n_states..(taken + 1) * self.n_states]
     }
+
+    /// (slip / |A|, 1 - slip): the probability any action is executed, and what the chosen one
+    /// adds to it.
+    fn shared_and_own(&self) -> (f64, f64) {
+        (self.slip / self.n_actions as f64, 1.0 - self.slip)
+    }
 }
+
+/// The exponent unit of `SlipBackup`'s scaled exponentials: e^L = 2^512, so a scale of 2^-512
+/// is exact and nothing in [1, 2^512) overflows when four are added.
+const SCALE_EXPONENT: f64 = 512.0 * std::f64::consts::LN_2;
 
 impl Dynamics for SlipDynamics {
     fn n_states(&self) -> usize {
@@ -121,38 +159,157 @@ impl Dynamics for SlipDynamics {
         self.n_actions
     }
 
-    fn expected_next(&self, v: &[f64], expected: &mut [f64]) {
-        expected.fill(0.0);
-        let mut reached = vec![0.0; self.n_states];
-        for taken in 0..self.n_actions {
-            for (r, &s2) in reached.iter_mut().zip(self.reached_by(taken)) {
-                *r = v[s2];
+    fn soft_backup(
+        &self,
+        reward: &[f64],
+        gamma: f64,
+        later: Option<&[f64]>,
+        value: &mut [f64],
+        policy: &mut [f64],
+    ) {
+        let zeros;
+        let later = match later {
+            Some(v) => v,
+            None => {
+                zeros = vec![0.0; self.n_states];
+                &zeros
             }
-            for (a, e_a) in expected.chunks_exact_mut(self.n_states).enumerate() {
-                let m = self.mixing[a * self.n_actions + taken];
-                for (e, r) in e_a.iter_mut().zip(&reached) {
-                    *e += m * r;
-                }
-            }
-        }
+        };
+        SlipBackup::new(self, gamma, later).write(reward, value, policy);
     }
 
-    fn spread(&self, flow: &[f64], out: &mut [f64]) {
-        let mut executed = vec![0.0; self.n_states];
-        for taken in 0..self.n_actions {
-            executed.fill(0.0);
-            for (a, flow_a) in flow.chunks_exact(self.n_states).enumerate() {
-                let m = self.mixing[a * self.n_actions + taken];
-                for (x, f) in executed.iter_mut().zip(flow_a) {
-                    *x += m * f;
-                }
-            }
-            for (&x, &s2) in executed.iter().zip(self.reached_by(taken)) {
-                out[s2] += x;
+    /// The mass executed as `taken` from s is d(s) (shared + own pi(taken|s)), since the
+    /// policy's probabilities add up to 1.
+    fn advance(&self, d: &[f64], policy: &[f64], next: &mut [f64]) {
+        let (shared, own) = self.shared_and_own();
+        for (taken, pi_taken) in policy.chunks_exact(self.n_states).enumerate() {
+            let reached = self.reached_by(taken);
+            for ((&s2, &d_s), &p) in reached.iter().zip(d).zip(pi_taken) {
+                next[s2] += d_s * (shared + own * p);
             }
         }
     }
 }
+
+/// One backward step under slips. With P(taken | a) = shared + own [taken = a],
+/// Q(s, a) = r(s) + gamma shared sum_k V(n_k(s)) + gamma own V(n_a(s)), where n_k(s) is where
+/// executing k leads: only the last term depends on a. So pi(a|s) is the softmax of
+/// u(n_a(s)) with u = gamma own V, and exp(u) is taken once a state, not once an action.
+/// exp(u) would overflow, so each state keeps u = K L + f with K an integer and f in [0, L):
+/// the exponential e^f and the count K. Among a state's successors the largest K is kept
+/// whole, one less is scaled by e^-L = 2^-512, and anything smaller is below 2^-512 of the
+/// largest term and counts as 0. The log-sum-exp is then max u + log(sum / largest term), so
+/// the logarithm is taken of a number in [1, |A|], where it is most precise.
+struct SlipBackup<'a> {
+    dynamics: &'a SlipDynamics,
+    /// gamma shared and gamma own.
+    gamma_shared: f64,
+    gamma_own: f64,
+    /// V_{t+1}, K and e^f of every state, side by side since a backup reads them together.
+    successor: Vec<[f64; 3]>,
+}
+
+impl<'a> SlipBackup<'a> {
+    fn new(dynamics: &'a SlipDynamics, gamma: f64, later: &[f64]) -> Self {
+        let (shared, own) = dynamics.shared_and_own();
+        let (mut count, mut scaled_exp) = (vec![0.0; later.len()], vec![0.0; later.len()]);
+        split_exponents(later, gamma * own, &mut count, &mut scaled_exp);
+        let successor = (later.iter().zip(&count).zip(&scaled_exp))
+            .map(|((&v, &k), &e)| [v, k, e])
+            .collect();
+        SlipBackup {
+            dynamics,
+            gamma_shared: gamma * shared,
+            gamma_own: gamma * own,
+            successor,
+        }
+    }
+
+    fn write(&self, reward: &[f64], value: &mut [f64], policy: &mut [f64]) {
+        assert!(self.dynamics.n_actions <= MAX_ACTIONS);
+        slip_backup(self, reward, value, policy);
+    }
+
+    /// Each successor's V, K and e^f for the states in `chunk`, copied into contiguous rows
+    /// so that vectors load whole rows (a vector assembled lane by lane stalls on its stores).
+    fn gather(&self, chunk: std::ops::Range<usize>, rows: &mut [[[f64; CHUNK]; 3]]) {
+        for (taken, [later, count, term]) in rows.iter_mut().enumerate() {
+            let reached = &self.dynamics.reached_by(taken)[chunk.clone()];
+            for (i, &s) in reached.iter().enumerate() {
+                [later[i], count[i], term[i]] = self.successor[s];
+            }
+        }
+    }
+}
+
+simd_runtime_generate!(
+    /// K = floor(u / L) and e^(u - K L) for u = scale v.
+    fn split_exponents(v: &[f64], scale: f64, count: &mut [f64], scaled_exp: &mut [f64]) {
+        let (unit, scale) = (S::Vf64::set1(SCALE_EXPONENT), S::Vf64::set1(scale));
+        for first in (0..v.len()).step_by(S::Vf64::WIDTH) {
+            let u = scale * S::Vf64::load_from_slice(&v[first..]);
+            let k = (u / unit).floor();
+            k.copy_to_slice(&mut count[first..]);
+            (u - k * unit)
+                .exp_u35()
+                .copy_to_slice(&mut scaled_exp[first..]);
+        }
+    }
+);
+
+simd_runtime_generate!(
+    fn slip_backup(backup: &SlipBackup<'_>, reward: &[f64], value: &mut [f64], policy: &mut [f64]) {
+        let dynamics = backup.dynamics;
+        let (n, n_actions) = (dynamics.n_states, dynamics.n_actions);
+        let (gamma_shared, gamma_own) = (
+            S::Vf64::set1(backup.gamma_shared),
+            S::Vf64::set1(backup.gamma_own),
+        );
+        let (one, zero, below) = (
+            S::Vf64::set1(1.0),
+            S::Vf64::zeroes(),
+            S::Vf64::set1(2f64.powi(-512)),
+        );
+        let mut rows = vec![[[0.0; CHUNK]; 3]; n_actions];
+        for chunk in (0..n).step_by(CHUNK) {
+            let end = (chunk + CHUNK).min(n);
+            backup.gather(chunk..end, &mut rows);
+            for first in (chunk..end).step_by(S::Vf64::WIDTH) {
+                let lanes = first - chunk..end - chunk;
+                let load = |row: &[f64; CHUNK]| S::Vf64::load_from_slice(&row[lanes.clone()]);
+                let (mut later_sum, mut later_max) = (zero, S::Vf64::set1(f64::MIN));
+                let mut top = S::Vf64::set1(f64::MIN);
+                for [later, count, _] in &rows {
+                    later_sum = later_sum + load(later);
+                    later_max = later_max.max(load(later));
+                    top = top.max(load(count));
+                }
+                let mut terms = [zero; MAX_ACTIONS];
+                let (mut total, mut largest) = (zero, zero);
+                for (t, [_, count, term]) in terms.iter_mut().zip(&rows) {
+                    let k = load(count);
+                    let one_less = k.cmp_eq(top - one).blendv(zero, below);
+                    let scale = k.cmp_eq(top).blendv(one_less, one);
+                    *t = load(term) * scale;
+                    total = total + *t;
+                    largest = largest.max(*t);
+                }
+                let log_sum_exp = gamma_own * later_max + (total / largest).ln_u35();
+                let v = S::Vf64::load_from_slice(&reward[first..end])
+                    + gamma_shared * later_sum
+                    + log_sum_exp;
+                v.copy_to_slice(&mut value[first..end]);
+                let inverse = one / total;
+                for (a, &t) in terms[..n_actions].iter().enumerate() {
+                    (t * inverse).copy_to_slice(&mut policy[a * n + first..a * n + end]);
+                }
+            }
+        }
+    }
+);
+
+/// States a backup gathers at once: few enough that the rows stay in the first-level cache.
+const CHUNK: usize = 64;
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct SoftValues {
@@ -175,26 +332,22 @@ pub fn soft_value_iteration(
     let mut policy: Vec<_> = (0..horizon)
         .map(|_| DMatrix::zeros(n_states, n_actions))
         .collect();
-    let mut expected = vec![0.0; n_states * n_actions];
     for t in (0..horizon).rev() {
         let (now, later) = values.split_at_mut(t + 1);
-        match later.first() {
-            Some(next) => dynamics.expected_next(next.as_slice(), &mut expected),
-            None => expected.fill(0.0),
-        }
-        let backup = SoftBackup {
-            reward: state_reward.as_slice(),
+        dynamics.soft_backup(
+            state_reward.as_slice(),
             gamma,
-            expected: &expected,
-        };
-        backup.write(now[t].as_mut_slice(), policy[t].as_mut_slice());
+            later.first().map(|v| v.as_slice()),
+            now[t].as_mut_slice(),
+            policy[t].as_mut_slice(),
+        );
     }
     SoftValues { values, policy }
 }
 
 /// One step of the backward pass: Q(s, a) = r(s) + gamma E_a(s), V(s) = log sum_a exp Q(s, a)
-/// and pi(a|s) = exp(Q(s, a) - V(s)), four states at a time (the exponentials dominate the
-/// pass, and a vector of them costs little more than one).
+/// and pi(a|s) = exp(Q(s, a) - V(s)), a vector of states at a time (the exponentials dominate
+/// the pass, and a vector of them costs little more than one).
 struct SoftBackup<'a> {
     reward: &'a [f64],
     gamma: f64,
@@ -203,56 +356,42 @@ struct SoftBackup<'a> {
 
 /// The most actions a backup holds on the stack (a gridworld has 4).
 const MAX_ACTIONS: usize = 8;
-const LANES: usize = 4;
 
 impl SoftBackup<'_> {
     fn write(&self, value: &mut [f64], policy: &mut [f64]) {
-        let n = self.reward.len();
-        let n_actions = self.expected.len() / n;
-        assert!(n_actions <= MAX_ACTIONS, "{n_actions} actions");
-        let gamma = f64x4::splat(self.gamma);
-        let mut q = [f64x4::ZERO; MAX_ACTIONS];
-        for first in (0..n).step_by(LANES) {
-            let reward = lanes(self.reward, first);
+        assert!(self.expected.len() / self.reward.len() <= MAX_ACTIONS);
+        soft_backup(self, value, policy);
+    }
+}
+
+simd_runtime_generate!(
+    fn soft_backup(backup: &SoftBackup<'_>, value: &mut [f64], policy: &mut [f64]) {
+        let n = backup.reward.len();
+        let n_actions = backup.expected.len() / n;
+        let (gamma, one) = (S::Vf64::set1(backup.gamma), S::Vf64::set1(1.0));
+        let mut q = [S::Vf64::zeroes(); MAX_ACTIONS];
+        for first in (0..n).step_by(S::Vf64::WIDTH) {
+            let reward = S::Vf64::load_from_slice(&backup.reward[first..]);
             for (a, q_a) in q[..n_actions].iter_mut().enumerate() {
-                *q_a = reward + gamma * lanes(&self.expected[a * n..(a + 1) * n], first);
+                let expected = &backup.expected[a * n + first..(a + 1) * n];
+                *q_a = reward + gamma * S::Vf64::load_from_slice(expected);
             }
             // Shifted by the largest Q so nothing overflows; pi is each shifted exponential
-            // over their sum.
+            // over their sum, which lies in [1, |A|].
             let max = q[1..n_actions].iter().fold(q[0], |m, &x| m.max(x));
-            let mut total = f64x4::ZERO;
+            let mut total = S::Vf64::zeroes();
             for q_a in &mut q[..n_actions] {
-                *q_a = (*q_a - max).exp();
-                total += *q_a;
+                *q_a = (*q_a - max).exp_u35();
+                total = total + *q_a;
             }
-            set_lanes(value, first, max + total.ln());
-            let inverse = f64x4::ONE / total;
+            (max + total.ln_u35()).copy_to_slice(&mut value[first..]);
+            let inverse = one / total;
             for (a, &e) in q[..n_actions].iter().enumerate() {
-                set_lanes(&mut policy[a * n..(a + 1) * n], first, e * inverse);
+                (e * inverse).copy_to_slice(&mut policy[a * n + first..(a + 1) * n]);
             }
         }
     }
-}
-
-/// The four entries from `first` on, zero past the end.
-fn lanes(slice: &[f64], first: usize) -> f64x4 {
-    if let Some(&four) = slice[first..].first_chunk::<LANES>() {
-        return f64x4::from(four);
-    }
-    let mut four = [0.0; LANES];
-    let end = slice.len().min(first + LANES);
-    four[..end - first].copy_from_slice(&slice[first..end]);
-    f64x4::from(four)
-}
-
-fn set_lanes(slice: &mut [f64], first: usize, four: f64x4) {
-    if let Some(whole) = slice[first..].first_chunk_mut::<LANES>() {
-        *whole = four.to_array();
-        return;
-    }
-    let end = slice.len().min(first + LANES);
-    slice[first..end].copy_from_slice(&four.to_array()[..end - first]);
-}
+);
 
 /// The forward pass: the state distribution at each of the H + 1 time steps, and their
 /// gamma-discounted sum.
@@ -264,19 +403,10 @@ pub fn occupancy(
 ) -> (Vec<DVector<f64>>, DVector<f64>) {
     let n = dynamics.n_states();
     let mut per_step = vec![start.clone()];
-    let mut flow = vec![0.0; n * dynamics.n_actions()];
     for pi_t in policy {
-        let current = per_step.last().unwrap().as_slice();
-        for (flow_a, pi_a) in flow
-            .chunks_exact_mut(n)
-            .zip(pi_t.as_slice().chunks_exact(n))
-        {
-            for ((f, &p), &d) in flow_a.iter_mut().zip(pi_a).zip(current) {
-                *f = d * p;
-            }
-        }
         let mut next = DVector::zeros(n);
-        dynamics.spread(&flow, next.as_mut_slice());
+        let current = per_step.last().unwrap().as_slice();
+        dynamics.advance(current, pi_t.as_slice(), next.as_mut_slice());
         per_step.push(next);
     }
     let mut discounted = DVector::zeros(start.len());
@@ -347,6 +477,30 @@ mod tests {
         let (d_b, _) = occupancy(&slips, &b.policy, &model.start, 0.95);
         for (x, y) in d_a.iter().zip(&d_b) {
             assert!((x - y).amax() < 1e-12);
+        }
+    }
+
+    /// Rewards in the hundreds make e^u overflow many times over, so neighbours' exponentials
+    /// are often kept in different units: the scaled exponentials must still give the model's
+    /// values to the last few digits, and its policy.
+    #[test]
+    fn slip_dynamics_keep_their_precision_where_exponentials_overflow() {
+        use crate::env::gridworld::{GridLayout, GridMap};
+        let layout = GridLayout::new(GridMap::parse("slip = 0.2\nS...\n.#..\n...G\n").unwrap());
+        let sparse = SparseTransitions::from_dense(&layout.model().transition);
+        let reward = DVector::from_fn(layout.n_states(), |s, _| 400.0 + 3.0 * (s as f64).sin());
+        let (a, b) = (
+            soft_value_iteration(&sparse, &reward, 30, 1.0),
+            soft_value_iteration(&layout.slip_dynamics(), &reward, 30, 1.0),
+        );
+        assert!(b.values[0].amin() > 20.0 * SCALE_EXPONENT);
+        for t in 0..30 {
+            let scale = a.values[t].amax();
+            assert!(
+                (&a.values[t] - &b.values[t]).amax() < 1e-13 * scale,
+                "V[{t}]"
+            );
+            assert!((&a.policy[t] - &b.policy[t]).amax() < 1e-12, "pi[{t}]");
         }
     }
 

@@ -1342,3 +1342,72 @@ async fn the_instructor_sees_every_sessions_runs_and_ends_any_and_nobody_else_ca
     assert_eq!(stopped.status(), 200);
     wait_until(&server, &mine, "stopped", |r| r["state"] == "stopped").await;
 }
+
+/// The instructor shows one student's run to the class: every other session learns which run
+/// it is and follows its metrics over a socket, but a follower's controls are refused and the
+/// run trains on. Only the instructor can choose what is shown.
+#[tokio::test]
+async fn the_instructor_shows_a_run_that_every_session_follows_and_none_steers() {
+    let server = Server::start_with(&["--no-rerun"]);
+    let (status, _) = put(&server, "/api/session", json!({"display_name": "Ada"})).await;
+    assert_eq!(status, 200);
+    let shown = server.create_run(&long_run()).await;
+    let show = |run: Value| {
+        server
+            .client()
+            .post(server.url("/api/instructor/show"))
+            .header("x-instructor-token", &server.instructor_token)
+            .json(&json!({ "run": run }))
+            .send()
+    };
+    let (status, _) = post(&server, "/api/instructor/show", json!({"run": shown})).await;
+    assert_eq!(status, 404, "a student cannot show a run");
+    let refused = status_and_json(show(json!("run-nope")).await.unwrap()).await;
+    assert_eq!((refused.0, refused.1["field"].as_str()), (400, Some("run")));
+    let (_, nothing) = get(&server, "/api/shown").await;
+    assert_eq!(nothing["run"], Value::Null);
+    let student = policylab::random_id();
+    assert_eq!(
+        server.socket_of(&student, "/api/shown/ws").await.err(),
+        Some(404)
+    );
+
+    assert_eq!(show(json!(shown)).await.unwrap().status(), 200);
+    let told: Value = common::client_of(&student)
+        .get(server.url("/api/shown"))
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    assert_eq!(told["run"]["id"], json!(shown));
+    assert_eq!(told["run"]["student"], "Ada");
+    assert_eq!(told["run"]["algo"], "ppo-clip");
+    let mut follower = server.socket_of(&student, "/api/shown/ws").await.unwrap();
+    assert_eq!(
+        next_of_type(&mut follower, "hello").await["run"]["id"],
+        json!(shown)
+    );
+    let metric = next_of_type(&mut follower, "metrics").await;
+    assert!(metric["scalars"]["return"].is_number(), "{metric}");
+    send(&mut follower, json!({"action": "stop"})).await;
+    let error = next_of_type(&mut follower, "error").await;
+    assert!(
+        error["message"].as_str().unwrap().contains("not steer it"),
+        "{error}"
+    );
+    let (_, run) = get(&server, &format!("/api/runs/{shown}")).await;
+    assert_ne!(run["state"], "stopped");
+    // The student still cannot reach the run as their own.
+    let theirs = common::client_of(&student)
+        .get(server.url(&format!("/api/runs/{shown}")))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(theirs.status(), 404);
+
+    assert_eq!(show(Value::Null).await.unwrap().status(), 200);
+    let (_, nothing) = get(&server, "/api/shown").await;
+    assert_eq!(nothing["run"], Value::Null);
+}

@@ -1765,3 +1765,158 @@ async fn apprenticeship_lab_plots_the_margin_the_mixture_and_the_bound_from_the_
     assert!(equation.contains(&shown), "{shown} not in {equation}");
     finish(client, "apprenticeship").await;
 }
+
+/// Starts `body` as a run of a session called `name`; that session and the run's id.
+async fn run_of_a_student(server: &Server, name: &str, body: Value) -> (String, String) {
+    let student = policylab::random_id();
+    let client = common::client_of(&student);
+    let named = client
+        .put(server.url("/api/session"))
+        .json(&json!({ "display_name": name }))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(named.status(), 200);
+    let created: Value = client
+        .post(server.url("/api/runs"))
+        .json(&body)
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    (student, created["id"].as_str().unwrap().to_string())
+}
+
+/// The instructor's page lists the class's runs under the students' names and plots each
+/// run's epsilon against its last mean return, the server's own numbers; the run it shows the
+/// class is announced on a student's lab page, and the follow page draws that run's returns.
+#[tokio::test]
+async fn instructor_page_charts_the_class_and_shows_a_run_the_follow_page_draws() {
+    let Session {
+        _turn,
+        mut server,
+        _driver,
+        client,
+    } = session().await;
+    let mut finished = Vec::new();
+    for (name, epsilon) in [("Ada", 0.05), ("Grace", 0.2), ("Alan", 0.4)] {
+        let body = json!({"env": "gridworld", "map": "small", "algo": "ppo-clip", "params": {"clip_eps": epsilon, "total_steps": 4096}});
+        let (student, id) = run_of_a_student(&server, name, body).await;
+        finished.push((student, id));
+    }
+    let long = json!({"env": "cartpole", "algo": "vpg", "params": {"total_steps": 100_000_000}});
+    let (owner, shown) = run_of_a_student(&server, "Barbara", long).await;
+    let instructor = |path: &str| {
+        server
+            .client()
+            .get(server.url(path))
+            .header("x-instructor-token", &server.instructor_token)
+            .send()
+    };
+    let deadline = Instant::now() + Duration::from_secs(60);
+    let class = loop {
+        let class: Value = instructor("/api/instructor/runs")
+            .await
+            .unwrap()
+            .json()
+            .await
+            .unwrap();
+        let runs = class["runs"].as_array().unwrap();
+        let over = runs.iter().filter(|r| r["state"] == "finished").count();
+        if over == 3 {
+            break class;
+        }
+        assert!(
+            Instant::now() < deadline,
+            "the class's runs never finished: {class}"
+        );
+        tokio::time::sleep(Duration::from_millis(200)).await;
+    };
+
+    client
+        .goto(&server.url(&format!("/instructor?token={}", server.instructor_token)))
+        .await
+        .unwrap();
+    wait_for(
+        &client,
+        "return document.querySelectorAll('#class-runs tr[data-run]').length === 4",
+        "the class's four runs",
+    )
+    .await;
+    let rows = text_of(&client, Locator::Id("class-runs")).await;
+    for name in ["Ada", "Grace", "Alan", "Barbara"] {
+        assert!(rows.contains(name), "{rows}");
+    }
+    eval(&client, "const s = document.getElementById('aggregate-algo'); s.value = 'ppo-clip'; s.dispatchEvent(new Event('change')); const p = document.getElementById('aggregate-param'); p.value = 'clip_eps'; p.dispatchEvent(new Event('change')); return true;").await;
+    let title = "last mean return against clip_eps (ppo-clip)";
+    wait_for_points(&client, title, 3).await;
+    let mut expected: Vec<(f64, f64)> = class["runs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|r| r["algo"] == "ppo-clip")
+        .map(|r| {
+            (
+                r["params"]["clip_eps"].as_f64().unwrap(),
+                r["mean_return"].as_f64().unwrap(),
+            )
+        })
+        .collect();
+    expected.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let (xs, ys) = plotted(&client, title, 1).await;
+    assert_eq!(xs, expected.iter().map(|p| p.0).collect::<Vec<_>>());
+    assert_eq!(ys, expected.iter().map(|p| Some(p.1)).collect::<Vec<_>>());
+
+    client
+        .find(Locator::Css(&format!("tr[data-run=\"{shown}\"] button")))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    wait_for(
+        &client,
+        "return document.getElementById('showing').textContent.includes('Barbara')",
+        "the shown run named",
+    )
+    .await;
+    clean_screenshot(&client, "instructor").await;
+
+    client.goto(&server.url("/lab/ppo")).await.unwrap();
+    wait_for(&client, "const b = document.getElementById('shown-banner'); return !b.hidden && b.textContent.includes(\"vpg on cartpole, Barbara's run\");", "the banner on a student's page").await;
+    client
+        .find(Locator::LinkText("follow it live"))
+        .await
+        .unwrap()
+        .click()
+        .await
+        .unwrap();
+    wait_for(&client, "const c = document.querySelector('[data-chart=\"mean return\"]'); return !!c && +c.dataset.points >= 2;", "the shown run's returns").await;
+    // Ended, the run's returns stop growing: the page must then hold every one of them.
+    let stopped = server
+        .client()
+        .post(server.url(&format!("/api/instructor/runs/{shown}/stop")))
+        .header("x-instructor-token", &server.instructor_token)
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(stopped.status(), 200);
+    // The run's metrics as its owner sees them.
+    server.session = owner;
+    wait_for_state(&server, &shown, &["stopped"]).await;
+    let metrics = run_metrics(&server, &shown).await;
+    wait_for_points(&client, "mean return", metrics.len()).await;
+    let returns: Vec<Option<f64>> = metrics
+        .iter()
+        .map(|m| m["scalars"]["return"].as_f64())
+        .collect();
+    assert_plotted(&client, "mean return", 1, &returns).await;
+    assert!(
+        text_of(&client, Locator::Id("status"))
+            .await
+            .contains("stopped")
+    );
+    finish(client, "follow").await;
+}

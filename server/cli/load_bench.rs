@@ -126,7 +126,7 @@ pub fn classroom(seconds: u64) -> Result<Value, String> {
         store,
         rerun: None,
         rate: crate::web::rate::RateLimit::per_second(1e9),
-        instructor: None,
+        classroom: std::sync::Arc::new(crate::web::instructor::Classroom::without_instructor()),
     };
     let request = RunRequest {
         env: "cartpole".into(),

@@ -77,7 +77,7 @@ pub fn watched_run() -> Result<Value, String> {
         store: Arc::new(Store::open(&data)?),
         rerun: None,
         rate: crate::web::rate::RateLimit::per_second(1e9),
-        instructor: None,
+        classroom: std::sync::Arc::new(crate::web::instructor::Classroom::without_instructor()),
     };
     let config = request()
         .validate(&|_| Err("a saved map".into()))

@@ -1,21 +1,59 @@
 //! Instructor mode. At start the server prints a link with a random token; whoever opens it
 //! gets the instructor's cookie, and with it (or the token in an `x-instructor-token` header)
-//! sees every session's runs and may end any of them. Without the token none of this exists:
-//! its pages and endpoints answer 404.
+//! sees every session's runs, ends any of them, and shows one to the class, which every
+//! student page offers to follow live. Without the token none of this exists: its pages and
+//! endpoints answer 404.
 
 use super::AppState;
-use super::api::ApiError;
+use super::api::{ApiError, body_error};
+use crate::runs::catalogue::FieldError;
+use crate::runs::{Run, RunManager};
 use axum::Json;
+use axum::extract::rejection::JsonRejection;
 use axum::extract::{Path, Query, State};
 use axum::http::{HeaderMap, header};
 use axum::response::{IntoResponse, Response};
 use serde_json::{Value, json};
+use std::sync::{Arc, RwLock};
 
 pub const COOKIE: &str = "policylab_instructor";
 
+/// The instructor's token, and the run the instructor is showing the class.
+pub struct Classroom {
+    token: Option<String>,
+    shown: RwLock<Option<String>>,
+}
+
+impl Classroom {
+    pub fn with_instructor(token: String) -> Self {
+        Classroom {
+            token: Some(token),
+            shown: RwLock::new(None),
+        }
+    }
+
+    /// No instructor link (the benches' servers).
+    pub fn without_instructor() -> Self {
+        Classroom {
+            token: None,
+            shown: RwLock::new(None),
+        }
+    }
+
+    pub fn token(&self) -> Option<&str> {
+        self.token.as_deref()
+    }
+
+    /// The run shown to the class, while the server still holds it.
+    pub fn shown(&self, runs: &RunManager) -> Option<Arc<Run>> {
+        let id = self.shown.read().unwrap().clone()?;
+        runs.get(&id)
+    }
+}
+
 /// Whether the request carries the instructor's token.
 fn is_instructor(state: &AppState, headers: &HeaderMap) -> bool {
-    let Some(token) = state.instructor.as_deref() else {
+    let Some(token) = state.classroom.token() else {
         return false;
     };
     let in_header = headers
@@ -36,26 +74,47 @@ fn not_found() -> ApiError {
     ApiError::NotFound("such page".into())
 }
 
-#[derive(Debug, serde::Deserialize)]
-pub struct Link {
-    token: String,
+/// The instructor's answer, or 404 for everybody else.
+fn instructor_only(state: &AppState, headers: &HeaderMap) -> Result<(), ApiError> {
+    if is_instructor(state, headers) {
+        Ok(())
+    } else {
+        Err(not_found())
+    }
 }
 
-/// `GET /instructor?token=...`: the instructor's cookie, for the rest of the visit.
-pub async fn enter(State(state): State<AppState>, Query(link): Query<Link>) -> Response {
-    if state.instructor.as_deref() != Some(link.token.as_str()) {
+#[derive(Debug, serde::Deserialize)]
+pub struct Link {
+    token: Option<String>,
+}
+
+#[derive(askama::Template)]
+#[template(path = "instructor.html")]
+struct InstructorPage;
+
+/// `GET /instructor?token=...` (the printed link: it also sets the instructor's cookie, for the
+/// rest of the visit) or `GET /instructor` with that cookie: the instructor's page.
+pub async fn enter(
+    State(state): State<AppState>,
+    headers: HeaderMap,
+    Query(link): Query<Link>,
+) -> Response {
+    let Some(token) = state.classroom.token() else {
         return not_found().into_response();
+    };
+    match link.token {
+        Some(given) if given == token => {
+            let cookie = cookie::Cookie::build((COOKIE, given))
+                .http_only(true)
+                .same_site(cookie::SameSite::Strict)
+                .path("/")
+                .build();
+            let page = super::render(InstructorPage);
+            ([(header::SET_COOKIE, cookie.to_string())], page).into_response()
+        }
+        None if is_instructor(&state, &headers) => super::render(InstructorPage),
+        _ => not_found().into_response(),
     }
-    let cookie = cookie::Cookie::build((COOKIE, link.token))
-        .http_only(true)
-        .same_site(cookie::SameSite::Strict)
-        .path("/")
-        .build();
-    (
-        [(header::SET_COOKIE, cookie.to_string())],
-        Json(json!({ "instructor": true, "runs": "/api/instructor/runs" })),
-    )
-        .into_response()
 }
 
 /// `GET /api/instructor/runs`: every session's runs, oldest first, with the name each session
@@ -64,9 +123,7 @@ pub async fn class_runs(
     State(state): State<AppState>,
     headers: HeaderMap,
 ) -> Result<Json<Value>, ApiError> {
-    if !is_instructor(&state, &headers) {
-        return Err(not_found());
-    }
+    instructor_only(&state, &headers)?;
     let mut runs = state.runs.list();
     runs.sort_by_key(|run| run.created);
     let store = state.store.clone();
@@ -99,13 +156,52 @@ pub async fn stop_run(
     headers: HeaderMap,
     Path(id): Path<String>,
 ) -> Result<Json<Value>, ApiError> {
-    if !is_instructor(&state, &headers) {
-        return Err(not_found());
-    }
+    instructor_only(&state, &headers)?;
     let run = state
         .runs
         .get(&id)
         .ok_or_else(|| ApiError::NotFound(format!("run '{id}'")))?;
     run.control(crate::runs::Control::Stop)?;
     Ok(Json(json!({ "stopped": id })))
+}
+
+#[derive(Debug, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShowRequest {
+    /// The run to show the class; null shows nothing.
+    run: Option<String>,
+}
+
+/// `POST /api/instructor/show`: shows one run (anybody's) to the class, or nothing.
+pub async fn show_run(
+    State(state): State<AppState>,
+    headers: HeaderMap,
+    body: Result<Json<ShowRequest>, JsonRejection>,
+) -> Result<Json<Value>, ApiError> {
+    instructor_only(&state, &headers)?;
+    let Json(request) = body.map_err(body_error)?;
+    if let Some(id) = &request.run
+        && state.runs.get(id).is_none()
+    {
+        let allowed = "the id of a run the server holds, or null";
+        return Err(FieldError::new("run", json!(id), allowed, "no such run").into());
+    }
+    *state.classroom.shown.write().unwrap() = request.run.clone();
+    Ok(Json(json!({ "shown": request.run })))
+}
+
+/// `GET /api/shown`, to anybody: the run the instructor is showing the class (null when none),
+/// what it trains and whose it is.
+pub async fn shown(State(state): State<AppState>) -> Result<Json<Value>, ApiError> {
+    let Some(run) = state.classroom.shown(&state.runs) else {
+        return Ok(Json(json!({ "run": null })));
+    };
+    let store = state.store.clone();
+    let owner = run.owner.clone();
+    let student =
+        super::api::blocking(move || Ok(store.display_name(&owner).ok().flatten())).await?;
+    let config = &run.config.request;
+    Ok(Json(json!({ "run": {
+        "id": run.id, "algo": config.algo, "env": config.env, "student": student,
+    }})))
 }

@@ -51,8 +51,8 @@ pub struct AppState {
     pub rerun: Option<RerunLinks>,
     /// Each session's ration of API requests.
     pub rate: Arc<rate::RateLimit>,
-    /// The instructor's token, printed at start (None: no instructor mode).
-    pub instructor: Option<Arc<str>>,
+    /// The instructor's token (printed at start) and the run shown to the class.
+    pub classroom: Arc<instructor::Classroom>,
 }
 
 #[derive(rust_embed::Embed)]
@@ -519,6 +519,15 @@ async fn editor_lab() -> Response {
     })
 }
 
+#[derive(Template)]
+#[template(path = "follow.html")]
+struct FollowPage;
+
+/// The run the instructor shows the class, followed live.
+async fn follow_page() -> Response {
+    render(FollowPage)
+}
+
 async fn compare_lab() -> Response {
     render(ComparePage {
         sheet: sheet("compare"),
@@ -633,6 +642,10 @@ pub fn router(state: AppState) -> Router {
         .route("/instructor", get(instructor::enter))
         .route("/api/instructor/runs", get(instructor::class_runs))
         .route("/api/instructor/runs/{id}/stop", post(instructor::stop_run))
+        .route("/api/instructor/show", post(instructor::show_run))
+        .route("/api/shown", get(instructor::shown))
+        .route("/api/shown/ws", get(ws::shown_run_socket))
+        .route("/follow", get(follow_page))
         .route(
             "/api/session",
             get(api::session::show).put(api::session::name),
@@ -759,7 +772,7 @@ pub fn serve(args: ServerOptions) -> Result<(), String> {
         store,
         rerun,
         rate: rate::RateLimit::per_second(args.max_requests_per_second),
-        instructor: Some(crate::random_id().into()),
+        classroom: Arc::new(instructor::Classroom::with_instructor(crate::random_id())),
     };
     let runs = state.runs.clone();
     runtime.block_on(async move {
@@ -780,7 +793,7 @@ pub fn serve(args: ServerOptions) -> Result<(), String> {
         if let Some(links) = &state.rerun {
             println!("Rerun: web viewer {} , proxy {}", links.viewer, links.proxy);
         }
-        if let Some(token) = &state.instructor {
+        if let Some(token) = state.classroom.token() {
             println!("Instructor (keep this link to yourself): http://{local}/instructor?token={token}");
         }
         let limit = args.max_request_kb * 1024;

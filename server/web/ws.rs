@@ -28,16 +28,36 @@ pub async fn run_socket(
     Path(id): Path<String>,
 ) -> Response {
     match state.runs.get_owned(&id, &session.0) {
-        Some(run) => limited(ws).on_upgrade(move |socket| serve_viewer(socket, run)),
-        None => (
-            StatusCode::NOT_FOUND,
-            axum::Json(json!({ "error": format!("no run '{id}'") })),
-        )
-            .into_response(),
+        Some(run) => {
+            limited(ws).on_upgrade(move |socket| serve_viewer(socket, run, Steering::Owner))
+        }
+        None => not_found(&format!("no run '{id}'")),
     }
 }
 
-async fn serve_viewer(mut socket: WebSocket, run: Arc<Run>) {
+/// The run the instructor shows the class, to anybody, to watch and not to steer.
+pub async fn shown_run_socket(ws: WebSocketUpgrade, State(state): State<AppState>) -> Response {
+    match state.classroom.shown(&state.runs) {
+        Some(run) => {
+            limited(ws).on_upgrade(move |socket| serve_viewer(socket, run, Steering::Watcher))
+        }
+        None => not_found("no run is being shown to the class"),
+    }
+}
+
+fn not_found(error: &str) -> Response {
+    (StatusCode::NOT_FOUND, axum::Json(json!({ "error": error }))).into_response()
+}
+
+/// Whether a viewer's controls are applied: its owner's are; the class following the
+/// instructor's run only watches.
+#[derive(Clone, Copy, PartialEq)]
+enum Steering {
+    Owner,
+    Watcher,
+}
+
+async fn serve_viewer(mut socket: WebSocket, run: Arc<Run>, steering: Steering) {
     // Subscribe before reading the history, so nothing falls between the two.
     let mut viewer = run.hub().subscribe();
     let mut opening = vec![Arc::<str>::from(run.hello())];
@@ -57,6 +77,11 @@ async fn serve_viewer(mut socket: WebSocket, run: Arc<Run>) {
             }
             message = socket.recv() => {
                 let reply = match message {
+                    Some(Ok(Message::Text(_))) if steering == Steering::Watcher => json!({
+                        "type": "error",
+                        "message": "this is the run your instructor is showing: you can follow it, not steer it",
+                    })
+                    .to_string(),
                     Some(Ok(Message::Text(text))) => handle_control(&run, text.as_str()),
                     Some(Ok(Message::Close(_))) | None | Some(Err(_)) => return,
                     Some(Ok(_)) => continue,

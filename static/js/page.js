@@ -21,3 +21,15 @@ if (presetBar) {
 if (location.search) {
   for (const sheet of document.querySelectorAll('details.sheet')) sheet.open = false;
 }
+
+// When the instructor shows a run to the class, every page but the follow page says so.
+const shownBanner = document.getElementById('shown-banner');
+if (shownBanner && location.pathname !== '/follow') {
+  import('/static/js/shown_run.js').then(({ describeRun, everyFewSeconds, shownRun }) => everyFewSeconds(async () => {
+    const run = await shownRun().catch(() => null);
+    shownBanner.hidden = !run;
+    if (!run) return;
+    const link = Object.assign(document.createElement('a'), { href: '/follow', textContent: 'follow it live' });
+    shownBanner.replaceChildren(`Your instructor is showing a run (${describeRun(run)}): `, link);
+  }));
+}

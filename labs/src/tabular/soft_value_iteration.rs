@@ -280,7 +280,7 @@ simd_runtime_generate!(
                 let (mut later_sum, mut later_max) = (zero, S::Vf64::set1(f64::MIN));
                 let mut top = S::Vf64::set1(f64::MIN);
                 for [later, count, _] in &rows {
-                    later_sum = later_sum + load(later);
+                    later_sum += load(later);
                     later_max = later_max.max(load(later));
                     top = top.max(load(count));
                 }
@@ -291,7 +291,7 @@ simd_runtime_generate!(
                     let one_less = k.cmp_eq(top - one).blendv(zero, below);
                     let scale = k.cmp_eq(top).blendv(one_less, one);
                     *t = load(term) * scale;
-                    total = total + *t;
+                    total += *t;
                     largest = largest.max(*t);
                 }
                 let log_sum_exp = gamma_own * later_max + (total / largest).ln_u35();
@@ -382,7 +382,7 @@ simd_runtime_generate!(
             let mut total = S::Vf64::zeroes();
             for q_a in &mut q[..n_actions] {
                 *q_a = (*q_a - max).exp_u35();
-                total = total + *q_a;
+                total += *q_a;
             }
             (max + total.ln_u35()).copy_to_slice(&mut value[first..]);
             let inverse = one / total;

@@ -1,0 +1,96 @@
+// The instructor's page: every session's runs with stop and show-to-class buttons, and the
+// class in one chart (each run's parameter against its last mean return).
+import { createXYChart } from '/static/js/charts.js';
+import { postJson } from '/static/js/ws_client.js';
+import { describeRun, everyFewSeconds, shownRun } from '/static/js/shown_run.js';
+
+const $ = (id) => document.getElementById(id);
+const HEADERS = ['student', 'algorithm', 'environment', 'state', 'updates', 'last mean return', ''];
+const OVER = ['finished', 'stopped', 'failed'];
+
+async function act(url, body, done) {
+  try {
+    await postJson(url, body);
+    $('status').textContent = done;
+    await refresh();
+  } catch (error) {
+    $('status').textContent = String(error);
+  }
+}
+
+function button(text, onClick, disabled = false) {
+  const b = Object.assign(document.createElement('button'), { type: 'button', textContent: text, disabled });
+  b.addEventListener('click', onClick);
+  return b;
+}
+
+function runRow(run, shownId) {
+  const row = document.createElement('tr');
+  row.dataset.run = run.id;
+  const mean = typeof run.mean_return === 'number' ? String(+run.mean_return.toPrecision(4)) : '';
+  const texts = [run.student ?? '(no name)', run.algo, run.env, run.state, run.updates, mean];
+  row.append(...texts.map((text) => Object.assign(document.createElement('td'), { textContent: String(text) })));
+  const actions = document.createElement('td');
+  const showing = run.id === shownId;
+  actions.append(
+    showing
+      ? button('stop showing', () => act('/api/instructor/show', { run: null }, 'nothing is shown to the class'))
+      : button('show to the class', () => act('/api/instructor/show', { run: run.id }, `showing ${run.id} to the class`)),
+    button('end run', () => act(`/api/instructor/runs/${run.id}/stop`, {}, `ended ${run.id}`), OVER.includes(run.state)),
+  );
+  row.append(actions);
+  return row;
+}
+
+function fillSelect(select, options) {
+  const kept = select.value;
+  select.replaceChildren(...options.map((o) => Object.assign(document.createElement('option'), { value: o, textContent: o })));
+  if (options.includes(kept)) select.value = kept;
+}
+
+// The points of the aggregate chart: one per run of the chosen algorithm with both numbers.
+function aggregatePoints(runs, algo, param) {
+  return runs
+    .filter((r) => r.algo === algo && typeof r.params[param] === 'number' && typeof r.mean_return === 'number')
+    .map((r) => [r.params[param], r.mean_return])
+    .sort((a, b) => a[0] - b[0]);
+}
+
+let runs = [];
+let drawn = '';
+
+function drawAggregate() {
+  const [algo, param] = [$('aggregate-algo').value, $('aggregate-param').value];
+  const points = aggregatePoints(runs, algo, param);
+  // Redrawn only when a point changed, so the chart stays still between refreshes.
+  const key = JSON.stringify([algo, param, points]);
+  if (key === drawn) return;
+  drawn = key;
+  $('aggregate').replaceChildren();
+  if (!param) return;
+  const chart = createXYChart($('aggregate'), `last mean return against ${param} (${algo})`, param, ['last mean return'], { points: true });
+  chart.set(points.map((p) => p[0]), [points.map((p) => p[1])]);
+}
+
+function offerAggregates() {
+  fillSelect($('aggregate-algo'), [...new Set(runs.map((r) => r.algo))]);
+  const numeric = runs
+    .filter((r) => r.algo === $('aggregate-algo').value)
+    .flatMap((r) => Object.entries(r.params).filter(([, v]) => typeof v === 'number').map(([k]) => k));
+  fillSelect($('aggregate-param'), [...new Set(numeric)].sort());
+}
+
+async function refresh() {
+  const [listed, shown] = await Promise.all([fetch('/api/instructor/runs').then((r) => r.json()), shownRun()]);
+  runs = listed.runs;
+  $('showing').textContent = shown ? `Showing the class ${describeRun(shown)}.` : 'Nothing is shown to the class.';
+  const head = document.createElement('tr');
+  head.append(...HEADERS.map((h) => Object.assign(document.createElement('th'), { textContent: h })));
+  $('class-runs').replaceChildren(head, ...runs.map((run) => runRow(run, shown?.id)));
+  offerAggregates();
+  drawAggregate();
+}
+
+$('aggregate-algo').addEventListener('change', () => { offerAggregates(); drawAggregate(); });
+$('aggregate-param').addEventListener('change', drawAggregate);
+everyFewSeconds(refresh);

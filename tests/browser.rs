@@ -1203,6 +1203,20 @@ async fn demonstrate_lab_records_key_presses_and_keeps_the_episode() {
         "the refused name",
     )
     .await;
+    // Shared with the class from its box: the server then lists it as shared.
+    eval(
+        &client,
+        "const b = document.querySelector('#demonstrations input.shared'); b.click(); return true;",
+    )
+    .await;
+    wait_for(
+        &client,
+        "return document.getElementById('status').textContent === 'shared with the class';",
+        "the share",
+    )
+    .await;
+    let listed = server.get_json("/api/demonstrations").await;
+    assert_eq!(listed["demonstrations"][0]["shared"], true, "{listed}");
     // Import: the scripted expert's file, chosen in the file picker, saved whole.
     let expert = std::process::Command::new(env!("CARGO_BIN_EXE_policylab"))
         .args([
@@ -1904,9 +1918,10 @@ async fn instructor_page_charts_the_class_and_shows_a_run_the_follow_page_draws(
         .unwrap();
     assert_eq!(stopped.status(), 200);
     // The run's metrics as its owner sees them.
-    server.session = owner;
+    let browsers = std::mem::replace(&mut server.session, owner);
     wait_for_state(&server, &shown, &["stopped"]).await;
     let metrics = run_metrics(&server, &shown).await;
+    server.session = browsers;
     wait_for_points(&client, "mean return", metrics.len()).await;
     let returns: Vec<Option<f64>> = metrics
         .iter()
@@ -1918,5 +1933,80 @@ async fn instructor_page_charts_the_class_and_shows_a_run_the_follow_page_draws(
             .await
             .contains("stopped")
     );
-    finish(client, "follow").await;
+    clean_screenshot(&client, "follow").await;
+
+    // The class as the expert: two students' shared episodes, ticked on the instructor's page,
+    // become one clone shown to the class.
+    let expert = policylab_demonstrations("small");
+    let mut shared = Vec::new();
+    for name in ["Ada", "Alan"] {
+        let student = policylab::random_id();
+        let client = common::client_of(&student);
+        let saved: Value = client
+            .post(server.url("/api/demonstrations"))
+            .json(&expert)
+            .send()
+            .await
+            .unwrap()
+            .json()
+            .await
+            .unwrap();
+        let id = saved["saved"][0].clone();
+        let patched = client
+            .patch(server.url(&format!("/api/demonstrations/{id}")))
+            .json(&json!({"shared": true, "name": name}))
+            .send()
+            .await
+            .unwrap();
+        assert_eq!(patched.status(), 200);
+        shared.push(id);
+    }
+    client.goto(&server.url("/instructor")).await.unwrap();
+    wait_for(
+        &client,
+        "return document.querySelectorAll('#shared-demonstrations input').length === 2",
+        "the two shared demonstrations",
+    )
+    .await;
+    eval(&client, "document.querySelectorAll('#shared-demonstrations input').forEach((b) => b.click()); return true;").await;
+    click(&client, "class-bc").await;
+    wait_for(&client, "return document.getElementById('status').textContent === \"the class's bc run is shown to the class\"", "the class's run").await;
+    let shown: Value = server
+        .client()
+        .get(server.url("/api/shown"))
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    assert_eq!(shown["run"]["algo"], "bc");
+    let run = server
+        .get_json(&format!(
+            "/api/runs/{}",
+            shown["run"]["id"].as_str().unwrap()
+        ))
+        .await;
+    assert_eq!(
+        run["config"]["demonstrations"],
+        json!(shared),
+        "the instructor's own run, on the ticked ones"
+    );
+    finish(client, "instructor_class_run").await;
+}
+
+/// The scripted expert's demonstrations of `map`, as the command line exports them.
+fn policylab_demonstrations(map: &str) -> Value {
+    let output = Command::new(env!("CARGO_BIN_EXE_policylab"))
+        .args([
+            "demonstrate",
+            "--map",
+            map,
+            "--demonstrations",
+            "1",
+            "--json",
+        ])
+        .output()
+        .unwrap();
+    serde_json::from_slice(&output.stdout).unwrap()
 }

@@ -570,3 +570,177 @@ async fn a_students_dagger_labels_survive_kill_9_and_the_round_resumes_where_it_
     let (status, _) = api.get("/api/dagger/987654").await;
     assert_eq!(status, 404);
 }
+
+/// A session of its own that saves the scripted expert's demonstrations of `map`; the session
+/// and the ids it got.
+async fn a_student_saves(
+    server: &Server,
+    name: &str,
+    map: &str,
+    seed: u64,
+) -> (String, Value, Value) {
+    let student = policylab::random_id();
+    let client = common::client_of(&student);
+    let named = client
+        .put(server.url("/api/session"))
+        .json(&json!({ "display_name": name }))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(named.status(), 200);
+    let file = policylab_json_lines(&[
+        "demonstrate",
+        "--map",
+        map,
+        "--demonstrations",
+        "2",
+        "--expert_noise",
+        "0.3",
+        "--seed",
+        &seed.to_string(),
+    ])
+    .remove(0);
+    let saved: Value = client
+        .post(server.url("/api/demonstrations"))
+        .json(&file)
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    (student, saved["saved"].clone(), file)
+}
+
+async fn share(server: &Server, session: &str, id: &Value) -> u16 {
+    common::client_of(session)
+        .patch(server.url(&format!("/api/demonstrations/{id}")))
+        .json(&json!({ "shared": true }))
+        .send()
+        .await
+        .unwrap()
+        .status()
+        .as_u16()
+}
+
+/// Students share demonstrations with the class; the instructor sees those, and only those,
+/// under the students' names, and trains one clone on two students' episodes together, shown
+/// to the class: it learns from exactly the pooled labels.
+#[tokio::test]
+async fn the_class_as_the_expert_pools_shared_demonstrations_into_one_shown_run() {
+    let server = Server::start_with(&["--no-rerun"]);
+    let (ada, ada_ids, ada_file) = a_student_saves(&server, "Ada", "small", 1).await;
+    let (alan, alan_ids, alan_file) = a_student_saves(&server, "Alan", "small", 2).await;
+    let (grace, grace_ids, _) = a_student_saves(&server, "Grace", "maze", 3).await;
+    let (_, private_ids, _) = a_student_saves(&server, "Barbara", "small", 4).await;
+    for (session, ids) in [(&ada, &ada_ids), (&alan, &alan_ids), (&grace, &grace_ids)] {
+        for id in ids.as_array().unwrap() {
+            assert_eq!(share(&server, session, id).await, 200);
+        }
+    }
+    assert_eq!(
+        share(&server, &ada, &private_ids[0]).await,
+        404,
+        "only its owner shares it"
+    );
+
+    let instructor = common::client_of(&policylab::random_id());
+    let as_instructor = |request: reqwest::RequestBuilder| {
+        request.header("x-instructor-token", &server.instructor_token)
+    };
+    let listed: Value = as_instructor(instructor.get(server.url("/api/instructor/demonstrations")))
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    let rows = listed["demonstrations"].as_array().unwrap();
+    let students: Vec<&str> = rows
+        .iter()
+        .map(|d| d["student"].as_str().unwrap())
+        .collect();
+    assert_eq!(students, ["Ada", "Ada", "Alan", "Alan", "Grace", "Grace"]);
+    let nobody = server
+        .client()
+        .get(server.url("/api/instructor/demonstrations"))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(nobody.status(), 404);
+
+    let class_run = |body: Value| {
+        as_instructor(instructor.post(server.url("/api/instructor/class-run")))
+            .json(&body)
+            .send()
+    };
+    let pooled: Vec<Value> = [&ada_ids, &alan_ids]
+        .iter()
+        .flat_map(|ids| ids.as_array().unwrap().clone())
+        .collect();
+    for (body, status, field) in [
+        (
+            json!({"algo": "gail", "demonstrations": pooled}),
+            400,
+            Some("algo"),
+        ),
+        (
+            json!({"algo": "bc", "demonstrations": [ada_ids[0], grace_ids[0]]}),
+            400,
+            Some("demonstrations"),
+        ),
+        (
+            json!({"algo": "bc", "demonstrations": [private_ids[0]]}),
+            404,
+            None,
+        ),
+    ] {
+        let response = class_run(body.clone()).await.unwrap();
+        let code = response.status().as_u16();
+        let error: Value = response.json().await.unwrap();
+        assert_eq!(
+            (code, error["field"].as_str()),
+            (status, field),
+            "{body}: {error}"
+        );
+    }
+    let created = class_run(json!({"algo": "bc", "demonstrations": pooled}))
+        .await
+        .unwrap();
+    assert_eq!(created.status(), 201);
+    let id = created.json::<Value>().await.unwrap()["id"].clone();
+    let shown: Value = server
+        .client()
+        .get(server.url("/api/shown"))
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    assert_eq!(shown["run"]["id"], id);
+
+    // Any student follows it to its end; its last report counts the pooled labels.
+    let mut socket = server.socket_of(&grace, "/api/shown/ws").await.unwrap();
+    let mut last = Value::Null;
+    loop {
+        let event = receive(&mut socket).await;
+        match event["type"].as_str() {
+            Some("metrics") => last = event["report"].clone(),
+            Some("state")
+                if ["finished", "failed", "stopped"]
+                    .contains(&event["state"].as_str().unwrap()) =>
+            {
+                assert_eq!(event["state"], "finished", "{event}");
+                break;
+            }
+            _ => {}
+        }
+    }
+    let labels: usize = [&ada_file, &alan_file]
+        .iter()
+        .flat_map(|file| file["trajectories"].as_array().unwrap())
+        .map(|t| t["acts"].as_array().unwrap().len())
+        .sum();
+    assert_eq!(last["labels"], labels, "{last}");
+}

@@ -10,7 +10,7 @@ use std::sync::Mutex;
 
 /// The schema's history, oldest first: a database at `PRAGMA user_version = n` has had the
 /// first n applied. Never edit one that has shipped; add the next.
-const MIGRATIONS: [&str; 6] = [
+const MIGRATIONS: [&str; 7] = [
     "CREATE TABLE IF NOT EXISTS maps (name TEXT PRIMARY KEY, text TEXT NOT NULL, saved_at TEXT NOT NULL);
      CREATE TABLE IF NOT EXISTS presets (lab TEXT NOT NULL, name TEXT NOT NULL, query TEXT NOT NULL,
          saved_at TEXT NOT NULL, PRIMARY KEY (lab, name));
@@ -51,6 +51,8 @@ const MIGRATIONS: [&str; 6] = [
      ALTER TABLE owned_presets RENAME TO presets;",
     "CREATE TABLE sessions (id TEXT PRIMARY KEY, display_name TEXT NOT NULL,
          named_at TEXT NOT NULL);",
+    // A demonstration its student shared with the class, for the instructor to pool.
+    "ALTER TABLE demonstrations ADD COLUMN shared INTEGER NOT NULL DEFAULT 0;",
 ];
 
 /// Applies the migrations the database has not had yet, each in one transaction.
@@ -450,6 +452,8 @@ pub struct Demonstration {
     pub steps: i64,
     pub episode_return: f64,
     pub saved_at: String,
+    /// Shared with the class: the instructor may pool it with the others'.
+    pub shared: bool,
     #[serde(skip)]
     pub trajectory: String,
 }
@@ -466,8 +470,7 @@ pub struct NewDemonstration<'a> {
     pub trajectory: &'a str,
 }
 
-const DEMONSTRATION_COLUMNS: &str =
-    "id, name, recorded_by, env, map_name, map_text, steps, episode_return, saved_at, trajectory";
+const DEMONSTRATION_COLUMNS: &str = "id, name, recorded_by, env, map_name, map_text, steps, episode_return, saved_at, trajectory, shared";
 
 fn demonstration_row(row: &rusqlite::Row) -> rusqlite::Result<Demonstration> {
     Ok(Demonstration {
@@ -481,6 +484,7 @@ fn demonstration_row(row: &rusqlite::Row) -> rusqlite::Result<Demonstration> {
         episode_return: row.get(7)?,
         saved_at: row.get(8)?,
         trajectory: row.get(9)?,
+        shared: row.get(10)?,
     })
 }
 
@@ -550,6 +554,31 @@ impl Store {
                 params![id, owner, name],
             )
             .map(|changed| changed > 0)
+        })
+    }
+
+    /// Shares `owner`'s demonstration with the class, or stops sharing it; false when it has
+    /// none with that id.
+    pub fn share_demonstration(&self, id: i64, owner: &str, shared: bool) -> Result<bool, String> {
+        self.with(|c| {
+            c.execute(
+                "UPDATE demonstrations SET shared = ?3 WHERE id = ?1 AND owner = ?2",
+                params![id, owner, shared],
+            )
+            .map(|changed| changed > 0)
+        })
+    }
+
+    /// Every demonstration shared with the class, oldest first, with its owner.
+    pub fn shared_demonstrations(&self) -> Result<Vec<(Demonstration, String)>, String> {
+        self.with(|c| {
+            let mut statement = c.prepare(&format!(
+                "SELECT {DEMONSTRATION_COLUMNS}, owner FROM demonstrations WHERE shared = 1
+                 ORDER BY id"
+            ))?;
+            let rows =
+                statement.query_map([], |row| Ok((demonstration_row(row)?, row.get(11)?)))?;
+            rows.collect()
         })
     }
 

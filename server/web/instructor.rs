@@ -205,3 +205,88 @@ pub async fn shown(State(state): State<AppState>) -> Result<Json<Value>, ApiErro
         "id": run.id, "algo": config.algo, "env": config.env, "student": student,
     }})))
 }
+
+/// `GET /api/instructor/demonstrations`: every demonstration a student shared with the class,
+/// with the name the student goes by.
+pub async fn shared_demonstrations(
+    State(state): State<AppState>,
+    headers: HeaderMap,
+) -> Result<Json<Value>, ApiError> {
+    instructor_only(&state, &headers)?;
+    let store = state.store.clone();
+    let rows = super::api::blocking(move || {
+        let shared = store
+            .shared_demonstrations()
+            .map_err(super::api::storage_error)?;
+        Ok(shared
+            .into_iter()
+            .map(|(demonstration, owner)| {
+                let mut row = json!(demonstration);
+                row["student"] = json!(store.display_name(&owner).ok().flatten());
+                row
+            })
+            .collect::<Vec<Value>>())
+    })
+    .await?;
+    Ok(Json(json!({ "demonstrations": rows })))
+}
+
+#[derive(Debug, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ClassRunRequest {
+    /// bc or irl.
+    algo: String,
+    /// Ids of demonstrations the class shared, all of one environment and map.
+    demonstrations: Vec<i64>,
+}
+
+/// `POST /api/instructor/class-run`: the class as the expert. One behavioral-cloning or
+/// MaxEnt IRL run on the demonstrations students shared, the instructor's own, shown to the
+/// class at once.
+pub async fn class_run(
+    State(state): State<AppState>,
+    headers: HeaderMap,
+    axum::Extension(session): axum::Extension<super::session::Session>,
+    body: Result<Json<ClassRunRequest>, JsonRejection>,
+) -> Result<(axum::http::StatusCode, Json<Value>), ApiError> {
+    instructor_only(&state, &headers)?;
+    let Json(request) = body.map_err(body_error)?;
+    if !["bc", "irl"].contains(&request.algo.as_str()) {
+        let allowed = "bc or irl";
+        let why = "the class's demonstrations train a clone or recover a reward";
+        return Err(FieldError::new("algo", json!(request.algo), allowed, why).into());
+    }
+    if let Some(why) = state.runs.refuse_another(&session.0) {
+        return Err(ApiError::TooMany(why));
+    }
+    let demonstrations =
+        super::api::demonstrations::shared_for_a_run(&state, &request.demonstrations).await?;
+    let run_request: crate::runs::catalogue::RunRequest = serde_json::from_value(json!({
+        "env": demonstrations.env,
+        "map_text": demonstrations.map_text,
+        "algo": request.algo,
+        "demonstrations": request.demonstrations,
+    }))
+    .map_err(|e| ApiError::Internal(format!("the class's run request: {e}")))?;
+    let (runs, owner) = (state.runs.clone(), session.0.clone());
+    let run = super::api::blocking(move || {
+        // The map is the demonstrations' own text; no saved map is looked up.
+        let mut config = run_request.validate(&|_: &str| Err("a saved map".to_string()))?;
+        config.learn_from(demonstrations)?;
+        runs.create(config, &owner).map_err(|e| {
+            FieldError::new(
+                "demonstrations",
+                Value::Null,
+                "demonstrations a run can learn from",
+                e,
+            )
+            .into()
+        })
+    })
+    .await?;
+    *state.classroom.shown.write().unwrap() = Some(run.id.clone());
+    Ok((
+        axum::http::StatusCode::CREATED,
+        Json(json!({ "id": run.id, "shown": true })),
+    ))
+}

@@ -625,7 +625,7 @@ pub fn router(state: AppState) -> Router {
         .route(
             "/api/demonstrations/{id}",
             get(api::demonstrations::get_one)
-                .patch(api::demonstrations::rename)
+                .patch(api::demonstrations::change)
                 .delete(api::demonstrations::delete),
         )
         .route("/api/recordings", get(api::recordings::list_recordings))
@@ -643,6 +643,11 @@ pub fn router(state: AppState) -> Router {
         .route("/api/instructor/runs", get(instructor::class_runs))
         .route("/api/instructor/runs/{id}/stop", post(instructor::stop_run))
         .route("/api/instructor/show", post(instructor::show_run))
+        .route(
+            "/api/instructor/demonstrations",
+            get(instructor::shared_demonstrations),
+        )
+        .route("/api/instructor/class-run", post(instructor::class_run))
         .route("/api/shown", get(instructor::shown))
         .route("/api/shown/ws", get(ws::shown_run_socket))
         .route("/follow", get(follow_page))

@@ -100,13 +100,17 @@ async function keep() {
   }
 }
 
-async function rename(id, name) {
-  const response = await fetch(`/api/demonstrations/${id}`, { method: 'PATCH', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ name }) });
+// Renames a demonstration or shares it with the class; `done` says what happened.
+async function change(id, body, done) {
+  const response = await fetch(`/api/demonstrations/${id}`, { method: 'PATCH', headers: { 'content-type': 'application/json' }, body: JSON.stringify(body) });
   const answer = await response.json().catch(() => ({}));
-  if (response.ok) setStatus(`renamed to ${answer.name}`);
+  if (response.ok) setStatus(done);
   else setStatus(`${answer.field}: ${answer.error} (allowed: ${answer.allowed})`, true);
   await list();
 }
+
+const rename = (id, name) => change(id, { name }, `renamed to ${name}`);
+const share = (id, shared) => change(id, { shared }, shared ? 'shared with the class' : 'no longer shared');
 
 // An exported file (or one in the same format) saved whole, or refused with the field at fault.
 async function importFile(file) {
@@ -121,7 +125,7 @@ async function importFile(file) {
 
 async function list() {
   const { demonstrations } = await (await fetch('/api/demonstrations')).json();
-  const head = ['name', 'recorded by', 'environment', 'map', 'steps', 'return', 'saved', '', ''];
+  const head = ['name', 'recorded by', 'environment', 'map', 'steps', 'return', 'saved', 'shared with the class', '', ''];
   const header = document.createElement('tr');
   header.append(...head.map((h) => Object.assign(document.createElement('th'), { textContent: h })));
   const rows = demonstrations.map((d) => {
@@ -130,13 +134,15 @@ async function list() {
     const name = Object.assign(document.createElement('input'), { value: d.name, className: 'name', maxLength: 60 });
     name.addEventListener('change', () => rename(d.id, name.value));
     const cells = [name, d.recorded_by, d.env, d.map_name ?? '', String(d.steps), String(+d.episode_return.toFixed(3)), d.saved_at];
+    const shared = Object.assign(document.createElement('input'), { type: 'checkbox', checked: d.shared, className: 'shared' });
+    shared.addEventListener('change', () => share(d.id, shared.checked));
     const remove = Object.assign(document.createElement('button'), { textContent: 'delete' });
     remove.addEventListener('click', async () => {
       await fetch(`/api/demonstrations/${d.id}`, { method: 'DELETE' });
       await list();
     });
     const exported = Object.assign(document.createElement('a'), { href: `/api/demonstrations/${d.id}`, download: `demonstration-${d.id}.json`, textContent: 'export' });
-    row.append(...[...cells, remove, exported].map((content) => {
+    row.append(...[...cells, shared, remove, exported].map((content) => {
       const cell = document.createElement('td');
       cell.append(content);
       return cell;

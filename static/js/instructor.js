@@ -89,8 +89,36 @@ async function refresh() {
   $('class-runs').replaceChildren(head, ...runs.map((run) => runRow(run, shown?.id)));
   offerAggregates();
   drawAggregate();
+  await listShared();
 }
 
+// The shared demonstrations, each with a box; the ticks survive a refresh.
+async function listShared() {
+  const { demonstrations } = await (await fetch('/api/instructor/demonstrations')).json();
+  const ticked = new Set([...document.querySelectorAll('#shared-demonstrations input:checked')].map((box) => box.value));
+  const head = document.createElement('tr');
+  head.append(...['', 'student', 'name', 'environment', 'map', 'steps', 'return'].map((h) => Object.assign(document.createElement('th'), { textContent: h })));
+  const rows = demonstrations.map((d) => {
+    const row = document.createElement('tr');
+    const box = Object.assign(document.createElement('input'), { type: 'checkbox', value: String(d.id), checked: ticked.has(String(d.id)) });
+    const texts = [d.student ?? '(no name)', d.name, d.env, d.map_name ?? '', d.steps, +d.episode_return.toFixed(3)];
+    row.append(...[box, ...texts].map((content) => {
+      const cell = document.createElement('td');
+      cell.append(typeof content === 'object' ? content : String(content));
+      return cell;
+    }));
+    return row;
+  });
+  $('shared-demonstrations').replaceChildren(head, ...rows);
+}
+
+function classRun(algo) {
+  const ids = [...document.querySelectorAll('#shared-demonstrations input:checked')].map((box) => Number(box.value));
+  act('/api/instructor/class-run', { algo, demonstrations: ids }, `the class's ${algo} run is shown to the class`);
+}
+
+$('class-bc').addEventListener('click', () => classRun('bc'));
+$('class-irl').addEventListener('click', () => classRun('irl'));
 $('aggregate-algo').addEventListener('change', () => { offerAggregates(); drawAggregate(); });
 $('aggregate-param').addEventListener('change', drawAggregate);
 everyFewSeconds(refresh);

@@ -279,7 +279,12 @@ pub(super) async fn for_a_run(
         )
         .into());
     }
-    let file = to_file(fetch(state, session, ids.to_vec()).await?)?;
+    for_learning(fetch(state, session, ids.to_vec()).await?)
+}
+
+/// Demonstrations of one environment and map, as a run learns from them.
+fn for_learning(demonstrations: Vec<Demonstration>) -> Result<Demonstrations, ApiError> {
+    let file = to_file(demonstrations)?;
     Ok(Demonstrations {
         env: Some(file.env.clone()),
         map_text: file.map_text.clone(),
@@ -290,6 +295,37 @@ pub(super) async fn for_a_run(
             .map(|n| n.trajectory)
             .collect(),
     })
+}
+
+/// Demonstrations the class shared, for the instructor's run: those of these ids, which must
+/// all be shared.
+pub(crate) async fn shared_for_a_run(
+    state: &AppState,
+    ids: &[i64],
+) -> Result<Demonstrations, ApiError> {
+    let shared = with_store(&state.store, |store| store.shared_demonstrations()).await?;
+    let chosen = ids
+        .iter()
+        .map(|&id| {
+            shared
+                .iter()
+                .find(|(d, _)| d.id == id)
+                .map(|(d, _)| d.clone())
+                .ok_or_else(|| ApiError::NotFound(format!("shared demonstration {id}")))
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let allowed = "ids of demonstrations the class shared, of one environment and map";
+    let Some(first) = chosen.first() else {
+        return Err(FieldError::new("demonstrations", json!(ids), allowed, "none chosen").into());
+    };
+    if chosen
+        .iter()
+        .any(|d| (&d.env, &d.map_text) != (&first.env, &first.map_text))
+    {
+        let why = "they were recorded on different environments or maps";
+        return Err(FieldError::new("demonstrations", json!(ids), allowed, why).into());
+    }
+    for_learning(chosen)
 }
 
 /// The session's demonstrations of these ids; another session's are not found.
@@ -350,29 +386,50 @@ pub async fn export(
     Ok(Json(json!(file)))
 }
 
+/// A change to a saved demonstration: its name, whether it is shared with the class, or both.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Rename {
-    name: String,
+pub struct Change {
+    #[serde(default)]
+    name: Option<String>,
+    #[serde(default)]
+    shared: Option<bool>,
 }
 
-pub async fn rename(
+/// PATCH /api/demonstrations/{id}: renames it, or shares it with the class (or stops).
+pub async fn change(
     State(state): State<AppState>,
     Extension(session): Extension<Session>,
     Path(id): Path<i64>,
-    body: Result<Json<Rename>, JsonRejection>,
+    body: Result<Json<Change>, JsonRejection>,
 ) -> Result<Json<Value>, ApiError> {
-    let Json(Rename { name }) = body.map_err(body_error)?;
-    check_name("name", &name)?;
-    let renamed = name.clone();
+    let Json(change) = body.map_err(body_error)?;
+    if change.name.is_none() && change.shared.is_none() {
+        let allowed = "{\"name\": a new name} and/or {\"shared\": true or false}";
+        return Err(FieldError::new("name", Value::Null, allowed, "nothing to change").into());
+    }
+    if let Some(name) = &change.name {
+        check_name("name", name)?;
+    }
+    let (name, shared) = (change.name.clone(), change.shared);
     let found = with_store(&state.store, move |store| {
-        store.rename_demonstration(id, &session.0, &name)
+        let renamed = match &name {
+            Some(name) => store.rename_demonstration(id, &session.0, name)?,
+            None => true,
+        };
+        let shared = match shared {
+            Some(shared) => store.share_demonstration(id, &session.0, shared)?,
+            None => true,
+        };
+        Ok(renamed && shared)
     })
     .await?;
     if !found {
         return Err(ApiError::NotFound(format!("demonstration {id}")));
     }
-    Ok(Json(json!({ "id": id, "name": renamed })))
+    Ok(Json(
+        json!({ "id": id, "name": change.name, "shared": change.shared }),
+    ))
 }
 
 pub async fn delete(

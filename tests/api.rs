@@ -1411,3 +1411,166 @@ async fn the_instructor_shows_a_run_that_every_session_follows_and_none_steers()
     let (_, nothing) = get(&server, "/api/shown").await;
     assert_eq!(nothing["run"], Value::Null);
 }
+
+async fn bytes_of(client: &reqwest::Client, url: String) -> Vec<u8> {
+    let response = client.get(url).send().await.unwrap();
+    assert_eq!(response.status(), 200);
+    response.bytes().await.unwrap().to_vec()
+}
+
+/// A student downloads all their work as one zip: a run still in memory and one that has left
+/// it (its command kept from when it ended), both recordings byte for byte, every
+/// demonstration as its export, the saved map and the preset; nothing of another session's.
+/// The instructor's "who has what" counts the same.
+#[tokio::test]
+async fn a_student_downloads_all_their_work_and_the_instructor_sees_who_has_what() {
+    let server = Server::start_with(&["--no-rerun", "--forget-runs-after-seconds", "1"]);
+    let client = server.client();
+    let (status, _) = put(&server, "/api/session", json!({"display_name": "Ada"})).await;
+    assert_eq!(status, 200);
+    let room = "S..\n.#.\n..G\n";
+    let (status, _) = put(&server, "/api/maps/room", json!({"text": room})).await;
+    assert_eq!(status, 200);
+    let (status, _) = post(
+        &server,
+        "/api/presets/ppo",
+        json!({"name": "wide", "query": "?clip_eps=0.7"}),
+    )
+    .await;
+    assert_eq!(status, 200);
+    let file =
+        common::policylab_json_lines(&["demonstrate", "--map", "small", "--demonstrations", "2"])
+            .remove(0);
+    let (status, saved) = post(&server, "/api/demonstrations", file).await;
+    assert_eq!(status, 200, "{saved}");
+    let other = common::client_of(&policylab::random_id());
+    let secret = other
+        .put(server.url("/api/maps/secret"))
+        .json(&json!({"text": "S.G\n"}))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(secret.status(), 200);
+
+    let ended = server
+        .create_run(&json!({"env": "gridworld", "map": "small", "algo": "value-iteration"}))
+        .await;
+    wait_until(&server, &ended, "finished", |r| r["state"] == "finished").await;
+    let command_then = server
+        .bundle(&[&ended])
+        .await
+        .text(&format!("{ended}/command.txt"));
+    tokio::time::sleep(Duration::from_millis(1500)).await;
+    let live = server.create_run(&long_run()).await;
+    let (status, _) = get(&server, &format!("/api/runs/{ended}")).await;
+    assert_eq!(status, 404, "the ended run has left memory");
+    wait_until(&server, &live, "training", |r| {
+        r["updates"].as_u64() >= Some(2)
+    })
+    .await;
+
+    let mut bundle =
+        common::Bundle::new(bytes_of(&client, server.url("/api/session/bundle")).await);
+    assert_eq!(
+        bundle.text(&format!("runs/{ended}/command.txt")),
+        command_then
+    );
+    let entry: Value =
+        serde_json::from_str(&bundle.text(&format!("runs/{ended}/entry.json"))).unwrap();
+    assert_eq!(entry["outcome"], "finished");
+    assert!(bundle.has(&format!("runs/{live}/metrics.csv")));
+    assert!(
+        bundle
+            .text(&format!("runs/{live}/command.txt"))
+            .starts_with("policylab train --env cartpole")
+    );
+    let recorded = bytes_of(&client, server.url(&format!("/recordings/{ended}.rrd"))).await;
+    assert_eq!(
+        bundle.bytes(&format!("runs/{ended}/recording.rrd")),
+        recorded
+    );
+    assert!(bundle.has(&format!("runs/{live}/recording.rrd")));
+    for id in saved["saved"].as_array().unwrap() {
+        let exported: Value = server.get_json(&format!("/api/demonstrations/{id}")).await;
+        let carried: Value =
+            serde_json::from_str(&bundle.text(&format!("demonstrations/{id}.json"))).unwrap();
+        assert_eq!(carried, exported);
+    }
+    let (_, maps) = get(&server, "/api/maps").await;
+    let saved_room = maps["maps"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|m| m["name"] == "room")
+        .unwrap();
+    assert_eq!(
+        bundle.text("maps/room.txt"),
+        saved_room["text"].as_str().unwrap()
+    );
+    assert!(!bundle.has("maps/secret.txt"), "another session's map");
+    let presets: Value = serde_json::from_str(&bundle.text("presets.json")).unwrap();
+    let (_, listed_presets) = get(&server, "/api/presets/ppo").await;
+    let wide = listed_presets["presets"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|p| p["name"] == "wide")
+        .unwrap();
+    assert_eq!(
+        presets,
+        json!([{"lab": "ppo", "name": "wide", "query": wide["query"]}])
+    );
+
+    let (_, listed) = get(&server, "/api/recordings").await;
+    let recording_bytes: u64 = listed["recordings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["bytes"].as_u64().unwrap())
+        .sum();
+    let whose = |token: Option<&str>| {
+        let mut request = client.get(server.url("/api/instructor/sessions"));
+        if let Some(token) = token {
+            request = request.header("x-instructor-token", token);
+        }
+        request.send()
+    };
+    assert_eq!(whose(None).await.unwrap().status(), 404);
+    let holdings: Value = whose(Some(&server.instructor_token))
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    let sessions = holdings["sessions"].as_array().unwrap();
+    assert_eq!(sessions.len(), 2, "{holdings}");
+    let ada = sessions
+        .iter()
+        .find(|s| s["display_name"] == "Ada")
+        .unwrap();
+    assert_eq!(
+        [
+            &ada["recordings"],
+            &ada["demonstrations"],
+            &ada["maps"],
+            &ada["presets"],
+            &ada["runs_in_memory"]
+        ],
+        [&json!(2), &json!(2), &json!(1), &json!(1), &json!(1)],
+        "{ada}"
+    );
+    // The live run's recording grows; the sum was read before, so it is at most the later one.
+    assert!(
+        ada["recording_bytes"].as_u64().unwrap() >= recording_bytes,
+        "{ada}"
+    );
+    let nameless = sessions
+        .iter()
+        .find(|s| s["display_name"].is_null())
+        .unwrap();
+    assert_eq!(
+        (&nameless["maps"], &nameless["recordings"]),
+        (&json!(1), &json!(0))
+    );
+    assert!(ada.get("recording_ids").is_none() && !holdings.to_string().contains(&server.session));
+}

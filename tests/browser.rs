@@ -1992,6 +1992,53 @@ async fn instructor_page_charts_the_class_and_shows_a_run_the_follow_page_draws(
         json!(shared),
         "the instructor's own run, on the ticked ones"
     );
+    // Who has what: the table's counts are the server's.
+    let holdings: Value = server
+        .client()
+        .get(server.url("/api/instructor/sessions"))
+        .header("x-instructor-token", &server.instructor_token)
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    let sessions = holdings["sessions"].as_array().unwrap();
+    wait_for(
+        &client,
+        &format!(
+            "return document.querySelectorAll('#holdings tr').length === {};",
+            sessions.len() + 1
+        ),
+        "a row for every session",
+    )
+    .await;
+    let shown_rows = eval(&client, "return [...document.querySelectorAll('#holdings tr')].slice(1).map((r) => [...r.cells].map((c) => c.textContent));").await;
+    for (row, held) in shown_rows.as_array().unwrap().iter().zip(sessions) {
+        let name = held["display_name"].as_str().unwrap_or("(no name)");
+        let expected: Vec<String> = [
+            "recordings",
+            "demonstrations",
+            "shared_demonstrations",
+            "maps",
+            "presets",
+        ]
+        .iter()
+        .map(|key| held[key].to_string())
+        .collect();
+        let cells: Vec<&str> = row
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| c.as_str().unwrap())
+            .collect();
+        assert_eq!(cells[0], name);
+        assert_eq!(
+            [cells[2], cells[4], cells[5], cells[6], cells[7]],
+            expected.iter().map(String::as_str).collect::<Vec<_>>()[..],
+            "{name}"
+        );
+    }
     finish(client, "instructor_class_run").await;
 }
 

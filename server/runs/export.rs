@@ -103,60 +103,134 @@ fn pretty(value: &impl serde::Serialize) -> String {
     serde_json::to_string_pretty(value).expect("summaries serialise")
 }
 
-pub fn bundle(runs: &[Arc<Run>], charts_png: Option<&[u8]>) -> Result<Vec<u8>, String> {
-    let mut zip = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
-    let options = SimpleFileOptions::default();
-    let add = |zip: &mut zip::ZipWriter<_>, name: String, bytes: &[u8]| -> Result<(), String> {
-        zip.start_file(name, options).map_err(|e| e.to_string())?;
-        zip.write_all(bytes).map_err(|e| e.to_string())
-    };
-    let mut readme =
-        String::from("policylab runs. Each folder reruns with the command in its command.txt.\n\n");
-    for run in runs {
+/// Adds files to a zip, whatever it is written to.
+struct Zip<W: Write + std::io::Seek> {
+    zip: zip::ZipWriter<W>,
+}
+
+impl<W: Write + std::io::Seek> Zip<W> {
+    fn add(&mut self, name: String, bytes: &[u8]) -> Result<(), String> {
+        self.zip
+            .start_file(name, SimpleFileOptions::default())
+            .map_err(|e| e.to_string())?;
+        self.zip.write_all(bytes).map_err(|e| e.to_string())
+    }
+
+    /// A file copied in as it is (a recording is compressed already).
+    fn copy(&mut self, name: String, from: &std::path::Path) -> Result<(), String> {
+        let stored = SimpleFileOptions::default()
+            .compression_method(zip::CompressionMethod::Stored)
+            .large_file(true);
+        self.zip
+            .start_file(name, stored)
+            .map_err(|e| e.to_string())?;
+        let mut file = std::fs::File::open(from).map_err(|e| e.to_string())?;
+        std::io::copy(&mut file, &mut self.zip).map_err(|e| e.to_string())?;
+        Ok(())
+    }
+
+    fn finish(self) -> Result<W, String> {
+        self.zip.finish().map_err(|e| e.to_string())
+    }
+
+    /// A run's folder: configuration, metrics, summary, the command that reruns it, and the
+    /// map, changed map and demonstrations it needs. Its command.
+    fn add_run(&mut self, dir: &str, run: &Run) -> Result<String, String> {
         let summary = run.summary();
-        let dir = &run.id;
         let config = serde_json::json!({ "request": summary.config, "params": summary.params, "changes": summary.changes });
-        add(
-            &mut zip,
-            format!("{dir}/config.json"),
-            pretty(&config).as_bytes(),
-        )?;
-        add(
-            &mut zip,
-            format!("{dir}/metrics.csv"),
-            metrics_csv(run).as_bytes(),
-        )?;
-        add(
-            &mut zip,
-            format!("{dir}/summary.json"),
-            pretty(&summary).as_bytes(),
-        )?;
+        self.add(format!("{dir}/config.json"), pretty(&config).as_bytes())?;
+        self.add(format!("{dir}/metrics.csv"), metrics_csv(run).as_bytes())?;
+        self.add(format!("{dir}/summary.json"), pretty(&summary).as_bytes())?;
         let command = command_line(&run.config, &summary.changes);
-        add(
-            &mut zip,
+        self.add(
             format!("{dir}/command.txt"),
             format!("{command}\n").as_bytes(),
         )?;
         if let Some(map) = &run.config.grid {
-            add(&mut zip, format!("{dir}/map.txt"), map.to_text().as_bytes())?;
+            self.add(format!("{dir}/map.txt"), map.to_text().as_bytes())?;
         }
         if let Some(changed) = &run.config.transfer {
             let file = format!("{dir}/{TRANSFER_MAP_FILE}");
-            add(&mut zip, file, changed.to_text().as_bytes())?;
+            self.add(file, changed.to_text().as_bytes())?;
         }
         if let Some(demonstrations) = &run.config.demonstrations {
             let file = pretty(&demonstrations.file);
-            add(
-                &mut zip,
-                format!("{dir}/{DEMONSTRATIONS_FILE}"),
-                file.as_bytes(),
-            )?;
+            self.add(format!("{dir}/{DEMONSTRATIONS_FILE}"), file.as_bytes())?;
         }
-        readme.push_str(&format!("{dir}: {command}\n"));
+        Ok(command)
+    }
+}
+
+pub fn bundle(runs: &[Arc<Run>], charts_png: Option<&[u8]>) -> Result<Vec<u8>, String> {
+    let mut zip = Zip {
+        zip: zip::ZipWriter::new(std::io::Cursor::new(Vec::new())),
+    };
+    let mut readme =
+        String::from("policylab runs. Each folder reruns with the command in its command.txt.\n\n");
+    for run in runs {
+        let command = zip.add_run(&run.id, run)?;
+        readme.push_str(&format!("{}: {command}\n", run.id));
     }
     if let Some(png) = charts_png {
-        add(&mut zip, "charts.png".into(), png)?;
+        zip.add("charts.png".into(), png)?;
     }
-    add(&mut zip, "README.txt".into(), readme.as_bytes())?;
-    Ok(zip.finish().map_err(|e| e.to_string())?.into_inner())
+    zip.add("README.txt".into(), readme.as_bytes())?;
+    Ok(zip.finish()?.into_inner())
+}
+
+/// All of one student's work, written to `out`: every run (those still in memory whole, the
+/// others as their recording's entry keeps them) with its recording, every demonstration as an
+/// export file (`demonstrations`: id and file), the saved maps and the presets.
+pub fn session_bundle(
+    out: std::fs::File,
+    owned: &crate::store::inventory::Owned,
+    demonstrations: &[(i64, Value)],
+    in_memory: &[Arc<Run>],
+    recording_path: &dyn Fn(&str) -> std::path::PathBuf,
+) -> Result<(), String> {
+    let mut zip = Zip {
+        zip: zip::ZipWriter::new(out),
+    };
+    let mut readme = String::from(
+        "Your policylab work. runs/ holds a folder per run (rerun it with the command in its \
+         command.txt; recording.rrd opens in Rerun), demonstrations/ one export file each (import \
+         it on the demonstrate page), maps/ your saved maps and presets.json your presets.\n\n",
+    );
+    let mut written = std::collections::HashSet::new();
+    for run in in_memory {
+        let command = zip.add_run(&format!("runs/{}", run.id), run)?;
+        readme.push_str(&format!("runs/{}: {command}\n", run.id));
+        written.insert(run.id.clone());
+    }
+    for entry in &owned.recordings {
+        let dir = format!("runs/{}", entry.id);
+        if !written.contains(&entry.id) {
+            zip.add(format!("{dir}/entry.json"), pretty(entry).as_bytes())?;
+            if let Some(command) = &entry.command {
+                zip.add(
+                    format!("{dir}/command.txt"),
+                    format!("{command}\n").as_bytes(),
+                )?;
+                readme.push_str(&format!("{dir}: {command}\n"));
+            }
+        }
+        let recording = recording_path(&entry.id);
+        if recording.exists() {
+            zip.copy(format!("{dir}/recording.rrd"), &recording)?;
+        }
+    }
+    for (id, file) in demonstrations {
+        zip.add(format!("demonstrations/{id}.json"), pretty(file).as_bytes())?;
+    }
+    for (name, text) in &owned.maps {
+        zip.add(format!("maps/{name}.txt"), text.as_bytes())?;
+    }
+    let presets: Vec<Value> = owned
+        .presets
+        .iter()
+        .map(|(lab, name, query)| serde_json::json!({ "lab": lab, "name": name, "query": query }))
+        .collect();
+    zip.add("presets.json".into(), pretty(&presets).as_bytes())?;
+    zip.add("README.txt".into(), readme.as_bytes())?;
+    zip.finish().map(|_| ())
 }

@@ -60,10 +60,12 @@ fn list_outcome(run: &Run, recording: Option<&Recording>, state: RunState) {
     };
     let last = run.summary().last.unwrap_or_default();
     let state = serde_json::to_value(state).expect("states serialise");
+    let command = super::export::command_line(&run.config, &run.changes());
     let outcome = RunOutcome {
         state: state.as_str().unwrap_or_default(),
         steps: last["progress"].as_u64(),
         final_return: last["scalars"]["return"].as_f64(),
+        command: Some(&command),
     };
     if let Err(error) = store.finish_recording(&run.id, &outcome) {
         publish_error(run, format!("the run's outcome is not listed: {error}"));

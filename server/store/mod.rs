@@ -2,6 +2,7 @@
 //! directory. Every write is committed with full sync before the caller is told it is saved.
 
 pub mod dagger;
+pub mod inventory;
 pub mod presets;
 
 use rusqlite::{Connection, OptionalExtension, params};
@@ -10,7 +11,7 @@ use std::sync::Mutex;
 
 /// The schema's history, oldest first: a database at `PRAGMA user_version = n` has had the
 /// first n applied. Never edit one that has shipped; add the next.
-const MIGRATIONS: [&str; 7] = [
+const MIGRATIONS: [&str; 8] = [
     "CREATE TABLE IF NOT EXISTS maps (name TEXT PRIMARY KEY, text TEXT NOT NULL, saved_at TEXT NOT NULL);
      CREATE TABLE IF NOT EXISTS presets (lab TEXT NOT NULL, name TEXT NOT NULL, query TEXT NOT NULL,
          saved_at TEXT NOT NULL, PRIMARY KEY (lab, name));
@@ -53,6 +54,9 @@ const MIGRATIONS: [&str; 7] = [
          named_at TEXT NOT NULL);",
     // A demonstration its student shared with the class, for the instructor to pool.
     "ALTER TABLE demonstrations ADD COLUMN shared INTEGER NOT NULL DEFAULT 0;",
+    // The command line that reruns a run, kept when it ends: a student's bundle carries it
+    // after the run has left memory.
+    "ALTER TABLE recordings ADD COLUMN command TEXT;",
 ];
 
 /// Applies the migrations the database has not had yet, each in one transaction.
@@ -251,11 +255,12 @@ pub struct NewRecording<'a> {
     pub config: &'a str,
 }
 
-/// How a run ended, for its recording's entry.
+/// How a run ended, for its recording's entry, and the command line that reruns it.
 pub struct RunOutcome<'a> {
     pub state: &'a str,
     pub steps: Option<u64>,
     pub final_return: Option<f64>,
+    pub command: Option<&'a str>,
 }
 
 impl Store {
@@ -308,8 +313,15 @@ impl Store {
     pub fn finish_recording(&self, id: &str, outcome: &RunOutcome) -> Result<(), String> {
         self.with(|c| {
             c.execute(
-                "UPDATE recordings SET ended_at = datetime('now'), outcome = ?2, steps = ?3, final_return = ?4 WHERE id = ?1",
-                params![id, outcome.state, outcome.steps, outcome.final_return],
+                "UPDATE recordings SET ended_at = datetime('now'), outcome = ?2, steps = ?3,
+                     final_return = ?4, command = ?5 WHERE id = ?1",
+                params![
+                    id,
+                    outcome.state,
+                    outcome.steps,
+                    outcome.final_return,
+                    outcome.command
+                ],
             )
             .map(|_| ())
         })
@@ -407,6 +419,7 @@ mod tests {
             state: "finished",
             steps: Some(4096),
             final_return: Some(87.5),
+            command: None,
         };
         store.finish_recording("run-1", &outcome).unwrap();
         // A recording from before sessions is everyone's.
@@ -470,9 +483,9 @@ pub struct NewDemonstration<'a> {
     pub trajectory: &'a str,
 }
 
-const DEMONSTRATION_COLUMNS: &str = "id, name, recorded_by, env, map_name, map_text, steps, episode_return, saved_at, trajectory, shared";
+pub(super) const DEMONSTRATION_COLUMNS: &str = "id, name, recorded_by, env, map_name, map_text, steps, episode_return, saved_at, trajectory, shared";
 
-fn demonstration_row(row: &rusqlite::Row) -> rusqlite::Result<Demonstration> {
+pub(super) fn demonstration_row(row: &rusqlite::Row) -> rusqlite::Result<Demonstration> {
     Ok(Demonstration {
         id: row.get(0)?,
         name: row.get(1)?,

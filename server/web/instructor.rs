@@ -290,3 +290,42 @@ pub async fn class_run(
         Json(json!({ "id": run.id, "shown": true })),
     ))
 }
+
+/// `GET /api/instructor/sessions`: who has what. Every session that keeps anything (or has a
+/// name), by the name it goes by: its runs in memory, recordings and their bytes,
+/// demonstrations (and how many it shared), maps and presets. Sessions' ids stay private.
+pub async fn holdings(
+    State(state): State<AppState>,
+    headers: HeaderMap,
+) -> Result<Json<Value>, ApiError> {
+    instructor_only(&state, &headers)?;
+    let store = state.store.clone();
+    let runs = state.runs.list();
+    let target = state.runs.recording().cloned();
+    let rows = super::api::blocking(move || {
+        let mut holdings = store.holdings().map_err(super::api::storage_error)?;
+        for run in &runs {
+            holdings.entry(run.owner.clone()).or_default();
+        }
+        let mut rows: Vec<Value> = holdings
+            .into_iter()
+            .map(|(owner, held)| {
+                let bytes: u64 = held
+                    .recording_ids
+                    .iter()
+                    .filter_map(|id| target.as_ref().map(|t| t.path_of(id)))
+                    .filter_map(|path| std::fs::metadata(path).ok())
+                    .map(|m| m.len())
+                    .sum();
+                let mut row = json!(held);
+                row["runs_in_memory"] = json!(runs.iter().filter(|r| r.owner == owner).count());
+                row["recording_bytes"] = json!(bytes);
+                row
+            })
+            .collect();
+        rows.sort_by_key(|row| row["display_name"].as_str().map(str::to_lowercase));
+        Ok(rows)
+    })
+    .await?;
+    Ok(Json(json!({ "sessions": rows })))
+}

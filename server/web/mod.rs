@@ -648,6 +648,7 @@ pub fn router(state: AppState) -> Router {
             get(instructor::shared_demonstrations),
         )
         .route("/api/instructor/class-run", post(instructor::class_run))
+        .route("/api/instructor/sessions", get(instructor::holdings))
         .route("/api/shown", get(instructor::shown))
         .route("/api/shown/ws", get(ws::shown_run_socket))
         .route("/follow", get(follow_page))
@@ -655,6 +656,7 @@ pub fn router(state: AppState) -> Router {
             "/api/session",
             get(api::session::show).put(api::session::name),
         )
+        .route("/api/session/bundle", get(api::session::bundle))
         .route("/api/maps/{name}", axum::routing::put(api::maps::save_map))
         .route(
             "/api/presets/{lab}",

@@ -90,6 +90,7 @@ async function refresh() {
   offerAggregates();
   drawAggregate();
   await listShared();
+  await listHoldings();
 }
 
 // The shared demonstrations, each with a box; the ticks survive a refresh.
@@ -110,6 +111,29 @@ async function listShared() {
     return row;
   });
   $('shared-demonstrations').replaceChildren(head, ...rows);
+}
+
+const HOLDINGS = [
+  ['student', (h) => h.display_name ?? '(no name)'],
+  ['runs in memory', (h) => h.runs_in_memory],
+  ['recordings', (h) => h.recordings],
+  ['recorded MiB', (h) => +(h.recording_bytes / 2 ** 20).toFixed(1)],
+  ['demonstrations', (h) => h.demonstrations],
+  ['shared', (h) => h.shared_demonstrations],
+  ['maps', (h) => h.maps],
+  ['presets', (h) => h.presets],
+];
+
+async function listHoldings() {
+  const { sessions } = await (await fetch('/api/instructor/sessions')).json();
+  const head = document.createElement('tr');
+  head.append(...HOLDINGS.map(([h]) => Object.assign(document.createElement('th'), { textContent: h })));
+  const rows = sessions.map((held) => {
+    const row = document.createElement('tr');
+    row.append(...HOLDINGS.map(([, value]) => Object.assign(document.createElement('td'), { textContent: String(value(held)) })));
+    return row;
+  });
+  $('holdings').replaceChildren(head, ...rows);
 }
 
 function classRun(algo) {

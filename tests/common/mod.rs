@@ -281,6 +281,16 @@ impl Bundle {
         text
     }
 
+    pub fn bytes(&mut self, name: &str) -> Vec<u8> {
+        let mut bytes = Vec::new();
+        let mut file = self
+            .0
+            .by_name(name)
+            .unwrap_or_else(|_| panic!("{name} in the bundle"));
+        std::io::Read::read_to_end(&mut file, &mut bytes).unwrap();
+        bytes
+    }
+
     pub fn has(&mut self, name: &str) -> bool {
         self.0.by_name(name).is_ok()
     }

@@ -380,6 +380,7 @@ fn record(
                 state: "finished",
                 steps: Some(reports.len() as u64),
                 final_return: reports.last().and_then(|r| r["learner_return"].as_f64()),
+                command: None,
             };
             store.finish_recording(&id, &outcome)
         })

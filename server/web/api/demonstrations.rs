@@ -221,7 +221,7 @@ pub async fn list(
     Ok(Json(json!({ "demonstrations": all })))
 }
 
-fn to_file(demonstrations: Vec<Demonstration>) -> Result<DemonstrationFile, ApiError> {
+pub(crate) fn to_file(demonstrations: Vec<Demonstration>) -> Result<DemonstrationFile, ApiError> {
     let first = demonstrations
         .first()
         .ok_or(ApiError::NotFound("demonstration".into()))?;

@@ -42,3 +42,61 @@ pub async fn name(
     .await?;
     Ok(Json(json!({ "display_name": display_name })))
 }
+
+/// `GET /api/session/bundle`: all of the session's work as one zip (runs with their commands,
+/// recordings, demonstrations, maps and presets). Written to a temporary file, since recordings
+/// can be large, and streamed from there.
+pub async fn bundle(
+    State(state): State<AppState>,
+    Extension(session): Extension<Session>,
+) -> Result<axum::response::Response, ApiError> {
+    use axum::response::IntoResponse;
+    let (store, runs) = (state.store.clone(), state.runs.list_owned(&session.0));
+    let target = state.runs.recording().cloned();
+    let file = blocking(move || {
+        let owned = store.owned_by(&session.0).map_err(storage_error)?;
+        let demonstrations = owned
+            .demonstrations
+            .iter()
+            .map(|d| {
+                Ok((
+                    d.id,
+                    json!(super::demonstrations::to_file(vec![d.clone()])?),
+                ))
+            })
+            .collect::<Result<Vec<_>, ApiError>>()?;
+        let path =
+            std::env::temp_dir().join(format!("policylab-bundle-{}.zip", crate::random_id()));
+        let written = std::fs::File::create(&path)
+            .map_err(|e| e.to_string())
+            .and_then(|out| {
+                let recording_path = |id: &str| match &target {
+                    Some(target) => target.path_of(id),
+                    None => std::path::PathBuf::new(),
+                };
+                crate::runs::export::session_bundle(
+                    out,
+                    &owned,
+                    &demonstrations,
+                    &runs,
+                    &recording_path,
+                )
+            })
+            .and_then(|()| std::fs::File::open(&path).map_err(|e| e.to_string()));
+        // Open, the file is read to its end even once its name is gone.
+        let _ = std::fs::remove_file(&path);
+        written.map_err(|e| ApiError::Internal(format!("the bundle failed: {e}")))
+    })
+    .await?;
+    let body = axum::body::Body::from_stream(tokio_util::io::ReaderStream::new(
+        tokio::fs::File::from_std(file),
+    ));
+    let headers = [
+        (axum::http::header::CONTENT_TYPE, "application/zip"),
+        (
+            axum::http::header::CONTENT_DISPOSITION,
+            "attachment; filename=\"policylab-my-work.zip\"",
+        ),
+    ];
+    Ok((headers, body).into_response())
+}

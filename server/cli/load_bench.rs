@@ -1,13 +1,14 @@
 //! `policylab bench --only load`: a classroom on loopback. 50 sessions each start a CartPole
-//! PPO run (all 50 train at once), 200 viewers watch them over the real WebSocket (four a run,
-//! each with its run's session), and pages are loaded throughout, for `--seconds`. The figures:
+//! PPO run over HTTP (all 50 train at once), 200 viewers watch them over the real WebSocket
+//! (four a run, each with its run's session), and pages are loaded throughout, for
+//! `--seconds`. The server runs on a runtime of its own, the students on another, the page
+//! timer on a thread of its own. The figures:
 //! errors, metrics that arrived out of order (dropped or repeated), how late metrics reach a
 //! viewer, how long a page takes, and the process's peak memory.
 
 use super::watch_bench::{now_ms, open_viewer};
 use crate::random_id;
 use crate::runs::RunManager;
-use crate::runs::catalogue::RunRequest;
 use crate::runs::headless::quantile;
 use crate::store::Store;
 use crate::web::session::COOKIE;
@@ -15,7 +16,6 @@ use crate::web::{AppState, router};
 use futures_util::StreamExt;
 use serde_json::{Value, json};
 use std::sync::Arc;
-use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::{Duration, Instant};
 use tokio::io::{AsyncReadExt, AsyncWriteExt};
 use tokio_tungstenite::tungstenite::Message;
@@ -51,9 +51,14 @@ async fn watch(
             Ok(Some(Ok(message))) => message,
             Ok(other) => return Err(format!("the socket of {run} ended: {other:?}")),
         };
+        // Animation frames are most of the traffic; only what may be a metric is read (the
+        // hello holds the last metric too, so the type is checked once parsed).
         let Message::Text(text) = message else {
             continue;
         };
+        if !text.contains("\"metrics\"") {
+            continue;
+        }
         let event: Value = serde_json::from_str(&text).map_err(|e| e.to_string())?;
         if event["type"] != "metrics" {
             continue;
@@ -110,8 +115,77 @@ fn summary(mut values: Vec<f64>) -> Value {
     })
 }
 
+/// `POST /api/runs` as `session` over a fresh connection: the new run's id.
+async fn create_run(
+    address: std::net::SocketAddr,
+    session: &str,
+    body: &str,
+) -> Result<String, String> {
+    let mut stream = tokio::net::TcpStream::connect(address)
+        .await
+        .map_err(|e| e.to_string())?;
+    let request = format!(
+        "POST /api/runs HTTP/1.1\r\nHost: {address}\r\nCookie: {COOKIE}={session}\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n\r\n{body}",
+        body.len()
+    );
+    stream
+        .write_all(request.as_bytes())
+        .await
+        .map_err(|e| e.to_string())?;
+    let mut response = Vec::new();
+    stream
+        .read_to_end(&mut response)
+        .await
+        .map_err(|e| e.to_string())?;
+    let text = String::from_utf8_lossy(&response);
+    let (head, json) = text.split_once("\r\n\r\n").unwrap_or((&text, ""));
+    if !head.starts_with("HTTP/1.1 201") {
+        return Err(format!("the run was refused: {head} {json}"));
+    }
+    let created: Value = serde_json::from_str(json).map_err(|e| e.to_string())?;
+    created["id"]
+        .as_str()
+        .map(str::to_string)
+        .ok_or_else(|| format!("no id in {json}"))
+}
+
+/// Loads `/lab/ppo` every 100 ms until `deadline`, on a thread and runtime of its own, so
+/// that what is timed is the server's answer and not the load generator's turn: the load
+/// times, and how many loads failed.
+fn time_pages(
+    address: std::net::SocketAddr,
+    session: String,
+    deadline: Instant,
+) -> std::thread::JoinHandle<Result<(Vec<f64>, u64), String>> {
+    std::thread::spawn(move || {
+        let runtime = tokio::runtime::Builder::new_current_thread()
+            .enable_all()
+            .build()
+            .map_err(|e| e.to_string())?;
+        runtime.block_on(async {
+            let (mut times, mut errors) = (Vec::new(), 0);
+            while Instant::now() < deadline {
+                match load_page(address, &session).await {
+                    Ok(ms) => times.push(ms),
+                    Err(_) => errors += 1,
+                }
+                tokio::time::sleep(Duration::from_millis(100)).await;
+            }
+            Ok((times, errors))
+        })
+    })
+}
+
 pub fn classroom(seconds: u64) -> Result<Value, String> {
-    let runtime = tokio::runtime::Runtime::new().map_err(|e| e.to_string())?;
+    // The server has a runtime of its own, as `policylab serve` does; the students' 50
+    // sessions and 200 viewers run on another, as other machines would.
+    crate::runs::pool::a_heap_per_thread();
+    let server = tokio::runtime::Runtime::new().map_err(|e| e.to_string())?;
+    let students = tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .on_thread_start(|| crate::runs::pool::set_niceness(10))
+        .build()
+        .map_err(|e| e.to_string())?;
     let data = std::env::temp_dir().join(format!("policylab-load-{}", std::process::id()));
     let store = Arc::new(Store::open(&data)?);
     let recording = crate::runs::Recording {
@@ -128,58 +202,30 @@ pub fn classroom(seconds: u64) -> Result<Value, String> {
         rate: crate::web::rate::RateLimit::per_second(1e9),
         classroom: std::sync::Arc::new(crate::web::instructor::Classroom::without_instructor()),
     };
-    let request = RunRequest {
-        env: "cartpole".into(),
-        map: None,
-        map_text: None,
-        algo: "ppo-clip".into(),
-        params: [("total_steps".to_string(), 1e9)].into(),
-        seed: 0,
-        demonstrations: None,
-        features: None,
-        transfer_map: None,
-    };
-    let config = request
-        .validate(&|_| Err("a saved map".into()))
-        .map_err(|e| e.error)?;
+    let listener = server
+        .block_on(tokio::net::TcpListener::bind("127.0.0.1:0"))
+        .map_err(|e| e.to_string())?;
+    let address = listener.local_addr().map_err(|e| e.to_string())?;
+    server.spawn(axum::serve(listener, router(state.clone())).into_future());
+    let body =
+        json!({"env": "cartpole", "algo": "ppo-clip", "params": {"total_steps": 1e9}}).to_string();
     let sessions: Vec<String> = (0..SESSIONS).map(|_| random_id()).collect();
-    let runs = sessions
-        .iter()
-        .map(|session| state.runs.create(config.clone(), session))
-        .collect::<Result<Vec<_>, _>>()?;
+    let runs = students.block_on(async {
+        let mut ids = Vec::new();
+        for session in &sessions {
+            ids.push(create_run(address, session, &body).await?);
+        }
+        Ok::<_, String>(ids)
+    })?;
     let deadline = Instant::now() + Duration::from_secs(seconds);
-    let figures = runtime.block_on(async {
-        let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
-            .await
-            .map_err(|e| e.to_string())?;
-        let address = listener.local_addr().map_err(|e| e.to_string())?;
-        tokio::spawn(axum::serve(listener, router(state.clone())).into_future());
+    let pages = time_pages(address, sessions[0].clone(), deadline);
+    let figures = students.block_on(async {
         let viewers: Vec<_> = (0..SESSIONS * VIEWERS_PER_RUN)
             .map(|i| {
-                let (run, session) = (
-                    runs[i % SESSIONS].id.clone(),
-                    sessions[i % SESSIONS].clone(),
-                );
+                let (run, session) = (runs[i % SESSIONS].clone(), sessions[i % SESSIONS].clone());
                 tokio::spawn(watch(address, run, session, deadline))
             })
             .collect();
-        let page_errors = Arc::new(AtomicU64::new(0));
-        let pages = {
-            let (errors, session) = (page_errors.clone(), sessions[0].clone());
-            tokio::spawn(async move {
-                let mut times = Vec::new();
-                while Instant::now() < deadline {
-                    match load_page(address, &session).await {
-                        Ok(ms) => times.push(ms),
-                        Err(_) => {
-                            errors.fetch_add(1, Ordering::Relaxed);
-                        }
-                    }
-                    tokio::time::sleep(Duration::from_millis(100)).await;
-                }
-                times
-            })
-        };
         let (mut errors, mut metrics, mut out_of_order) = (0u64, 0u64, 0u64);
         let mut latencies = Vec::new();
         for viewer in viewers {
@@ -192,17 +238,19 @@ pub fn classroom(seconds: u64) -> Result<Value, String> {
                 _ => errors += 1,
             }
         }
-        let page_times = pages.await.map_err(|e| e.to_string())?;
+        let (page_times, page_errors) = pages
+            .join()
+            .map_err(|_| "the page timer panicked".to_string())??;
         Ok::<_, String>(json!({
             "viewer_errors": errors,
-            "page_errors": page_errors.load(Ordering::Relaxed),
+            "page_errors": page_errors,
             "metrics_received": metrics,
             "metrics_dropped_or_repeated": out_of_order,
             "metric_latency_ms": summary(latencies),
             "page_load_ms": summary(page_times),
         }))
     })?;
-    let updates: usize = runs.iter().map(|run| run.updates()).sum();
+    let updates: usize = state.runs.list().iter().map(|run| run.updates()).sum();
     state.runs.shutdown(Duration::from_secs(10));
     let _ = std::fs::remove_dir_all(&data);
     let mut figures = figures;

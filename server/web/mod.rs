@@ -744,6 +744,7 @@ async fn shutdown_signal() {
 }
 
 pub fn serve(args: ServerOptions) -> Result<(), String> {
+    crate::runs::pool::a_heap_per_thread();
     let runtime = tokio::runtime::Runtime::new()
         .map_err(|e| format!("cannot start the async runtime: {e}"))?;
     let rerun = if args.no_rerun {

@@ -71,3 +71,61 @@ fn the_start_message_says_who_can_reach_the_server() {
         assert!(second.contains(expected), "{host}: {second}");
     }
 }
+
+/// This machine's address on its network, as another machine in the room would reach it
+/// (None when it has only loopback).
+fn address_on_the_network() -> Option<std::net::IpAddr> {
+    let probe = std::net::UdpSocket::bind("0.0.0.0:0").ok()?;
+    // Connecting a UDP socket sends nothing; it only picks the interface a packet to a
+    // machine elsewhere would leave from.
+    probe.connect("10.255.255.1:9").ok()?;
+    let ip = probe.local_addr().ok()?.ip();
+    (!ip.is_loopback() && !ip.is_unspecified()).then_some(ip)
+}
+
+/// Opened to a classroom, the server still keeps the live Rerun proxy (which shows every
+/// session's runs to whoever connects) on this machine: from the network it cannot be reached,
+/// and the pages there are told to open recordings by their key instead. On this machine the
+/// live link stays.
+#[tokio::test]
+async fn opened_to_the_classroom_the_live_rerun_proxy_stays_on_this_machine() {
+    let server = common::Server::start_with(&["--host", "0.0.0.0"]);
+    let here: serde_json::Value = reqwest::get(server.url("/api/rerun"))
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    assert_eq!(here["live"], true, "{here}");
+    let proxy = here["proxy"].as_str().unwrap();
+    assert!(proxy.starts_with("rerun+http://127.0.0.1:"), "{proxy}");
+    let port: u16 = proxy
+        .rsplit(':')
+        .next()
+        .and_then(|tail| tail.split('/').next())
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(std::net::TcpStream::connect(("127.0.0.1", port)).is_ok());
+    let Some(ip) = address_on_the_network() else {
+        panic!("this machine has no address but loopback: the test needs one to look from");
+    };
+    assert!(
+        std::net::TcpStream::connect((ip, port)).is_err(),
+        "the proxy answers on {ip}"
+    );
+    let page_port = server
+        .url("/")
+        .rsplit(':')
+        .next()
+        .unwrap()
+        .trim_end_matches('/')
+        .to_string();
+    let there: serde_json::Value = reqwest::get(format!("http://{ip}:{page_port}/api/rerun"))
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    assert_eq!(there["live"], false, "{there}");
+}

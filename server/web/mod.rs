@@ -550,9 +550,22 @@ async fn recordings_page(State(state): State<AppState>) -> Response {
     })
 }
 
-/// Where the Rerun web viewer and proxy are (null with `--no-rerun`).
-async fn rerun_links(State(state): State<AppState>) -> axum::Json<serde_json::Value> {
-    axum::Json(serde_json::json!(state.rerun))
+/// Where the Rerun web viewer and proxy are (null with `--no-rerun`), and whether this browser
+/// can watch the live proxy: only on the server's own machine, since the proxy shows every
+/// session's runs to whoever connects. Elsewhere the viewer opens a run's recording file, which
+/// its key keeps private.
+async fn rerun_links(
+    State(state): State<AppState>,
+    request: axum::extract::Request,
+) -> axum::Json<serde_json::Value> {
+    let Some(links) = &state.rerun else {
+        return axum::Json(serde_json::Value::Null);
+    };
+    let peer = request
+        .extensions()
+        .get::<axum::extract::ConnectInfo<std::net::SocketAddr>>();
+    let live = peer.is_some_and(|peer| peer.0.ip().is_loopback());
+    axum::Json(serde_json::json!({ "proxy": links.proxy, "viewer": links.viewer, "live": live }))
 }
 
 async fn asset(Path(path): Path<String>) -> Response {
@@ -686,9 +699,9 @@ fn host_rerun(
     runtime: &tokio::runtime::Runtime,
 ) -> Result<RerunLinks, String> {
     use rerun::external::re_grpc_server;
-    let address: std::net::SocketAddr = format!("{}:{}", args.host, args.rerun_port)
-        .parse()
-        .map_err(|e| format!("--rerun-port: {e}"))?;
+    // The proxy shows every session's runs to whoever connects, so it listens on this machine
+    // only, whatever --host says.
+    let address = std::net::SocketAddr::from(([127, 0, 0, 1], args.rerun_port));
     let options = rerun::ServerOptions {
         memory_limit: rerun::MemoryLimit::from_bytes(args.rerun_memory_mb * 1024 * 1024),
         ..Default::default()
@@ -799,7 +812,10 @@ pub fn serve(args: ServerOptions) -> Result<(), String> {
             );
         }
         if let Some(links) = &state.rerun {
-            println!("Rerun: web viewer {} , proxy {}", links.viewer, links.proxy);
+            println!(
+                "Rerun: web viewer {} , live proxy {} (this machine only: it shows every session's runs; other machines open their own recordings)",
+                links.viewer, links.proxy
+            );
         }
         if let Some(token) = state.classroom.token() {
             println!("Instructor (keep this link to yourself): http://{local}/instructor?token={token}");

@@ -1,5 +1,7 @@
 // The recordings page: each run's recording, its configuration, date and size, with download,
 // open-in-viewer and delete.
+import { recordingFile, recordingInViewer } from '/static/js/rerun_link.js';
+
 const table = document.getElementById('recordings');
 const viewer = table.dataset.viewer;
 
@@ -40,11 +42,10 @@ async function load() {
   const rows = recordings.map(({ recording, bytes }) => {
     const row = document.createElement('tr');
     row.dataset.recording = recording.id;
-    // The key opens the file without this browser's cookie, as the Rerun viewer fetches it.
-    const file = `/recordings/${recording.id}.rrd${recording.key ? `?key=${recording.key}` : ''}`;
+    const file = recordingFile(recording.id, recording.key);
     const actions = document.createElement('span');
     actions.append(link('download', file));
-    if (viewer) actions.append(' ', link('open in Rerun', `${viewer}/?url=${encodeURIComponent(location.origin + file)}`));
+    if (viewer) actions.append(' ', link('open in Rerun', recordingInViewer(viewer, recording.id, recording.key)));
     const remove = Object.assign(document.createElement('button'), { textContent: 'delete' });
     remove.addEventListener('click', async () => {
       const response = await fetch(`/api/recordings/${recording.id}`, { method: 'DELETE' });

@@ -111,7 +111,12 @@ fn check_answer(what: &str, status: u16, body: &str) {
 }
 
 async fn send(server: &Server, method: Method, path: &str, body: Option<String>) -> (u16, String) {
-    let mut request = server.client().request(method, server.url(path));
+    // With the instructor's token, so that the instructor's inputs are reached too; the other
+    // endpoints do not look at it.
+    let mut request = server
+        .client()
+        .request(method, server.url(path))
+        .header("x-instructor-token", &server.instructor_token);
     if let Some(body) = body {
         request = request
             .header("content-type", "application/json")
@@ -144,6 +149,14 @@ async fn mutated_json_inputs_are_refused_by_field_and_never_break_the_server() {
     let demo: i64 = serde_json::from_str::<Value>(&saved).unwrap()["saved"][0]
         .as_i64()
         .unwrap();
+    let (shared, _) = send(
+        &server,
+        Method::PATCH,
+        &format!("/api/demonstrations/{demo}"),
+        Some(json!({"shared": true}).to_string()),
+    )
+    .await;
+    assert_eq!(shared, 200);
     let run = server
         .create_run(
             &json!({"env": "cartpole", "algo": "ppo-clip", "params": {"total_steps": 100_000_000}}),
@@ -202,7 +215,17 @@ async fn mutated_json_inputs_are_refused_by_field_and_never_break_the_server() {
         (
             Method::PATCH,
             format!("/api/demonstrations/{demo}"),
-            json!({"name": "renamed"}),
+            json!({"name": "renamed", "shared": true}),
+        ),
+        (
+            Method::POST,
+            "/api/instructor/show".into(),
+            json!({ "run": run }),
+        ),
+        (
+            Method::POST,
+            "/api/instructor/class-run".into(),
+            json!({"algo": "bc", "demonstrations": [demo]}),
         ),
         (
             Method::POST,

@@ -14,7 +14,9 @@
 //! state stays there for the rest of the horizon, as the model's absorbing terminal states do.
 
 use crate::imitation::trajectory::Trajectory;
-use crate::tabular::soft_value_iteration::{Dynamics, SoftValues, occupancy, soft_value_iteration};
+use crate::tabular::soft_value_iteration::{
+    Dynamics, Reachable, SoftValues, occupancy, soft_value_iteration, soft_value_iteration_on,
+};
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 use std::sync::Arc;
@@ -63,6 +65,10 @@ pub struct MaxEntIrl {
     expert_counts: DVector<f64>,
     /// Per demonstration: the states and actions of its steps within the horizon.
     demonstrated: Vec<Vec<(usize, usize)>>,
+    /// Where the learner or a demonstration can be at each step: all an iteration reads.
+    reachable: Reachable,
+    /// The last iteration's backward pass, written over by the next.
+    soft: SoftValues,
     pub weights: DVector<f64>,
     learning_rate: f64,
     moments: (DVector<f64>, DVector<f64>),
@@ -166,6 +172,9 @@ impl MaxEntIrl {
             .collect();
         let mut irl = Self::from_visitation(dynamics, features, start, visits, horizon, gamma)?;
         irl.demonstrated = demonstrated;
+        let steps = irl.demonstrated.iter().flat_map(|d| d.iter().enumerate());
+        let visited: Vec<(usize, usize)> = steps.map(|(t, &(s, _))| (t, s)).collect();
+        irl.reachable = Reachable::new(&*irl.dynamics, &irl.start, visited, horizon);
         Ok(irl)
     }
 
@@ -190,7 +199,11 @@ impl MaxEntIrl {
         }
         let k = features.ncols();
         let features = SparseFeatures::of(&features);
+        let reachable = Reachable::new(&*dynamics, &start, [], horizon);
+        let soft = SoftValues::zeros(dynamics.n_states(), dynamics.n_actions(), horizon);
         Ok(MaxEntIrl {
+            reachable,
+            soft,
             expert_counts: features.weighted_sum(&expert_visitation),
             dynamics,
             features,
@@ -269,22 +282,27 @@ impl MaxEntIrl {
         &*self.dynamics
     }
 
-    /// mu_E - mu(pi) at the current reward, with the policy and visits it came from.
-    pub fn gradient(&self) -> (DVector<f64>, SoftValues, DVector<f64>) {
-        let (soft, visits) = self.solve();
+    /// mu_E - mu(pi) at the current reward, with the visits it came from; the policy is left in
+    /// `self.soft`. It is computed only where the learner or a demonstration can be: that is
+    /// all the visits and the likelihood read.
+    pub fn gradient(&mut self) -> (DVector<f64>, DVector<f64>) {
+        let reward = self.reward();
+        let (dynamics, reachable) = (&*self.dynamics, &self.reachable);
+        soft_value_iteration_on(dynamics, &reward, self.gamma, reachable, &mut self.soft);
+        let visits = self.visits_under(&self.soft.policy);
         let gradient = &self.expert_counts - self.features.weighted_sum(&visits);
-        (gradient, soft, visits)
+        (gradient, visits)
     }
 
     /// One iteration: both passes, the gradient, and an Adam step (Kingma and Ba 2015) up the
     /// log-likelihood. The report describes the reward before the step.
     pub fn step(&mut self) -> IterationReport {
         const BETAS: (f64, f64) = (0.9, 0.999);
-        let (gradient, soft, visits) = self.gradient();
+        let (gradient, visits) = self.gradient();
         self.iteration += 1;
         let report = IterationReport {
             iteration: self.iteration,
-            log_likelihood: self.log_likelihood(&soft),
+            log_likelihood: self.log_likelihood(&self.soft),
             gradient_norm: gradient.norm(),
             visitation_gap: (&self.expert_visitation - &visits).amax(),
         };

@@ -17,18 +17,28 @@ use simdeez::simd_runtime_generate;
 pub trait Dynamics: Send + Sync {
     fn n_states(&self) -> usize;
     fn n_actions(&self) -> usize;
-    /// One step of the backward pass: V_t into `value` and pi_t into `policy` from V_{t+1}
-    /// (`later`; None at the last step, where Q = r).
-    fn soft_backup(
-        &self,
-        reward: &[f64],
-        gamma: f64,
-        later: Option<&[f64]>,
-        value: &mut [f64],
-        policy: &mut [f64],
-    );
+    /// One step of the backward pass: V_t into `value` and pi_t into `policy`.
+    fn soft_backup(&self, step: &BackupStep<'_>, value: &mut [f64], policy: &mut [f64]);
     /// One step of the forward pass: `next[s']` += sum_{s, a} d(s) pi(a|s) P(s' | s, a).
     fn advance(&self, d: &[f64], policy: &[f64], next: &mut [f64]);
+    /// Marks in `into` every state some action may lead to from a state marked in `from`.
+    fn reach(&self, from: &[bool], into: &mut [bool]);
+}
+
+/// What one step of the backward pass reads.
+pub struct BackupStep<'a> {
+    pub reward: &'a [f64],
+    pub gamma: f64,
+    /// V_{t+1}; None at the last step, where Q = r.
+    pub later: Option<&'a [f64]>,
+    /// The states whose V_t and pi_t are needed, and those where V_{t+1} was computed (None:
+    /// all). The dynamics may compute more.
+    pub needed: Option<(&'a [bool], &'a [bool])>,
+}
+
+/// Whether any state in `states` is needed (all are when nothing says which).
+fn any_needed(needed: Option<&[bool]>, states: std::ops::Range<usize>) -> bool {
+    needed.is_none_or(|needed| needed[states].contains(&true))
 }
 
 /// P(s' | s, a) kept, for each (state, action), as its few successors: a gridworld step reaches
@@ -71,16 +81,9 @@ impl Dynamics for SparseTransitions {
         self.n_actions
     }
 
-    fn soft_backup(
-        &self,
-        reward: &[f64],
-        gamma: f64,
-        later: Option<&[f64]>,
-        value: &mut [f64],
-        policy: &mut [f64],
-    ) {
+    fn soft_backup(&self, step: &BackupStep<'_>, value: &mut [f64], policy: &mut [f64]) {
         // E_a(s) = sum_s' P(s'|s, a) V_{t+1}(s').
-        let expected: Vec<f64> = match later {
+        let expected: Vec<f64> = match step.later {
             Some(v) => self
                 .successors
                 .iter()
@@ -89,11 +92,21 @@ impl Dynamics for SparseTransitions {
             None => vec![0.0; self.successors.len()],
         };
         let backup = SoftBackup {
-            reward,
-            gamma,
+            reward: step.reward,
+            gamma: step.gamma,
             expected: &expected,
         };
         backup.write(value, policy);
+    }
+
+    fn reach(&self, from: &[bool], into: &mut [bool]) {
+        // The successor lists are action-major: entry a * |S| + s is state s's.
+        let marked = from.iter().cycle();
+        for (_, successors) in marked.zip(&self.successors).filter(|(m, _)| **m) {
+            for &(s2, _) in successors {
+                into[s2] = true;
+            }
+        }
     }
 
     fn advance(&self, d: &[f64], policy: &[f64], next: &mut [f64]) {
@@ -159,23 +172,27 @@ impl Dynamics for SlipDynamics {
         self.n_actions
     }
 
-    fn soft_backup(
-        &self,
-        reward: &[f64],
-        gamma: f64,
-        later: Option<&[f64]>,
-        value: &mut [f64],
-        policy: &mut [f64],
-    ) {
+    fn soft_backup(&self, step: &BackupStep<'_>, value: &mut [f64], policy: &mut [f64]) {
         let zeros;
-        let later = match later {
+        let later = match step.later {
             Some(v) => v,
             None => {
                 zeros = vec![0.0; self.n_states];
                 &zeros
             }
         };
-        SlipBackup::new(self, gamma, later).write(reward, value, policy);
+        // At the last step V_{t+1} is 0 everywhere, computed or not.
+        let (now, then) = step.needed.unzip();
+        let then = step.later.and(then);
+        SlipBackup::new(self, step.gamma, later, then).write(step.reward, value, policy, now);
+    }
+
+    fn reach(&self, from: &[bool], into: &mut [bool]) {
+        for taken in 0..self.n_actions {
+            for (&marked, &s2) in from.iter().zip(self.reached_by(taken)) {
+                into[s2] |= marked;
+            }
+        }
     }
 
     /// The mass executed as `taken` from s is d(s) (shared + own pi(taken|s)), since the
@@ -198,36 +215,52 @@ impl Dynamics for SlipDynamics {
 /// exp(u) would overflow, so each state keeps u = K L + f with K an integer and f in [0, L):
 /// the exponential e^f and the count K. Among a state's successors the largest K is kept
 /// whole, one less is scaled by e^-L = 2^-512, and anything smaller is below 2^-512 of the
-/// largest term and counts as 0. The log-sum-exp is then max u + log(sum / largest term), so
-/// the logarithm is taken of a number in [1, |A|], where it is most precise.
+/// largest term and counts as 0. The log-sum-exp is then K_max L + log(sum of the terms),
+/// accurate to a few units in the last place of V.
 struct SlipBackup<'a> {
     dynamics: &'a SlipDynamics,
-    /// gamma shared and gamma own.
     gamma_shared: f64,
-    gamma_own: f64,
     /// V_{t+1}, K and e^f of every state, side by side since a backup reads them together.
     successor: Vec<[f64; 3]>,
 }
 
 impl<'a> SlipBackup<'a> {
-    fn new(dynamics: &'a SlipDynamics, gamma: f64, later: &[f64]) -> Self {
+    /// The exponentials of V_{t+1} where it was computed (`computed`; None: everywhere).
+    fn new(
+        dynamics: &'a SlipDynamics,
+        gamma: f64,
+        later: &[f64],
+        computed: Option<&[bool]>,
+    ) -> Self {
         let (shared, own) = dynamics.shared_and_own();
         let (mut count, mut scaled_exp) = (vec![0.0; later.len()], vec![0.0; later.len()]);
-        split_exponents(later, gamma * own, &mut count, &mut scaled_exp);
+        for chunk in (0..later.len()).step_by(CHUNK) {
+            let states = chunk..(chunk + CHUNK).min(later.len());
+            if any_needed(computed, states.clone()) {
+                let (k, e) = (&mut count[states.clone()], &mut scaled_exp[states.clone()]);
+                split_exponents(&later[states], gamma * own, k, e);
+            }
+        }
         let successor = (later.iter().zip(&count).zip(&scaled_exp))
             .map(|((&v, &k), &e)| [v, k, e])
             .collect();
         SlipBackup {
             dynamics,
             gamma_shared: gamma * shared,
-            gamma_own: gamma * own,
             successor,
         }
     }
 
-    fn write(&self, reward: &[f64], value: &mut [f64], policy: &mut [f64]) {
+    /// V_t and pi_t, at least where `needed` (None: everywhere).
+    fn write(
+        &self,
+        reward: &[f64],
+        value: &mut [f64],
+        policy: &mut [f64],
+        needed: Option<&[bool]>,
+    ) {
         assert!(self.dynamics.n_actions <= MAX_ACTIONS);
-        slip_backup(self, reward, value, policy);
+        slip_backup(self, reward, value, policy, needed);
     }
 
     /// Each successor's V, K and e^f for the states in `chunk`, copied into contiguous rows
@@ -258,12 +291,18 @@ simd_runtime_generate!(
 );
 
 simd_runtime_generate!(
-    fn slip_backup(backup: &SlipBackup<'_>, reward: &[f64], value: &mut [f64], policy: &mut [f64]) {
+    fn slip_backup(
+        backup: &SlipBackup<'_>,
+        reward: &[f64],
+        value: &mut [f64],
+        policy: &mut [f64],
+        needed: Option<&[bool]>,
+    ) {
         let dynamics = backup.dynamics;
         let (n, n_actions) = (dynamics.n_states, dynamics.n_actions);
-        let (gamma_shared, gamma_own) = (
+        let (gamma_shared, unit) = (
             S::Vf64::set1(backup.gamma_shared),
-            S::Vf64::set1(backup.gamma_own),
+            S::Vf64::set1(SCALE_EXPONENT),
         );
         let (one, zero, below) = (
             S::Vf64::set1(1.0),
@@ -273,28 +312,31 @@ simd_runtime_generate!(
         let mut rows = vec![[[0.0; CHUNK]; 3]; n_actions];
         for chunk in (0..n).step_by(CHUNK) {
             let end = (chunk + CHUNK).min(n);
+            if !any_needed(needed, chunk..end) {
+                continue;
+            }
             backup.gather(chunk..end, &mut rows);
             for first in (chunk..end).step_by(S::Vf64::WIDTH) {
+                if !any_needed(needed, first..(first + S::Vf64::WIDTH).min(end)) {
+                    continue;
+                }
                 let lanes = first - chunk..end - chunk;
                 let load = |row: &[f64; CHUNK]| S::Vf64::load_from_slice(&row[lanes.clone()]);
-                let (mut later_sum, mut later_max) = (zero, S::Vf64::set1(f64::MIN));
-                let mut top = S::Vf64::set1(f64::MIN);
+                let (mut later_sum, mut top) = (zero, S::Vf64::set1(f64::MIN));
                 for [later, count, _] in &rows {
                     later_sum += load(later);
-                    later_max = later_max.max(load(later));
                     top = top.max(load(count));
                 }
                 let mut terms = [zero; MAX_ACTIONS];
-                let (mut total, mut largest) = (zero, zero);
+                let mut total = zero;
                 for (t, [_, count, term]) in terms.iter_mut().zip(&rows) {
                     let k = load(count);
                     let one_less = k.cmp_eq(top - one).blendv(zero, below);
                     let scale = k.cmp_eq(top).blendv(one_less, one);
                     *t = load(term) * scale;
                     total += *t;
-                    largest = largest.max(*t);
                 }
-                let log_sum_exp = gamma_own * later_max + (total / largest).ln_u35();
+                let log_sum_exp = top * unit + total.ln_u35();
                 let v = S::Vf64::load_from_slice(&reward[first..end])
                     + gamma_shared * later_sum
                     + log_sum_exp;
@@ -319,6 +361,43 @@ pub struct SoftValues {
     pub policy: Vec<DMatrix<f64>>,
 }
 
+/// The states the learner or a demonstration can be in at each step of the horizon: the start
+/// distribution's, any given (step, state), and every state the moves lead to from those. The
+/// forward pass from the start, and the likelihood of those demonstrations, read the backward
+/// pass only there.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Reachable {
+    at: Vec<Vec<bool>>,
+}
+
+impl Reachable {
+    pub fn new(
+        dynamics: &dyn Dynamics,
+        start: &DVector<f64>,
+        also: impl IntoIterator<Item = (usize, usize)>,
+        horizon: usize,
+    ) -> Self {
+        let mut at = vec![vec![false; dynamics.n_states()]; horizon];
+        for (t, s) in also.into_iter().filter(|&(t, _)| t < horizon) {
+            at[t][s] = true;
+        }
+        if let Some(first) = at.first_mut() {
+            for (marked, &p) in first.iter_mut().zip(start.iter()) {
+                *marked |= p > 0.0;
+            }
+        }
+        for t in 1..horizon {
+            let (before, now) = at.split_at_mut(t);
+            dynamics.reach(&before[t - 1], &mut now[0]);
+        }
+        Reachable { at }
+    }
+
+    pub fn at(&self, t: usize) -> &[bool] {
+        &self.at[t]
+    }
+}
+
 /// The backward pass: soft (log-sum-exp) Bellman backups from the horizon down to t = 0.
 pub fn soft_value_iteration(
     dynamics: &dyn Dynamics,
@@ -326,23 +405,56 @@ pub fn soft_value_iteration(
     horizon: usize,
     gamma: f64,
 ) -> SoftValues {
-    let (n_states, n_actions) = (dynamics.n_states(), dynamics.n_actions());
-    // Built one by one rather than cloned, so each is allocated zeroed, not copied.
-    let mut values: Vec<_> = (0..horizon).map(|_| DVector::zeros(n_states)).collect();
-    let mut policy: Vec<_> = (0..horizon)
-        .map(|_| DMatrix::zeros(n_states, n_actions))
-        .collect();
+    let mut soft = SoftValues::zeros(dynamics.n_states(), dynamics.n_actions(), horizon);
+    backward(dynamics, state_reward, gamma, None, &mut soft);
+    soft
+}
+
+/// The backward pass where it is read, into `soft` (its horizon is its length): V_t and pi_t
+/// are exact at the states `reachable` at t, and elsewhere keep what `soft` held. A learner
+/// iterating on one map writes into the same arrays every time, instead of zeroing megabytes.
+pub fn soft_value_iteration_on(
+    dynamics: &dyn Dynamics,
+    state_reward: &DVector<f64>,
+    gamma: f64,
+    reachable: &Reachable,
+    soft: &mut SoftValues,
+) {
+    backward(dynamics, state_reward, gamma, Some(reachable), soft);
+}
+
+impl SoftValues {
+    /// H steps of zeros, for a backward pass to write into.
+    pub fn zeros(n_states: usize, n_actions: usize, horizon: usize) -> Self {
+        // Built one by one rather than cloned, so each is allocated zeroed, not copied.
+        SoftValues {
+            values: (0..horizon).map(|_| DVector::zeros(n_states)).collect(),
+            policy: (0..horizon)
+                .map(|_| DMatrix::zeros(n_states, n_actions))
+                .collect(),
+        }
+    }
+}
+
+fn backward(
+    dynamics: &dyn Dynamics,
+    state_reward: &DVector<f64>,
+    gamma: f64,
+    reachable: Option<&Reachable>,
+    soft: &mut SoftValues,
+) {
+    let SoftValues { values, policy } = soft;
+    let horizon = values.len();
     for t in (0..horizon).rev() {
         let (now, later) = values.split_at_mut(t + 1);
-        dynamics.soft_backup(
-            state_reward.as_slice(),
+        let step = BackupStep {
+            reward: state_reward.as_slice(),
             gamma,
-            later.first().map(|v| v.as_slice()),
-            now[t].as_mut_slice(),
-            policy[t].as_mut_slice(),
-        );
+            later: later.first().map(|v| v.as_slice()),
+            needed: reachable.map(|r| (r.at(t), r.at((t + 1).min(horizon - 1)))),
+        };
+        dynamics.soft_backup(&step, now[t].as_mut_slice(), policy[t].as_mut_slice());
     }
-    SoftValues { values, policy }
 }
 
 /// One step of the backward pass: Q(s, a) = r(s) + gamma E_a(s), V(s) = log sum_a exp Q(s, a)
@@ -501,6 +613,51 @@ mod tests {
                 "V[{t}]"
             );
             assert!((&a.policy[t] - &b.policy[t]).amax() < 1e-12, "pi[{t}]");
+        }
+    }
+
+    /// The pass restricted to where the learner or a demonstration can be is the whole pass
+    /// there: the same values, policy and visits, including a demonstrated state the start
+    /// cannot reach yet.
+    #[test]
+    fn the_pass_on_reachable_states_is_exact_where_it_is_read() {
+        use crate::env::gridworld::{GridLayout, GridMap};
+        let layout = GridLayout::new(
+            GridMap::parse("slip = 0.2\nS.....\n......\n......\n.....G\n").unwrap(),
+        );
+        let (model, slips) = (layout.model(), layout.slip_dynamics());
+        let reward = DVector::from_fn(layout.n_states(), |s, _| (s as f64 * 0.37).sin());
+        let far = layout.n_states() - 1;
+        let reachable = Reachable::new(&slips, &model.start, [(5, far)], 12);
+        let sparse = SparseTransitions::from_dense(&model.transition);
+        assert_eq!(
+            reachable,
+            Reachable::new(&sparse, &model.start, [(5, far)], 12)
+        );
+        assert!(reachable.at(5)[far] && !reachable.at(4)[far] && !reachable.at(2)[far]);
+        let whole = soft_value_iteration(&slips, &reward, 12, 1.0);
+        let mut part = SoftValues::zeros(layout.n_states(), 4, 12);
+        soft_value_iteration_on(&slips, &reward, 1.0, &reachable, &mut part);
+        let mut unread = 0;
+        for t in 0..12 {
+            for s in 0..layout.n_states() {
+                if !reachable.at(t)[s] {
+                    unread += usize::from(part.values[t][s] == 0.0);
+                    continue;
+                }
+                assert!(
+                    (whole.values[t][s] - part.values[t][s]).abs() < 1e-12,
+                    "V[{t}][{s}]"
+                );
+                let row = |soft: &SoftValues| soft.policy[t].row(s).clone_owned();
+                assert!((row(&whole) - row(&part)).amax() < 1e-12, "pi[{t}][{s}]");
+            }
+        }
+        assert!(unread > 0, "the restriction left nothing out");
+        let (d_whole, _) = occupancy(&slips, &whole.policy, &model.start, 1.0);
+        let (d_part, _) = occupancy(&slips, &part.policy, &model.start, 1.0);
+        for (x, y) in d_whole.iter().zip(&d_part) {
+            assert!((x - y).amax() < 1e-12);
         }
     }
 

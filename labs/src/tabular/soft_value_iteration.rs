@@ -336,6 +336,10 @@ simd_runtime_generate!(
                     *t = load(term) * scale;
                     total += *t;
                 }
+                // A needed state's sum is at least its largest term, 1 or more. A lane that is
+                // not needed may have no successor computed (every term 0): at least 1 keeps it
+                // finite, so the forward pass's zero mass there stays 0.
+                let total = total.max(one);
                 let log_sum_exp = top * unit + total.ln_u35();
                 let v = S::Vf64::load_from_slice(&reward[first..end])
                     + gamma_shared * later_sum
@@ -411,8 +415,9 @@ pub fn soft_value_iteration(
 }
 
 /// The backward pass where it is read, into `soft` (its horizon is its length): V_t and pi_t
-/// are exact at the states `reachable` at t, and elsewhere keep what `soft` held. A learner
-/// iterating on one map writes into the same arrays every time, instead of zeroing megabytes.
+/// are exact at the states `reachable` at t; elsewhere they are finite and mean nothing. A
+/// learner iterating on one map writes into the same arrays every time, instead of zeroing
+/// megabytes.
 pub fn soft_value_iteration_on(
     dynamics: &dyn Dynamics,
     state_reward: &DVector<f64>,
@@ -654,6 +659,11 @@ mod tests {
             }
         }
         assert!(unread > 0, "the restriction left nothing out");
+        let finite = |m: &DMatrix<f64>| m.iter().all(|x| x.is_finite());
+        assert!(
+            part.policy.iter().all(finite),
+            "NaN where nothing is read would spread"
+        );
         let (d_whole, _) = occupancy(&slips, &whole.policy, &model.start, 1.0);
         let (d_part, _) = occupancy(&slips, &part.policy, &model.start, 1.0);
         for (x, y) in d_whole.iter().zip(&d_part) {

@@ -1373,14 +1373,7 @@ async fn the_instructor_shows_a_run_that_every_session_follows_and_none_steers()
     );
 
     assert_eq!(show(json!(shown)).await.unwrap().status(), 200);
-    let told: Value = common::client_of(&student)
-        .get(server.url("/api/shown"))
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let told = common::json_of(common::client_of(&student).get(server.url("/api/shown"))).await;
     assert_eq!(told["run"]["id"], json!(shown));
     assert_eq!(told["run"]["student"], "Ada");
     assert_eq!(told["run"]["algo"], "ppo-clip");

@@ -1782,24 +1782,8 @@ async fn apprenticeship_lab_plots_the_margin_the_mixture_and_the_bound_from_the_
 
 /// Starts `body` as a run of a session called `name`; that session and the run's id.
 async fn run_of_a_student(server: &Server, name: &str, body: Value) -> (String, String) {
-    let student = policylab::random_id();
-    let client = common::client_of(&student);
-    let named = client
-        .put(server.url("/api/session"))
-        .json(&json!({ "display_name": name }))
-        .send()
-        .await
-        .unwrap();
-    assert_eq!(named.status(), 200);
-    let created: Value = client
-        .post(server.url("/api/runs"))
-        .json(&body)
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let (student, client) = common::named_session(server, name).await;
+    let created = common::json_of(client.post(server.url("/api/runs")).json(&body)).await;
     (student, created["id"].as_str().unwrap().to_string())
 }
 
@@ -1940,17 +1924,9 @@ async fn instructor_page_charts_the_class_and_shows_a_run_the_follow_page_draws(
     let expert = policylab_demonstrations("small");
     let mut shared = Vec::new();
     for name in ["Ada", "Alan"] {
-        let student = policylab::random_id();
-        let client = common::client_of(&student);
-        let saved: Value = client
-            .post(server.url("/api/demonstrations"))
-            .json(&expert)
-            .send()
-            .await
-            .unwrap()
-            .json()
-            .await
-            .unwrap();
+        let (_, client) = common::named_session(&server, name).await;
+        let saved =
+            common::json_of(client.post(server.url("/api/demonstrations")).json(&expert)).await;
         let id = saved["saved"][0].clone();
         let patched = client
             .patch(server.url(&format!("/api/demonstrations/{id}")))
@@ -1971,15 +1947,7 @@ async fn instructor_page_charts_the_class_and_shows_a_run_the_follow_page_draws(
     eval(&client, "document.querySelectorAll('#shared-demonstrations input').forEach((b) => b.click()); return true;").await;
     click(&client, "class-bc").await;
     wait_for(&client, "return document.getElementById('status').textContent === \"the class's bc run is shown to the class\"", "the class's run").await;
-    let shown: Value = server
-        .client()
-        .get(server.url("/api/shown"))
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let shown = common::json_of(server.client().get(server.url("/api/shown"))).await;
     assert_eq!(shown["run"]["algo"], "bc");
     let run = server
         .get_json(&format!(
@@ -1993,16 +1961,13 @@ async fn instructor_page_charts_the_class_and_shows_a_run_the_follow_page_draws(
         "the instructor's own run, on the ticked ones"
     );
     // Who has what: the table's counts are the server's.
-    let holdings: Value = server
-        .client()
-        .get(server.url("/api/instructor/sessions"))
-        .header("x-instructor-token", &server.instructor_token)
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let holdings = common::json_of(
+        server
+            .client()
+            .get(server.url("/api/instructor/sessions"))
+            .header("x-instructor-token", &server.instructor_token),
+    )
+    .await;
     let sessions = holdings["sessions"].as_array().unwrap();
     wait_for(
         &client,

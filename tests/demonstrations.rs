@@ -579,15 +579,7 @@ async fn a_student_saves(
     map: &str,
     seed: u64,
 ) -> (String, Value, Value) {
-    let student = policylab::random_id();
-    let client = common::client_of(&student);
-    let named = client
-        .put(server.url("/api/session"))
-        .json(&json!({ "display_name": name }))
-        .send()
-        .await
-        .unwrap();
-    assert_eq!(named.status(), 200);
+    let (student, client) = common::named_session(server, name).await;
     let file = policylab_json_lines(&[
         "demonstrate",
         "--map",
@@ -600,15 +592,7 @@ async fn a_student_saves(
         &seed.to_string(),
     ])
     .remove(0);
-    let saved: Value = client
-        .post(server.url("/api/demonstrations"))
-        .json(&file)
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let saved = common::json_of(client.post(server.url("/api/demonstrations")).json(&file)).await;
     (student, saved["saved"].clone(), file)
 }
 
@@ -648,13 +632,10 @@ async fn the_class_as_the_expert_pools_shared_demonstrations_into_one_shown_run(
     let as_instructor = |request: reqwest::RequestBuilder| {
         request.header("x-instructor-token", &server.instructor_token)
     };
-    let listed: Value = as_instructor(instructor.get(server.url("/api/instructor/demonstrations")))
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let listed = common::json_of(as_instructor(
+        instructor.get(server.url("/api/instructor/demonstrations")),
+    ))
+    .await;
     let rows = listed["demonstrations"].as_array().unwrap();
     let students: Vec<&str> = rows
         .iter()
@@ -709,15 +690,7 @@ async fn the_class_as_the_expert_pools_shared_demonstrations_into_one_shown_run(
         .unwrap();
     assert_eq!(created.status(), 201);
     let id = created.json::<Value>().await.unwrap()["id"].clone();
-    let shown: Value = server
-        .client()
-        .get(server.url("/api/shown"))
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let shown = common::json_of(server.client().get(server.url("/api/shown"))).await;
     assert_eq!(shown["run"]["id"], id);
 
     // Any student follows it to its end; its last report counts the pooled labels.

@@ -74,15 +74,12 @@ async fn watch(
     }
 }
 
-/// One page load over a fresh connection: milliseconds to the last byte, or why it failed.
-async fn load_page(address: std::net::SocketAddr, session: &str) -> Result<f64, String> {
-    let started = Instant::now();
+/// One HTTP/1.1 request over a fresh connection (closed by the request's header): the whole
+/// response.
+async fn exchange(address: std::net::SocketAddr, request: &str) -> Result<Vec<u8>, String> {
     let mut stream = tokio::net::TcpStream::connect(address)
         .await
         .map_err(|e| e.to_string())?;
-    let request = format!(
-        "GET /lab/ppo HTTP/1.1\r\nHost: {address}\r\nCookie: {COOKIE}={session}\r\nConnection: close\r\n\r\n"
-    );
     stream
         .write_all(request.as_bytes())
         .await
@@ -92,6 +89,16 @@ async fn load_page(address: std::net::SocketAddr, session: &str) -> Result<f64, 
         .read_to_end(&mut response)
         .await
         .map_err(|e| e.to_string())?;
+    Ok(response)
+}
+
+/// One page load over a fresh connection: milliseconds to the last byte, or why it failed.
+async fn load_page(address: std::net::SocketAddr, session: &str) -> Result<f64, String> {
+    let started = Instant::now();
+    let request = format!(
+        "GET /lab/ppo HTTP/1.1\r\nHost: {address}\r\nCookie: {COOKIE}={session}\r\nConnection: close\r\n\r\n"
+    );
+    let response = exchange(address, &request).await?;
     if !response.starts_with(b"HTTP/1.1 200") {
         return Err(String::from_utf8_lossy(&response[..response.len().min(80)]).into_owned());
     }
@@ -121,22 +128,11 @@ async fn create_run(
     session: &str,
     body: &str,
 ) -> Result<String, String> {
-    let mut stream = tokio::net::TcpStream::connect(address)
-        .await
-        .map_err(|e| e.to_string())?;
     let request = format!(
         "POST /api/runs HTTP/1.1\r\nHost: {address}\r\nCookie: {COOKIE}={session}\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n\r\n{body}",
         body.len()
     );
-    stream
-        .write_all(request.as_bytes())
-        .await
-        .map_err(|e| e.to_string())?;
-    let mut response = Vec::new();
-    stream
-        .read_to_end(&mut response)
-        .await
-        .map_err(|e| e.to_string())?;
+    let response = exchange(address, &request).await?;
     let text = String::from_utf8_lossy(&response);
     let (head, json) = text.split_once("\r\n\r\n").unwrap_or((&text, ""));
     if !head.starts_with("HTTP/1.1 201") {

@@ -203,8 +203,9 @@ pub fn session_bundle(
         written.insert(run.id.clone());
     }
     for entry in &owned.recordings {
-        let dir = format!("runs/{}", entry.id);
-        if !written.contains(&entry.id) {
+        let id = &entry.entry.id;
+        let dir = format!("runs/{id}");
+        if !written.contains(id) {
             zip.add(format!("{dir}/entry.json"), pretty(entry).as_bytes())?;
             if let Some(command) = &entry.command {
                 zip.add(
@@ -214,7 +215,7 @@ pub fn session_bundle(
                 readme.push_str(&format!("{dir}: {command}\n"));
             }
         }
-        let recording = recording_path(&entry.id);
+        let recording = recording_path(id);
         if recording.exists() {
             zip.copy(format!("{dir}/recording.rrd"), &recording)?;
         }

@@ -1,7 +1,7 @@
 //! What each session keeps: all of one student's work, for their bundle, and a count of every
 //! session's, for the instructor.
 
-use super::{Demonstration, Store};
+use super::{Demonstration, RecordingEntry, Store};
 use rusqlite::Connection;
 
 /// One session's own rows (not those from before sessions, which are everyone's).
@@ -14,17 +14,12 @@ pub struct Owned {
     pub presets: Vec<(String, String, String)>,
 }
 
-/// A run as its recording's entry keeps it, after the run may have left memory.
+/// A run as its recording's entry keeps it, after the run may have left memory, with the
+/// command line that reruns it (kept when it ended).
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct OwnedRecording {
-    pub id: String,
-    pub name: String,
-    pub config: String,
-    pub started_at: String,
-    pub ended_at: Option<String>,
-    pub outcome: Option<String>,
-    pub steps: Option<u64>,
-    pub final_return: Option<f64>,
+    #[serde(flatten)]
+    pub entry: RecordingEntry,
     pub command: Option<String>,
 }
 
@@ -45,22 +40,15 @@ pub struct Holdings {
 impl Store {
     pub fn owned_by(&self, owner: &str) -> Result<Owned, String> {
         self.with(|c| {
-            let mut statement = c.prepare(
-                "SELECT id, name, config, started_at, ended_at, outcome, steps, final_return, command
-                 FROM recordings WHERE owner = ?1 ORDER BY started_at, id",
-            )?;
+            let mut statement = c.prepare(&format!(
+                "SELECT {}, command FROM recordings WHERE owner = ?1 ORDER BY started_at, id",
+                super::RECORDING_COLUMNS
+            ))?;
             let recordings = statement
                 .query_map([owner], |row| {
                     Ok(OwnedRecording {
-                        id: row.get(0)?,
-                        name: row.get(1)?,
-                        config: row.get(2)?,
-                        started_at: row.get(3)?,
-                        ended_at: row.get(4)?,
-                        outcome: row.get(5)?,
-                        steps: row.get(6)?,
-                        final_return: row.get(7)?,
-                        command: row.get(8)?,
+                        entry: super::recording_row(row)?,
+                        command: row.get(10)?,
                     })
                 })?
                 .collect::<rusqlite::Result<_>>()?;

@@ -247,6 +247,24 @@ pub struct RecordingEntry {
     pub final_return: Option<f64>,
 }
 
+pub(super) const RECORDING_COLUMNS: &str =
+    "id, name, lab, config, started_at, ended_at, outcome, steps, final_return, key";
+
+pub(super) fn recording_row(row: &rusqlite::Row) -> rusqlite::Result<RecordingEntry> {
+    Ok(RecordingEntry {
+        id: row.get(0)?,
+        key: row.get(9)?,
+        name: row.get(1)?,
+        lab: row.get(2)?,
+        config: row.get(3)?,
+        started_at: row.get(4)?,
+        ended_at: row.get(5)?,
+        outcome: row.get(6)?,
+        steps: row.get(7)?,
+        final_return: row.get(8)?,
+    })
+}
+
 /// What a new recording is.
 pub struct NewRecording<'a> {
     pub id: &'a str,
@@ -330,24 +348,11 @@ impl Store {
     /// The recordings `owner` sees, newest first: its own and those from before sessions.
     pub fn recordings(&self, owner: &str) -> Result<Vec<RecordingEntry>, String> {
         self.with(|c| {
-            let mut statement = c.prepare(
-                "SELECT id, name, lab, config, started_at, ended_at, outcome, steps, final_return, key
-                 FROM recordings WHERE owner IN (?1, '') ORDER BY started_at DESC, id DESC",
-            )?;
-            let rows = statement.query_map([owner], |row| {
-                Ok(RecordingEntry {
-                    id: row.get(0)?,
-                    key: row.get(9)?,
-                    name: row.get(1)?,
-                    lab: row.get(2)?,
-                    config: row.get(3)?,
-                    started_at: row.get(4)?,
-                    ended_at: row.get(5)?,
-                    outcome: row.get(6)?,
-                    steps: row.get(7)?,
-                    final_return: row.get(8)?,
-                })
-            })?;
+            let mut statement = c.prepare(&format!(
+                "SELECT {RECORDING_COLUMNS} FROM recordings WHERE owner IN (?1, '')
+                 ORDER BY started_at DESC, id DESC"
+            ))?;
+            let rows = statement.query_map([owner], recording_row)?;
             rows.collect()
         })
     }

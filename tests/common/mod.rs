@@ -55,6 +55,25 @@ fn next_server() -> usize {
     COUNT.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
 }
 
+/// The JSON answer to `request`.
+pub async fn json_of(request: reqwest::RequestBuilder) -> serde_json::Value {
+    request.send().await.unwrap().json().await.unwrap()
+}
+
+/// A new session that goes by `name`: its id, and a client of it.
+pub async fn named_session(server: &Server, name: &str) -> (String, reqwest::Client) {
+    let session = policylab::random_id();
+    let client = client_of(&session);
+    let named = client
+        .put(server.url("/api/session"))
+        .json(&serde_json::json!({ "display_name": name }))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(named.status(), 200);
+    (session, client)
+}
+
 pub fn free_port() -> u16 {
     std::net::TcpListener::bind("127.0.0.1:0")
         .unwrap()

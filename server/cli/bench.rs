@@ -173,8 +173,8 @@ fn imitation_timings() -> Result<Value, String> {
 
 /// MaxEnt IRL on a 32 x 32 open map with slip 0.1 (1024 states), horizon 100, one-hot features,
 /// from the exact visits of the soft-optimal expert under the map's reward (the goal in the
-/// far corner): milliseconds per iteration (both passes and the step, the mean of 20) and the
-/// seconds of a whole run to the default stopping rule. One thread.
+/// far corner): milliseconds per iteration (both passes and the step; the median, mean and
+/// fastest of 50) and the seconds of a whole run to the default stopping rule. One thread.
 fn irl_timings() -> Result<Value, String> {
     use labs::env::gridworld::{Features, GridLayout, GridMap};
     use labs::irl::maxent::{MaxEntIrl, StoppingRule};
@@ -201,17 +201,25 @@ fn irl_timings() -> Result<Value, String> {
     let visits = per_step[..HORIZON].iter().sum();
     let features = layout.feature_matrix(Features::OneHot);
     let irl = MaxEntIrl::from_visitation(dynamics, features, start, visits, HORIZON, 1.0)?;
+    // Each iteration timed on its own: the median says what an iteration costs on a machine
+    // that other work interrupts now and then; the mean and the fastest are given beside it.
     let mut timed = irl.clone();
-    let start = Instant::now();
-    for _ in 0..20 {
-        timed.step();
-    }
-    let iteration_ms = 1000.0 * start.elapsed().as_secs_f64() / 20.0;
+    let mut iterations: Vec<f64> = (0..50)
+        .map(|_| {
+            let start = Instant::now();
+            timed.step();
+            1000.0 * start.elapsed().as_secs_f64()
+        })
+        .collect();
+    iterations.sort_by(f64::total_cmp);
+    let mean_ms = iterations.iter().sum::<f64>() / iterations.len() as f64;
     let mut whole = irl;
     let start = Instant::now();
     let reports = whole.run(StoppingRule::for_horizon(HORIZON));
     Ok(json!({
-        "iteration_ms": iteration_ms,
+        "iteration_ms": crate::runs::headless::quantile(&iterations, 0.5),
+        "iteration_ms_mean": mean_ms,
+        "iteration_ms_fastest": iterations[0],
         "run_seconds": start.elapsed().as_secs_f64(),
         "run_iterations": reports.len(),
         "final_visitation_gap": reports.last().map(|r| r.visitation_gap),

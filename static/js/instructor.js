@@ -24,22 +24,46 @@ function button(text, onClick, disabled = false) {
   return b;
 }
 
-function runRow(run, shownId) {
+// A run's row, made once and filled in place at every refresh, so that a click between two
+// refreshes lands on the button it was aimed at.
+function runRow(id) {
   const row = document.createElement('tr');
-  row.dataset.run = run.id;
-  const mean = typeof run.mean_return === 'number' ? String(+run.mean_return.toPrecision(4)) : '';
-  const texts = [run.student ?? '(no name)', run.algo, run.env, run.state, run.updates, mean];
-  row.append(...texts.map((text) => Object.assign(document.createElement('td'), { textContent: String(text) })));
+  row.dataset.run = id;
+  row.append(...HEADERS.slice(1).map(() => document.createElement('td')));
+  row.show = button('show to the class', () => (row.dataset.showing === '1'
+    ? act('/api/instructor/show', { run: null }, 'nothing is shown to the class')
+    : act('/api/instructor/show', { run: id }, `showing ${id} to the class`)));
+  row.end = button('end run', () => act(`/api/instructor/runs/${id}/stop`, {}, `ended ${id}`));
   const actions = document.createElement('td');
-  const showing = run.id === shownId;
-  actions.append(
-    showing
-      ? button('stop showing', () => act('/api/instructor/show', { run: null }, 'nothing is shown to the class'))
-      : button('show to the class', () => act('/api/instructor/show', { run: run.id }, `showing ${run.id} to the class`)),
-    button('end run', () => act(`/api/instructor/runs/${run.id}/stop`, {}, `ended ${run.id}`), OVER.includes(run.state)),
-  );
+  actions.append(row.show, row.end);
   row.append(actions);
   return row;
+}
+
+function fillRunRow(row, run, shownId) {
+  const mean = typeof run.mean_return === 'number' ? String(+run.mean_return.toPrecision(4)) : '';
+  const texts = [run.student ?? '(no name)', run.algo, run.env, run.state, run.updates, mean];
+  texts.forEach((text, i) => { row.cells[i].textContent = String(text); });
+  const showing = run.id === shownId;
+  row.dataset.showing = showing ? '1' : '0';
+  row.show.textContent = showing ? 'stop showing' : 'show to the class';
+  row.end.disabled = OVER.includes(run.state);
+}
+
+// The class's runs, oldest first: new ones are appended and gone ones removed; the rest stay.
+function fillRuns(shownId) {
+  const table = $('class-runs');
+  if (!table.rows.length) {
+    const head = document.createElement('tr');
+    head.append(...HEADERS.map((h) => Object.assign(document.createElement('th'), { textContent: h })));
+    table.append(head);
+  }
+  const rows = new Map([...table.querySelectorAll('tr[data-run]')].map((row) => [row.dataset.run, row]));
+  for (const [id, row] of rows) if (!runs.some((run) => run.id === id)) row.remove();
+  for (const run of runs) {
+    const row = rows.get(run.id) ?? table.appendChild(runRow(run.id));
+    fillRunRow(row, run, shownId);
+  }
 }
 
 function fillSelect(select, options) {
@@ -84,9 +108,7 @@ async function refresh() {
   const [listed, shown] = await Promise.all([fetch('/api/instructor/runs').then((r) => r.json()), shownRun()]);
   runs = listed.runs;
   $('showing').textContent = shown ? `Showing the class ${describeRun(shown)}.` : 'Nothing is shown to the class.';
-  const head = document.createElement('tr');
-  head.append(...HEADERS.map((h) => Object.assign(document.createElement('th'), { textContent: h })));
-  $('class-runs').replaceChildren(head, ...runs.map((run) => runRow(run, shown?.id)));
+  fillRuns(shown?.id);
   offerAggregates();
   drawAggregate();
   await listShared();

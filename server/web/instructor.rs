@@ -21,7 +21,15 @@ pub const COOKIE: &str = "policylab_instructor";
 /// The instructor's token, and the run the instructor is showing the class.
 pub struct Classroom {
     token: Option<String>,
-    shown: RwLock<Option<String>>,
+    shown: RwLock<Option<Shown>>,
+}
+
+/// A run shown to the class, with the name its student went by when it was shown: every
+/// student's page asks every few seconds, and the answer needs no database.
+#[derive(Clone)]
+struct Shown {
+    id: String,
+    student: Option<String>,
 }
 
 impl Classroom {
@@ -46,9 +54,27 @@ impl Classroom {
 
     /// The run shown to the class, while the server still holds it.
     pub fn shown(&self, runs: &RunManager) -> Option<Arc<Run>> {
-        let id = self.shown.read().unwrap().clone()?;
+        let id = self.shown.read().unwrap().as_ref()?.id.clone();
         runs.get(&id)
     }
+}
+
+/// Shows `run` to the class (None: nothing), under the name its student goes by now.
+async fn show(state: &AppState, run: Option<Arc<Run>>) -> Result<(), ApiError> {
+    let shown = match run {
+        Some(run) => {
+            let (store, owner) = (state.store.clone(), run.owner.clone());
+            let student =
+                super::api::blocking(move || Ok(store.display_name(&owner).ok().flatten())).await?;
+            Some(Shown {
+                id: run.id.clone(),
+                student,
+            })
+        }
+        None => None,
+    };
+    *state.classroom.shown.write().unwrap() = shown;
+    Ok(())
 }
 
 /// Whether the request carries the instructor's token.
@@ -180,30 +206,30 @@ pub async fn show_run(
 ) -> Result<Json<Value>, ApiError> {
     instructor_only(&state, &headers)?;
     let Json(request) = body.map_err(body_error)?;
-    if let Some(id) = &request.run
-        && state.runs.get(id).is_none()
-    {
-        let allowed = "the id of a run the server holds, or null";
-        return Err(FieldError::new("run", json!(id), allowed, "no such run").into());
-    }
-    *state.classroom.shown.write().unwrap() = request.run.clone();
+    let run = match &request.run {
+        Some(id) => Some(state.runs.get(id).ok_or_else(|| {
+            let allowed = "the id of a run the server holds, or null";
+            FieldError::new("run", json!(id), allowed, "no such run")
+        })?),
+        None => None,
+    };
+    show(&state, run).await?;
     Ok(Json(json!({ "shown": request.run })))
 }
 
 /// `GET /api/shown`, to anybody: the run the instructor is showing the class (null when none),
 /// what it trains and whose it is.
-pub async fn shown(State(state): State<AppState>) -> Result<Json<Value>, ApiError> {
-    let Some(run) = state.classroom.shown(&state.runs) else {
-        return Ok(Json(json!({ "run": null })));
+pub async fn shown(State(state): State<AppState>) -> Json<Value> {
+    let shown = state.classroom.shown.read().unwrap().clone();
+    let Some((Shown { id, student }, run)) =
+        shown.and_then(|shown| state.runs.get(&shown.id).map(|run| (shown, run)))
+    else {
+        return Json(json!({ "run": null }));
     };
-    let store = state.store.clone();
-    let owner = run.owner.clone();
-    let student =
-        super::api::blocking(move || Ok(store.display_name(&owner).ok().flatten())).await?;
     let config = &run.config.request;
-    Ok(Json(json!({ "run": {
-        "id": run.id, "algo": config.algo, "env": config.env, "student": student,
-    }})))
+    Json(json!({ "run": {
+        "id": id, "algo": config.algo, "env": config.env, "student": student,
+    }}))
 }
 
 /// `GET /api/instructor/demonstrations`: every demonstration a student shared with the class,
@@ -284,7 +310,7 @@ pub async fn class_run(
         })
     })
     .await?;
-    *state.classroom.shown.write().unwrap() = Some(run.id.clone());
+    show(&state, Some(run.clone())).await?;
     Ok((
         axum::http::StatusCode::CREATED,
         Json(json!({ "id": run.id, "shown": true })),

@@ -22,9 +22,10 @@ if (location.search) {
   for (const sheet of document.querySelectorAll('details.sheet')) sheet.open = false;
 }
 
-// When the instructor shows a run to the class, every page but the follow page says so.
+// When the instructor shows a run to the class, every page says so, but the follow page (which
+// follows it) and the instructor's (which says what it shows).
 const shownBanner = document.getElementById('shown-banner');
-if (shownBanner && location.pathname !== '/follow') {
+if (shownBanner && !['/follow', '/instructor'].includes(location.pathname)) {
   import('/static/js/shown_run.js').then(({ describeRun, everyFewSeconds, shownRun }) => everyFewSeconds(async () => {
     const run = await shownRun().catch(() => null);
     shownBanner.hidden = !run;

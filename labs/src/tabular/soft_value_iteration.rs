@@ -659,16 +659,35 @@ mod tests {
             }
         }
         assert!(unread > 0, "the restriction left nothing out");
-        let finite = |m: &DMatrix<f64>| m.iter().all(|x| x.is_finite());
-        assert!(
-            part.policy.iter().all(finite),
-            "NaN where nothing is read would spread"
-        );
         let (d_whole, _) = occupancy(&slips, &whole.policy, &model.start, 1.0);
         let (d_part, _) = occupancy(&slips, &part.policy, &model.start, 1.0);
         for (x, y) in d_whole.iter().zip(&d_part) {
             assert!((x - y).amax() < 1e-12);
         }
+    }
+
+    /// A backup may compute states nobody needs, beside those that are, with none of their
+    /// successors computed: their values must still be finite, since the forward pass
+    /// multiplies them by a zero mass, and 0 times NaN would spread.
+    #[test]
+    fn a_backup_leaves_states_nobody_needs_finite() {
+        use crate::env::gridworld::{GridLayout, GridMap};
+        let layout = GridLayout::new(GridMap::parse("S...\n....\n...G\n").unwrap());
+        let (slips, n) = (layout.slip_dynamics(), layout.n_states());
+        let (reward, later, none) = (vec![0.5; n], vec![3.0; n], vec![false; n]);
+        let mut needed = vec![false; n];
+        needed[0] = true;
+        let step = BackupStep {
+            reward: &reward,
+            gamma: 1.0,
+            later: Some(&later),
+            needed: Some((&needed, &none)),
+        };
+        let (mut value, mut policy) = (vec![f64::NAN; n], vec![f64::NAN; 4 * n]);
+        slips.soft_backup(&step, &mut value, &mut policy);
+        // State 1 shares state 0's vector, so it is computed though nobody needs it.
+        let (v, mut pi) = (value[1], (0..4).map(|a| policy[a * n + 1]));
+        assert!(v.is_finite() && pi.all(f64::is_finite), "{v}");
     }
 
     #[test]

@@ -348,6 +348,17 @@ async fn saved_maps_and_presets_outlive_the_server_and_train() {
     )
     .await;
     assert_eq!(status, 201, "{run}");
+    // It trains on the saved map: its 8 open cells, to the end of its steps.
+    let events = server.events_until_over(run["id"].as_str().unwrap()).await;
+    assert_eq!(events.last().unwrap()["state"], "finished", "{events:?}");
+    let values = events
+        .iter()
+        .rfind(|e| e["type"] == "view")
+        .expect("the value map of the saved map")["view"]["values"]
+        .as_array()
+        .unwrap()
+        .len();
+    assert_eq!(values, 8, "a value per open cell of the saved map");
     assert_eq!(
         post(
             &server,

@@ -1304,13 +1304,10 @@ async fn demonstrate_lab_records_key_presses_and_keeps_the_episode() {
 #[tokio::test]
 async fn compounding_lab_plots_the_exact_mistakes_of_both_clones() {
     let title = "expected mistakes in T steps";
-    let (endpoint, path) = (
-        "/api/imitation/compounding",
-        "/lab/compounding?map=station&seed=2",
-    );
-    let body = json!({"map": "station", "seed": 2});
-    // Horizons 1, 2, 4, ..., 64 and 80.
-    let (session, engine) = theory_page(endpoint, path, (title, 8), body).await;
+    let (endpoint, path) = ("/api/imitation/compounding", "/lab/compounding?seed=2");
+    // The page opens on the road; horizons 1, 2, 4, ..., 32 and 60.
+    let body = json!({"map": "road", "seed": 2});
+    let (session, engine) = theory_page(endpoint, path, (title, 7), body).await;
     let (server, client) = (&session.server, session.client.clone());
     let positive = |records: &Value, field: &str| -> Vec<Option<f64>> {
         column(records, &[field])
@@ -1324,11 +1321,30 @@ async fn compounding_lab_plots_the_exact_mistakes_of_both_clones() {
     assert_plotted(&client, title, 4, &positive(bc, "quadratic")).await;
     let gap = "cost gap to the expert over T steps";
     assert_plotted(&client, gap, 2, &column(dagger, &["cost_gap"])).await;
+    let ratio = "mistakes / (epsilon T): flat is linear growth";
+    let over_linear = |records: &Value| -> Vec<Option<f64>> {
+        let (mistakes, linear) = (column(records, &["mistakes"]), column(records, &["linear"]));
+        mistakes
+            .iter()
+            .zip(&linear)
+            .map(|(m, l)| Some(m.unwrap() / l.unwrap()))
+            .collect()
+    };
+    assert_plotted(&client, ratio, 1, &over_linear(bc)).await;
+    assert_plotted(&client, ratio, 2, &over_linear(dagger)).await;
     let equation = text_of(&client, Locator::Css("#theory-lab .equation .katex-html")).await;
     for exponent in [&engine["bc"]["exponent"], &engine["dagger"]["exponent"]] {
         let shown = three_digits(exponent.as_f64().unwrap());
         assert!(equation.contains(&shown), "{shown} not in {equation}");
     }
+    // The headline at the defaults: cloning's mistakes compound, DAgger's do not.
+    let (bc_exponent, dagger_exponent) = (
+        engine["bc"]["exponent"].as_f64().unwrap(),
+        engine["dagger"]["exponent"].as_f64().unwrap(),
+    );
+    assert!(bc_exponent >= 1.6 && dagger_exponent <= 1.25, "{engine}");
+    let unspaced: String = equation.split_whitespace().collect();
+    assert!(unspaced.contains("8≤T≤60"), "the fit window in {equation}");
     let maps = eval(
         &client,
         "return document.querySelectorAll('#theory-lab .map-view canvas').length;",
@@ -1336,6 +1352,11 @@ async fn compounding_lab_plots_the_exact_mistakes_of_both_clones() {
     .await;
     assert_eq!(maps, 2, "a map for each clone");
     // The longest horizon to its end: the page recomputes and draws the engine's numbers.
+    client
+        .goto(&server.url("/lab/compounding?map=station&seed=2"))
+        .await
+        .unwrap();
+    wait_for_points(&client, title, 7).await;
     slide_to_the_end(&client, "max_horizon").await;
     // 1, 2, 4, ..., 8192 and 10,000.
     wait_for_points(&client, title, 15).await;
@@ -1521,7 +1542,9 @@ async fn dagger_lab_shows_each_round_beside_cloning_on_as_many_labels() {
     assert_plotted(&client, "return", 2, &column("bc_return")).await;
     assert_plotted(&client, "labels", 1, &column("dataset_size")).await;
     let table = eval(&client, "return [...document.querySelectorAll('#details tr')].slice(1).map((r) => [...r.cells].map((c) => +c.textContent));").await;
-    for (row, metric) in table.as_array().unwrap().iter().zip(&metrics) {
+    let rows = table.as_array().unwrap();
+    assert_eq!(rows.len(), metrics.len(), "a table row per round: {table}");
+    for (row, metric) in rows.iter().zip(&metrics) {
         let report = &metric["report"];
         assert_eq!(row[0], report["round"]);
         assert_eq!(row[3], report["dataset_size"]);
@@ -2021,4 +2044,76 @@ fn policylab_demonstrations(map: &str) -> Value {
         .output()
         .unwrap();
     serde_json::from_slice(&output.stdout).unwrap()
+}
+
+/// The page at `url` started with its defaults: 8 s later its run still trains at lecture pace,
+/// with at most a quarter of its steps done; switched to "full speed", the updates after the
+/// one under way when the switch arrived come without the pace's wait.
+async fn assert_lecture_pace_then_full_speed(session: &Session, url: &str, root: &str) {
+    let (server, client) = (&session.server, &session.client);
+    start_lab(client, &server.url(url)).await;
+    let has_run = format!("return !!document.getElementById('{root}').dataset.run;");
+    wait_for(client, &has_run, "the run's creation").await;
+    let id = eval(
+        client,
+        &format!("return document.getElementById('{root}').dataset.run;"),
+    )
+    .await;
+    let id = id.as_str().unwrap().to_string();
+    tokio::time::sleep(Duration::from_secs(8)).await;
+    let run = server.get_json(&format!("/api/runs/{id}")).await;
+    assert_eq!(
+        run["state"], "running",
+        "{url}: still training after 8 s: {run}"
+    );
+    let total = run["params"]["total_steps"].as_f64().unwrap();
+    let done = run["last"]["progress"].as_f64().unwrap();
+    assert!(
+        done <= total / 4.0,
+        "{url}: {done} of {total} steps after 8 s at lecture pace"
+    );
+
+    eval(client, "const s = document.getElementById('train-delay'); s.value = '0'; s.dispatchEvent(new Event('change')); return true;").await;
+    // The control reaches the run within one paced update (150 ms), and applies after it.
+    tokio::time::sleep(Duration::from_millis(400)).await;
+    let switched = server.get_json(&format!("/api/runs/{id}")).await["updates"]
+        .as_u64()
+        .unwrap() as usize;
+    let wanted = switched + 12;
+    let deadline = Instant::now() + Duration::from_secs(30);
+    while server.get_json(&format!("/api/runs/{id}")).await["updates"]
+        .as_u64()
+        .unwrap()
+        < wanted as u64
+    {
+        assert!(
+            Instant::now() < deadline,
+            "{url}: no full speed after the switch"
+        );
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+    let sent: Vec<f64> = run_metrics(server, &id).await[switched..wanted]
+        .iter()
+        .map(|m| m["sent_at_ms"].as_f64().unwrap())
+        .collect();
+    let mut gaps: Vec<f64> = sent.windows(2).map(|w| w[1] - w[0]).collect();
+    gaps.sort_by(f64::total_cmp);
+    assert!(
+        gaps[gaps.len() / 2] < 75.0,
+        "{url}: updates after the switch {gaps:?} ms apart, the pace's wait is 150 ms"
+    );
+    server
+        .post_json(
+            &format!("/api/runs/{id}/control"),
+            &json!({"action": "stop"}),
+        )
+        .await;
+}
+
+#[tokio::test]
+async fn lab_pages_train_at_lecture_pace_from_the_first_update_until_switched_to_full_speed() {
+    let session = session().await;
+    assert_lecture_pace_then_full_speed(&session, "/lab/ppo?env=cartpole", "ppo-lab").await;
+    assert_lecture_pace_then_full_speed(&session, "/lab/gail?env=cartpole", "imitation-lab").await;
+    finish(session.client.clone(), "lecture_pace").await;
 }

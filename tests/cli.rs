@@ -664,8 +664,17 @@ fn theory_names_a_bad_gamma_or_map() {
 
 #[test]
 fn bc_clones_the_scripted_gridworld_expert_to_its_value() {
-    let result = succeeded_json(&["bc", "--map", "small", "--demonstrations", "4", "--json"]);
-    // Four noiseless episodes of the 8-step shortest way, every step a label.
+    let result = succeeded_json(&[
+        "bc",
+        "--map",
+        "small",
+        "--tabular_clone",
+        "1",
+        "--demonstrations",
+        "4",
+        "--json",
+    ]);
+    // Four noiseless episodes of the 8-step shortest way, every step a label, in a table.
     assert_eq!(result["labels"], 32);
     let (clone, expert) = (
         result["clone_value"].as_f64().unwrap(),
@@ -677,6 +686,8 @@ fn bc_clones_the_scripted_gridworld_expert_to_its_value() {
         "bc",
         "--map",
         "small",
+        "--tabular_clone",
+        "1",
         "--demonstrations",
         "4",
         "--prior",
@@ -704,7 +715,16 @@ fn bc_reads_exported_demonstrations_and_names_a_bad_one() {
     let map = dir.join("room.txt");
     std::fs::write(&map, "S..\n...\n..G\n").unwrap();
     let (good, map) = (good.to_str().unwrap(), map.to_str().unwrap());
-    let result = succeeded_json(&["bc", "--map", map, "--demos", good, "--json"]);
+    let result = succeeded_json(&[
+        "bc",
+        "--map",
+        map,
+        "--tabular_clone",
+        "1",
+        "--demos",
+        good,
+        "--json",
+    ]);
     assert_eq!(result["labels"], 4);
     let policy = &result["policy"];
     assert!(

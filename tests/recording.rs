@@ -390,6 +390,8 @@ async fn dagger_is_a_run_one_round_per_step_with_the_learner_on_the_map() {
         "--json",
     ]);
     let rounds = lines[0]["rounds"].as_array().unwrap();
+    assert_eq!(rounds.len(), 5, "the command printed every round");
+    assert_eq!(metrics.len(), rounds.len(), "a metric per round");
     for (metric, round) in metrics.iter().zip(rounds) {
         for name in ["learner_return", "bc_return", "disagreement"] {
             assert_eq!(metric["scalars"][name], round[name], "{name}");
@@ -521,7 +523,13 @@ async fn irl_is_a_run_one_iteration_per_step_as_the_command_line_computes_it() {
         summary["transfer"]["expert_return"].is_number(),
         "{summary}"
     );
-    for (metric, line) in metrics.iter().zip(printed["history"].as_array().unwrap()) {
+    let history = printed["history"].as_array().unwrap();
+    assert_eq!(
+        history.len(),
+        metrics.len(),
+        "an iteration printed per metric"
+    );
+    for (metric, line) in metrics.iter().zip(history) {
         assert_eq!(metric["scalars"]["gradient_norm"], line["gradient_norm"]);
     }
     let reward = events

@@ -51,12 +51,17 @@ pub(super) fn read_demonstrations(path: &str) -> Result<Demonstrations, String> 
     })
 }
 
-/// The gridworld: `--map`, else the demonstrations' own map, else `small`.
-fn map_of(option: Option<&String>, file: Option<&Demonstrations>) -> Result<GridMap, String> {
+/// The gridworld: `--map`, else the demonstrations' own map, else the lab's own, the one its
+/// page opens on.
+fn map_of(
+    option: Option<&String>,
+    file: Option<&Demonstrations>,
+    default_map: &str,
+) -> Result<GridMap, String> {
     match (option, file.and_then(|f| f.map_text.as_deref())) {
         (Some(name_or_file), _) => load_map(Some(name_or_file)),
         (None, Some(text)) => GridMap::parse(text).map_err(|e| format!("--demos: its map: {e}")),
-        (None, None) => load_map(Some("small")),
+        (None, None) => load_map(Some(default_map)),
     }
 }
 
@@ -67,7 +72,7 @@ fn options() -> Vec<Arg> {
             .default_value("gridworld")
             .value_parser(["gridworld", "cartpole"]),
         Arg::new("map").long("map").help(
-            "gridworld: a shipped map's name or a map file (default: the demonstrations' map, or small)",
+            "gridworld: a shipped map's name or a map file (default: the demonstrations' map, or the lab page's)",
         ),
         Arg::new("demos")
             .long("demos")
@@ -160,7 +165,13 @@ pub fn run(lab: ImitationLab, args: &ImitationArgs) -> Result<(), String> {
         }
         return replay_student_session(path);
     }
-    let Some(inputs) = parse_inputs(lab.name(), |g| lab.schema(g), &args.options)? else {
+    let Some(inputs) = parse_inputs(
+        lab.name(),
+        lab.default_map(),
+        |g| lab.schema(g),
+        &args.options,
+    )?
+    else {
         return Ok(());
     };
     let setting = match &inputs.layout {
@@ -189,6 +200,7 @@ struct Inputs {
 /// gives; None when they asked for help or the parameter list (printed).
 fn parse_inputs(
     name: &str,
+    default_map: &str,
     schema_on: impl Fn(bool) -> Vec<ParamSpec>,
     given: &[String],
 ) -> Result<Option<Inputs>, String> {
@@ -219,7 +231,7 @@ fn parse_inputs(
         ));
     }
     let layout = on_gridworld
-        .then(|| map_of(matches.get_one::<String>("map"), file.as_ref()))
+        .then(|| map_of(matches.get_one::<String>("map"), file.as_ref(), default_map))
         .transpose()?
         .map(GridLayout::new);
     Ok(Some(Inputs {
@@ -235,7 +247,7 @@ pub fn run_gail(args: &ImitationArgs) -> Result<(), String> {
     if student_file(&args.options).is_some() {
         return Err("--student replays a DAgger session: policylab dagger --student FILE".into());
     }
-    let Some(inputs) = parse_inputs("gail", gail::schema, &args.options)? else {
+    let Some(inputs) = parse_inputs("gail", "small", gail::schema, &args.options)? else {
         return Ok(());
     };
     let Inputs {

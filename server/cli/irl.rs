@@ -9,7 +9,10 @@ use super::schema_options;
 use super::simulate::load_map;
 use clap::Arg;
 use labs::env::gridworld::{GridLayout, GridMap};
-use labs::irl::lab::{FeatureSet, IrlSession, apprenticeship, apprenticeship_schema, schema};
+use labs::irl::lab::{
+    APPRENTICESHIP_OPENING, FeatureSet, IRL_OPENING, IrlSession, Opening, apprenticeship,
+    apprenticeship_schema, schema,
+};
 
 #[derive(Debug, clap::Args)]
 pub struct IrlArgs {
@@ -19,11 +22,12 @@ pub struct IrlArgs {
     pub options: Vec<String>,
 }
 
-fn options() -> Vec<Arg> {
+fn options(opening: Opening) -> Vec<Arg> {
     vec![
-        Arg::new("map").long("map").help(
-            "a shipped map's name or a map file (default: the demonstrations' map, or small)",
-        ),
+        Arg::new("map").long("map").help(format!(
+            "a shipped map's name or a map file (default: the demonstrations' map, or {})",
+            opening.map
+        )),
         Arg::new("demos")
             .long("demos")
             .help("a demonstrations file exported by the lab"),
@@ -35,7 +39,7 @@ fn options() -> Vec<Arg> {
             ),
         Arg::new("features")
             .long("features")
-            .default_value("onehot")
+            .default_value(opening.features)
             .help("onehot, coords or celltype, or several joined by commas (coords,celltype)"),
         Arg::new("transfer-map")
             .long("transfer-map")
@@ -56,10 +60,12 @@ struct Inputs {
 
 fn inputs(
     name: &str,
+    opening: Opening,
     schema: Vec<labs::params::ParamSpec>,
     options: &[String],
 ) -> Result<Option<Inputs>, String> {
-    let command = schema_options::command(format!("policylab {name}"), self::options(), &schema);
+    let command =
+        schema_options::command(format!("policylab {name}"), self::options(opening), &schema);
     let Some((matches, params, seed)) = schema_options::parse(command, options, schema)? else {
         return Ok(None);
     };
@@ -85,7 +91,7 @@ fn inputs(
     let map = match (matches.get_one::<String>("map"), recorded_on) {
         (Some(name), _) => load_map(Some(name))?,
         (None, Some(text)) => GridMap::parse(text).map_err(|e| format!("--demos: its map: {e}"))?,
-        (None, None) => load_map(Some("small"))?,
+        (None, None) => load_map(Some(opening.map))?,
     };
     Ok(Some(Inputs {
         layout: GridLayout::new(map),
@@ -122,7 +128,7 @@ impl Inputs {
 }
 
 pub fn run(args: &IrlArgs) -> Result<(), String> {
-    let Some(input) = inputs("irl", schema(), &args.options)? else {
+    let Some(input) = inputs("irl", IRL_OPENING, schema(), &args.options)? else {
         return Ok(());
     };
     let mut session = input.apply(IrlSession::new)?;
@@ -142,7 +148,13 @@ pub fn run(args: &IrlArgs) -> Result<(), String> {
 
 /// `policylab apprenticeship`: the projection method from the same inputs as `irl`.
 pub fn run_apprenticeship(args: &IrlArgs) -> Result<(), String> {
-    let Some(input) = inputs("apprenticeship", apprenticeship_schema(), &args.options)? else {
+    let Some(input) = inputs(
+        "apprenticeship",
+        APPRENTICESHIP_OPENING,
+        apprenticeship_schema(),
+        &args.options,
+    )?
+    else {
         return Ok(());
     };
     if input.matches.contains_id("transfer-map") {

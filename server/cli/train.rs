@@ -131,6 +131,7 @@ fn build_config(args: &TrainArgs) -> Result<RunConfig, String> {
         demonstrations: None,
         features: matches!(lab, Lab::Irl | Lab::Apprenticeship).then(|| args.features.clone()),
         transfer_map: args.transfer_map.clone(),
+        train_delay_ms: None,
     };
     let mut config = RunConfig {
         request,

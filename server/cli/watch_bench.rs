@@ -28,6 +28,7 @@ fn request() -> RunRequest {
         demonstrations: None,
         features: None,
         transfer_map: None,
+        train_delay_ms: None,
     }
 }
 

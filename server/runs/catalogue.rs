@@ -137,6 +137,24 @@ impl Lab {
         ParamValues::defaults(self.schema(env))
     }
 
+    /// The gridworld map its page and command opens on.
+    pub fn default_map(self) -> &'static str {
+        match self {
+            Lab::Bc => ImitationLab::Bc.default_map(),
+            Lab::Dagger => ImitationLab::Dagger.default_map(),
+            Lab::Apprenticeship => irl::APPRENTICESHIP_OPENING.map,
+            _ => "small",
+        }
+    }
+
+    /// The reward features an inverse-RL run learns with when none are asked for.
+    pub fn default_features(self) -> &'static str {
+        match self {
+            Lab::Apprenticeship => irl::APPRENTICESHIP_OPENING.features,
+            _ => irl::IRL_OPENING.features,
+        }
+    }
+
     /// Whether the lab runs on this environment.
     pub fn runs_on(self, env: Environment) -> bool {
         matches!(
@@ -150,7 +168,7 @@ impl Lab {
 #[serde(deny_unknown_fields)]
 pub struct RunRequest {
     pub env: String,
-    /// Gridworld: a shipped map's name.
+    /// Gridworld: a shipped map's name (none: the lab's own, the one its page opens on).
     #[serde(default)]
     pub map: Option<String>,
     /// Gridworld: a map drawn in the editor, as text (takes precedence over `map`).
@@ -166,13 +184,17 @@ pub struct RunRequest {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub demonstrations: Option<Vec<i64>>,
     /// irl and apprenticeship: the state features the reward is linear in (onehot, coords, celltype, or several
-    /// joined by commas; onehot when not given).
+    /// joined by commas; the lab's own when not given).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub features: Option<String>,
     /// irl: a changed map (shipped or saved, by name) to take the recovered reward to at the
     /// end.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub transfer_map: Option<String>,
+    /// Milliseconds the run waits after every step from its first one (a page's "lecture
+    /// pace"); a `train_delay_ms` control changes it later. None: full speed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub train_delay_ms: Option<u64>,
 }
 
 /// Demonstrations a behavioral-cloning run learns from: the file they export as (which a
@@ -411,10 +433,12 @@ impl RunRequest {
         }
         let grid = match env {
             Environment::CartPole => None,
-            Environment::Gridworld => Some(self.grid_map(saved_map)?),
+            Environment::Gridworld => Some(self.grid_map(lab, saved_map)?),
         };
-        let features = FeatureSet::parse(self.features.as_deref().unwrap_or("onehot"))
-            .map_err(|e| FieldError::new("features", json!(self.features), FeatureSet::NAMES, e))?;
+        let features = FeatureSet::parse(
+            self.features.as_deref().unwrap_or(lab.default_features()),
+        )
+        .map_err(|e| FieldError::new("features", json!(self.features), FeatureSet::NAMES, e))?;
         let mut params = lab.default_params(env);
         for (name, &value) in &self.params {
             params
@@ -422,6 +446,9 @@ impl RunRequest {
                 .map_err(|e| FieldError::from_param(name, value, e, &params))?;
         }
         super::budget::check_run(lab, &params)?;
+        if let Some(ms) = self.train_delay_ms {
+            check_train_delay("train_delay_ms", ms)?;
+        }
         Ok(RunConfig {
             request: self.clone(),
             lab,
@@ -445,13 +472,30 @@ impl RunRequest {
 
     fn grid_map(
         &self,
+        lab: Lab,
         saved_map: &dyn Fn(&str) -> Result<String, String>,
     ) -> Result<GridMap, FieldError> {
         if let Some(text) = &self.map_text {
             return parse_map("map_text", text);
         }
-        find_map(self.map.as_deref().unwrap_or("small"), saved_map)
+        find_map(self.map.as_deref().unwrap_or(lab.default_map()), saved_map)
     }
+}
+
+/// The longest wait after a step a run may be asked for, in milliseconds.
+pub const MAX_TRAIN_DELAY_MS: u64 = 10_000;
+
+/// A training delay within the server's range.
+pub fn check_train_delay(field: &str, ms: u64) -> Result<(), FieldError> {
+    if ms > MAX_TRAIN_DELAY_MS {
+        return Err(FieldError::new(
+            field,
+            json!(ms),
+            format!("0 to {MAX_TRAIN_DELAY_MS}"),
+            "training delay out of range",
+        ));
+    }
+    Ok(())
 }
 
 /// A map a user sent (or saved), parsed and within the server's budget.

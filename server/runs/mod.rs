@@ -269,15 +269,8 @@ impl Run {
             self.animation.lock().unwrap().speed = speed;
             return Ok(());
         }
-        if let Control::TrainDelay(ms) = control
-            && ms > 10_000
-        {
-            return Err(FieldError::new(
-                "train_delay_ms",
-                json!(ms),
-                "0 to 10000",
-                "training delay out of range",
-            ));
+        if let Control::TrainDelay(ms) = control {
+            catalogue::check_train_delay("train_delay_ms", ms)?;
         }
         if self.state().is_over() {
             return Err(FieldError::new(

@@ -127,7 +127,7 @@ pub(super) fn execute(
     let pacing = Pacing {
         paused: false,
         single_steps: 0,
-        delay: Duration::ZERO,
+        delay: Duration::from_millis(run.config.request.train_delay_ms.unwrap_or(0)),
     };
     proceed(
         run,

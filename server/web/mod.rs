@@ -166,6 +166,8 @@ struct GaePage {
     endpoint: String,
     schema: String,
     maps: String,
+    /// The map its bias-and-variance section opens on.
+    default_map: &'static str,
 }
 
 /// A behavioral-cloning or DAgger page: a run of the lab, its schema on each environment.
@@ -180,6 +182,8 @@ struct ImitationPage {
     /// DAgger with the student as the expert: its parameters on each environment.
     student_schemas: String,
     maps: String,
+    /// The map the page opens on: the one that shows the lab's point.
+    default_map: &'static str,
 }
 
 #[derive(Template)]
@@ -201,6 +205,8 @@ struct TheoryPage {
     endpoint: String,
     schema: String,
     maps: String,
+    /// The map the page opens on: the one that shows the lab's point.
+    default_map: &'static str,
 }
 
 #[derive(Template)]
@@ -322,6 +328,7 @@ async fn gae_lab(
         endpoint: format!("/api/theory/{}", TheoryLab::GaeBias.name()),
         schema,
         maps,
+        default_map: "small",
     })
 }
 
@@ -377,6 +384,7 @@ async fn imitation_lab(
             String::new()
         },
         maps,
+        default_map: lab.default_map(),
     })
 }
 
@@ -440,6 +448,7 @@ async fn apprenticeship_lab(
         endpoint: "/api/irl/apprenticeship".to_string(),
         schema: serde_json::json!(labs::irl::lab::apprenticeship_schema()).to_string(),
         maps,
+        default_map: labs::irl::lab::APPRENTICESHIP_OPENING.map,
     })
 }
 
@@ -461,6 +470,7 @@ async fn compounding_lab(
         endpoint: format!("/api/imitation/{}", lab.name()),
         schema: serde_json::json!(lab.schema(true)).to_string(),
         maps,
+        default_map: lab.default_map(),
     })
 }
 
@@ -510,6 +520,7 @@ async fn theory_lab(
         endpoint: format!("/api/theory/{}", lab.name()),
         schema,
         maps,
+        default_map: "small",
     })
 }
 

@@ -12,7 +12,8 @@ const margin = createXYChart(charts, 'margin t = ||mu_E - mu_bar||', 'iteration'
 const mixture = createXYChart(charts, 'the mixture: chance of each policy', 'policy (0: uniform)', ['lambda'], { bars: true });
 const features = createXYChart(charts, 'feature expectations', 'feature', ['demonstrations', 'mixture'], { points: true });
 const bound = createXYChart(charts, 'return gap on random rewards', 'random w', ['|w^T (mu_bar - mu_E)|', '||mu_bar - mu_E||_1'], { points: true });
-const FEATURES = { features: [['onehot', 'one-hot'], ['coords', 'row and column'], ['celltype', 'cell type']] };
+// Row and column first: the features the page opens on (APPRENTICESHIP_OPENING in the engine).
+const FEATURES = { features: [['coords', 'row and column'], ['onehot', 'one-hot'], ['celltype', 'cell type']] };
 
 createTheoryLab(root, (result) => {
   const t = result.steps.map((s) => s.margin);

@@ -20,7 +20,7 @@ export function createImitationLab(lab) {
   const root = $('imitation-lab');
   const schemas = JSON.parse(root.dataset.schemas);
   const maps = JSON.parse(root.dataset.maps);
-  const state = readState({ env: 'gridworld', map: 'small', seed: '0', ...lab.defaults });
+  const state = readState({ env: 'gridworld', map: root.dataset.defaultMap, seed: '0', ...lab.defaults });
   if (lab.gridworldOnly) {
     state.env = 'gridworld';
     $('env').closest('label').hidden = true;
@@ -117,7 +117,7 @@ export function createImitationLab(lab) {
       const created = await session.start(body, handlers);
       run = { id: created.id };
       $('stop').disabled = false;
-      showStarted(root, session, created);
+      showStarted(root, created);
     } catch (error) {
       setStatus(error.message, true);
     }

@@ -135,7 +135,7 @@ async function start() {
     run = { id: created.id };
     $('pause').disabled = false;
     $('step').disabled = false;
-    showStarted(root, session, created);
+    showStarted(root, created);
   } catch (error) {
     setStatus(error.message, true);
   }

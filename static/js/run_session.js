@@ -18,9 +18,12 @@ export function createRunSession() {
     for (const id of sockets.keys()) stopOnServer(id);
   });
   return {
-    // Starts a run of `body` and dispatches its events to `handlers` by type.
+    // Starts a run of `body`, at the page's chosen training speed (#train-delay) from its first
+    // step, and dispatches its events to `handlers` by type.
     async start(body, handlers) {
-      const created = await postJson('/api/runs', body);
+      const delay = document.getElementById('train-delay');
+      const paced = delay ? { ...body, train_delay_ms: +delay.value } : body;
+      const created = await postJson('/api/runs', paced);
       sockets.set(created.id, connectRun(created.id, handlers));
       return created;
     },
@@ -53,11 +56,9 @@ export function createRunSession() {
 }
 
 // What a lab page shows once its run is created: the run id on `root`, the bundle button
-// (#export), the "Open in Rerun" link (#open-rerun), and the chosen training speed (#train-delay)
-// sent to the run.
-export function showStarted(root, session, created) {
+// (#export) and the "Open in Rerun" link (#open-rerun).
+export function showStarted(root, created) {
   root.dataset.run = created.id;
   document.getElementById('export').disabled = false;
   showRerunLink(document.getElementById('open-rerun'), created.id);
-  session.control(created.id, 'train_delay_ms', +document.getElementById('train-delay').value);
 }

@@ -7,7 +7,7 @@ import { readState, writeState } from '/static/js/url_state.js';
 import { createControl } from '/static/js/sliders.js';
 
 // `root` carries data-endpoint (where it POSTs), data-schema and, for labs on a map, data-maps
-// ({name: rows});
+// ({name: rows}) and data-default-map (the map it opens on);
 // `prefix` keeps this lab's keys apart in a URL it shares with another part of the page;
 // `choices` adds selects whose values go into the request as they are.
 // `draw(result, { params, rows })` shows an answer.
@@ -16,7 +16,7 @@ export function createTheoryLab(root, draw, prefix = '', choices = {}) {
   const maps = root.dataset.maps ? JSON.parse(root.dataset.maps) : null;
   const key = (name) => prefix + name;
   const defaults = Object.fromEntries(schema.map((spec) => [key(spec.name), String(spec.default)]));
-  const state = readState({ ...defaults, [key('seed')]: '0', ...(maps ? { [key('map')]: 'small' } : {}) });
+  const state = readState({ ...defaults, [key('seed')]: '0', ...(maps ? { [key('map')]: root.dataset.defaultMap } : {}) });
   const controls = root.querySelector('.theory-controls');
   const status = root.querySelector('.status');
   let latest = 0;

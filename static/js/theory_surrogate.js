@@ -1,7 +1,9 @@
 // The surrogate objective and the improvement bound: along pi_alpha = (1 - alpha) pi + alpha g,
 // the true improvement J(pi_alpha) - J(pi), the surrogate L_pi(pi_alpha) and the bound
 // L - C sqrt(KL), exactly; the region where the bound guarantees improvement shaded; pi_alpha on
-// the map; and, when asked for, each PPO and TRPO update checked against the same bound.
+// the map; the same three along the path toward the worst actions, where the improvement is
+// negative and the bound lies below it; and, when asked for, each PPO and TRPO update checked
+// against the same bound.
 import { createTheoryLab } from '/static/js/theory_lab.js';
 import { createXYChart } from '/static/js/charts.js';
 import { createGridView } from '/static/js/grid_view.js';
@@ -17,6 +19,8 @@ const path = createXYChart(part('charts'), 'improvement, surrogate and bound', '
   ['J(pi_alpha) - J(pi)', 'L_pi(pi_alpha)', 'bound L - C sqrt(KL)'],
   { logX: true, shade: { colour: '#2e933c33', ranges: () => guaranteed }, yRange: () => yRange });
 const kl = createXYChart(part('charts'), 'mean KL(pi_alpha || pi)', 'alpha', ['mean KL'], { logX: true });
+const worse = createXYChart(part('charts'), 'toward the worst actions: improvement and bound', 'alpha',
+  ['J(pi_alpha) - J(pi)', 'L_pi(pi_alpha)', 'bound L - C sqrt(KL)'], { logX: true });
 const steps = createXYChart(part('charts'), 'trainer updates', 'update',
   ['PPO-Clip improvement', 'PPO-Clip bound', 'TRPO improvement', 'TRPO bound'], { points: true });
 // Which pi_alpha the map and the equation show: one of the tenths the command line prints.
@@ -72,6 +76,8 @@ createTheoryLab(root, (result, { rows }) => {
   const xs = curve.map((p) => p.alpha);
   path.set(xs, [curve.map((p) => p.improvement), curve.map((p) => p.surrogate), curve.map((p) => p.bound)]);
   kl.set(xs, [curve.map((p) => p.mean_kl)]);
+  const down = result.worse_curve;
+  worse.set(down.map((p) => p.alpha), [down.map((p) => p.improvement), down.map((p) => p.surrogate), down.map((p) => p.bound)]);
   drawTrainerSteps(result);
   const sameMap = latest && latest.rows === rows;
   latest = { result, rows, view: sameMap ? latest.view : null };

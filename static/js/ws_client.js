@@ -8,10 +8,18 @@ export function openSocket(path, handlers) {
     if (handler) handler(event);
   });
   socket.addEventListener('close', () => handlers.closed && handlers.closed());
-  socket.addEventListener('open', () => handlers.opened && handlers.opened());
+  // Controls sent while the socket still connects wait for it, in order: a page may send one
+  // the moment its run is created.
+  const waiting = [];
+  socket.addEventListener('open', () => {
+    for (const text of waiting.splice(0)) socket.send(text);
+    if (handlers.opened) handlers.opened();
+  });
   return {
     send(control) {
-      if (socket.readyState === WebSocket.OPEN) socket.send(JSON.stringify(control));
+      const text = JSON.stringify(control);
+      if (socket.readyState === WebSocket.CONNECTING) waiting.push(text);
+      else if (socket.readyState === WebSocket.OPEN) socket.send(text);
     },
     close() { socket.close(); },
   };

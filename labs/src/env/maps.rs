@@ -2,7 +2,7 @@
 
 use super::gridworld::GridMap;
 
-pub const NAMES: [&str; 5] = ["small", "cliff", "maze", "two_goals", "station"];
+pub const NAMES: [&str; 6] = ["small", "cliff", "maze", "two_goals", "station", "road"];
 
 const SMALL: &str = "\
 // A 5x5 room: reach the goal, avoid the pit beside it.
@@ -69,6 +69,21 @@ reward 4,5 = 0.1
 ...........
 ";
 
+/// A straight road west, 63 steps long, in an open field: the expert drives along the middle
+/// row, and from a lane beside it steers straight back (the first of up, right, down, left
+/// among equally short ways is the one towards the road). Built for the compounding-error
+/// experiment: a clone that leaves the road and keeps driving west errs at every step.
+const ROAD: &str = "\
+time_limit = 80
+................................................................
+................................................................
+................................................................
+G..............................................................S
+................................................................
+................................................................
+................................................................
+";
+
 /// A shipped map by name.
 pub fn named(name: &str) -> Option<GridMap> {
     let text = match name {
@@ -77,6 +92,7 @@ pub fn named(name: &str) -> Option<GridMap> {
         "maze" => MAZE,
         "two_goals" => TWO_GOALS,
         "station" => STATION,
+        "road" => ROAD,
         _ => return None,
     };
     Some(GridMap::parse(text).expect("shipped maps parse"))

@@ -78,7 +78,7 @@ pub struct EpochReport {
 }
 
 /// Mean cross-entropy and accuracy (the most likely action is the demonstrated one).
-fn score(clone: &mut dyn Imitator, data: &Dataset, indices: &[usize]) -> (f64, f64) {
+pub(super) fn score(clone: &mut dyn Imitator, data: &Dataset, indices: &[usize]) -> (f64, f64) {
     let (mut loss, mut correct) = (0.0, 0.0);
     let observations: Vec<&[f32]> = indices.iter().map(|&i| data.obs[i].as_slice()).collect();
     for (&i, p) in indices.iter().zip(clone.probabilities_of(&observations)) {
@@ -103,11 +103,6 @@ impl TabularClone {
             counts: DMatrix::zeros(n_states, n_actions),
             prior,
         }
-    }
-
-    /// Whether any demonstration visited `state`.
-    pub fn covers(&self, state: usize) -> bool {
-        self.counts.row(state).sum() > 0.0
     }
 
     /// The whole policy, |S| x |A|, for exact evaluation on the model.
@@ -165,9 +160,62 @@ impl Imitator for TabularClone {
     }
 }
 
-/// The tabular clone's parameters and its scripted gridworld expert's, shared by the labs that
-/// clone on a gridworld, the command line and validation.
-pub fn tabular_schema() -> Vec<ParamSpec> {
+/// The clone a gridworld lab fits: a table that knows only the states it was shown, or a
+/// softmax linear in each state's row that carries what it learned to states it was not.
+pub enum GridClone {
+    Tabular(TabularClone),
+    Softmax(super::softmax_clone::SoftmaxClone),
+}
+
+impl GridClone {
+    /// The clone `params` ask for on `layout`: the softmax one unless `tabular_clone` is set.
+    pub fn for_layout(layout: &crate::env::gridworld::GridLayout, params: &ParamValues) -> Self {
+        if params.flag("tabular_clone") {
+            GridClone::Tabular(TabularClone::new(layout.n_states(), 4, params.get("prior")))
+        } else {
+            let features = super::softmax_clone::row_features(layout);
+            GridClone::Softmax(super::softmax_clone::SoftmaxClone::new(
+                features,
+                4,
+                params.get("l2"),
+            ))
+        }
+    }
+
+    pub fn table(&self) -> DMatrix<f64> {
+        match self {
+            GridClone::Tabular(clone) => clone.table(),
+            GridClone::Softmax(clone) => clone.table(),
+        }
+    }
+
+    pub fn rows(&self) -> Vec<Vec<f64>> {
+        match self {
+            GridClone::Tabular(clone) => clone.rows(),
+            GridClone::Softmax(clone) => clone.rows(),
+        }
+    }
+}
+
+impl Imitator for GridClone {
+    fn fit(&mut self, data: &Dataset, rng: &mut Rng) -> Vec<EpochReport> {
+        match self {
+            GridClone::Tabular(clone) => clone.fit(data, rng),
+            GridClone::Softmax(clone) => clone.fit(data, rng),
+        }
+    }
+
+    fn probabilities(&mut self, obs: &[f32]) -> Vec<f64> {
+        match self {
+            GridClone::Tabular(clone) => clone.probabilities(obs),
+            GridClone::Softmax(clone) => clone.probabilities(obs),
+        }
+    }
+}
+
+/// A gridworld clone's parameters and its scripted expert's, shared by the labs that clone on a
+/// gridworld, the command line and validation.
+pub fn grid_clone_schema() -> Vec<ParamSpec> {
     vec![
         ParamSpec::float(
             "expert_noise",
@@ -184,6 +232,18 @@ pub fn tabular_schema() -> Vec<ParamSpec> {
             "pseudo-count of every action in the clone's table",
         ),
         ParamSpec::float("gamma", 0.98, 0.0, 0.999, "the expert's discount factor"),
+        ParamSpec::flag(
+            "tabular_clone",
+            false,
+            "clone with a table of counts instead of a softmax linear in the row",
+        ),
+        ParamSpec::float(
+            "l2",
+            0.002,
+            1e-6,
+            10.0,
+            "the softmax clone's L2 penalty: larger, less sure of the demonstrated actions",
+        ),
     ]
 }
 
@@ -408,7 +468,6 @@ mod tests {
         let p = clone.probabilities(&[0.0]);
         assert!((p[1] - 3.5 / 6.0).abs() < 1e-12 && (p[0] - 0.5 / 6.0).abs() < 1e-12);
         assert_eq!(clone.probabilities(&[2.0]), vec![0.25; 4]);
-        assert!(clone.covers(0) && !clone.covers(2));
     }
 
     #[test]

@@ -8,7 +8,7 @@
 //! probability of acting unlike the expert summed along the clone's own state distribution,
 //! comes from the model, not from samples.
 
-use super::bc::{Dataset, Imitator, TabularClone, tabular_schema};
+use super::bc::{Dataset, GridClone, Imitator, grid_clone_schema};
 use super::dagger::{BetaSchedule, Dagger};
 use super::experts::GridExpert;
 use crate::Rng;
@@ -35,8 +35,10 @@ pub struct Compounding {
     /// The clone's per-step disagreement on the expert's state distribution over the longest
     /// horizon, per step the expert takes.
     pub epsilon: f64,
-    /// The slope of log mistakes against log T: 1 is linear growth, 2 quadratic.
+    /// The slope of log mistakes against log T, on the horizons from `fit_from` on: 1 is
+    /// linear growth, 2 quadratic.
     pub exponent: f64,
+    pub fit_from: usize,
     pub horizons: Vec<HorizonPoint>,
 }
 
@@ -90,6 +92,19 @@ fn log_log_slope(points: &[(f64, f64)]) -> f64 {
     covariance / variance
 }
 
+/// The shortest horizon the exponent is fitted from: T = 8, past the first steps where a clone
+/// that starts on the expert's states has had no time to leave them, or T = 1 when fewer than
+/// two horizons reach 8.
+const FIT_FROM: usize = 8;
+
+fn fit_from(horizons: &[usize]) -> usize {
+    if horizons.iter().filter(|&&t| t >= FIT_FROM).count() >= 2 {
+        FIT_FROM
+    } else {
+        1
+    }
+}
+
 /// The experiment for one clone: epsilon on the expert's distribution, mistakes and cost gap
 /// at each horizon, and the fitted exponent.
 pub fn measure(
@@ -119,15 +134,18 @@ pub fn measure(
             }
         })
         .collect();
+    let fit_from = fit_from(horizons);
     let exponent = log_log_slope(
         &points
             .iter()
+            .filter(|p| p.horizon >= fit_from)
             .map(|p| (p.horizon as f64, p.mistakes))
             .collect::<Vec<_>>(),
     );
     Compounding {
         epsilon,
         exponent,
+        fit_from,
         horizons: points,
     }
 }
@@ -177,11 +195,11 @@ pub fn schema() -> Vec<ParamSpec> {
             100_000.0,
             "DAgger: expert labels asked for in each round",
         ),
-        ParamSpec::integer("max_horizon", 80.0, 2.0, 10_000.0, "the longest horizon T"),
+        ParamSpec::integer("max_horizon", 60.0, 2.0, 10_000.0, "the longest horizon T"),
     ];
     // A larger prior than cloning's own default: where the demonstrations are thin the clone
     // stays unsure, so its errors on the expert's states are not all zero.
-    let learner = tabular_schema().into_iter().map(|spec| match spec.name {
+    let learner = grid_clone_schema().into_iter().map(|spec| match spec.name {
         "prior" => ParamSpec {
             default: 0.1,
             ..spec
@@ -225,17 +243,16 @@ pub fn compare(
     let expert = GridExpert::new(layout, params.get("gamma"), params.get("expert_noise"))
         .map_err(|e| e.to_string())?;
     let mdp = layout.model();
-    let (n_states, prior) = (layout.n_states(), params.get("prior"));
-    let answers: Vec<usize> = (0..n_states).map(|s| expert.label(s)).collect();
+    let answers: Vec<usize> = (0..layout.n_states()).map(|s| expert.label(s)).collect();
     let mut env = Gridworld::new(layout.map.clone(), Features::OneHot);
     let demos = expert.demonstrate(&mut env, params.usize("demonstrations"), rng);
     let data = Dataset::from_trajectories(&demos);
-    let mut bc = TabularClone::new(n_states, 4, prior);
+    let mut bc = GridClone::for_layout(layout, params);
     bc.fit(&data, rng);
     let budget = data.len();
     let mut dagger = Dagger::new(
         env,
-        TabularClone::new(n_states, 4, prior),
+        GridClone::for_layout(layout, params),
         BetaSchedule::Constant(params.get("beta")),
         layout.map.time_limit as usize,
     );
@@ -292,33 +309,63 @@ mod tests {
         assert!((uniform.exponent - 1.0).abs() < 1e-9);
     }
 
-    /// Ross et al.'s result on the map built for it, with the page's defaults: over eight
-    /// seeds, behavioral cloning's mistakes grow faster than linearly and DAgger's, on as many
-    /// expert labels, stay near linear and fewer.
+    /// The exponents of behavioral cloning and of DAgger on `seeds`, with DAgger's mistakes at
+    /// the longest horizon below cloning's on every one.
+    fn exponents(map: GridMap, params: &ParamValues, seeds: u64) -> Vec<(f64, f64)> {
+        let layout = GridLayout::new(map);
+        (0..seeds)
+            .map(|seed| {
+                let found = compare(&layout, params, &mut crate::seeded_rng(seed)).unwrap();
+                let last = |c: &Compounding| c.horizons.last().unwrap().mistakes;
+                assert!(
+                    last(&found.dagger) < last(&found.bc),
+                    "seed {seed}: DAgger {} mistakes, cloning {}",
+                    last(&found.dagger),
+                    last(&found.bc)
+                );
+                assert_eq!(found.bc.fit_from, 8);
+                (found.bc.exponent, found.dagger.exponent)
+            })
+            .collect()
+    }
+
+    /// Ross et al.'s result at the page's defaults, on 20 seeds: behavioral cloning's mistakes
+    /// grow as eps T^2 (an exponent near 2) and DAgger's, on as many expert labels, as eps T
+    /// (near 1).
     #[test]
-    fn on_the_station_map_bc_compounds_and_dagger_stays_near_linear() {
-        let layout = GridLayout::new(crate::env::maps::named("station").unwrap());
+    fn at_the_defaults_bc_compounds_quadratically_and_dagger_stays_linear() {
         let params = ParamValues::defaults(schema());
-        let mut margins = Vec::new();
-        for seed in 0..8 {
-            let mut rng = crate::seeded_rng(seed);
-            let found = compare(&layout, &params, &mut rng).unwrap();
-            let (bc, dagger) = (&found.bc, &found.dagger);
-            let last = |c: &Compounding| c.horizons.last().unwrap().mistakes;
-            assert!(bc.exponent > 1.15, "seed {seed}: {}", bc.exponent);
-            assert!(
-                (0.8..1.25).contains(&dagger.exponent),
-                "seed {seed}: {}",
-                dagger.exponent
-            );
-            assert!(last(dagger) < last(bc), "seed {seed}: {found:?}");
-            margins.push(bc.exponent - dagger.exponent);
+        let map = crate::env::maps::named("road").unwrap();
+        for (seed, (bc, dagger)) in exponents(map, &params, 20).into_iter().enumerate() {
+            assert!(bc >= 1.6, "seed {seed}: cloning's exponent {bc}");
+            assert!(dagger <= 1.25, "seed {seed}: DAgger's exponent {dagger}");
         }
-        let mean = margins.iter().sum::<f64>() / margins.len() as f64;
-        assert!(
-            mean >= 0.2 && margins.iter().all(|&m| m > 0.05),
-            "{margins:?}"
-        );
+    }
+
+    /// On a map not built for it, an open room whose expert walks east along one row: only a
+    /// step down leaves the path for good (above it the expert walks east too), so the linear
+    /// term stays large, and still cloning compounds where the tabular clone, wandering back,
+    /// does less.
+    #[test]
+    fn in_an_open_room_the_generalising_clone_compounds_and_dagger_does_not() {
+        let mut text = String::from("time_limit = 90\n");
+        for row in 0..7 {
+            let lane = if row == 3 {
+                format!("S{}G", ".".repeat(68))
+            } else {
+                ".".repeat(70)
+            };
+            text += &format!("{lane}\n");
+        }
+        let room = GridMap::parse(&text).unwrap();
+        let mut params = ParamValues::defaults(schema());
+        for (seed, (bc, dagger)) in exponents(room.clone(), &params, 20).into_iter().enumerate() {
+            assert!(bc >= 1.5, "seed {seed}: cloning's exponent {bc}");
+            assert!(dagger <= 1.25, "seed {seed}: DAgger's exponent {dagger}");
+        }
+        params.set("tabular_clone", 1.0).unwrap();
+        let (tabular, _) = exponents(room, &params, 1)[0];
+        assert!(tabular < 1.5, "the tabular clone's exponent {tabular}");
     }
 
     #[test]

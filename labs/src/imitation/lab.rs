@@ -3,7 +3,7 @@
 //! pages and validation share, and one JSON answer.
 
 use super::bc::{
-    Dataset, EpochReport, Fitting, Imitator, MlpClone, TabularClone, mlp_schema, tabular_schema,
+    Dataset, EpochReport, Fitting, GridClone, Imitator, MlpClone, grid_clone_schema, mlp_schema,
 };
 use super::compounding;
 use super::dagger::{BetaSchedule, Dagger, RoundReport, evaluate};
@@ -53,6 +53,16 @@ impl ImitationLab {
         }
     }
 
+    /// The map the lab opens on, on its page and on the command line: one that shows its
+    /// point.
+    pub fn default_map(self) -> &'static str {
+        match self {
+            ImitationLab::Compounding | ImitationLab::Bc | ImitationLab::Dagger => "road",
+            // A student records demonstrations key by key: a short way to the goal.
+            ImitationLab::Demonstrate => "small",
+        }
+    }
+
     /// The lab's parameters on a gridworld (`on_gridworld`) or on CartPole.
     pub fn schema(self, on_gridworld: bool) -> Vec<ParamSpec> {
         let demonstrations = ParamSpec::integer(
@@ -71,7 +81,7 @@ impl ImitationLab {
         );
         let learner = || {
             if on_gridworld {
-                tabular_schema()
+                grid_clone_schema()
             } else {
                 mlp_schema()
             }
@@ -79,16 +89,19 @@ impl ImitationLab {
         let dagger = || {
             vec![
                 ParamSpec::integer("rounds", 10.0, 1.0, 1000.0, "DAgger rounds"),
+                // A gridworld round labels about one episode of the road (63 steps).
                 ParamSpec::integer(
                     "labels_per_round",
-                    if on_gridworld { 20.0 } else { 500.0 },
+                    if on_gridworld { 64.0 } else { 500.0 },
                     1.0,
                     100_000.0,
                     "states rolled out and labelled by the expert in each round",
                 ),
+                // On a gridworld Ross et al.'s own beta_i = [i = 1]: from round 2 the learner
+                // drives alone, so it reaches the lanes it drifts into and is shown the way back.
                 ParamSpec::float(
                     "beta",
-                    0.5,
+                    if on_gridworld { 0.0 } else { 0.5 },
                     0.0,
                     1.0,
                     "the chance that the expert acts at a step, after round 1",
@@ -112,7 +125,9 @@ impl ImitationLab {
             ImitationLab::Dagger => [dagger(), vec![evaluation], learner()].concat(),
             ImitationLab::Compounding => compounding::schema(),
             ImitationLab::Demonstrate if on_gridworld => {
-                let expert = tabular_schema().into_iter().filter(|s| s.name != "prior");
+                let expert = grid_clone_schema()
+                    .into_iter()
+                    .filter(|s| ["expert_noise", "gamma"].contains(&s.name));
                 std::iter::once(demonstrations).chain(expert).collect()
             }
             ImitationLab::Demonstrate => vec![demonstrations],
@@ -278,8 +293,8 @@ impl GridLab {
         data: &Dataset,
         params: &ParamValues,
         rng: &mut Rng,
-    ) -> (TabularClone, Vec<EpochReport>) {
-        let mut clone = TabularClone::new(self.layout.n_states(), 4, params.get("prior"));
+    ) -> (GridClone, Vec<EpochReport>) {
+        let mut clone = GridClone::for_layout(&self.layout, params);
         let epochs = clone.fit(data, rng);
         (clone, epochs)
     }
@@ -292,8 +307,13 @@ impl GridLab {
     }
 
     /// The states the clone reaches within the time limit (by the model) that no demonstration
-    /// covered, with how often it is expected there: where it goes wrong, acting at random.
-    fn uncovered_visits(&self, clone: &TabularClone, table: &nalgebra::DMatrix<f64>) -> Vec<Value> {
+    /// in `data` covered, with how often it is expected there: where it goes wrong, acting at
+    /// random (a table) or as it did somewhere else (a softmax).
+    fn uncovered_visits(&self, data: &Dataset, table: &nalgebra::DMatrix<f64>) -> Vec<Value> {
+        let mut covered = vec![false; self.layout.n_states()];
+        for obs in &data.obs {
+            covered[obs[0] as usize] = true;
+        }
         let mdp = &self.mdp;
         let transition = mdp.policy_transition(table);
         let (mut mass, mut reached) = (mdp.start.clone(), mdp.start.clone());
@@ -302,7 +322,7 @@ impl GridLab {
             reached += &mass;
         }
         (0..self.layout.n_states())
-            .filter(|&s| reached[s] > 1e-9 && !clone.covers(s) && !mdp.terminal[s])
+            .filter(|&s| reached[s] > 1e-9 && !covered[s] && !mdp.terminal[s])
             .map(|s| json!({ "state": s, "visits": reached[s] }))
             .collect()
     }
@@ -390,7 +410,7 @@ pub struct BcSession {
 enum BcKind {
     Grid {
         lab: Box<GridLab>,
-        clone: TabularClone,
+        clone: GridClone,
         fitted: bool,
     },
     CartPole {
@@ -414,7 +434,7 @@ impl BcSession {
                         lab.expert.demonstrate(&mut lab.env, episodes, rng)
                     }
                 };
-                let clone = TabularClone::new(layout.n_states(), 4, params.get("prior"));
+                let clone = GridClone::for_layout(layout, params);
                 let kind = BcKind::Grid {
                     lab: Box::new(lab),
                     clone,
@@ -491,7 +511,7 @@ impl BcSession {
                 });
                 summary["clone_value"] = json!(lab.exact_value(&table, gamma)?);
                 summary["expert_value"] = json!(lab.exact_value(&expert_table, gamma)?);
-                summary["uncovered"] = json!(lab.uncovered_visits(clone, &table));
+                summary["uncovered"] = json!(lab.uncovered_visits(&self.data, &table));
                 summary["policy"] = json!(clone.rows());
                 measured
             }
@@ -586,7 +606,7 @@ pub struct DaggerSession {
 enum DaggerKind {
     Grid {
         lab: Box<GridLab>,
-        dagger: Box<Dagger<Gridworld, TabularClone>>,
+        dagger: Box<Dagger<Gridworld, GridClone>>,
         bc_env: Gridworld,
     },
     CartPole {
@@ -599,7 +619,7 @@ impl DaggerSession {
         let kind = match setting {
             Setting::Gridworld { layout, .. } => {
                 let lab = GridLab::new(layout, params)?;
-                let learner = TabularClone::new(layout.n_states(), 4, params.get("prior"));
+                let learner = GridClone::for_layout(layout, params);
                 let limit = layout.map.time_limit as usize;
                 let dagger = Dagger::new(lab.env.clone(), learner, schedule(params), limit);
                 DaggerKind::Grid {
@@ -708,6 +728,51 @@ pub fn round_json(report: RoundReport, bc_return: f64) -> Value {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn on_the_default_map(lab: ImitationLab, seed: u64) -> Value {
+        let layout = GridLayout::new(crate::env::maps::named(lab.default_map()).unwrap());
+        let setting = Setting::Gridworld {
+            layout: &layout,
+            demonstrations: None,
+        };
+        let params = ParamValues::defaults(lab.schema(true));
+        lab.run(setting, &params, seed).unwrap()
+    }
+
+    /// The drift the behavioral-cloning page opens on: the clone earns less than the
+    /// demonstrator, and reaches states no demonstration covered.
+    #[test]
+    fn at_the_defaults_the_clone_drifts_where_nobody_demonstrated() {
+        for seed in 0..5 {
+            let summary = on_the_default_map(ImitationLab::Bc, seed);
+            let (clone, demonstrator) = (
+                summary["clone_return"].as_f64().unwrap(),
+                summary["demonstrator_return"].as_f64().unwrap(),
+            );
+            assert!(
+                clone < demonstrator,
+                "seed {seed}: {clone} against {demonstrator}"
+            );
+            assert!(!summary["uncovered"].as_array().unwrap().is_empty());
+        }
+    }
+
+    /// DAgger's point at the page's defaults: on seeds 0-4 its last round earns more than
+    /// behavioral cloning on as many labels, by 0.1 on average, and cloning never wins by more
+    /// than 0.1.
+    #[test]
+    fn at_the_defaults_dagger_recovers_where_cloning_drifts() {
+        let margins: Vec<f64> = (0..5)
+            .map(|seed| {
+                let rounds = on_the_default_map(ImitationLab::Dagger, seed);
+                let last = rounds["rounds"].as_array().unwrap().last().unwrap().clone();
+                last["learner_return"].as_f64().unwrap() - last["bc_return"].as_f64().unwrap()
+            })
+            .collect();
+        let mean = margins.iter().sum::<f64>() / margins.len() as f64;
+        assert!(mean >= 0.1, "DAgger minus cloning: {margins:?}");
+        assert!(margins.iter().all(|&m| m >= -0.1), "{margins:?}");
+    }
 
     /// A clone of one short demonstration: its replays are marked at the first state outside
     /// the box the demonstration spans, and every state before it is inside.

@@ -7,5 +7,6 @@ pub mod dagger;
 pub mod experts;
 pub mod job;
 pub mod lab;
+pub mod softmax_clone;
 pub mod student;
 pub mod trajectory;

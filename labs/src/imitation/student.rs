@@ -8,7 +8,7 @@
 //! rebuilt from what the store holds after a closed tab or a restart: nothing lives only in
 //! memory.
 
-use super::bc::{Dataset, Imitator, MlpClone, TabularClone, mlp_schema, tabular_schema};
+use super::bc::{Dataset, GridClone, Imitator, MlpClone, grid_clone_schema, mlp_schema};
 use super::dagger::{RoundReport, evaluate, learner_states};
 use super::experts::CartPoleController;
 use super::lab::{GridLab, Setting, cartpole_bc_on_the_same_labels, checked, mean_return};
@@ -44,8 +44,16 @@ pub fn schema(on_gridworld: bool) -> Vec<ParamSpec> {
             "episodes the learner plays after each round to measure its return",
         ),
     ];
+    // A student's own demonstrations are short ways on small maps, where only a table of
+    // counts follows them closely.
     let learner = if on_gridworld {
-        tabular_schema()
+        grid_clone_schema()
+            .into_iter()
+            .map(|spec| match spec.name {
+                "tabular_clone" => spec.with_default(1.0),
+                _ => spec,
+            })
+            .collect()
     } else {
         mlp_schema()
     };
@@ -157,11 +165,7 @@ impl StudentDagger {
 
     fn learner(&self, data: &Dataset, rng: &mut Rng) -> Box<dyn Imitator> {
         let mut learner: Box<dyn Imitator> = match &self.ground {
-            Ground::Grid(lab) => Box::new(TabularClone::new(
-                lab.layout.n_states(),
-                4,
-                self.params.get("prior"),
-            )),
+            Ground::Grid(lab) => Box::new(GridClone::for_layout(&lab.layout, &self.params)),
             Ground::CartPole => Box::new(MlpClone::new(4, 2, self.params.clone(), rng)),
         };
         learner.fit(data, rng);

@@ -61,6 +61,26 @@ pub fn schema() -> Vec<ParamSpec> {
     ]
 }
 
+/// The map and reward features a lab opens on, on its page and on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Opening {
+    pub map: &'static str,
+    pub features: &'static str,
+}
+
+pub const IRL_OPENING: Opening = Opening {
+    map: "small",
+    features: "onehot",
+};
+
+/// On `station` with row and column features the projection takes some thirty iterations
+/// to close the margin, so there is a fall to watch; one-hot features on `small` match the
+/// demonstrations at the second.
+pub const APPRENTICESHIP_OPENING: Opening = Opening {
+    map: "station",
+    features: "coords",
+};
+
 /// Random rewards the feature-matching bound is shown on.
 const BOUND_SAMPLES: usize = 200;
 

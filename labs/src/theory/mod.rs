@@ -168,7 +168,8 @@ impl TheoryLab {
 }
 
 /// The default path; what the page draws of it (the path again on a finer, logarithmic alpha,
-/// V^pi, each pi_alpha and each bound's C); and the trainers' steps when asked for.
+/// V^pi, each pi_alpha and each bound's C); the path toward the worst actions on the same
+/// alphas; and the trainers' steps when asked for.
 fn surrogate_lab(layout: &GridLayout, params: &ParamValues, seed: u64) -> Result<Value, String> {
     let (mdp, gamma, alphas) = (layout.model(), params.get("gamma"), surrogate::tenths());
     let candidates = surrogate::default_path(&mdp, gamma, &alphas).map_err(|e| e.to_string())?;
@@ -181,6 +182,7 @@ fn surrogate_lab(layout: &GridLayout, params: &ParamValues, seed: u64) -> Result
         .collect();
     fine.sort_by(f64::total_cmp);
     let curve = surrogate::default_path(&mdp, gamma, &fine).map_err(|e| e.to_string())?;
+    let worse = surrogate::worse_path(&mdp, gamma, &fine).map_err(|e| e.to_string())?;
     let grid = Gridworld::new(layout.map.clone(), Features::OneHot);
     let mut trainer_steps = serde_json::Map::new();
     for (algorithm, updates) in [
@@ -196,6 +198,7 @@ fn surrogate_lab(layout: &GridLayout, params: &ParamValues, seed: u64) -> Result
     Ok(json!({
         "candidates": candidates,
         "curve": curve,
+        "worse_curve": worse,
         "penalties": candidates.iter().map(|c| c.comparison.penalty).collect::<Vec<_>>(),
         "policies": policies.iter().map(policy_rows).collect::<Vec<_>>(),
         "values": values.as_slice(),

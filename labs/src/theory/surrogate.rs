@@ -148,18 +148,42 @@ fn state_kl(p: &DMatrix<f64>, q: &DMatrix<f64>, s: usize) -> f64 {
 
 /// The default path of the lab and of `policylab theory surrogate`: pi uniform, g greedy in
 /// A^pi (ties to the first action of up, right, down, left), pi_alpha = (1 - alpha) pi + alpha g
-/// for each alpha.
+/// for each alpha. Every step along it improves on pi.
 pub fn default_path(
     mdp: &TabularMdp,
     gamma: f64,
     alphas: &[f64],
 ) -> Result<Vec<Candidate>, SurrogateError> {
+    path_toward(mdp, gamma, alphas, |advantages| {
+        TabularMdp::greedy_policy(advantages)
+    })
+}
+
+/// The same path toward the anti-greedy policy, the worst action by A^pi in every state: the
+/// improvement is negative, and the bound must lie below it still.
+pub fn worse_path(
+    mdp: &TabularMdp,
+    gamma: f64,
+    alphas: &[f64],
+) -> Result<Vec<Candidate>, SurrogateError> {
+    path_toward(mdp, gamma, alphas, |advantages| {
+        TabularMdp::greedy_policy(&-advantages)
+    })
+}
+
+/// pi_alpha = (1 - alpha) pi + alpha g from the uniform pi, g = `target(A^pi)`.
+fn path_toward(
+    mdp: &TabularMdp,
+    gamma: f64,
+    alphas: &[f64],
+    target: impl Fn(&DMatrix<f64>) -> DMatrix<f64>,
+) -> Result<Vec<Candidate>, SurrogateError> {
     let baseline = Baseline::new(mdp, mdp.uniform_policy(), gamma)?;
-    let greedy = TabularMdp::greedy_policy(baseline.advantages());
+    let goal = target(baseline.advantages());
     alphas
         .iter()
         .map(|&alpha| {
-            let candidate = &baseline.policy * (1.0 - alpha) + &greedy * alpha;
+            let candidate = &baseline.policy * (1.0 - alpha) + &goal * alpha;
             Ok(Candidate {
                 alpha,
                 comparison: baseline.compare(&candidate)?,
@@ -271,6 +295,53 @@ mod tests {
                     let c = candidate.comparison;
                     assert!(
                         c.improvement >= c.bound - 1e-9,
+                        "{map}, gamma {gamma}, alpha {}: {c:?}",
+                        candidate.alpha
+                    );
+                }
+            }
+        }
+    }
+
+    /// A one-step bandit worked out by hand: from the start, action 0 pays 1 and action 1
+    /// pays 0, and either ends the episode. With pi uniform and gamma = 1/2: V = 1/2,
+    /// A = (+1/2, -1/2), rho(start) = 1, d(start) = 1 - gamma = 1/2. For pi' = (p, 1 - p):
+    /// L = J(pi') - J(pi) = p - 1/2, eps = |p - 1/2|, C = sqrt(2) gamma eps / (1 - gamma)^2
+    /// = 2 sqrt(2) |p - 1/2|, and the mean KL is (1/2)(p ln 2p + (1 - p) ln 2(1 - p)).
+    #[test]
+    fn the_constant_and_the_mean_kl_are_those_of_a_bandit_worked_by_hand() {
+        let mdp = TabularMdp {
+            transition: vec![DMatrix::from_row_slice(2, 2, &[0.0, 1.0, 0.0, 1.0]); 2],
+            reward: DMatrix::from_row_slice(2, 2, &[1.0, 0.0, 0.0, 0.0]),
+            start: nalgebra::DVector::from_vec(vec![1.0, 0.0]),
+            terminal: vec![false, true],
+        };
+        let baseline = Baseline::new(&mdp, mdp.uniform_policy(), 0.5).unwrap();
+        for p in [0.9, 0.1, 0.6] {
+            let candidate = DMatrix::from_row_slice(2, 2, &[p, 1.0 - p, 0.5, 0.5]);
+            let c = baseline.compare(&candidate).unwrap();
+            let kl = 0.5 * (p * (2.0 * p).ln() + (1.0 - p) * (2.0 * (1.0 - p)).ln());
+            let penalty = 2.0 * 2f64.sqrt() * (p - 0.5).abs();
+            assert!((c.improvement - (p - 0.5)).abs() < 1e-12, "{p}: {c:?}");
+            assert!((c.surrogate - (p - 0.5)).abs() < 1e-12, "{p}: {c:?}");
+            assert!((c.mean_kl - kl).abs() < 1e-12, "{p}: {c:?}");
+            assert!((c.penalty - penalty).abs() < 1e-12, "{p}: {c:?}");
+            assert!((c.bound - (p - 0.5 - penalty * kl.sqrt())).abs() < 1e-12);
+        }
+    }
+
+    /// Toward the anti-greedy policy every step makes pi worse, and the bound, which holds
+    /// for every pi', lies below that loss too.
+    #[test]
+    fn toward_the_worst_actions_the_improvement_is_negative_and_the_bound_below_it() {
+        for map in ["small", "cliff", "two_goals", SLIPPERY] {
+            for gamma in [0.5, 0.9, 0.99] {
+                let mdp = model(map);
+                for candidate in worse_path(&mdp, gamma, &tenths()).unwrap().iter().skip(1) {
+                    let c = candidate.comparison;
+                    assert!(c.improvement < 0.0, "{map}, gamma {gamma}: {candidate:?}");
+                    assert!(
+                        c.bound <= c.improvement + 1e-9,
                         "{map}, gamma {gamma}, alpha {}: {c:?}",
                         candidate.alpha
                     );

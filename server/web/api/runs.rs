@@ -144,7 +144,7 @@ impl ControlRequest {
             }
             "train_delay_ms" => {
                 let ms = value()?;
-                if !(0.0..=10_000.0).contains(&ms) {
+                if ms < 0.0 {
                     return Err(FieldError::new(
                         "value",
                         json!(ms),
@@ -152,7 +152,9 @@ impl ControlRequest {
                         "training delay out of range",
                     ));
                 }
-                Control::TrainDelay(ms as u64)
+                let ms = ms as u64;
+                crate::runs::catalogue::check_train_delay("value", ms)?;
+                Control::TrainDelay(ms)
             }
             "animation_speed" => Control::AnimationSpeed(value()?),
             other => {

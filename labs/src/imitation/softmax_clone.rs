@@ -1,0 +1,266 @@
+//! Behavioral cloning with function approximation on a gridworld: a softmax policy that is
+//! linear in the state's features,
+//!
+//!   pi(a | s) = exp(phi(s) . w_a) / sum_b exp(phi(s) . w_b),
+//!
+//! fitted to the demonstrations by cross-entropy with an L2 penalty,
+//!
+//!   L(w) = -(1/N) sum_i log pi(a_i | s_i) + (lambda / 2) ||w||^2.
+//!
+//! On a gridworld phi(s) is (1, row): the clone knows which lane of the map it is in, counted
+//! from the middle row, and nothing of how far along it is. Unlike the tabular clone it
+//! generalises: a state nobody demonstrated, a lane beside the expert's path, gets the path's
+//! action, as surely as the path itself. That is Ross et al.'s premise for eps T^2, a clone
+//! that, once it has left the expert's states, keeps doing what it did there and stays wrong.
+//! The same class can also steer back (an action's logit growing with the distance from the
+//! path) once it is shown states off the path, which is what DAgger shows it. (With the column
+//! as a feature too, the best linear compromise shifts along the road, and DAgger's own
+//! mistakes grow with the distance travelled.)
+
+use super::bc::{Dataset, EpochReport, Imitator, score};
+use crate::Rng;
+use crate::env::gridworld::GridLayout;
+use nalgebra::{DMatrix, DVector};
+
+/// Newton steps at most in one fit; from zero weights a few dozen reach the optimum.
+const MAX_STEPS: usize = 200;
+
+/// The fit stops when the gradient's largest entry is below this.
+const TOLERANCE: f64 = 1e-10;
+
+pub struct SoftmaxClone {
+    /// phi(s), one row per state.
+    features: DMatrix<f64>,
+    /// w, one column per action.
+    weights: DMatrix<f64>,
+    l2: f64,
+}
+
+/// (1, row) of every state of `layout`, the row counted from the map's middle row.
+pub fn row_features(layout: &GridLayout) -> DMatrix<f64> {
+    let middle_row = (layout.map.height as f64 - 1.0) / 2.0;
+    DMatrix::from_fn(layout.n_states(), 2, |s, j| {
+        if j == 0 {
+            1.0
+        } else {
+            layout.positions[s].0 as f64 - middle_row
+        }
+    })
+}
+
+impl SoftmaxClone {
+    pub fn new(features: DMatrix<f64>, n_actions: usize, l2: f64) -> Self {
+        let dim = features.ncols();
+        SoftmaxClone {
+            features,
+            weights: DMatrix::zeros(dim, n_actions),
+            l2,
+        }
+    }
+
+    /// The whole policy, |S| x |A|, for exact evaluation on the model.
+    pub fn table(&self) -> DMatrix<f64> {
+        softmax_rows(&self.features * &self.weights)
+    }
+
+    /// The table a row per state, as the pages draw it.
+    pub fn rows(&self) -> Vec<Vec<f64>> {
+        self.table()
+            .row_iter()
+            .map(|r| r.iter().copied().collect())
+            .collect()
+    }
+
+    /// L(w), from the demonstrations' counts n(s, a) out of `total`.
+    fn loss(&self, counts: &DMatrix<f64>, total: f64) -> f64 {
+        let table = self.table();
+        let cross_entropy: f64 = counts
+            .iter()
+            .zip(table.iter())
+            .filter(|(n, _)| **n > 0.0)
+            .map(|(n, p)| -n * p.max(1e-300).ln())
+            .sum();
+        cross_entropy / total + 0.5 * self.l2 * self.weights.norm_squared()
+    }
+
+    /// The gradient and Hessian of L at the current weights, over w flattened action by
+    /// action: (1/N) sum_s [n(s) pi_s - n(s, .)] (x) phi(s) + lambda w, and
+    /// (1/N) sum_s n(s) (diag(pi_s) - pi_s pi_s^T) (x) phi(s) phi(s)^T + lambda I.
+    fn derivatives(&self, counts: &DMatrix<f64>, total: f64) -> (DVector<f64>, DMatrix<f64>) {
+        let (dim, n_actions) = self.weights.shape();
+        let table = self.table();
+        let mut gradient = DVector::zeros(dim * n_actions);
+        let mut hessian = DMatrix::identity(dim * n_actions, dim * n_actions) * self.l2;
+        for s in 0..counts.nrows() {
+            let visits = counts.row(s).sum();
+            if visits == 0.0 {
+                continue;
+            }
+            let phi = self.features.row(s).transpose();
+            let outer = &phi * phi.transpose() * (visits / total);
+            for a in 0..n_actions {
+                let pa = table[(s, a)];
+                let residual = (visits * pa - counts[(s, a)]) / total;
+                gradient.rows_mut(a * dim, dim).axpy(residual, &phi, 1.0);
+                for b in 0..n_actions {
+                    let curvature = if a == b {
+                        pa - pa * pa
+                    } else {
+                        -pa * table[(s, b)]
+                    };
+                    let mut block = hessian.view_mut((a * dim, b * dim), (dim, dim));
+                    block += &outer * curvature;
+                }
+            }
+        }
+        gradient += DVector::from_column_slice(self.weights.as_slice()) * self.l2;
+        (gradient, hessian)
+    }
+}
+
+/// Each row's softmax.
+fn softmax_rows(mut logits: DMatrix<f64>) -> DMatrix<f64> {
+    for mut row in logits.row_iter_mut() {
+        let max = row.max();
+        row.apply(|x| *x = (*x - max).exp());
+        let total = row.sum();
+        row /= total;
+    }
+    logits
+}
+
+/// n(s, a): how often each state was demonstrated with each action.
+fn counts(data: &Dataset, n_states: usize, n_actions: usize) -> DMatrix<f64> {
+    let mut counts = DMatrix::zeros(n_states, n_actions);
+    for (obs, &action) in data.obs.iter().zip(&data.acts) {
+        counts[(obs[0] as usize, action)] += 1.0;
+    }
+    counts
+}
+
+impl Imitator for SoftmaxClone {
+    /// Newton's method from zero weights, each step halved until the loss falls: L is strictly
+    /// convex, so this reaches its one minimum, and the same data give the same clone.
+    fn fit(&mut self, data: &Dataset, _rng: &mut Rng) -> Vec<EpochReport> {
+        let counts = counts(data, self.features.nrows(), self.weights.ncols());
+        let total = data.len().max(1) as f64;
+        self.weights.fill(0.0);
+        let mut loss = self.loss(&counts, total);
+        for _ in 0..MAX_STEPS {
+            let (gradient, hessian) = self.derivatives(&counts, total);
+            if gradient.amax() < TOLERANCE {
+                break;
+            }
+            let Some(cholesky) = hessian.cholesky() else {
+                break;
+            };
+            let direction = cholesky.solve(&gradient);
+            let start = self.weights.clone();
+            let mut length = 1.0;
+            loop {
+                let step =
+                    DMatrix::from_column_slice(start.nrows(), start.ncols(), direction.as_slice());
+                self.weights = &start - step * length;
+                let moved = self.loss(&counts, total);
+                if moved <= loss || length < 1e-12 {
+                    loss = moved;
+                    break;
+                }
+                length /= 2.0;
+            }
+        }
+        let all: Vec<usize> = (0..data.len()).collect();
+        let (train_loss, train_accuracy) = score(self, data, &all);
+        vec![EpochReport {
+            epoch: 1,
+            train_loss,
+            train_accuracy,
+            validation_loss: None,
+            validation_accuracy: None,
+        }]
+    }
+
+    fn probabilities(&mut self, obs: &[f32]) -> Vec<f64> {
+        let logits = self.features.row(obs[0] as usize) * &self.weights;
+        let max = logits.max();
+        let exps: Vec<f64> = logits.iter().map(|x| (x - max).exp()).collect();
+        let total: f64 = exps.iter().sum();
+        exps.into_iter().map(|e| e / total).collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn dataset(pairs: &[(usize, usize)]) -> Dataset {
+        let mut data = Dataset::default();
+        for &(state, action) in pairs {
+            data.push(vec![state as f32], action);
+        }
+        data
+    }
+
+    /// With one-hot features and almost no penalty the clone is a table of the demonstrated
+    /// frequencies.
+    #[test]
+    fn with_one_hot_features_and_a_tiny_penalty_it_fits_the_frequencies() {
+        let mut clone = SoftmaxClone::new(DMatrix::identity(2, 2), 3, 1e-7);
+        let data = dataset(&[(0, 0), (0, 0), (0, 0), (0, 1), (1, 2), (1, 1)]);
+        clone.fit(&data, &mut crate::seeded_rng(0));
+        let table = clone.table();
+        for (s, expected) in [[0.75, 0.25, 0.0], [0.0, 0.5, 0.5]].iter().enumerate() {
+            for (a, p) in expected.iter().enumerate() {
+                assert!(
+                    (table[(s, a)] - p).abs() < 1e-3,
+                    "pi({a}|{s}) = {}",
+                    table[(s, a)]
+                );
+            }
+        }
+    }
+
+    /// The fit is the penalised optimum: its gradient is zero and any nudge raises the loss.
+    #[test]
+    fn the_fit_is_the_minimum_of_the_penalised_cross_entropy() {
+        let features = DMatrix::from_row_slice(3, 2, &[1.0, 0.0, 0.0, 1.0, 1.0, 1.0]);
+        let mut clone = SoftmaxClone::new(features, 2, 0.1);
+        let data = dataset(&[(0, 0), (1, 1), (2, 0), (2, 1), (2, 1)]);
+        clone.fit(&data, &mut crate::seeded_rng(0));
+        let loss = |clone: &mut SoftmaxClone| {
+            let all: Vec<usize> = (0..data.len()).collect();
+            score(clone, &data, &all).0 + 0.05 * clone.weights.norm_squared()
+        };
+        let best = loss(&mut clone);
+        for i in 0..clone.weights.len() {
+            for nudge in [-1e-3, 1e-3] {
+                clone.weights[i] += nudge;
+                assert!(loss(&mut clone) > best, "weight {i} nudged by {nudge}");
+                clone.weights[i] -= nudge;
+            }
+        }
+    }
+
+    /// The point of the clone: a state beside the demonstrated path, that nobody demonstrated,
+    /// takes the path's action as surely as the path does.
+    #[test]
+    fn a_state_beside_the_path_takes_the_paths_action_as_surely() {
+        let layout = GridLayout::new(
+            crate::env::gridworld::GridMap::parse(".....\nG...S\n.....\n").unwrap(),
+        );
+        let mut clone = SoftmaxClone::new(row_features(&layout), 4, 0.01);
+        let west = 3;
+        let mut data = Dataset::default();
+        for column in 1..5 {
+            data.push(vec![layout.state_at(1, column).unwrap() as f32], west);
+        }
+        clone.fit(&data, &mut crate::seeded_rng(0));
+        let on_path = clone.probabilities(&[layout.state_at(1, 3).unwrap() as f32]);
+        let beside = clone.probabilities(&[layout.state_at(0, 3).unwrap() as f32]);
+        assert!(on_path[west] > 0.9, "{on_path:?}");
+        assert!(
+            (beside[west] - on_path[west]).abs() < 1e-6,
+            "{beside:?} {on_path:?}"
+        );
+    }
+}

@@ -267,6 +267,82 @@ async fn wait_for_state(server: &Server, id: &str, states: &[&str]) -> Value {
     }
 }
 
+/// Waits until the canvas `#id` shows something new: two snapshots of its pixels, taken as the
+/// animation plays, differ.
+async fn wait_for_the_canvas_to_move(client: &Client, id: &str) {
+    let snapshot = format!("return document.getElementById('{id}').toDataURL();");
+    let first = eval(client, &snapshot).await;
+    let deadline = Instant::now() + Duration::from_secs(30);
+    while eval(client, &snapshot).await == first {
+        assert!(Instant::now() < deadline, "#{id} never changed");
+        tokio::time::sleep(Duration::from_millis(100)).await;
+    }
+}
+
+/// A JSON array of numbers.
+fn numbers(array: &Value) -> Vec<f64> {
+    array
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect()
+}
+
+/// The latest view `name` of run `id`, as a new viewer of the run receives it.
+async fn latest_view(server: &Server, id: &str, name: &str) -> Value {
+    use futures_util::StreamExt;
+    let mut socket = server.socket(&format!("/api/runs/{id}/ws")).await;
+    loop {
+        let message = tokio::time::timeout(Duration::from_secs(10), socket.next())
+            .await
+            .expect("the view among the run's opening events")
+            .unwrap()
+            .unwrap();
+        let event: Value = serde_json::from_str(message.to_text().unwrap()).unwrap();
+        if event["type"] == "view" && event["name"] == name {
+            return event["view"].clone();
+        }
+    }
+}
+
+/// The colour of each state's cell on the grid canvas `#id` (sampled in the cell's corner, clear
+/// of arrows, letters and the agent) against viridis at the server's value, scaled from the
+/// least value to the greatest with 0 included; the states that differ.
+async fn cells_unlike_their_values(
+    client: &Client,
+    id: &str,
+    rows: &[&str],
+    values: &[f64],
+) -> Vec<Value> {
+    let script = format!(
+        "const {{ viridis }} = await import('/static/js/colormap.js');
+         const rows = {rows}; const values = {values};
+         const canvas = document.getElementById('{id}');
+         const ctx = canvas.getContext('2d');
+         const size = Math.min(canvas.width / rows[0].length, canvas.height / rows.length);
+         const [lo, hi] = [Math.min(...values, 0), Math.max(...values, 0)];
+         const cells = [];
+         rows.forEach((row, r) => [...row].forEach((c, col) => {{ if (c !== '#') cells.push([r, col]); }}));
+         return cells.flatMap(([r, col], s) => {{
+           const [x, y] = [Math.floor(col * size + 0.85 * size), Math.floor(r * size + 0.85 * size)];
+           const shown = [...ctx.getImageData(x, y, 1, 1).data.slice(0, 3)];
+           const expected = viridis(hi > lo ? (values[s] - lo) / (hi - lo) : 0.5).match(/\\d+/g).map(Number);
+           return shown.every((v, i) => Math.abs(v - expected[i]) <= 2) ? [] : [{{ s, shown, expected }}];
+         }});",
+        rows = json!(rows),
+        values = json!(values),
+    );
+    let found = client
+        .execute_async(
+            &format!("const done = arguments[arguments.length - 1]; (async () => {{ {script} }})().then(done);"),
+            vec![],
+        )
+        .await
+        .unwrap();
+    found.as_array().unwrap().clone()
+}
+
 #[tokio::test]
 async fn home_page_links_every_lab() {
     let Session {
@@ -377,12 +453,7 @@ async fn ppo_lab_draws_the_runs_metrics_and_steers_it() {
         "three points on the return chart",
     )
     .await;
-    wait_for(
-        &client,
-        "return +(document.getElementById('env-view').dataset.frames || 0) >= 20;",
-        "animation frames",
-    )
-    .await;
+    wait_for_the_canvas_to_move(&client, "env-view").await;
     // Reset starts the same seed again: the first ten returns repeat, and the old run stops.
     wait_for(
         &client,
@@ -634,19 +705,39 @@ async fn ppo_lab_draws_the_runs_metrics_and_steers_it() {
         metrics
     );
 
-    // A gridworld run shows the value map the server computed and the agent.
-    start_lab(
+    // A gridworld run shows the value map the server computed, cell by cell, and the agent.
+    client
+        .goto(&server.url(
+            "/lab/ppo?env=gridworld&map=small&algo=trpo&hidden_layers=0&learning_rate=0.05&total_steps=2048",
+        ))
+        .await
+        .unwrap();
+    eval(
         &client,
-        &server
-            .url("/lab/ppo?env=gridworld&map=small&algo=trpo&hidden_layers=0&learning_rate=0.05"),
+        "document.getElementById('train-delay').value = '0'; return true;",
     )
     .await;
+    click(&client, "start").await;
     wait_for(
         &client,
-        "return +(document.getElementById('env-view').dataset.frames || 0) >= 3;",
-        "the agent moving",
+        "return document.getElementById('status').textContent.startsWith('finished');",
+        "the gridworld run to finish",
     )
     .await;
+    let id = eval(
+        &client,
+        "return document.getElementById('ppo-lab').dataset.run;",
+    )
+    .await;
+    let view = latest_view(&server, id.as_str().unwrap(), "env/grid").await;
+    let values = numbers(&view["values"]);
+    let small = ["S....", ".#.#.", ".#...", "...#X", ".#..G"];
+    let unlike = cells_unlike_their_values(&client, "env-view", &small, &values).await;
+    assert!(
+        unlike.is_empty(),
+        "cells not coloured as their values: {unlike:?}"
+    );
+    wait_for_the_canvas_to_move(&client, "env-view").await;
     finish(client, "gridworld-running").await;
 }
 
@@ -1347,7 +1438,7 @@ async fn compounding_lab_plots_the_exact_mistakes_of_both_clones() {
     assert!(unspaced.contains("8≤T≤60"), "the fit window in {equation}");
     let maps = eval(
         &client,
-        "return document.querySelectorAll('#theory-lab .map-view canvas').length;",
+        "return document.querySelectorAll('#theory-lab .map-view figure > canvas').length;",
     )
     .await;
     assert_eq!(maps, 2, "a map for each clone");
@@ -1512,12 +1603,7 @@ async fn bc_lab_plays_a_cartpole_clone_marked_where_it_leaves_the_demonstrated_s
         assert_summary(&client, key, &last[key]).await;
     }
     // The episodes play on the canvas, frame after frame.
-    wait_for(
-        &client,
-        "return +(document.getElementById('env-view').dataset.frames || 0) >= 25;",
-        "the replay under way",
-    )
-    .await;
+    wait_for_the_canvas_to_move(&client, "env-view").await;
     finish(client, "bc-cartpole").await;
 }
 
@@ -1703,10 +1789,37 @@ async fn irl_lab_draws_the_recovered_reward_and_both_visits_with_the_servers_num
     // The recovered reward, the true one, both visits, and the changed map.
     let canvases = eval(
         &client,
-        "return document.querySelectorAll('#irl-maps canvas').length;",
+        "return document.querySelectorAll('#irl-maps figure > canvas').length;",
     )
     .await;
     assert_eq!(canvases, 5, "the four maps and the changed one");
+    // The recovered reward's legend spans the server's rewards, symmetric about a white 0.
+    let extent = last["summary"]["reward_map"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .flat_map(|row| row.as_array().unwrap().iter().filter_map(Value::as_f64))
+        .fold(0.0f64, |m, r| m.max(r.abs()));
+    let legend = eval(
+        &client,
+        "const legend = document.querySelector('#irl-maps figure .legend');
+         const bar = legend.querySelector('canvas');
+         const middle = [...bar.getContext('2d').getImageData(bar.width / 2, 5, 1, 1).data.slice(0, 3)];
+         return { ticks: [...legend.querySelectorAll('.ticks span')].map((t) => +t.textContent), middle };",
+    )
+    .await;
+    let ticks = numbers(&legend["ticks"]);
+    let close = |a: f64, b: f64| (a - b).abs() <= 5e-3 * b.abs().max(1e-9);
+    assert!(
+        close(ticks[0], -extent) && ticks[2] == 0.0 && close(ticks[4], extent),
+        "legend {ticks:?} for rewards within {extent}"
+    );
+    let white = legend["middle"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .all(|c| c.as_u64().unwrap() >= 240);
+    assert!(white, "the legend's 0 is white: {legend}");
     // The ambiguity: each candidate reward's caption carries the server's likelihood.
     let captions = eval(
         &client,
@@ -1765,7 +1878,7 @@ async fn gail_lab_charts_the_discriminator_and_ends_with_the_servers_returns() {
     assert_summary(&client, "learned_reward", &last["learned_reward"]).await;
     let canvases = eval(
         &client,
-        "return document.querySelectorAll('#gail-maps canvas').length;",
+        "return document.querySelectorAll('#gail-maps figure > canvas').length;",
     )
     .await;
     assert_eq!(canvases, 1, "the learned reward under the policy");
@@ -1790,13 +1903,18 @@ async fn apprenticeship_lab_plots_the_margin_the_mixture_and_the_bound_from_the_
         .map(Value::as_f64)
         .collect();
     assert_plotted(&client, "the mixture: chance of each policy", 1, &mixture).await;
-    // Every random reward's gap lies under the L1 bound the page draws beside it.
-    let (_, gaps) = plotted(&client, "return gap on random rewards", 1).await;
-    let l1 = engine["l1_gap"].as_f64().unwrap();
-    assert!(
-        gaps.iter().all(|g| g.unwrap() <= l1 + 1e-12),
-        "{gaps:?} > {l1}"
-    );
+    // The random rewards' gaps, sorted, and the L1 bound beside them: the server's numbers.
+    let mut gaps: Vec<Option<f64>> = column(&engine["bound_check"], &[]);
+    gaps.sort_by(|a, b| a.unwrap().total_cmp(&b.unwrap()));
+    assert_plotted(&client, "return gap on random rewards", 1, &gaps).await;
+    let l1 = engine["l1_gap"].as_f64();
+    assert_plotted(
+        &client,
+        "return gap on random rewards",
+        2,
+        &vec![l1; gaps.len()],
+    )
+    .await;
     let equation = text_of(&client, Locator::Css("#theory-lab .equation .katex-html")).await;
     let shown = three_digits(engine["mixture_return"].as_f64().unwrap());
     assert!(equation.contains(&shown), "{shown} not in {equation}");
@@ -1870,8 +1988,15 @@ async fn instructor_page_charts_the_class_and_shows_a_run_the_follow_page_draws(
     for name in ["Ada", "Grace", "Alan", "Barbara"] {
         assert!(rows.contains(name), "{rows}");
     }
-    eval(&client, "const s = document.getElementById('aggregate-algo'); s.value = 'ppo-clip'; s.dispatchEvent(new Event('change')); const p = document.getElementById('aggregate-param'); p.value = 'clip_eps'; p.dispatchEvent(new Event('change')); return true;").await;
+    // The chart opens on what the class varied, not on the first name in the list.
+    eval(&client, "const s = document.getElementById('aggregate-algo'); s.value = 'ppo-clip'; s.dispatchEvent(new Event('change')); return true;").await;
     let title = "last mean return against clip_eps (ppo-clip)";
+    let picked = eval(
+        &client,
+        "return document.getElementById('aggregate-param').value;",
+    )
+    .await;
+    assert_eq!(picked, "clip_eps");
     wait_for_points(&client, title, 3).await;
     let mut expected: Vec<(f64, f64)> = class["runs"]
         .as_array()
@@ -2116,4 +2241,99 @@ async fn lab_pages_train_at_lecture_pace_from_the_first_update_until_switched_to
     assert_lecture_pace_then_full_speed(&session, "/lab/ppo?env=cartpole", "ppo-lab").await;
     assert_lecture_pace_then_full_speed(&session, "/lab/gail?env=cartpole", "imitation-lab").await;
     finish(session.client.clone(), "lecture_pace").await;
+}
+
+/// The imitation page at `path`, run to its end at full speed from its defaults: the last
+/// metric's report, read from the server.
+async fn imitation_page_at_its_defaults(session: &Session, path: &str) -> Value {
+    session
+        .client
+        .goto(&session.server.url(path))
+        .await
+        .unwrap();
+    let id = run_the_imitation_page(&session.client).await;
+    let metrics = run_metrics(&session.server, &id).await;
+    metrics.last().unwrap()["report"].clone()
+}
+
+#[tokio::test]
+async fn bc_page_opens_on_a_clone_that_drifts_off_the_road() {
+    let session = session().await;
+    let last = imitation_page_at_its_defaults(&session, "/lab/bc").await;
+    let client = &session.client;
+    assert_summary(client, "clone_return", &last["clone_return"]).await;
+    assert_summary(client, "demonstrator_return", &last["demonstrator_return"]).await;
+    assert!(
+        last["clone_return"].as_f64() < last["demonstrator_return"].as_f64(),
+        "the clone earns less than the demonstrator at the defaults: {last}"
+    );
+    let uncovered = last["uncovered"].as_array().unwrap().len();
+    assert!(
+        uncovered > 0,
+        "it reaches lanes nobody demonstrated: {last}"
+    );
+    assert_summary(client, "uncovered", &json!(uncovered)).await;
+    finish(session.client.clone(), "bc-defaults").await;
+}
+
+#[tokio::test]
+async fn dagger_page_opens_on_a_learner_that_recovers_where_cloning_drifts() {
+    let session = session().await;
+    let last = imitation_page_at_its_defaults(&session, "/lab/dagger").await;
+    let (dagger, bc) = (
+        last["learner_return"].as_f64().unwrap(),
+        last["bc_return"].as_f64().unwrap(),
+    );
+    assert!(
+        dagger > bc,
+        "DAgger {dagger} against cloning {bc} on as many labels"
+    );
+    let (_, plotted_dagger) = plotted(&session.client, "return", 1).await;
+    assert_eq!(plotted_dagger.last().copied().flatten(), Some(dagger));
+    finish(session.client.clone(), "dagger-defaults").await;
+}
+
+#[tokio::test]
+async fn gail_page_opens_on_a_policy_that_earns_the_experts_return() {
+    let session = session().await;
+    let last = imitation_page_at_its_defaults(&session, "/lab/gail").await;
+    let evaluation = &last["evaluation"];
+    let (greedy, expert) = (
+        evaluation["greedy_return"].as_f64().unwrap(),
+        evaluation["expert_return"].as_f64().unwrap(),
+    );
+    assert!(
+        (greedy - expert).abs() <= 0.1 * expert.abs(),
+        "greedy {greedy} against the demonstrations' {expert}"
+    );
+    assert_summary(
+        &session.client,
+        "greedy_return",
+        &evaluation["greedy_return"],
+    )
+    .await;
+    finish(session.client.clone(), "gail-defaults").await;
+}
+
+#[tokio::test]
+async fn apprenticeship_page_opens_on_a_margin_that_falls_for_many_iterations() {
+    let title = "margin t = ||mu_E - mu_bar||";
+    let session = session().await;
+    let engine = compute_api(
+        &session.server,
+        "/api/irl/apprenticeship",
+        json!({"map": "station", "features": "coords", "seed": 0}),
+    )
+    .await;
+    let steps = engine["steps"].as_array().unwrap().len();
+    assert!(steps >= 5, "{steps} iterations at the defaults");
+    session
+        .client
+        .goto(&session.server.url("/lab/apprenticeship"))
+        .await
+        .unwrap();
+    wait_for_points(&session.client, title, steps).await;
+    let margins = column(&engine["steps"], &["margin"]);
+    assert_plotted(&session.client, title, 1, &margins).await;
+    finish(session.client.clone(), "apprenticeship-defaults").await;
 }

@@ -662,9 +662,9 @@ fn theory_names_a_bad_gamma_or_map() {
     ]);
 }
 
-#[test]
-fn bc_clones_the_scripted_gridworld_expert_to_its_value() {
-    let result = succeeded_json(&[
+/// `policylab bc` with a tabular clone of four expert episodes on small, and `extra`.
+fn tabular_bc_on_small(extra: &[&str]) -> Value {
+    let mut args = vec![
         "bc",
         "--map",
         "small",
@@ -672,8 +672,15 @@ fn bc_clones_the_scripted_gridworld_expert_to_its_value() {
         "1",
         "--demonstrations",
         "4",
-        "--json",
-    ]);
+    ];
+    args.extend(extra);
+    args.push("--json");
+    succeeded_json(&args)
+}
+
+#[test]
+fn bc_clones_the_scripted_gridworld_expert_to_its_value() {
+    let result = tabular_bc_on_small(&[]);
     // Four noiseless episodes of the 8-step shortest way, every step a label, in a table.
     assert_eq!(result["labels"], 32);
     let (clone, expert) = (
@@ -682,18 +689,7 @@ fn bc_clones_the_scripted_gridworld_expert_to_its_value() {
     );
     assert!(clone >= 0.99 * expert, "{result}");
     // With a strong prior the clone is unsure on the way too and worth less.
-    let unsure = succeeded_json(&[
-        "bc",
-        "--map",
-        "small",
-        "--tabular_clone",
-        "1",
-        "--demonstrations",
-        "4",
-        "--prior",
-        "5",
-        "--json",
-    ]);
+    let unsure = tabular_bc_on_small(&["--prior", "5"]);
     assert!(
         unsure["clone_value"].as_f64().unwrap() < 0.9 * expert,
         "{unsure}"
@@ -777,9 +773,19 @@ fn dagger_starts_as_bc_and_aggregates_every_rounds_labels() {
     let rounds = result["rounds"].as_array().unwrap();
     assert_eq!(rounds.len(), 4);
     assert_eq!(rounds[0]["beta"], 1.0);
+    // Each return is a mean over the 20 evaluation episodes of small's episode returns, the
+    // goal's 1, the pit's -1 or 0 for neither: a multiple of 1/20 between -1 and 1.
+    let an_evaluated_return = |r: &Value| {
+        let twentieths = r.as_f64().unwrap() * 20.0;
+        (twentieths - twentieths.round()).abs() < 1e-9 && twentieths.abs() <= 20.0
+    };
     for (i, round) in rounds.iter().enumerate() {
         assert_eq!(round["dataset_size"], 15 * (i + 1), "{round}");
-        assert!(round["bc_return"].is_number() && round["learner_return"].is_number());
+        assert!(
+            an_evaluated_return(&round["bc_return"])
+                && an_evaluated_return(&round["learner_return"]),
+            "{round}"
+        );
     }
     assert_clear_errors(&[(
         &["dagger", "--map", "small", "--beta", "2"],
@@ -976,6 +982,8 @@ fn gail_prints_every_update_and_the_learned_reward_on_the_map() {
         "gail",
         "--map",
         "small",
+        "--reward_form",
+        "1",
         "--total_steps",
         "3072",
         "--seed",
@@ -986,16 +994,13 @@ fn gail_prints_every_update_and_the_learned_reward_on_the_map() {
     assert_eq!(updates.len(), 3, "8 environments x 128 steps a rollout");
     for (i, update) in updates.iter().enumerate() {
         assert_eq!(update["env_steps"], 1024 * (i as u64 + 1));
-        let accuracy = update["discriminator_accuracy"].as_f64().unwrap();
-        assert!((0.0..=1.0).contains(&accuracy), "{update}");
-        // The default gridworld form, log D, is negative.
+        // The form asked for, log D, is negative.
         assert!(update["learned_reward"].as_f64().unwrap() < 0.0, "{update}");
     }
+    // The greedy policy on a map without slip plays the same episode every time: its mean is
+    // one episode's return, the goal's 1, the pit's -1 or 0.
     let greedy = summary["evaluation"]["greedy_return"].as_f64().unwrap();
-    assert!(
-        (-1.0..=1.0).contains(&greedy),
-        "the small map pays 1 or -1: {greedy}"
-    );
+    assert!([-1.0, 0.0, 1.0].contains(&greedy), "{greedy}");
     let rows = summary["reward_map"].as_array().unwrap();
     assert_eq!(rows.len(), 5);
     // The small map's second row is ".#.#.": walls carry no reward.

@@ -1,4 +1,4 @@
-//! Every shipped preset of the PPO lab shows what its name says, over six seeds (a seed gives a
+//! Every shipped preset shows what its name says: the PPO lab's over six seeds (a seed gives a
 //! different run on another processor, so each claim is a median or a count with a margin).
 
 mod common;
@@ -127,4 +127,34 @@ async fn each_ppo_preset_shows_what_its_name_says() {
             seed["seed"]
         );
     }
+}
+
+/// The GAIL preset teaches the reward's sign: paid log D, which only punishes, the policy ends
+/// its episodes in the cliff instead of walking along it as the demonstrations do.
+#[tokio::test]
+async fn the_gail_preset_that_only_punishes_ends_in_the_cliff() {
+    let server = Server::start_with(&["--no-rerun"]);
+    let listed: Value = server.get_json("/api/presets/gail").await;
+    let query = listed["presets"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|p| p["name"] == "a reward that only punishes: ending pays")
+        .expect("the preset is listed")["query"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let falls = (0..3)
+        .filter(|seed| {
+            let mut args: Vec<String> = vec!["gail".into(), "--json".into()];
+            for pair in query.split('&').filter(|p| !p.starts_with("env=")) {
+                let (name, value) = pair.split_once('=').unwrap();
+                args.extend([format!("--{name}"), value.into()]);
+            }
+            args.extend(["--seed".into(), seed.to_string()]);
+            let summary = common::policylab_json_lines(&args).remove(0);
+            summary["evaluation"]["greedy_return"].as_f64().unwrap() <= -100.0
+        })
+        .count();
+    assert!(falls >= 2, "{falls} of 3 seeds ended in the cliff");
 }

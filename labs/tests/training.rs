@@ -375,3 +375,73 @@ fn the_gridworld_defaults_come_within_5_percent_of_the_optimum_on_every_shipped_
         );
     }
 }
+
+/// GAIL run as its page runs it, at the defaults (the scripted expert's demonstrations, or
+/// `reward_form`): the greedy policy's true return and the demonstrations'.
+fn gail_returns(map: Option<&str>, reward_form: Option<f64>, seed: u64) -> (f64, f64) {
+    use labs::env::gridworld::GridLayout;
+    use labs::irl::gail;
+    use labs::irl::job::{gail_on_cartpole, gail_on_gridworld};
+    use labs::job::Job;
+    let mut params = ParamValues::defaults(gail::schema(map.is_some()));
+    if let Some(form) = reward_form {
+        params.set("reward_form", form).unwrap();
+    }
+    let mut job: Box<dyn Job> = match map {
+        Some(name) => {
+            let layout = GridLayout::new(maps::named(name).unwrap());
+            Box::new(gail_on_gridworld(&layout, None, params, seed).unwrap())
+        }
+        None => Box::new(gail_on_cartpole(None, params, seed).unwrap()),
+    };
+    loop {
+        let step = job.step().unwrap();
+        if step.ended.is_some() {
+            let evaluation = &step.detail["evaluation"];
+            return (
+                evaluation["greedy_return"].as_f64().unwrap(),
+                evaluation["expert_return"].as_f64().unwrap(),
+            );
+        }
+    }
+}
+
+#[test]
+fn gail_imitates_within_10_percent_of_the_expert_on_every_map_and_cartpole() {
+    let runs: Vec<(Option<&str>, u64)> = maps::NAMES
+        .into_iter()
+        .map(Some)
+        .chain([None])
+        .flat_map(|map| (0..3).map(move |seed| (map, seed)))
+        .collect();
+    let results: Vec<(f64, f64)> = std::thread::scope(|scope| {
+        let halves: Vec<_> = runs
+            .chunks(runs.len().div_ceil(2))
+            .map(|half| {
+                scope.spawn(move || {
+                    half.iter()
+                        .map(|&(map, seed)| gail_returns(map, None, seed))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        halves.into_iter().flat_map(|h| h.join().unwrap()).collect()
+    });
+    for (&(map, seed), (greedy, expert)) in runs.iter().zip(results) {
+        assert!(
+            (greedy - expert).abs() <= 0.1 * expert.abs(),
+            "{} seed {seed}: greedy {greedy}, demonstrations {expert}",
+            map.unwrap_or("cartpole")
+        );
+    }
+}
+
+/// The preset that teaches the reward's sign: paid log D, which is never positive, GAIL's
+/// policy learns that ending the episode pays and walks off the cliff.
+#[test]
+fn gail_paid_only_punishment_ends_the_episode_in_the_cliff() {
+    let falls = (0..3)
+        .filter(|&seed| gail_returns(Some("cliff"), Some(1.0), seed).0 <= -100.0)
+        .count();
+    assert!(falls >= 2, "{falls} of 3 seeds fell");
+}

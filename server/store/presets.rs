@@ -2,7 +2,7 @@
 
 use crate::store::Preset;
 
-const BUILTIN: [(&str, &str, &str); 9] = [
+const BUILTIN: [(&str, &str, &str); 10] = [
     (
         "ppo",
         "PPO-Clip, rl-zoo defaults",
@@ -48,9 +48,16 @@ const BUILTIN: [(&str, &str, &str); 9] = [
         "VPG: one step vs twenty",
         "env=cartpole&algo=vpg&seeds=3&configs=policy_epochs%3D1|policy_epochs%3D20",
     ),
+    // GAIL paid log D, never positive: the episode's end is the best it can hope for, and the
+    // policy jumps off the cliff instead of imitating the walk along it.
+    (
+        "gail",
+        "a reward that only punishes: ending pays",
+        "env=gridworld&map=cliff&reward_form=1",
+    ),
 ];
 
-pub const LABS_WITH_PRESETS: [&str; 3] = ["ppo", "compare", "gae"];
+pub const LABS_WITH_PRESETS: [&str; 4] = ["ppo", "compare", "gae", "gail"];
 
 pub fn builtin(lab: &str) -> Vec<Preset> {
     BUILTIN

@@ -184,6 +184,8 @@ struct ImitationPage {
     maps: String,
     /// The map the page opens on: the one that shows the lab's point.
     default_map: &'static str,
+    /// Whether the lab ships presets, shown in a bar above it.
+    has_presets: bool,
 }
 
 #[derive(Template)]
@@ -385,6 +387,7 @@ async fn imitation_lab(
         },
         maps,
         default_map: lab.default_map(),
+        has_presets: crate::store::presets::LABS_WITH_PRESETS.contains(&name),
     })
 }
 

@@ -107,7 +107,9 @@ function shadePlugin(ranges, colour) {
 // `set`. Options: `logX`, `logY` (values <= 0 left out), `bars` (a histogram), `points` (markers without lines),
 // `shade: { colour, ranges: () => [[from, to], ...] }` and `yRange: () => [min, max]` (for a
 // series that would otherwise flatten the others).
-const LOG_LABELS = { values: (u, splits) => splits.map((v) => (v == null ? '' : String(+v.toPrecision(2)))) };
+// Tick labels to two significant digits: uPlot's own round 0.0001 (on a log axis) or steps of
+// 1e-8 (a parameter such as adam_eps) to 0.
+const READABLE_LABELS = { values: (u, splits) => splits.map((v) => (v == null ? '' : String(+v.toPrecision(2)))) };
 
 export function createXYChart(container, title, xLabel, seriesNames, options = {}) {
   const box = chartBox(container, title, 'chart');
@@ -126,8 +128,7 @@ export function createXYChart(container, title, xLabel, seriesNames, options = {
       ...(options.yRange ? { y: { range: () => options.yRange() } } : {}),
       ...(options.logY ? { y: { distr: 3 } } : {}),
     },
-    // On a log axis uPlot's default labels round 0.0001 to 0.
-    axes: [options.logX ? LOG_LABELS : {}, options.logY ? LOG_LABELS : {}],
+    axes: [READABLE_LABELS, READABLE_LABELS],
     series: [{ label: xLabel }, ...series],
     plugins: options.shade ? [shadePlugin(options.shade.ranges, options.shade.colour)] : [],
   }, [[], ...seriesNames.map(() => [])], box);

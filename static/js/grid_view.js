@@ -31,15 +31,24 @@ export function createGridView(canvas, layout) {
   };
 }
 
+// The colour scale of `values`: viridis from the least to the greatest (0 included), or
+// diverging, symmetric about 0 and white there; `range` is the [low, high] its legend spans.
+export function scaleOf(values, isDiverging) {
+  const [lo, hi] = [Math.min(...values, 0), Math.max(...values, 0)];
+  if (isDiverging) {
+    const extent = Math.max(-lo, hi);
+    return { colour: (v) => diverging(extent > 0 ? v / extent : 0), range: [-extent, extent] };
+  }
+  return { colour: (v) => viridis(hi > lo ? (v - lo) / (hi - lo) : 0.5), range: [lo, hi] };
+}
+
 function render(ctx, canvas, layout, cells, view) {
   const rows = layout.rows.length;
   const cols = layout.rows[0].length;
   const size = Math.min(canvas.width / cols, canvas.height / rows);
   ctx.clearRect(0, 0, canvas.width, canvas.height);
   const values = view.values || [];
-  const [lo, hi] = [Math.min(...values, 0), Math.max(...values, 0)];
-  const extent = Math.max(Math.abs(lo), Math.abs(hi));
-  const colour = (v) => (view.diverging ? diverging(extent > 0 ? v / extent : 0) : viridis(hi > lo ? (v - lo) / (hi - lo) : 0.5));
+  const { colour } = scaleOf(values, view.diverging);
   layout.rows.forEach((row, r) => [...row].forEach((c, col) => {
     ctx.fillStyle = c === '#' ? '#333' : '#ddd';
     ctx.fillRect(col * size, r * size, size - 1, size - 1);
@@ -91,12 +100,32 @@ function render(ctx, canvas, layout, cells, view) {
   });
 }
 
-// A titled map in `container` that draws `show(rows, layers)`, making a new canvas when the map
-// changes: for pages whose map follows a chooser.
+const LEGEND_WIDTH = 340;
+const LEGEND_TICKS = 5;
+
+// A numbered colour bar of the scale the map's values are drawn on: its ends, and for a
+// diverging scale the 0 at its middle.
+function drawLegend(legend, values, isDiverging) {
+  const { colour, range: [lo, hi] } = scaleOf(values, isDiverging);
+  const bar = legend.querySelector('canvas');
+  const ctx = bar.getContext('2d');
+  for (let x = 0; x < bar.width; x += 1) {
+    ctx.fillStyle = colour(lo + ((hi - lo) * x) / (bar.width - 1));
+    ctx.fillRect(x, 0, 1, bar.height);
+  }
+  const ticks = Array.from({ length: LEGEND_TICKS }, (_, i) => lo + ((hi - lo) * i) / (LEGEND_TICKS - 1));
+  legend.querySelector('.ticks').replaceChildren(...ticks.map((v) => Object.assign(document.createElement('span'), { textContent: String(+v.toPrecision(3)) })));
+  legend.hidden = values.length === 0;
+}
+
+// A titled map in `container` that draws `show(rows, layers)`, with a numbered legend of its
+// colours, making a new canvas when the map changes: for pages whose map follows a chooser.
 export function createMapPanel(container, title) {
   const figure = document.createElement('figure');
   const caption = document.createElement('figcaption');
   caption.textContent = title;
+  const legend = Object.assign(document.createElement('div'), { className: 'legend', hidden: true });
+  legend.append(Object.assign(document.createElement('canvas'), { width: LEGEND_WIDTH, height: 10 }), Object.assign(document.createElement('div'), { className: 'ticks' }));
   figure.append(caption);
   container.append(figure);
   let shown = null;
@@ -105,11 +134,12 @@ export function createMapPanel(container, title) {
     show(rows, layers) {
       if (rows !== shown) {
         const canvas = Object.assign(document.createElement('canvas'), { width: 340, height: Math.round(340 * rows.length / rows[0].length) });
-        figure.replaceChildren(caption, canvas);
+        figure.replaceChildren(caption, canvas, legend);
         view = createGridView(canvas, { rows });
         shown = rows;
       }
       view.showValues(layers);
+      drawLegend(legend, layers.values || [], !!layers.diverging);
     },
   };
 }

@@ -96,12 +96,22 @@ function drawAggregate() {
   chart.set(points.map((p) => p[0]), [points.map((p) => p[1])]);
 }
 
+// The parameter the runs differ in most (the most distinct values), the first name on a tie.
+function mostVaried(runsOfAlgo, names) {
+  const distinct = (name) => new Set(runsOfAlgo.map((r) => r.params[name])).size;
+  return names.reduce((best, name) => (distinct(name) > distinct(best) ? name : best), names[0]);
+}
+
+// Until the instructor picks a parameter, the chart follows the one the class's runs vary.
+let paramPicked = false;
+
 function offerAggregates() {
   fillSelect($('aggregate-algo'), [...new Set(runs.map((r) => r.algo))]);
-  const numeric = runs
-    .filter((r) => r.algo === $('aggregate-algo').value)
-    .flatMap((r) => Object.entries(r.params).filter(([, v]) => typeof v === 'number').map(([k]) => k));
-  fillSelect($('aggregate-param'), [...new Set(numeric)].sort());
+  const ofAlgo = runs.filter((r) => r.algo === $('aggregate-algo').value);
+  const numeric = ofAlgo.flatMap((r) => Object.entries(r.params).filter(([, v]) => typeof v === 'number').map(([k]) => k));
+  const names = [...new Set(numeric)].sort();
+  fillSelect($('aggregate-param'), names);
+  if (!paramPicked && names.length) $('aggregate-param').value = mostVaried(ofAlgo, names);
 }
 
 async function refresh() {
@@ -166,5 +176,8 @@ function classRun(algo) {
 $('class-bc').addEventListener('click', () => classRun('bc'));
 $('class-irl').addEventListener('click', () => classRun('irl'));
 $('aggregate-algo').addEventListener('change', () => { offerAggregates(); drawAggregate(); });
-$('aggregate-param').addEventListener('change', drawAggregate);
+$('aggregate-param').addEventListener('change', () => {
+  paramPicked = true;
+  drawAggregate();
+});
 everyFewSeconds(refresh);

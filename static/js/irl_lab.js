@@ -1,6 +1,7 @@
 // MaxEnt IRL as a run: the reward recovered from the demonstrations you tick (or from the map's
-// optimal policy) iteration by iteration, beside the map's own reward, both on a diverging
-// scale centred at zero, with the soft-optimal policy as arrows; the demonstrations' expected
+// optimal policy) iteration by iteration, beside the map's own reward, both over the floor (the
+// engine's footing: 0 is any plain floor cell) on a diverging scale centred at zero, each with a
+// numbered legend, with the soft-optimal policy as arrows; the demonstrations' expected
 // visits beside the learner's; charts of the log-likelihood, the feature gap and the visit gap;
 // and, when asked, the recovered reward taken to a changed map, its policy's true return there
 // beside the behavioral clone's and the expert's.
@@ -31,8 +32,8 @@ featuresField.after(transferField);
 const maps = Object.assign(document.createElement('div'), { className: 'map-view', id: 'irl-maps' });
 $('env-view').after(maps);
 const panels = {
-  reward: createMapPanel(maps, 'recovered reward and soft-optimal policy'),
-  truth: createMapPanel(maps, "the map's own reward"),
+  reward: createMapPanel(maps, 'recovered reward over the floor, and the soft-optimal policy'),
+  truth: createMapPanel(maps, "the map's own reward over the floor"),
   expert: createMapPanel(maps, "the demonstrations' expected visits"),
   learner: createMapPanel(maps, "the learner's expected visits"),
 };

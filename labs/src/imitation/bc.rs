@@ -41,6 +41,16 @@ impl Dataset {
     pub fn is_empty(&self) -> bool {
         self.acts.is_empty()
     }
+
+    /// n(s, a): how often each gridworld state (a recorded observation's number) was shown
+    /// with each action.
+    pub fn state_action_counts(&self, n_states: usize, n_actions: usize) -> DMatrix<f64> {
+        let mut counts = DMatrix::zeros(n_states, n_actions);
+        for (obs, &action) in self.obs.iter().zip(&self.acts) {
+            counts[(obs[0] as usize, action)] += 1.0;
+        }
+        counts
+    }
 }
 
 /// A policy learned from a dataset of the demonstrator's choices.
@@ -90,6 +100,20 @@ pub(super) fn score(clone: &mut dyn Imitator, data: &Dataset, indices: &[usize])
     (loss / n, correct / n)
 }
 
+/// The report of a fit made in one pass (a table counted, an optimum solved for): its only
+/// epoch, scored on every pair it learned from.
+pub(super) fn one_pass(clone: &mut dyn Imitator, data: &Dataset) -> Vec<EpochReport> {
+    let all: Vec<usize> = (0..data.len()).collect();
+    let (train_loss, train_accuracy) = score(clone, data, &all);
+    vec![EpochReport {
+        epoch: 1,
+        train_loss,
+        train_accuracy,
+        validation_loss: None,
+        validation_accuracy: None,
+    }]
+}
+
 /// pi(a|s) = (n(s, a) + prior) / (n(s) + |A| prior): the demonstrated frequencies, and the
 /// uniform policy in a state nobody demonstrated.
 pub struct TabularClone {
@@ -129,19 +153,8 @@ impl TabularClone {
 
 impl Imitator for TabularClone {
     fn fit(&mut self, data: &Dataset, _rng: &mut Rng) -> Vec<EpochReport> {
-        self.counts.fill(0.0);
-        for (obs, &action) in data.obs.iter().zip(&data.acts) {
-            self.counts[(obs[0] as usize, action)] += 1.0;
-        }
-        let all: Vec<usize> = (0..data.len()).collect();
-        let (train_loss, train_accuracy) = score(self, data, &all);
-        vec![EpochReport {
-            epoch: 1,
-            train_loss,
-            train_accuracy,
-            validation_loss: None,
-            validation_accuracy: None,
-        }]
+        self.counts = data.state_action_counts(self.counts.nrows(), self.counts.ncols());
+        one_pass(self, data)
     }
 
     fn probabilities(&mut self, obs: &[f32]) -> Vec<f64> {

@@ -17,7 +17,7 @@
 //! as a feature too, the best linear compromise shifts along the road, and DAgger's own
 //! mistakes grow with the distance travelled.)
 
-use super::bc::{Dataset, EpochReport, Imitator, score};
+use super::bc::{Dataset, EpochReport, Imitator, one_pass};
 use crate::Rng;
 use crate::env::gridworld::GridLayout;
 use nalgebra::{DMatrix, DVector};
@@ -129,20 +129,11 @@ fn softmax_rows(mut logits: DMatrix<f64>) -> DMatrix<f64> {
     logits
 }
 
-/// n(s, a): how often each state was demonstrated with each action.
-fn counts(data: &Dataset, n_states: usize, n_actions: usize) -> DMatrix<f64> {
-    let mut counts = DMatrix::zeros(n_states, n_actions);
-    for (obs, &action) in data.obs.iter().zip(&data.acts) {
-        counts[(obs[0] as usize, action)] += 1.0;
-    }
-    counts
-}
-
 impl Imitator for SoftmaxClone {
     /// Newton's method from zero weights, each step halved until the loss falls: L is strictly
     /// convex, so this reaches its one minimum, and the same data give the same clone.
     fn fit(&mut self, data: &Dataset, _rng: &mut Rng) -> Vec<EpochReport> {
-        let counts = counts(data, self.features.nrows(), self.weights.ncols());
+        let counts = data.state_action_counts(self.features.nrows(), self.weights.ncols());
         let total = data.len().max(1) as f64;
         self.weights.fill(0.0);
         let mut loss = self.loss(&counts, total);
@@ -169,15 +160,7 @@ impl Imitator for SoftmaxClone {
                 length /= 2.0;
             }
         }
-        let all: Vec<usize> = (0..data.len()).collect();
-        let (train_loss, train_accuracy) = score(self, data, &all);
-        vec![EpochReport {
-            epoch: 1,
-            train_loss,
-            train_accuracy,
-            validation_loss: None,
-            validation_accuracy: None,
-        }]
+        one_pass(self, data)
     }
 
     fn probabilities(&mut self, obs: &[f32]) -> Vec<f64> {
@@ -192,6 +175,7 @@ impl Imitator for SoftmaxClone {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::imitation::bc::score;
 
     fn dataset(pairs: &[(usize, usize)]) -> Dataset {
         let mut data = Dataset::default();

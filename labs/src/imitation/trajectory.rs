@@ -64,6 +64,8 @@ pub trait Demonstrated: Env {
     fn recorded_size(&self) -> usize;
     /// Why a recorded observation cannot come from this environment, if it cannot.
     fn check_recorded(&self, obs: &[f32]) -> Result<(), String>;
+    /// The observation a policy of this environment sees where `recorded` was recorded.
+    fn observation_of(&self, recorded: &[f32]) -> Vec<f32>;
 }
 
 impl Demonstrated for CartPole {
@@ -77,6 +79,10 @@ impl Demonstrated for CartPole {
 
     fn check_recorded(&self, _obs: &[f32]) -> Result<(), String> {
         Ok(())
+    }
+
+    fn observation_of(&self, recorded: &[f32]) -> Vec<f32> {
+        recorded.to_vec()
     }
 }
 
@@ -99,6 +105,13 @@ impl Demonstrated for Gridworld {
             ));
         }
         Ok(())
+    }
+
+    /// A recorded state's features, as the gridworld's observation lays them out.
+    fn observation_of(&self, recorded: &[f32]) -> Vec<f32> {
+        let mut obs = vec![0.0; self.obs_dim()];
+        self.observe_state(recorded[0] as usize, &mut obs);
+        obs
     }
 }
 

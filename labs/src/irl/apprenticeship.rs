@@ -186,7 +186,6 @@ impl Projection {
 mod tests {
     use super::*;
     use crate::env::gridworld::{Features, GridLayout, GridMap};
-    use rand::Rng as _;
 
     const HORIZON: usize = 15;
 
@@ -237,14 +236,8 @@ mod tests {
         // The true reward is within [-1, 1], so the mixture earns within the L1 gap of the expert.
         assert!(truth.amax() <= 1.0);
         assert!((mixture_return - expert.dot(&truth)).abs() <= found.l1_gap + 1e-12);
-        // Hoelder: for every w in [-1, 1]^k the return gap is at most ||mu_bar - mu_E||_1.
-        let mut rng = crate::seeded_rng(0);
-        for _ in 0..1000 {
-            let w = DVector::from_fn(features.ncols(), |_, _| rng.random_range(-1.0..=1.0));
-            let gap = (w.dot(&mu_bar) - w.dot(&expert)).abs();
-            assert!(gap <= found.l1_gap + 1e-12, "{gap} > {}", found.l1_gap);
-        }
-        // The bound is tight: w = sign(mu_bar - mu_E) reaches it.
+        // The gap reported is ||mu_bar - mu_E||_1, which w = sign(mu_bar - mu_E) reaches.
+        assert!(((&mu_bar - &expert).lp_norm(1) - found.l1_gap).abs() < 1e-9);
         let sign = (&mu_bar - &expert).map(f64::signum);
         assert!(((sign.dot(&mu_bar) - sign.dot(&expert)) - found.l1_gap).abs() < 1e-9);
     }

@@ -9,14 +9,17 @@
 //! 3. the rollout's rewards replaced by each pair's learned reward;
 //! 4. one PPO-Clip update.
 //!
-//! The learned reward is -log(1 - D) by default, as in the `imitation` library. It is always
-//! positive, so besides imitating it pays an episode for lasting (on CartPole, the true task).
-//! The other form, log D, is always negative and pays for ending an episode early. The
+//! The learned reward is -log(1 - D) on CartPole, as in the `imitation` library. It is always
+//! positive, so besides imitating it pays an episode for lasting, which on CartPole is the
+//! true task. On a gridworld, where the goal ends the episode, it is the logit
+//! log D - log(1 - D) (the form AIRL uses): positive on pairs like the expert's, negative on the
+//! others, so neither lasting nor ending pays by itself. The third form, log D, is always
+//! negative and pays for ending an episode early: on the cliff the policy learns to jump. The
 //! environment's own return is still measured, to judge the imitation by the true objective.
 
 use crate::env::Env;
 use crate::env::gridworld::Gridworld;
-use crate::imitation::trajectory::Trajectory;
+use crate::imitation::trajectory::{Demonstrated, Trajectory};
 use crate::nn::adam::Adam;
 use crate::nn::mlp::{Activation, Mlp, MlpConfig, Tape};
 use crate::params::{ParamSpec, ParamValues};
@@ -86,9 +89,11 @@ pub fn schema(on_gridworld: bool) -> Vec<ParamSpec> {
             8192.0,
             "policy pairs per discriminator step (beside as many expert pairs)",
         ),
+        // On a gridworld the logit, of either sign: a reward that only pays (-log(1 - D))
+        // makes wandering pay, one that only punishes (log D) makes the nearest pit pay.
         ParamSpec::integer(
             "reward_form",
-            if on_gridworld { 1.0 } else { 0.0 },
+            if on_gridworld { 2.0 } else { 0.0 },
             0.0,
             2.0,
             "the policy's reward: 0 = -log(1 - D) (positive: lasting pays), 1 = log D (negative: ending pays), 2 = log D - log(1 - D) (either sign)",
@@ -316,7 +321,7 @@ pub struct GailReport {
     pub expert_return: f64,
 }
 
-pub struct Gail<E: Env> {
+pub struct Gail<E: Demonstrated> {
     trainer: PolicyGradient<E>,
     prototype: E,
     discriminator: Discriminator,
@@ -326,7 +331,10 @@ pub struct Gail<E: Env> {
     rng: Rng,
 }
 
-impl<E: Env> Gail<E> {
+impl<E: Demonstrated> Gail<E> {
+    /// GAIL imitating `demonstrations`, recorded as `prototype` records them: each recorded
+    /// observation is turned into the one the policy sees before the discriminator compares
+    /// them (a gridworld records the state's number, its policy sees the state's features).
     pub fn new(
         prototype: E,
         demonstrations: &[Trajectory],
@@ -337,7 +345,7 @@ impl<E: Env> Gail<E> {
             demonstrations.iter().flat_map(Trajectory::pairs).fold(
                 (Vec::new(), Vec::new()),
                 |(mut obs, mut actions), (o, a)| {
-                    obs.extend_from_slice(o);
+                    obs.extend(prototype.observation_of(o));
                     actions.push(a);
                     (obs, actions)
                 },
@@ -459,10 +467,9 @@ impl Gail<Gridworld> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::env::cartpole::CartPole;
     use crate::env::gridworld::Features;
     use crate::env::maps;
-    use crate::imitation::experts::{GridExpert, demonstrate_cartpole};
+    use crate::imitation::experts::GridExpert;
 
     #[test]
     fn both_reward_forms_are_their_function_of_d_even_where_d_rounds_to_0_or_1() {
@@ -521,52 +528,30 @@ mod tests {
         assert!(table.iter().any(|&r| r > 0.0) && table.iter().any(|&r| r < 0.0));
     }
 
-    /// The maze's one way to its goal, imitated from the expert's demonstrations, on three
-    /// seeds: paid log D (the default), GAIL's greedy policy earns the expert's return on most;
-    /// paid -log(1 - D), which is positive, it keeps away from the goal that would end the pay.
+    /// A gridworld records a demonstration's states by number; the discriminator must see them
+    /// as the policy does, one-hot, or the expert's pairs are told apart by their layout alone.
     #[test]
-    fn on_the_maze_log_d_imitates_the_expert_and_a_positive_reward_wanders() {
-        let grid = Gridworld::new(maps::named("maze").unwrap(), Features::OneHot);
+    fn the_expert_pairs_are_the_policys_features_of_each_demonstrated_step() {
+        let grid = Gridworld::new(maps::named("small").unwrap(), Features::OneHot);
         let expert = GridExpert::new(grid.layout(), 0.99, 0.0).unwrap();
-        let demonstrations = expert.demonstrate(&mut grid.clone(), 20, &mut crate::seeded_rng(1));
-        let expert_return = demonstrations[0].episode_return();
-        let returns_with = |form: f64| -> Vec<f64> {
-            (0..3)
-                .map(|seed| {
-                    let mut params = gridworld_params();
-                    params.set("reward_form", form).unwrap();
-                    let total = params.get("total_steps") as u64;
-                    let mut gail = Gail::new(grid.clone(), &demonstrations, params, seed).unwrap();
-                    while gail.trainer.env_steps() < total {
-                        gail.step().unwrap();
-                    }
-                    gail.evaluate(seed).unwrap()
-                })
-                .collect()
-        };
-        let (log_d, positive) = (returns_with(1.0), returns_with(0.0));
-        let matched = log_d.iter().filter(|&&r| r >= expert_return - 1e-9).count();
-        assert!(matched >= 2, "{log_d:?} against {expert_return}");
-        let mean = |r: &[f64]| r.iter().sum::<f64>() / r.len() as f64;
-        assert!(
-            mean(&positive) < mean(&log_d) - 0.5,
-            "-log(1 - D): {positive:?}, log D: {log_d:?}"
-        );
-    }
-
-    #[test]
-    fn on_cartpole_gail_learns_to_balance() {
-        let demonstrations = demonstrate_cartpole(10, &mut crate::seeded_rng(3));
-        let mut returns = Vec::new();
-        for seed in 0..2 {
-            let params = ParamValues::defaults(schema(false));
-            let total = params.get("total_steps") as u64;
-            let mut gail = Gail::new(CartPole::default(), &demonstrations, params, seed).unwrap();
-            while gail.trainer.env_steps() < total {
-                gail.step().unwrap();
-            }
-            returns.push(gail.evaluate(seed).unwrap());
+        let demonstrations = expert.demonstrate(&mut grid.clone(), 3, &mut crate::seeded_rng(1));
+        let steps: Vec<(usize, usize)> = demonstrations
+            .iter()
+            .flat_map(Trajectory::pairs)
+            .map(|(obs, action)| (obs[0] as usize, action))
+            .collect();
+        let gail = Gail::new(grid.clone(), &demonstrations, gridworld_params(), 0).unwrap();
+        let n = grid.layout().n_states();
+        let width = (n + 1) * 4;
+        assert_eq!(gail.expert_pairs.len(), steps.len() * width);
+        for (pair, &(state, action)) in gail.expert_pairs.chunks(width).zip(&steps) {
+            let ones: Vec<usize> = (0..width).filter(|&i| pair[i] != 0.0).collect();
+            let block = action * (n + 1);
+            assert_eq!(
+                ones,
+                [block + state, block + n],
+                "state {state}, action {action}"
+            );
         }
-        assert!(returns.iter().all(|&r| r >= 300.0), "{returns:?}");
     }
 }

@@ -297,7 +297,7 @@ fn gail_scalars(report: &GailReport) -> Vec<Option<f64>> {
 }
 
 /// What an environment shows of a GAIL run after each update.
-pub trait GailViews: Watchable + Sized {
+pub trait GailViews: Watchable + crate::imitation::trajectory::Demonstrated + Sized {
     const MAPS: &'static [ViewSpec];
     fn maps(gail: &mut Gail<Self>) -> Vec<(&'static str, View)>;
 }
@@ -495,8 +495,10 @@ mod tests {
         assert!(first.ended.is_none() && first.detail.get("evaluation").is_none());
         let last = job.step().unwrap();
         assert!(last.ended.is_some(), "2 x 1024 steps end the run");
+        // A greedy policy on a map without slip plays one episode again and again: its mean
+        // return is one episode's, the goal's 1, the pit's -1 or 0 for neither.
         let greedy = last.detail["evaluation"]["greedy_return"].as_f64().unwrap();
-        assert!((-1.0..=1.0).contains(&greedy), "{greedy}");
+        assert!([-1.0, 0.0, 1.0].contains(&greedy), "{greedy}");
     }
 
     /// The run's iterations are the projection's: its margins step by step, and at the end

@@ -4,7 +4,7 @@
 //! transfer of the recovered reward to a changed map, beside a cloned policy on the same map.
 
 use super::maxent::{IterationReport, MaxEntIrl, StoppingRule};
-use crate::env::gridworld::{Features, GridLayout};
+use crate::env::gridworld::{Cell, Features, GridLayout};
 use crate::imitation::bc::{Dataset, Imitator, TabularClone};
 use crate::imitation::trajectory::{Trajectory, validate};
 use crate::params::{ParamSpec, ParamValues};
@@ -322,6 +322,24 @@ impl FeatureSet {
 }
 
 /// A vector over states as the map's rows, null on walls.
+/// A reward per state less its mean over the plain floor (the start included): the footing the
+/// recovered reward and the map's own are shown on. MaxEnt's reward is paid at every step, and
+/// in its absorbing model a terminal state goes on paying it, so only differences between
+/// states mean anything and a constant is free; the map's own reward is paid once, on
+/// entering. Measured from the floor, 0 is "like any floor cell" on both maps.
+pub fn over_the_floor(layout: &GridLayout, reward: &DVector<f64>) -> DVector<f64> {
+    let floor: Vec<f64> = (0..layout.n_states())
+        .filter(|&s| matches!(layout.cell_of(s), Cell::Floor | Cell::Start))
+        .map(|s| reward[s])
+        .collect();
+    let level = if floor.is_empty() {
+        0.0
+    } else {
+        floor.iter().sum::<f64>() / floor.len() as f64
+    };
+    reward.add_scalar(-level)
+}
+
 pub fn on_the_map(layout: &GridLayout, values: &DVector<f64>) -> Vec<Vec<Option<f64>>> {
     (0..layout.map.height)
         .map(|r| {
@@ -434,22 +452,26 @@ impl IrlSession {
         self.converged() || self.irl.iteration >= self.rule.max_iterations
     }
 
-    /// The recovered reward, a row per state of the soft-optimal policy at t = 0, and the
-    /// learner's visits.
+    /// The recovered reward over the floor, a row per state of the soft-optimal policy at
+    /// t = 0, and the learner's visits.
     pub fn picture(&self) -> (DVector<f64>, Vec<Vec<f64>>, DVector<f64>) {
         let (soft, visits) = self.irl.solve();
         let policy = soft.policy[0]
             .row_iter()
             .map(|r| r.iter().copied().collect())
             .collect();
-        (self.irl.reward(), policy, visits)
+        (
+            over_the_floor(&self.layout, &self.irl.reward()),
+            policy,
+            visits,
+        )
     }
 
     /// What stays the same while the reward is learned, a value per state: the map's own reward
-    /// and the demonstrations' visits.
+    /// over the floor and the demonstrations' visits.
     pub fn fixed_layers(&self) -> Value {
         json!({
-            "true_reward": self.layout.state_reward().as_slice(),
+            "true_reward": over_the_floor(&self.layout, &self.layout.state_reward()).as_slice(),
             "expert_visitation": self.irl.expert_visitation().as_slice(),
         })
     }
@@ -463,7 +485,10 @@ impl IrlSession {
             "gap_to_exact_expert": exact.map(|d| (d - &visits).amax()),
             "weights": self.irl.weights.as_slice(),
             "reward_map": on_the_map(&self.layout, &reward),
-            "true_reward_map": on_the_map(&self.layout, &self.layout.state_reward()),
+            "true_reward_map": on_the_map(
+                &self.layout,
+                &over_the_floor(&self.layout, &self.layout.state_reward()),
+            ),
             "expert_visitation": on_the_map(&self.layout, self.irl.expert_visitation()),
             "learner_visitation": on_the_map(&self.layout, &visits),
             "policy": policy,
@@ -501,7 +526,7 @@ impl IrlSession {
                 let best = super::apprenticeship::optimal_policy(dynamics, &reward, horizon);
                 json!({
                     "name": name,
-                    "reward_map": on_the_map(&self.layout, &reward),
+                    "reward_map": on_the_map(&self.layout, &over_the_floor(&self.layout, &reward)),
                     "expert_shortfall": return_of(&best, &reward) - return_of(&expert, &reward),
                     "log_likelihood": self.irl.log_likelihood_under(&reward),
                 })
@@ -565,7 +590,7 @@ impl IrlSession {
                 .collect()
         };
         json!({
-            "reward_map": on_the_map(changed, &self.reward_on(changed)),
+            "reward_map": on_the_map(changed, &over_the_floor(changed, &self.reward_on(changed))),
             "irl_return": true_return(&irl_policy),
             "expert_return": true_return(&expert_policy),
             "clone_return": true_return(&clone_policy),
@@ -670,6 +695,41 @@ mod tests {
         assert!(unknown.contains("'colour'"), "{unknown}");
         let twice = FeatureSet::parse("coords,coordinates").unwrap_err();
         assert!(twice.contains("named twice"), "{twice}");
+    }
+
+    /// Over the floor, the map's own reward is 0 on every floor cell and what entering pays
+    /// elsewhere, the step's cost taken out; the recovered reward averages 0 on the floor.
+    #[test]
+    fn both_rewards_are_shown_over_the_floor() {
+        let map = layout("step_reward = -0.1\nS..X\n...G\n");
+        let truth = over_the_floor(&map, &map.state_reward());
+        for s in 0..map.n_states() {
+            let expected = match map.cell_of(s) {
+                Cell::Goal => 1.0,
+                Cell::Pit => -1.0,
+                _ => 0.0,
+            };
+            assert!(
+                (truth[s] - expected).abs() < 1e-12,
+                "state {s}: {}",
+                truth[s]
+            );
+        }
+        let mut params = ParamValues::defaults(schema());
+        params.set("horizon", 10.0).unwrap();
+        let mut session =
+            IrlSession::new(&map, FeatureSet::one(Features::OneHot), None, &params, 0).unwrap();
+        session.step();
+        let (recovered, _, _) = session.picture();
+        let floor: Vec<f64> = (0..map.n_states())
+            .filter(|&s| matches!(map.cell_of(s), Cell::Floor | Cell::Start))
+            .map(|s| recovered[s])
+            .collect();
+        assert!(floor.iter().sum::<f64>().abs() < 1e-9, "{floor:?}");
+        assert!(
+            floor.iter().any(|r| r.abs() > 1e-6),
+            "a reward that varies: {floor:?}"
+        );
     }
 
     /// Every feature set carries its reward to a map of another size.

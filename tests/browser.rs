@@ -1523,7 +1523,7 @@ async fn bc_lab_clones_a_demonstration_recorded_by_key_presses() {
     let demonstration = recorded["id"].as_i64().unwrap();
     // A strong prior: off the demonstrated way the clone acts nearly at random.
     client
-        .goto(&server.url("/lab/bc?env=gridworld&map=small&seed=1&prior=1"))
+        .goto(&server.url("/lab/bc?env=gridworld&map=small&seed=1&tabular_clone=1&prior=1"))
         .await
         .unwrap();
     tick_demonstration(&client, demonstration).await;
@@ -1612,7 +1612,7 @@ async fn dagger_lab_shows_each_round_beside_cloning_on_as_many_labels() {
     let session = session().await;
     let (server, client) = (&session.server, session.client.clone());
     client
-        .goto(&server.url("/lab/dagger?env=gridworld&map=station&seed=2&rounds=4&beta=0.1"))
+        .goto(&server.url("/lab/dagger?env=gridworld&map=station&seed=2&rounds=4&beta=0.1&tabular_clone=1&labels_per_round=20"))
         .await
         .unwrap();
     let id = run_the_imitation_page(&client).await;
@@ -2336,4 +2336,93 @@ async fn apprenticeship_page_opens_on_a_margin_that_falls_for_many_iterations() 
     let margins = column(&engine["steps"], &["margin"]);
     assert_plotted(&session.client, title, 1, &margins).await;
     finish(session.client.clone(), "apprenticeship-defaults").await;
+}
+
+/// An exact lab's page opened on its defaults (seed 0, its own map), once `title` shows the
+/// `points` of the server's answer at those defaults, which `body` asks for.
+async fn exact_page_at_its_defaults(
+    session: &Session,
+    path: &str,
+    endpoint: &str,
+    body: Value,
+    title: &str,
+    points: impl Fn(&Value) -> usize,
+) -> Value {
+    let engine = compute_api(&session.server, endpoint, body).await;
+    session
+        .client
+        .goto(&session.server.url(path))
+        .await
+        .unwrap();
+    wait_for_points(&session.client, title, points(&engine)).await;
+    engine
+}
+
+#[tokio::test]
+async fn theory_pages_open_on_their_point() {
+    let session = session().await;
+    let client = session.client.clone();
+
+    // Importance sampling: the trajectory weight's exact variance grows with every step.
+    let title = "log variance of the weight";
+    let body = json!({"map": "small", "seed": 0});
+    let horizons = |e: &Value| e["horizons"].as_array().unwrap().len();
+    let engine = exact_page_at_its_defaults(
+        &session,
+        "/lab/theory/is",
+        "/api/theory/is",
+        body,
+        title,
+        horizons,
+    )
+    .await;
+    let exact: Vec<Option<f64>> = column(&engine["horizons"], &["exact_variance"])
+        .into_iter()
+        .map(|v| v.map(f64::ln))
+        .collect();
+    assert_plotted(&client, title, 2, &exact).await;
+    assert!(exact.windows(2).all(|w| w[1] > w[0]), "{exact:?}");
+
+    // The surrogate: the bound guarantees improvement somewhere near pi, lies under the true
+    // improvement everywhere, and under the loss toward the worst actions too.
+    let title = "improvement, surrogate and bound";
+    let body = json!({"map": "small", "seed": 0});
+    let curve = |e: &Value| e["curve"].as_array().unwrap().len();
+    let engine = exact_page_at_its_defaults(
+        &session,
+        "/lab/theory/surrogate",
+        "/api/theory/surrogate",
+        body,
+        title,
+        curve,
+    )
+    .await;
+    let (improvement, bound) = (
+        column(&engine["curve"], &["improvement"]),
+        column(&engine["curve"], &["bound"]),
+    );
+    assert!(
+        bound.iter().any(|b| b.unwrap() > 0.0),
+        "a guaranteed region: {bound:?}"
+    );
+    assert!(
+        improvement
+            .iter()
+            .zip(&bound)
+            .all(|(i, b)| i.unwrap() >= b.unwrap() - 1e-9)
+    );
+    let worse = "toward the worst actions: improvement and bound";
+    let (down, down_bound) = (
+        column(&engine["worse_curve"], &["improvement"]),
+        column(&engine["worse_curve"], &["bound"]),
+    );
+    assert_plotted(&client, worse, 1, &down).await;
+    assert_plotted(&client, worse, 3, &down_bound).await;
+    assert!(down.iter().all(|i| i.unwrap() < 0.0), "{down:?}");
+    assert!(
+        down.iter()
+            .zip(&down_bound)
+            .all(|(i, b)| i.unwrap() >= b.unwrap() - 1e-9)
+    );
+    finish(client, "theory-defaults").await;
 }

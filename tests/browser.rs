@@ -2426,3 +2426,71 @@ async fn theory_pages_open_on_their_point() {
     );
     finish(client, "theory-defaults").await;
 }
+
+#[tokio::test]
+async fn irl_page_opens_on_a_reward_whose_visits_match_the_demonstrations() {
+    let session = session().await;
+    let last = imitation_page_at_its_defaults(&session, "/lab/irl").await;
+    assert_eq!(last["summary"]["converged"], true, "{last}");
+    let shown = text_of(
+        &session.client,
+        Locator::Css("#summary [data-key=\"converged\"]"),
+    )
+    .await;
+    assert_eq!(shown, "yes");
+    // The goal, which every demonstration ends in, is recovered as the best cell of the map.
+    let rewards = last["summary"]["reward_map"].as_array().unwrap();
+    let cell = |r: usize, c: usize| rewards[r][c].as_f64().unwrap();
+    let best = rewards
+        .iter()
+        .flat_map(|row| row.as_array().unwrap().iter().filter_map(Value::as_f64))
+        .fold(f64::MIN, f64::max);
+    assert_eq!(
+        cell(4, 4),
+        best,
+        "small's goal at row 4, column 4: {rewards:?}"
+    );
+    finish(session.client.clone(), "irl-defaults").await;
+}
+
+#[tokio::test]
+async fn ppo_page_opens_on_a_run_that_learns_to_balance() {
+    let session = session().await;
+    let last = {
+        session
+            .client
+            .goto(&session.server.url("/lab/ppo"))
+            .await
+            .unwrap();
+        eval(
+            &session.client,
+            "document.getElementById('train-delay').value = '0'; return true;",
+        )
+        .await;
+        click(&session.client, "start").await;
+        wait_for(
+            &session.client,
+            "return document.getElementById('status').textContent.startsWith('finished');",
+            "the default run to finish",
+        )
+        .await;
+        let id = eval(
+            &session.client,
+            "return document.getElementById('ppo-lab').dataset.run;",
+        )
+        .await;
+        run_metrics(&session.server, id.as_str().unwrap()).await
+    };
+    let returns: Vec<f64> = last
+        .iter()
+        .filter_map(|m| m["scalars"]["return"].as_f64())
+        .collect();
+    let (first, end) = (returns[0], *returns.last().unwrap());
+    assert!(
+        end >= 4.0 * first,
+        "mean return {first} at the start, {end} at the end"
+    );
+    let (_, plotted_returns) = plotted(&session.client, "mean return", 1).await;
+    assert_eq!(plotted_returns.last().copied().flatten(), Some(end));
+    finish(session.client.clone(), "ppo-defaults").await;
+}

@@ -12,7 +12,8 @@ async fn serve_prints_its_url_and_serves_pages_and_embedded_assets() {
         ("/static/js/ppo_lab.js", "createRunSession"),
         ("/static/js/run_session.js", "connectRun"),
         ("/static/vendor/uplot-1.6.32/uPlot.esm.js", "uPlot"),
-        ("/static/vendor/katex-0.19.1/katex.mjs", "katex"),
+        ("/static/vendor/katex-0.19.1/katex.min.js", "katex"),
+        ("/favicon.ico", "<svg"),
     ] {
         let page = reqwest::get(server.url(path)).await.unwrap();
         assert_eq!(page.status(), 200, "{path}");
@@ -28,6 +29,47 @@ async fn serve_prints_its_url_and_serves_pages_and_embedded_assets() {
             .status(),
         404
     );
+}
+
+/// An asset comes with its content's hash as a validator, and asked again with it, the server
+/// answers 304 with no body; a vendored library's versioned address is kept without asking; a
+/// script travels gzipped to a browser that accepts it.
+#[tokio::test]
+async fn assets_revalidate_to_304_and_vendored_ones_are_immutable() {
+    let server = common::Server::start();
+    let client = reqwest::Client::new();
+    let script = server.url("/static/js/run_session.js");
+    let first = client.get(&script).send().await.unwrap();
+    let etag = first.headers()["etag"].to_str().unwrap().to_string();
+    assert_eq!(first.headers()["cache-control"], "no-cache");
+    let again = client
+        .get(&script)
+        .header("if-none-match", &etag)
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(again.status(), 304);
+    assert!(again.bytes().await.unwrap().is_empty());
+    let other = client
+        .get(&script)
+        .header("if-none-match", "\"another\"")
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(other.status(), 200);
+    let vendored = client
+        .get(server.url("/static/vendor/uplot-1.6.32/uPlot.esm.js"))
+        .header("accept-encoding", "gzip")
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(
+        vendored.headers()["cache-control"],
+        "public, max-age=31536000, immutable"
+    );
+    assert_eq!(vendored.headers()["content-encoding"], "gzip");
+    let sent = vendored.bytes().await.unwrap().len();
+    assert!(sent < 145_423 / 2, "uPlot, 145,423 bytes, went as {sent}");
 }
 
 /// Bound to every interface, the server says that it is open to the network; on loopback,

@@ -582,21 +582,56 @@ async fn rerun_links(
     axum::Json(serde_json::json!({ "proxy": links.proxy, "viewer": links.viewer, "live": live }))
 }
 
-async fn asset(Path(path): Path<String>) -> Response {
-    match Assets::get(&path) {
-        Some(file) => {
-            let mime = file.metadata.mimetype().to_string();
-            (
-                [
-                    (header::CONTENT_TYPE, mime),
-                    (header::CACHE_CONTROL, "no-cache".to_string()),
-                ],
-                file.data,
-            )
-                .into_response()
-        }
-        None => (StatusCode::NOT_FOUND, format!("no asset '{path}'")).into_response(),
+/// A file of `static/`, with a validator: its content's hash as the ETag, so a reload asks
+/// "still this?" and gets 304 with no body. Vendored libraries sit in folders named with their
+/// version (`vendor/katex-0.19.1/`), so what such an address serves never changes: browsers keep
+/// them without asking again.
+async fn asset(Path(path): Path<String>, headers: axum::http::HeaderMap) -> Response {
+    let Some(file) = Assets::get(&path) else {
+        return (StatusCode::NOT_FOUND, format!("no asset '{path}'")).into_response();
+    };
+    let hash = file.metadata.sha256_hash();
+    let etag = format!(
+        "\"{}\"",
+        hash[..16]
+            .iter()
+            .map(|b| format!("{b:02x}"))
+            .collect::<String>()
+    );
+    let caching = if path.starts_with("vendor/") {
+        "public, max-age=31536000, immutable"
+    } else {
+        "no-cache"
+    };
+    let validators = [
+        (header::ETAG, etag.clone()),
+        (header::CACHE_CONTROL, caching.to_string()),
+    ];
+    let unchanged = headers
+        .get(header::IF_NONE_MATCH)
+        .and_then(|v| v.to_str().ok())
+        .is_some_and(|asked| asked.split(',').any(|tag| tag.trim() == etag));
+    if unchanged {
+        return (StatusCode::NOT_MODIFIED, validators).into_response();
     }
+    let mime = file.metadata.mimetype().to_string();
+    (validators, [(header::CONTENT_TYPE, mime)], file.data).into_response()
+}
+
+/// Pages, scripts and JSON gzipped for a classroom's shared network; zips and recordings are
+/// compressed already.
+fn compression()
+-> tower_http::compression::CompressionLayer<impl tower_http::compression::Predicate> {
+    use tower_http::compression::predicate::{NotForContentType, Predicate};
+    let predicate = tower_http::compression::DefaultPredicate::new()
+        .and(NotForContentType::const_new("application/zip"))
+        .and(NotForContentType::const_new("application/octet-stream"));
+    tower_http::compression::CompressionLayer::new().compress_when(predicate)
+}
+
+/// The icon browsers ask for at the root, the same as the pages link to.
+async fn favicon(headers: axum::http::HeaderMap) -> Response {
+    asset(Path("favicon.svg".to_string()), headers).await
 }
 
 pub fn router(state: AppState) -> Router {
@@ -615,6 +650,7 @@ pub fn router(state: AppState) -> Router {
         .route("/lab/gail", get(gail_lab))
         .route("/lab/apprenticeship", get(apprenticeship_lab))
         .route("/static/{*path}", get(asset))
+        .route("/favicon.ico", get(favicon))
         .route(
             "/api/runs",
             post(api::runs::create_run).get(api::runs::list_runs),
@@ -696,6 +732,8 @@ pub fn router(state: AppState) -> Router {
             rate::ration,
         ))
         .layer(axum::middleware::from_fn(session::attach))
+        // Outermost, so that every layer inside sees and writes the bodies uncompressed.
+        .layer(compression())
         .with_state(state)
 }
 

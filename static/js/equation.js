@@ -1,5 +1,7 @@
 // The objective being maximised, written out with the live parameter values, on KaTeX.
-import katex from '/static/vendor/katex-0.19.1/katex.mjs';
+// KaTeX ships its ES module unminified (603 KB); its minified build (273 KB) is a classic
+// script, which the page loads deferred, ahead of its modules, and which defines `katex`.
+const { katex } = globalThis;
 
 const OBJECTIVES = {
   'vpg': () => String.raw`g = \hat{\mathbb{E}}_t\left[\nabla_\theta \log \pi_\theta(a_t \mid s_t)\,\hat{A}_t\right]`,

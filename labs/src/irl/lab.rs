@@ -98,7 +98,9 @@ pub fn apprenticeship_schema() -> Vec<ParamSpec> {
                 100.0,
                 "stop once t = ||mu_E - mu_bar||_2 is at most this",
             ),
-            ParamSpec::integer("max_iterations", 100.0, 1.0, 10_000.0, "iterations at most"),
+            // On station with row and column features the margin falls from about 50 to a
+            // tenth in 30 iterations, and creeps on after.
+            ParamSpec::integer("max_iterations", 30.0, 1.0, 10_000.0, "iterations at most"),
         ])
         // One computation a request: every change recomputes it.
         .map(ParamSpec::live)

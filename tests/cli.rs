@@ -1027,3 +1027,62 @@ fn gail_names_what_is_wrong() {
         (&["gail", "--map", "nowhere"], "nowhere"),
     ]);
 }
+
+/// Each lab command's `--help` is its own: every parameter with its meaning, default and range.
+#[test]
+fn a_lab_commands_help_lists_its_parameters_with_defaults_and_ranges() {
+    for (command, line) in [
+        ("bc", "--l2 <VALUE>"),
+        ("dagger", "--labels_per_round <VALUE>"),
+        ("compounding", "--max_horizon <VALUE>"),
+        ("gail", "--reward_form <VALUE>"),
+        ("irl", "--horizon <VALUE>"),
+        ("apprenticeship", "--max_iterations <VALUE>"),
+    ] {
+        let output = policylab(&[command, "--help"]);
+        assert!(output.status.success(), "{command} --help");
+        let help = String::from_utf8(output.stdout).unwrap();
+        let listed = help
+            .lines()
+            .find(|l| l.contains(line))
+            .unwrap_or_else(|| panic!("{command} --help lacks {line}:\n{help}"));
+        assert!(
+            listed.contains("[default: ") && listed.contains(" to "),
+            "{listed}"
+        );
+    }
+    let help = String::from_utf8(policylab(&["compounding", "--help"]).stdout).unwrap();
+    let horizon = help.lines().find(|l| l.contains("--max_horizon")).unwrap();
+    assert_eq!(
+        horizon.split_whitespace().collect::<Vec<_>>().join(" "),
+        "--max_horizon <VALUE> the longest horizon T [default: 60, 2 to 10000]"
+    );
+}
+
+/// Piped into a reader that stops after a line, a command ends by the broken pipe's signal, as
+/// Unix tools do, and says nothing of a panic.
+#[test]
+fn a_command_piped_into_head_ends_quietly() {
+    use std::io::BufRead;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_policylab"))
+        .args(["train", "--json", "--steps", "1000000"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = String::new();
+    std::io::BufReader::new(child.stdout.take().unwrap())
+        .read_line(&mut first)
+        .unwrap();
+    assert!(first.starts_with('{'), "{first}");
+    let output = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8(output.stderr).unwrap();
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    use std::os::unix::process::ExitStatusExt;
+    assert_eq!(
+        output.status.signal(),
+        Some(libc::SIGPIPE),
+        "{:?}",
+        output.status
+    );
+}

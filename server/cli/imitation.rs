@@ -16,7 +16,9 @@ use labs::irl::job::{gail_on_cartpole, gail_on_gridworld};
 use labs::irl::lab::on_the_map;
 use labs::params::{ParamSpec, ParamValues};
 
+/// `--help` is the lab's own, listing its parameters, so the command leaves it to them.
 #[derive(Debug, clap::Args)]
+#[command(disable_help_flag = true)]
 pub struct ImitationArgs {
     /// --env, --map, --demos, --seed, --json, --list (the parameters) and one --NAME VALUE per
     /// parameter.

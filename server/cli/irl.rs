@@ -14,7 +14,9 @@ use labs::irl::lab::{
     apprenticeship_schema, schema,
 };
 
+/// `--help` is the lab's own, listing its parameters, so the command leaves it to them.
 #[derive(Debug, clap::Args)]
+#[command(disable_help_flag = true)]
 pub struct IrlArgs {
     /// --map, --demos or --expert optimal, --features, --transfer-map, --seed, --json, --list
     /// and one --NAME VALUE per parameter.

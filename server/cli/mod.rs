@@ -59,12 +59,27 @@ pub enum Command {
     Bench(bench::BenchArgs),
 }
 
+/// A command whose output is piped into a reader that stops early (`policylab train --json |
+/// head`) ends as Unix tools do, by SIGPIPE, instead of panicking on the failed write: Rust
+/// ignores the signal at start. The server keeps ignoring it, since a viewer that leaves must
+/// not end it.
+fn end_quietly_when_the_reader_leaves() {
+    // SAFETY: restoring a signal's default disposition before any thread is started.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
+}
+
 pub fn run(cli: Cli) -> Result<(), String> {
     // No command is `serve` with its defaults, which clap alone defines.
     let command = cli
         .command
         .or_else(|| Cli::parse_from(["policylab", "serve"]).command);
-    match command.expect("serve parses") {
+    let command = command.expect("serve parses");
+    if !matches!(command, Command::Serve(_)) {
+        end_quietly_when_the_reader_leaves();
+    }
+    match command {
         Command::Serve(args) => serve::run(args),
         Command::Simulate(args) => simulate::run(&args),
         Command::Train(args) => train::run(&args),

@@ -28,6 +28,14 @@ fn common(command: Command) -> Command {
         )
 }
 
+/// What a parameter takes, for its help line.
+fn allowed(spec: &ParamSpec) -> String {
+    match spec.kind {
+        labs::params::ParamKind::Flag => "0 or 1".to_string(),
+        _ => format!("{} to {}", spec.min, spec.max),
+    }
+}
+
 /// The command `bin_name` with its own options `own`, the common ones and one per parameter.
 pub fn command(bin_name: String, own: Vec<Arg>, schema: &[ParamSpec]) -> Command {
     let mut command = common(Command::new("lab").bin_name(bin_name).no_binary_name(true)).args(own);
@@ -36,7 +44,12 @@ pub fn command(bin_name: String, own: Vec<Arg>, schema: &[ParamSpec]) -> Command
             Arg::new(spec.name)
                 .long(spec.name)
                 .value_name("VALUE")
-                .help(spec.help),
+                .help(format!(
+                    "{} [default: {}, {}]",
+                    spec.help,
+                    spec.default,
+                    allowed(spec)
+                )),
         );
     }
     command

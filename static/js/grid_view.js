@@ -33,7 +33,7 @@ export function createGridView(canvas, layout) {
 
 // The colour scale of `values`: viridis from the least to the greatest (0 included), or
 // diverging, symmetric about 0 and white there; `range` is the [low, high] its legend spans.
-export function scaleOf(values, isDiverging) {
+function scaleOf(values, isDiverging) {
   const [lo, hi] = [Math.min(...values, 0), Math.max(...values, 0)];
   if (isDiverging) {
     const extent = Math.max(-lo, hi);

@@ -51,9 +51,10 @@ time_limit = 60
 ";
 
 /// Keep station: every step at the centre earns 0.1, and the slip keeps pushing the agent off.
-/// The expert steps straight back; a clone pushed where no demonstration went wanders. Built
-/// for the compounding-error experiment (the starts are the centre and its neighbours, so the
-/// clone is tested from the first step on the states the expert keeps to).
+/// The expert steps straight back; a tabular clone pushed where no demonstration went wanders,
+/// and wanders back (the starts are the centre and its neighbours, so a clone is tested from
+/// the first step on the states the expert keeps to). The compounding experiment's own map is
+/// `road`.
 const STATION: &str = "\
 slip = 0.1
 time_limit = 200

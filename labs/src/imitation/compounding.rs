@@ -6,7 +6,8 @@
 //! cloning makes up to epsilon T^2 mistakes, while DAgger, trained on the states the learner
 //! reaches, stays near epsilon T. Here the expected number of mistakes, the step-by-step
 //! probability of acting unlike the expert summed along the clone's own state distribution,
-//! comes from the model, not from samples.
+//! comes from the model, not from samples. The clone that shows it is one that generalises
+//! (`softmax_clone.rs`): off the expert's path it keeps doing what the path did.
 
 use super::bc::{Dataset, GridClone, Imitator, grid_clone_schema};
 use super::dagger::{BetaSchedule, Dagger};

@@ -2560,3 +2560,35 @@ async fn every_lab_page_loads_in_300_kb_and_reloads_in_30() {
         );
     }
 }
+
+/// The GAE page's bias-and-variance section at its defaults (a value off by half a unit): as
+/// lambda grows from 0 to 1 the squared bias falls and the variance grows, step by step.
+#[tokio::test]
+async fn gae_page_opens_on_lambda_trading_bias_for_variance() {
+    let session = session().await;
+    let title = "GAE(lambda): error against the exact advantage";
+    let body = json!({"map": "small", "seed": 0});
+    let lambdas = |e: &Value| e["lambdas"].as_array().unwrap().len();
+    let engine = exact_page_at_its_defaults(
+        &session,
+        "/lab/gae",
+        "/api/theory/gae-bias",
+        body,
+        title,
+        lambdas,
+    )
+    .await;
+    let bias = column(&engine["lambdas"], &["error", "bias_squared"]);
+    let variance = column(&engine["lambdas"], &["error", "variance"]);
+    assert_plotted(&session.client, title, 1, &bias).await;
+    assert_plotted(&session.client, title, 2, &variance).await;
+    assert!(
+        bias.windows(2).all(|w| w[1] < w[0]),
+        "squared bias {bias:?}"
+    );
+    assert!(
+        variance.windows(2).all(|w| w[1] > w[0]),
+        "variance {variance:?}"
+    );
+    finish(session.client.clone(), "gae-defaults").await;
+}

@@ -614,7 +614,7 @@ fn theory_gae_bias_trades_bias_for_variance_along_lambda() {
         report["lambdas"][index]["error"][field].as_f64().unwrap()
     };
     // Exact values: nothing is biased, and lambda = 1 (index 6) spreads more than lambda = 0.
-    let exact = run(&[]);
+    let exact = run(&["--value_bias", "0"]);
     assert_eq!(exact["lambdas"].as_array().unwrap().len(), 7);
     assert_eq!(exact["n_steps"].as_array().unwrap().len(), 6);
     for index in 0..7 {
@@ -629,7 +629,14 @@ fn theory_gae_bias_trades_bias_for_variance_along_lambda() {
     }
     assert!(at(&exact, 6, "variance") > at(&exact, 0, "variance"));
     // A noisy value estimate biases the one-step residual, and much less the long return.
-    let noisy = run(&["--value_noise", "0.5", "--horizon", "400"]);
+    let noisy = run(&[
+        "--value_bias",
+        "0",
+        "--value_noise",
+        "0.5",
+        "--horizon",
+        "400",
+    ]);
     assert!(
         at(&noisy, 0, "bias_squared") > 5.0 * at(&noisy, 6, "bias_squared"),
         "{noisy}"

@@ -107,9 +107,11 @@ impl TheoryLab {
             ],
             TheoryLab::GaeBias => vec![
                 gamma,
+                // With the true values every estimator is exact on a map without slip; a value
+                // off by half a unit shows lambda trading the bias away for variance.
                 ParamSpec::float(
                     "value_bias",
-                    0.0,
+                    0.5,
                     -10.0,
                     10.0,
                     "added to every state's true value V^pi",

@@ -2358,6 +2358,7 @@ async fn exact_page_at_its_defaults(
     engine
 }
 
+/// The importance-sampling, surrogate and clip pages at their defaults, each showing its claim.
 #[tokio::test]
 async fn theory_pages_open_on_their_point() {
     let session = session().await;
@@ -2424,6 +2425,31 @@ async fn theory_pages_open_on_their_point() {
             .zip(&down_bound)
             .all(|(i, b)| i.unwrap() >= b.unwrap() - 1e-9)
     );
+
+    // The clipped objective: a real PPO-Clip update leaves most ratios inside the clip band,
+    // where the objective still pays for moving them.
+    let title = "ratios after the first update";
+    let bins = |e: &Value| {
+        e["ratios"][0]["histogram"]["counts"]
+            .as_array()
+            .unwrap()
+            .len()
+    };
+    let engine = exact_page_at_its_defaults(
+        &session,
+        "/lab/theory/clip",
+        "/api/theory/clip",
+        json!({"seed": 0}),
+        title,
+        bins,
+    )
+    .await;
+    let inside = engine["ratios"][0]["histogram"]["inside_band"]
+        .as_f64()
+        .unwrap();
+    assert!(inside > 0.5, "{inside} of the ratios inside the band");
+    let counts = column(&engine["ratios"][0]["histogram"]["counts"], &[]);
+    assert_plotted(&client, title, 1, &counts).await;
     finish(client, "theory-defaults").await;
 }
 

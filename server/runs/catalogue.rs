@@ -447,7 +447,7 @@ impl RunRequest {
         }
         super::budget::check_run(lab, &params)?;
         if let Some(ms) = self.train_delay_ms {
-            check_train_delay("train_delay_ms", ms)?;
+            train_delay("train_delay_ms", ms as f64)?;
         }
         Ok(RunConfig {
             request: self.clone(),
@@ -485,9 +485,9 @@ impl RunRequest {
 /// The longest wait after a step a run may be asked for, in milliseconds.
 pub const MAX_TRAIN_DELAY_MS: u64 = 10_000;
 
-/// A training delay within the server's range.
-pub fn check_train_delay(field: &str, ms: u64) -> Result<(), FieldError> {
-    if ms > MAX_TRAIN_DELAY_MS {
+/// A training delay asked for in milliseconds, within the server's range.
+pub fn train_delay(field: &str, ms: f64) -> Result<u64, FieldError> {
+    if !(0.0..=MAX_TRAIN_DELAY_MS as f64).contains(&ms) {
         return Err(FieldError::new(
             field,
             json!(ms),
@@ -495,7 +495,7 @@ pub fn check_train_delay(field: &str, ms: u64) -> Result<(), FieldError> {
             "training delay out of range",
         ));
     }
-    Ok(())
+    Ok(ms as u64)
 }
 
 /// A map a user sent (or saved), parsed and within the server's budget.

@@ -270,7 +270,7 @@ impl Run {
             return Ok(());
         }
         if let Control::TrainDelay(ms) = control {
-            catalogue::check_train_delay("train_delay_ms", ms)?;
+            catalogue::train_delay("train_delay_ms", ms as f64)?;
         }
         if self.state().is_over() {
             return Err(FieldError::new(

@@ -20,6 +20,7 @@
 use super::bc::{Dataset, EpochReport, Imitator, one_pass};
 use crate::Rng;
 use crate::env::gridworld::GridLayout;
+use crate::nn::categorical::log_softmax;
 use nalgebra::{DMatrix, DVector};
 
 /// Newton steps at most in one fit; from zero weights a few dozen reach the optimum.
@@ -60,7 +61,12 @@ impl SoftmaxClone {
 
     /// The whole policy, |S| x |A|, for exact evaluation on the model.
     pub fn table(&self) -> DMatrix<f64> {
-        softmax_rows(&self.features * &self.weights)
+        let logits = &self.features * &self.weights;
+        let rows: Vec<Vec<f64>> = logits
+            .row_iter()
+            .map(|row| softmax(&row.iter().copied().collect::<Vec<_>>()))
+            .collect();
+        DMatrix::from_fn(logits.nrows(), logits.ncols(), |s, a| rows[s][a])
     }
 
     /// The table a row per state, as the pages draw it.
@@ -118,15 +124,11 @@ impl SoftmaxClone {
     }
 }
 
-/// Each row's softmax.
-fn softmax_rows(mut logits: DMatrix<f64>) -> DMatrix<f64> {
-    for mut row in logits.row_iter_mut() {
-        let max = row.max();
-        row.apply(|x| *x = (*x - max).exp());
-        let total = row.sum();
-        row /= total;
-    }
-    logits
+/// pi(. | s) from its logits, by the policy heads' own log-softmax.
+fn softmax(logits: &[f64]) -> Vec<f64> {
+    let mut log_probs = vec![0.0; logits.len()];
+    log_softmax(logits, logits.len(), &mut log_probs);
+    log_probs.into_iter().map(f64::exp).collect()
 }
 
 impl Imitator for SoftmaxClone {
@@ -165,10 +167,7 @@ impl Imitator for SoftmaxClone {
 
     fn probabilities(&mut self, obs: &[f32]) -> Vec<f64> {
         let logits = self.features.row(obs[0] as usize) * &self.weights;
-        let max = logits.max();
-        let exps: Vec<f64> = logits.iter().map(|x| (x - max).exp()).collect();
-        let total: f64 = exps.iter().sum();
-        exps.into_iter().map(|e| e / total).collect()
+        softmax(logits.as_slice())
     }
 }
 

@@ -143,18 +143,7 @@ impl ControlRequest {
                 }
             }
             "train_delay_ms" => {
-                let ms = value()?;
-                if ms < 0.0 {
-                    return Err(FieldError::new(
-                        "value",
-                        json!(ms),
-                        "0 to 10000",
-                        "training delay out of range",
-                    ));
-                }
-                let ms = ms as u64;
-                crate::runs::catalogue::check_train_delay("value", ms)?;
-                Control::TrainDelay(ms)
+                Control::TrainDelay(crate::runs::catalogue::train_delay("value", value()?)?)
             }
             "animation_speed" => Control::AnimationSpeed(value()?),
             other => {

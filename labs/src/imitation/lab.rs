@@ -267,6 +267,10 @@ pub(super) fn mean_return(demonstrations: &[Trajectory]) -> f64 {
         / demonstrations.len().max(1) as f64
 }
 
+/// Expected visits an episode from which a state counts as reached by a clone: a softmax clone
+/// puts some mass everywhere, and the map frames where it drifts, not where it might.
+const DRIFT_VISITS: f64 = 0.01;
+
 pub(super) struct GridLab {
     pub(super) layout: GridLayout,
     /// The map's exact model, built once for every measure of a clone.
@@ -306,9 +310,10 @@ impl GridLab {
         Ok(self.mdp.start.dot(&values))
     }
 
-    /// The states the clone reaches within the time limit (by the model) that no demonstration
-    /// in `data` covered, with how often it is expected there: where it goes wrong, acting at
-    /// random (a table) or as it did somewhere else (a softmax).
+    /// The states the clone reaches within the time limit (by the model, `DRIFT_VISITS` times an
+    /// episode or more) that no demonstration in `data` covered, with how often it is expected
+    /// there: where it goes wrong, acting at random (a table) or as it did somewhere else (a
+    /// softmax).
     fn uncovered_visits(&self, data: &Dataset, table: &nalgebra::DMatrix<f64>) -> Vec<Value> {
         let mut covered = vec![false; self.layout.n_states()];
         for obs in &data.obs {
@@ -322,7 +327,7 @@ impl GridLab {
             reached += &mass;
         }
         (0..self.layout.n_states())
-            .filter(|&s| reached[s] > 1e-9 && !covered[s] && !mdp.terminal[s])
+            .filter(|&s| reached[s] >= DRIFT_VISITS && !covered[s] && !mdp.terminal[s])
             .map(|s| json!({ "state": s, "visits": reached[s] }))
             .collect()
     }

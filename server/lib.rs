@@ -2,6 +2,7 @@
 //! the runs, which use the recording and the store, all on the `labs` engine.
 
 pub mod cli;
+pub mod error;
 pub mod recording;
 pub mod runs;
 pub mod store;

@@ -1,9 +1,6 @@
-use clap::Parser;
-use policylab::cli::Cli;
-
 fn main() -> std::process::ExitCode {
-    let cli = Cli::parse();
-    match policylab::cli::run(cli) {
+    let matches = policylab::cli::command().get_matches();
+    match policylab::cli::run(matches) {
         Ok(()) => std::process::ExitCode::SUCCESS,
         Err(error) => {
             eprintln!("error: {error}");

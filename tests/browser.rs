@@ -8,6 +8,7 @@ mod common;
 use common::Server;
 use fantoccini::actions::{InputSource, MOUSE_BUTTON_LEFT, MouseActions, PointerAction};
 use fantoccini::{Client, ClientBuilder, Locator};
+use policylab::runs::registry;
 use serde_json::{Value, json};
 use std::net::TcpListener;
 use std::process::{Child, Command, Stdio};
@@ -343,42 +344,46 @@ async fn cells_unlike_their_values(
     found.as_array().unwrap().clone()
 }
 
+/// The home page lists every lab of the registry, grouped in the lecture's order, and every
+/// page's navigation reaches every lab in one click.
 #[tokio::test]
-async fn home_page_links_every_lab() {
+async fn home_page_and_every_pages_navigation_link_every_lab_in_the_lectures_order() {
     let Session {
         _turn,
         server,
         _driver,
         client,
     } = session().await;
+    let every_lab: Vec<&str> = registry::LABS.iter().map(|lab| lab.path).collect();
     client.goto(&server.url("/")).await.unwrap();
-    let links = client.find_all(Locator::Css(".lab-list a")).await.unwrap();
-    let mut hrefs = Vec::new();
-    for link in links {
-        hrefs.push(link.attr("href").await.unwrap().unwrap());
-    }
-    assert_eq!(
-        hrefs,
-        [
-            "/lab/ppo",
-            "/lab/gae",
-            "/lab/theory/is",
-            "/lab/theory/surrogate",
-            "/lab/theory/clip",
-            "/lab/demonstrate",
-            "/lab/bc",
-            "/lab/dagger",
-            "/lab/irl",
-            "/lab/gail",
-            "/lab/apprenticeship",
-            "/lab/compounding",
-            "/lab/compare",
-            "/lab/editor"
-        ]
-    );
-    for href in &hrefs {
-        let status = reqwest::get(server.url(href)).await.unwrap().status();
-        assert_eq!(status, 200, "{href}");
+    let listed = eval(
+        &client,
+        "return [...document.querySelectorAll('.lab-list a')].map((a) => a.getAttribute('href'));",
+    )
+    .await;
+    assert_eq!(listed, json!(every_lab));
+    let groups = eval(
+        &client,
+        "return [...document.querySelectorAll('main h2')].map((h) => h.textContent);",
+    )
+    .await;
+    let lecture: Vec<&str> = registry::Group::ALL.iter().map(|g| g.title()).collect();
+    assert_eq!(groups, json!(lecture));
+    for path in &every_lab {
+        let page = reqwest::get(server.url(path)).await.unwrap();
+        assert_eq!(page.status(), 200, "{path}");
+        let html = page.text().await.unwrap();
+        let nav = html
+            .split("<nav")
+            .nth(1)
+            .and_then(|n| n.split("</nav>").next());
+        let nav = nav.unwrap_or_else(|| panic!("{path} has no navigation"));
+        for other in &every_lab {
+            assert!(
+                nav.contains(&format!("href=\"{other}\"")),
+                "{path}'s navigation lacks {other}"
+            );
+        }
     }
     finish(client, "home").await;
 }
@@ -434,25 +439,36 @@ async fn gae_lab_shows_the_engines_advantages() {
     finish(client, "gae").await;
 }
 
+/// A CartPole run on the PPO page that goes on for long, once it has drawn three points; its id.
+async fn long_ppo_run(server: &Server, client: &Client) -> String {
+    start_lab(
+        client,
+        &server.url("/lab/ppo?env=cartpole&algo=ppo-clip&seed=4&total_steps=2000000"),
+    )
+    .await;
+    wait_for(
+        client,
+        "return +(document.querySelector('[data-chart=\"mean return\"]').dataset.points || 0) >= 3;",
+        "three points on the return chart",
+    )
+    .await;
+    let id = eval(
+        client,
+        "return document.getElementById('ppo-lab').dataset.run;",
+    )
+    .await;
+    id.as_str().unwrap().to_string()
+}
+
 #[tokio::test]
-async fn ppo_lab_draws_the_runs_metrics_and_steers_it() {
+async fn ppo_lab_reset_repeats_the_seed_and_draws_the_servers_returns() {
     let Session {
         _turn,
         server,
         _driver,
         client,
     } = session().await;
-    start_lab(
-        &client,
-        &server.url("/lab/ppo?env=cartpole&algo=ppo-clip&seed=4&total_steps=2000000"),
-    )
-    .await;
-    wait_for(
-        &client,
-        "return +(document.querySelector('[data-chart=\"mean return\"]').dataset.points || 0) >= 3;",
-        "three points on the return chart",
-    )
-    .await;
+    long_ppo_run(&server, &client).await;
     wait_for_the_canvas_to_move(&client, "env-view").await;
     // Reset starts the same seed again: the first ten returns repeat, and the old run stops.
     wait_for(
@@ -499,6 +515,18 @@ async fn ppo_lab_draws_the_runs_metrics_and_steers_it() {
         "the page draws the server's returns"
     );
 
+    finish(client, "ppo-reset").await;
+}
+
+#[tokio::test]
+async fn ppo_lab_paused_ends_on_the_last_metric_and_a_single_update_adds_one() {
+    let Session {
+        _turn,
+        server,
+        _driver,
+        client,
+    } = session().await;
+    let id = long_ppo_run(&server, &client).await;
     // Paused, the chart's last point is the run's last metric.
     click(&client, "pause").await;
     wait_for_state(&server, &id, &["paused"]).await;
@@ -540,6 +568,18 @@ async fn ppo_lab_draws_the_runs_metrics_and_steers_it() {
         "and then it stays paused"
     );
 
+    finish(client, "ppo-paused").await;
+}
+
+#[tokio::test]
+async fn ppo_lab_applies_a_moved_epsilon_and_marks_the_charts() {
+    let Session {
+        _turn,
+        server,
+        _driver,
+        client,
+    } = session().await;
+    let id = long_ppo_run(&server, &client).await;
     // Move epsilon: the server applies it and the charts mark the moment.
     click(&client, "pause").await;
     eval(&client, "const s = document.querySelector('[data-param=clip_eps] input'); s.value = 400; s.dispatchEvent(new Event('change'));").await;
@@ -560,6 +600,18 @@ async fn ppo_lab_draws_the_runs_metrics_and_steers_it() {
     .await;
     clean_screenshot(&client, "ppo-running").await;
 
+    finish(client, "ppo-epsilon").await;
+}
+
+#[tokio::test]
+async fn ppo_lab_links_rerun_to_the_proxy_and_the_runs_recording() {
+    let Session {
+        _turn,
+        server,
+        _driver,
+        client,
+    } = session().await;
+    let id = long_ppo_run(&server, &client).await;
     // "Open in Rerun" carries the proxy's address and the run's recording id.
     let href = eval(
         &client,
@@ -583,6 +635,25 @@ async fn ppo_lab_draws_the_runs_metrics_and_steers_it() {
     );
     assert!(href.contains(&format!("recording_id={id}")), "{href}");
 
+    finish(client, "ppo-rerun-link").await;
+}
+
+#[tokio::test]
+async fn ppo_lab_address_reproduces_the_configuration_and_leaving_stops_the_run() {
+    let Session {
+        _turn,
+        server,
+        _driver,
+        client,
+    } = session().await;
+    let id = long_ppo_run(&server, &client).await;
+    eval(&client, "const s = document.querySelector('[data-param=clip_eps] input'); s.value = 400; s.dispatchEvent(new Event('change'));").await;
+    wait_for(
+        &client,
+        "return document.getElementById('status').textContent.startsWith('clip_eps set to 0.4');",
+        "the acknowledged change",
+    )
+    .await;
     let copied = client.current_url().await.unwrap();
     assert!(copied.as_str().contains("clip_eps=0.4"), "{copied}");
 
@@ -600,6 +671,18 @@ async fn ppo_lab_draws_the_runs_metrics_and_steers_it() {
         "4"
     );
 
+    finish(client, "ppo-address").await;
+}
+
+#[tokio::test]
+async fn ppo_lab_preset_sets_the_sliders_it_names() {
+    let Session {
+        _turn,
+        server,
+        _driver,
+        client,
+    } = session().await;
+    client.goto(&server.url("/lab/ppo")).await.unwrap();
     // A preset sets the sliders it names.
     wait_for(
         &client,
@@ -630,10 +713,39 @@ async fn ppo_lab_draws_the_runs_metrics_and_steers_it() {
         "the preset turns learning-rate annealing off"
     );
 
+    finish(client, "ppo-preset").await;
+}
+
+#[tokio::test]
+async fn ppo_lab_slider_over_decades_starts_at_a_small_step() {
+    let Session {
+        _turn,
+        server,
+        _driver,
+        client,
+    } = session().await;
+    client.goto(&server.url("/lab/ppo")).await.unwrap();
+    wait_for(
+        &client,
+        "return !!document.querySelector('[data-param=learning_rate] input');",
+        "the learning-rate slider",
+    )
+    .await;
     // A slider spanning decades: its first notch above 0 is a small number, not a tenth of the range.
     let notch = eval(&client, "const s = document.querySelector('[data-param=learning_rate] input'); s.value = 1; s.dispatchEvent(new Event('input')); return document.querySelector('[data-param=learning_rate] .value').textContent;").await;
     assert_eq!(notch, "1.00e-4");
 
+    finish(client, "ppo-log-slider").await;
+}
+
+#[tokio::test]
+async fn ppo_lab_bundle_reruns_from_its_command_line_to_the_same_metrics() {
+    let Session {
+        _turn,
+        server,
+        _driver,
+        client,
+    } = session().await;
     // The bundle the page downloads reruns, from its command line, to the same metrics.
     client
         .goto(
@@ -705,6 +817,17 @@ async fn ppo_lab_draws_the_runs_metrics_and_steers_it() {
         metrics
     );
 
+    finish(client, "ppo-bundle").await;
+}
+
+#[tokio::test]
+async fn ppo_lab_gridworld_run_draws_the_servers_value_map() {
+    let Session {
+        _turn,
+        server,
+        _driver,
+        client,
+    } = session().await;
     // A gridworld run shows the value map the server computed, cell by cell, and the agent.
     client
         .goto(&server.url(
@@ -2566,7 +2689,14 @@ async fn every_lab_page_loads_in_300_kb_and_reloads_in_30() {
         .collect::<std::collections::BTreeSet<_>>()
         .into_iter()
         .collect();
-    assert!(pages.len() >= 14, "{pages:?}");
+    assert_eq!(
+        pages.len(),
+        registry::LABS
+            .iter()
+            .filter(|lab| lab.path.starts_with("/lab/"))
+            .count(),
+        "{pages:?}"
+    );
     let mut weights = Vec::new();
     for page in pages {
         let (_driver, client) = browser().await;

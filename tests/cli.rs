@@ -1,5 +1,6 @@
 //! The `policylab` binary from the outside: its commands, their JSON and their errors.
 
+use policylab::runs::registry::{self, Runner};
 use serde_json::Value;
 use std::io::Write;
 use std::process::{Command, Output, Stdio};
@@ -62,29 +63,42 @@ fn assert_clear_errors(cases: &[(&[&str], &str)]) {
     }
 }
 
+/// Each lab's subcommand as the registry declares it: `theory LAB` or `NAME`.
+fn lab_commands() -> Vec<Vec<&'static str>> {
+    registry::LABS
+        .iter()
+        .filter_map(|lab| {
+            let command = lab.command?;
+            Some(match command.runner {
+                Runner::Theory(theory) => vec!["theory", theory.name()],
+                _ => vec![lab.name],
+            })
+        })
+        .collect()
+}
+
 #[test]
-fn help_lists_the_subcommands() {
+fn help_lists_the_tools_and_every_labs_subcommand() {
     let output = policylab(&["--help"]);
     let text = String::from_utf8_lossy(&output.stdout);
-    for command in [
-        "serve",
-        "simulate",
-        "train",
-        "gae",
-        "theory",
-        "bc",
-        "dagger",
-        "compounding",
-        "demonstrate",
-        "irl",
-        "apprenticeship",
-        "gail",
-        "bench",
-    ] {
+    let theory = String::from_utf8_lossy(&policylab(&["theory", "--help"]).stdout).into_owned();
+    let tools = ["serve", "simulate", "train", "gae", "theory", "bench"];
+    assert!(lab_commands().len() >= 10, "{:?}", lab_commands());
+    for command in lab_commands() {
+        let (listing, name) = match command[..] {
+            ["theory", name] => (&theory, name),
+            [name] => (&text.to_string(), name),
+            _ => unreachable!(),
+        };
         assert!(
-            text.contains(command),
-            "--help should list {command}:\n{text}"
+            listing
+                .lines()
+                .any(|l| l.trim_start().starts_with(&format!("{name} "))),
+            "--help should list {command:?}:\n{listing}"
         );
+    }
+    for tool in tools {
+        assert!(text.contains(tool), "--help should list {tool}:\n{text}");
     }
 }
 
@@ -450,7 +464,10 @@ fn train_rejects_bad_parameters_by_name_and_range() {
             "clip_eps = 3 is out of range: allowed 0 to 1",
         ),
         (&["train", "--set", "clip=0.1"], "unknown parameter 'clip'"),
-        (&["train", "--algo", "ppo"], "unknown algorithm 'ppo'"),
+        (
+            &["train", "--algo", "ppo"],
+            "invalid value 'ppo' for '--algo",
+        ),
         (&["train", "--seeds", "5-2"], "must go upwards"),
     ];
     for (args, message) in cases {
@@ -664,7 +681,7 @@ fn theory_names_a_bad_gamma_or_map() {
         ),
         (
             &["theory", "clip", "--clip_eps", "3"],
-            "--clip_eps: clip_eps = 3 is out of range",
+            "--clip-eps: clip_eps = 3 is out of range",
         ),
     ]);
 }
@@ -1035,35 +1052,76 @@ fn gail_names_what_is_wrong() {
     ]);
 }
 
-/// Each lab command's `--help` is its own: every parameter with its meaning, default and range.
+/// Each lab command's `--help` is generated from its schema: every parameter that `--list`
+/// prints is there under its kebab-case flag, with its meaning, default and range.
 #[test]
-fn a_lab_commands_help_lists_its_parameters_with_defaults_and_ranges() {
-    for (command, line) in [
-        ("bc", "--l2 <VALUE>"),
-        ("dagger", "--labels_per_round <VALUE>"),
-        ("compounding", "--max_horizon <VALUE>"),
-        ("gail", "--reward_form <VALUE>"),
-        ("irl", "--horizon <VALUE>"),
-        ("apprenticeship", "--max_iterations <VALUE>"),
-    ] {
-        let output = policylab(&[command, "--help"]);
-        assert!(output.status.success(), "{command} --help");
+fn every_lab_commands_help_lists_each_parameter_with_its_default_and_range() {
+    for command in lab_commands() {
+        let with = |flag: &'static str| [command.clone(), vec![flag]].concat();
+        let listed: Value = serde_json::from_slice(&policylab(&with("--list")).stdout)
+            .unwrap_or_else(|e| panic!("{command:?} --list: {e}"));
+        let output = policylab(&with("--help"));
+        assert!(output.status.success(), "{command:?} --help");
         let help = String::from_utf8(output.stdout).unwrap();
-        let listed = help
-            .lines()
-            .find(|l| l.contains(line))
-            .unwrap_or_else(|| panic!("{command} --help lacks {line}:\n{help}"));
-        assert!(
-            listed.contains("[default: ") && listed.contains(" to "),
-            "{listed}"
-        );
+        for spec in listed.as_array().unwrap() {
+            let name = spec["name"].as_str().unwrap();
+            let flag = format!("--{} <VALUE>", name.replace('_', "-"));
+            let line = help
+                .lines()
+                .find(|l| l.contains(&flag))
+                .unwrap_or_else(|| panic!("{command:?} --help lacks {flag}:\n{help}"));
+            let default: f64 = line
+                .split("[default: ")
+                .nth(1)
+                .and_then(|rest| rest.split(',').next())
+                .and_then(|d| d.parse().ok())
+                .unwrap_or_else(|| panic!("{command:?}: no default in {line}"));
+            assert_eq!(
+                Some(default),
+                spec["default"].as_f64(),
+                "{command:?}: {line}"
+            );
+            assert!(line.contains(spec["help"].as_str().unwrap()), "{line}");
+        }
     }
     let help = String::from_utf8(policylab(&["compounding", "--help"]).stdout).unwrap();
-    let horizon = help.lines().find(|l| l.contains("--max_horizon")).unwrap();
+    let horizon = help.lines().find(|l| l.contains("--max-horizon")).unwrap();
     assert_eq!(
         horizon.split_whitespace().collect::<Vec<_>>().join(" "),
-        "--max_horizon <VALUE> the longest horizon T [default: 60, 2 to 10000]"
+        "--max-horizon <VALUE> the longest horizon T [default: 60, 2 to 10000]"
     );
+}
+
+/// A parameter's flag is kebab-case, and the schema's snake_case name means the same.
+#[test]
+fn a_parameter_answers_to_its_kebab_case_flag_and_its_schema_name() {
+    let run = |flag: &str| {
+        let output = policylab(&["compounding", flag, "12", "--json"]);
+        assert!(
+            output.status.success(),
+            "{flag}: {}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+        let figures: Value = serde_json::from_slice(&output.stdout).unwrap();
+        figures["bc"]["horizons"]
+            .as_array()
+            .unwrap()
+            .last()
+            .unwrap()["horizon"]
+            .clone()
+    };
+    assert_eq!(run("--max-horizon"), 12);
+    assert_eq!(run("--max_horizon"), 12);
+    let clip_eps_after = |name: &str| {
+        let assignment = format!("{name}=0.3");
+        let output = policylab(&["train", "--set", &assignment, "--steps", "1000", "--json"]);
+        let text = String::from_utf8_lossy(&output.stdout);
+        let summary: Value = serde_json::from_str(text.lines().last()?).ok()?;
+        summary["summary"]["params"]["clip_eps"].as_f64()
+    };
+    assert_eq!(clip_eps_after("clip-eps"), Some(0.3));
+    assert_eq!(clip_eps_after("clip_eps"), Some(0.3));
+    assert_eq!(clip_eps_after("clip-epsilon"), None);
 }
 
 /// Piped into a reader that stops after a line, a command ends by the broken pipe's signal, as

@@ -78,10 +78,6 @@ async fn assets_revalidate_to_304_and_vendored_ones_are_immutable() {
 fn the_start_message_says_who_can_reach_the_server() {
     use std::io::{BufRead, BufReader};
     let data = std::env::temp_dir().join(format!("policylab-host-{}", std::process::id()));
-    let ports = [
-        common::free_port().to_string(),
-        common::free_port().to_string(),
-    ];
     for (host, expected) in [
         ("0.0.0.0", "Open to the network"),
         ("127.0.0.1", "--host 0.0.0.0 opens it to a classroom"),
@@ -97,7 +93,6 @@ fn the_start_message_says_who_can_reach_the_server() {
                 "--data-dir",
             ])
             .arg(&data)
-            .args(["--rerun-port", &ports[0], "--viewer-port", &ports[1]])
             .stdout(std::process::Stdio::piped())
             .spawn()
             .unwrap();

@@ -1,5 +1,5 @@
-//! A lab job: anything a lab executes step by step (a policy-gradient trainer, an exact solver,
-//! later BC, DAgger and IRL). A job declares once which scalars and views it reports; each
+//! A lab job: anything a lab executes step by step (a policy-gradient trainer, value
+//! iteration, behavioral cloning, DAgger, MaxEnt IRL, apprenticeship learning, GAIL). A job declares once which scalars and views it reports; each
 //! `step()` does one unit of work and returns their values. Whoever drives the job (the run
 //! manager, the command line, a test) reads the declarations, so a new lab needs no list of
 //! metric names anywhere else.
@@ -169,6 +169,24 @@ impl<E: Watchable> Animation for EnvAnimation<E> {
             action,
             episode_ended: outcome.episode_ended(),
         })
+    }
+}
+
+/// What a run's job declared it reports: the names every viewer, file and recording use.
+#[derive(Debug, Clone, Serialize)]
+pub struct JobOutline {
+    pub progress: &'static str,
+    pub scalars: Vec<ScalarSpec>,
+    pub views: Vec<ViewSpec>,
+}
+
+impl JobOutline {
+    pub fn of(job: &dyn Job) -> JobOutline {
+        JobOutline {
+            progress: job.progress_name(),
+            scalars: job.scalars().to_vec(),
+            views: job.views().to_vec(),
+        }
     }
 }
 

@@ -1,8 +1,8 @@
 //! `policylab bench`: speed figures of the engine, printed as JSON or a table. Figures, not
 //! pass/fail: compare them over time on the same machine.
 
-use crate::runs::catalogue::{Environment, Lab};
 use crate::runs::headless::{RunPlan, quartiles, run_seed};
+use crate::runs::registry::{self, Environment};
 use labs::env::cartpole::CartPole;
 use labs::env::vec_env::VecEnv;
 use labs::nn::mlp::{Activation, Mlp, MlpConfig, Tape};
@@ -295,7 +295,7 @@ fn nn_forward_backward() -> Value {
 /// headline adds (the web lab leaves it off so that the epsilon slider means what it shows).
 fn solve_figures(algorithm: Algorithm, extra: &[&str]) -> Result<Value, String> {
     let assignments: Vec<String> = extra.iter().map(|s| s.to_string()).collect();
-    let lab = Lab::PolicyGradient(algorithm);
+    let lab = registry::run_kind(algorithm.name())?;
     let params =
         super::train::build_params(lab, Environment::CartPole, &assignments, Some(BUDGET))?;
     let mut seeds = Vec::new();

@@ -16,16 +16,6 @@ use labs::irl::job::{gail_on_cartpole, gail_on_gridworld};
 use labs::irl::lab::on_the_map;
 use labs::params::{ParamSpec, ParamValues};
 
-/// `--help` is the lab's own, listing its parameters, so the command leaves it to them.
-#[derive(Debug, clap::Args)]
-#[command(disable_help_flag = true)]
-pub struct ImitationArgs {
-    /// --env, --map, --demos, --seed, --json, --list (the parameters) and one --NAME VALUE per
-    /// parameter.
-    #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
-    pub options: Vec<String>,
-}
-
 /// A demonstrations file as the lab exports it (`GET /api/demonstrations/export`): `env`, the
 /// gridworld's `map_text`, and `trajectories` in the imitation library's shape (`obs`, `acts`,
 /// `rews`, `terminal`). A bare `{"trajectories": [...]}` is read too.
@@ -146,15 +136,14 @@ fn student_file(options: &[String]) -> Option<&str> {
     options.get(at + 1).map(String::as_str)
 }
 
-pub fn run(lab: ImitationLab, args: &ImitationArgs) -> Result<(), String> {
-    if let Some(path) = student_file(&args.options) {
+pub fn run(lab: ImitationLab, options: &[String]) -> Result<(), String> {
+    if let Some(path) = student_file(options) {
         if lab != ImitationLab::Dagger {
             return Err(
                 "--student replays a DAgger session: policylab dagger --student FILE".into(),
             );
         }
-        let others: Vec<&str> = args
-            .options
+        let others: Vec<&str> = options
             .iter()
             .map(String::as_str)
             .filter(|&o| !["--student", path, "--json"].contains(&o))
@@ -167,12 +156,7 @@ pub fn run(lab: ImitationLab, args: &ImitationArgs) -> Result<(), String> {
         }
         return replay_student_session(path);
     }
-    let Some(inputs) = parse_inputs(
-        lab.name(),
-        lab.default_map(),
-        |g| lab.schema(g),
-        &args.options,
-    )?
+    let Some(inputs) = parse_inputs(lab.name(), lab.default_map(), |g| lab.schema(g), options)?
     else {
         return Ok(());
     };
@@ -245,11 +229,11 @@ fn parse_inputs(
 }
 
 /// `policylab gail`: a whole GAIL run, from the scripted expert or from `--demos`.
-pub fn run_gail(args: &ImitationArgs) -> Result<(), String> {
-    if student_file(&args.options).is_some() {
+pub fn run_gail(options: &[String]) -> Result<(), String> {
+    if student_file(options).is_some() {
         return Err("--student replays a DAgger session: policylab dagger --student FILE".into());
     }
-    let Some(inputs) = parse_inputs("gail", "small", gail::schema, &args.options)? else {
+    let Some(inputs) = parse_inputs("gail", "small", gail::schema, options)? else {
         return Ok(());
     };
     let Inputs {

@@ -14,16 +14,6 @@ use labs::irl::lab::{
     apprenticeship_schema, schema,
 };
 
-/// `--help` is the lab's own, listing its parameters, so the command leaves it to them.
-#[derive(Debug, clap::Args)]
-#[command(disable_help_flag = true)]
-pub struct IrlArgs {
-    /// --map, --demos or --expert optimal, --features, --transfer-map, --seed, --json, --list
-    /// and one --NAME VALUE per parameter.
-    #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
-    pub options: Vec<String>,
-}
-
 fn options(opening: Opening) -> Vec<Arg> {
     vec![
         Arg::new("map").long("map").help(format!(
@@ -129,8 +119,8 @@ impl Inputs {
     }
 }
 
-pub fn run(args: &IrlArgs) -> Result<(), String> {
-    let Some(input) = inputs("irl", IRL_OPENING, schema(), &args.options)? else {
+pub fn run(options: &[String]) -> Result<(), String> {
+    let Some(input) = inputs("irl", IRL_OPENING, schema(), options)? else {
         return Ok(());
     };
     let mut session = input.apply(IrlSession::new)?;
@@ -149,12 +139,12 @@ pub fn run(args: &IrlArgs) -> Result<(), String> {
 }
 
 /// `policylab apprenticeship`: the projection method from the same inputs as `irl`.
-pub fn run_apprenticeship(args: &IrlArgs) -> Result<(), String> {
+pub fn run_apprenticeship(options: &[String]) -> Result<(), String> {
     let Some(input) = inputs(
         "apprenticeship",
         APPRENTICESHIP_OPENING,
         apprenticeship_schema(),
-        &args.options,
+        options,
     )?
     else {
         return Ok(());

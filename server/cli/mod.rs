@@ -13,9 +13,10 @@ mod theory;
 mod train;
 mod watch_bench;
 
-use clap::{Parser, Subcommand};
-use labs::imitation::lab::ImitationLab;
+use crate::runs::registry::{self, LabCommand, LabSpec, Runner};
+use clap::{Arg, ArgMatches, CommandFactory, FromArgMatches, Parser, Subcommand};
 
+/// The tools' subcommands; each lab's own are added from the registry (`command`).
 #[derive(Debug, Parser)]
 #[command(
     name = "policylab",
@@ -33,30 +34,58 @@ pub enum Command {
     Serve(serve::ServeArgs),
     /// Roll out a fixed action sequence and print every step.
     Simulate(simulate::SimulateArgs),
-    /// Run a lab headless (a policy-gradient agent, or value iteration), printing metrics per step.
+    /// Run any kind of run headless (a policy-gradient agent, value iteration, or an imitation
+    /// or inverse-RL lab's job), printing metrics per step.
     Train(train::TrainArgs),
     /// Compute GAE advantages, returns and TD residuals of one rollout read as JSON on stdin.
     Gae(gae::GaeArgs),
-    /// An exact theory lab (is, surrogate, gae-bias, clip), as JSON.
-    Theory(theory::TheoryArgs),
-    /// Behavioral cloning from the scripted expert or from demonstrations, as JSON.
-    Bc(imitation::ImitationArgs),
-    /// DAgger with the scripted expert, round by round, beside BC on as many labels, as JSON.
-    Dagger(imitation::ImitationArgs),
-    /// The compounding-error experiment on a gridworld: BC and DAgger against T, as JSON.
-    Compounding(imitation::ImitationArgs),
-    /// The scripted expert's demonstrations, as a file that --demos and the lab import.
-    Demonstrate(imitation::ImitationArgs),
-    /// MaxEnt IRL on a gridworld: the recovered reward, the visits, and its transfer, as JSON.
-    Irl(irl::IrlArgs),
-    /// Apprenticeship learning by projection (Abbeel and Ng): the mixture matching the
-    /// demonstrations' features, as JSON.
-    Apprenticeship(irl::IrlArgs),
-    /// GAIL (Ho and Ermon): PPO on a discriminator's reward, imitating the scripted expert or
-    /// demonstrations, as JSON.
-    Gail(imitation::ImitationArgs),
     /// Measure the engine's speed and print the figures.
     Bench(bench::BenchArgs),
+}
+
+/// The whole command line: the tools, `theory LAB` for each theory lab, and `NAME` for each
+/// other lab with a command. A lab's options are its schema's, so its `--help` is its own.
+pub fn command() -> clap::Command {
+    let with_command = || {
+        registry::LABS
+            .iter()
+            .filter_map(|lab| lab.command.map(|command| (lab, command)))
+    };
+    let theory = clap::Command::new("theory")
+        .about("An exact theory lab, as JSON")
+        .subcommand_required(true)
+        .subcommands(
+            with_command()
+                .filter_map(|(_, command)| theory_lab(command))
+                .map(|(lab, about)| lab_subcommand(lab.name(), about)),
+        );
+    with_command()
+        .filter(|(_, command)| theory_lab(*command).is_none())
+        .fold(Cli::command().subcommand(theory), |cli, (lab, command)| {
+            cli.subcommand(lab_subcommand(lab.name, command.about))
+        })
+}
+
+fn theory_lab(command: LabCommand) -> Option<(labs::theory::TheoryLab, &'static str)> {
+    match command.runner {
+        Runner::Theory(lab) => Some((lab, command.about)),
+        _ => None,
+    }
+}
+
+/// A lab's subcommand: its options are read by its runner, against the lab's schema.
+fn lab_subcommand(name: &'static str, about: &'static str) -> clap::Command {
+    clap::Command::new(name)
+        .about(about)
+        .disable_help_flag(true)
+        .arg(
+            Arg::new("options")
+                .num_args(0..)
+                .trailing_var_arg(true)
+                .allow_hyphen_values(true)
+                .value_name("OPTIONS")
+                .help("the lab's options: `--help` lists them with their defaults and ranges"),
+        )
 }
 
 /// A command whose output is piped into a reader that stops early (`policylab train --json |
@@ -70,7 +99,46 @@ fn end_quietly_when_the_reader_leaves() {
     }
 }
 
-pub fn run(cli: Cli) -> Result<(), String> {
+/// The options after a lab's subcommand.
+fn options_of(matches: &ArgMatches) -> Vec<String> {
+    matches
+        .get_many::<String>("options")
+        .map(|given| given.cloned().collect())
+        .unwrap_or_default()
+}
+
+/// The lab whose subcommand was given, with its options.
+fn lab_invoked(matches: &ArgMatches) -> Option<(&'static LabSpec, Runner, Vec<String>)> {
+    let (name, matches) = match matches.subcommand()? {
+        ("theory", theory) => theory.subcommand()?,
+        given => given,
+    };
+    registry::LABS.iter().find_map(|lab| {
+        let command = lab.command?;
+        let own_name = match command.runner {
+            Runner::Theory(theory) => theory.name(),
+            _ => lab.name,
+        };
+        (own_name == name).then(|| (lab, command.runner, options_of(matches)))
+    })
+}
+
+fn run_lab(runner: Runner, options: &[String]) -> Result<(), String> {
+    match runner {
+        Runner::Theory(lab) => theory::run(lab, options),
+        Runner::Imitation(lab) => imitation::run(lab, options),
+        Runner::Gail => imitation::run_gail(options),
+        Runner::Irl => irl::run(options),
+        Runner::Apprenticeship => irl::run_apprenticeship(options),
+    }
+}
+
+pub fn run(matches: ArgMatches) -> Result<(), String> {
+    if let Some((_, runner, options)) = lab_invoked(&matches) {
+        end_quietly_when_the_reader_leaves();
+        return run_lab(runner, &options);
+    }
+    let cli = Cli::from_arg_matches(&matches).map_err(|e| e.to_string())?;
     // No command is `serve` with its defaults, which clap alone defines.
     let command = cli
         .command
@@ -84,14 +152,6 @@ pub fn run(cli: Cli) -> Result<(), String> {
         Command::Simulate(args) => simulate::run(&args),
         Command::Train(args) => train::run(&args),
         Command::Gae(_) => gae::run(std::io::stdin().lock()),
-        Command::Theory(args) => theory::run(&args),
-        Command::Bc(args) => imitation::run(ImitationLab::Bc, &args),
-        Command::Dagger(args) => imitation::run(ImitationLab::Dagger, &args),
-        Command::Compounding(args) => imitation::run(ImitationLab::Compounding, &args),
-        Command::Demonstrate(args) => imitation::run(ImitationLab::Demonstrate, &args),
-        Command::Irl(args) => irl::run(&args),
-        Command::Apprenticeship(args) => irl::run_apprenticeship(&args),
-        Command::Gail(args) => imitation::run_gail(&args),
         Command::Bench(args) => bench::run(&args),
     }
 }

@@ -11,6 +11,7 @@ fn common(command: Command) -> Command {
         .arg(
             Arg::new("seed")
                 .long("seed")
+                .value_name("SEED")
                 .value_parser(clap::value_parser!(u64))
                 .default_value("0"),
         )
@@ -36,13 +37,22 @@ fn allowed(spec: &ParamSpec) -> String {
     }
 }
 
-/// The command `bin_name` with its own options `own`, the common ones and one per parameter.
+/// A parameter's flag: kebab-case, as command lines write it (`--clip-eps`).
+pub fn flag(name: &str) -> String {
+    name.replace('_', "-")
+}
+
+/// The command `bin_name` with its own options `own`, the common ones and one per parameter,
+/// each under its kebab-case flag and, as an alias, the schema's snake_case name.
 pub fn command(bin_name: String, own: Vec<Arg>, schema: &[ParamSpec]) -> Command {
     let mut command = common(Command::new("lab").bin_name(bin_name).no_binary_name(true)).args(own);
     for spec in schema {
+        let flag = flag(spec.name);
+        let alias = (flag != spec.name).then_some(spec.name);
         command = command.arg(
             Arg::new(spec.name)
-                .long(spec.name)
+                .long(flag)
+                .aliases(alias)
                 .value_name("VALUE")
                 .help(format!(
                     "{} [default: {}, {}]",
@@ -89,7 +99,7 @@ pub fn parse(
         if let Some(value) = matches.get_one::<String>(name) {
             params
                 .assign(&format!("{name}={value}"))
-                .map_err(|e| format!("--{name}: {e}"))?;
+                .map_err(|e| format!("--{}: {e}", flag(name)))?;
         }
     }
     let seed = *matches

@@ -15,10 +15,10 @@ pub struct ServeArgs {
     /// Where runs, demonstrations and recordings are kept.
     #[arg(long, default_value = "data")]
     pub data_dir: PathBuf,
-    /// Port of the Rerun gRPC proxy that live runs stream to.
+    /// Port of the Rerun gRPC proxy that live runs stream to (0: any free port).
     #[arg(long, default_value_t = 9876)]
     pub rerun_port: u16,
-    /// Port of the Rerun web viewer.
+    /// Port of the Rerun web viewer (0: any free port).
     #[arg(long, default_value_t = 9090)]
     pub viewer_port: u16,
     /// Memory the Rerun proxy may keep for late viewers, in MiB.

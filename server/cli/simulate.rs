@@ -1,7 +1,8 @@
 //! `policylab simulate`: one rollout of a given action sequence, printed step by step so that
 //! a student can check the dynamics by hand.
 
-use crate::runs::catalogue::{Environment, find_map};
+use crate::runs::catalogue::find_map;
+use crate::runs::registry::Environment;
 use labs::env::Env;
 use labs::env::cartpole::CartPole;
 use labs::env::gridworld::{Features, GridMap, Gridworld};

@@ -8,18 +8,7 @@ use clap::Arg;
 use labs::env::gridworld::GridLayout;
 use labs::theory::TheoryLab;
 
-#[derive(Debug, clap::Args)]
-pub struct TheoryArgs {
-    /// is, surrogate, gae-bias or clip.
-    pub lab: String,
-    /// The lab's options: --map, --seed, --json, --list (its parameters) and one --NAME VALUE
-    /// per parameter.
-    #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
-    pub options: Vec<String>,
-}
-
-pub fn run(args: &TheoryArgs) -> Result<(), String> {
-    let lab = TheoryLab::parse(&args.lab)?;
+pub fn run(lab: TheoryLab, options: &[String]) -> Result<(), String> {
     let map = Arg::new("map")
         .long("map")
         .help("a shipped map's name or a map file");
@@ -28,8 +17,7 @@ pub fn run(args: &TheoryArgs) -> Result<(), String> {
         vec![map],
         &lab.schema(),
     );
-    let Some((matches, params, seed)) =
-        schema_options::parse(command, &args.options, lab.schema())?
+    let Some((matches, params, seed)) = schema_options::parse(command, options, lab.schema())?
     else {
         return Ok(());
     };

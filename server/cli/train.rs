@@ -2,15 +2,15 @@
 //! summary, and `--seeds A-B` runs seeds on parallel threads and summarises across them; any
 //! other lab's job (value iteration) prints one JSON line per step and how it ended.
 
-use super::simulate::load_map;
+use crate::error::FieldError;
 use crate::recording::{Recorder, RunDescription, Sinks};
-use crate::runs::JobOutline;
-use crate::runs::catalogue::{Environment, Lab, RunConfig, RunRequest};
+use crate::runs::catalogue::{RunConfig, RunRequest};
 use crate::runs::export::{csv_header, csv_row};
 use crate::runs::headless::{
     ParamChange, RunPlan, SeedSummary, parse_change, quartiles, run_job, run_seed,
 };
-use labs::env::gridworld::GridMap;
+use crate::runs::registry::{self, Environment, RunKind};
+use labs::job::JobOutline;
 use labs::job::{StepReport, named_scalars};
 use labs::params::ParamValues;
 use labs::pg::job::step_report;
@@ -28,8 +28,9 @@ pub struct TrainArgs {
     /// Gridworld only: a shipped map name or a map file.
     #[arg(long)]
     pub map: Option<String>,
-    /// vpg, ppo-clip, ppo-kl, trpo, value-iteration, bc, dagger or irl.
-    #[arg(long, default_value = "ppo-clip")]
+    /// The kind of run: a policy-gradient algorithm, value iteration, or an imitation or
+    /// inverse-RL lab.
+    #[arg(long, default_value = "ppo-clip", value_parser = run_kinds())]
     pub algo: String,
     /// A parameter as name=value (repeatable); `policylab train --algo A --list` shows them.
     #[arg(long = "set", value_name = "NAME=VALUE")]
@@ -78,10 +79,15 @@ pub struct TrainArgs {
     pub until_solved: bool,
 }
 
+/// Every kind of run the registry declares, as `--algo`'s values.
+fn run_kinds() -> clap::builder::PossibleValuesParser {
+    clap::builder::PossibleValuesParser::new(registry::run_kinds().map(|kind| kind.name))
+}
+
 /// The lab's parameters: the schema's defaults, `--steps` where the lab has a step budget,
 /// then every `--set`.
 pub fn build_params(
-    lab: Lab,
+    lab: &RunKind,
     env: Environment,
     assignments: &[String],
     steps: Option<u64>,
@@ -93,67 +99,63 @@ pub fn build_params(
             .map_err(|e| format!("--steps: {e}"))?;
     }
     for assignment in assignments {
+        // A kebab-case name (`clip-eps=0.1`) is the schema's snake_case one.
+        let snake_case = match assignment.split_once('=') {
+            Some((name, value)) => format!("{}={value}", name.replace('-', "_")),
+            None => assignment.clone(),
+        };
         params
-            .assign(assignment)
+            .assign(&snake_case)
             .map_err(|e| format!("--set {assignment}: {e}"))?;
     }
     Ok(params)
 }
 
 fn build_config(args: &TrainArgs) -> Result<RunConfig, String> {
-    let lab = Lab::parse(&args.algo).map_err(|e| format!("--algo: {e}"))?;
+    let kind = registry::run_kind(&args.algo).map_err(|e| format!("--algo: {e}"))?;
     let env = Environment::parse(&args.env).map_err(|e| format!("--env: {e}"))?;
-    if !lab.runs_on(env) {
-        return Err(format!("--env: {} needs --env gridworld", lab.name()));
-    }
     let demonstrations = args
         .demos
         .as_deref()
         .map(super::imitation::read_demonstrations)
         .transpose()?;
     // Without --map, a gridworld is the one the demonstrations were recorded on.
-    let recorded_on = demonstrations.as_ref().and_then(|d| d.map_text.as_deref());
-    let grid = match (env, args.map.as_deref(), recorded_on) {
-        (Environment::CartPole, ..) => None,
-        (Environment::Gridworld, None, Some(text)) => {
-            Some(GridMap::parse(text).map_err(|e| format!("--demos: its map: {e}"))?)
-        }
-        (Environment::Gridworld, map, _) => Some(load_map(map)?),
-    };
-    let params = build_params(lab, env, &args.set, args.steps)?;
+    let recorded_on = demonstrations
+        .as_ref()
+        .and_then(|d| d.map_text.clone())
+        .filter(|_| args.map.is_none());
+    let params = build_params(kind, env, &args.set, args.steps)?;
     let request = RunRequest {
         env: args.env.clone(),
         map: args.map.clone(),
-        map_text: None,
+        map_text: recorded_on,
         algo: args.algo.clone(),
         params: params.iter().map(|(n, v)| (n.to_string(), v)).collect(),
         seed: args.seed,
         demonstrations: None,
-        features: matches!(lab, Lab::Irl | Lab::Apprenticeship).then(|| args.features.clone()),
+        features: kind.takes_features().then(|| args.features.clone()),
         transfer_map: args.transfer_map.clone(),
         train_delay_ms: None,
     };
-    let mut config = RunConfig {
-        request,
-        lab,
-        env,
-        params,
-        grid,
-        demonstrations: None,
-        features: labs::irl::lab::FeatureSet::parse(&args.features)
-            .map_err(|e| format!("--features: {e}"))?,
-        transfer: args
-            .transfer_map
-            .as_deref()
-            .map(|name| load_map(Some(name)).map_err(|e| e.replace("--map", "--transfer-map")))
-            .transpose()?,
-    };
+    let map_file =
+        |path: &str| std::fs::read_to_string(path).map_err(|e| format!("a readable file: {e}"));
+    let mut config = request.validate(&map_file).map_err(flag_error)?;
     if let Some(demonstrations) = demonstrations {
         config
             .learn_from(demonstrations)
             .map_err(|e| format!("--demos: {}", e.error))?;
     }
     Ok(config)
+}
+
+/// A request's error, named by the flag that set its field.
+fn flag_error(error: FieldError) -> String {
+    let flag = match error.field.as_str() {
+        "map_text" => "--demos: its map".to_string(),
+        field if field.starts_with("params") => "--set".to_string(),
+        field => format!("--{}", field.replace('_', "-")),
+    };
+    format!("{flag}: {}", error.error)
 }
 
 pub fn parse_seeds(text: &str) -> Result<Vec<u64>, String> {
@@ -173,7 +175,7 @@ pub fn parse_seeds(text: &str) -> Result<Vec<u64>, String> {
 
 pub fn run(args: &TrainArgs) -> Result<(), String> {
     if args.list {
-        let lab = Lab::parse(&args.algo).map_err(|e| format!("--algo: {e}"))?;
+        let lab = registry::run_kind(&args.algo).map_err(|e| format!("--algo: {e}"))?;
         let env = Environment::parse(&args.env).map_err(|e| format!("--env: {e}"))?;
         let schema = serde_json::to_string_pretty(&lab.schema(env)).expect("schemas serialise");
         println!("{schema}");
@@ -188,14 +190,9 @@ pub fn run(args: &TrainArgs) -> Result<(), String> {
     if let Some(dir) = &args.out {
         std::fs::create_dir_all(dir).map_err(|e| format!("--out {}: {e}", dir.display()))?;
     }
-    match config.lab {
-        Lab::PolicyGradient(algorithm) => train_seeds(&config, algorithm, &changes, args),
-        Lab::ValueIteration
-        | Lab::Bc
-        | Lab::Dagger
-        | Lab::Irl
-        | Lab::Gail
-        | Lab::Apprenticeship => run_lab_job(&config, &changes, args),
+    match config.lab.algorithm {
+        Some(algorithm) => train_seeds(&config, algorithm, &changes, args),
+        None => run_lab_job(&config, &changes, args),
     }
 }
 
@@ -250,7 +247,7 @@ fn start_recording(
         .duration_since(std::time::UNIX_EPOCH)
         .map_or(0, |d| d.as_secs());
     let id = format!("train-{started:x}-seed{}", config.request.seed);
-    let recorded = json!({ "env": args.env, "map": args.map, "algo": config.lab.name(), "seed": config.request.seed, "params": config.request.params, "at": args.at });
+    let recorded = json!({ "env": args.env, "map": args.map, "algo": config.lab.name, "seed": config.request.seed, "params": config.request.params, "at": args.at });
     let sinks = Sinks {
         path,
         proxy_url: args.rerun_url.as_deref(),
@@ -315,7 +312,7 @@ fn run_lab_job(
         recorder.finish();
     }
     csv.map_or(Ok(()), Csv::finish)?;
-    let summary = json!({ "summary": { "env": args.env, "algo": config.lab.name(), "params": config.request.params, "steps": steps, "ended": ended } });
+    let summary = json!({ "summary": { "env": args.env, "algo": config.lab.name, "params": config.request.params, "steps": steps, "ended": ended } });
     print_summary(&summary, args.json);
     Ok(())
 }

@@ -2,7 +2,7 @@
 //! per scalar group, and a panel per view of the kind it is (no gridworld panels for CartPole,
 //! no CartPole view for a gridworld), beside the text log.
 
-use crate::runs::JobOutline;
+use labs::job::JobOutline;
 use labs::job::ViewKind;
 use rerun::blueprint::{
     Blueprint, ContainerLike, Grid, Horizontal, Spatial2DView, TensorView, TextLogView,

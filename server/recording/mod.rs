@@ -12,8 +12,8 @@
 
 mod blueprint;
 
-use crate::runs::JobOutline;
 use labs::env::gridworld::GridMap;
+use labs::job::JobOutline;
 use labs::job::{GridLayers, ScalarSpec, StepReport, View, named_scalars};
 use rerun::{RecordingStream, RecordingStreamBuilder};
 use serde_json::Value;

@@ -4,7 +4,8 @@
 //! size. Each rejection names the
 //! parameters and the limit, so no single request can exhaust the memory of a shared server.
 
-use super::catalogue::{FieldError, Lab};
+use super::registry::RunKind;
+use crate::error::FieldError;
 use labs::env::gridworld::GridMap;
 use labs::params::ParamValues;
 use serde_json::json;
@@ -60,8 +61,8 @@ pub fn check_map(field: &str, map: &GridMap) -> Result<(), FieldError> {
 }
 
 /// A run's parameters taken together.
-pub fn check_run(lab: Lab, params: &ParamValues) -> Result<(), FieldError> {
-    if !matches!(lab, Lab::PolicyGradient(_) | Lab::Gail) {
+pub fn check_run(kind: &RunKind, params: &ParamValues) -> Result<(), FieldError> {
+    if !kind.trains_a_network {
         return Ok(());
     }
     let factors = ["num_envs", "num_steps", "hidden_size"];

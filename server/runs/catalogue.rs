@@ -1,168 +1,17 @@
-//! The one place that says which labs, environments and maps exist: a run request as the web
-//! or the command line sends it, checked against the lab's schema, and the job it builds.
+//! A run request as the web or the command line sends it, checked against its kind's schema
+//! (the registry declares the kinds), and the job it builds.
 
-use labs::env::cartpole::CartPole;
-use labs::env::gridworld::{Features, GridLayout, GridMap, Gridworld};
+use super::registry::{self, Environment, JobInputs, RunKind};
+use crate::error::FieldError;
+use labs::env::gridworld::GridMap;
 use labs::env::maps;
-use labs::imitation::job::{BcJob, DaggerJob};
-use labs::imitation::lab::{ImitationLab, Setting};
 use labs::imitation::trajectory::Trajectory;
-use labs::irl::gail;
-use labs::irl::job::{ApprenticeshipJob, IrlJob, gail_on_cartpole, gail_on_gridworld};
-use labs::irl::lab as irl;
 use labs::irl::lab::FeatureSet;
 use labs::job::Job;
-use labs::params::{ParamError, ParamSpec, ParamValues};
-use labs::pg::job::PolicyGradientJob;
-use labs::pg::schema::Algorithm;
-use labs::tabular::value_iteration::{self, ValueIterationJob};
+use labs::params::ParamValues;
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
 use std::collections::BTreeMap;
-
-/// The environments a run can use.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Environment {
-    CartPole,
-    Gridworld,
-}
-
-impl Environment {
-    pub const ALL: [Environment; 2] = [Environment::CartPole, Environment::Gridworld];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Environment::CartPole => "cartpole",
-            Environment::Gridworld => "gridworld",
-        }
-    }
-
-    pub fn names() -> String {
-        Self::ALL.map(Self::name).join(", ")
-    }
-
-    pub fn parse(name: &str) -> Result<Environment, String> {
-        Self::ALL
-            .into_iter()
-            .find(|e| e.name() == name)
-            .ok_or_else(|| format!("unknown environment '{name}' ({})", Self::names()))
-    }
-}
-
-/// What a run executes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Lab {
-    PolicyGradient(Algorithm),
-    /// Exact value iteration on a gridworld's model, one sweep per step.
-    ValueIteration,
-    /// Behavioral cloning of the scripted expert, one epoch per step.
-    Bc,
-    /// DAgger with the scripted expert, one round per step.
-    Dagger,
-    /// MaxEnt inverse RL on a gridworld, one iteration per step.
-    Irl,
-    /// GAIL: PPO on a discriminator's reward, one update per step.
-    Gail,
-    /// Apprenticeship learning by projection on a gridworld, one iteration per step.
-    Apprenticeship,
-}
-
-impl Lab {
-    pub const VALUE_ITERATION: &str = "value-iteration";
-
-    pub fn all() -> Vec<Lab> {
-        let mut labs: Vec<Lab> = Algorithm::ALL.map(Lab::PolicyGradient).to_vec();
-        labs.extend([
-            Lab::ValueIteration,
-            Lab::Bc,
-            Lab::Dagger,
-            Lab::Irl,
-            Lab::Gail,
-            Lab::Apprenticeship,
-        ]);
-        labs
-    }
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Lab::PolicyGradient(algorithm) => algorithm.name(),
-            Lab::ValueIteration => Self::VALUE_ITERATION,
-            Lab::Bc => ImitationLab::Bc.name(),
-            Lab::Dagger => ImitationLab::Dagger.name(),
-            Lab::Irl => "irl",
-            Lab::Gail => "gail",
-            Lab::Apprenticeship => "apprenticeship",
-        }
-    }
-
-    pub fn names() -> String {
-        Self::all()
-            .into_iter()
-            .map(Lab::name)
-            .collect::<Vec<_>>()
-            .join(", ")
-    }
-
-    pub fn parse(name: &str) -> Result<Lab, String> {
-        Self::all()
-            .into_iter()
-            .find(|lab| lab.name() == name)
-            .ok_or_else(|| format!("unknown algorithm '{name}' ({})", Self::names()))
-    }
-
-    /// The lab's parameters with their defaults on `env`.
-    pub fn schema(self, env: Environment) -> Vec<ParamSpec> {
-        match (self, env) {
-            (Lab::PolicyGradient(algorithm), Environment::CartPole) => algorithm.schema(),
-            (Lab::PolicyGradient(algorithm), Environment::Gridworld) => {
-                algorithm.gridworld_schema()
-            }
-            (Lab::ValueIteration, _) => value_iteration::schema(),
-            (Lab::Bc, env) => ImitationLab::Bc.schema(env == Environment::Gridworld),
-            (Lab::Dagger, env) => ImitationLab::Dagger.schema(env == Environment::Gridworld),
-            (Lab::Irl, _) => irl::schema(),
-            (Lab::Gail, env) => gail::schema(env == Environment::Gridworld),
-            // The page recomputes on every change; a run takes its parameters once.
-            (Lab::Apprenticeship, _) => irl::apprenticeship_schema()
-                .into_iter()
-                .map(|spec| ParamSpec {
-                    live: false,
-                    ..spec
-                })
-                .collect(),
-        }
-    }
-
-    pub fn default_params(self, env: Environment) -> ParamValues {
-        ParamValues::defaults(self.schema(env))
-    }
-
-    /// The gridworld map its page and command opens on.
-    pub fn default_map(self) -> &'static str {
-        match self {
-            Lab::Bc => ImitationLab::Bc.default_map(),
-            Lab::Dagger => ImitationLab::Dagger.default_map(),
-            Lab::Apprenticeship => irl::APPRENTICESHIP_OPENING.map,
-            _ => "small",
-        }
-    }
-
-    /// The reward features an inverse-RL run learns with when none are asked for.
-    pub fn default_features(self) -> &'static str {
-        match self {
-            Lab::Apprenticeship => irl::APPRENTICESHIP_OPENING.features,
-            _ => irl::IRL_OPENING.features,
-        }
-    }
-
-    /// Whether the lab runs on this environment.
-    pub fn runs_on(self, env: Environment) -> bool {
-        matches!(
-            self,
-            Lab::PolicyGradient(_) | Lab::Bc | Lab::Dagger | Lab::Gail
-        ) || env == Environment::Gridworld
-    }
-}
 
 #[derive(Debug, Clone, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
@@ -208,54 +57,11 @@ pub struct Demonstrations {
     pub trajectories: Vec<Trajectory>,
 }
 
-/// What was wrong with a request: the field, the value and what is allowed.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct FieldError {
-    pub field: String,
-    pub value: Value,
-    pub allowed: String,
-    pub error: String,
-}
-
-impl FieldError {
-    pub fn new(
-        field: impl Into<String>,
-        value: Value,
-        allowed: impl Into<String>,
-        error: impl Into<String>,
-    ) -> Self {
-        FieldError {
-            field: field.into(),
-            value,
-            allowed: allowed.into(),
-            error: error.into(),
-        }
-    }
-
-    pub fn from_param(field: &str, value: f64, error: ParamError, params: &ParamValues) -> Self {
-        let allowed = match params.spec(field) {
-            Ok(spec) => format!("{} to {}", spec.min, spec.max),
-            Err(_) => params
-                .schema()
-                .iter()
-                .map(|s| s.name)
-                .collect::<Vec<_>>()
-                .join(", "),
-        };
-        FieldError::new(
-            format!("params.{field}"),
-            json!(value),
-            allowed,
-            error.to_string(),
-        )
-    }
-}
-
 /// A validated configuration.
 #[derive(Debug, Clone)]
 pub struct RunConfig {
     pub request: RunRequest,
-    pub lab: Lab,
+    pub lab: &'static RunKind,
     pub env: Environment,
     pub params: ParamValues,
     pub grid: Option<GridMap>,
@@ -274,17 +80,18 @@ impl RunConfig {
             FieldError::new(
                 "demonstrations",
                 json!(self.request.demonstrations),
-                "demonstrations of the run's environment and map, for bc, irl, apprenticeship and gail",
+                format!(
+                    "demonstrations of the run's environment and map, for {}",
+                    registry::learning_from_demonstrations()
+                ),
                 why,
             )
         };
-        if !matches!(
-            self.lab,
-            Lab::Bc | Lab::Irl | Lab::Gail | Lab::Apprenticeship
-        ) {
+        if !self.lab.learns_from_demonstrations {
             return Err(refuse(format!(
-                "{} does not learn from saved demonstrations; bc, irl, apprenticeship and gail do",
-                self.lab.name()
+                "{} does not learn from saved demonstrations; {} do",
+                self.lab.name,
+                registry::learning_from_demonstrations()
             )));
         }
         if let Some(env) = demonstrations.env.as_deref()
@@ -328,9 +135,7 @@ impl RunConfig {
             .unwrap_or_default();
         format!(
             "{}{map} {} seed {}",
-            self.request.env,
-            self.lab.name(),
-            self.request.seed
+            self.request.env, self.lab.name, self.request.seed
         )
     }
 
@@ -345,70 +150,17 @@ impl RunConfig {
 
     /// The job this configuration runs.
     pub fn job(&self) -> Result<Box<dyn Job>, String> {
-        let (params, seed) = (self.params.clone(), self.request.seed);
-        Ok(match (self.lab, &self.grid) {
-            (Lab::PolicyGradient(algorithm), None) => Box::new(PolicyGradientJob::new(
-                algorithm,
-                params,
-                CartPole::default(),
-                seed,
-            )),
-            (Lab::PolicyGradient(algorithm), Some(map)) => Box::new(PolicyGradientJob::new(
-                algorithm,
-                params,
-                Gridworld::new(map.clone(), Features::OneHot),
-                seed,
-            )),
-            (Lab::ValueIteration, map) => {
-                let map = map.clone().expect("validation requires a gridworld");
-                Box::new(ValueIterationJob::new(GridLayout::new(map).model(), params))
-            }
-            (Lab::Irl, map) => {
-                let layout = GridLayout::new(map.clone().expect("validation requires a gridworld"));
-                let demonstrations = self.demonstrations.as_ref().map(|d| d.trajectories.clone());
-                let changed = self.transfer.clone().map(GridLayout::new);
-                let job =
-                    IrlJob::new(&layout, self.features.clone(), demonstrations, params, seed)?;
-                Box::new(job.transferred_to(changed))
-            }
-            (Lab::Apprenticeship, map) => {
-                let layout = GridLayout::new(map.clone().expect("validation requires a gridworld"));
-                let demonstrations = self.demonstrations.as_ref().map(|d| d.trajectories.clone());
-                let features = self.features.clone();
-                Box::new(ApprenticeshipJob::new(
-                    &layout,
-                    features,
-                    demonstrations,
-                    params,
-                    seed,
-                )?)
-            }
-            (Lab::Gail, map) => {
-                let demonstrations = self.demonstrations.as_ref().map(|d| d.trajectories.clone());
-                match map {
-                    Some(map) => {
-                        let layout = GridLayout::new(map.clone());
-                        Box::new(gail_on_gridworld(&layout, demonstrations, params, seed)?)
-                    }
-                    None => Box::new(gail_on_cartpole(demonstrations, params, seed)?),
-                }
-            }
-            (lab @ (Lab::Bc | Lab::Dagger), map) => {
-                let layout = map.clone().map(GridLayout::new);
-                let demonstrations = self.demonstrations.as_ref().map(|d| d.trajectories.clone());
-                let setting = match &layout {
-                    Some(layout) => Setting::Gridworld {
-                        layout,
-                        demonstrations,
-                    },
-                    None => Setting::CartPole { demonstrations },
-                };
-                if lab == Lab::Bc {
-                    Box::new(BcJob::new(setting, params, seed)?)
-                } else {
-                    Box::new(DaggerJob::new(setting, params, seed)?)
-                }
-            }
+        self.lab.job(&JobInputs {
+            kind: self.lab,
+            params: &self.params,
+            seed: self.request.seed,
+            grid: self.grid.as_ref(),
+            demonstrations: self
+                .demonstrations
+                .as_ref()
+                .map(|d| d.trajectories.as_slice()),
+            features: &self.features,
+            transfer: self.transfer.as_ref(),
         })
     }
 }
@@ -419,8 +171,9 @@ impl RunRequest {
         &self,
         saved_map: &dyn Fn(&str) -> Result<String, String>,
     ) -> Result<RunConfig, FieldError> {
-        let lab = Lab::parse(&self.algo)
-            .map_err(|e| FieldError::new("algo", json!(self.algo), Lab::names(), e))?;
+        let lab = registry::run_kind(&self.algo).map_err(|e| {
+            FieldError::new("algo", json!(self.algo), registry::run_kind_names(), e)
+        })?;
         let env = Environment::parse(&self.env)
             .map_err(|e| FieldError::new("env", json!(self.env), Environment::names(), e))?;
         if !lab.runs_on(env) {
@@ -428,7 +181,7 @@ impl RunRequest {
                 "env",
                 json!(self.env),
                 "gridworld",
-                format!("{} needs a gridworld's exact model", lab.name()),
+                format!("{} needs a gridworld's exact model", lab.name),
             ));
         }
         let grid = match env {
@@ -436,7 +189,10 @@ impl RunRequest {
             Environment::Gridworld => Some(self.grid_map(lab, saved_map)?),
         };
         let features = FeatureSet::parse(
-            self.features.as_deref().unwrap_or(lab.default_features()),
+            self.features
+                .as_deref()
+                .or(lab.default_features)
+                .unwrap_or(labs::irl::lab::IRL_OPENING.features),
         )
         .map_err(|e| FieldError::new("features", json!(self.features), FeatureSet::NAMES, e))?;
         let mut params = lab.default_params(env);
@@ -472,13 +228,13 @@ impl RunRequest {
 
     fn grid_map(
         &self,
-        lab: Lab,
+        lab: &RunKind,
         saved_map: &dyn Fn(&str) -> Result<String, String>,
     ) -> Result<GridMap, FieldError> {
         if let Some(text) = &self.map_text {
             return parse_map("map_text", text);
         }
-        find_map(self.map.as_deref().unwrap_or(lab.default_map()), saved_map)
+        find_map(self.map.as_deref().unwrap_or(lab.default_map), saved_map)
     }
 }
 

@@ -3,7 +3,7 @@
 //! it, plus a PNG of the charts.
 
 use super::Run;
-use super::catalogue::{Lab, RunConfig};
+use super::catalogue::RunConfig;
 use labs::job::ScalarSpec;
 use serde_json::Value;
 use std::io::Write;
@@ -61,9 +61,9 @@ pub fn command_line(config: &RunConfig, changes: &[Value]) -> String {
     if config.grid.is_some() {
         words.push(format!("--map {}", config.map_name().unwrap_or("map.txt")));
     }
-    words.push(format!("--algo {}", config.lab.name()));
+    words.push(format!("--algo {}", config.lab.name));
     words.push(format!("--seed {}", config.request.seed));
-    if matches!(config.lab, Lab::PolicyGradient(_)) {
+    if config.lab.algorithm.is_some() {
         words.push(format!("--steps {}", config.params.get("total_steps")));
     }
     if config.demonstrations.is_some() {
@@ -73,7 +73,7 @@ pub fn command_line(config: &RunConfig, changes: &[Value]) -> String {
         .request
         .features
         .as_deref()
-        .filter(|_| matches!(config.lab, Lab::Irl | Lab::Apprenticeship))
+        .filter(|_| config.lab.takes_features())
     {
         words.push(format!("--features {features}"));
     }

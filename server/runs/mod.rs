@@ -10,13 +10,15 @@ pub mod export;
 pub mod headless;
 pub mod hub;
 pub mod pool;
+pub mod registry;
 mod worker;
 
+use crate::error::FieldError;
 use crate::recording::{Recorder, RecordingTarget};
 use crate::store::Store;
-use catalogue::{FieldError, RunConfig, RunRequest};
+use catalogue::{RunConfig, RunRequest};
 use hub::Hub;
-use labs::job::{Job, Policy, ScalarSpec, ViewSpec};
+use labs::job::{JobOutline, Policy};
 use pool::WorkerPool;
 use serde::Serialize;
 use serde_json::{Value, json};
@@ -105,24 +107,6 @@ pub struct Run {
     recording_full: AtomicBool,
     /// The run itself, for putting a parked run back on the pool.
     me: std::sync::Weak<Run>,
-}
-
-/// What a run's job declared it reports: the names every viewer, file and recording use.
-#[derive(Debug, Clone, Serialize)]
-pub struct JobOutline {
-    pub progress: &'static str,
-    pub scalars: Vec<ScalarSpec>,
-    pub views: Vec<ViewSpec>,
-}
-
-impl JobOutline {
-    pub fn of(job: &dyn Job) -> JobOutline {
-        JobOutline {
-            progress: job.progress_name(),
-            scalars: job.scalars().to_vec(),
-            views: job.views().to_vec(),
-        }
-    }
 }
 
 #[derive(Clone)]

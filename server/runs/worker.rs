@@ -39,7 +39,7 @@ fn open_recording(run: &Run, recording: Option<&Recording>) {
         Err(error) => return publish_error(run, format!("not recording: {error}")),
     }
     if let Some(store) = store {
-        let lab = format!("{} {}", run.config.request.env, run.config.lab.name());
+        let lab = format!("{} {}", run.config.request.env, run.config.lab.name);
         let config = config.to_string();
         let new = crate::store::NewRecording {
             id: &run.id,

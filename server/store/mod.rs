@@ -3,7 +3,6 @@
 
 pub mod dagger;
 pub mod inventory;
-pub mod presets;
 
 use rusqlite::{Connection, OptionalExtension, params};
 use std::path::Path;

@@ -6,7 +6,7 @@
 
 use super::AppState;
 use super::api::{ApiError, body_error};
-use crate::runs::catalogue::FieldError;
+use crate::error::FieldError;
 use crate::runs::{Run, RunManager};
 use axum::Json;
 use axum::extract::rejection::JsonRejection;
@@ -135,10 +135,10 @@ pub async fn enter(
                 .same_site(cookie::SameSite::Strict)
                 .path("/")
                 .build();
-            let page = super::render(InstructorPage);
+            let page = super::pages::render(InstructorPage);
             ([(header::SET_COOKIE, cookie.to_string())], page).into_response()
         }
-        None if is_instructor(&state, &headers) => super::render(InstructorPage),
+        None if is_instructor(&state, &headers) => super::pages::render(InstructorPage),
         _ => not_found().into_response(),
     }
 }

@@ -4,7 +4,9 @@
 //! trajectory, which the page keeps (`POST /api/demonstrations`) or discards; `reset` starts
 //! the next episode.
 
-use crate::runs::catalogue::{Environment, FieldError, find_map};
+use crate::error::FieldError;
+use crate::runs::catalogue::find_map;
+use crate::runs::registry::Environment;
 use crate::web::AppState;
 use crate::web::api::ApiError;
 use axum::Extension;

@@ -24,7 +24,8 @@ const lab = createImitationLab({
     });
   },
   onView(event) {
-    if (event.name === 'gail/grid') rewardPanel.show(lab.rows(), { values: event.view.reward, policy: event.view.policy, diverging: true });
+    // The view with a reward layer, whatever the job names it.
+    if (event.view.reward) rewardPanel.show(lab.rows(), { values: event.view.reward, policy: event.view.policy, diverging: true });
   },
   onEnd(report) {
     summaryLine("the greedy policy's true return", report.evaluation.greedy_return, 'greedy_return');

@@ -89,9 +89,10 @@ const lab = createImitationLab({
     panels.expert.show(lab.rows(), { values: report.fixed.expert_visitation });
   },
   onView(event) {
+    // Each panel draws the view with its layer, whatever the job names it.
     const layers = event.view;
-    if (event.name === 'irl/reward') panels.reward.show(lab.rows(), { values: layers.reward, policy: layers.policy, diverging: true });
-    if (event.name === 'irl/visitation') panels.learner.show(lab.rows(), { values: layers.visits });
+    if (layers.reward) panels.reward.show(lab.rows(), { values: layers.reward, policy: layers.policy, diverging: true });
+    if (layers.visits) panels.learner.show(lab.rows(), { values: layers.visits });
   },
   onEnd(report) {
     summaryLine('iterations', report.summary.iterations, 'iterations');

@@ -1,4 +1,6 @@
-//! Starting the real binary on free ports for end-to-end tests.
+//! The end-to-end tests' one helper: the real binary started on ports it binds itself (port 0,
+//! read back from what it prints, so no port is picked here and bound later), its HTTP client
+//! and sockets of a session.
 #![allow(dead_code)]
 
 use std::io::{BufRead, BufReader};
@@ -18,6 +20,9 @@ pub struct Server {
     pub session: String,
     /// The token of the instructor's link the server printed.
     pub instructor_token: String,
+    /// The hosted Rerun web viewer and live proxy, as the server printed them (None with
+    /// `--no-rerun`).
+    pub rerun: Option<(String, String)>,
 }
 
 /// The session of the servers on `data`: a server restarted on the same data is visited by the
@@ -74,14 +79,6 @@ pub async fn named_session(server: &Server, name: &str) -> (String, reqwest::Cli
     (session, client)
 }
 
-pub fn free_port() -> u16 {
-    std::net::TcpListener::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .port()
-}
-
 impl Server {
     pub fn start() -> Server {
         Server::start_with(&[])
@@ -103,37 +100,48 @@ impl Server {
     }
 
     fn start_in_with(data: &Path, extra: &[&str]) -> Server {
-        let ports = [free_port().to_string(), free_port().to_string()];
         let mut args = vec!["serve", "--port", "0", "--data-dir", data.to_str().unwrap()];
-        args.extend(["--rerun-port", &ports[0], "--viewer-port", &ports[1]]);
+        args.extend(["--rerun-port", "0", "--viewer-port", "0"]);
         args.extend(extra);
         let mut child = Command::new(env!("CARGO_BIN_EXE_policylab"))
             .args(&args)
             .stdout(Stdio::piped())
             .spawn()
             .expect("the binary starts");
-        let mut line = String::new();
         let mut stdout = BufReader::new(child.stdout.take().unwrap());
-        stdout.read_line(&mut line).unwrap();
-        let instructor_token = (0..3)
-            .find_map(|_| {
-                let mut next = String::new();
-                stdout.read_line(&mut next).unwrap();
-                next.split("token=").nth(1).map(|t| t.trim().to_string())
-            })
-            .expect("the instructor's link among the first lines");
+        let mut said = Vec::new();
+        let instructor_token = loop {
+            let mut line = String::new();
+            assert!(
+                stdout.read_line(&mut line).unwrap() > 0,
+                "the server stopped before printing its instructor link: {said:?}"
+            );
+            if let Some(token) = line.split("token=").nth(1) {
+                break token.trim().to_string();
+            }
+            said.push(line);
+        };
         // Keep reading, so the server never writes into a closed pipe.
         std::thread::spawn(move || std::io::copy(&mut stdout, &mut std::io::sink()));
-        let base = line
+        let base = said[0]
             .split_whitespace()
             .find(|w| w.starts_with("http://"))
             .expect("the URL on the first line");
+        let rerun = said
+            .iter()
+            .find(|l| l.starts_with("Rerun: web viewer"))
+            .map(|line| {
+                let words: Vec<&str> = line.split_whitespace().collect();
+                let after = |word: &str| words[words.iter().position(|w| *w == word).unwrap() + 1];
+                (after("viewer").to_string(), after("proxy").to_string())
+            });
         Server {
             base: base.trim_end_matches('/').to_string(),
             child,
             data: data.to_path_buf(),
             session: session_of(data),
             instructor_token,
+            rerun,
         }
     }
 

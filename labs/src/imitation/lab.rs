@@ -55,7 +55,7 @@ impl ImitationLab {
 
     /// The map the lab opens on, on its page and on the command line: one that shows its
     /// point.
-    pub fn default_map(self) -> &'static str {
+    pub const fn default_map(self) -> &'static str {
         match self {
             ImitationLab::Compounding | ImitationLab::Bc | ImitationLab::Dagger => "road",
             // A student records demonstrations key by key: a short way to the goal.

@@ -34,6 +34,16 @@ impl Algorithm {
         }
     }
 
+    /// Its name as the lecture writes it.
+    pub fn title(self) -> &'static str {
+        match self {
+            Algorithm::Vpg => "VPG",
+            Algorithm::PpoClip => "PPO-Clip",
+            Algorithm::PpoKl => "PPO-KL",
+            Algorithm::Trpo => "TRPO",
+        }
+    }
+
     pub fn schema(self) -> Vec<ParamSpec> {
         let mut schema = common();
         schema.extend(match self {

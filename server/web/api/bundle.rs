@@ -2,7 +2,7 @@
 
 use super::runs::find;
 use super::{ApiError, body_error};
-use crate::runs::catalogue::FieldError;
+use crate::error::FieldError;
 use crate::web::AppState;
 use crate::web::session::Session;
 use axum::extract::State;

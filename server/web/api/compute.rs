@@ -1,8 +1,8 @@
 //! What the labs compute in one request: parameter schemas and the GAE calculator.
 
 use super::ApiError;
-use crate::runs::catalogue::FieldError;
-use crate::runs::catalogue::{Environment, Lab};
+use crate::error::FieldError;
+use crate::runs::registry::{self, Environment};
 use axum::Json;
 use axum::extract::{Path, Query};
 use labs::pg::gae::RolloutSegment;
@@ -25,12 +25,12 @@ pub async fn schema(
     Path(algo): Path<String>,
     Query(query): Query<SchemaQuery>,
 ) -> Result<Json<Value>, ApiError> {
-    let lab =
-        Lab::parse(&algo).map_err(|e| FieldError::new("algo", json!(algo), Lab::names(), e))?;
+    let lab = registry::run_kind(&algo)
+        .map_err(|e| FieldError::new("algo", json!(algo), registry::run_kind_names(), e))?;
     let env = Environment::parse(&query.env)
         .map_err(|e| FieldError::new("env", json!(query.env), Environment::names(), e))?;
     Ok(Json(
-        json!({ "algo": lab.name(), "env": env.name(), "params": lab.schema(env) }),
+        json!({ "algo": lab.name, "env": env.name(), "params": lab.schema(env) }),
     ))
 }
 

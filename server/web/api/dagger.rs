@@ -7,9 +7,8 @@
 use super::demonstrations::for_a_run;
 use super::theory::params_of;
 use super::{ApiError, blocking, body_error, storage_error};
+use crate::error::FieldError;
 use crate::recording::{RecordingTarget, RunDescription};
-use crate::runs::JobOutline;
-use crate::runs::catalogue::FieldError;
 use crate::store::dagger::{DaggerSession, NewDaggerSession, Query};
 use crate::store::{RunOutcome, Store};
 use crate::web::AppState;
@@ -21,6 +20,7 @@ use labs::env::gridworld::GridMap;
 use labs::imitation::bc::Dataset;
 use labs::imitation::job::SCALARS;
 use labs::imitation::student::{self, StudentDagger};
+use labs::job::JobOutline;
 use labs::job::StepReport;
 use serde::Deserialize;
 use serde_json::{Value, json};

@@ -6,7 +6,8 @@
 //! transaction: a rejected import touches nothing.
 
 use super::{ApiError, body_error, check_name, storage_error};
-use crate::runs::catalogue::{Demonstrations, FieldError, find_map, parse_map};
+use crate::error::FieldError;
+use crate::runs::catalogue::{Demonstrations, find_map, parse_map};
 use crate::store::{Demonstration, NewDemonstration, Store};
 use crate::web::AppState;
 use crate::web::session::Session;

@@ -3,7 +3,7 @@
 
 use super::theory::{ComputeRequest, map_of, off_the_runtime, params_of};
 use super::{ApiError, body_error};
-use crate::runs::catalogue::FieldError;
+use crate::error::FieldError;
 use crate::web::AppState;
 use crate::web::session::Session;
 use axum::extract::State;

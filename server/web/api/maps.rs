@@ -1,7 +1,7 @@
 //! Gridworld maps: the shipped ones and those users saved.
 
 use super::{ApiError, blocking, body_error, check_name, storage_error};
-use crate::runs::catalogue::FieldError;
+use crate::error::FieldError;
 use crate::web::AppState;
 use crate::web::session::Session;
 use axum::extract::rejection::JsonRejection;

@@ -1,7 +1,7 @@
 //! The JSON API, one file per resource. Bad input gets a 4xx whose body names the field, the
 //! value and what is allowed.
 
-use crate::runs::catalogue::FieldError;
+use crate::error::FieldError;
 use axum::Json;
 use axum::extract::rejection::JsonRejection;
 use axum::http::StatusCode;

@@ -1,7 +1,9 @@
 //! Presets: the shipped ones of each lab and those users saved.
 
 use super::{ApiError, blocking, body_error, check_name, storage_error};
-use crate::runs::catalogue::FieldError;
+use crate::error::FieldError;
+use crate::runs::registry;
+use crate::store::Preset;
 use crate::web::AppState;
 use crate::web::session::Session;
 use axum::extract::rejection::JsonRejection;
@@ -10,14 +12,40 @@ use axum::{Extension, Json};
 use serde::Deserialize;
 use serde_json::{Value, json};
 
+/// The presets the registry ships with `lab`.
+fn builtin(lab: &str) -> Vec<Preset> {
+    let shipped = registry::lab(lab)
+        .and_then(|spec| spec.presets)
+        .unwrap_or_default();
+    shipped
+        .iter()
+        .map(|preset| Preset {
+            lab: lab.into(),
+            name: preset.name.into(),
+            query: preset.query.into(),
+            builtin: true,
+        })
+        .collect()
+}
+
+/// The labs whose pages have a preset bar, where presets can be saved.
+fn labs_with_presets() -> Vec<&'static str> {
+    registry::LABS
+        .iter()
+        .filter(|lab| lab.presets.is_some())
+        .map(|lab| lab.name)
+        .collect()
+}
+
 fn check_lab(lab: &str) -> Result<(), FieldError> {
-    if crate::store::presets::LABS_WITH_PRESETS.contains(&lab) {
+    let labs = labs_with_presets();
+    if labs.contains(&lab) {
         Ok(())
     } else {
         Err(FieldError::new(
             "lab",
             json!(lab),
-            crate::store::presets::LABS_WITH_PRESETS.join(", "),
+            labs.join(", "),
             format!("unknown lab '{lab}'"),
         ))
     }
@@ -29,7 +57,7 @@ pub async fn list_presets(
     Path(lab): Path<String>,
 ) -> Result<Json<Value>, ApiError> {
     check_lab(&lab)?;
-    let mut presets = crate::store::presets::builtin(&lab);
+    let mut presets = builtin(&lab);
     let store = state.store.clone();
     let saved = blocking(move || store.presets(&session.0, &lab).map_err(storage_error)).await?;
     presets.extend(saved);

@@ -1,7 +1,7 @@
 //! Recordings: list, download, delete.
 
 use super::{ApiError, blocking, storage_error};
-use crate::runs::catalogue::FieldError;
+use crate::error::FieldError;
 use crate::web::AppState;
 use crate::web::session::Session;
 use axum::extract::{Path, Query, State};

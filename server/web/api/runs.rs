@@ -1,7 +1,7 @@
 //! Runs: create, list, inspect, control and delete.
 
 use super::{ApiError, blocking, body_error};
-use crate::runs::catalogue::FieldError;
+use crate::error::FieldError;
 use crate::runs::catalogue::RunRequest;
 use crate::runs::{Control, RunManager};
 use crate::web::AppState;

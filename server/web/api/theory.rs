@@ -2,7 +2,8 @@
 //! The computation runs on a blocking thread, off the async runtime.
 
 use super::{ApiError, body_error};
-use crate::runs::catalogue::{FieldError, find_map, parse_map};
+use crate::error::FieldError;
+use crate::runs::catalogue::{find_map, parse_map};
 use crate::web::AppState;
 use crate::web::session::Session;
 use axum::extract::rejection::JsonRejection;

@@ -1,12 +1,15 @@
-//! Errors shared by the layers: what was wrong with a request, named by its field, so that the
-//! web answers it as 400 with the field and the command line names the flag.
+//! Errors shared by the layers, each the fault of what was asked: a request's field that is
+//! wrong (the web answers 400 naming it, the command line names the flag), and the engine's
+//! refusal of inputs it cannot work with. The layers' failures have types of their own
+//! (`StoreError`, `RecordingError`, `BundleError`), which the web answers as 500.
 
 use labs::params::{ParamError, ParamValues};
 use serde::Serialize;
 use serde_json::{Value, json};
 
 /// What was wrong with a request: the field, the value and what is allowed.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, thiserror::Error)]
+#[error("{error}")]
 pub struct FieldError {
     pub field: String,
     pub value: Value,
@@ -45,5 +48,23 @@ impl FieldError {
             allowed,
             error.to_string(),
         )
+    }
+}
+
+/// The engine's refusal of what it was given: demonstrations that do not fit the map, a
+/// computation its parameters make impossible. The asker's fault, not the server's.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{0}")]
+pub struct Refused(pub String);
+
+impl From<String> for Refused {
+    fn from(why: String) -> Self {
+        Refused(why)
+    }
+}
+
+impl From<&str> for Refused {
+    fn from(why: &str) -> Self {
+        Refused(why.to_string())
     }
 }

@@ -1,16 +1,12 @@
 //! The `policylab` binary from the outside: its commands, their JSON and their errors.
 
+mod common;
+
+use common::policylab;
 use policylab::runs::registry::{self, Runner};
 use serde_json::Value;
 use std::io::Write;
 use std::process::{Command, Output, Stdio};
-
-fn policylab(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_policylab"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
 
 fn policylab_with_stdin(args: &[&str], input: &str) -> Output {
     let mut child = Command::new(env!("CARGO_BIN_EXE_policylab"))
@@ -1149,5 +1145,30 @@ fn a_command_piped_into_head_ends_quietly() {
         Some(libc::SIGPIPE),
         "{:?}",
         output.status
+    );
+}
+
+/// A command given something wrong exits with 2, as usage errors do; one whose work fails on
+/// this machine (the port it should listen on is taken) exits with 1. Both say why.
+#[test]
+fn a_bad_input_exits_with_2_and_a_failed_command_with_1() {
+    let bad = policylab(&["train", "--set", "clip_eps=3"]);
+    assert_eq!(bad.status.code(), Some(2));
+    let taken = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+    let port = taken.local_addr().unwrap().port().to_string();
+    let data = std::env::temp_dir().join(format!("policylab-taken-{}", std::process::id()));
+    let failed = policylab(&[
+        "serve",
+        "--port",
+        &port,
+        "--no-rerun",
+        "--data-dir",
+        data.to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&failed.stderr);
+    assert_eq!(failed.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains(&format!("cannot listen on 127.0.0.1:{port}")),
+        "{stderr}"
     );
 }

@@ -26,55 +26,15 @@ fn room_walk(moves: usize) -> Value {
 const ROOM: &str = "S..\n...\n..G\n";
 
 /// The server's JSON API, from one client: each call returns the status and the JSON body.
-struct Api<'a> {
-    client: reqwest::Client,
-    server: &'a Server,
-}
-
-impl<'a> Api<'a> {
-    fn new(server: &'a Server) -> Self {
-        Api {
-            client: server.client(),
-            server,
-        }
-    }
-
-    async fn send(&self, method: reqwest::Method, path: &str, body: Option<Value>) -> (u16, Value) {
-        let mut request = self.client.request(method, self.server.url(path));
-        if let Some(body) = body {
-            request = request.json(&body);
-        }
-        let response = request.send().await.unwrap();
-        let status = response.status().as_u16();
-        (status, response.json().await.unwrap_or(Value::Null))
-    }
-
-    async fn get(&self, path: &str) -> (u16, Value) {
-        self.send(reqwest::Method::GET, path, None).await
-    }
-
-    async fn delete(&self, path: &str) -> (u16, Value) {
-        self.send(reqwest::Method::DELETE, path, None).await
-    }
-
-    async fn post_with(&self, path: &str, body: Value) -> (u16, Value) {
-        self.send(reqwest::Method::POST, path, Some(body)).await
-    }
-
-    async fn patch_with(&self, path: &str, body: Value) -> (u16, Value) {
-        self.send(reqwest::Method::PATCH, path, Some(body)).await
-    }
-}
 
 #[tokio::test]
 async fn demonstrations_are_saved_listed_renamed_exported_and_deleted() {
     let server = Server::start();
-    let api = Api::new(&server);
     let file = json!({"env": "gridworld", "map_text": ROOM, "trajectories": [
         {"name": "first try", "recorded_by": "ada", "obs": [[0.0], [1.0], [2.0], [5.0], [8.0]], "acts": [1, 1, 2, 2], "rews": [0.0, 0.0, 0.0, 1.0], "terminal": true},
         room_walk(2),
     ]});
-    let (status, saved) = api.post_with("/api/demonstrations", file).await;
+    let (status, saved) = server.post("/api/demonstrations", file).await;
     assert_eq!(status, 200, "{saved}");
     let ids: Vec<i64> = saved["saved"]
         .as_array()
@@ -83,7 +43,7 @@ async fn demonstrations_are_saved_listed_renamed_exported_and_deleted() {
         .map(|v| v.as_i64().unwrap())
         .collect();
     assert_eq!(ids.len(), 2);
-    let (_, listing) = api.get("/api/demonstrations").await;
+    let (_, listing) = server.get("/api/demonstrations").await;
     let first = listing["demonstrations"]
         .as_array()
         .unwrap()
@@ -103,37 +63,38 @@ async fn demonstrations_are_saved_listed_renamed_exported_and_deleted() {
         ),
         (Some(4), Some(1.0), Some("gridworld"))
     );
-    let (status, _) = api
-        .patch_with(
+    let (status, _) = server
+        .patch(
             &format!("/api/demonstrations/{}", ids[0]),
             json!({"name": "clean run"}),
         )
         .await;
     assert_eq!(status, 200);
-    let (_, one) = api.get(&format!("/api/demonstrations/{}", ids[0])).await;
+    let (_, one) = server.get(&format!("/api/demonstrations/{}", ids[0])).await;
     assert_eq!(one["trajectories"][0]["name"], "clean run");
     assert_eq!(one["trajectories"][0]["acts"], json!([1, 1, 2, 2]));
     // An export is an import: the same file saves two more, identical.
     let path = format!("/api/demonstrations/export?ids={},{}", ids[0], ids[1]);
-    let (status, exported) = api.get(&path).await;
+    let (status, exported) = server.get(&path).await;
     assert_eq!(status, 200, "{exported}");
     assert_eq!(exported["trajectories"][1]["obs"], room_walk(2)["obs"]);
-    let (status, again) = api.post_with("/api/demonstrations", exported.clone()).await;
+    let (status, again) = server.post("/api/demonstrations", exported.clone()).await;
     assert_eq!(status, 200, "{again}");
     let copy = again["saved"][1].as_i64().unwrap();
-    let (_, copied) = api.get(&format!("/api/demonstrations/{copy}")).await;
+    let (_, copied) = server.get(&format!("/api/demonstrations/{copy}")).await;
     assert_eq!(copied["trajectories"][0], exported["trajectories"][1]);
-    let (status, _) = api.delete(&format!("/api/demonstrations/{}", ids[1])).await;
+    let (status, _) = server
+        .delete(&format!("/api/demonstrations/{}", ids[1]))
+        .await;
     assert_eq!(status, 200);
-    let (status, gone) = api.get(&format!("/api/demonstrations/{}", ids[1])).await;
+    let (status, gone) = server.get(&format!("/api/demonstrations/{}", ids[1])).await;
     assert_eq!(status, 404, "{gone}");
 }
 
 #[tokio::test]
 async fn a_bad_import_names_the_field_and_saves_nothing() {
     let server = Server::start();
-    let api = Api::new(&server);
-    let (_, before) = api.get("/api/demonstrations").await;
+    let (_, before) = server.get("/api/demonstrations").await;
     let cases = [
         (
             json!({"env": "gridworld", "map_text": ROOM, "trajectories": [room_walk(2), {"obs": [[0.0], [1.0]], "acts": [1, 2], "rews": [0.0, 0.0], "terminal": false}]}),
@@ -161,7 +122,7 @@ async fn a_bad_import_names_the_field_and_saves_nothing() {
         ),
     ];
     for (file, field) in cases {
-        let (status, error) = api.post_with("/api/demonstrations", file).await;
+        let (status, error) = server.post("/api/demonstrations", file).await;
         assert_eq!(
             (status, error["field"].as_str()),
             (400, Some(field)),
@@ -169,7 +130,7 @@ async fn a_bad_import_names_the_field_and_saves_nothing() {
         );
         assert!(!error["error"].as_str().unwrap().is_empty());
     }
-    let (_, after) = api.get("/api/demonstrations").await;
+    let (_, after) = server.get("/api/demonstrations").await;
     assert_eq!(before, after, "a rejected import saves nothing");
 }
 
@@ -208,9 +169,8 @@ async fn every_acknowledged_demonstration_survives_kill_9() {
     sender.await.unwrap();
     let acknowledged = acknowledged.lock().unwrap().clone();
     let server = Server::start_in(&data);
-    let api = Api::new(&server);
     for (id, walk) in &acknowledged {
-        let (status, saved) = api.get(&format!("/api/demonstrations/{id}")).await;
+        let (status, saved) = server.get(&format!("/api/demonstrations/{id}")).await;
         assert_eq!(
             status, 200,
             "demonstration {id} was acknowledged, then lost"
@@ -229,12 +189,11 @@ async fn every_acknowledged_demonstration_survives_kill_9() {
 #[tokio::test]
 async fn an_exported_file_trains_a_clone_on_the_command_line_on_its_own_map() {
     let server = Server::start();
-    let api = Api::new(&server);
     let file =
         json!({"env": "gridworld", "map_text": ROOM, "trajectories": [room_walk(0), room_walk(2)]});
-    let (_, saved) = api.post_with("/api/demonstrations", file).await;
+    let (_, saved) = server.post("/api/demonstrations", file).await;
     let ids = format!("{},{}", saved["saved"][0], saved["saved"][1]);
-    let (_, exported) = api
+    let (_, exported) = server
         .get(&format!("/api/demonstrations/export?ids={ids}"))
         .await;
     let path = std::env::temp_dir().join(format!("policylab-export-{}.json", std::process::id()));
@@ -276,10 +235,9 @@ async fn the_scripted_experts_file_imports_and_clones() {
     ];
     let file = policylab_json_lines(&args).remove(0);
     let server = Server::start();
-    let api = Api::new(&server);
-    let (status, saved) = api.post_with("/api/demonstrations", file.clone()).await;
+    let (status, saved) = server.post("/api/demonstrations", file.clone()).await;
     assert_eq!(status, 200, "{saved}");
-    let (_, listing) = api.get("/api/demonstrations").await;
+    let (_, listing) = server.get("/api/demonstrations").await;
     let steps: Vec<i64> = listing["demonstrations"]
         .as_array()
         .unwrap()
@@ -357,9 +315,8 @@ async fn a_demonstration_played_key_by_key_over_the_websocket_saves_as_recorded(
     let fresh = exchange(json!({"type": "reset"})).await;
     assert_eq!(fresh["steps"], 0);
     drop(exchange);
-    let api = Api::new(&server);
     let file = json!({"env": "gridworld", "map": "small", "trajectories": [trajectory]});
-    let (status, saved) = api.post_with("/api/demonstrations", file).await;
+    let (status, saved) = server.post("/api/demonstrations", file).await;
     assert_eq!(
         status, 200,
         "the page's recording is a valid demonstration: {saved}"
@@ -369,7 +326,6 @@ async fn a_demonstration_played_key_by_key_over_the_websocket_saves_as_recorded(
 #[tokio::test]
 async fn a_clone_learns_from_saved_demonstrations_and_its_bundle_reruns_it() {
     let server = Server::start_with(&["--no-rerun"]);
-    let api = Api::new(&server);
     let file = policylab_json_lines(&[
         "demonstrate",
         "--map",
@@ -382,7 +338,7 @@ async fn a_clone_learns_from_saved_demonstrations_and_its_bundle_reruns_it() {
         "5",
     ])
     .remove(0);
-    let (status, saved) = api.post_with("/api/demonstrations", file.clone()).await;
+    let (status, saved) = server.post("/api/demonstrations", file.clone()).await;
     assert_eq!(status, 200, "{saved}");
     let ids = saved["saved"].clone();
     let body = json!({"env": "gridworld", "map": "small", "algo": "bc", "demonstrations": ids, "params": {"evaluation_episodes": 5}, "seed": 3});
@@ -445,7 +401,7 @@ async fn a_clone_learns_from_saved_demonstrations_and_its_bundle_reruns_it() {
         for (key, value) in change.as_object().unwrap() {
             refused[key] = value.clone();
         }
-        let (status, error) = api.post_with("/api/runs", refused).await;
+        let (status, error) = server.post("/api/runs", refused).await;
         assert_eq!(
             (status, error["field"].as_str()),
             (400, Some(field)),
@@ -454,15 +410,14 @@ async fn a_clone_learns_from_saved_demonstrations_and_its_bundle_reruns_it() {
     }
     let mut missing = body.clone();
     missing["demonstrations"] = json!([987_654]);
-    let (status, error) = api.post_with("/api/runs", missing).await;
+    let (status, error) = server.post("/api/runs", missing).await;
     assert_eq!(status, 404, "{error}");
 }
 
 /// Labels one state of a DAgger session: the status and the session as the reply shows it.
-async fn label(api: &Api<'_>, id: i64, round: u64, position: u64, action: u64) -> (u16, Value) {
+async fn label(server: &Server, id: i64, round: u64, position: u64, action: u64) -> (u16, Value) {
     let body = json!({"round": round, "position": position, "action": action});
-    api.post_with(&format!("/api/dagger/{id}/labels"), body)
-        .await
+    server.post(&format!("/api/dagger/{id}/labels"), body).await
 }
 
 #[tokio::test]
@@ -470,13 +425,12 @@ async fn a_students_dagger_labels_survive_kill_9_and_the_round_resumes_where_it_
     let data = std::env::temp_dir().join(format!("policylab-dagger-kill-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&data);
     let server = Server::start_in(&data);
-    let api = Api::new(&server);
     let file = policylab_json_lines(&["demonstrate", "--map", "station", "--demonstrations", "1"])
         .remove(0);
     let demonstrated = file["trajectories"][0]["acts"].as_array().unwrap().len();
-    let (_, saved) = api.post_with("/api/demonstrations", file).await;
+    let (_, saved) = server.post("/api/demonstrations", file).await;
     let body = json!({"demonstrations": saved["saved"], "params": {"rounds": 3, "labels_per_round": 5}, "seed": 4});
-    let (status, session) = api.post_with("/api/dagger", body).await;
+    let (status, session) = server.post("/api/dagger", body).await;
     assert_eq!(status, 200, "{session}");
     let id = session["id"].as_i64().unwrap();
     // Round 1 is the demonstration itself; round 2 asks about 5 of the learner's own states.
@@ -485,7 +439,7 @@ async fn a_students_dagger_labels_survive_kill_9_and_the_round_resumes_where_it_
     assert_eq!(session["pending"]["asked"], 5);
     let mut shown = session;
     for position in 0..3 {
-        let (status, next) = label(&api, id, 2, position, position % 4).await;
+        let (status, next) = label(&server, id, 2, position, position % 4).await;
         assert_eq!(status, 200, "{next}");
         shown = next;
     }
@@ -497,16 +451,15 @@ async fn a_students_dagger_labels_survive_kill_9_and_the_round_resumes_where_it_
 
     drop(server); // SIGKILL
     let server = Server::start_in(&data);
-    let api = Api::new(&server);
-    let (_, resumed) = api.get(&format!("/api/dagger/{id}")).await;
+    let (_, resumed) = server.get(&format!("/api/dagger/{id}")).await;
     assert_eq!(
         resumed["pending"], waiting,
         "the same state, with 3 labels kept"
     );
     for position in 3..5 {
-        label(&api, id, 2, position, 1).await;
+        label(&server, id, 2, position, 1).await;
     }
-    let (_, after) = api.get(&format!("/api/dagger/{id}")).await;
+    let (_, after) = server.get(&format!("/api/dagger/{id}")).await;
     let round = &after["rounds"][1];
     assert_eq!((&round["round"], &round["labels"]), (&json!(2), &json!(5)));
     assert_eq!(round["dataset_size"], demonstrated + 5);
@@ -522,26 +475,26 @@ async fn a_students_dagger_labels_survive_kill_9_and_the_round_resumes_where_it_
         ((3, 9, 1), "position"),
         ((3, 0, 4), "action"),
     ] {
-        let (status, error) = label(&api, id, bad.0, bad.1, bad.2).await;
+        let (status, error) = label(&server, id, bad.0, bad.1, bad.2).await;
         assert_eq!(
             (status, error["field"].as_str()),
             (400, Some(field)),
             "{error}"
         );
     }
-    label(&api, id, 3, 0, 2).await;
-    let (status, error) = label(&api, id, 3, 0, 2).await;
+    label(&server, id, 3, 0, 2).await;
+    let (status, error) = label(&server, id, 3, 0, 2).await;
     assert_eq!(status, 409, "{error}");
     for position in 1..5 {
-        label(&api, id, 3, position, 0).await;
+        label(&server, id, 3, position, 0).await;
     }
-    let (_, done) = api.get(&format!("/api/dagger/{id}")).await;
+    let (_, done) = server.get(&format!("/api/dagger/{id}")).await;
     assert_eq!(done["rounds"].as_array().unwrap().len(), 3);
     assert!(done["pending"].is_null(), "{done}");
-    let (status, _) = label(&api, id, 3, 0, 0).await;
+    let (status, _) = label(&server, id, 3, 0, 0).await;
     assert_eq!(status, 409);
     // The finished session is a Rerun recording, listed with the runs'.
-    let (_, recordings) = api.get("/api/recordings").await;
+    let (_, recordings) = server.get("/api/recordings").await;
     let recorded = recordings["recordings"]
         .as_array()
         .unwrap()
@@ -555,19 +508,19 @@ async fn a_students_dagger_labels_survive_kill_9_and_the_round_resumes_where_it_
     );
     assert!(recorded["bytes"].as_u64().unwrap() > 0);
     // The exported session replays on the command line to the same rounds.
-    let (_, exported) = api.get(&format!("/api/dagger/{id}/export")).await;
+    let (_, exported) = server.get(&format!("/api/dagger/{id}/export")).await;
     let file = data.join("session.json");
     std::fs::write(&file, exported.to_string()).unwrap();
     let replayed = policylab_json_lines(&["dagger", "--student", file.to_str().unwrap(), "--json"]);
     assert_eq!(replayed[0]["rounds"], done["rounds"]);
-    let (status, error) = api
-        .post_with("/api/dagger", json!({"demonstrations": []}))
+    let (status, error) = server
+        .post("/api/dagger", json!({"demonstrations": []}))
         .await;
     assert_eq!(
         (status, error["field"].as_str()),
         (400, Some("demonstrations"))
     );
-    let (status, _) = api.get("/api/dagger/987654").await;
+    let (status, _) = server.get("/api/dagger/987654").await;
     assert_eq!(status, 404);
 }
 

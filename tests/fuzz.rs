@@ -6,6 +6,7 @@ mod common;
 
 use common::Server;
 use futures_util::{SinkExt, StreamExt};
+use policylab::runs::registry::{self, Page};
 use rand::seq::IndexedRandom;
 use rand::{Rng, SeedableRng};
 use reqwest::Method;
@@ -126,6 +127,22 @@ async fn send(server: &Server, method: Method, path: &str, body: Option<String>)
     (response.status().as_u16(), response.text().await.unwrap())
 }
 
+/// A quick valid request of each exact lab the registry declares: a new one fails here until
+/// it has one.
+fn quick_request(lab: &str) -> Value {
+    match lab {
+        "is" => json!({"map": "small", "params": {"horizon": 5}, "seed": 0}),
+        "surrogate" => json!({"map": "small", "params": {}, "seed": 0}),
+        "clip" => json!({"params": {"updates": 1}, "seed": 0}),
+        "gae-bias" => json!({"map": "small", "params": {"horizon": 5, "rollouts": 20}, "seed": 0}),
+        "compounding" => json!({"map": "station", "params": {"max_horizon": 20}, "seed": 0}),
+        "apprenticeship" => {
+            json!({"map": "small", "features": "coords", "params": {"horizon": 10, "max_iterations": 3}, "seed": 0})
+        }
+        other => panic!("the fuzz test needs a quick request of the exact lab '{other}'"),
+    }
+}
+
 #[tokio::test]
 async fn mutated_json_inputs_are_refused_by_field_and_never_break_the_server() {
     let server = Server::start_with(&["--no-rerun", "--max-runs-per-session", "1000"]);
@@ -174,7 +191,14 @@ async fn mutated_json_inputs_are_refused_by_field_and_never_break_the_server() {
         .unwrap();
     let gae = json!({"rewards": [1.0, 0.0, 1.0], "values": [0.1, 0.2, 0.3], "terminated": [false, false, true],
         "truncated": [false, false, false], "final_value": [0.0, 0.0, 0.0], "last_value": 0.0, "gamma": 0.9, "lambda": 0.95});
-    let inputs: Vec<(Method, String, Value)> = vec![
+    let exact_labs = registry::LABS.iter().filter_map(|lab| match lab.page {
+        Page::Exact(exact) | Page::Gae(exact) => Some(exact),
+        _ => None,
+    });
+    let mut inputs: Vec<(Method, String, Value)> = exact_labs
+        .map(|exact| (Method::POST, exact.endpoint(), quick_request(exact.name())))
+        .collect();
+    inputs.extend([
         (
             Method::POST,
             "/api/runs".into(),
@@ -191,26 +215,6 @@ async fn mutated_json_inputs_are_refused_by_field_and_never_break_the_server() {
             json!({"action": "set", "name": "clip_eps", "value": 0.3}),
         ),
         (Method::POST, "/api/gae".into(), gae),
-        (
-            Method::POST,
-            "/api/theory/is".into(),
-            json!({"map": "small", "params": {"horizon": 5}, "seed": 0}),
-        ),
-        (
-            Method::POST,
-            "/api/theory/surrogate".into(),
-            json!({"map": "small", "params": {}, "seed": 0}),
-        ),
-        (
-            Method::POST,
-            "/api/imitation/compounding".into(),
-            json!({"map": "station", "params": {"max_horizon": 20}, "seed": 0}),
-        ),
-        (
-            Method::POST,
-            "/api/irl/apprenticeship".into(),
-            json!({"map": "small", "features": "coords", "params": {"horizon": 10, "max_iterations": 3}, "seed": 0}),
-        ),
         (Method::POST, "/api/demonstrations".into(), demos.clone()),
         (
             Method::PATCH,
@@ -253,7 +257,7 @@ async fn mutated_json_inputs_are_refused_by_field_and_never_break_the_server() {
             "/api/presets/ppo".into(),
             json!({"name": "fuzzed", "query": "clip_eps=0.3"}),
         ),
-    ];
+    ]);
     for (method, path, valid) in &inputs {
         for case in 0..40 {
             let body = mutate(valid, &mut rng).to_string();

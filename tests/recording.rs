@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{Server, policylab_json_lines};
+use common::{Server, policylab, policylab_json_lines};
 use rerun::external::re_log_encoding::DecoderApp;
 use rerun::log::{Chunk, LogMsg};
 use serde_json::{Value, json};
@@ -25,13 +25,6 @@ fn decode(path: &Path) -> (BTreeMap<String, usize>, String) {
         }
     }
     (rows, text)
-}
-
-fn policylab(args: &[&str]) -> std::process::Output {
-    std::process::Command::new(env!("CARGO_BIN_EXE_policylab"))
-        .args(args)
-        .output()
-        .unwrap()
 }
 
 #[test]

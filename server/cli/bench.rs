@@ -1,6 +1,7 @@
 //! `policylab bench`: speed figures of the engine, printed as JSON or a table. Figures, not
 //! pass/fail: compare them over time on the same machine.
 
+use super::CliError;
 use crate::runs::headless::{RunPlan, quartiles, run_seed};
 use crate::runs::registry::{self, Environment};
 use labs::env::cartpole::CartPole;
@@ -39,19 +40,24 @@ pub struct BenchArgs {
     pub seconds: u64,
 }
 
-pub fn run(args: &BenchArgs) -> Result<(), String> {
+pub fn run(args: &BenchArgs) -> Result<(), CliError> {
     let groups: Vec<&str> = match args.only.as_deref() {
         None => GROUPS.to_vec(),
         Some(group) if GROUPS.contains(&group) || group == LOAD => vec![group],
         Some(other) => {
-            return Err(format!(
+            return Err(CliError::Usage(format!(
                 "--only: unknown benchmark group '{other}' ({}, {LOAD})",
                 GROUPS.join(", ")
-            ));
+            )));
         }
     };
+    measure(args, &groups).map_err(CliError::Failed)
+}
+
+/// The figures of `groups`, printed; a measurement that fails says why.
+fn measure(args: &BenchArgs, groups: &[&str]) -> Result<(), String> {
     let mut figures = serde_json::Map::new();
-    for group in groups {
+    for &group in groups {
         match group {
             "ppo" => {
                 figures.insert(
@@ -295,9 +301,9 @@ fn nn_forward_backward() -> Value {
 /// headline adds (the web lab leaves it off so that the epsilon slider means what it shows).
 fn solve_figures(algorithm: Algorithm, extra: &[&str]) -> Result<Value, String> {
     let assignments: Vec<String> = extra.iter().map(|s| s.to_string()).collect();
-    let lab = registry::run_kind(algorithm.name())?;
-    let params =
-        super::train::build_params(lab, Environment::CartPole, &assignments, Some(BUDGET))?;
+    let lab = registry::run_kind(algorithm.name()).map_err(|e| e.error)?;
+    let params = super::train::build_params(lab, Environment::CartPole, &assignments, Some(BUDGET))
+        .map_err(|e| e.to_string())?;
     let mut seeds = Vec::new();
     for seed in 0..SEEDS {
         let plan = RunPlan {
@@ -306,7 +312,7 @@ fn solve_figures(algorithm: Algorithm, extra: &[&str]) -> Result<Value, String> 
             on_update: &mut |_, _| {},
             changes: &[],
         };
-        seeds.push(run_seed(None, algorithm, &params, seed, plan)?);
+        seeds.push(run_seed(None, algorithm, &params, seed, plan).map_err(|e| e.to_string())?);
     }
     let plan = RunPlan {
         max_steps: BUDGET,
@@ -314,7 +320,7 @@ fn solve_figures(algorithm: Algorithm, extra: &[&str]) -> Result<Value, String> 
         on_update: &mut |_, _| {},
         changes: &[],
     };
-    let fixed = run_seed(None, algorithm, &params, 0, plan)?;
+    let fixed = run_seed(None, algorithm, &params, 0, plan).map_err(|e| e.to_string())?;
     let solved_steps = quartiles(seeds.iter().map(|s| s.steps_to_solve.map(|v| v as f64)));
     let solved_seconds = quartiles(seeds.iter().map(|s| s.seconds_to_solve));
     Ok(json!({

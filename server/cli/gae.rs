@@ -1,6 +1,7 @@
 //! `policylab gae --json`: the GAE calculator. Reads one rollout in the shape of a case of the
 //! Stable-Baselines3 reference file and prints advantages, returns and TD residuals.
 
+use super::CliError;
 use labs::pg::gae::RolloutSegment;
 use std::io::Read;
 
@@ -11,7 +12,7 @@ pub struct GaeArgs {
     pub json: bool,
 }
 
-pub fn run(mut input: impl Read) -> Result<(), String> {
+pub fn run(mut input: impl Read) -> Result<(), CliError> {
     let mut text = String::new();
     input
         .read_to_string(&mut text)

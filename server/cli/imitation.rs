@@ -3,6 +3,7 @@
 //! printed as JSON, learning from the scripted expert or from demonstrations exported by the
 //! lab (`--demos FILE`). Each lab's options are built from its schema (`--list` prints it).
 
+use super::CliError;
 use super::schema_options;
 use super::simulate::load_map;
 use crate::runs::catalogue::Demonstrations;
@@ -29,7 +30,7 @@ struct DemonstrationFile {
 }
 
 /// `--demos FILE`: the file as it is (a run's bundle carries it again) and what it holds.
-pub(super) fn read_demonstrations(path: &str) -> Result<Demonstrations, String> {
+pub(super) fn read_demonstrations(path: &str) -> Result<Demonstrations, CliError> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("--demos {path}: {e}"))?;
     let file: serde_json::Value =
         serde_json::from_str(&text).map_err(|e| format!("--demos {path}: {e}"))?;
@@ -49,10 +50,12 @@ fn map_of(
     option: Option<&String>,
     file: Option<&Demonstrations>,
     default_map: &str,
-) -> Result<GridMap, String> {
+) -> Result<GridMap, CliError> {
     match (option, file.and_then(|f| f.map_text.as_deref())) {
         (Some(name_or_file), _) => load_map(Some(name_or_file)),
-        (None, Some(text)) => GridMap::parse(text).map_err(|e| format!("--demos: its map: {e}")),
+        (None, Some(text)) => {
+            Ok(GridMap::parse(text).map_err(|e| format!("--demos: its map: {e}"))?)
+        }
         (None, None) => load_map(Some(default_map)),
     }
 }
@@ -99,7 +102,7 @@ struct StudentLabel {
 }
 
 /// `policylab dagger --student FILE`: the session's rounds again, from its labels.
-fn replay_student_session(path: &str) -> Result<(), String> {
+fn replay_student_session(path: &str) -> Result<(), CliError> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("--student {path}: {e}"))?;
     let session: StudentSession =
         serde_json::from_str(&text).map_err(|e| format!("--student {path}: {e}"))?;
@@ -111,9 +114,7 @@ fn replay_student_session(path: &str) -> Result<(), String> {
             .map_err(|e| format!("--student {path}: params.{name}: {e}"))?;
     }
     if on_gridworld && session.map_text.is_none() {
-        return Err(format!(
-            "--student {path}: a gridworld session needs map_text"
-        ));
+        return Err(format!("--student {path}: a gridworld session needs map_text").into());
     }
     let map_text = session.map_text.as_deref().filter(|_| on_gridworld);
     let dagger = StudentDagger::on(map_text, session.demonstrations, &params, session.seed)
@@ -136,7 +137,7 @@ fn student_file(options: &[String]) -> Option<&str> {
     options.get(at + 1).map(String::as_str)
 }
 
-pub fn run(lab: ImitationLab, options: &[String]) -> Result<(), String> {
+pub fn run(lab: ImitationLab, options: &[String]) -> Result<(), CliError> {
     if let Some(path) = student_file(options) {
         if lab != ImitationLab::Dagger {
             return Err(
@@ -152,7 +153,8 @@ pub fn run(lab: ImitationLab, options: &[String]) -> Result<(), String> {
             return Err(format!(
                 "--student replays the session with its own parameters; leave out {}",
                 others.join(" ")
-            ));
+            )
+            .into());
         }
         return replay_student_session(path);
     }
@@ -189,7 +191,7 @@ fn parse_inputs(
     default_map: &str,
     schema_on: impl Fn(bool) -> Vec<ParamSpec>,
     given: &[String],
-) -> Result<Option<Inputs>, String> {
+) -> Result<Option<Inputs>, CliError> {
     // The environment decides the schema, so it is read before the rest.
     let on_gridworld = !given.windows(2).any(|w| w == ["--env", "cartpole"])
         && !given.iter().any(|o| o == "--env=cartpole");
@@ -214,7 +216,8 @@ fn parse_inputs(
     {
         return Err(format!(
             "--demos: the demonstrations were recorded on {recorded}, not {env} (--env)"
-        ));
+        )
+        .into());
     }
     let layout = on_gridworld
         .then(|| map_of(matches.get_one::<String>("map"), file.as_ref(), default_map))
@@ -229,7 +232,7 @@ fn parse_inputs(
 }
 
 /// `policylab gail`: a whole GAIL run, from the scripted expert or from `--demos`.
-pub fn run_gail(options: &[String]) -> Result<(), String> {
+pub fn run_gail(options: &[String]) -> Result<(), CliError> {
     if student_file(options).is_some() {
         return Err("--student replays a DAgger session: policylab dagger --student FILE".into());
     }

@@ -4,6 +4,7 @@
 //! default); `irl --transfer-map` also takes the recovered reward to a changed map. The
 //! parameters are the page's (`--list` prints them).
 
+use super::CliError;
 use super::imitation::read_demonstrations;
 use super::schema_options;
 use super::simulate::load_map;
@@ -55,7 +56,7 @@ fn inputs(
     opening: Opening,
     schema: Vec<labs::params::ParamSpec>,
     options: &[String],
-) -> Result<Option<Inputs>, String> {
+) -> Result<Option<Inputs>, CliError> {
     let command =
         schema_options::command(format!("policylab {name}"), self::options(opening), &schema);
     let Some((matches, params, seed)) = schema_options::parse(command, options, schema)? else {
@@ -75,9 +76,7 @@ fn inputs(
         .and_then(|f| f.env.as_deref())
         .filter(|&e| e != "gridworld")
     {
-        return Err(format!(
-            "--demos: recorded on {env}; IRL runs on a gridworld"
-        ));
+        return Err(format!("--demos: recorded on {env}; IRL runs on a gridworld").into());
     }
     let recorded_on = file.as_ref().and_then(|f| f.map_text.as_deref());
     let map = match (matches.get_one::<String>("map"), recorded_on) {
@@ -106,7 +105,7 @@ impl Inputs {
             &labs::params::ParamValues,
             u64,
         ) -> Result<T, String>,
-    ) -> Result<T, String> {
+    ) -> Result<T, CliError> {
         let demonstrations = self.demonstrations.clone();
         compute(
             &self.layout,
@@ -115,11 +114,11 @@ impl Inputs {
             &self.params,
             self.seed,
         )
-        .map_err(|e| format!("--demos: {e}"))
+        .map_err(|e| format!("--demos: {e}").into())
     }
 }
 
-pub fn run(options: &[String]) -> Result<(), String> {
+pub fn run(options: &[String]) -> Result<(), CliError> {
     let Some(input) = inputs("irl", IRL_OPENING, schema(), options)? else {
         return Ok(());
     };
@@ -131,7 +130,8 @@ pub fn run(options: &[String]) -> Result<(), String> {
     let mut summary = session.summary();
     summary["history"] = serde_json::json!(history);
     if let Some(name) = input.matches.get_one::<String>("transfer-map") {
-        let changed = load_map(Some(name)).map_err(|e| e.replace("--map", "--transfer-map"))?;
+        let changed =
+            load_map(Some(name)).map_err(|e| e.to_string().replace("--map", "--transfer-map"))?;
         summary["transfer"] = session.transfer(&GridLayout::new(changed));
     }
     println!("{summary}");
@@ -139,7 +139,7 @@ pub fn run(options: &[String]) -> Result<(), String> {
 }
 
 /// `policylab apprenticeship`: the projection method from the same inputs as `irl`.
-pub fn run_apprenticeship(options: &[String]) -> Result<(), String> {
+pub fn run_apprenticeship(options: &[String]) -> Result<(), CliError> {
     let Some(input) = inputs(
         "apprenticeship",
         APPRENTICESHIP_OPENING,

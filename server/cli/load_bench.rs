@@ -183,7 +183,7 @@ pub fn classroom(seconds: u64) -> Result<Value, String> {
         .build()
         .map_err(|e| e.to_string())?;
     let data = std::env::temp_dir().join(format!("policylab-load-{}", std::process::id()));
-    let store = Arc::new(Store::open(&data)?);
+    let store = Arc::new(Store::open(&data).map_err(|e| e.to_string())?);
     let recording = crate::runs::Recording {
         target: crate::recording::RecordingTarget {
             directory: crate::recording::recordings_dir(&data),

@@ -16,6 +16,58 @@ mod watch_bench;
 use crate::runs::registry::{self, LabCommand, LabSpec, Runner};
 use clap::{Arg, ArgMatches, CommandFactory, FromArgMatches, Parser, Subcommand};
 
+/// Why a command did not do its work: what it was given (an option, a value, a file's
+/// contents), or the work itself (a file that cannot be written, a server that cannot start,
+/// a measurement that failed). `main` ends the first with exit code 2, as a usage error, and
+/// the second with 1.
+#[derive(Debug, thiserror::Error)]
+pub enum CliError {
+    #[error("{0}")]
+    Usage(String),
+    #[error("{0}")]
+    Failed(String),
+}
+
+impl CliError {
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            CliError::Usage(_) => 2,
+            CliError::Failed(_) => 1,
+        }
+    }
+}
+
+/// A message about what was given.
+impl From<String> for CliError {
+    fn from(why: String) -> Self {
+        CliError::Usage(why)
+    }
+}
+
+impl From<&str> for CliError {
+    fn from(why: &str) -> Self {
+        CliError::Usage(why.to_string())
+    }
+}
+
+impl From<crate::error::FieldError> for CliError {
+    fn from(error: crate::error::FieldError) -> Self {
+        CliError::Usage(error.error)
+    }
+}
+
+impl From<crate::error::Refused> for CliError {
+    fn from(refused: crate::error::Refused) -> Self {
+        CliError::Usage(refused.0)
+    }
+}
+
+impl From<crate::recording::RecordingError> for CliError {
+    fn from(error: crate::recording::RecordingError) -> Self {
+        CliError::Failed(error.to_string())
+    }
+}
+
 /// The tools' subcommands; each lab's own are added from the registry (`command`).
 #[derive(Debug, Parser)]
 #[command(
@@ -123,7 +175,7 @@ fn lab_invoked(matches: &ArgMatches) -> Option<(&'static LabSpec, Runner, Vec<St
     })
 }
 
-fn run_lab(runner: Runner, options: &[String]) -> Result<(), String> {
+fn run_lab(runner: Runner, options: &[String]) -> Result<(), CliError> {
     match runner {
         Runner::Theory(lab) => theory::run(lab, options),
         Runner::Imitation(lab) => imitation::run(lab, options),
@@ -133,7 +185,7 @@ fn run_lab(runner: Runner, options: &[String]) -> Result<(), String> {
     }
 }
 
-pub fn run(matches: ArgMatches) -> Result<(), String> {
+pub fn run(matches: ArgMatches) -> Result<(), CliError> {
     if let Some((_, runner, options)) = lab_invoked(&matches) {
         end_quietly_when_the_reader_leaves();
         return run_lab(runner, &options);

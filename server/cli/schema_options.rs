@@ -2,6 +2,7 @@
 //! parameter, so that the command line's names, ranges and defaults are the page's and the
 //! API's. `--list` prints the schema.
 
+use super::CliError;
 use clap::{Arg, ArgAction, ArgMatches, Command};
 use labs::params::{ParamSpec, ParamValues};
 
@@ -71,7 +72,7 @@ pub fn parse(
     command: Command,
     options: &[String],
     schema: Vec<ParamSpec>,
-) -> Result<Option<(ArgMatches, ParamValues, u64)>, String> {
+) -> Result<Option<(ArgMatches, ParamValues, u64)>, CliError> {
     let matches = match command.try_get_matches_from(options) {
         Ok(matches) => matches,
         Err(help) if help.kind() == clap::error::ErrorKind::DisplayHelp => {
@@ -79,11 +80,8 @@ pub fn parse(
             return Ok(None);
         }
         Err(error) => {
-            return Err(error
-                .to_string()
-                .trim_start_matches("error: ")
-                .trim()
-                .to_string());
+            let said = error.to_string();
+            return Err(said.trim_start_matches("error: ").trim().into());
         }
     };
     let mut params = ParamValues::defaults(schema);

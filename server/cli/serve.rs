@@ -1,5 +1,6 @@
 //! `policylab serve`: the labs on a local address.
 
+use super::CliError;
 use crate::web::ServerOptions;
 use std::path::PathBuf;
 
@@ -52,13 +53,14 @@ pub struct ServeArgs {
     pub max_request_kb: usize,
 }
 
-pub fn run(args: ServeArgs) -> Result<(), String> {
+pub fn run(args: ServeArgs) -> Result<(), CliError> {
     // NaN is refused too: it is not above 0.
     if args.max_requests_per_second.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
         return Err(format!(
             "--max-requests-per-second must be above 0, got {}",
             args.max_requests_per_second
-        ));
+        )
+        .into());
     }
     crate::web::serve(ServerOptions {
         host: args.host,
@@ -78,4 +80,5 @@ pub fn run(args: ServeArgs) -> Result<(), String> {
         max_requests_per_second: args.max_requests_per_second,
         max_recording_kb: args.max_recording_kb,
     })
+    .map_err(CliError::Failed)
 }

@@ -1,6 +1,7 @@
 //! `policylab simulate`: one rollout of a given action sequence, printed step by step so that
 //! a student can check the dynamics by hand.
 
+use super::CliError;
 use crate::runs::catalogue::find_map;
 use crate::runs::registry::Environment;
 use labs::env::Env;
@@ -52,17 +53,17 @@ pub struct Rollout {
     pub ignored_actions: usize,
 }
 
-fn parse_list<T: std::str::FromStr>(text: &str, what: &str) -> Result<Vec<T>, String> {
+fn parse_list<T: std::str::FromStr>(text: &str, what: &str) -> Result<Vec<T>, CliError> {
     text.split(',')
         .map(|item| {
             item.trim()
                 .parse()
-                .map_err(|_| format!("{what}: '{}' is not a valid number", item.trim()))
+                .map_err(|_| format!("{what}: '{}' is not a valid number", item.trim()).into())
         })
         .collect()
 }
 
-pub fn run(args: &SimulateArgs) -> Result<(), String> {
+pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     let report = simulate(args)?;
     let text = if args.json {
         to_json(&report)
@@ -73,7 +74,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
     Ok(())
 }
 
-fn simulate(args: &SimulateArgs) -> Result<Rollout, String> {
+fn simulate(args: &SimulateArgs) -> Result<Rollout, CliError> {
     let actions: Vec<usize> = parse_list(&args.actions, "--actions")?;
     let mut rng = labs::seeded_rng(args.seed);
     match args.env.as_str() {
@@ -111,16 +112,17 @@ fn simulate(args: &SimulateArgs) -> Result<Rollout, String> {
         other => Err(format!(
             "--env: unknown environment '{other}' ({})",
             Environment::names()
-        )),
+        )
+        .into()),
     }
 }
 
 /// `--map`: a shipped map's name or a map file.
-pub fn load_map(name_or_file: Option<&str>) -> Result<GridMap, String> {
+pub fn load_map(name_or_file: Option<&str>) -> Result<GridMap, CliError> {
     let name = name_or_file.ok_or("--map is required for the gridworld")?;
     let file =
         |path: &str| std::fs::read_to_string(path).map_err(|e| format!("a readable file: {e}"));
-    find_map(name, &file).map_err(|e| format!("--map: {}", e.error))
+    find_map(name, &file).map_err(|e| format!("--map: {}", e.error).into())
 }
 
 fn rollout<E: Env>(
@@ -129,7 +131,7 @@ fn rollout<E: Env>(
     actions: &[usize],
     rng: &mut labs::Rng,
     observe: impl Fn(&E) -> Vec<f64>,
-) -> Result<Rollout, String> {
+) -> Result<Rollout, CliError> {
     let initial_obs = observe(env);
     let mut steps = Vec::new();
     for (index, &action) in actions.iter().enumerate() {

@@ -2,6 +2,7 @@
 //! summary, and `--seeds A-B` runs seeds on parallel threads and summarises across them; any
 //! other lab's job (value iteration) prints one JSON line per step and how it ended.
 
+use super::CliError;
 use crate::error::FieldError;
 use crate::recording::{Recorder, RunDescription, Sinks};
 use crate::runs::catalogue::{RunConfig, RunRequest};
@@ -91,7 +92,7 @@ pub fn build_params(
     env: Environment,
     assignments: &[String],
     steps: Option<u64>,
-) -> Result<ParamValues, String> {
+) -> Result<ParamValues, CliError> {
     let mut params = lab.default_params(env);
     if let Some(steps) = steps.filter(|_| params.find("total_steps").is_some()) {
         params
@@ -111,7 +112,7 @@ pub fn build_params(
     Ok(params)
 }
 
-fn build_config(args: &TrainArgs) -> Result<RunConfig, String> {
+fn build_config(args: &TrainArgs) -> Result<RunConfig, CliError> {
     let kind = registry::run_kind(&args.algo).map_err(|e| format!("--algo: {e}"))?;
     let env = Environment::parse(&args.env).map_err(|e| format!("--env: {e}"))?;
     let demonstrations = args
@@ -158,7 +159,7 @@ fn flag_error(error: FieldError) -> String {
     format!("{flag}: {}", error.error)
 }
 
-pub fn parse_seeds(text: &str) -> Result<Vec<u64>, String> {
+pub fn parse_seeds(text: &str) -> Result<Vec<u64>, CliError> {
     let bad = || format!("--seeds: '{text}' is not a seed range like 0-7");
     let (start, end) = text.split_once('-').ok_or_else(bad)?;
     let (start, end): (u64, u64) = (
@@ -166,14 +167,12 @@ pub fn parse_seeds(text: &str) -> Result<Vec<u64>, String> {
         end.trim().parse().map_err(|_| bad())?,
     );
     if end < start || end - start >= 256 {
-        return Err(format!(
-            "--seeds: '{text}' must go upwards and name at most 256 seeds"
-        ));
+        return Err(format!("--seeds: '{text}' must go upwards and name at most 256 seeds").into());
     }
     Ok((start..=end).collect())
 }
 
-pub fn run(args: &TrainArgs) -> Result<(), String> {
+pub fn run(args: &TrainArgs) -> Result<(), CliError> {
     if args.list {
         let lab = registry::run_kind(&args.algo).map_err(|e| format!("--algo: {e}"))?;
         let env = Environment::parse(&args.env).map_err(|e| format!("--env: {e}"))?;
@@ -197,7 +196,7 @@ pub fn run(args: &TrainArgs) -> Result<(), String> {
 }
 
 /// A CSV file of metrics in `--out`, with the header of the job's declared scalars.
-fn open_csv(args: &TrainArgs, name: &str, outline: &JobOutline) -> Result<Option<Csv>, String> {
+fn open_csv(args: &TrainArgs, name: &str, outline: &JobOutline) -> Result<Option<Csv>, CliError> {
     let Some(dir) = &args.out else {
         return Ok(None);
     };
@@ -228,8 +227,8 @@ impl Csv {
         }
     }
 
-    fn finish(self) -> Result<(), String> {
-        self.failed.map_or(Ok(()), Err)
+    fn finish(self) -> Result<(), CliError> {
+        self.failed.map_or(Ok(()), |why| Err(CliError::Failed(why)))
     }
 }
 
@@ -239,7 +238,7 @@ fn start_recording(
     args: &TrainArgs,
     config: &RunConfig,
     outline: &JobOutline,
-) -> Result<Option<Recorder>, String> {
+) -> Result<Option<Recorder>, CliError> {
     let Some(path) = &args.record else {
         return Ok(None);
     };
@@ -261,7 +260,7 @@ fn start_recording(
     };
     Recorder::start(sinks, &description)
         .map(Some)
-        .map_err(|e| format!("--record: {e}"))
+        .map_err(|e| CliError::Failed(format!("--record: {e}")))
 }
 
 fn log_changes(recorder: &Recorder, changes: &[ParamChange]) {
@@ -281,7 +280,7 @@ fn run_lab_job(
     config: &RunConfig,
     changes: &[ParamChange],
     args: &TrainArgs,
-) -> Result<(), String> {
+) -> Result<(), CliError> {
     let job = config.job()?;
     let outline = JobOutline::of(job.as_ref());
     let mut csv = open_csv(args, "metrics.csv", &outline)?;
@@ -322,7 +321,7 @@ fn train_seeds(
     algorithm: Algorithm,
     changes: &[ParamChange],
     args: &TrainArgs,
-) -> Result<(), String> {
+) -> Result<(), CliError> {
     let seeds = match &args.seeds {
         Some(range) => parse_seeds(range)?,
         None => vec![args.seed],
@@ -331,7 +330,7 @@ fn train_seeds(
         return Err("--record takes one seed: record seeds one run at a time".into());
     }
     let show_progress = !args.json && seeds.len() == 1 && std::io::stderr().is_terminal();
-    let results: Vec<Result<SeedSummary, String>> = std::thread::scope(|scope| {
+    let results: Vec<Result<SeedSummary, CliError>> = std::thread::scope(|scope| {
         let handles: Vec<_> = seeds
             .iter()
             .map(|&seed| {
@@ -388,7 +387,7 @@ fn train_seed(
     changes: &[ParamChange],
     args: &TrainArgs,
     progress: bool,
-) -> Result<SeedSummary, String> {
+) -> Result<SeedSummary, CliError> {
     let seed = config.request.seed;
     let outline = JobOutline::of(config.job()?.as_ref());
     let mut csv = open_csv(args, &format!("metrics_seed{seed}.csv"), &outline)?;

@@ -75,7 +75,7 @@ pub fn watched_run() -> Result<Value, String> {
     let data = std::env::temp_dir().join(format!("policylab-bench-{}", std::process::id()));
     let state = AppState {
         runs: Arc::new(RunManager::new(2, None)),
-        store: Arc::new(Store::open(&data)?),
+        store: Arc::new(Store::open(&data).map_err(|e| e.to_string())?),
         rerun: None,
         rate: crate::web::rate::RateLimit::per_second(1e9),
         classroom: std::sync::Arc::new(crate::web::instructor::Classroom::without_instructor()),
@@ -85,7 +85,10 @@ pub fn watched_run() -> Result<Value, String> {
         .map_err(|e| e.error)?;
 
     let session = crate::random_id();
-    let alone = state.runs.create(config.clone(), &session)?;
+    let alone = state
+        .runs
+        .create(config.clone(), &session)
+        .map_err(|e| e.0)?;
     wait_until_over(&alone);
     let unwatched = steps_per_second(&state.runs, &alone.id);
 
@@ -95,7 +98,7 @@ pub fn watched_run() -> Result<Value, String> {
             .map_err(|e| e.to_string())?;
         let address = listener.local_addr().map_err(|e| e.to_string())?;
         tokio::spawn(axum::serve(listener, router(state.clone())).into_future());
-        let run = state.runs.create(config, &session)?;
+        let run = state.runs.create(config, &session).map_err(|e| e.0)?;
         let mut socket = open_viewer(address, &run.id, &session).await?;
         let started = Instant::now();
         let (mut latencies, mut frames) = (Vec::new(), 0u64);
@@ -155,7 +158,7 @@ pub fn recorded_run() -> Result<Value, String> {
             store: None,
         });
         let runs = RunManager::new(1, recording);
-        let run = runs.create(config.clone(), "bench")?;
+        let run = runs.create(config.clone(), "bench").map_err(|e| e.0)?;
         wait_until_over(&run);
         while runs.recording().is_some() && !run.is_closed() {
             std::thread::sleep(Duration::from_millis(5));

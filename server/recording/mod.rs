@@ -38,14 +38,32 @@ pub struct RecordingTarget {
     pub proxy_url: Option<String>,
 }
 
+/// Why a recording could not be opened: the server's side, never the run's.
+#[derive(Debug, thiserror::Error)]
+pub enum RecordingError {
+    #[error("cannot create {path}: {source}")]
+    Directory {
+        path: String,
+        source: std::io::Error,
+    },
+    #[error("recording file {path}: {reason}")]
+    File { path: String, reason: String },
+    #[error("proxy address {url}: {reason}")]
+    ProxyAddress { url: String, reason: String },
+    #[error("recording: {0}")]
+    Stream(String),
+}
+
 impl RecordingTarget {
     pub fn path_of(&self, run_id: &str) -> PathBuf {
         self.directory.join(format!("{run_id}.rrd"))
     }
 
-    pub fn start(&self, run: &RunDescription) -> Result<Recorder, String> {
-        std::fs::create_dir_all(&self.directory)
-            .map_err(|e| format!("cannot create {}: {e}", self.directory.display()))?;
+    pub fn start(&self, run: &RunDescription) -> Result<Recorder, RecordingError> {
+        std::fs::create_dir_all(&self.directory).map_err(|source| RecordingError::Directory {
+            path: self.directory.display().to_string(),
+            source,
+        })?;
         let sinks = Sinks {
             path: &self.path_of(run.id),
             proxy_url: self.proxy_url.as_deref(),
@@ -87,21 +105,27 @@ pub struct Recorder {
 impl Recorder {
     /// Opens the recording of a run and logs what never changes: its configuration, the series
     /// styles and the layout built from what the job declares.
-    pub fn start(sinks: Sinks, run: &RunDescription) -> Result<Recorder, String> {
-        let file = rerun::sink::FileSink::new(sinks.path)
-            .map_err(|e| format!("recording file {}: {e}", sinks.path.display()))?;
+    pub fn start(sinks: Sinks, run: &RunDescription) -> Result<Recorder, RecordingError> {
+        let file = rerun::sink::FileSink::new(sinks.path).map_err(|e| RecordingError::File {
+            path: sinks.path.display().to_string(),
+            reason: e.to_string(),
+        })?;
         let mut all: Vec<Box<dyn rerun::sink::LogSink>> = vec![Box::new(file)];
         if let Some(url) = sinks.proxy_url {
-            let uri = url
-                .parse()
-                .map_err(|e| format!("proxy address {url}: {e}"))?;
+            let uri: rerun::external::re_uri::ProxyUri =
+                url.parse().map_err(|e: rerun::external::re_uri::Error| {
+                    RecordingError::ProxyAddress {
+                        url: url.to_string(),
+                        reason: e.to_string(),
+                    }
+                })?;
             all.push(Box::new(rerun::sink::GrpcSink::new(uri)));
         }
         let stream = RecordingStreamBuilder::new(APPLICATION_ID)
             .recording_id(run.id)
             .recording_name(run.name)
             .set_sinks(all)
-            .map_err(|e| format!("recording: {e}"))?;
+            .map_err(|e| RecordingError::Stream(e.to_string()))?;
         let grid = run.grid.map(|map| {
             let layout = labs::env::gridworld::GridLayout::new(map.clone());
             GridGeometry {
@@ -113,7 +137,7 @@ impl Recorder {
         let recorder = Recorder { stream, grid };
         recorder
             .log_static(run.name, run.config, run.outline)
-            .map_err(|e| format!("recording: {e}"))?;
+            .map_err(|e| RecordingError::Stream(e.to_string()))?;
         Ok(recorder)
     }
 
@@ -291,7 +315,7 @@ impl RecordingTarget {
         &self,
         run: &RunDescription,
         steps: &[labs::job::StepReport],
-    ) -> Result<(), String> {
+    ) -> Result<(), RecordingError> {
         let recorder = self.start(run)?;
         for (index, step) in steps.iter().enumerate() {
             recorder.log_step(index as u64 + 1, step, &run.outline.scalars);

@@ -2,7 +2,7 @@
 //! (the registry declares the kinds), and the job it builds.
 
 use super::registry::{self, Environment, JobInputs, RunKind};
-use crate::error::FieldError;
+use crate::error::{FieldError, Refused};
 use labs::env::gridworld::GridMap;
 use labs::env::maps;
 use labs::imitation::trajectory::Trajectory;
@@ -149,7 +149,7 @@ impl RunConfig {
     }
 
     /// The job this configuration runs.
-    pub fn job(&self) -> Result<Box<dyn Job>, String> {
+    pub fn job(&self) -> Result<Box<dyn Job>, Refused> {
         self.lab.job(&JobInputs {
             kind: self.lab,
             params: &self.params,
@@ -171,11 +171,8 @@ impl RunRequest {
         &self,
         saved_map: &dyn Fn(&str) -> Result<String, String>,
     ) -> Result<RunConfig, FieldError> {
-        let lab = registry::run_kind(&self.algo).map_err(|e| {
-            FieldError::new("algo", json!(self.algo), registry::run_kind_names(), e)
-        })?;
-        let env = Environment::parse(&self.env)
-            .map_err(|e| FieldError::new("env", json!(self.env), Environment::names(), e))?;
+        let lab = registry::run_kind(&self.algo)?;
+        let env = Environment::parse(&self.env)?;
         if !lab.runs_on(env) {
             return Err(FieldError::new(
                 "env",

@@ -103,39 +103,44 @@ fn pretty(value: &impl serde::Serialize) -> String {
     serde_json::to_string_pretty(value).expect("summaries serialise")
 }
 
+/// Why a bundle could not be written: the server's side, never the runs'.
+#[derive(Debug, thiserror::Error)]
+pub enum BundleError {
+    #[error("the bundle's zip: {0}")]
+    Zip(#[from] zip::result::ZipError),
+    #[error("the bundle: {0}")]
+    Io(#[from] std::io::Error),
+}
+
 /// Adds files to a zip, whatever it is written to.
 struct Zip<W: Write + std::io::Seek> {
     zip: zip::ZipWriter<W>,
 }
 
 impl<W: Write + std::io::Seek> Zip<W> {
-    fn add(&mut self, name: String, bytes: &[u8]) -> Result<(), String> {
-        self.zip
-            .start_file(name, SimpleFileOptions::default())
-            .map_err(|e| e.to_string())?;
-        self.zip.write_all(bytes).map_err(|e| e.to_string())
+    fn add(&mut self, name: String, bytes: &[u8]) -> Result<(), BundleError> {
+        self.zip.start_file(name, SimpleFileOptions::default())?;
+        Ok(self.zip.write_all(bytes)?)
     }
 
     /// A file copied in as it is (a recording is compressed already).
-    fn copy(&mut self, name: String, from: &std::path::Path) -> Result<(), String> {
+    fn copy(&mut self, name: String, from: &std::path::Path) -> Result<(), BundleError> {
         let stored = SimpleFileOptions::default()
             .compression_method(zip::CompressionMethod::Stored)
             .large_file(true);
-        self.zip
-            .start_file(name, stored)
-            .map_err(|e| e.to_string())?;
-        let mut file = std::fs::File::open(from).map_err(|e| e.to_string())?;
-        std::io::copy(&mut file, &mut self.zip).map_err(|e| e.to_string())?;
+        self.zip.start_file(name, stored)?;
+        let mut file = std::fs::File::open(from)?;
+        std::io::copy(&mut file, &mut self.zip)?;
         Ok(())
     }
 
-    fn finish(self) -> Result<W, String> {
-        self.zip.finish().map_err(|e| e.to_string())
+    fn finish(self) -> Result<W, BundleError> {
+        Ok(self.zip.finish()?)
     }
 
     /// A run's folder: configuration, metrics, summary, the command that reruns it, and the
     /// map, changed map and demonstrations it needs. Its command.
-    fn add_run(&mut self, dir: &str, run: &Run) -> Result<String, String> {
+    fn add_run(&mut self, dir: &str, run: &Run) -> Result<String, BundleError> {
         let summary = run.summary();
         let config = serde_json::json!({ "request": summary.config, "params": summary.params, "changes": summary.changes });
         self.add(format!("{dir}/config.json"), pretty(&config).as_bytes())?;
@@ -161,7 +166,7 @@ impl<W: Write + std::io::Seek> Zip<W> {
     }
 }
 
-pub fn bundle(runs: &[Arc<Run>], charts_png: Option<&[u8]>) -> Result<Vec<u8>, String> {
+pub fn bundle(runs: &[Arc<Run>], charts_png: Option<&[u8]>) -> Result<Vec<u8>, BundleError> {
     let mut zip = Zip {
         zip: zip::ZipWriter::new(std::io::Cursor::new(Vec::new())),
     };
@@ -187,7 +192,7 @@ pub fn session_bundle(
     demonstrations: &[(i64, Value)],
     in_memory: &[Arc<Run>],
     recording_path: &dyn Fn(&str) -> std::path::PathBuf,
-) -> Result<(), String> {
+) -> Result<(), BundleError> {
     let mut zip = Zip {
         zip: zip::ZipWriter::new(out),
     };

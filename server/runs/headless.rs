@@ -2,6 +2,7 @@
 //! with its steps and seconds to solve, and any lab job driven to its end. `policylab train`
 //! and `policylab bench` share them.
 
+use crate::error::Refused;
 use labs::env::Env;
 use labs::env::cartpole::CartPole;
 use labs::env::gridworld::{Features, GridMap, Gridworld};
@@ -54,9 +55,14 @@ pub struct ParamChange {
     pub value: f64,
 }
 
-/// Parses `UPDATE:NAME=VALUE`.
-pub fn parse_change(text: &str) -> Result<ParamChange, String> {
-    let bad = || format!("--at: '{text}' is not of the form UPDATE:NAME=VALUE");
+/// Parses `UPDATE:NAME=VALUE`. Every error of a headless run is a refusal of what it was
+/// given: a change the lab does not take, or a computation its parameters make impossible.
+pub fn parse_change(text: &str) -> Result<ParamChange, Refused> {
+    let bad = || {
+        Refused(format!(
+            "--at: '{text}' is not of the form UPDATE:NAME=VALUE"
+        ))
+    };
     let (update, assignment) = text.split_once(':').ok_or_else(bad)?;
     let (name, value) = assignment.split_once('=').ok_or_else(bad)?;
     Ok(ParamChange {
@@ -79,7 +85,7 @@ pub fn run_seed(
     params: &ParamValues,
     seed: u64,
     plan: RunPlan,
-) -> Result<SeedSummary, String> {
+) -> Result<SeedSummary, Refused> {
     match grid {
         None => Ok(run_generic(CartPole::default(), algorithm, params, seed, plan, true)?.0),
         Some(map) => {
@@ -102,7 +108,7 @@ fn run_generic<E: Env>(
     seed: u64,
     plan: RunPlan,
     solvable: bool,
-) -> Result<(SeedSummary, PolicyGradient<E>), String> {
+) -> Result<(SeedSummary, PolicyGradient<E>), Refused> {
     let mut trainer = PolicyGradient::new(algorithm, params.clone(), prototype.clone(), seed);
     let mut summary = SeedSummary {
         seed,
@@ -120,11 +126,13 @@ fn run_generic<E: Env>(
         for change in plan.changes.iter().filter(|c| c.after_update == updates) {
             trainer
                 .set_param(&change.name, change.value)
-                .map_err(|e| format!("--at {updates}:{}: {e}", change.name))?;
+                .map_err(|e| Refused(format!("--at {updates}:{}: {e}", change.name)))?;
         }
         updates += 1;
         let started = Instant::now();
-        let report = trainer.step().map_err(|e| format!("seed {seed}: {e}"))?;
+        let report = trainer
+            .step()
+            .map_err(|e| Refused(format!("seed {seed}: {e}")))?;
         timed += started.elapsed().as_secs_f64();
         (plan.on_update)(&report, timed);
         let window_solved =
@@ -132,7 +140,7 @@ fn run_generic<E: Env>(
         if solvable && window_solved && summary.steps_to_solve.is_none() {
             let eval = trainer
                 .evaluate(&prototype, EVAL_EPISODES, seed)
-                .map_err(|e| e.to_string())?;
+                .map_err(|e| Refused(e.to_string()))?;
             if eval >= CARTPOLE_SOLVED {
                 summary.steps_to_solve = Some(report.env_steps);
                 summary.seconds_to_solve = Some(timed);
@@ -148,7 +156,7 @@ fn run_generic<E: Env>(
         summary.eval_return = Some(
             trainer
                 .evaluate(&prototype, EVAL_EPISODES, seed)
-                .map_err(|e| e.to_string())?,
+                .map_err(|e| Refused(e.to_string()))?,
         );
     }
     Ok((summary, trainer))
@@ -160,9 +168,13 @@ pub fn exact_and_optimal_value(
     trainer: &mut PolicyGradient<Gridworld>,
     grid: &Gridworld,
     gamma: f64,
-) -> Result<(f64, f64), String> {
+) -> Result<(f64, f64), Refused> {
     let mdp = grid.layout().model();
-    let cannot = |e| format!("the exact value with gamma = {gamma} does not exist: {e}");
+    let cannot = |e| {
+        Refused(format!(
+            "the exact value with gamma = {gamma} does not exist: {e}"
+        ))
+    };
     let exact = mdp
         .start
         .dot(&evaluate(&mdp, &trainer.policy_table(), gamma).map_err(cannot)?);
@@ -175,13 +187,14 @@ pub fn run_job(
     mut job: Box<dyn Job>,
     changes: &[ParamChange],
     on_step: &mut dyn FnMut(u64, &StepReport),
-) -> Result<(), String> {
+) -> Result<(), Refused> {
     for index in 1.. {
         for change in changes.iter().filter(|c| c.after_update + 1 == index) {
-            job.set_param(&change.name, change.value)
-                .map_err(|e| format!("--at {}:{}: {e}", change.after_update, change.name))?;
+            job.set_param(&change.name, change.value).map_err(|e| {
+                Refused(format!("--at {}:{}: {e}", change.after_update, change.name))
+            })?;
         }
-        let step = job.step().map_err(|e| e.to_string())?;
+        let step = job.step().map_err(|e| Refused(e.to_string()))?;
         on_step(index, &step);
         if step.ended.is_some() {
             break;

@@ -11,9 +11,10 @@ pub mod headless;
 pub mod hub;
 pub mod pool;
 pub mod registry;
+pub mod student_dagger;
 mod worker;
 
-use crate::error::FieldError;
+use crate::error::{FieldError, Refused};
 use crate::recording::{Recorder, RecordingTarget};
 use crate::store::Store;
 use catalogue::{RunConfig, RunRequest};
@@ -419,7 +420,7 @@ impl RunManager {
 
     /// Starts a run of `config` for the session `owner`; an error when its job cannot be
     /// built.
-    pub fn create(&self, config: RunConfig, owner: &str) -> Result<Arc<Run>, String> {
+    pub fn create(&self, config: RunConfig, owner: &str) -> Result<Arc<Run>, Refused> {
         // Random, so no one finds another's run (or its recording, named after it) by counting,
         // and unique across restarts, since recordings outlive the process.
         let id = format!("run-{}", crate::random_id());

@@ -3,6 +3,7 @@
 //! read these declarations and keep no list of labs of their own: a new lab is its engine
 //! files, one entry here, one page module and a sheet.
 
+use crate::error::{FieldError, Refused};
 use labs::env::cartpole::CartPole;
 use labs::env::gridworld::{Features, GridLayout, GridMap, Gridworld};
 use labs::imitation::job::{BcJob, DaggerJob};
@@ -18,7 +19,7 @@ use labs::pg::job::PolicyGradientJob;
 use labs::pg::schema::Algorithm;
 use labs::tabular::value_iteration::{self, ValueIterationJob};
 use labs::theory::TheoryLab;
-use serde_json::Value;
+use serde_json::{Value, json};
 
 /// The environments a run can use.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -41,11 +42,14 @@ impl Environment {
         Self::ALL.map(Self::name).join(", ")
     }
 
-    pub fn parse(name: &str) -> Result<Environment, String> {
+    pub fn parse(name: &str) -> Result<Environment, FieldError> {
         Self::ALL
             .into_iter()
             .find(|e| e.name() == name)
-            .ok_or_else(|| format!("unknown environment '{name}' ({})", Self::names()))
+            .ok_or_else(|| {
+                let error = format!("unknown environment '{name}' ({})", Self::names());
+                FieldError::new("env", json!(name), Self::names(), error)
+            })
     }
 }
 
@@ -161,19 +165,19 @@ impl ExactLab {
         features: FeatureSet,
         params: &ParamValues,
         seed: u64,
-    ) -> Result<Value, String> {
+    ) -> Result<Value, Refused> {
         let map = || layout.ok_or_else(|| format!("the {} lab needs a map", self.name()));
-        match self {
-            ExactLab::Theory(lab) => lab.compute(layout, params, seed),
+        Ok(match self {
+            ExactLab::Theory(lab) => lab.compute(layout, params, seed)?,
             ExactLab::Compounding => {
                 let setting = Setting::Gridworld {
                     layout: map()?,
                     demonstrations: None,
                 };
-                ImitationLab::Compounding.run(setting, params, seed)
+                ImitationLab::Compounding.run(setting, params, seed)?
             }
-            ExactLab::Apprenticeship => irl::apprenticeship(map()?, features, None, params, seed),
-        }
+            ExactLab::Apprenticeship => irl::apprenticeship(map()?, features, None, params, seed)?,
+        })
     }
 }
 
@@ -193,7 +197,7 @@ pub struct RunKind {
     pub learns_from_demonstrations: bool,
     /// Whether a network's work (samples x width x depth) is bounded by the budget.
     pub trains_a_network: bool,
-    job: fn(&JobInputs) -> Result<Box<dyn Job>, String>,
+    job: fn(&JobInputs) -> Result<Box<dyn Job>, Refused>,
 }
 
 /// What a job is built from: the engine's part of a validated run configuration.
@@ -235,7 +239,7 @@ impl RunKind {
     }
 
     /// The job a validated configuration of this kind runs.
-    pub fn job(&self, inputs: &JobInputs) -> Result<Box<dyn Job>, String> {
+    pub fn job(&self, inputs: &JobInputs) -> Result<Box<dyn Job>, Refused> {
         (self.job)(inputs)
     }
 }
@@ -721,10 +725,11 @@ pub fn run_kinds() -> impl Iterator<Item = &'static RunKind> {
 }
 
 /// The kind of run of this name (`algo` in a request).
-pub fn run_kind(name: &str) -> Result<&'static RunKind, String> {
-    run_kinds()
-        .find(|kind| kind.name == name)
-        .ok_or_else(|| format!("unknown algorithm '{name}' ({})", run_kind_names()))
+pub fn run_kind(name: &str) -> Result<&'static RunKind, FieldError> {
+    run_kinds().find(|kind| kind.name == name).ok_or_else(|| {
+        let error = format!("unknown algorithm '{name}' ({})", run_kind_names());
+        FieldError::new("algo", json!(name), run_kind_names(), error)
+    })
 }
 
 pub fn run_kind_names() -> String {
@@ -752,21 +757,21 @@ fn demonstrations_of(inputs: &JobInputs) -> Option<Vec<Trajectory>> {
     inputs.demonstrations.map(<[Trajectory]>::to_vec)
 }
 
-fn layout_of(inputs: &JobInputs) -> Result<GridLayout, String> {
+fn layout_of(inputs: &JobInputs) -> Result<GridLayout, Refused> {
     let map = inputs
         .grid
         .ok_or_else(|| format!("{} needs a gridworld", inputs.kind.name))?;
     Ok(GridLayout::new(map.clone()))
 }
 
-fn value_iteration_job(inputs: &JobInputs) -> Result<Box<dyn Job>, String> {
+fn value_iteration_job(inputs: &JobInputs) -> Result<Box<dyn Job>, Refused> {
     Ok(Box::new(ValueIterationJob::new(
         layout_of(inputs)?.model(),
         inputs.params.clone(),
     )))
 }
 
-fn policy_gradient_job(inputs: &JobInputs) -> Result<Box<dyn Job>, String> {
+fn policy_gradient_job(inputs: &JobInputs) -> Result<Box<dyn Job>, Refused> {
     let algorithm = inputs.kind.algorithm.ok_or("not a policy-gradient run")?;
     let (params, seed) = (inputs.params.clone(), inputs.seed);
     Ok(match inputs.grid {
@@ -785,7 +790,7 @@ fn policy_gradient_job(inputs: &JobInputs) -> Result<Box<dyn Job>, String> {
     })
 }
 
-fn imitation_job(lab: ImitationLab, inputs: &JobInputs) -> Result<Box<dyn Job>, String> {
+fn imitation_job(lab: ImitationLab, inputs: &JobInputs) -> Result<Box<dyn Job>, Refused> {
     let layout = inputs.grid.cloned().map(GridLayout::new);
     let demonstrations = demonstrations_of(inputs);
     let setting = match &layout {
@@ -802,7 +807,7 @@ fn imitation_job(lab: ImitationLab, inputs: &JobInputs) -> Result<Box<dyn Job>, 
     })
 }
 
-fn irl_job(inputs: &JobInputs) -> Result<Box<dyn Job>, String> {
+fn irl_job(inputs: &JobInputs) -> Result<Box<dyn Job>, Refused> {
     let changed = inputs.transfer.cloned().map(GridLayout::new);
     let job = IrlJob::new(
         &layout_of(inputs)?,
@@ -814,7 +819,7 @@ fn irl_job(inputs: &JobInputs) -> Result<Box<dyn Job>, String> {
     Ok(Box::new(job.transferred_to(changed)))
 }
 
-fn apprenticeship_job(inputs: &JobInputs) -> Result<Box<dyn Job>, String> {
+fn apprenticeship_job(inputs: &JobInputs) -> Result<Box<dyn Job>, Refused> {
     Ok(Box::new(ApprenticeshipJob::new(
         &layout_of(inputs)?,
         inputs.features.clone(),
@@ -824,7 +829,7 @@ fn apprenticeship_job(inputs: &JobInputs) -> Result<Box<dyn Job>, String> {
     )?))
 }
 
-fn gail_job(inputs: &JobInputs) -> Result<Box<dyn Job>, String> {
+fn gail_job(inputs: &JobInputs) -> Result<Box<dyn Job>, Refused> {
     let (params, seed) = (inputs.params.clone(), inputs.seed);
     let demonstrations = demonstrations_of(inputs);
     Ok(match inputs.grid {

@@ -3,7 +3,7 @@
 //! label the moment it is given, and each finished round's report. A session is rebuilt from
 //! these rows alone.
 
-use super::Store;
+use super::{Store, StoreError};
 use rusqlite::{OptionalExtension, params};
 
 #[derive(Debug, Clone, serde::Serialize)]
@@ -88,7 +88,7 @@ impl Store {
         new: &NewDaggerSession,
         first_report: &str,
         to_label: &[String],
-    ) -> Result<i64, String> {
+    ) -> Result<i64, StoreError> {
         self.in_transaction(|transaction| {
             transaction.execute(
                 "INSERT INTO dagger_sessions (env, map_name, map_text, demonstrations, params,
@@ -111,7 +111,11 @@ impl Store {
     }
 
     /// `owner`'s DAgger session `id` (or one from before sessions).
-    pub fn dagger_session(&self, id: i64, owner: &str) -> Result<Option<DaggerSession>, String> {
+    pub fn dagger_session(
+        &self,
+        id: i64,
+        owner: &str,
+    ) -> Result<Option<DaggerSession>, StoreError> {
         self.with(|c| {
             c.query_row(
                 &format!(
@@ -125,7 +129,7 @@ impl Store {
     }
 
     /// `owner`'s DAgger sessions (and those from before sessions), newest first.
-    pub fn dagger_sessions(&self, owner: &str) -> Result<Vec<DaggerSession>, String> {
+    pub fn dagger_sessions(&self, owner: &str) -> Result<Vec<DaggerSession>, StoreError> {
         self.with(|c| {
             let mut statement = c.prepare(&format!(
                 "SELECT {SESSION_COLUMNS} FROM dagger_sessions WHERE owner IN (?1, '') ORDER BY id DESC"
@@ -136,7 +140,7 @@ impl Store {
     }
 
     /// Every state asked about, in round and position order, with the answers given.
-    pub fn dagger_queries(&self, session: i64) -> Result<Vec<Query>, String> {
+    pub fn dagger_queries(&self, session: i64) -> Result<Vec<Query>, StoreError> {
         self.with(|c| {
             let mut statement = c.prepare(
                 "SELECT round, position, obs, action FROM dagger_labels WHERE session = ?1
@@ -155,7 +159,7 @@ impl Store {
     }
 
     /// The finished rounds' reports (JSON), in order.
-    pub fn dagger_reports(&self, session: i64) -> Result<Vec<String>, String> {
+    pub fn dagger_reports(&self, session: i64) -> Result<Vec<String>, StoreError> {
         self.with(|c| {
             let mut statement =
                 c.prepare("SELECT report FROM dagger_rounds WHERE session = ?1 ORDER BY round")?;
@@ -172,7 +176,7 @@ impl Store {
         round: usize,
         position: usize,
         action: usize,
-    ) -> Result<bool, String> {
+    ) -> Result<bool, StoreError> {
         self.with(|c| {
             c.execute(
                 "UPDATE dagger_labels SET action = ?4, labelled_at = datetime('now')
@@ -190,7 +194,7 @@ impl Store {
         round: usize,
         report: &str,
         next: &[String],
-    ) -> Result<(), String> {
+    ) -> Result<(), StoreError> {
         self.in_transaction(|transaction| store_round(transaction, session, round, report, next))
     }
 }

@@ -1,7 +1,7 @@
 //! What each session keeps: all of one student's work, for their bundle, and a count of every
 //! session's, for the instructor.
 
-use super::{Demonstration, RecordingEntry, Store};
+use super::{Demonstration, RecordingEntry, Store, StoreError};
 use rusqlite::Connection;
 
 /// One session's own rows (not those from before sessions, which are everyone's).
@@ -38,7 +38,7 @@ pub struct Holdings {
 }
 
 impl Store {
-    pub fn owned_by(&self, owner: &str) -> Result<Owned, String> {
+    pub fn owned_by(&self, owner: &str) -> Result<Owned, StoreError> {
         self.with(|c| {
             let mut statement = c.prepare(&format!(
                 "SELECT {}, command FROM recordings WHERE owner = ?1 ORDER BY started_at, id",
@@ -81,7 +81,7 @@ impl Store {
 
     /// Every session that keeps something, or has a name, with how much of each kind; keyed
     /// by session.
-    pub fn holdings(&self) -> Result<std::collections::BTreeMap<String, Holdings>, String> {
+    pub fn holdings(&self) -> Result<std::collections::BTreeMap<String, Holdings>, StoreError> {
         let mut all = std::collections::BTreeMap::<String, Holdings>::new();
         self.with(|c| {
             let mut named = c.prepare("SELECT id, display_name FROM sessions")?;

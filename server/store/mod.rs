@@ -83,21 +83,41 @@ pub struct Preset {
     pub builtin: bool,
 }
 
+/// Why the store failed: never the user's input, always the server's side.
+#[derive(Debug, thiserror::Error)]
+pub enum StoreError {
+    #[error("cannot create the data directory {path}: {source}")]
+    DataDirectory {
+        path: String,
+        source: std::io::Error,
+    },
+    #[error("cannot open or prepare {path}: {source}")]
+    Open {
+        path: String,
+        source: rusqlite::Error,
+    },
+    #[error("database: {0}")]
+    Database(#[from] rusqlite::Error),
+    #[error("the database lock was poisoned")]
+    Poisoned,
+}
+
 impl Store {
-    pub fn open(data_dir: &Path) -> Result<Store, String> {
-        std::fs::create_dir_all(data_dir).map_err(|e| {
-            format!(
-                "cannot create the data directory {}: {e}",
-                data_dir.display()
-            )
+    pub fn open(data_dir: &Path) -> Result<Store, StoreError> {
+        std::fs::create_dir_all(data_dir).map_err(|source| StoreError::DataDirectory {
+            path: data_dir.display().to_string(),
+            source,
         })?;
         let path = data_dir.join("policylab.sqlite");
-        let connection =
-            Connection::open(&path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
+        let cannot_open = |source| StoreError::Open {
+            path: path.display().to_string(),
+            source,
+        };
+        let connection = Connection::open(&path).map_err(cannot_open)?;
         connection
             .execute_batch("PRAGMA journal_mode = WAL; PRAGMA synchronous = FULL;")
             .and_then(|()| migrate(&connection))
-            .map_err(|e| format!("cannot prepare {}: {e}", path.display()))?;
+            .map_err(cannot_open)?;
         Ok(Store {
             connection: Mutex::new(connection),
         })
@@ -107,29 +127,24 @@ impl Store {
     fn in_transaction<T>(
         &self,
         work: impl FnOnce(&rusqlite::Transaction) -> rusqlite::Result<T>,
-    ) -> Result<T, String> {
-        let mut connection = self
-            .connection
-            .lock()
-            .map_err(|_| "the database lock was poisoned".to_string())?;
-        let transaction = connection
-            .transaction()
-            .map_err(|e| format!("database: {e}"))?;
-        let done = work(&transaction).map_err(|e| format!("database: {e}"))?;
-        transaction.commit().map_err(|e| format!("database: {e}"))?;
+    ) -> Result<T, StoreError> {
+        let mut connection = self.connection.lock().map_err(|_| StoreError::Poisoned)?;
+        let transaction = connection.transaction()?;
+        let done = work(&transaction)?;
+        transaction.commit()?;
         Ok(done)
     }
 
-    fn with<T>(&self, work: impl FnOnce(&Connection) -> rusqlite::Result<T>) -> Result<T, String> {
-        let connection = self
-            .connection
-            .lock()
-            .map_err(|_| "the database lock was poisoned".to_string())?;
-        work(&connection).map_err(|e| format!("database: {e}"))
+    fn with<T>(
+        &self,
+        work: impl FnOnce(&Connection) -> rusqlite::Result<T>,
+    ) -> Result<T, StoreError> {
+        let connection = self.connection.lock().map_err(|_| StoreError::Poisoned)?;
+        Ok(work(&connection)?)
     }
 
     /// The name a session goes by, replacing the one it had.
-    pub fn set_display_name(&self, session: &str, name: &str) -> Result<(), String> {
+    pub fn set_display_name(&self, session: &str, name: &str) -> Result<(), StoreError> {
         self.with(|c| {
             c.execute(
                 "INSERT INTO sessions (id, display_name, named_at) VALUES (?1, ?2, datetime('now'))
@@ -141,7 +156,7 @@ impl Store {
         })
     }
 
-    pub fn display_name(&self, session: &str) -> Result<Option<String>, String> {
+    pub fn display_name(&self, session: &str) -> Result<Option<String>, StoreError> {
         self.with(|c| {
             c.query_row(
                 "SELECT display_name FROM sessions WHERE id = ?1",
@@ -152,7 +167,7 @@ impl Store {
         })
     }
 
-    pub fn save_map(&self, owner: &str, name: &str, text: &str) -> Result<(), String> {
+    pub fn save_map(&self, owner: &str, name: &str, text: &str) -> Result<(), StoreError> {
         self.with(|c| {
             c.execute(
                 "INSERT INTO maps (owner, name, text, saved_at) VALUES (?1, ?2, ?3, datetime('now'))
@@ -164,7 +179,7 @@ impl Store {
     }
 
     /// `owner`'s map of that name, or else the one saved under it before sessions.
-    pub fn map(&self, owner: &str, name: &str) -> Result<Option<String>, String> {
+    pub fn map(&self, owner: &str, name: &str) -> Result<Option<String>, StoreError> {
         self.with(|c| {
             c.query_row(
                 "SELECT text FROM maps WHERE name = ?2 AND owner IN (?1, '')
@@ -178,7 +193,7 @@ impl Store {
 
     /// The maps `owner` sees, by name: its own, and those saved before sessions that it has no
     /// map of the same name for.
-    pub fn maps(&self, owner: &str) -> Result<Vec<(String, String)>, String> {
+    pub fn maps(&self, owner: &str) -> Result<Vec<(String, String)>, StoreError> {
         let mut maps: Vec<(String, String)> = self.with(|c| {
             let mut statement = c.prepare(
                 "SELECT name, text FROM maps WHERE owner IN (?1, '') ORDER BY name, owner = ''",
@@ -196,7 +211,7 @@ impl Store {
         lab: &str,
         name: &str,
         query: &str,
-    ) -> Result<(), String> {
+    ) -> Result<(), StoreError> {
         self.with(|c| {
             c.execute(
                 "INSERT INTO presets (owner, lab, name, query, saved_at) VALUES (?1, ?2, ?3, ?4, datetime('now'))
@@ -208,7 +223,7 @@ impl Store {
     }
 
     /// The presets of `lab` that `owner` sees: its own and those saved before sessions.
-    pub fn presets(&self, owner: &str, lab: &str) -> Result<Vec<Preset>, String> {
+    pub fn presets(&self, owner: &str, lab: &str) -> Result<Vec<Preset>, StoreError> {
         self.with(|c| {
             let mut statement = c.prepare(
                 "SELECT name, query FROM presets WHERE lab = ?2 AND owner IN (?1, '')
@@ -282,7 +297,7 @@ pub struct RunOutcome<'a> {
 
 impl Store {
     /// Lists a new recording of `owner`'s, with a random key that opens its file.
-    pub fn add_recording(&self, owner: &str, new: &NewRecording) -> Result<(), String> {
+    pub fn add_recording(&self, owner: &str, new: &NewRecording) -> Result<(), StoreError> {
         let key = crate::random_id();
         self.with(|c| {
             c.execute(
@@ -301,7 +316,7 @@ impl Store {
         id: &str,
         owner: &str,
         key: Option<&str>,
-    ) -> Result<bool, String> {
+    ) -> Result<bool, StoreError> {
         let found: Option<(String, Option<String>)> = self.with(|c| {
             c.query_row(
                 "SELECT owner, key FROM recordings WHERE id = ?1",
@@ -317,7 +332,7 @@ impl Store {
 
     /// Runs that were live when the server last stopped without ending them (a crash, kill -9)
     /// are marked interrupted; their recordings hold what was flushed. How many there were.
-    pub fn mark_interrupted(&self) -> Result<usize, String> {
+    pub fn mark_interrupted(&self) -> Result<usize, StoreError> {
         self.with(|c| {
             c.execute(
                 "UPDATE recordings SET ended_at = datetime('now'), outcome = 'interrupted'
@@ -327,7 +342,7 @@ impl Store {
         })
     }
 
-    pub fn finish_recording(&self, id: &str, outcome: &RunOutcome) -> Result<(), String> {
+    pub fn finish_recording(&self, id: &str, outcome: &RunOutcome) -> Result<(), StoreError> {
         self.with(|c| {
             c.execute(
                 "UPDATE recordings SET ended_at = datetime('now'), outcome = ?2, steps = ?3,
@@ -345,7 +360,7 @@ impl Store {
     }
 
     /// The recordings `owner` sees, newest first: its own and those from before sessions.
-    pub fn recordings(&self, owner: &str) -> Result<Vec<RecordingEntry>, String> {
+    pub fn recordings(&self, owner: &str) -> Result<Vec<RecordingEntry>, StoreError> {
         self.with(|c| {
             let mut statement = c.prepare(&format!(
                 "SELECT {RECORDING_COLUMNS} FROM recordings WHERE owner IN (?1, '')
@@ -357,7 +372,7 @@ impl Store {
     }
 
     /// Removes `owner`'s recording from the list; false when it has none of that id.
-    pub fn remove_recording(&self, id: &str, owner: &str) -> Result<bool, String> {
+    pub fn remove_recording(&self, id: &str, owner: &str) -> Result<bool, StoreError> {
         self.with(|c| {
             c.execute(
                 "DELETE FROM recordings WHERE id = ?1 AND owner = ?2",
@@ -511,7 +526,7 @@ impl Store {
         &self,
         owner: &str,
         new: &[NewDemonstration],
-    ) -> Result<Vec<i64>, String> {
+    ) -> Result<Vec<i64>, StoreError> {
         self.in_transaction(|transaction| {
             let mut ids = Vec::with_capacity(new.len());
             for d in new {
@@ -538,7 +553,7 @@ impl Store {
     }
 
     /// The demonstrations `owner` sees (its own and those from before sessions), newest first.
-    pub fn demonstrations(&self, owner: &str) -> Result<Vec<Demonstration>, String> {
+    pub fn demonstrations(&self, owner: &str) -> Result<Vec<Demonstration>, StoreError> {
         self.with(|c| {
             let mut statement = c.prepare(&format!(
                 "SELECT {DEMONSTRATION_COLUMNS} FROM demonstrations WHERE owner IN (?1, '')
@@ -549,7 +564,7 @@ impl Store {
         })
     }
 
-    pub fn demonstration(&self, id: i64, owner: &str) -> Result<Option<Demonstration>, String> {
+    pub fn demonstration(&self, id: i64, owner: &str) -> Result<Option<Demonstration>, StoreError> {
         self.with(|c| {
             c.query_row(
                 &format!(
@@ -564,7 +579,12 @@ impl Store {
     }
 
     /// Renames `owner`'s demonstration; false when it has none with that id.
-    pub fn rename_demonstration(&self, id: i64, owner: &str, name: &str) -> Result<bool, String> {
+    pub fn rename_demonstration(
+        &self,
+        id: i64,
+        owner: &str,
+        name: &str,
+    ) -> Result<bool, StoreError> {
         self.with(|c| {
             c.execute(
                 "UPDATE demonstrations SET name = ?3 WHERE id = ?1 AND owner = ?2",
@@ -576,7 +596,12 @@ impl Store {
 
     /// Shares `owner`'s demonstration with the class, or stops sharing it; false when it has
     /// none with that id.
-    pub fn share_demonstration(&self, id: i64, owner: &str, shared: bool) -> Result<bool, String> {
+    pub fn share_demonstration(
+        &self,
+        id: i64,
+        owner: &str,
+        shared: bool,
+    ) -> Result<bool, StoreError> {
         self.with(|c| {
             c.execute(
                 "UPDATE demonstrations SET shared = ?3 WHERE id = ?1 AND owner = ?2",
@@ -587,7 +612,7 @@ impl Store {
     }
 
     /// Every demonstration shared with the class, oldest first, with its owner.
-    pub fn shared_demonstrations(&self) -> Result<Vec<(Demonstration, String)>, String> {
+    pub fn shared_demonstrations(&self) -> Result<Vec<(Demonstration, String)>, StoreError> {
         self.with(|c| {
             let mut statement = c.prepare(&format!(
                 "SELECT {DEMONSTRATION_COLUMNS}, owner FROM demonstrations WHERE shared = 1
@@ -600,7 +625,7 @@ impl Store {
     }
 
     /// Deletes `owner`'s demonstration; false when it has none with that id.
-    pub fn delete_demonstration(&self, id: i64, owner: &str) -> Result<bool, String> {
+    pub fn delete_demonstration(&self, id: i64, owner: &str) -> Result<bool, StoreError> {
         self.with(|c| {
             c.execute(
                 "DELETE FROM demonstrations WHERE id = ?1 AND owner = ?2",

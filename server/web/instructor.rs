@@ -304,7 +304,7 @@ pub async fn class_run(
                 "demonstrations",
                 Value::Null,
                 "demonstrations a run can learn from",
-                e,
+                e.0,
             )
             .into()
         })

@@ -92,10 +92,10 @@ pub fn router(state: AppState) -> Router {
         .route("/api/play/ws", get(play::play_socket))
         .route("/api/schema/{algo}", get(api::compute::schema))
         .route("/api/gae", post(api::compute::gae))
-        .route("/api/theory/{lab}", post(api::theory::compute))
-        .route("/api/theory/{lab}/schema", get(api::theory::schema))
-        .route("/api/imitation/{lab}", post(api::imitation::compute))
-        .route("/api/irl/apprenticeship", post(api::irl::compute))
+        .route("/api/theory/{lab}", post(api::exact::theory))
+        .route("/api/theory/{lab}/schema", get(api::exact::theory_schema))
+        .route("/api/imitation/{lab}", post(api::exact::compounding))
+        .route("/api/irl/apprenticeship", post(api::exact::apprenticeship))
         .route(
             "/api/dagger",
             get(api::dagger::list).post(api::dagger::create),

@@ -304,11 +304,15 @@ async fn exact_section(
 /// Every map, shipped and saved, as {name: rows}, for a page's map chooser.
 async fn map_rows(state: &AppState, session: &Session) -> Result<String, Response> {
     let (store, session) = (state.store.clone(), session.clone());
-    let maps = tokio::task::spawn_blocking(move || super::api::maps::all_maps(&store, &session))
-        .await
-        .map_err(|e| e.to_string())
-        .and_then(|listed| listed)
-        .map_err(|error| (StatusCode::INTERNAL_SERVER_ERROR, error).into_response())?;
+    let listed = tokio::task::spawn_blocking(move || super::api::maps::all_maps(&store, &session));
+    let maps = match listed.await {
+        Ok(Ok(maps)) => maps,
+        Ok(Err(error)) => return Err(super::api::ApiError::from(error).into_response()),
+        Err(stopped) => {
+            let error = format!("listing the maps stopped: {stopped}");
+            return Err((StatusCode::INTERNAL_SERVER_ERROR, error).into_response());
+        }
+    };
     let rows: serde_json::Map<String, Value> = maps
         .into_iter()
         .map(|m| {

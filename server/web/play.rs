@@ -4,7 +4,6 @@
 //! trajectory, which the page keeps (`POST /api/demonstrations`) or discards; `reset` starts
 //! the next episode.
 
-use crate::error::FieldError;
 use crate::runs::catalogue::find_map;
 use crate::runs::registry::Environment;
 use crate::web::AppState;
@@ -106,8 +105,7 @@ pub async fn play_socket(
     Extension(session): Extension<super::session::Session>,
     Query(query): Query<PlayQuery>,
 ) -> Result<Response, ApiError> {
-    let env = Environment::parse(&query.env)
-        .map_err(|e| FieldError::new("env", json!(query.env), Environment::names(), e))?;
+    let env = Environment::parse(&query.env)?;
     let map = match env {
         Environment::CartPole => None,
         Environment::Gridworld => {

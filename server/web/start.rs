@@ -33,8 +33,8 @@ pub fn serve(args: ServerOptions) -> Result<(), String> {
         directory: crate::recording::recordings_dir(&args.data_dir),
         proxy_url: rerun.as_ref().map(|links| links.proxy.clone()),
     };
-    let store = Arc::new(crate::store::Store::open(&args.data_dir)?);
-    let interrupted = store.mark_interrupted()?;
+    let store = Arc::new(crate::store::Store::open(&args.data_dir).map_err(|e| e.to_string())?);
+    let interrupted = store.mark_interrupted().map_err(|e| e.to_string())?;
     if interrupted > 0 {
         eprintln!(
             "{interrupted} run(s) were live when the server last stopped: marked interrupted"

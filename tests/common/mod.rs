@@ -60,6 +60,23 @@ fn next_server() -> usize {
     COUNT.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
 }
 
+/// A response's status and JSON body (null when there is none).
+pub async fn status_and_json(response: reqwest::Response) -> (u16, serde_json::Value) {
+    let status = response.status().as_u16();
+    (
+        status,
+        response.json().await.unwrap_or(serde_json::Value::Null),
+    )
+}
+
+/// What the `policylab` binary prints for `args`, and how it ended.
+pub fn policylab(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_policylab"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
 /// The JSON answer to `request`.
 pub async fn json_of(request: reqwest::RequestBuilder) -> serde_json::Value {
     request.send().await.unwrap().json().await.unwrap()
@@ -152,6 +169,41 @@ impl Server {
 
     pub fn url(&self, path: &str) -> String {
         format!("{}{path}", self.base)
+    }
+
+    /// The status and JSON body (null when there is none) of a request of the server's
+    /// session, with `body` as JSON when given.
+    pub async fn request(
+        &self,
+        method: reqwest::Method,
+        path: &str,
+        body: Option<serde_json::Value>,
+    ) -> (u16, serde_json::Value) {
+        let mut request = self.client().request(method, self.url(path));
+        if let Some(body) = body {
+            request = request.json(&body);
+        }
+        status_and_json(request.send().await.unwrap()).await
+    }
+
+    pub async fn get(&self, path: &str) -> (u16, serde_json::Value) {
+        self.request(reqwest::Method::GET, path, None).await
+    }
+
+    pub async fn post(&self, path: &str, body: serde_json::Value) -> (u16, serde_json::Value) {
+        self.request(reqwest::Method::POST, path, Some(body)).await
+    }
+
+    pub async fn put(&self, path: &str, body: serde_json::Value) -> (u16, serde_json::Value) {
+        self.request(reqwest::Method::PUT, path, Some(body)).await
+    }
+
+    pub async fn patch(&self, path: &str, body: serde_json::Value) -> (u16, serde_json::Value) {
+        self.request(reqwest::Method::PATCH, path, Some(body)).await
+    }
+
+    pub async fn delete(&self, path: &str) -> (u16, serde_json::Value) {
+        self.request(reqwest::Method::DELETE, path, None).await
     }
 
     /// The JSON body of a GET, whatever its status.

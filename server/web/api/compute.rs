@@ -25,10 +25,8 @@ pub async fn schema(
     Path(algo): Path<String>,
     Query(query): Query<SchemaQuery>,
 ) -> Result<Json<Value>, ApiError> {
-    let lab = registry::run_kind(&algo)
-        .map_err(|e| FieldError::new("algo", json!(algo), registry::run_kind_names(), e))?;
-    let env = Environment::parse(&query.env)
-        .map_err(|e| FieldError::new("env", json!(query.env), Environment::names(), e))?;
+    let lab = registry::run_kind(&algo)?;
+    let env = Environment::parse(&query.env)?;
     Ok(Json(
         json!({ "algo": lab.name, "env": env.name(), "params": lab.schema(env) }),
     ))

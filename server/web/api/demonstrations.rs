@@ -8,6 +8,7 @@
 use super::{ApiError, body_error, check_name, storage_error};
 use crate::error::FieldError;
 use crate::runs::catalogue::{Demonstrations, find_map, parse_map};
+use crate::store::StoreError;
 use crate::store::{Demonstration, NewDemonstration, Store};
 use crate::web::AppState;
 use crate::web::session::Session;
@@ -46,7 +47,7 @@ pub struct DemonstrationFile {
 /// A store call on a blocking thread.
 async fn with_store<T: Send + 'static>(
     store: &Arc<Store>,
-    work: impl FnOnce(&Store) -> Result<T, String> + Send + 'static,
+    work: impl FnOnce(&Store) -> Result<T, StoreError> + Send + 'static,
 ) -> Result<T, ApiError> {
     let store = Arc::clone(store);
     super::blocking(move || work(&store).map_err(storage_error)).await

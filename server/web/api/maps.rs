@@ -11,7 +11,10 @@ use serde::Deserialize;
 use serde_json::{Value, json};
 
 /// The shipped maps, then those the session sees saved: name, rows and whether it shipped.
-pub fn all_maps(store: &crate::store::Store, session: &Session) -> Result<Vec<Value>, String> {
+pub fn all_maps(
+    store: &crate::store::Store,
+    session: &Session,
+) -> Result<Vec<Value>, crate::store::StoreError> {
     let mut maps: Vec<Value> = labs::env::maps::NAMES
         .iter()
         .map(|&name| json!({ "name": name, "rows": labs::env::maps::named(name).expect("shipped").rows(), "builtin": true }))

@@ -2,6 +2,7 @@
 //! value and what is allowed.
 
 use crate::error::FieldError;
+use crate::store::StoreError;
 use axum::Json;
 use axum::extract::rejection::JsonRejection;
 use axum::http::StatusCode;
@@ -12,14 +13,12 @@ pub mod bundle;
 pub mod compute;
 pub mod dagger;
 pub mod demonstrations;
-pub mod imitation;
-pub mod irl;
+pub mod exact;
 pub mod maps;
 pub mod presets;
 pub mod recordings;
 pub mod runs;
 pub mod session;
-pub mod theory;
 
 pub enum ApiError {
     BadRequest(FieldError),
@@ -165,6 +164,12 @@ pub(crate) async fn blocking<T: Send + 'static>(
         .map_err(|e| ApiError::Internal(format!("the server's work on the request stopped: {e}")))?
 }
 
-pub(crate) fn storage_error(error: String) -> ApiError {
-    ApiError::Internal(error)
+pub(crate) fn storage_error(error: StoreError) -> ApiError {
+    ApiError::Internal(error.to_string())
+}
+
+impl From<StoreError> for ApiError {
+    fn from(error: StoreError) -> Self {
+        storage_error(error)
+    }
 }

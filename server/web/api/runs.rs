@@ -37,7 +37,13 @@ pub async fn create_run(
     // Building the job (its networks, its map's model) is work too.
     let run = blocking(move || {
         runs.create(config, &owner).map_err(|e| {
-            FieldError::new("params", Value::Null, "parameters the lab can run with", e).into()
+            FieldError::new(
+                "params",
+                Value::Null,
+                "parameters the lab can run with",
+                e.0,
+            )
+            .into()
         })
     })
     .await?;

@@ -81,6 +81,7 @@ pub async fn bundle(
                     &runs,
                     &recording_path,
                 )
+                .map_err(|e| e.to_string())
             })
             .and_then(|()| std::fs::File::open(&path).map_err(|e| e.to_string()));
         // Open, the file is read to its end even once its name is gone.

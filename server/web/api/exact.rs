@@ -1,0 +1,150 @@
+//! The exact labs, each answered in one request with the same JSON as its command:
+//! `POST /api/theory/{lab}` (is, surrogate, gae-bias, clip), `POST /api/imitation/compounding`
+//! and `POST /api/irl/apprenticeship`. (Behavioral cloning, DAgger, MaxEnt IRL and GAIL train
+//! as runs, `/api/runs`.) The computation runs on a blocking thread, off the async runtime.
+
+use super::{ApiError, body_error};
+use crate::error::FieldError;
+use crate::runs::catalogue::{find_map, parse_map};
+use crate::runs::registry::ExactLab;
+use crate::web::AppState;
+use crate::web::session::Session;
+use axum::extract::rejection::JsonRejection;
+use axum::extract::{Path, State};
+use axum::{Extension, Json};
+use labs::env::gridworld::{GridLayout, GridMap};
+use labs::imitation::lab::ImitationLab;
+use labs::irl::lab::{APPRENTICESHIP_OPENING, FeatureSet};
+use labs::params::ParamValues;
+use labs::theory::TheoryLab;
+use serde::Deserialize;
+use serde_json::{Value, json};
+use std::collections::BTreeMap;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ComputeRequest {
+    /// A shipped or saved map's name (none: the lab's own).
+    #[serde(default)]
+    map: Option<String>,
+    /// A map as text (takes precedence over `map`).
+    #[serde(default)]
+    map_text: Option<String>,
+    #[serde(default)]
+    params: BTreeMap<String, f64>,
+    /// A lab on state features (apprenticeship learning): onehot, coords or celltype.
+    #[serde(default)]
+    features: Option<String>,
+    #[serde(default)]
+    seed: u64,
+}
+
+fn theory_lab_named(name: &str) -> Result<TheoryLab, FieldError> {
+    TheoryLab::parse(name).map_err(|e| {
+        let names = TheoryLab::ALL.map(TheoryLab::name).join(", ");
+        FieldError::new("lab", json!(name), names, e)
+    })
+}
+
+fn map_of(
+    state: &AppState,
+    session: &Session,
+    lab: ExactLab,
+    request: &ComputeRequest,
+) -> Result<GridMap, FieldError> {
+    if let Some(text) = &request.map_text {
+        return parse_map("map_text", text);
+    }
+    let saved = |name: &str| super::maps::saved_map(&state.store, session, name);
+    find_map(request.map.as_deref().unwrap_or(lab.default_map()), &saved)
+}
+
+/// The lab's defaults with the request's parameters set, or the first one that is wrong.
+fn params_of(
+    schema: Vec<labs::params::ParamSpec>,
+    given: &BTreeMap<String, f64>,
+) -> Result<ParamValues, FieldError> {
+    let mut params = ParamValues::defaults(schema);
+    for (name, &value) in given {
+        params
+            .set(name, value)
+            .map_err(|e| FieldError::from_param(name, value, e, &params))?;
+    }
+    Ok(params)
+}
+
+/// `lab`'s figures for the request, computed on a blocking thread; the engine's refusal is an
+/// error of the parameters.
+async fn compute(
+    lab: ExactLab,
+    state: &AppState,
+    session: &Session,
+    body: Result<Json<ComputeRequest>, JsonRejection>,
+) -> Result<Json<Value>, ApiError> {
+    let Json(request) = body.map_err(body_error)?;
+    let params = params_of(lab.schema(), &request.params)?;
+    let map = lab
+        .needs_map()
+        .then(|| map_of(state, session, lab, &request))
+        .transpose()?;
+    let features = request
+        .features
+        .as_deref()
+        .filter(|_| lab.takes_features())
+        .unwrap_or(APPRENTICESHIP_OPENING.features);
+    let features = FeatureSet::parse(features)
+        .map_err(|e| FieldError::new("features", json!(features), FeatureSet::NAMES, e))?;
+    let seed = request.seed;
+    let figures = tokio::task::spawn_blocking(move || {
+        let layout = map.map(GridLayout::new);
+        lab.compute(layout.as_ref(), features, &params, seed)
+    })
+    .await
+    .map_err(|e| ApiError::Internal(format!("the computation stopped: {e}")))?
+    .map_err(|refused| {
+        let allowed = "parameters the lab can compute with";
+        FieldError::new("params", Value::Null, allowed, refused.0)
+    })?;
+    Ok(Json(figures))
+}
+
+/// `POST /api/theory/{lab}`.
+pub async fn theory(
+    State(state): State<AppState>,
+    Extension(session): Extension<Session>,
+    Path(name): Path<String>,
+    body: Result<Json<ComputeRequest>, JsonRejection>,
+) -> Result<Json<Value>, ApiError> {
+    let lab = ExactLab::Theory(theory_lab_named(&name)?);
+    compute(lab, &state, &session, body).await
+}
+
+/// `POST /api/imitation/compounding`; BC and DAgger are runs.
+pub async fn compounding(
+    State(state): State<AppState>,
+    Extension(session): Extension<Session>,
+    Path(name): Path<String>,
+    body: Result<Json<ComputeRequest>, JsonRejection>,
+) -> Result<Json<Value>, ApiError> {
+    let lab = ImitationLab::Compounding;
+    if name != lab.name() {
+        let error = format!("'{name}' is not computed here; bc and dagger train as runs");
+        return Err(FieldError::new("lab", json!(name), lab.name(), error).into());
+    }
+    compute(ExactLab::Compounding, &state, &session, body).await
+}
+
+/// `POST /api/irl/apprenticeship`; MaxEnt IRL is a run.
+pub async fn apprenticeship(
+    State(state): State<AppState>,
+    Extension(session): Extension<Session>,
+    body: Result<Json<ComputeRequest>, JsonRejection>,
+) -> Result<Json<Value>, ApiError> {
+    compute(ExactLab::Apprenticeship, &state, &session, body).await
+}
+
+/// `GET /api/theory/{lab}/schema`: the lab's parameters.
+pub async fn theory_schema(Path(name): Path<String>) -> Result<Json<Value>, ApiError> {
+    let lab = theory_lab_named(&name)?;
+    Ok(Json(json!({ "lab": lab.name(), "params": lab.schema() })))
+}

@@ -13,21 +13,15 @@ async fn bytes_of(client: &reqwest::Client, url: String) -> Vec<u8> {
 #[tokio::test]
 async fn the_instructor_sees_every_sessions_runs_and_ends_any_and_nobody_else_can() {
     let server = Server::start_with(&["--no-rerun"]);
-    let (status, _) = server
-        .put("/api/session", json!({"display_name": "Ada"}))
-        .await;
-    assert_eq!(status, 200);
+    server.go_by("Ada").await;
     let mine = server.create_run(&long_run()).await;
     let other = common::client_of(&policylab::random_id());
-    let theirs: Value = other
-        .post(server.url("/api/runs"))
-        .json(&json!({"env": "gridworld", "map": "small", "algo": "value-iteration"}))
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let theirs: Value = common::json_of(
+        other
+            .post(server.url("/api/runs"))
+            .json(&json!({"env": "gridworld", "map": "small", "algo": "value-iteration"})),
+    )
+    .await;
     // A student, even with a wrong token, finds nothing there.
     for (path, token) in [
         ("/api/instructor/runs", None),
@@ -67,15 +61,12 @@ async fn the_instructor_sees_every_sessions_runs_and_ends_any_and_nobody_else_ca
             .contains("HttpOnly")
     );
     let instructor = reqwest::Client::new();
-    let class: Value = instructor
-        .get(server.url("/api/instructor/runs"))
-        .header("cookie", &cookie)
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let class: Value = common::json_of(
+        instructor
+            .get(server.url("/api/instructor/runs"))
+            .header("cookie", &cookie),
+    )
+    .await;
     let runs = class["runs"].as_array().unwrap();
     assert_eq!(runs.len(), 2, "{class}");
     assert_eq!(
@@ -101,10 +92,7 @@ async fn the_instructor_sees_every_sessions_runs_and_ends_any_and_nobody_else_ca
 #[tokio::test]
 async fn the_instructor_shows_a_run_that_every_session_follows_and_none_steers() {
     let server = Server::start_with(&["--no-rerun"]);
-    let (status, _) = server
-        .put("/api/session", json!({"display_name": "Ada"}))
-        .await;
-    assert_eq!(status, 200);
+    server.go_by("Ada").await;
     let shown = server.create_run(&long_run()).await;
     let show = |run: Value| {
         server
@@ -169,10 +157,7 @@ async fn the_instructor_shows_a_run_that_every_session_follows_and_none_steers()
 async fn a_student_downloads_all_their_work_and_the_instructor_sees_who_has_what() {
     let server = Server::start_with(&["--no-rerun", "--forget-runs-after-seconds", "1"]);
     let client = server.client();
-    let (status, _) = server
-        .put("/api/session", json!({"display_name": "Ada"}))
-        .await;
-    assert_eq!(status, 200);
+    server.go_by("Ada").await;
     let room = "S..\n.#.\n..G\n";
     let (status, _) = server.put("/api/maps/room", json!({"text": room})).await;
     assert_eq!(status, 200);

@@ -127,13 +127,7 @@ async fn a_session_at_its_cap_is_refused_a_run_and_told_which_limit() {
         .await
         .unwrap();
     assert_eq!(theirs.status(), 201, "another session has its own cap");
-    let (status, _) = server
-        .post(
-            &format!("/api/runs/{first}/control"),
-            json!({"action": "stop"}),
-        )
-        .await;
-    assert_eq!(status, 200);
+    server.stop_run(&first).await;
     wait_until(&server, &first, "stopped", |r| r["state"] == "stopped").await;
     let (status, _) = server.post("/api/runs", long).await;
     assert_eq!(status, 201, "a stopped run makes room");

@@ -125,13 +125,7 @@ async fn a_viewer_sees_metrics_frames_and_its_parameter_change() {
     let (_, summary) = server.get(&format!("/api/runs/{id}")).await;
     assert_eq!(summary["params"]["clip_eps"], 0.33);
     assert_eq!(summary["changes"][0]["name"], "clip_eps");
-    let (status, _) = server
-        .post(
-            &format!("/api/runs/{id}/control"),
-            json!({"action": "stop"}),
-        )
-        .await;
-    assert_eq!(status, 200);
+    server.stop_run(&id).await;
     assert_eq!(next_of_type(&mut socket, "state").await["state"], "stopped");
     let (status, _) = server
         .post(
@@ -358,11 +352,5 @@ async fn a_paused_run_gives_its_worker_to_the_next_in_the_queue() {
         r["state"] == "running" && r["updates"].as_u64().unwrap() > at_pause
     })
     .await;
-    let (status, _) = server
-        .post(
-            &format!("/api/runs/{first}/control"),
-            json!({"action": "stop"}),
-        )
-        .await;
-    assert_eq!(status, 200);
+    server.stop_run(&first).await;
 }

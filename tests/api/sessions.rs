@@ -374,13 +374,6 @@ async fn a_session_names_itself_and_keeps_the_name_to_itself() {
         "{refused}"
     );
     let stranger = common::client_of(&policylab::random_id());
-    let theirs: Value = stranger
-        .get(server.url("/api/session"))
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let theirs: Value = common::json_of(stranger.get(server.url("/api/session"))).await;
     assert_eq!(theirs["display_name"], Value::Null);
 }

@@ -4,12 +4,7 @@ use super::*;
 
 #[tokio::test]
 async fn gae_lab_shows_the_engines_advantages() {
-    let Session {
-        _turn,
-        server,
-        _driver,
-        client,
-    } = session().await;
+    let (_turn, server, _driver, client) = session().await.parts();
     client
         .goto(&server.url(
             "/lab/gae?gamma=0.5&rewards=1,1,1&values=0,0,0&ends=.,.,T&final=0,0,0&last_value=0",
@@ -28,16 +23,8 @@ async fn gae_lab_shows_the_engines_advantages() {
     // Every row's lambda = 1 column is the engine's answer for the same rollout.
     let rollout = json!({"rewards": [1.0, 1.0, 1.0], "values": [0.0, 0.0, 0.0], "terminated": [false, false, true],
         "truncated": [false, false, false], "final_value": [0.0, 0.0, 0.0], "last_value": 0.0, "gamma": 0.5, "lambda": 1.0});
-    let engine: Value = server
-        .client()
-        .post(server.url("/api/gae"))
-        .json(&rollout)
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let engine: Value =
+        common::json_of(server.client().post(server.url("/api/gae")).json(&rollout)).await;
     for (t, advantage) in engine["advantages"].as_array().unwrap().iter().enumerate() {
         let row = text_of(
             &client,

@@ -31,12 +31,7 @@ async fn bytes_on_the_wire(client: &Client) -> f64 {
 /// page's navigation reaches every lab in one click.
 #[tokio::test]
 async fn home_page_and_every_pages_navigation_link_every_lab_in_the_lectures_order() {
-    let Session {
-        _turn,
-        server,
-        _driver,
-        client,
-    } = session().await;
+    let (_turn, server, _driver, client) = session().await.parts();
     let every_lab: Vec<&str> = registry::LABS.iter().map(|lab| lab.path).collect();
     client.goto(&server.url("/")).await.unwrap();
     let listed = eval(

@@ -67,12 +67,7 @@ async fn instructor_page_listing(client: &Client, server: &Server, runs: usize) 
 /// return, the server's own numbers.
 #[tokio::test]
 async fn instructor_page_charts_the_class_by_what_it_varied_with_the_servers_numbers() {
-    let Session {
-        _turn,
-        server,
-        _driver,
-        client,
-    } = session().await;
+    let (_turn, server, _driver, client) = session().await.parts();
     for (name, epsilon) in [("Ada", 0.05), ("Grace", 0.2), ("Alan", 0.4)] {
         let body = json!({"env": "gridworld", "map": "small", "algo": "ppo-clip", "params": {"clip_eps": epsilon, "total_steps": 4096}});
         run_of_a_student(&server, name, body).await;
@@ -119,22 +114,15 @@ async fn instructor_page_charts_the_class_by_what_it_varied_with_the_servers_num
 /// follow page draws every one of its returns, as its owner sees them.
 #[tokio::test]
 async fn a_run_the_instructor_shows_is_announced_and_the_follow_page_draws_it() {
-    let Session {
-        _turn,
-        mut server,
-        _driver,
-        client,
-    } = session().await;
+    let (_turn, mut server, _driver, client) = session().await.parts();
     let long = json!({"env": "cartpole", "algo": "vpg", "params": {"total_steps": 100_000_000}});
     let (owner, shown) = run_of_a_student(&server, "Barbara", long).await;
     instructor_page_listing(&client, &server, 1).await;
-    client
-        .find(Locator::Css(&format!("tr[data-run=\"{shown}\"] button")))
-        .await
-        .unwrap()
-        .click()
-        .await
-        .unwrap();
+    press(
+        &client,
+        Locator::Css(&format!("tr[data-run=\"{shown}\"] button")),
+    )
+    .await;
     wait_for(
         &client,
         "return document.getElementById('showing').textContent.includes('Barbara')",
@@ -144,13 +132,7 @@ async fn a_run_the_instructor_shows_is_announced_and_the_follow_page_draws_it() 
 
     client.goto(&server.url("/lab/ppo")).await.unwrap();
     wait_for(&client, "const b = document.getElementById('shown-banner'); return !b.hidden && b.textContent.includes(\"vpg on cartpole, Barbara's run\");", "the banner on a student's page").await;
-    client
-        .find(Locator::LinkText("follow it live"))
-        .await
-        .unwrap()
-        .click()
-        .await
-        .unwrap();
+    press(&client, Locator::LinkText("follow it live")).await;
     wait_for(&client, "const c = document.querySelector('[data-chart=\"mean return\"]'); return !!c && +c.dataset.points >= 2;", "the shown run's returns").await;
     // Ended, the run's returns stop growing: the page must then hold every one of them.
     let stopped = server
@@ -185,12 +167,7 @@ async fn a_run_the_instructor_shows_is_announced_and_the_follow_page_draws_it() 
 /// become one clone shown to the class; and the table of who has what is the server's.
 #[tokio::test]
 async fn the_class_as_the_expert_becomes_one_shown_clone_and_who_has_what_is_the_servers() {
-    let Session {
-        _turn,
-        server,
-        _driver,
-        client,
-    } = session().await;
+    let (_turn, server, _driver, client) = session().await.parts();
     client
         .goto(&server.url(&format!("/instructor?token={}", server.instructor_token)))
         .await

@@ -66,6 +66,13 @@ struct Session {
     client: Client,
 }
 
+impl Session {
+    /// Its turn, server, driver and browser, for a test that uses them apart.
+    fn parts(self) -> (tokio::sync::MutexGuard<'static, ()>, Server, Driver, Client) {
+        (self._turn, self.server, self._driver, self.client)
+    }
+}
+
 /// A server and a browser, the test's requests in the browser's session: what the page shows
 /// and what the test asks the server are the same session's.
 async fn session() -> Session {
@@ -198,13 +205,7 @@ async fn wait_for(client: &Client, script: &str, what: &str) {
 /// Opens a lab at `url` and presses its start button.
 async fn start_lab(client: &Client, url: &str) {
     client.goto(url).await.unwrap();
-    client
-        .find(Locator::Id("start"))
-        .await
-        .unwrap()
-        .click()
-        .await
-        .unwrap();
+    press(&client, Locator::Id("start")).await;
 }
 
 /// The end of a lab's test: no script errors, a screenshot, the session closed.
@@ -245,13 +246,12 @@ async fn plotted(client: &Client, title: &str, series: usize) -> (Vec<f64>, Vec<
 }
 
 async fn click(client: &Client, id: &str) {
-    client
-        .find(Locator::Id(id))
-        .await
-        .unwrap()
-        .click()
-        .await
-        .unwrap();
+    press(client, Locator::Id(id)).await;
+}
+
+/// Clicks what `locator` finds.
+async fn press(client: &Client, locator: Locator<'_>) {
+    client.find(locator).await.unwrap().click().await.unwrap();
 }
 
 /// Every metrics event of a run, read from a new WebSocket viewer.

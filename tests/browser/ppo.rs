@@ -56,6 +56,21 @@ async fn cells_unlike_their_values(
     found.as_array().unwrap().clone()
 }
 
+/// Moves the epsilon slider to 0.4, once the page says the run took it.
+async fn move_epsilon_to_0_4(client: &Client) {
+    eval(client, "const s = document.querySelector('[data-param=clip_eps] input'); s.value = 400; s.dispatchEvent(new Event('change'));").await;
+    let acknowledged =
+        "return document.getElementById('status').textContent.startsWith('clip_eps set to 0.4');";
+    wait_for(client, acknowledged, "the acknowledged change").await;
+}
+
+/// The PPO page at its defaults, once its sliders are drawn.
+async fn open_at_its_defaults(server: &Server, client: &Client) {
+    client.goto(&server.url("/lab/ppo")).await.unwrap();
+    let drawn = "return !!document.querySelector('[data-param=learning_rate] input');";
+    wait_for(client, drawn, "the sliders").await;
+}
+
 /// A CartPole run on the PPO page that goes on for long, once it has drawn three points; its id.
 async fn long_ppo_run(server: &Server, client: &Client) -> String {
     start_lab(
@@ -143,12 +158,7 @@ async fn assert_lecture_pace_then_full_speed(session: &Session, url: &str, root:
 
 #[tokio::test]
 async fn ppo_lab_reset_repeats_the_seed_and_draws_the_servers_returns() {
-    let Session {
-        _turn,
-        server,
-        _driver,
-        client,
-    } = session().await;
+    let (_turn, server, _driver, client) = session().await.parts();
     long_ppo_run(&server, &client).await;
     wait_for_the_canvas_to_move(&client, "env-view").await;
     // Reset starts the same seed again: the first ten returns repeat, and the old run stops.
@@ -201,12 +211,7 @@ async fn ppo_lab_reset_repeats_the_seed_and_draws_the_servers_returns() {
 
 #[tokio::test]
 async fn ppo_lab_paused_ends_on_the_last_metric_and_a_single_update_adds_one() {
-    let Session {
-        _turn,
-        server,
-        _driver,
-        client,
-    } = session().await;
+    let (_turn, server, _driver, client) = session().await.parts();
     let id = long_ppo_run(&server, &client).await;
     // Paused, the chart's last point is the run's last metric.
     click(&client, "pause").await;
@@ -254,22 +259,11 @@ async fn ppo_lab_paused_ends_on_the_last_metric_and_a_single_update_adds_one() {
 
 #[tokio::test]
 async fn ppo_lab_applies_a_moved_epsilon_and_marks_the_charts() {
-    let Session {
-        _turn,
-        server,
-        _driver,
-        client,
-    } = session().await;
+    let (_turn, server, _driver, client) = session().await.parts();
     let id = long_ppo_run(&server, &client).await;
     // Move epsilon: the server applies it and the charts mark the moment.
     click(&client, "pause").await;
-    eval(&client, "const s = document.querySelector('[data-param=clip_eps] input'); s.value = 400; s.dispatchEvent(new Event('change'));").await;
-    wait_for(
-        &client,
-        "return document.getElementById('status').textContent.startsWith('clip_eps set to 0.4');",
-        "the acknowledged change",
-    )
-    .await;
+    move_epsilon_to_0_4(&client).await;
     let run = server.get_json(&format!("/api/runs/{id}")).await;
     assert_eq!(run["params"]["clip_eps"], 0.4);
     assert_eq!(run["changes"].as_array().unwrap().len(), 1);
@@ -286,12 +280,7 @@ async fn ppo_lab_applies_a_moved_epsilon_and_marks_the_charts() {
 
 #[tokio::test]
 async fn ppo_lab_links_rerun_to_the_proxy_and_the_runs_recording() {
-    let Session {
-        _turn,
-        server,
-        _driver,
-        client,
-    } = session().await;
+    let (_turn, server, _driver, client) = session().await.parts();
     let id = long_ppo_run(&server, &client).await;
     // "Open in Rerun" carries the proxy's address and the run's recording id.
     let href = eval(
@@ -321,20 +310,9 @@ async fn ppo_lab_links_rerun_to_the_proxy_and_the_runs_recording() {
 
 #[tokio::test]
 async fn ppo_lab_address_reproduces_the_configuration_and_leaving_stops_the_run() {
-    let Session {
-        _turn,
-        server,
-        _driver,
-        client,
-    } = session().await;
+    let (_turn, server, _driver, client) = session().await.parts();
     let id = long_ppo_run(&server, &client).await;
-    eval(&client, "const s = document.querySelector('[data-param=clip_eps] input'); s.value = 400; s.dispatchEvent(new Event('change'));").await;
-    wait_for(
-        &client,
-        "return document.getElementById('status').textContent.startsWith('clip_eps set to 0.4');",
-        "the acknowledged change",
-    )
-    .await;
+    move_epsilon_to_0_4(&client).await;
     let copied = client.current_url().await.unwrap();
     assert!(copied.as_str().contains("clip_eps=0.4"), "{copied}");
 
@@ -357,27 +335,12 @@ async fn ppo_lab_address_reproduces_the_configuration_and_leaving_stops_the_run(
 
 #[tokio::test]
 async fn ppo_lab_preset_sets_the_sliders_it_names() {
-    let Session {
-        _turn,
-        server,
-        _driver,
-        client,
-    } = session().await;
-    client.goto(&server.url("/lab/ppo")).await.unwrap();
+    let (_turn, server, _driver, client) = session().await.parts();
     // A preset sets the sliders it names.
-    wait_for(
-        &client,
-        "return document.querySelectorAll('#preset-bar .preset.builtin').length >= 3;",
-        "the preset bar",
-    )
-    .await;
-    client
-        .find(Locator::LinkText("clip range too wide"))
-        .await
-        .unwrap()
-        .click()
-        .await
-        .unwrap();
+    open_at_its_defaults(&server, &client).await;
+    let shipped = "return document.querySelectorAll('#preset-bar .preset.builtin').length >= 3;";
+    wait_for(&client, shipped, "the preset bar").await;
+    press(&client, Locator::LinkText("clip range too wide")).await;
     wait_for(
         &client,
         "return document.querySelector('[data-param=clip_eps] .value')?.textContent === '0.8';",
@@ -399,19 +362,8 @@ async fn ppo_lab_preset_sets_the_sliders_it_names() {
 
 #[tokio::test]
 async fn ppo_lab_slider_over_decades_starts_at_a_small_step() {
-    let Session {
-        _turn,
-        server,
-        _driver,
-        client,
-    } = session().await;
-    client.goto(&server.url("/lab/ppo")).await.unwrap();
-    wait_for(
-        &client,
-        "return !!document.querySelector('[data-param=learning_rate] input');",
-        "the learning-rate slider",
-    )
-    .await;
+    let (_turn, server, _driver, client) = session().await.parts();
+    open_at_its_defaults(&server, &client).await;
     // A slider spanning decades: its first notch above 0 is a small number, not a tenth of the range.
     let notch = eval(&client, "const s = document.querySelector('[data-param=learning_rate] input'); s.value = 1; s.dispatchEvent(new Event('input')); return document.querySelector('[data-param=learning_rate] .value').textContent;").await;
     assert_eq!(notch, "1.00e-4");
@@ -421,12 +373,7 @@ async fn ppo_lab_slider_over_decades_starts_at_a_small_step() {
 
 #[tokio::test]
 async fn ppo_lab_bundle_reruns_from_its_command_line_to_the_same_metrics() {
-    let Session {
-        _turn,
-        server,
-        _driver,
-        client,
-    } = session().await;
+    let (_turn, server, _driver, client) = session().await.parts();
     // The bundle the page downloads reruns, from its command line, to the same metrics.
     client
         .goto(
@@ -503,12 +450,7 @@ async fn ppo_lab_bundle_reruns_from_its_command_line_to_the_same_metrics() {
 
 #[tokio::test]
 async fn ppo_lab_gridworld_run_draws_the_servers_value_map() {
-    let Session {
-        _turn,
-        server,
-        _driver,
-        client,
-    } = session().await;
+    let (_turn, server, _driver, client) = session().await.parts();
     // A gridworld run shows the value map the server computed, cell by cell, and the agent.
     client
         .goto(&server.url(

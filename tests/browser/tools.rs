@@ -4,12 +4,7 @@ use super::*;
 
 #[tokio::test]
 async fn compare_lab_draws_the_quartiles_of_its_runs() {
-    let Session {
-        _turn,
-        server,
-        _driver,
-        client,
-    } = session().await;
+    let (_turn, server, _driver, client) = session().await.parts();
     start_lab(&client, &server.url("/lab/compare?env=cartpole&algo=ppo-clip&seeds=3&total_steps=4096&configs=clip_eps%3D0.1|clip_eps%3D0.3")).await;
     wait_for(
         &client,
@@ -90,23 +85,12 @@ async fn compare_lab_draws_the_quartiles_of_its_runs() {
 
 #[tokio::test]
 async fn editor_lab_paints_a_wall_into_the_map() {
-    let Session {
-        _turn,
-        server,
-        _driver,
-        client,
-    } = session().await;
+    let (_turn, server, _driver, client) = session().await.parts();
     client
         .goto(&server.url("/lab/editor?grid=S...|....|...G"))
         .await
         .unwrap();
-    client
-        .find(Locator::Css("[data-tool='#']"))
-        .await
-        .unwrap()
-        .click()
-        .await
-        .unwrap();
+    press(&client, Locator::Css("[data-tool='#']")).await;
     let canvas = client.find(Locator::Id("editor-view")).await.unwrap();
     // The canvas is 4 cells wide; the second cell of the middle row sits at 3/8 across, 1/2 down.
     let (_, _, width, _) = canvas.rectangle().await.unwrap();
@@ -140,12 +124,7 @@ async fn editor_lab_paints_a_wall_into_the_map() {
 
 #[tokio::test]
 async fn recordings_page_lists_what_the_server_recorded() {
-    let Session {
-        _turn,
-        server,
-        _driver,
-        client,
-    } = session().await;
+    let (_turn, server, _driver, client) = session().await.parts();
     let body = json!({"env": "gridworld", "map": "small", "algo": "value-iteration"});
     let created = server.post_json("/api/runs", &body).await;
     let id = created["id"].as_str().unwrap().to_string();

@@ -206,6 +206,20 @@ impl Server {
         self.request(reqwest::Method::DELETE, path, None).await
     }
 
+    /// Names the server's session `name`, as a student does on a page.
+    pub async fn go_by(&self, name: &str) {
+        let body = serde_json::json!({ "display_name": name });
+        let (status, answer) = self.put("/api/session", body).await;
+        assert_eq!(status, 200, "{answer}");
+    }
+
+    /// Stops the run `id`, which must be the session's.
+    pub async fn stop_run(&self, id: &str) {
+        let stop = serde_json::json!({ "action": "stop" });
+        let (status, answer) = self.post(&format!("/api/runs/{id}/control"), stop).await;
+        assert_eq!(status, 200, "{answer}");
+    }
+
     /// The JSON body of a GET, whatever its status.
     pub async fn get_json(&self, path: &str) -> serde_json::Value {
         let response = self.client().get(self.url(path)).send().await.unwrap();

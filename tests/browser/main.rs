@@ -205,7 +205,7 @@ async fn wait_for(client: &Client, script: &str, what: &str) {
 /// Opens a lab at `url` and presses its start button.
 async fn start_lab(client: &Client, url: &str) {
     client.goto(url).await.unwrap();
-    press(&client, Locator::Id("start")).await;
+    press(client, Locator::Id("start")).await;
 }
 
 /// The end of a lab's test: no script errors, a screenshot, the session closed.

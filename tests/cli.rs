@@ -1172,3 +1172,45 @@ fn a_bad_input_exits_with_2_and_a_failed_command_with_1() {
         "{stderr}"
     );
 }
+
+/// `bench` names the processor its figures come from, as the kernel reports it, and the
+/// instruction set each kernel ran on, as the processor's flags decide it.
+#[test]
+fn bench_names_the_processor_and_each_kernels_instruction_set() {
+    let output = policylab(&["bench", "--only", "gae", "--json"]);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let figures: Value = serde_json::from_slice(&output.stdout).unwrap();
+    let cpuinfo = std::fs::read_to_string("/proc/cpuinfo").unwrap();
+    let field = |name: &str| {
+        cpuinfo
+            .lines()
+            .find(|l| l.starts_with(name))
+            .and_then(|l| l.split_once(':'))
+            .map(|(_, value)| value.trim().to_string())
+            .unwrap()
+    };
+    let machine = &figures["machine"];
+    assert_eq!(machine["cpu"], field("model name"));
+    let flags = field("flags");
+    let has = |flag: &str| flags.split_whitespace().any(|f| f == flag);
+    let fma = has("avx2") && has("fma");
+    let avx512 = has("avx512f") && has("avx512bw") && has("avx512dq");
+    let kernels = &machine["kernels"];
+    assert_eq!(kernels["elementwise"], if fma { "avx2" } else { "sse2" });
+    assert_eq!(
+        kernels["matrix_products"],
+        if has("fma") { "avx2" } else { "scalar" }
+    );
+    let soft = if avx512 {
+        "avx512"
+    } else if fma {
+        "avx2"
+    } else {
+        "sse41"
+    };
+    assert_eq!(kernels["soft_value_iteration"], soft);
+}

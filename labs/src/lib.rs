@@ -8,6 +8,7 @@ pub mod env;
 pub mod imitation;
 pub mod irl;
 pub mod job;
+pub mod kernels;
 pub mod nn;
 pub mod params;
 pub mod pg;

@@ -54,6 +54,16 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
     measure(args, &groups).map_err(CliError::Failed)
 }
 
+/// The processor the figures were measured on, and the instruction set each kernel ran.
+fn machine() -> Value {
+    let cpuinfo = std::fs::read_to_string("/proc/cpuinfo").unwrap_or_default();
+    let model = cpuinfo
+        .lines()
+        .find_map(|line| line.strip_prefix("model name")?.split_once(':'))
+        .map_or("unknown", |(_, name)| name.trim());
+    json!({ "cpu": model, "kernels": labs::kernels::on_this_processor() })
+}
+
 /// The figures of `groups`, printed; a measurement that fails says why.
 fn measure(args: &BenchArgs, groups: &[&str]) -> Result<(), String> {
     let mut figures = serde_json::Map::new();
@@ -98,6 +108,7 @@ fn measure(args: &BenchArgs, groups: &[&str]) -> Result<(), String> {
             }
         }
     }
+    figures.insert("machine".into(), machine());
     let figures = Value::Object(figures);
     if args.json {
         println!("{figures}");

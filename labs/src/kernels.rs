@@ -1,0 +1,76 @@
+//! Which instructions each of the engine's numeric kernels runs on this processor, so that a
+//! speed figure names the path it was measured on. Each answer follows the rule its kernel
+//! dispatches by at run time.
+
+use serde::Serialize;
+
+/// The instruction set a kernel runs on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SimdPath {
+    Avx512,
+    Avx2,
+    Sse41,
+    Sse2,
+    Scalar,
+}
+
+/// The paths of the engine's kernels on this processor.
+#[derive(Debug, Clone, Serialize)]
+pub struct KernelPaths {
+    /// Every matrix product of the networks (`gemm`). gemm takes its AVX-512 kernels only when
+    /// built with its `x86-v4` feature, which this build does not ask for: on an AVX-512
+    /// processor it runs its 256-bit FMA kernels.
+    pub matrix_products: SimdPath,
+    /// tanh and the elementwise loops over activations and parameters (`vectorized_fn!`).
+    pub elementwise: SimdPath,
+    /// Soft value iteration's log-sum-exp (`simdeez`, which also takes AVX-512 when it can).
+    pub soft_value_iteration: SimdPath,
+}
+
+#[cfg(target_arch = "x86_64")]
+fn has(feature: &str) -> bool {
+    match feature {
+        "avx512f" => std::arch::is_x86_feature_detected!("avx512f"),
+        "avx512bw" => std::arch::is_x86_feature_detected!("avx512bw"),
+        "avx512dq" => std::arch::is_x86_feature_detected!("avx512dq"),
+        "avx2" => std::arch::is_x86_feature_detected!("avx2"),
+        "fma" => std::arch::is_x86_feature_detected!("fma"),
+        "sse4.1" => std::arch::is_x86_feature_detected!("sse4.1"),
+        "sse2" => std::arch::is_x86_feature_detected!("sse2"),
+        _ => false,
+    }
+}
+
+#[cfg(not(target_arch = "x86_64"))]
+fn has(_feature: &str) -> bool {
+    false
+}
+
+/// What this processor makes each kernel run.
+pub fn on_this_processor() -> KernelPaths {
+    let avx2_fma = has("avx2") && has("fma");
+    let avx512 = has("avx512f") && has("avx512bw") && has("avx512dq");
+    KernelPaths {
+        // gemm-common's `init_gemm_fn`: FMA kernels when the processor has FMA, else scalar.
+        matrix_products: if has("fma") {
+            SimdPath::Avx2
+        } else {
+            SimdPath::Scalar
+        },
+        // Baseline x86-64 has SSE2.
+        elementwise: match () {
+            _ if avx2_fma => SimdPath::Avx2,
+            _ if has("sse2") => SimdPath::Sse2,
+            _ => SimdPath::Scalar,
+        },
+        // simdeez's `__run_simd_runtime_decide`, widest first.
+        soft_value_iteration: match () {
+            _ if avx512 => SimdPath::Avx512,
+            _ if avx2_fma => SimdPath::Avx2,
+            _ if has("sse4.1") => SimdPath::Sse41,
+            _ if has("sse2") => SimdPath::Sse2,
+            _ => SimdPath::Scalar,
+        },
+    }
+}

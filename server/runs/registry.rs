@@ -685,9 +685,9 @@ const VALUE_ITERATION: RunKind = RunKind {
     job: value_iteration_job,
 };
 
-const fn policy_gradient(algorithm: Algorithm, name: &'static str) -> RunKind {
+const fn policy_gradient(algorithm: Algorithm) -> RunKind {
     RunKind {
-        name,
+        name: algorithm.name(),
         algorithm: Some(algorithm),
         on_cartpole: true,
         schema: match algorithm {
@@ -705,10 +705,10 @@ const fn policy_gradient(algorithm: Algorithm, name: &'static str) -> RunKind {
 }
 
 static POLICY_GRADIENT_RUNS: [RunKind; 5] = [
-    policy_gradient(Algorithm::Vpg, "vpg"),
-    policy_gradient(Algorithm::PpoClip, "ppo-clip"),
-    policy_gradient(Algorithm::PpoKl, "ppo-kl"),
-    policy_gradient(Algorithm::Trpo, "trpo"),
+    policy_gradient(Algorithm::Vpg),
+    policy_gradient(Algorithm::PpoClip),
+    policy_gradient(Algorithm::PpoKl),
+    policy_gradient(Algorithm::Trpo),
     VALUE_ITERATION,
 ];
 

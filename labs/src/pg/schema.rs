@@ -25,7 +25,7 @@ impl Algorithm {
         Algorithm::Trpo,
     ];
 
-    pub fn name(self) -> &'static str {
+    pub const fn name(self) -> &'static str {
         match self {
             Algorithm::Vpg => "vpg",
             Algorithm::PpoClip => "ppo-clip",

@@ -192,12 +192,7 @@ impl RunRequest {
                 .unwrap_or(labs::irl::lab::IRL_OPENING.features),
         )
         .map_err(|e| FieldError::new("features", json!(self.features), FeatureSet::NAMES, e))?;
-        let mut params = lab.default_params(env);
-        for (name, &value) in &self.params {
-            params
-                .set(name, value)
-                .map_err(|e| FieldError::from_param(name, value, e, &params))?;
-        }
+        let params = with_params(lab.schema(env), &self.params)?;
         super::budget::check_run(lab, &params)?;
         if let Some(ms) = self.train_delay_ms {
             train_delay("train_delay_ms", ms as f64)?;
@@ -233,6 +228,20 @@ impl RunRequest {
         }
         find_map(self.map.as_deref().unwrap_or(lab.default_map), saved_map)
     }
+}
+
+/// A schema's defaults with the `given` parameters set, or the first one that is wrong.
+pub fn with_params(
+    schema: Vec<labs::params::ParamSpec>,
+    given: &BTreeMap<String, f64>,
+) -> Result<ParamValues, FieldError> {
+    let mut params = ParamValues::defaults(schema);
+    for (name, &value) in given {
+        params
+            .set(name, value)
+            .map_err(|e| FieldError::from_param(name, value, e, &params))?;
+    }
+    Ok(params)
 }
 
 /// The longest wait after a step a run may be asked for, in milliseconds.

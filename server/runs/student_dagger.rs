@@ -51,13 +51,7 @@ pub fn params_for(
     on_gridworld: bool,
     given: &BTreeMap<String, f64>,
 ) -> Result<ParamValues, FieldError> {
-    let mut params = ParamValues::defaults(student::schema(on_gridworld));
-    for (name, &value) in given {
-        params
-            .set(name, value)
-            .map_err(|e| FieldError::from_param(name, value, e, &params))?;
-    }
-    Ok(params)
+    super::catalogue::with_params(student::schema(on_gridworld), given)
 }
 
 /// Where a session starts: saved demonstrations of one environment and map, with their ids.

@@ -5,7 +5,7 @@
 
 use super::{ApiError, body_error};
 use crate::error::FieldError;
-use crate::runs::catalogue::{find_map, parse_map};
+use crate::runs::catalogue::{find_map, parse_map, with_params};
 use crate::runs::registry::ExactLab;
 use crate::web::AppState;
 use crate::web::session::Session;
@@ -15,7 +15,6 @@ use axum::{Extension, Json};
 use labs::env::gridworld::{GridLayout, GridMap};
 use labs::imitation::lab::ImitationLab;
 use labs::irl::lab::{APPRENTICESHIP_OPENING, FeatureSet};
-use labs::params::ParamValues;
 use labs::theory::TheoryLab;
 use serde::Deserialize;
 use serde_json::{Value, json};
@@ -59,20 +58,6 @@ fn map_of(
     find_map(request.map.as_deref().unwrap_or(lab.default_map()), &saved)
 }
 
-/// The lab's defaults with the request's parameters set, or the first one that is wrong.
-fn params_of(
-    schema: Vec<labs::params::ParamSpec>,
-    given: &BTreeMap<String, f64>,
-) -> Result<ParamValues, FieldError> {
-    let mut params = ParamValues::defaults(schema);
-    for (name, &value) in given {
-        params
-            .set(name, value)
-            .map_err(|e| FieldError::from_param(name, value, e, &params))?;
-    }
-    Ok(params)
-}
-
 /// `lab`'s figures for the request, computed on a blocking thread; the engine's refusal is an
 /// error of the parameters.
 async fn compute(
@@ -82,7 +67,7 @@ async fn compute(
     body: Result<Json<ComputeRequest>, JsonRejection>,
 ) -> Result<Json<Value>, ApiError> {
     let Json(request) = body.map_err(body_error)?;
-    let params = params_of(lab.schema(), &request.params)?;
+    let params = with_params(lab.schema(), &request.params)?;
     let map = lab
         .needs_map()
         .then(|| map_of(state, session, lab, &request))

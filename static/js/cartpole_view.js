@@ -1,9 +1,13 @@
 // Draws CartPole from streamed states, easing between frames so the motion looks smooth.
+import { OKABE_ITO } from '/static/js/colormap.js';
+
 const X_LIMIT = 2.4;
 const POLE_LENGTH = 1.0; // twice Gymnasium's half-length
 
 export function createCartPoleView(canvas) {
   const ctx = canvas.getContext('2d');
+  canvas.setAttribute('role', 'img');
+  canvas.setAttribute('aria-label', 'CartPole, not started');
   let shown = null;
   let target = null;
   let label = '';
@@ -27,10 +31,17 @@ export function createCartPoleView(canvas) {
       target = frame.state;
       label = `episode ${frame.episode}, step ${frame.step}`;
       note = frame.note || '';
+      canvas.setAttribute('aria-label', describe(frame.state, label, note));
       this.frames += 1;
       canvas.dataset.frames = String(this.frames);
     },
   };
+}
+
+// What the drawing shows, for a screen reader.
+function describe([x, , theta], label, note) {
+  const degrees = (theta * 180) / Math.PI;
+  return `CartPole, ${label}: the cart at ${x.toFixed(2)} (the track ends at ±${X_LIMIT}), the pole ${Math.abs(degrees).toFixed(1)} degrees ${degrees < 0 ? 'left' : 'right'} of upright. ${note}`.trim();
 }
 
 // `note`, when given, is drawn in red under the label: a moment the page wants seen.
@@ -42,11 +53,11 @@ function render(ctx, canvas, [x, , theta], label, note) {
   ctx.clearRect(0, 0, width, height);
   ctx.fillStyle = '#f3f4f8';
   ctx.fillRect(width / 2 - X_LIMIT * scale, groundY, 2 * X_LIMIT * scale, 4);
-  ctx.fillStyle = '#d1495b';
+  ctx.fillStyle = OKABE_ITO.vermillion;
   for (const edge of [-X_LIMIT, X_LIMIT]) ctx.fillRect(width / 2 + edge * scale - 2, groundY - 30, 4, 34);
   ctx.fillStyle = '#1b2a3a';
   ctx.fillRect(cartX - 30, groundY - 22, 60, 24);
-  ctx.strokeStyle = '#edae49';
+  ctx.strokeStyle = OKABE_ITO.orange;
   ctx.lineWidth = 8;
   ctx.lineCap = 'round';
   ctx.beginPath();
@@ -57,7 +68,7 @@ function render(ctx, canvas, [x, , theta], label, note) {
   ctx.font = '16px system-ui';
   ctx.fillText(label, 10, 22);
   if (note) {
-    ctx.fillStyle = '#d1495b';
+    ctx.fillStyle = OKABE_ITO.vermillion;
     ctx.fillText(note, 10, 44);
   }
 }

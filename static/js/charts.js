@@ -1,7 +1,6 @@
 // Line charts on uPlot, with vertical marks where a parameter was changed.
 import uPlot from '/static/vendor/uplot-1.6.32/uPlot.esm.js';
-
-const PALETTE = ['#0b62a4', '#d1495b', '#2e933c', '#edae49', '#6a4c93'];
+import { SERIES_COLOURS as PALETTE, MARK_COLOUR } from '/static/js/colormap.js';
 
 function markPlugin(marks) {
   return {
@@ -9,8 +8,10 @@ function markPlugin(marks) {
       draw: [(u) => {
         const { ctx } = u;
         ctx.save();
-        ctx.strokeStyle = '#d1495b';
-        ctx.fillStyle = '#d1495b';
+        // Black and dashed, where every series is coloured and solid.
+        ctx.strokeStyle = MARK_COLOUR;
+        ctx.fillStyle = MARK_COLOUR;
+        ctx.lineWidth = devicePixelRatio;
         ctx.setLineDash([4, 3]);
         ctx.font = `${12 * devicePixelRatio}px system-ui`;
         for (const mark of marks) {

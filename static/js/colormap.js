@@ -27,3 +27,12 @@ export function viridis(t) {
 export function diverging(t) {
   return interpolate(DIVERGING, (t + 1) / 2);
 }
+
+// Okabe and Ito's palette for categories (series, markers): told apart with any of the common
+// colour-vision deficiencies. Black is kept out of it for marks that must not read as a series.
+export const OKABE_ITO = {
+  blue: '#0072B2', vermillion: '#D55E00', green: '#009E73', orange: '#E69F00',
+  purple: '#CC79A7', sky: '#56B4E9', yellow: '#F0E442',
+};
+export const SERIES_COLOURS = ['blue', 'vermillion', 'green', 'orange', 'purple', 'sky'].map((name) => OKABE_ITO[name]);
+export const MARK_COLOUR = '#000000';

@@ -40,8 +40,10 @@ function rollout(lambda) {
   };
 }
 
-function cellInput(value, onChange, step = '0.1') {
+// A cell of the table that the student edits, named by its column and step for a screen reader.
+function cellInput(name, value, onChange, step = '0.1') {
   const input = document.createElement('input');
+  input.setAttribute('aria-label', name);
   input.type = 'number';
   input.step = step;
   input.value = value;
@@ -49,8 +51,9 @@ function cellInput(value, onChange, step = '0.1') {
   return input;
 }
 
-function endSelect(step) {
+function endSelect(step, t) {
   const select = document.createElement('select');
+  select.setAttribute('aria-label', `how step ${t} ends`);
   for (const [value, text] of [['.', 'continues'], ['T', 'terminated'], ['C', 'truncated']]) select.append(new Option(text, value));
   select.value = step.end;
   select.addEventListener('change', () => { step.end = select.value; update(); });
@@ -74,15 +77,15 @@ async function update() {
 function draw(results) {
   const head = ['t', 'reward', 'V(s_t)', 'end', 'V(final)', 'delta_t', ...LAMBDAS.map((l) => `A_t, lambda=${l}`)];
   const header = document.createElement('tr');
-  header.append(...head.map((h) => Object.assign(document.createElement('th'), { textContent: h })));
+  header.append(...head.map((h) => Object.assign(document.createElement('th'), { scope: 'col', textContent: h })));
   const rows = steps.map((step, t) => {
     const row = document.createElement('tr');
     const cells = [
       String(t),
-      cellInput(step.reward, (v) => { step.reward = v; update(); }),
-      cellInput(step.value, (v) => { step.value = v; update(); }),
-      endSelect(step),
-      cellInput(step.final, (v) => { step.final = v; update(); }),
+      cellInput(`reward at step ${t}`, step.reward, (v) => { step.reward = v; update(); }),
+      cellInput(`V(s_${t})`, step.value, (v) => { step.value = v; update(); }),
+      endSelect(step, t),
+      cellInput(`V(final) of step ${t}`, step.final, (v) => { step.final = v; update(); }),
       results[0].deltas[t].toFixed(3),
       ...results.map((r) => r.advantages[t].toFixed(3)),
     ];

@@ -48,6 +48,8 @@ export function createImitationLab(lab) {
 
   function buildView() {
     const canvas = $('env-view');
+    view?.destroy();
+    view = null;
     // A page that draws the job's views itself has no use for the single run view.
     canvas.hidden = state.env !== 'gridworld' || !!lab.onView;
     if (canvas.hidden) return;

@@ -1,9 +1,9 @@
 // Shared by every page: the large-type switch for projectors, remembered across pages.
 const box = document.getElementById('large-type');
-const apply = (on) => document.body.classList.toggle('large', on);
+const apply = (on) => document.documentElement.classList.toggle('large', on);
 apply(localStorage.getItem('policylab-large') === '1');
 if (box) {
-  box.checked = document.body.classList.contains('large');
+  box.checked = document.documentElement.classList.contains('large');
   box.addEventListener('change', () => {
     localStorage.setItem('policylab-large', box.checked ? '1' : '0');
     apply(box.checked);

@@ -78,7 +78,7 @@ function buildCharts() {
 }
 
 function buildView() {
-  view?.cartpole?.destroy();
+  (view?.cartpole || view?.grid)?.destroy();
   const canvas = $('env-view');
   if (state.env === 'gridworld') {
     const rows = maps[state.map];

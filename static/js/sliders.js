@@ -59,6 +59,9 @@ export function createControl(container, spec, value, onChange) {
   return spec.kind === 'flag' ? createCheckbox(container, spec, value, onChange) : createSlider(container, spec, value, onChange);
 }
 
+// Numbers the sliders, so that each has its own id for its label (a page may show a parameter twice).
+let sliders = 0;
+
 function createSlider(container, spec, value, onChange) {
   const box = document.createElement('div');
   box.className = 'slider';
@@ -68,18 +71,19 @@ function createSlider(container, spec, value, onChange) {
   input.type = 'range';
   input.min = 0; input.max = 1000; input.step = 1;
   input.name = spec.name;
-  const label = document.createElement('span');
-  label.className = 'value';
-  const set = (v) => { input.value = scale.toPosition(v); label.textContent = format(v); };
-  set(value);
-  input.addEventListener('input', () => { label.textContent = format(scale.toValue(+input.value)); });
-  input.addEventListener('change', () => onChange(spec.name, scale.toValue(+input.value)));
-  const name = document.createElement('span');
-  name.className = 'name';
+  sliders += 1;
+  input.id = `param-${spec.name}-${sliders}`;
+  const name = Object.assign(document.createElement('label'), { className: 'name', htmlFor: input.id });
   name.textContent = spec.name + (spec.live ? '' : ' (at start)');
-  const help = document.createElement('div');
-  help.className = 'help';
-  help.textContent = spec.help;
+  const label = Object.assign(document.createElement('output'), { className: 'value', htmlFor: input.id });
+  const help = Object.assign(document.createElement('div'), { className: 'help', id: `${input.id}-help`, textContent: spec.help });
+  input.setAttribute('aria-describedby', help.id);
+  // The slider's own position (0 to 1000) means nothing to a listener: it announces the value.
+  const show = (v) => { label.textContent = format(v); input.setAttribute('aria-valuetext', format(v)); };
+  const set = (v) => { input.value = scale.toPosition(v); show(v); };
+  set(value);
+  input.addEventListener('input', () => show(scale.toValue(+input.value)));
+  input.addEventListener('change', () => onChange(spec.name, scale.toValue(+input.value)));
   box.append(name, label, input, help);
   container.append(box);
   return { element: box, set, value: () => scale.toValue(+input.value) };

@@ -3,20 +3,21 @@
 // updates on CartPole left behind, with the band 1 +- eps.
 import { createTheoryLab } from '/static/js/theory_lab.js';
 import { createXYChart } from '/static/js/charts.js';
+import { OKABE_ITO } from '/static/js/colormap.js';
 import { renderTex, tex } from '/static/js/equation.js';
 
 const root = document.getElementById('theory-lab');
 const part = (name) => root.querySelector(`.${name}`);
 const charts = part('charts');
 const shades = { positive: [], negative: [], band: [] };
-const shade = (name) => ({ colour: '#edae4944', ranges: () => shades[name] });
+const shade = (name) => ({ colour: `${OKABE_ITO.orange}44`, ranges: () => shades[name] });
 const curves = {
   positive: createXYChart(charts, 'A > 0: objective against the ratio', 'ratio r', ['L^CLIP', 'r A'], { shade: shade('positive') }),
   negative: createXYChart(charts, 'A < 0: objective against the ratio', 'ratio r', ['L^CLIP', 'r A'], { shade: shade('negative') }),
 };
 const histograms = [
-  createXYChart(charts, 'ratios after the first update', 'ratio r', ['samples'], { bars: true, shade: { colour: '#2e933c33', ranges: () => shades.band } }),
-  createXYChart(charts, 'ratios after the last update', 'ratio r', ['samples'], { bars: true, shade: { colour: '#2e933c33', ranges: () => shades.band } }),
+  createXYChart(charts, 'ratios after the first update', 'ratio r', ['samples'], { bars: true, shade: { colour: `${OKABE_ITO.green}33`, ranges: () => shades.band } }),
+  createXYChart(charts, 'ratios after the last update', 'ratio r', ['samples'], { bars: true, shade: { colour: `${OKABE_ITO.green}33`, ranges: () => shades.band } }),
 ];
 
 // The ratio ranges where the curve is flat (zero gradient), from consecutive flat points.

@@ -6,6 +6,7 @@
 // against the same bound.
 import { createTheoryLab } from '/static/js/theory_lab.js';
 import { createXYChart } from '/static/js/charts.js';
+import { OKABE_ITO } from '/static/js/colormap.js';
 import { createGridView } from '/static/js/grid_view.js';
 import { renderTex, tex } from '/static/js/equation.js';
 
@@ -17,7 +18,7 @@ let guaranteed = [];
 let yRange = [-1, 1];
 const path = createXYChart(part('charts'), 'improvement, surrogate and bound', 'alpha',
   ['J(pi_alpha) - J(pi)', 'L_pi(pi_alpha)', 'bound L - C sqrt(KL)'],
-  { logX: true, shade: { colour: '#2e933c33', ranges: () => guaranteed }, yRange: () => yRange });
+  { logX: true, shade: { colour: `${OKABE_ITO.green}33`, ranges: () => guaranteed }, yRange: () => yRange });
 const kl = createXYChart(part('charts'), 'mean KL(pi_alpha || pi)', 'alpha', ['mean KL'], { logX: true });
 const worse = createXYChart(part('charts'), 'toward the worst actions: improvement and bound', 'alpha',
   ['J(pi_alpha) - J(pi)', 'L_pi(pi_alpha)', 'bound L - C sqrt(KL)'], { logX: true });

@@ -14,6 +14,7 @@ use serde_json::{Value, json};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
+mod accessibility;
 mod gae;
 mod home;
 mod imitation;

@@ -3,6 +3,7 @@
 
 pub mod cli;
 pub mod error;
+pub mod imitation_npz;
 pub mod recording;
 pub mod runs;
 pub mod store;

@@ -1118,6 +1118,52 @@ fn a_parameter_answers_to_its_kebab_case_flag_and_its_schema_name() {
     assert_eq!(clip_eps_after("clip-eps"), Some(0.3));
     assert_eq!(clip_eps_after("clip_eps"), Some(0.3));
     assert_eq!(clip_eps_after("clip-epsilon"), None);
+    assert_eq!(clip_eps_after("clip_range"), Some(0.3));
+}
+
+/// rl-zoo's PPO hyperparameters for CartPole-v1, written with Stable-Baselines3's names, set
+/// the parameters they mean; one parameter under two names is refused, naming both.
+#[test]
+fn train_takes_stable_baselines3_names_and_refuses_a_parameter_given_twice() {
+    let zoo = [
+        "n_steps=32",
+        "batch_size=256",
+        "n_epochs=20",
+        "gae_lambda=0.8",
+        "learning_rate=0.001",
+        "clip_range=0.2",
+        "ent_coef=0.0",
+        "vf_coef=0.5",
+        "max_grad_norm=0.5",
+    ];
+    let mut args = vec!["train", "--steps", "1000", "--json"];
+    for assignment in &zoo {
+        args.extend(["--set", assignment]);
+    }
+    let output = policylab(&args);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let text = String::from_utf8_lossy(&output.stdout);
+    let summary: Value = serde_json::from_str(text.lines().last().unwrap()).unwrap();
+    let params = &summary["summary"]["params"];
+    for (name, value) in [
+        ("num_steps", 32.0),
+        ("minibatch_size", 256.0),
+        ("epochs", 20.0),
+        ("clip_eps", 0.2),
+    ] {
+        assert_eq!(params[name].as_f64(), Some(value), "{name}: {params}");
+    }
+    let twice = policylab(&["train", "--set", "num_steps=64", "--set", "n_steps=32"]);
+    let said = String::from_utf8_lossy(&twice.stderr);
+    assert_eq!(twice.status.code(), Some(2), "{said}");
+    assert!(
+        said.contains("num_steps and n_steps name the same parameter"),
+        "{said}"
+    );
 }
 
 /// Piped into a reader that stops after a line, a command ends by the broken pipe's signal, as

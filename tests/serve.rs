@@ -166,3 +166,68 @@ async fn opened_to_the_classroom_the_live_rerun_proxy_stays_on_this_machine() {
         .unwrap();
     assert_eq!(there["live"], false, "{there}");
 }
+
+/// The `Data:` line a server started in `cwd` with `env` prints, and what it says on stderr.
+fn data_dir_chosen(cwd: &std::path::Path, env: &[(&str, &std::path::Path)]) -> (String, String) {
+    use std::io::{BufRead, BufReader};
+    let mut command = std::process::Command::new(env!("CARGO_BIN_EXE_policylab"));
+    command
+        .args(["serve", "--port", "0", "--no-rerun"])
+        .current_dir(cwd)
+        .env_remove("XDG_DATA_HOME")
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped());
+    for (name, value) in env {
+        command.env(name, value);
+    }
+    let mut child = command.spawn().unwrap();
+    let data = BufReader::new(child.stdout.take().unwrap())
+        .lines()
+        .map(Result::unwrap)
+        .find(|line| line.starts_with("Data: "))
+        .expect("the server says where its data is");
+    child.kill().unwrap();
+    let output = child.wait_with_output().unwrap();
+    (data, String::from_utf8_lossy(&output.stderr).into_owned())
+}
+
+/// Without `--data-dir`, data goes to the platform's data directory (XDG's, or
+/// ~/.local/share), not into whatever folder the server was started from; a ./data that an
+/// earlier version filled there is still used, and the server says so.
+#[test]
+fn data_lives_in_the_platforms_data_directory_unless_an_earlier_data_folder_is_here() {
+    let root = std::env::temp_dir().join(format!("policylab-xdg-{}", std::process::id()));
+    let (home, xdg, work) = (root.join("home"), root.join("xdg"), root.join("work"));
+    for dir in [&home, &xdg, &work] {
+        std::fs::create_dir_all(dir).unwrap();
+    }
+    let (said, _) = data_dir_chosen(&work, &[("HOME", &home), ("XDG_DATA_HOME", &xdg)]);
+    assert_eq!(
+        said.split(' ').nth(1),
+        Some(xdg.join("policylab").to_str().unwrap()),
+        "{said}"
+    );
+    assert!(xdg.join("policylab/policylab.sqlite").exists());
+    assert!(!work.join("data").exists());
+    let (said, _) = data_dir_chosen(&work, &[("HOME", &home)]);
+    assert_eq!(
+        said.split(' ').nth(1),
+        Some(home.join(".local/share/policylab").to_str().unwrap()),
+        "{said}"
+    );
+
+    std::fs::create_dir_all(work.join("data")).unwrap();
+    std::fs::copy(
+        xdg.join("policylab/policylab.sqlite"),
+        work.join("data/policylab.sqlite"),
+    )
+    .unwrap();
+    let (said, stderr) = data_dir_chosen(&work, &[("HOME", &home), ("XDG_DATA_HOME", &xdg)]);
+    assert_eq!(said.split(' ').nth(1), Some("data"), "{said}");
+    assert!(
+        stderr.contains("Found ./data from an earlier policylab")
+            && stderr.contains(xdg.join("policylab").to_str().unwrap()),
+        "{stderr}"
+    );
+    let _ = std::fs::remove_dir_all(&root);
+}

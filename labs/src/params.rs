@@ -23,6 +23,8 @@ pub struct ParamSpec {
     pub help: &'static str,
     /// Whether the parameter may change while a run is going (taking effect at the next update).
     pub live: bool,
+    /// Other names it answers to: Stable-Baselines3's and rl-zoo's, where they differ.
+    pub aliases: &'static [&'static str],
 }
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -46,6 +48,12 @@ pub enum ParamError {
     Malformed(String),
     #[error("{name} is fixed when a run starts and cannot change during it")]
     NotLive { name: &'static str },
+    #[error("{first} and {second} name the same parameter ({name}): give it once")]
+    GivenTwice {
+        name: &'static str,
+        first: String,
+        second: String,
+    },
 }
 
 impl ParamSpec {
@@ -64,6 +72,7 @@ impl ParamSpec {
             max,
             help,
             live: false,
+            aliases: &[],
         }
     }
 
@@ -91,12 +100,23 @@ impl ParamSpec {
             max: 1.0,
             help,
             live: false,
+            aliases: &[],
         }
     }
 
     /// The same parameter, changeable during a run.
     pub const fn live(self) -> Self {
         ParamSpec { live: true, ..self }
+    }
+
+    /// The same parameter, also answering to `aliases`.
+    pub const fn also_known_as(self, aliases: &'static [&'static str]) -> Self {
+        ParamSpec { aliases, ..self }
+    }
+
+    /// Whether `name` is this parameter's name or one of its aliases.
+    pub fn answers_to(&self, name: &str) -> bool {
+        self.name == name || self.aliases.contains(&name)
     }
 
     pub const fn with_default(self, default: f64) -> Self {
@@ -146,7 +166,7 @@ impl ParamValues {
     fn index(&self, name: &str) -> Result<usize, ParamError> {
         self.schema
             .iter()
-            .position(|spec| spec.name == name)
+            .position(|spec| spec.answers_to(name))
             .ok_or_else(|| ParamError::Unknown {
                 name: name.to_string(),
                 known: self
@@ -160,6 +180,28 @@ impl ParamValues {
 
     pub fn spec(&self, name: &str) -> Result<&ParamSpec, ParamError> {
         Ok(&self.schema[self.index(name)?])
+    }
+
+    /// Sets each of `given`, refusing a parameter given twice under two of its names.
+    pub fn set_all<'a>(
+        &mut self,
+        given: impl IntoIterator<Item = (&'a str, f64)>,
+    ) -> Result<(), (String, f64, ParamError)> {
+        let mut seen: Vec<(&'static str, &'a str)> = Vec::new();
+        for (name, value) in given {
+            let fail = |e| (name.to_string(), value, e);
+            let spec = *self.spec(name).map_err(fail)?;
+            if let Some(&(_, first)) = seen.iter().find(|(canonical, _)| *canonical == spec.name) {
+                return Err(fail(ParamError::GivenTwice {
+                    name: spec.name,
+                    first: first.to_string(),
+                    second: name.to_string(),
+                }));
+            }
+            seen.push((spec.name, name));
+            self.set(name, value).map_err(fail)?;
+        }
+        Ok(())
     }
 
     /// The value of a parameter of this schema. Asking for a name outside the schema is a
@@ -198,22 +240,7 @@ impl ParamValues {
 
     /// Applies `name=value` (`true`/`false` are accepted for flags).
     pub fn assign(&mut self, assignment: &str) -> Result<(), ParamError> {
-        let (name, text) = assignment
-            .split_once('=')
-            .ok_or_else(|| ParamError::Malformed(assignment.to_string()))?;
-        let (name, text) = (name.trim(), text.trim());
-        let value = match text {
-            "true" => 1.0,
-            "false" => 0.0,
-            _ => text
-                .parse()
-                .ok()
-                .filter(|v: &f64| v.is_finite())
-                .ok_or_else(|| ParamError::NotANumber {
-                    name: name.to_string(),
-                    text: text.to_string(),
-                })?,
-        };
+        let (name, value) = parse_assignment(assignment)?;
         self.set(name, value)
     }
 
@@ -223,6 +250,27 @@ impl ParamValues {
             .zip(&self.values)
             .map(|(spec, &value)| (spec.name, value))
     }
+}
+
+/// `name=value` read as a parameter's name and its value (`true`/`false` are 1 and 0).
+pub fn parse_assignment(assignment: &str) -> Result<(&str, f64), ParamError> {
+    let (name, text) = assignment
+        .split_once('=')
+        .ok_or_else(|| ParamError::Malformed(assignment.to_string()))?;
+    let (name, text) = (name.trim(), text.trim());
+    let value = match text {
+        "true" => 1.0,
+        "false" => 0.0,
+        _ => text
+            .parse()
+            .ok()
+            .filter(|v: &f64| v.is_finite())
+            .ok_or_else(|| ParamError::NotANumber {
+                name: name.to_string(),
+                text: text.to_string(),
+            })?,
+    };
+    Ok((name, value))
 }
 
 #[cfg(test)]

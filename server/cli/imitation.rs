@@ -6,6 +6,7 @@
 use super::CliError;
 use super::schema_options;
 use super::simulate::load_map;
+use crate::imitation_npz;
 use crate::runs::catalogue::Demonstrations;
 use clap::Arg;
 use labs::env::gridworld::{GridLayout, GridMap};
@@ -29,9 +30,20 @@ struct DemonstrationFile {
     trajectories: Vec<Trajectory>,
 }
 
-/// `--demos FILE`: the file as it is (a run's bundle carries it again) and what it holds.
-pub(super) fn read_demonstrations(path: &str) -> Result<Demonstrations, CliError> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("--demos {path}: {e}"))?;
+/// `--demos FILE`: the file as it is (a run's bundle carries it again) and what it holds. A
+/// JSON file says where it was recorded; an npz in the imitation library's layout does not, so
+/// its environment is the command's (`on_gridworld`) and its map the command's `--map`.
+pub(super) fn read_demonstrations(
+    path: &str,
+    on_gridworld: bool,
+) -> Result<Demonstrations, CliError> {
+    let bytes = std::fs::read(path).map_err(|e| format!("--demos {path}: {e}"))?;
+    if bytes.starts_with(ZIP_MAGIC) {
+        return read_npz(path, &bytes, on_gridworld);
+    }
+    let text = String::from_utf8(bytes).map_err(|_| {
+        format!("--demos {path}: neither a JSON demonstrations file (it is not text) nor an npz")
+    })?;
     let file: serde_json::Value =
         serde_json::from_str(&text).map_err(|e| format!("--demos {path}: {e}"))?;
     let parsed: DemonstrationFile =
@@ -41,6 +53,25 @@ pub(super) fn read_demonstrations(path: &str) -> Result<Demonstrations, CliError
         map_text: parsed.map_text,
         file,
         trajectories: parsed.trajectories,
+    })
+}
+
+/// How every zip file, and so every npz, begins.
+const ZIP_MAGIC: &[u8] = b"PK\x03\x04";
+
+fn read_npz(path: &str, bytes: &[u8], on_gridworld: bool) -> Result<Demonstrations, CliError> {
+    let (env, observations) = if on_gridworld {
+        ("gridworld", imitation_npz::Observations::StateIndex)
+    } else {
+        ("cartpole", imitation_npz::Observations::Components(4))
+    };
+    let trajectories =
+        imitation_npz::read(bytes, observations).map_err(|e| format!("--demos {path}: {e}"))?;
+    Ok(Demonstrations {
+        env: Some(env.to_string()),
+        map_text: None,
+        file: serde_json::json!({ "env": env, "trajectories": trajectories }),
+        trajectories,
     })
 }
 
@@ -60,8 +91,9 @@ fn map_of(
     }
 }
 
-fn options() -> Vec<Arg> {
-    vec![
+/// The options of `policylab NAME` beside its parameters.
+fn options(name: &str) -> Vec<Arg> {
+    let mut options = vec![
         Arg::new("env")
             .long("env")
             .default_value("gridworld")
@@ -71,11 +103,17 @@ fn options() -> Vec<Arg> {
         ),
         Arg::new("demos")
             .long("demos")
-            .help("a demonstrations file exported by the lab (default: the scripted expert's)"),
+            .help("demonstrations exported by the lab, as JSON or as an imitation-library npz (whose map is --map's) (default: the scripted expert's)"),
         Arg::new("student").long("student").help(
             "dagger: replay a session with you as the expert, as the lab exports it (its own parameters apply)",
         ),
-    ]
+    ];
+    if name == ImitationLab::Demonstrate.name() {
+        options.push(Arg::new("out").long("out").value_name("FILE").help(
+            "write the demonstrations to FILE, as an imitation-library npz when it ends in .npz, else as JSON (default: JSON on stdout)",
+        ));
+    }
+    options
 }
 
 /// A DAgger session with a person as the expert, as `GET /api/dagger/{id}/export` writes it.
@@ -171,7 +209,37 @@ pub fn run(lab: ImitationLab, options: &[String]) -> Result<(), CliError> {
             demonstrations: inputs.demonstrations,
         },
     };
-    println!("{}", lab.run(setting, &inputs.params, inputs.seed)?);
+    let result = lab.run(setting, &inputs.params, inputs.seed)?;
+    match inputs.out {
+        Some(path) => write_demonstrations(&path, &result),
+        None => {
+            println!("{result}");
+            Ok(())
+        }
+    }
+}
+
+/// `demonstrate --out FILE`: the demonstrations as an npz (`FILE.npz`) or as JSON, and a line
+/// saying what was written.
+fn write_demonstrations(path: &str, file: &serde_json::Value) -> Result<(), CliError> {
+    let bytes = if path.ends_with(".npz") {
+        let trajectories: Vec<Trajectory> = serde_json::from_value(file["trajectories"].clone())
+            .expect("the lab's own demonstrations are trajectories");
+        let observations = match file["env"].as_str() {
+            Some("gridworld") => imitation_npz::Observations::StateIndex,
+            _ => imitation_npz::Observations::Components(4),
+        };
+        imitation_npz::write(&trajectories, observations)
+            .map_err(|e| format!("--out {path}: {e}"))?
+    } else {
+        file.to_string().into_bytes()
+    };
+    std::fs::write(path, bytes).map_err(|e| format!("--out {path}: {e}"))?;
+    let count = file["trajectories"].as_array().map_or(0, Vec::len);
+    println!(
+        "{}",
+        serde_json::json!({ "out": path, "trajectories": count })
+    );
     Ok(())
 }
 
@@ -182,6 +250,7 @@ struct Inputs {
     seed: u64,
     layout: Option<GridLayout>,
     demonstrations: Option<Vec<Trajectory>>,
+    out: Option<String>,
 }
 
 /// The options of `policylab NAME`, whose schema on a gridworld or on CartPole `schema_on`
@@ -196,13 +265,13 @@ fn parse_inputs(
     let on_gridworld = !given.windows(2).any(|w| w == ["--env", "cartpole"])
         && !given.iter().any(|o| o == "--env=cartpole");
     let schema = schema_on(on_gridworld);
-    let command = schema_options::command(format!("policylab {name}"), options(), &schema);
+    let command = schema_options::command(format!("policylab {name}"), options(name), &schema);
     let Some((matches, params, seed)) = schema_options::parse(command, given, schema)? else {
         return Ok(None);
     };
     let file = matches
         .get_one::<String>("demos")
-        .map(|path| read_demonstrations(path))
+        .map(|path| read_demonstrations(path, on_gridworld))
         .transpose()?;
     let env = if on_gridworld {
         "gridworld"
@@ -228,6 +297,7 @@ fn parse_inputs(
         seed,
         layout,
         demonstrations: file.map(|f| f.trajectories),
+        out: matches.get_one::<String>("out").cloned(),
     }))
 }
 
@@ -244,6 +314,7 @@ pub fn run_gail(options: &[String]) -> Result<(), CliError> {
         seed,
         layout,
         demonstrations,
+        ..
     } = inputs;
     let with_file = |e: String| format!("--demos: {e}");
     let summary = match &layout {

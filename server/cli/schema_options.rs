@@ -44,16 +44,23 @@ pub fn flag(name: &str) -> String {
 }
 
 /// The command `bin_name` with its own options `own`, the common ones and one per parameter,
-/// each under its kebab-case flag and, as an alias, the schema's snake_case name.
+/// each under its kebab-case flag and, as aliases, the schema's snake_case name and the
+/// parameter's other names (Stable-Baselines3's) in both spellings.
 pub fn command(bin_name: String, own: Vec<Arg>, schema: &[ParamSpec]) -> Command {
     let mut command = common(Command::new("lab").bin_name(bin_name).no_binary_name(true)).args(own);
     for spec in schema {
         let flag = flag(spec.name);
-        let alias = (flag != spec.name).then_some(spec.name);
+        let mut aliases: Vec<String> = std::iter::once(spec.name)
+            .chain(spec.aliases.iter().copied())
+            .flat_map(|name| [name.to_string(), self::flag(name)])
+            .filter(|alias| *alias != flag)
+            .collect();
+        aliases.sort();
+        aliases.dedup();
         command = command.arg(
             Arg::new(spec.name)
                 .long(flag)
-                .aliases(alias)
+                .aliases(aliases)
                 .value_name("VALUE")
                 .help(format!(
                     "{} [default: {}, {}]",

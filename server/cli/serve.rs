@@ -13,9 +13,11 @@ pub struct ServeArgs {
     pub host: String,
     #[arg(long, default_value_t = DEFAULT_PORT)]
     pub port: u16,
-    /// Where runs, demonstrations and recordings are kept.
-    #[arg(long, default_value = "data")]
-    pub data_dir: PathBuf,
+    /// Where runs, demonstrations and recordings are kept [default: the platform's data
+    /// directory, $XDG_DATA_HOME/policylab or ~/.local/share/policylab; a ./data kept by an
+    /// earlier version, when there is one]
+    #[arg(long)]
+    pub data_dir: Option<PathBuf>,
     /// Port of the Rerun gRPC proxy that live runs stream to (0: any free port).
     #[arg(long, default_value_t = 9876)]
     pub rerun_port: u16,
@@ -53,6 +55,26 @@ pub struct ServeArgs {
     pub max_request_kb: usize,
 }
 
+/// Where the data of a server started without `--data-dir` lives: a `./data` that an earlier
+/// version (whose default it was) filled, so that nobody's saved work seems lost, and otherwise
+/// the platform's data directory.
+fn default_data_dir() -> Result<PathBuf, CliError> {
+    let platform = directories::BaseDirs::new()
+        .map(|dirs| dirs.data_dir().join("policylab"))
+        .ok_or("no home directory to keep data in: give one with --data-dir")?;
+    let earlier = PathBuf::from("data");
+    if earlier.join(crate::store::DATABASE).exists()
+        && earlier.canonicalize().ok() != platform.canonicalize().ok()
+    {
+        eprintln!(
+            "Found ./data from an earlier policylab, whose default it was: using it. The default is now {}; move it there, or keep passing --data-dir data.",
+            platform.display()
+        );
+        return Ok(earlier);
+    }
+    Ok(platform)
+}
+
 pub fn run(args: ServeArgs) -> Result<(), CliError> {
     // NaN is refused too: it is not above 0.
     if args.max_requests_per_second.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
@@ -62,10 +84,14 @@ pub fn run(args: ServeArgs) -> Result<(), CliError> {
         )
         .into());
     }
+    let data_dir = match args.data_dir {
+        Some(dir) => dir,
+        None => default_data_dir()?,
+    };
     crate::web::serve(ServerOptions {
         host: args.host,
         port: args.port,
-        data_dir: args.data_dir,
+        data_dir,
         rerun_port: args.rerun_port,
         viewer_port: args.viewer_port,
         rerun_memory_mb: args.rerun_memory_mb,

@@ -99,17 +99,25 @@ pub fn build_params(
             .set("total_steps", steps as f64)
             .map_err(|e| format!("--steps: {e}"))?;
     }
-    for assignment in assignments {
-        // A kebab-case name (`clip-eps=0.1`) is the schema's snake_case one.
-        let snake_case = match assignment.split_once('=') {
-            Some((name, value)) => format!("{}={value}", name.replace('-', "_")),
-            None => assignment.clone(),
-        };
-        params
-            .assign(&snake_case)
-            .map_err(|e| format!("--set {assignment}: {e}"))?;
+    let snake_case: Vec<String> = assignments.iter().map(|a| snake_case_name(a)).collect();
+    let mut given = Vec::new();
+    for (assignment, written) in snake_case.iter().zip(assignments) {
+        let (name, value) = labs::params::parse_assignment(assignment)
+            .map_err(|e| format!("--set {written}: {e}"))?;
+        given.push((name, value));
     }
+    params
+        .set_all(given)
+        .map_err(|(name, _, e)| format!("--set {name}: {e}"))?;
     Ok(params)
+}
+
+/// A kebab-case name (`clip-eps=0.1`) is the schema's snake_case one; the value stays as written.
+fn snake_case_name(assignment: &str) -> String {
+    match assignment.split_once('=') {
+        Some((name, value)) => format!("{}={value}", name.replace('-', "_")),
+        None => assignment.to_string(),
+    }
 }
 
 fn build_config(args: &TrainArgs) -> Result<RunConfig, CliError> {
@@ -118,7 +126,7 @@ fn build_config(args: &TrainArgs) -> Result<RunConfig, CliError> {
     let demonstrations = args
         .demos
         .as_deref()
-        .map(super::imitation::read_demonstrations)
+        .map(|path| super::imitation::read_demonstrations(path, env == Environment::Gridworld))
         .transpose()?;
     // Without --map, a gridworld is the one the demonstrations were recorded on.
     let recorded_on = demonstrations

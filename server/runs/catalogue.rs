@@ -236,11 +236,9 @@ pub fn with_params(
     given: &BTreeMap<String, f64>,
 ) -> Result<ParamValues, FieldError> {
     let mut params = ParamValues::defaults(schema);
-    for (name, &value) in given {
-        params
-            .set(name, value)
-            .map_err(|e| FieldError::from_param(name, value, e, &params))?;
-    }
+    params
+        .set_all(given.iter().map(|(name, &value)| (name.as_str(), value)))
+        .map_err(|(name, value, e)| FieldError::from_param(&name, value, e, &params))?;
     Ok(params)
 }
 

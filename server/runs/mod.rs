@@ -225,8 +225,8 @@ impl Run {
     }
 
     /// Checks a control against the run's schema and state, then hands it to the worker.
-    pub fn control(&self, control: Control) -> Result<(), FieldError> {
-        if let Control::Set { name, value } = &control {
+    pub fn control(&self, mut control: Control) -> Result<(), FieldError> {
+        if let Control::Set { name, value } = &mut control {
             if self.changes.read().unwrap().len() >= MAX_CHANGES {
                 return Err(FieldError::new(
                     "name",
@@ -241,6 +241,8 @@ impl Run {
             check
                 .set_live(name, *value)
                 .map_err(|e| FieldError::from_param(name, *value, e, &self.config.params))?;
+            // The job, the change log and the recording know a parameter by its own name.
+            *name = check.spec(name).expect("just set").name.to_string();
         }
         if let Control::AnimationSpeed(speed) = control {
             if !(0.05..=20.0).contains(&speed) {

@@ -858,6 +858,33 @@ mod tests {
         assert_eq!(kinds.len(), run_kinds().count());
     }
 
+    /// Every schema a request or a command line is checked against.
+    fn every_schema() -> Vec<(String, Vec<ParamSpec>)> {
+        let runs = run_kinds().flat_map(|kind| {
+            Environment::ALL
+                .into_iter()
+                .filter(move |&env| kind.runs_on(env))
+                .map(move |env| (format!("{} on {}", kind.name, env.name()), kind.schema(env)))
+        });
+        let exact = LABS.iter().filter_map(|lab| match lab.page {
+            Page::Exact(exact) | Page::Gae(exact) => Some((lab.name.to_string(), exact.schema())),
+            _ => None,
+        });
+        runs.chain(exact).collect()
+    }
+
+    #[test]
+    fn every_name_and_alias_in_a_schema_means_one_parameter() {
+        for (lab, schema) in every_schema() {
+            let mut names = HashSet::new();
+            for spec in &schema {
+                for name in std::iter::once(spec.name).chain(spec.aliases.iter().copied()) {
+                    assert!(names.insert(name), "{lab}: '{name}' names two parameters");
+                }
+            }
+        }
+    }
+
     #[test]
     fn the_labs_follow_the_lecture_group_by_group() {
         let groups: Vec<Group> = LABS.iter().map(|lab| lab.group).collect();

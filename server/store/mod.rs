@@ -70,6 +70,9 @@ fn migrate(connection: &Connection) -> rusqlite::Result<()> {
     Ok(())
 }
 
+/// The database file inside a data directory.
+pub const DATABASE: &str = "policylab.sqlite";
+
 pub struct Store {
     connection: Mutex<Connection>,
 }
@@ -108,7 +111,7 @@ impl Store {
             path: data_dir.display().to_string(),
             source,
         })?;
-        let path = data_dir.join("policylab.sqlite");
+        let path = data_dir.join(DATABASE);
         let cannot_open = |source| StoreError::Open {
             path: path.display().to_string(),
             source,

@@ -114,6 +114,10 @@ pub fn router(state: AppState) -> Router {
             get(api::demonstrations::export),
         )
         .route(
+            "/api/demonstrations/npz",
+            axum::routing::post(api::demonstrations::import_npz),
+        )
+        .route(
             "/api/demonstrations/{id}",
             get(api::demonstrations::get_one)
                 .patch(api::demonstrations::change)

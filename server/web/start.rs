@@ -81,6 +81,7 @@ pub fn serve(args: ServerOptions) -> Result<(), String> {
                 links.viewer, links.proxy
             );
         }
+        println!("Data: {} (runs, demonstrations, maps and recordings)", args.data_dir.display());
         if let Some(token) = state.classroom.token() {
             println!("Instructor (keep this link to yourself): http://{local}/instructor?token={token}");
         }

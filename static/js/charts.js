@@ -29,6 +29,21 @@ function markPlugin(marks) {
   };
 }
 
+const lastOf = (column) => column.findLast((v) => v !== null && v !== undefined) ?? null;
+
+// A chart in words, for a screen reader: what it plots against what, and where each series is
+// now (the chart's legend holds the values under the pointer).
+function describe(plot, title) {
+  const [xs, ...columns] = plot.data;
+  const ends = plot.series.slice(1)
+    .map((series, i) => [series.label, lastOf(columns[i] || [])])
+    .filter(([, value]) => value !== null)
+    .map(([label, value]) => `${label} ${+value.toPrecision(3)}`);
+  const canvas = plot.ctx.canvas;
+  canvas.setAttribute('role', 'img');
+  canvas.setAttribute('aria-label', xs.length ? `${title}: ${xs.length} points against ${plot.series[0].label}, the last at ${+lastOf(xs).toPrecision(4)}: ${ends.join(', ')}` : `${title}: nothing yet`);
+}
+
 // The titled box a chart lives in, added to `container`.
 function chartBox(container, title, className) {
   const box = document.createElement('div');
@@ -59,8 +74,9 @@ export function createChart(container, title, seriesNames, xLabel = 'env steps')
   const redraw = () => {
     if (pending) return;
     pending = true;
-    requestAnimationFrame(() => { pending = false; plot.setData(data); });
+    requestAnimationFrame(() => { pending = false; plot.setData(data); describe(plot, title); });
   };
+  describe(plot, title);
   return {
     element: box,
     marks,
@@ -134,10 +150,12 @@ export function createXYChart(container, title, xLabel, seriesNames, options = {
     plugins: options.shade ? [shadePlugin(options.shade.ranges, options.shade.colour)] : [],
   }, [[], ...seriesNames.map(() => [])], box);
   box.plot = plot;
+  describe(plot, title);
   return {
     element: box,
     set(xs, columns) {
       plot.setData([xs, ...columns]);
+      describe(plot, title);
       box.dataset.points = String(xs.length);
     },
   };
@@ -158,6 +176,7 @@ export function createBandChart(container, title, groupNames) {
   });
   const plot = new uPlot({ width: 680, height: 260, scales: { x: { time: false } }, series, bands }, [[]], box);
   box.plot = plot;
+  describe(plot, title);
   // runs[g][seed] = [[steps, value], ...]
   const runs = groupNames.map(() => []);
   let pending = false;
@@ -168,6 +187,7 @@ export function createBandChart(container, title, groupNames) {
       pending = false;
       const data = aggregate(runs);
       plot.setData(data);
+      describe(plot, title);
       box.dataset.points = String(data[0].length);
     });
   };

@@ -112,10 +112,21 @@ async function change(id, body, done) {
 const rename = (id, name) => change(id, { name }, `renamed to ${name}`);
 const share = (id, shared) => change(id, { shared }, shared ? 'shared with the class' : 'no longer shared');
 
-// An exported file (or one in the same format) saved whole, or refused with the field at fault.
+// The demonstrations of an imitation-library npz, which does not say where they were recorded:
+// on the environment and map chosen on this page.
+async function postNpz(file) {
+  const where = new URLSearchParams({ env: state.env, ...(state.env === 'gridworld' ? { map: state.map } : {}) });
+  const response = await fetch(`/api/demonstrations/npz?${where}`, { method: 'POST', headers: { 'content-type': 'application/octet-stream' }, body: file });
+  const answer = await response.json();
+  if (!response.ok) throw new Error(`${answer.field}: ${answer.error}`);
+  return answer;
+}
+
+// An exported file (JSON, or an npz as the imitation library writes it) saved whole, or refused
+// with the field at fault.
 async function importFile(file) {
   try {
-    const saved = await postJson('/api/demonstrations', JSON.parse(await file.text()));
+    const saved = file.name.endsWith('.npz') ? await postNpz(file) : await postJson('/api/demonstrations', JSON.parse(await file.text()));
     setStatus(`imported ${saved.saved.length}`);
     await list();
   } catch (error) {
@@ -141,8 +152,15 @@ async function list() {
       await fetch(`/api/demonstrations/${d.id}`, { method: 'DELETE' });
       await list();
     });
-    const exported = Object.assign(document.createElement('a'), { href: `/api/demonstrations/${d.id}`, download: `demonstration-${d.id}.json`, textContent: 'export' });
-    row.append(...[...cells, shared, remove, exported].map((content) => {
+    const asJson = Object.assign(document.createElement('a'), { href: `/api/demonstrations/${d.id}`, download: `demonstration-${d.id}.json`, textContent: 'JSON' });
+    const asNpz = Object.assign(document.createElement('a'), { href: `/api/demonstrations/${d.id}?format=npz`, download: `demonstration-${d.id}.npz`, textContent: 'npz' });
+    for (const link of [asJson, asNpz]) link.setAttribute('aria-label', `export ${d.name} as ${link.textContent}`);
+    const exports = document.createElement('span');
+    exports.append('export ', asJson, ' ', asNpz);
+    name.setAttribute('aria-label', `name of demonstration ${d.id}`);
+    shared.setAttribute('aria-label', `share ${d.name} with the class`);
+    remove.setAttribute('aria-label', `delete ${d.name}`);
+    row.append(...[...cells, shared, remove, exports].map((content) => {
       const cell = document.createElement('td');
       cell.append(content);
       return cell;

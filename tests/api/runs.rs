@@ -354,3 +354,71 @@ async fn a_paused_run_gives_its_worker_to_the_next_in_the_queue() {
     .await;
     server.stop_run(&first).await;
 }
+
+/// Stable-Baselines3's names for the PPO parameters start a run as the parameters they mean, a
+/// live change under one is logged under the parameter's own name, and a parameter given under
+/// two of its names is refused, naming both.
+#[tokio::test]
+async fn a_run_takes_stable_baselines3_parameter_names() {
+    let server = Server::start();
+    let sb3 = json!({"n_steps": 64, "batch_size": 128, "n_epochs": 4, "clip_range": 0.1, "ent_coef": 0.01, "total_steps": 4000000});
+    let (status, run) = server
+        .post(
+            "/api/runs",
+            json!({"env": "cartpole", "algo": "ppo-clip", "params": sb3}),
+        )
+        .await;
+    assert_eq!(status, 201, "{run}");
+    let id = run["id"].as_str().unwrap().to_string();
+    let (_, summary) = server.get(&format!("/api/runs/{id}")).await;
+    let params = &summary["params"];
+    assert_eq!(
+        [
+            &params["num_steps"],
+            &params["minibatch_size"],
+            &params["epochs"],
+            &params["clip_eps"],
+            &params["ent_coef"]
+        ],
+        [
+            &json!(64.0),
+            &json!(128.0),
+            &json!(4.0),
+            &json!(0.1),
+            &json!(0.01)
+        ],
+        "{params}"
+    );
+    assert!(params.get("n_steps").is_none(), "{params}");
+    let (status, reply) = server
+        .post(
+            &format!("/api/runs/{id}/control"),
+            json!({"action": "set", "name": "clip_range", "value": 0.3}),
+        )
+        .await;
+    assert!((200..300).contains(&status), "{reply}");
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(30);
+    let changes = loop {
+        let (_, summary) = server.get(&format!("/api/runs/{id}")).await;
+        if !summary["changes"].as_array().unwrap().is_empty() {
+            break summary["changes"].clone();
+        }
+        assert!(
+            std::time::Instant::now() < deadline,
+            "the change never applied: {summary}"
+        );
+        tokio::time::sleep(std::time::Duration::from_millis(50)).await;
+    };
+    assert_eq!(changes[0]["name"], "clip_eps", "{changes}");
+    server.stop_run(&id).await;
+
+    let twice =
+        json!({"env": "cartpole", "algo": "ppo-clip", "params": {"n_steps": 64, "num_steps": 32}});
+    let (status, error) = server.post("/api/runs", twice).await;
+    assert_eq!(status, 400, "{error}");
+    let said = error["error"].as_str().unwrap();
+    assert!(
+        said.contains("n_steps") && said.contains("num_steps"),
+        "{error}"
+    );
+}

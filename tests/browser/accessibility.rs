@@ -58,6 +58,13 @@ async fn serious_violations(client: &Client) -> Vec<Value> {
     found.as_array().unwrap().clone()
 }
 
+/// The canvases a person sees that say nothing to a screen reader: neither an image with a
+/// label nor hidden from it as decoration.
+const UNNAMED_DRAWINGS: &str = "
+  return [...document.querySelectorAll('canvas')]
+    .filter((c) => c.checkVisibility() && c.getAttribute('aria-hidden') !== 'true' && !(c.getAttribute('role') === 'img' && c.getAttribute('aria-label')))
+    .map((c) => c.outerHTML.slice(0, 100));";
+
 /// Pairs of boxes on the page that overlap, and whether the page is wider than the window.
 /// A box is a control, a chart, a drawing, a heading or a paragraph; a box inside another is
 /// no overlap.
@@ -94,10 +101,16 @@ async fn type_keys(client: &Client, keys: &str) {
     for key in keys.chars() {
         if key.to_string() == SHIFT {
             shift_held = !shift_held;
-            actions = actions.then(if shift_held { KeyAction::Down { value: key } } else { KeyAction::Up { value: key } });
+            actions = actions.then(if shift_held {
+                KeyAction::Down { value: key }
+            } else {
+                KeyAction::Up { value: key }
+            });
             continue;
         }
-        actions = actions.then(KeyAction::Down { value: key }).then(KeyAction::Up { value: key });
+        actions = actions
+            .then(KeyAction::Down { value: key })
+            .then(KeyAction::Up { value: key });
     }
     client.perform_actions(actions).await.unwrap();
 }
@@ -121,13 +134,19 @@ const FOCUSED: &str = "
 /// visible focus ring.
 async fn keyboard_gaps(client: &Client) -> (Vec<usize>, Vec<String>) {
     let controls = eval(client, NUMBER_THE_CONTROLS).await.as_u64().unwrap() as usize;
-    eval(client, "document.activeElement?.blur(); window.scrollTo(0, 0); return true;").await;
+    eval(
+        client,
+        "document.activeElement?.blur(); window.scrollTo(0, 0); return true;",
+    )
+    .await;
     let mut reached = vec![false; controls];
     let mut no_ring = Vec::new();
     for _ in 0..controls + 5 {
         type_keys(client, TAB).await;
         let focused = eval(client, FOCUSED).await;
-        let Some(reach) = focused["reach"].as_str() else { continue };
+        let Some(reach) = focused["reach"].as_str() else {
+            continue;
+        };
         reached[reach.parse::<usize>().unwrap()] = true;
         if focused["ring"] != true {
             no_ring.push(focused["html"].as_str().unwrap().to_string());
@@ -147,9 +166,10 @@ async fn type_sizes(client: &Client) -> Value {
     .await
 }
 
-/// On every page, with normal and with large type: no serious or critical axe violation; every
-/// control reached by the Tab key, with a visible focus ring; and under large type, bigger text
-/// and controls with no two boxes on top of each other and nothing wider than the window.
+/// On every page, with normal and with large type: no serious or critical axe violation, and
+/// every drawing named; every control reached by the Tab key, with a visible focus ring; and
+/// under large type, bigger text and controls with no two boxes on top of each other and
+/// nothing wider than the window.
 #[tokio::test]
 async fn every_page_passes_axe_works_from_the_keyboard_and_reflows_in_large_type() {
     let (_turn, server, _driver, client) = session().await.parts();
@@ -160,16 +180,32 @@ async fn every_page_passes_axe_works_from_the_keyboard_and_reflows_in_large_type
     for large in [false, true] {
         for page in &pages {
             client.goto(&server.url(page)).await.unwrap();
-            eval(&client, &format!("localStorage.setItem('policylab-large', '{}'); return true;", u8::from(large))).await;
+            eval(
+                &client,
+                &format!(
+                    "localStorage.setItem('policylab-large', '{}'); return true;",
+                    u8::from(large)
+                ),
+            )
+            .await;
             client.refresh().await.unwrap();
             settled(&client).await;
             let violations = serious_violations(&client).await;
             if !violations.is_empty() {
-                problems.push(format!("{page} (large type {large}): {}", Value::from(violations)));
+                problems.push(format!(
+                    "{page} (large type {large}): {}",
+                    Value::from(violations)
+                ));
             }
             let layout = eval(&client, OVERLAPS).await;
             if layout["count"] != 0 || layout["too_wide"] == true {
                 problems.push(format!("{page} (large type {large}): {layout}"));
+            }
+            let unnamed = eval(&client, UNNAMED_DRAWINGS).await;
+            if unnamed != json!([]) {
+                problems.push(format!(
+                    "{page}: drawings with no text alternative: {unnamed}"
+                ));
             }
             let sizes = numbers(&type_sizes(&client).await);
             if !large {
@@ -182,7 +218,9 @@ async fn every_page_passes_axe_works_from_the_keyboard_and_reflows_in_large_type
             }
             let normal = &normal_sizes[page];
             if !(sizes[0] >= 1.3 * normal[0] && sizes[1] >= 1.3 * normal[1]) {
-                problems.push(format!("{page}: large type sizes text and controls {sizes:?}, normal {normal:?}"));
+                problems.push(format!(
+                    "{page}: large type sizes text and controls {sizes:?}, normal {normal:?}"
+                ));
             }
             screenshot(&client, &format!("large-type{}", page.replace('/', "-"))).await;
         }
@@ -196,8 +234,16 @@ async fn every_page_passes_axe_works_from_the_keyboard_and_reflows_in_large_type
 async fn a_slider_is_named_says_its_value_and_moves_from_the_keyboard() {
     let (_turn, server, _driver, client) = session().await.parts();
     client.goto(&server.url("/lab/ppo")).await.unwrap();
-    wait_for(&client, "return !!document.querySelector('[data-param=clip_eps] input');", "the sliders").await;
-    let slider = client.find(Locator::Css("[data-param=clip_eps] input")).await.unwrap();
+    wait_for(
+        &client,
+        "return !!document.querySelector('[data-param=clip_eps] input');",
+        "the sliders",
+    )
+    .await;
+    let slider = client
+        .find(Locator::Css("[data-param=clip_eps] input"))
+        .await
+        .unwrap();
     let label = eval(&client, "const i = document.querySelector('[data-param=clip_eps] input'); return [...i.labels].map((l) => l.textContent);").await;
     assert_eq!(label, json!(["clip_eps"]));
     let described = eval(&client, "const i = document.querySelector('[data-param=clip_eps] input'); return document.getElementById(i.getAttribute('aria-describedby')).textContent;").await;
@@ -206,12 +252,26 @@ async fn a_slider_is_named_says_its_value_and_moves_from_the_keyboard() {
     // Tab from the control before it, as a keyboard user arrives.
     eval(&client, "const all = [...document.querySelectorAll('input, select, button')]; const i = all.indexOf(document.querySelector('[data-param=clip_eps] input')); all[i - 1].focus(); return true;").await;
     type_keys(&client, TAB).await;
-    assert_eq!(eval(&client, "return document.activeElement.name;").await, json!("clip_eps"));
+    assert_eq!(
+        eval(&client, "return document.activeElement.name;").await,
+        json!("clip_eps")
+    );
     type_keys(&client, &ARROW_RIGHT.repeat(40)).await;
     let after = text_of(&client, Locator::Css("[data-param=clip_eps] .value")).await;
-    assert!(after.parse::<f64>().unwrap() > before.parse::<f64>().unwrap(), "{before} -> {after}");
-    assert_eq!(slider.attr("aria-valuetext").await.unwrap().as_deref(), Some(after.as_str()));
-    wait_for(&client, &format!("return new URLSearchParams(location.search).get('clip_eps') === '{after}';"), "the page to take the new clip_eps").await;
+    assert!(
+        after.parse::<f64>().unwrap() > before.parse::<f64>().unwrap(),
+        "{before} -> {after}"
+    );
+    assert_eq!(
+        slider.attr("aria-valuetext").await.unwrap().as_deref(),
+        Some(after.as_str())
+    );
+    wait_for(
+        &client,
+        &format!("return new URLSearchParams(location.search).get('clip_eps') === '{after}';"),
+        "the page to take the new clip_eps",
+    )
+    .await;
     finish(client, "keyboard-slider").await;
 }
 
@@ -220,32 +280,78 @@ async fn a_slider_is_named_says_its_value_and_moves_from_the_keyboard() {
 #[tokio::test]
 async fn the_map_editor_paints_and_saves_from_the_keyboard() {
     let (_turn, server, _driver, client) = session().await.parts();
-    client.goto(&server.url("/lab/editor?grid=S....|.....|.....|.....|....G")).await.unwrap();
+    client
+        .goto(&server.url("/lab/editor?grid=S....|.....|.....|.....|....G"))
+        .await
+        .unwrap();
     let canvas = client.find(Locator::Id("editor-view")).await.unwrap();
-    eval(&client, "document.getElementById('save').focus(); return true;").await;
+    eval(
+        &client,
+        "document.getElementById('save').focus(); return true;",
+    )
+    .await;
     // From the save button, Tab reaches the map.
     type_keys(&client, TAB).await;
-    assert_eq!(eval(&client, "return document.activeElement.id;").await, json!("editor-view"));
+    assert_eq!(
+        eval(&client, "return document.activeElement.id;").await,
+        json!("editor-view")
+    );
     type_keys(&client, &format!("{ARROW_DOWN}{ARROW_RIGHT} ")).await;
-    assert_eq!(text_of(&client, Locator::Id("cursor")).await, "cursor at row 2, column 2: wall");
-    type_keys(&client, &format!("{SHIFT}{ARROW_RIGHT}{ARROW_RIGHT}{SHIFT}")).await;
+    assert_eq!(
+        text_of(&client, Locator::Id("cursor")).await,
+        "cursor at row 2, column 2: wall"
+    );
+    type_keys(
+        &client,
+        &format!("{SHIFT}{ARROW_RIGHT}{ARROW_RIGHT}{SHIFT}"),
+    )
+    .await;
     let label = canvas.attr("aria-label").await.unwrap().unwrap();
     assert!(label.contains("cursor at row 2, column 4: wall"), "{label}");
     // The goal tool, chosen with Enter, then painted at row 3, column 4.
-    eval(&client, "document.querySelector('[data-tool=G]').focus(); return true;").await;
+    eval(
+        &client,
+        "document.querySelector('[data-tool=G]').focus(); return true;",
+    )
+    .await;
     type_keys(&client, ENTER).await;
-    let pressed = eval(&client, "return document.querySelector('[data-tool=G]').getAttribute('aria-pressed');").await;
+    let pressed = eval(
+        &client,
+        "return document.querySelector('[data-tool=G]').getAttribute('aria-pressed');",
+    )
+    .await;
     assert_eq!(pressed, json!("true"));
-    eval(&client, "document.getElementById('editor-view').focus(); return true;").await;
+    eval(
+        &client,
+        "document.getElementById('editor-view').focus(); return true;",
+    )
+    .await;
     type_keys(&client, &format!("{ARROW_DOWN} ")).await;
-    eval(&client, "document.getElementById('name').focus(); return true;").await;
+    eval(
+        &client,
+        "document.getElementById('name').focus(); return true;",
+    )
+    .await;
     type_keys(&client, "keyboard").await;
     type_keys(&client, TAB).await;
     type_keys(&client, ENTER).await;
-    wait_for(&client, "return document.getElementById('status').textContent === 'saved \"keyboard\"';", "the map to be saved").await;
+    wait_for(
+        &client,
+        "return document.getElementById('status').textContent === 'saved \"keyboard\"';",
+        "the map to be saved",
+    )
+    .await;
     let maps = server.get_json("/api/maps").await;
-    let saved = maps["maps"].as_array().unwrap().iter().find(|m| m["name"] == "keyboard").unwrap();
-    assert_eq!(saved["rows"], json!(["S....", ".###.", "...G.", ".....", "....G"]));
+    let saved = maps["maps"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|m| m["name"] == "keyboard")
+        .unwrap();
+    assert_eq!(
+        saved["rows"],
+        json!(["S....", ".###.", "...G.", ".....", "....G"])
+    );
     finish(client, "keyboard-editor").await;
 }
 
@@ -254,17 +360,37 @@ async fn the_map_editor_paints_and_saves_from_the_keyboard() {
 #[tokio::test]
 async fn a_heatmap_has_a_numbered_legend_and_its_numbers_as_a_table() {
     let body = json!({"map": "small", "params": {"gamma": 0.9}, "seed": 0});
-    let (session, engine) = theory_page("/api/theory/surrogate", "/lab/theory/surrogate?map=small&gamma=0.9", ("improvement, surrogate and bound", 22), body).await;
+    let (session, engine) = theory_page(
+        "/api/theory/surrogate",
+        "/lab/theory/surrogate?map=small&gamma=0.9",
+        ("improvement, surrogate and bound", 22),
+        body,
+    )
+    .await;
     let client = session.client.clone();
     let values = numbers(&engine["values"]);
-    let (lo, hi) = values.iter().fold((0.0_f64, 0.0_f64), |(lo, hi), &v| (lo.min(v), hi.max(v)));
+    let (lo, hi) = values
+        .iter()
+        .fold((0.0_f64, 0.0_f64), |(lo, hi), &v| (lo.min(v), hi.max(v)));
     let ticks = eval(&client, "return [...document.querySelectorAll('.map-readout .legend .ticks span')].map((t) => +t.textContent);").await;
     let ticks = numbers(&ticks);
     assert_eq!(ticks.len(), 5);
-    assert!((ticks[0] - lo).abs() <= 1e-3 * lo.abs().max(1e-9) && (ticks[4] - hi).abs() <= 1e-3 * hi.abs().max(1e-9), "legend {ticks:?}, values from {lo} to {hi}");
-    eval(&client, "document.querySelector('.map-table summary').focus(); return true;").await;
+    assert!(
+        (ticks[0] - lo).abs() <= 1e-3 * lo.abs().max(1e-9)
+            && (ticks[4] - hi).abs() <= 1e-3 * hi.abs().max(1e-9),
+        "legend {ticks:?}, values from {lo} to {hi}"
+    );
+    eval(
+        &client,
+        "document.querySelector('.map-table summary').focus(); return true;",
+    )
+    .await;
     type_keys(&client, ENTER).await;
-    let cells = eval(&client, "return [...document.querySelectorAll('.map-table td')].map((td) => td.textContent);").await;
+    let cells = eval(
+        &client,
+        "return [...document.querySelectorAll('.map-table td')].map((td) => td.textContent);",
+    )
+    .await;
     let shown: Vec<f64> = cells
         .as_array()
         .unwrap()
@@ -275,9 +401,15 @@ async fn a_heatmap_has_a_numbered_legend_and_its_numbers_as_a_table() {
         .collect();
     assert_eq!(shown.len(), values.len());
     for (state, (page, engine)) in shown.iter().zip(&values).enumerate() {
-        assert!((page - engine).abs() <= 5e-3 * engine.abs().max(1e-3), "state {state}: table {page}, server {engine}");
+        assert!(
+            (page - engine).abs() <= 5e-3 * engine.abs().max(1e-3),
+            "state {state}: table {page}, server {engine}"
+        );
     }
     let described = eval(&client, "return document.querySelector('canvas[role=img][aria-label*=gridworld]').getAttribute('aria-label');").await;
-    assert!(described.as_str().unwrap().contains("in the table below"), "{described}");
+    assert!(
+        described.as_str().unwrap().contains("in the table below"),
+        "{described}"
+    );
     finish(client, "heatmap-table").await;
 }

@@ -136,6 +136,62 @@ async fn demonstrate_lab_records_key_presses_and_keeps_the_episode() {
     )
     .await;
     assert_eq!(text_of(&client, Locator::Id("status")).await, "imported 3");
+    // The same as an imitation-library npz, which does not say its map: the page's map is taken.
+    let npz = file.with_extension("npz");
+    let written = std::process::Command::new(env!("CARGO_BIN_EXE_policylab"))
+        .args([
+            "demonstrate",
+            "--map",
+            "small",
+            "--demonstrations",
+            "2",
+            "--out",
+            npz.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        written.status.success(),
+        "{}",
+        String::from_utf8_lossy(&written.stderr)
+    );
+    client
+        .find(Locator::Id("import"))
+        .await
+        .unwrap()
+        .send_keys(npz.to_str().unwrap())
+        .await
+        .unwrap();
+    wait_for(
+        &client,
+        "return document.querySelectorAll('#demonstrations tr[data-id]').length === 6;",
+        "the two demonstrations of the npz",
+    )
+    .await;
+    assert_eq!(text_of(&client, Locator::Id("status")).await, "imported 2");
+    let listed = server.get_json("/api/demonstrations").await;
+    let on_small = listed["demonstrations"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|d| d["map_name"] == "small")
+        .count();
+    assert_eq!(on_small, 6, "{listed}");
+    // Each row exports as npz: a zip (an npz) of that demonstration, downloaded by its link.
+    let exported = client
+        .execute_async(
+            "const done = arguments[arguments.length - 1];
+             const link = [...document.querySelectorAll('#demonstrations a')].find((a) => a.textContent === 'npz');
+             fetch(link.href).then((r) => r.arrayBuffer()).then((b) => done([link.getAttribute('download'), [...new Uint8Array(b).slice(0, 2)]]));",
+            vec![],
+        )
+        .await
+        .unwrap();
+    assert!(
+        exported[0].as_str().unwrap().ends_with(".npz"),
+        "{exported}"
+    );
+    assert_eq!(exported[1], json!([b'P', b'K']), "{exported}");
     // CartPole: one press of "right", and the last action repeats at the clock's pace until the
     // pole falls; the kept episode is the server's, step for step.
     client
@@ -177,8 +233,8 @@ async fn demonstrate_lab_records_key_presses_and_keeps_the_episode() {
     click(&client, "keep").await;
     wait_for(
         &client,
-        "return document.querySelectorAll('#demonstrations tr[data-id]').length === 5;",
-        "the kept CartPole episode beside the four of the gridworld",
+        "return document.querySelectorAll('#demonstrations tr[data-id]').length === 7;",
+        "the kept CartPole episode beside the six of the gridworld",
     )
     .await;
     let listing = server.get_json("/api/demonstrations").await;

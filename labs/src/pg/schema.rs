@@ -65,7 +65,8 @@ impl Algorithm {
                     1.0,
                     "clip range epsilon: how far the ratio may move from 1",
                 )
-                .live(),
+                .live()
+                .also_known_as(&["clip_range"]),
                 ParamSpec::flag("anneal_clip", false, "anneal the clip range linearly to 0"),
                 ParamSpec::flag(
                     "clip_vloss",
@@ -218,7 +219,8 @@ fn common() -> Vec<ParamSpec> {
             1.0,
             4096.0,
             "steps per environment in each rollout",
-        ),
+        )
+        .also_known_as(&["n_steps"]),
         ParamSpec::integer(
             "total_steps",
             100_000.0,
@@ -238,14 +240,17 @@ fn common() -> Vec<ParamSpec> {
         ParamSpec::float("learning_rate", 1e-3, 0.0, 1.0, "Adam learning rate").live(),
         ParamSpec::flag("anneal_lr", true, "anneal the learning rate linearly to 0"),
         ParamSpec::float("adam_eps", 1e-5, 1e-10, 1e-2, "Adam epsilon"),
-        ParamSpec::integer("epochs", 20.0, 1.0, 100.0, "passes over each rollout").live(),
+        ParamSpec::integer("epochs", 20.0, 1.0, 100.0, "passes over each rollout")
+            .live()
+            .also_known_as(&["n_epochs"]),
         ParamSpec::integer(
             "minibatch_size",
             256.0,
             1.0,
             65_536.0,
             "samples per gradient step",
-        ),
+        )
+        .also_known_as(&["batch_size"]),
         ParamSpec::float("ent_coef", 0.0, 0.0, 1.0, "entropy bonus coefficient").live(),
         ParamSpec::flag(
             "anneal_ent",
@@ -277,6 +282,34 @@ fn common() -> Vec<ParamSpec> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Stable-Baselines3's PPO arguments (and rl-zoo's hyperparameter files), each answered by
+    /// the parameter it means.
+    #[test]
+    fn stable_baselines3_names_answer_for_the_parameters_they_mean() {
+        let sb3 = [
+            ("n_steps", "num_steps"),
+            ("batch_size", "minibatch_size"),
+            ("n_epochs", "epochs"),
+            ("clip_range", "clip_eps"),
+            ("ent_coef", "ent_coef"),
+            ("vf_coef", "vf_coef"),
+            ("gae_lambda", "gae_lambda"),
+            ("learning_rate", "learning_rate"),
+            ("max_grad_norm", "max_grad_norm"),
+        ];
+        let mut params = crate::params::ParamValues::defaults(Algorithm::PpoClip.schema());
+        for (theirs, ours) in sb3 {
+            assert_eq!(params.spec(theirs).unwrap().name, ours);
+        }
+        params.set("n_steps", 64.0).unwrap();
+        assert_eq!(params.get("num_steps"), 64.0);
+        let twice = params.set_all([("num_steps", 32.0), ("n_steps", 16.0)]);
+        assert!(
+            matches!(&twice, Err((name, _, crate::params::ParamError::GivenTwice { name: "num_steps", .. })) if name == "n_steps"),
+            "{twice:?}"
+        );
+    }
 
     #[test]
     fn every_algorithm_has_a_valid_schema_with_unique_names() {

@@ -7,6 +7,7 @@
 
 use super::{ApiError, body_error, check_name, storage_error};
 use crate::error::FieldError;
+use crate::imitation_npz;
 use crate::runs::catalogue::{Demonstrations, find_map, parse_map};
 use crate::store::StoreError;
 use crate::store::{Demonstration, NewDemonstration, Store};
@@ -14,6 +15,8 @@ use crate::web::AppState;
 use crate::web::session::Session;
 use axum::extract::rejection::JsonRejection;
 use axum::extract::{Path, Query, State};
+use axum::http::header;
+use axum::response::{IntoResponse, Response};
 use axum::{Extension, Json};
 use labs::env::cartpole::CartPole;
 use labs::env::gridworld::{Features, GridMap, Gridworld};
@@ -174,6 +177,69 @@ pub async fn save(
     body: Result<Json<DemonstrationFile>, JsonRejection>,
 ) -> Result<Json<Value>, ApiError> {
     let Json(file) = body.map_err(body_error)?;
+    save_file(state, session, file).await
+}
+
+/// Where an npz's demonstrations were recorded, which the file does not say.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NpzImport {
+    env: String,
+    #[serde(default)]
+    map: Option<String>,
+}
+
+/// The observations an npz of `env` holds.
+fn observations_of(env: &str) -> Result<imitation_npz::Observations, FieldError> {
+    match env {
+        "gridworld" => Ok(imitation_npz::Observations::StateIndex),
+        "cartpole" => Ok(imitation_npz::Observations::Components(4)),
+        other => Err(FieldError::new(
+            "env",
+            json!(other),
+            "cartpole or gridworld",
+            "unknown environment",
+        )),
+    }
+}
+
+/// POST /api/demonstrations/npz?env=gridworld&map=NAME: an npz in the imitation library's
+/// layout (the body), recorded on `env` and `map`, checked and saved as a JSON import is.
+pub async fn import_npz(
+    State(state): State<AppState>,
+    Extension(session): Extension<Session>,
+    Query(query): Query<NpzImport>,
+    body: axum::body::Bytes,
+) -> Result<Json<Value>, ApiError> {
+    let trajectories = imitation_npz::read(&body, observations_of(&query.env)?).map_err(|e| {
+        FieldError::new(
+            format!("file.{}", e.array),
+            Value::Null,
+            "an npz as imitation.data.serialize.load reads it",
+            e.reason,
+        )
+    })?;
+    let file = DemonstrationFile {
+        env: query.env,
+        map: query.map,
+        map_text: None,
+        trajectories: trajectories
+            .into_iter()
+            .map(|trajectory| NamedTrajectory {
+                name: None,
+                recorded_by: None,
+                trajectory,
+            })
+            .collect(),
+    };
+    save_file(state, session, file).await
+}
+
+async fn save_file(
+    state: AppState,
+    session: Session,
+    file: DemonstrationFile,
+) -> Result<Json<Value>, ApiError> {
     let checked = check(&state, &session, &file)?;
     let ids = with_store(&state.store, move |store| {
         let rows: Vec<(String, String, String)> = file
@@ -349,28 +415,70 @@ async fn fetch(
         .collect()
 }
 
-/// GET /api/demonstrations/{id}: one demonstration as an export file.
+/// GET /api/demonstrations/{id}[?format=npz]: one demonstration as an export file.
 pub async fn get_one(
     State(state): State<AppState>,
     Extension(session): Extension<Session>,
     Path(id): Path<i64>,
-) -> Result<Json<Value>, ApiError> {
+    Query(query): Query<FormatQuery>,
+) -> Result<Response, ApiError> {
     let file = to_file(fetch(&state, &session, vec![id]).await?)?;
-    Ok(Json(json!(file)))
+    exported(file, query.format, &format!("demonstration-{id}"))
 }
 
 #[derive(Debug, Deserialize)]
 pub struct ExportQuery {
     /// Comma-separated ids.
     ids: String,
+    #[serde(default)]
+    format: Format,
 }
 
-/// GET /api/demonstrations/export?ids=1,2: those demonstrations as one file.
+/// How an export is written: the project's JSON, or the imitation library's npz.
+#[derive(Debug, Default, Clone, Copy, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Format {
+    #[default]
+    Json,
+    Npz,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FormatQuery {
+    #[serde(default)]
+    format: Format,
+}
+
+/// An export file in `format`, downloaded as `name` with its extension.
+fn exported(file: DemonstrationFile, format: Format, name: &str) -> Result<Response, ApiError> {
+    let Format::Npz = format else {
+        return Ok(Json(json!(file)).into_response());
+    };
+    let observations = observations_of(&file.env)?;
+    let trajectories: Vec<Trajectory> = file
+        .trajectories
+        .into_iter()
+        .map(|n| n.trajectory)
+        .collect();
+    let bytes = imitation_npz::write(&trajectories, observations)
+        .map_err(|e| ApiError::Internal(format!("the npz could not be written: {e}")))?;
+    let headers = [
+        (header::CONTENT_TYPE, "application/octet-stream".to_string()),
+        (
+            header::CONTENT_DISPOSITION,
+            format!("attachment; filename=\"{name}.npz\""),
+        ),
+    ];
+    Ok((headers, bytes).into_response())
+}
+
+/// GET /api/demonstrations/export?ids=1,2[&format=npz]: those demonstrations as one file.
 pub async fn export(
     State(state): State<AppState>,
     Extension(session): Extension<Session>,
     Query(query): Query<ExportQuery>,
-) -> Result<Json<Value>, ApiError> {
+) -> Result<Response, ApiError> {
     let ids = query
         .ids
         .split(',')
@@ -385,7 +493,7 @@ pub async fn export(
             )
         })?;
     let file = to_file(fetch(&state, &session, ids).await?)?;
-    Ok(Json(json!(file)))
+    exported(file, query.format, "demonstrations")
 }
 
 /// A change to a saved demonstration: its name, whether it is shared with the class, or both.

@@ -9,6 +9,7 @@
 //! `Discrete` space: int64, one number per row), CartPole's its four state components (a `Box`:
 //! float32 rows).
 
+use crate::runs::registry::Environment;
 use labs::imitation::trajectory::Trajectory;
 use npyz::{DType, NpyFile, TypeChar, WriterBuilder};
 use std::io::{Cursor, Read, Write};
@@ -35,6 +36,16 @@ pub enum Observations {
     StateIndex,
     /// CartPole's four float32 state components.
     Components(usize),
+}
+
+impl Observations {
+    /// How the demonstrations of `env` record an observation.
+    pub fn of(env: Environment) -> Self {
+        match env {
+            Environment::Gridworld => Observations::StateIndex,
+            Environment::CartPole => Observations::Components(4),
+        }
+    }
 }
 
 /// The npz file of `trajectories`.

@@ -8,6 +8,7 @@ use super::schema_options;
 use super::simulate::load_map;
 use crate::imitation_npz;
 use crate::runs::catalogue::Demonstrations;
+use crate::runs::registry::Environment;
 use clap::Arg;
 use labs::env::gridworld::{GridLayout, GridMap};
 use labs::imitation::lab::{ImitationLab, Setting};
@@ -60,13 +61,14 @@ pub(super) fn read_demonstrations(
 const ZIP_MAGIC: &[u8] = b"PK\x03\x04";
 
 fn read_npz(path: &str, bytes: &[u8], on_gridworld: bool) -> Result<Demonstrations, CliError> {
-    let (env, observations) = if on_gridworld {
-        ("gridworld", imitation_npz::Observations::StateIndex)
+    let env = if on_gridworld {
+        Environment::Gridworld
     } else {
-        ("cartpole", imitation_npz::Observations::Components(4))
+        Environment::CartPole
     };
-    let trajectories =
-        imitation_npz::read(bytes, observations).map_err(|e| format!("--demos {path}: {e}"))?;
+    let trajectories = imitation_npz::read(bytes, imitation_npz::Observations::of(env))
+        .map_err(|e| format!("--demos {path}: {e}"))?;
+    let env = env.name();
     Ok(Demonstrations {
         env: Some(env.to_string()),
         map_text: None,
@@ -225,11 +227,9 @@ fn write_demonstrations(path: &str, file: &serde_json::Value) -> Result<(), CliE
     let bytes = if path.ends_with(".npz") {
         let trajectories: Vec<Trajectory> = serde_json::from_value(file["trajectories"].clone())
             .expect("the lab's own demonstrations are trajectories");
-        let observations = match file["env"].as_str() {
-            Some("gridworld") => imitation_npz::Observations::StateIndex,
-            _ => imitation_npz::Observations::Components(4),
-        };
-        imitation_npz::write(&trajectories, observations)
+        let env = Environment::parse(file["env"].as_str().unwrap_or_default())
+            .expect("the lab names its environment");
+        imitation_npz::write(&trajectories, imitation_npz::Observations::of(env))
             .map_err(|e| format!("--out {path}: {e}"))?
     } else {
         file.to_string().into_bytes()

@@ -15,8 +15,10 @@ function markPlugin(marks) {
         ctx.setLineDash([4, 3]);
         ctx.font = `${12 * devicePixelRatio}px system-ui`;
         for (const mark of marks) {
-          const x = u.valToPos(mark.x, 'x', true);
-          if (x < u.bbox.left || x > u.bbox.left + u.bbox.width) continue;
+          const at = u.valToPos(mark.x, 'x', true);
+          if (at < u.bbox.left || at > u.bbox.left + u.bbox.width) continue;
+          // On a pixel's centre (inside the plot), so that the thin line is black, not smeared grey.
+          const x = Math.min(Math.round(at), u.bbox.left + u.bbox.width - 1) + 0.5;
           ctx.beginPath();
           ctx.moveTo(x, u.bbox.top);
           ctx.lineTo(x, u.bbox.top + u.bbox.height);

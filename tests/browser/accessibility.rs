@@ -24,22 +24,6 @@ async fn every_page(server: &Server) -> Vec<String> {
     linked.into_iter().collect()
 }
 
-/// Waits until the page's scripts have drawn it: loaded, and no new request for half a second.
-async fn settled(client: &Client) {
-    let count = "return document.readyState === 'complete' ? performance.getEntriesByType('resource').length : -1;";
-    let mut seen = eval(client, count).await;
-    let deadline = Instant::now() + Duration::from_secs(30);
-    loop {
-        tokio::time::sleep(Duration::from_millis(500)).await;
-        let now = eval(client, count).await;
-        if now == seen && now != json!(-1) {
-            return;
-        }
-        assert!(Instant::now() < deadline, "the page never settled");
-        seen = now;
-    }
-}
-
 /// axe-core's serious and critical violations of the WCAG 2 A and AA rules on the page in
 /// `client`: each rule's id with the elements it found.
 async fn serious_violations(client: &Client) -> Vec<Value> {
@@ -189,7 +173,7 @@ async fn every_page_passes_axe_works_from_the_keyboard_and_reflows_in_large_type
             )
             .await;
             client.refresh().await.unwrap();
-            settled(&client).await;
+            settled(&client, Duration::from_millis(500)).await;
             let violations = serious_violations(&client).await;
             if !violations.is_empty() {
                 problems.push(format!(
@@ -386,6 +370,12 @@ async fn a_heatmap_has_a_numbered_legend_and_its_numbers_as_a_table() {
     )
     .await;
     type_keys(&client, ENTER).await;
+    wait_for(
+        &client,
+        "return document.querySelectorAll('.map-table td').length > 0;",
+        "the table to open",
+    )
+    .await;
     let cells = eval(
         &client,
         "return [...document.querySelectorAll('.map-table td')].map((td) => td.textContent);",

@@ -6,18 +6,7 @@ use super::*;
 /// second): its document and everything it fetched, by the performance timeline's transfer
 /// sizes, which count headers and compressed bodies and are 0 for what came from the cache.
 async fn bytes_on_the_wire(client: &Client) -> f64 {
-    let count = "return document.readyState === 'complete' ? performance.getEntriesByType('resource').length : -1;";
-    let mut seen = eval(client, count).await;
-    let deadline = Instant::now() + Duration::from_secs(30);
-    loop {
-        tokio::time::sleep(Duration::from_secs(1)).await;
-        let now = eval(client, count).await;
-        if now == seen && now != json!(-1) {
-            break;
-        }
-        assert!(Instant::now() < deadline, "the page never settled");
-        seen = now;
-    }
+    settled(client, Duration::from_secs(1)).await;
     eval(
         client,
         "return [...performance.getEntriesByType('navigation'), ...performance.getEntriesByType('resource')].reduce((sum, e) => sum + e.transferSize, 0);",

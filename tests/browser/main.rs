@@ -190,6 +190,23 @@ async fn page_errors(client: &Client) -> Vec<Value> {
     .clone()
 }
 
+/// Waits until the page has loaded and asked for nothing new for `quiet`: its scripts have
+/// drawn it.
+async fn settled(client: &Client, quiet: Duration) {
+    let count = "return document.readyState === 'complete' ? performance.getEntriesByType('resource').length : -1;";
+    let mut seen = eval(client, count).await;
+    let deadline = Instant::now() + Duration::from_secs(30);
+    loop {
+        tokio::time::sleep(quiet).await;
+        let now = eval(client, count).await;
+        if now == seen && now != json!(-1) {
+            return;
+        }
+        assert!(Instant::now() < deadline, "the page never settled");
+        seen = now;
+    }
+}
+
 /// Waits until `script` returns true.
 async fn wait_for(client: &Client, script: &str, what: &str) {
     let deadline = Instant::now() + Duration::from_secs(30);

@@ -273,10 +273,33 @@ async fn ppo_lab_applies_a_moved_epsilon_and_marks_the_charts() {
         "a mark on the chart",
     )
     .await;
+    // The mark is drawn black down the chart (at the next frame), and no series is drawn in
+    // black or near it: a colour-blind reader cannot take the mark for a series.
+    wait_for(
+        &client,
+        &format!("{MARK_PIXELS} return drawn.marked > 0.3;"),
+        "a black mark down the chart",
+    )
+    .await;
+    let drawn = eval(&client, &format!("{MARK_PIXELS} return drawn;")).await;
+    assert!(
+        drawn["darkest_series"].as_f64().unwrap() >= 100.0,
+        "a series is drawn near black: {drawn}"
+    );
     clean_screenshot(&client, "ppo-running").await;
 
     finish(client, "ppo-epsilon").await;
 }
+
+/// The share of black pixels in the most marked column of the clip-fraction chart's plot, and
+/// the brightest channel of its darkest series colour, as `drawn`.
+const MARK_PIXELS: &str = "const box = document.querySelector('[data-chart=\"clip fraction\"]');
+         const u = box.plot;
+         const ctx = u.ctx;
+         const column = (px) => { const d = ctx.getImageData(px, u.bbox.top, 1, u.bbox.height).data; let black = 0; for (let i = 0; i < d.length; i += 4) if (d[i + 3] > 200 && d[i] < 40 && d[i + 1] < 40 && d[i + 2] < 40) black++; return black / (d.length / 4); };
+         const marked = Math.max(...Array.from({ length: u.bbox.width }, (_, i) => column(u.bbox.left + i)));
+         const strokes = u.series.slice(1).map((s) => s.stroke()).map((c) => [1, 3, 5].map((i) => parseInt(c.slice(i, i + 2), 16)));
+         const drawn = { marked, darkest_series: Math.min(...strokes.map((rgb) => Math.max(...rgb))) };";
 
 #[tokio::test]
 async fn ppo_lab_links_rerun_to_the_proxy_and_the_runs_recording() {

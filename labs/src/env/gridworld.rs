@@ -434,6 +434,23 @@ impl GridLayout {
         crate::tabular::soft_value_iteration::SlipDynamics::new(next, n_actions, self.map.slip)
     }
 
+    /// Q(s, a) = sum_k P(k | a) [r(n_k(s)) + gamma V(n_k(s))] over the moves k executed (n_k(s)
+    /// where executing k leads): the exact model's Q, from the cells a move reaches.
+    fn sparse_q_from_values(&self, values: &DVector<f64>, gamma: f64) -> DMatrix<f64> {
+        let n_actions = MOVES.len();
+        let mut q = DMatrix::zeros(self.n_states(), n_actions);
+        for s in (0..self.n_states()).filter(|&s| !self.is_terminal(s)) {
+            for taken in 0..n_actions {
+                let next = self.next_state(s, taken);
+                let backup = self.transition_reward(next) + gamma * values[next];
+                for a in 0..n_actions {
+                    q[(s, a)] += self.executed_probability(a, taken) * backup;
+                }
+            }
+        }
+        q
+    }
+
     /// The exact model: P[s][a][s'], expected reward r(s, a), start distribution and terminal
     /// mask. Terminal states are absorbing with zero reward, so every row sums to 1.
     pub fn model(&self) -> TabularMdp {
@@ -454,17 +471,33 @@ impl GridLayout {
                 }
             }
         }
-        let mut start = DVector::zeros(n);
-        for &s in &self.starts {
-            start[s] = 1.0 / self.starts.len() as f64;
-        }
         let terminal = (0..n).map(|s| self.is_terminal(s)).collect();
         TabularMdp {
             transition,
             reward,
-            start,
+            start: self.start_distribution(),
             terminal,
         }
+    }
+
+    /// mu_0: uniform over the start cells. (The model has it too, but building the model costs
+    /// |S|^2 |A| for what is |S| here.)
+    pub fn start_distribution(&self) -> DVector<f64> {
+        let mut start = DVector::zeros(self.n_states());
+        for &s in &self.starts {
+            start[s] = 1.0 / self.starts.len() as f64;
+        }
+        start
+    }
+}
+
+impl crate::tabular::value_iteration::ActionValues for GridLayout {
+    fn n_states(&self) -> usize {
+        GridLayout::n_states(self)
+    }
+
+    fn q_from_values(&self, values: &DVector<f64>, gamma: f64) -> DMatrix<f64> {
+        self.sparse_q_from_values(values, gamma)
     }
 }
 

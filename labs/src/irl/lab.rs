@@ -167,7 +167,7 @@ impl ApprenticeshipSession {
         let dynamics: Arc<dyn crate::tabular::soft_value_iteration::Dynamics> =
             Arc::new(layout.slip_dynamics());
         let matrix = features.matrix(layout);
-        let start = layout.model().start;
+        let start = layout.start_distribution();
         let visits =
             super::maxent::demonstrated_visits(&demonstrations, layout.n_states(), horizon, 1.0);
         let expert = matrix.tr_mul(&visits);
@@ -415,7 +415,7 @@ impl IrlSession {
         let irl = MaxEntIrl::from_demonstrations(
             Arc::new(layout.slip_dynamics()),
             features.matrix(layout),
-            layout.model().start,
+            layout.start_distribution(),
             &demonstrations,
             horizon,
             params.get("gamma"),
@@ -509,7 +509,7 @@ impl IrlSession {
     pub fn ambiguity(&self) -> Vec<Value> {
         let horizon = self.irl.horizon();
         let dynamics = self.irl.dynamics();
-        let start = self.layout.model().start;
+        let start = self.layout.start_distribution();
         let truth = self.layout.state_reward();
         let expert = super::apprenticeship::optimal_policy(dynamics, &truth, horizon);
         let return_of = |policy: &[DMatrix<f64>], reward: &DVector<f64>| -> f64 {
@@ -571,7 +571,7 @@ impl IrlSession {
     pub fn transfer(&self, changed: &GridLayout) -> Value {
         let horizon = self.irl.horizon();
         let dynamics = changed.slip_dynamics();
-        let start = changed.model().start;
+        let start = changed.start_distribution();
         let truth = changed.state_reward();
         let true_return = |policy: &[DMatrix<f64>]| -> f64 {
             let (per_step, _) = occupancy(&dynamics, policy, &start, 1.0);

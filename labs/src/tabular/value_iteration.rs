@@ -16,8 +16,27 @@ pub struct OptimalSolution {
     pub iterations: usize,
 }
 
+/// What value iteration needs of an MDP: its size and Q from V. The dense model computes Q with
+/// an |S| x |S| product per action; a gridworld's own layout with the few cells a move reaches
+/// (`GridLayout`'s implementation), which on a 32 x 32 map is about 200 times less work.
+pub trait ActionValues {
+    fn n_states(&self) -> usize;
+    /// Q(s, a) = r(s, a) + gamma sum_s' P(s'|s, a) V(s'), zero in terminal states: |S| x |A|.
+    fn q_from_values(&self, values: &DVector<f64>, gamma: f64) -> DMatrix<f64>;
+}
+
+impl ActionValues for TabularMdp {
+    fn n_states(&self) -> usize {
+        TabularMdp::n_states(self)
+    }
+
+    fn q_from_values(&self, values: &DVector<f64>, gamma: f64) -> DMatrix<f64> {
+        TabularMdp::q_from_values(self, values, gamma)
+    }
+}
+
 pub fn value_iteration(
-    mdp: &TabularMdp,
+    mdp: &impl ActionValues,
     gamma: f64,
     tolerance: f64,
     max_iterations: usize,
@@ -43,7 +62,11 @@ pub fn value_iteration(
 
 /// One application of the Bellman optimality operator, and the largest change it made (the
 /// Bellman residual).
-pub fn bellman_sweep(mdp: &TabularMdp, values: &DVector<f64>, gamma: f64) -> (DVector<f64>, f64) {
+pub fn bellman_sweep(
+    mdp: &impl ActionValues,
+    values: &DVector<f64>,
+    gamma: f64,
+) -> (DVector<f64>, f64) {
     let q = mdp.q_from_values(values, gamma);
     let next = DVector::from_fn(mdp.n_states(), |s, _| q.row(s).max());
     let change = (&next - values).amax();
@@ -174,6 +197,28 @@ impl Job for ValueIterationJob {
 mod tests {
     use super::*;
     use crate::env::gridworld::{GridLayout, GridMap};
+
+    /// The gridworld's own sparse Q is the dense model's: the same optimal values and the same
+    /// greedy policy on every shipped map, at its slip and with more slip.
+    #[test]
+    fn the_sparse_gridworld_model_solves_to_the_dense_models_optimum() {
+        for name in crate::env::maps::NAMES {
+            let shipped = crate::env::maps::named(name).unwrap();
+            let slippery = GridMap {
+                slip: 0.3,
+                ..shipped.clone()
+            };
+            for map in [shipped, slippery] {
+                let layout = GridLayout::new(map);
+                let dense = value_iteration(&layout.model(), 0.95, 1e-11, 100_000).unwrap();
+                let sparse = value_iteration(&layout, 0.95, 1e-11, 100_000).unwrap();
+                let gap = (&dense.values - &sparse.values).amax();
+                assert!(gap < 1e-9, "{name}: values differ by {gap}");
+                assert_eq!(dense.policy, sparse.policy, "{name}");
+                assert!((&dense.q - &sparse.q).amax() < 1e-9, "{name}");
+            }
+        }
+    }
 
     #[test]
     fn cliff_optimum_walks_along_the_edge() {

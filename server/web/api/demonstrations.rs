@@ -9,6 +9,7 @@ use super::{ApiError, body_error, check_name, storage_error};
 use crate::error::FieldError;
 use crate::imitation_npz;
 use crate::runs::catalogue::{Demonstrations, find_map, parse_map};
+use crate::runs::registry::Environment;
 use crate::store::StoreError;
 use crate::store::{Demonstration, NewDemonstration, Store};
 use crate::web::AppState;
@@ -191,16 +192,7 @@ pub struct NpzImport {
 
 /// The observations an npz of `env` holds.
 fn observations_of(env: &str) -> Result<imitation_npz::Observations, FieldError> {
-    match env {
-        "gridworld" => Ok(imitation_npz::Observations::StateIndex),
-        "cartpole" => Ok(imitation_npz::Observations::Components(4)),
-        other => Err(FieldError::new(
-            "env",
-            json!(other),
-            "cartpole or gridworld",
-            "unknown environment",
-        )),
-    }
+    Environment::parse(env).map(imitation_npz::Observations::of)
 }
 
 /// POST /api/demonstrations/npz?env=gridworld&map=NAME: an npz in the imitation library's

@@ -159,6 +159,14 @@ fn an_npz_that_numpy_wrote_in_imitations_layout_trains_bc_as_its_json_does() {
         };
         assert_eq!(bc(&npz), bc(&json_path), "{env}");
     }
+    let no_map = policylab(&[
+        "bc",
+        "--demos",
+        scratch("numpy-gridworld.npz").to_str().unwrap(),
+    ]);
+    let said = String::from_utf8_lossy(&no_map.stderr);
+    assert_eq!(no_map.status.code(), Some(2), "{said}");
+    assert!(said.contains("an npz does not say which map"), "{said}");
     let wrong_env = policylab(&[
         "bc",
         "--env",

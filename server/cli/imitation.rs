@@ -33,13 +33,18 @@ struct DemonstrationFile {
 
 /// `--demos FILE`: the file as it is (a run's bundle carries it again) and what it holds. A
 /// JSON file says where it was recorded; an npz in the imitation library's layout does not, so
-/// its environment is the command's (`on_gridworld`) and its map the command's `--map`.
+/// its environment is the command's (`on_gridworld`) and a gridworld's map must be given
+/// (`map_given`: the command's `--map`).
 pub(super) fn read_demonstrations(
     path: &str,
     on_gridworld: bool,
+    map_given: bool,
 ) -> Result<Demonstrations, CliError> {
     let bytes = std::fs::read(path).map_err(|e| format!("--demos {path}: {e}"))?;
     if bytes.starts_with(ZIP_MAGIC) {
+        if on_gridworld && !map_given {
+            return Err(format!("--demos {path}: an npz does not say which map it was recorded on: give it with --map").into());
+        }
         return read_npz(path, &bytes, on_gridworld);
     }
     let text = String::from_utf8(bytes).map_err(|_| {
@@ -271,7 +276,7 @@ fn parse_inputs(
     };
     let file = matches
         .get_one::<String>("demos")
-        .map(|path| read_demonstrations(path, on_gridworld))
+        .map(|path| read_demonstrations(path, on_gridworld, matches.contains_id("map")))
         .transpose()?;
     let env = if on_gridworld {
         "gridworld"

@@ -69,7 +69,7 @@ fn inputs(
     }
     let file = matches
         .get_one::<String>("demos")
-        .map(|path| read_demonstrations(path, true))
+        .map(|path| read_demonstrations(path, true, matches.contains_id("map")))
         .transpose()?;
     if let Some(env) = file
         .as_ref()

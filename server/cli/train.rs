@@ -126,7 +126,10 @@ fn build_config(args: &TrainArgs) -> Result<RunConfig, CliError> {
     let demonstrations = args
         .demos
         .as_deref()
-        .map(|path| super::imitation::read_demonstrations(path, env == Environment::Gridworld))
+        .map(|path| {
+            let on_gridworld = env == Environment::Gridworld;
+            super::imitation::read_demonstrations(path, on_gridworld, args.map.is_some())
+        })
         .transpose()?;
     // Without --map, a gridworld is the one the demonstrations were recorded on.
     let recorded_on = demonstrations

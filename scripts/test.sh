@@ -24,4 +24,4 @@ if ! python3 -c 'import numpy' >/dev/null 2>&1; then
   python3 -m pip install --quiet numpy || DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq python3-numpy
 fi
 
-cargo test --release --workspace --locked
+cargo test --release --workspace --locked --no-fail-fast "$@"

@@ -6,9 +6,10 @@ mod common;
 
 use common::{Server, policylab, policylab_json_lines};
 use rerun::external::re_log_encoding::DecoderApp;
+use rerun::external::re_log_types::StoreKind;
 use rerun::log::{Chunk, LogMsg};
 use serde_json::{Value, json};
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
 use std::time::{Duration, Instant};
 
@@ -696,4 +697,261 @@ async fn a_recording_over_the_size_limit_stops_and_the_run_goes_on() {
         size < 4 * 64 * 1024,
         "the recording kept growing: {size} bytes"
     );
+}
+
+/// A recording as the viewer reads it: the archetypes each entity's data was logged with (in
+/// the recording's store), and the views of its default layout (in the blueprint's store).
+struct Decoded {
+    archetypes: BTreeMap<String, BTreeSet<String>>,
+    views: Vec<LayoutView>,
+}
+
+#[derive(Debug, Default, Clone)]
+struct LayoutView {
+    class: String,
+    name: String,
+    origin: String,
+    contents: Vec<String>,
+}
+
+fn strings(chunk: &Chunk, component: &'static str) -> Vec<String> {
+    chunk
+        .iter_slices::<String>(component.into())
+        .flatten()
+        .map(|s| s.to_string())
+        .collect()
+}
+
+fn decode_layout(path: &Path) -> Decoded {
+    let file = std::io::BufReader::new(std::fs::File::open(path).expect("the recording exists"));
+    let mut archetypes: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
+    let mut views: BTreeMap<String, LayoutView> = BTreeMap::new();
+    for message in DecoderApp::decode_lazy(file) {
+        let LogMsg::ArrowMsg(store, arrow) = message.expect("the recording decodes to its end")
+        else {
+            continue;
+        };
+        let chunk = Chunk::from_arrow_msg(&arrow).unwrap();
+        let entity = chunk.entity_path().to_string();
+        if store.kind() == StoreKind::Recording {
+            let names = chunk
+                .component_descriptors()
+                .filter_map(|d| d.archetype.map(|a| a.short_name().to_string()));
+            archetypes.entry(entity).or_default().extend(names);
+            continue;
+        }
+        let Some(id) = entity.strip_prefix("/view/") else {
+            continue;
+        };
+        let (id, contents) = match id.strip_suffix("/ViewContents") {
+            Some(id) => (id, true),
+            None => (id, false),
+        };
+        let view = views.entry(id.to_string()).or_default();
+        if contents {
+            view.contents.extend(strings(&chunk, "ViewContents:query"));
+        } else {
+            view.class
+                .extend(strings(&chunk, "ViewBlueprint:class_identifier"));
+            view.name
+                .extend(strings(&chunk, "ViewBlueprint:display_name"));
+            view.origin
+                .extend(strings(&chunk, "ViewBlueprint:space_origin"));
+        }
+    }
+    Decoded {
+        archetypes,
+        views: views.into_values().collect(),
+    }
+}
+
+/// Whether a view's query expression (`/a/b`, `+ /a/**`, `$origin/**`) takes `entity`.
+fn takes(expression: &str, origin: &str, entity: &str) -> bool {
+    let path = expression
+        .trim_start_matches("+ ")
+        .replace("$origin", origin);
+    match path.strip_suffix("/**") {
+        Some(root) => entity == root || entity.starts_with(&format!("{root}/")) || root.is_empty(),
+        None => entity == path,
+    }
+}
+
+/// The archetypes each kind of view draws.
+fn drawn_by(class: &str) -> &'static [&'static str] {
+    match class {
+        "2D" => &["Image", "Points2D", "Arrows2D", "Boxes2D", "LineStrips2D"],
+        "TimeSeries" => &["Scalars"],
+        "TextLog" => &["TextLog"],
+        other => panic!("a view of a kind no lab lays out: {other}"),
+    }
+}
+
+/// Parameters that make each run kind quick on `env`; a new kind fails here until it has its
+/// own.
+fn quick_params(kind: &str, env: &str) -> Value {
+    match (kind, env) {
+        ("vpg" | "ppo-clip" | "ppo-kl" | "trpo", _) => json!({"total_steps": 2048}),
+        ("value-iteration", _) | ("bc", "gridworld") => json!({}),
+        ("bc", _) => json!({"epochs": 3}),
+        ("dagger", _) => json!({"rounds": 2}),
+        ("irl" | "apprenticeship", _) => json!({"max_iterations": 3}),
+        ("gail", _) => json!({"total_steps": 2048}),
+        (other, _) => panic!("no quick parameters for the run kind {other}"),
+    }
+}
+
+/// For each kind of run the registry declares, on each environment it runs on, its recording's
+/// default layout: every panel holds data of a kind it draws at the last step, every layer a
+/// map panel names was logged with such data, and every map image is in a panel.
+#[tokio::test]
+async fn every_panel_of_every_runs_recording_is_drawn() {
+    let server = Server::start_with(&["--no-rerun"]);
+    let mut runs = Vec::new();
+    for kind in policylab::runs::registry::run_kinds() {
+        let envs: &[&str] = if kind.on_cartpole {
+            &["gridworld", "cartpole"]
+        } else {
+            &["gridworld"]
+        };
+        for env in envs {
+            let body = json!({"env": env, "algo": kind.name, "params": quick_params(kind.name, env), "seed": 1});
+            let id = server.create_run(&body).await;
+            server.events_until_over(&id).await;
+            runs.push((format!("{} on {env}", kind.name), id));
+        }
+    }
+    let recordings = server.data.join("recordings");
+    server.terminate();
+    for (run, id) in runs {
+        let Decoded { archetypes, views } = decode_layout(&recordings.join(format!("{id}.rrd")));
+        assert!(!views.is_empty(), "{run}: no layout");
+        for view in &views {
+            let drawn = drawn_by(&view.class);
+            let draws = |entity: &str| {
+                archetypes
+                    .get(entity)
+                    .is_some_and(|kinds| kinds.iter().any(|k| drawn.contains(&k.as_str())))
+            };
+            let taken: Vec<&String> = archetypes
+                .keys()
+                .filter(|e| view.contents.iter().any(|q| takes(q, &view.origin, e)))
+                .collect();
+            assert!(
+                taken.iter().any(|e| draws(e)),
+                "{run}: the panel {:?} ({}) draws nothing: it takes {taken:?}",
+                view.name,
+                view.class
+            );
+            // A chart may name a series its run never has (the clip range of a VPG run); a map
+            // panel draws every layer it names.
+            let named_layers = view
+                .contents
+                .iter()
+                .filter(|q| view.class == "2D" && !q.contains("**"));
+            for named in named_layers {
+                let entity = named.trim_start_matches("+ ");
+                assert!(
+                    draws(entity),
+                    "{run}: the panel {:?} names {entity}, which holds nothing it draws: {:?}",
+                    view.name,
+                    archetypes.get(entity)
+                );
+            }
+        }
+        for image in archetypes.keys().filter(|e| e.ends_with("/image")) {
+            assert!(
+                views
+                    .iter()
+                    .any(|v| v.class == "2D"
+                        && v.contents.iter().any(|q| takes(q, &v.origin, image))),
+                "{run}: {image} is in no panel"
+            );
+        }
+        if run.ends_with("cartpole") {
+            assert!(
+                !archetypes.keys().any(|e| e.ends_with("/map")),
+                "{run}: a map on CartPole"
+            );
+        }
+    }
+}
+
+/// Rows of `entity` in the recording as far as it is written, waiting (up to 20 s) for `rows`.
+async fn rows_reach(path: &Path, entity: &str, rows: usize) -> BTreeMap<String, usize> {
+    let deadline = Instant::now() + Duration::from_secs(20);
+    loop {
+        let written = std::fs::File::open(path).map(|file| {
+            let mut counted = BTreeMap::new();
+            for message in
+                DecoderApp::decode_lazy(std::io::BufReader::new(file)).map_while(Result::ok)
+            {
+                if let LogMsg::ArrowMsg(_, arrow) = message {
+                    let chunk = Chunk::from_arrow_msg(&arrow).unwrap();
+                    *counted.entry(chunk.entity_path().to_string()).or_default() +=
+                        chunk.num_rows();
+                }
+            }
+            counted
+        });
+        if let Ok(counted) = written
+            && counted.get(entity) >= Some(&rows)
+        {
+            return counted;
+        }
+        assert!(
+            Instant::now() < deadline,
+            "{entity} never reached {rows} rows in {}",
+            path.display()
+        );
+        tokio::time::sleep(Duration::from_millis(100)).await;
+    }
+}
+
+/// A student's DAgger session is recorded round by round while it goes on, the learner and the
+/// labelled states on the map with each round, and listed as live until its last round.
+#[tokio::test]
+async fn a_students_dagger_session_streams_a_step_per_round_as_it_ends() {
+    let server = Server::start_with(&["--no-rerun"]);
+    let file = policylab_json_lines(&["demonstrate", "--map", "station", "--demonstrations", "1"])
+        .remove(0);
+    let (_, saved) = server.post("/api/demonstrations", file).await;
+    let body = json!({"demonstrations": saved["saved"], "params": {"rounds": 3, "labels_per_round": 4}, "seed": 2});
+    let (status, session) = server.post("/api/dagger", body).await;
+    assert_eq!(status, 200, "{session}");
+    let id = session["id"].as_i64().unwrap();
+    let path = server
+        .data
+        .join("recordings")
+        .join(format!("dagger-session-{id}.rrd"));
+    let listed = |recordings: Value| {
+        recordings["recordings"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|r| r["recording"]["id"] == format!("dagger-session-{id}"))
+            .cloned()
+    };
+    let live = listed(server.get_json("/api/recordings").await).expect("listed from round 1");
+    assert!(live["recording"]["outcome"].is_null(), "{live}");
+    // One static row of series style, then a row per finished round.
+    let rows = rows_reach(&path, "/train/learner_return", 2).await;
+    for entity in [
+        "/dagger/grid/policy",
+        "/dagger/grid/labelled",
+        "/dagger/grid/map",
+    ] {
+        assert!(rows.contains_key(entity), "{entity}: {rows:?}");
+    }
+    for round in 2..=3u64 {
+        for position in 0..4u64 {
+            let body = json!({"round": round, "position": position, "action": position % 4});
+            let (status, answer) = server.post(&format!("/api/dagger/{id}/labels"), body).await;
+            assert_eq!(status, 200, "{answer}");
+        }
+        rows_reach(&path, "/train/learner_return", round as usize + 1).await;
+        rows_reach(&path, "/dagger/grid/labelled", round as usize).await;
+    }
+    let done = listed(server.get_json("/api/recordings").await).unwrap();
+    assert_eq!(done["recording"]["outcome"], "finished", "{done}");
+    assert_eq!(done["recording"]["steps"], 3, "{done}");
 }

@@ -23,12 +23,40 @@ pub struct ScalarSpec {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum ViewKind {
-    /// Per-state layers of a gridworld.
-    Grid,
+    /// A gridworld, and the layers drawn on it.
+    Grid(&'static [GridLayer]),
     /// CartPole's state, drawn as a cart and a pole.
     CartPole,
-    Histogram,
-    Table,
+    /// Whole CartPole episodes of a clone, each marked where it left the demonstrated states.
+    CartPoleReplays,
+}
+
+/// One layer of a gridworld view, drawn on the page and in the recording alike.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum GridLayer {
+    /// V(s), a heatmap.
+    Values,
+    /// How often each state is visited (counted or expected), a heatmap.
+    Visits,
+    /// A reward, which has a sign: a heatmap diverging about zero.
+    Reward,
+    /// pi(a | s), an arrow per action.
+    Policy,
+    /// States framed, named by what they are (`labelled`, `undemonstrated`).
+    Framed(&'static str),
+    /// The animated agent.
+    Agent,
+}
+
+impl GridLayer {
+    /// The heatmap layers: those a colour scale is drawn for.
+    pub fn is_heatmap(self) -> bool {
+        matches!(
+            self,
+            GridLayer::Values | GridLayer::Visits | GridLayer::Reward
+        )
+    }
 }
 
 /// One view a job shows, named by its entity path (for example `env/grid`).
@@ -37,6 +65,16 @@ pub struct ViewSpec {
     pub name: &'static str,
     pub label: &'static str,
     pub kind: ViewKind,
+}
+
+impl ViewSpec {
+    /// The gridworld layers the view declares (none for CartPole).
+    pub fn grid_layers(&self) -> &'static [GridLayer] {
+        match self.kind {
+            ViewKind::Grid(layers) => layers,
+            ViewKind::CartPole | ViewKind::CartPoleReplays => &[],
+        }
+    }
 }
 
 /// Gridworld layers, each indexed by the layout's state numbers (walls have none).
@@ -57,18 +95,21 @@ pub enum View {
     CartPole {
         state: [f64; 4],
     },
-    Histogram {
-        edges: Vec<f64>,
-        counts: Vec<f64>,
-    },
-    Table {
-        columns: Vec<String>,
-        rows: Vec<Vec<f64>>,
+    CartPoleReplays {
+        replays: Vec<CartPoleReplay>,
     },
     /// Where the animated agent stands on a gridworld: a state of the layout.
     Agent {
         state: usize,
     },
+}
+
+/// One episode of a CartPole clone: its observations, and the first step outside the states
+/// its demonstrations cover (None: it stayed inside).
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
+pub struct CartPoleReplay {
+    pub states: Vec<Vec<f32>>,
+    pub leaves_at: Option<usize>,
 }
 
 /// What one step of a job produced.
@@ -110,8 +151,8 @@ pub struct Frame {
 /// An environment played at watchable speed by the job's latest policy.
 pub trait Animation: Send {
     fn seconds_per_step(&self) -> f64;
-    /// Name of the view the frames belong to (for example `env/cartpole`).
-    fn view_name(&self) -> &'static str;
+    /// The view the frames belong to (for example `env/cartpole`).
+    fn view(&self) -> ViewSpec;
     fn advance(&mut self, policy: &dyn Policy, rng: &mut Rng) -> Result<Frame, EnvError>;
 }
 
@@ -147,8 +188,8 @@ impl<E: Watchable> Animation for EnvAnimation<E> {
         E::SECONDS_PER_STEP
     }
 
-    fn view_name(&self) -> &'static str {
-        E::VIEW.name
+    fn view(&self) -> ViewSpec {
+        E::VIEW
     }
 
     fn advance(&mut self, policy: &dyn Policy, rng: &mut Rng) -> Result<Frame, EnvError> {
@@ -181,11 +222,19 @@ pub struct JobOutline {
 }
 
 impl JobOutline {
+    /// What `job` declares, and the view its animation plays in when it declares none by that
+    /// name.
     pub fn of(job: &dyn Job) -> JobOutline {
+        let mut views = job.views().to_vec();
+        if let Some(animation) = job.animation().map(|a| a.view())
+            && !views.iter().any(|v| v.name == animation.name)
+        {
+            views.push(animation);
+        }
         JobOutline {
             progress: job.progress_name(),
             scalars: job.scalars().to_vec(),
-            views: job.views().to_vec(),
+            views,
         }
     }
 }

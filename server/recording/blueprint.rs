@@ -1,12 +1,13 @@
 //! The default layout of a recording, built from what the job declares: one time-series chart
-//! per scalar group, and a panel per view of the kind it is (no gridworld panels for CartPole,
-//! no CartPole view for a gridworld), beside the text log.
+//! per scalar group, and the panels of each view: a CartPole's one, a gridworld's one per
+//! heatmap layer (the map beneath, the policy, the frames and the agent on top), or one when it
+//! has no heatmap. Nothing else: no gridworld panel on CartPole, no panel a view does not fill.
 
-use labs::job::JobOutline;
-use labs::job::ViewKind;
+use super::grid;
+use labs::job::{GridLayer, JobOutline, ViewKind, ViewSpec};
 use rerun::blueprint::{
-    Blueprint, ContainerLike, Grid, Horizontal, Spatial2DView, TensorView, TextLogView,
-    TimeSeriesView, Vertical,
+    Blueprint, ContainerLike, Grid, Horizontal, Spatial2DView, TextLogView, TimeSeriesView,
+    Vertical,
 };
 
 pub fn for_job(outline: &JobOutline) -> Blueprint {
@@ -21,25 +22,51 @@ pub fn for_job(outline: &JobOutline) -> Blueprint {
     let charts = Grid::new(groups.into_iter().map(|(group, paths)| {
         ContainerLike::from(TimeSeriesView::new(group).with_contents(paths))
     }));
-    let mut panels: Vec<ContainerLike> = Vec::new();
-    for view in &outline.views {
-        let origin = format!("/{}", view.name);
-        panels.push(
-            Spatial2DView::new(view.label)
-                .with_origin(origin.as_str())
-                .into(),
-        );
-        if view.kind == ViewKind::Grid {
-            panels.push(
-                TensorView::new(format!("{} values", view.label))
-                    .with_origin(format!("{origin}/value"))
-                    .into(),
-            );
-        }
-    }
+    let mut panels: Vec<ContainerLike> = outline.views.iter().flat_map(panels_of).collect();
     panels.push(TextLogView::new("log").with_origin("/log").into());
     Blueprint::new(Horizontal::new(vec![
         charts.into(),
         Vertical::new(panels).into(),
     ]))
+}
+
+fn panels_of(view: &ViewSpec) -> Vec<ContainerLike> {
+    let origin = format!("/{}", view.name);
+    let layers = match view.kind {
+        ViewKind::CartPole | ViewKind::CartPoleReplays => {
+            return vec![Spatial2DView::new(view.label).with_origin(origin).into()];
+        }
+        ViewKind::Grid(layers) => layers,
+    };
+    let overlays: Vec<GridLayer> = layers.iter().copied().filter(|l| !l.is_heatmap()).collect();
+    let heatmaps: Vec<GridLayer> = layers.iter().copied().filter(|l| l.is_heatmap()).collect();
+    let panel = |name: String, heatmap: Option<GridLayer>| {
+        let contents: Vec<String> = grid::GROUND
+            .iter()
+            .map(|ground| ground.to_string())
+            .chain(
+                heatmap
+                    .into_iter()
+                    .chain(overlays.iter().copied())
+                    .flat_map(grid::drawn_entities),
+            )
+            .map(|entity| format!("{origin}/{entity}"))
+            .collect();
+        ContainerLike::from(
+            Spatial2DView::new(name)
+                .with_origin(origin.as_str())
+                .with_contents(contents),
+        )
+    };
+    match heatmaps.as_slice() {
+        [] => vec![panel(view.label.to_string(), None)],
+        [only] => vec![panel(view.label.to_string(), Some(*only))],
+        several => several
+            .iter()
+            .map(|&layer| {
+                let entity = grid::heatmap_entity(layer).unwrap_or_default();
+                panel(format!("{}: {entity}", view.label), Some(layer))
+            })
+            .collect(),
+    }
 }

@@ -5,19 +5,29 @@
 //! `train/<scalar>` for every declared scalar, on the `step` (the job's progress) and `update`
 //! timelines; `log/params` text entries for live parameter changes, the job's log lines and
 //! the run's end; `<view>` for each declared view: a CartPole as `<view>/cart` and
-//! `<view>/pole`, a gridworld's layers as `<view>/value`, `<view>/visits`, `<view>/reward`
-//! tensors and `<view>/policy` arrows, the animated agent as `<view>/agent`. Animation frames
-//! are on the `frame` timeline and also at the latest update.
+//! `<view>/pole` (a clone's replays on the `replay` timeline, the moment one leaves the
+//! demonstrated states in `log/<view>`); a gridworld as `<view>/map` and `<view>/landmarks`
+//! (start, goals, pits), its heatmap layers as `<view>/value`, `<view>/visits`,
+//! `<view>/reward` tensors with their colour-mapped `<view>/<layer>/image`, `<view>/policy`
+//! arrows, framed states as `<view>/<what they are>` (`labelled`, `undemonstrated`), the
+//! animated agent as `<view>/agent`. Animation frames are on the `frame` timeline and also at
+//! the latest update.
 //! Logging happens on the run's own threads; the recording stream's time is per thread.
 
 mod blueprint;
+mod cartpole;
+mod colormap;
+mod grid;
 
+use grid::GridPicture;
 use labs::env::gridworld::GridMap;
 use labs::job::JobOutline;
-use labs::job::{GridLayers, ScalarSpec, StepReport, View, named_scalars};
+use labs::job::{ScalarSpec, StepReport, View, ViewKind, ViewSpec, named_scalars};
 use rerun::{RecordingStream, RecordingStreamBuilder};
 use serde_json::Value;
+use std::collections::HashMap;
 use std::path::{Path, PathBuf};
+use std::sync::Mutex;
 
 pub const APPLICATION_ID: &str = "policylab";
 
@@ -88,18 +98,11 @@ pub struct Sinks<'a> {
     pub proxy_url: Option<&'a str>,
 }
 
-/// Rows and columns of a gridworld, and the cell of each state.
-#[derive(Clone)]
-struct GridGeometry {
-    rows: usize,
-    cols: usize,
-    positions: Vec<(usize, usize)>,
-}
-
 #[derive(Clone)]
 pub struct Recorder {
     stream: RecordingStream,
-    grid: Option<GridGeometry>,
+    grid: Option<GridPicture>,
+    views: Vec<ViewSpec>,
 }
 
 impl Recorder {
@@ -126,15 +129,11 @@ impl Recorder {
             .recording_name(run.name)
             .set_sinks(all)
             .map_err(|e| RecordingError::Stream(e.to_string()))?;
-        let grid = run.grid.map(|map| {
-            let layout = labs::env::gridworld::GridLayout::new(map.clone());
-            GridGeometry {
-                rows: map.height,
-                cols: map.width,
-                positions: layout.positions,
-            }
-        });
-        let recorder = Recorder { stream, grid };
+        let recorder = Recorder {
+            stream,
+            grid: run.grid.map(GridPicture::of),
+            views: run.outline.views.clone(),
+        };
         recorder
             .log_static(run.name, run.config, run.outline)
             .map_err(|e| RecordingError::Stream(e.to_string()))?;
@@ -165,6 +164,19 @@ impl Recorder {
                 .with_colors([rerun::Color::from_rgb(r, g, b)]);
             self.stream
                 .log_static(format!("train/{}", scalar.name), &style)?;
+        }
+        // What is drawn before the first step is at update 0: a gridworld's agent on the
+        // start, a CartPole at rest.
+        self.stream.set_time_sequence("update", 0);
+        self.stream.set_time_sequence("step", 0);
+        for view in &outline.views {
+            match (view.kind, &self.grid) {
+                (ViewKind::Grid(layers), Some(grid)) => {
+                    grid.log_ground(&self.stream, view.name, layers)?
+                }
+                (ViewKind::CartPole, _) => cartpole::log_frame(&self.stream, view.name, [0.0; 4])?,
+                (ViewKind::Grid(_) | ViewKind::CartPoleReplays, _) => {}
+            }
         }
         blueprint::for_job(outline).send(
             &self.stream,
@@ -207,85 +219,24 @@ impl Recorder {
     }
 
     fn log_view(&self, name: &str, view: &View) {
-        match view {
-            View::CartPole { state } => self.log_cartpole(name, *state),
-            View::Grid(layers) => self.log_grid(name, layers),
-            View::Agent { state } => {
-                if let Some(grid) = &self.grid {
-                    let (r, c) = grid.positions[*state];
-                    let agent =
-                        rerun::Points2D::new([(c as f32 + 0.5, r as f32 + 0.5)]).with_radii([0.2]);
-                    let _ = self.stream.log(format!("{name}/agent"), &agent);
-                }
+        let logged = match (view, &self.grid) {
+            (View::CartPole { state }, _) => cartpole::log_frame(&self.stream, name, *state),
+            (View::CartPoleReplays { replays }, _) => {
+                cartpole::log_replays(&self.stream, name, replays)
             }
-            View::Histogram { counts, .. } => {
-                let _ = self.stream.log(
-                    format!("{name}/counts"),
-                    &rerun::BarChart::new(counts.clone()),
-                );
+            (View::Grid(layers), Some(grid)) => {
+                let declared = self.declared(name).map_or(&[][..], ViewSpec::grid_layers);
+                grid.log_layers(&self.stream, name, declared, layers)
             }
-            View::Table { columns, rows } => {
-                let text = std::iter::once(columns.join(" | "))
-                    .chain(rows.iter().map(|row| {
-                        row.iter()
-                            .map(f64::to_string)
-                            .collect::<Vec<_>>()
-                            .join(" | ")
-                    }))
-                    .collect::<Vec<_>>()
-                    .join("\n");
-                let _ = self
-                    .stream
-                    .log(name.to_string(), &rerun::TextDocument::new(text));
-            }
-        }
-    }
-
-    /// CartPole: the cart as a box, the pole as a line, in metres.
-    fn log_cartpole(&self, name: &str, state: [f64; 4]) {
-        let [x, _, theta, _] = state;
-        let cart = rerun::Boxes2D::from_centers_and_sizes([(x as f32, 0.0)], [(0.5, 0.3)]);
-        let tip = (x + theta.sin()) as f32;
-        let pole =
-            rerun::LineStrips2D::new([[(x as f32, 0.15), (tip, (0.15 + theta.cos()) as f32)]]);
-        let _ = self.stream.log(format!("{name}/cart"), &cart);
-        let _ = self.stream.log(format!("{name}/pole"), &pole);
-    }
-
-    /// Gridworld layers as row x column tensors (walls are NaN), the policy as one arrow per
-    /// cell, its mean move.
-    fn log_grid(&self, name: &str, layers: &GridLayers) {
-        let Some(grid) = &self.grid else { return };
-        let tensor = |per_state: &[f64]| {
-            let mut cells = vec![f32::NAN; grid.rows * grid.cols];
-            for (&(r, c), &v) in grid.positions.iter().zip(per_state) {
-                cells[r * grid.cols + c] = v as f32;
-            }
-            rerun::Tensor::new(rerun::datatypes::TensorData::new(
-                vec![grid.rows as u64, grid.cols as u64],
-                rerun::datatypes::TensorBuffer::F32(cells.into()),
-            ))
+            (View::Agent { state }, Some(grid)) => grid.log_agent(&self.stream, name, *state),
+            (View::Grid(_) | View::Agent { .. }, None) => Ok(()),
         };
-        let layer_names = [
-            ("value", &layers.values),
-            ("visits", &layers.visits),
-            ("reward", &layers.reward),
-        ];
-        for (layer, values) in layer_names {
-            if let Some(values) = values {
-                let _ = self.stream.log(format!("{name}/{layer}"), &tensor(values));
-            }
-        }
-        if let Some(policy) = &layers.policy {
-            let (origins, vectors): (Vec<_>, Vec<_>) = grid
-                .positions
-                .iter()
-                .zip(policy)
-                .map(|(&(r, c), probs)| ((c as f32 + 0.5, r as f32 + 0.5), mean_move(probs)))
-                .unzip();
-            let arrows = rerun::Arrows2D::from_vectors(vectors).with_origins(origins);
-            let _ = self.stream.log(format!("{name}/policy"), &arrows);
-        }
+        // A view the recording could not take costs the recording that view, never the run.
+        let _ = logged;
+    }
+
+    fn declared(&self, name: &str) -> Option<&ViewSpec> {
+        self.views.iter().find(|v| v.name == name)
     }
 
     /// Writes everything out and closes the file, so it is complete when the run is over.
@@ -295,33 +246,39 @@ impl Recorder {
     }
 }
 
-/// Column and row change of each action (up, right, down, left), for drawing the policy.
-const ARROW_DIRECTIONS: [(f32, f32); 4] = [(0.0, -1.0), (1.0, 0.0), (0.0, 1.0), (-1.0, 0.0)];
+/// Recordings kept open between requests, by recording id: a DAgger session with a person as
+/// the expert streams one step per labelled round, as its rounds end.
+#[derive(Default)]
+pub struct OpenRecordings(Mutex<HashMap<String, Recorder>>);
 
-/// The expected move of a cell's action probabilities, scaled to stay inside the cell.
-fn mean_move(probs: &[f64]) -> (f32, f32) {
-    probs
-        .iter()
-        .zip(ARROW_DIRECTIONS)
-        .fold((0.0, 0.0), |(x, y), (&p, (dx, dy))| {
-            (x + p as f32 * dx * 0.45, y + p as f32 * dy * 0.45)
-        })
-}
+impl OpenRecordings {
+    pub fn get(&self, id: &str) -> Option<Recorder> {
+        self.0
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .get(id)
+            .cloned()
+    }
 
-impl RecordingTarget {
-    /// A whole recording at once, for work that happened outside a run (a DAgger session with
-    /// a person as the expert, recorded when its last round is done): one step per report.
-    pub fn record_all(
-        &self,
-        run: &RunDescription,
-        steps: &[labs::job::StepReport],
-    ) -> Result<(), RecordingError> {
-        let recorder = self.start(run)?;
-        for (index, step) in steps.iter().enumerate() {
-            recorder.log_step(index as u64 + 1, step, &run.outline.scalars);
+    pub fn keep(&self, id: &str, recorder: Recorder) {
+        let mut recordings = self.0.lock().unwrap_or_else(|e| e.into_inner());
+        recordings.insert(id.to_string(), recorder);
+    }
+
+    /// Finishes the recording `id`, if it is open.
+    pub fn finish(&self, id: &str) {
+        let taken = self.0.lock().unwrap_or_else(|e| e.into_inner()).remove(id);
+        if let Some(recorder) = taken {
+            recorder.finish();
         }
-        recorder.finish();
-        Ok(())
+    }
+
+    /// Finishes every open recording, when the server stops.
+    pub fn finish_all(&self) {
+        let all = std::mem::take(&mut *self.0.lock().unwrap_or_else(|e| e.into_inner()));
+        for recorder in all.into_values() {
+            recorder.finish();
+        }
     }
 }
 

@@ -46,7 +46,7 @@ fn animate(run: &Run, mut animation: Box<dyn Animation>) {
         step += 1;
         let mut event = json!(frame.view);
         event["type"] = json!("frame");
-        event["view"] = json!(animation.view_name());
+        event["view"] = json!(animation.view().name);
         event["env"] = json!(environment_of(&frame.view));
         event["episode"] = json!(episode);
         event["step"] = json!(step);
@@ -57,7 +57,7 @@ fn animate(run: &Run, mut animation: Box<dyn Animation>) {
             recorder.log_frame(
                 frames_logged,
                 run.updates() as u64,
-                animation.view_name(),
+                animation.view().name,
                 &frame.view,
             );
         }

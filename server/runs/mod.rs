@@ -15,7 +15,7 @@ pub mod student_dagger;
 mod worker;
 
 use crate::error::{FieldError, Refused};
-use crate::recording::{Recorder, RecordingTarget};
+use crate::recording::{OpenRecordings, Recorder, RecordingTarget};
 use crate::store::Store;
 use catalogue::{RunConfig, RunRequest};
 use hub::Hub;
@@ -320,6 +320,8 @@ pub struct RunManager {
     runs: RwLock<BTreeMap<String, Arc<Run>>>,
     pool: WorkerPool,
     recording: Option<Recording>,
+    /// Recordings that outlive a request: the student DAgger sessions'.
+    open_recordings: OpenRecordings,
     /// Runs one session may have going, queued or paused at once.
     session_cap: usize,
     /// Training time after which a run is stopped.
@@ -344,6 +346,7 @@ impl RunManager {
             runs: RwLock::new(BTreeMap::new()),
             pool: WorkerPool::new(workers),
             recording,
+            open_recordings: OpenRecordings::default(),
             session_cap: usize::MAX,
             training_cap: Duration::MAX,
             kept_after_end: Duration::MAX,
@@ -408,8 +411,17 @@ impl RunManager {
         self.recording.as_ref().map(|r| &r.target)
     }
 
-    /// Stops every run and waits (up to `patience`) until each has finished its recording.
+    /// Where a student's DAgger session is recorded as its rounds end.
+    pub fn session_recording(&self) -> Option<student_dagger::SessionRecording<'_>> {
+        let open = &self.open_recordings;
+        self.recording()
+            .map(|target| student_dagger::SessionRecording { target, open })
+    }
+
+    /// Stops every run and waits (up to `patience`) until each has finished its recording; the
+    /// open DAgger sessions' recordings are finished too.
     pub fn shutdown(&self, patience: Duration) {
+        self.open_recordings.finish_all();
         let runs = self.list();
         for run in &runs {
             run.send(Control::Stop);

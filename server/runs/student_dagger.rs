@@ -1,19 +1,20 @@
 //! DAgger with the student as the expert, as sessions kept in the store: a session starts from
 //! saved demonstrations (round 1 clones them), each label is saved before anything else
 //! happens, and the answer that completes a round retrains the learner, measures it and asks
-//! about the next round's states; the last round's answer records the session for Rerun. The
-//! web's handlers only translate to and from these.
+//! about the next round's states. Each finished round is a step of the session's Rerun
+//! recording, streamed as it ends (from round 1, when the session starts); the last round's
+//! finishes it. The web's handlers only translate to and from these.
 
 use crate::error::FieldError;
-use crate::recording::{RecordingTarget, RunDescription};
+use crate::recording::{OpenRecordings, Recorder, RecordingTarget, RunDescription};
 use crate::store::dagger::{DaggerSession, NewDaggerSession, Query};
 use crate::store::{RunOutcome, Store, StoreError};
 use labs::env::gridworld::GridMap;
 use labs::imitation::bc::Dataset;
-use labs::imitation::job::SCALARS;
+use labs::imitation::job::{GRID_VIEWS, SCALARS};
 use labs::imitation::student::{self, StudentDagger};
 use labs::imitation::trajectory::Trajectory;
-use labs::job::{JobOutline, StepReport};
+use labs::job::{JobOutline, StepReport, View};
 use labs::params::ParamValues;
 use serde_json::{Value, json};
 use std::collections::BTreeMap;
@@ -66,9 +67,21 @@ pub struct Start<'a> {
     pub seed: u64,
 }
 
+/// Where sessions are recorded: the recordings' files (and proxy) and those open.
+#[derive(Clone, Copy)]
+pub struct SessionRecording<'a> {
+    pub target: &'a RecordingTarget,
+    pub open: &'a OpenRecordings,
+}
+
 /// A new session: round 1 (behavioral cloning of the demonstrations) reported and round 2's
-/// states asked; its id.
-pub fn start(store: &Store, start: Start) -> Result<i64, DaggerError> {
+/// states asked, and its recording begun; its id.
+pub fn start(
+    store: &Store,
+    recording: Option<SessionRecording>,
+    start: Start,
+) -> Result<i64, DaggerError> {
+    let owner = start.owner;
     let trajectories = json!(start.demonstrations).to_string();
     let dagger = StudentDagger::on(
         start.map_text,
@@ -92,14 +105,17 @@ pub fn start(store: &Store, start: Start) -> Result<i64, DaggerError> {
         params: &json!(named).to_string(),
         seed: start.seed as i64,
     };
-    Ok(store.create_dagger_session(start.owner, &new, &first, &to_label)?)
+    let id = store.create_dagger_session(start.owner, &new, &first, &to_label)?;
+    let session = find(store, owner, id)?;
+    record_round(store, recording, owner, &session, &dagger, &[])?;
+    Ok(id)
 }
 
 /// Takes one answer, saved before anything else; the round's last answer also retrains and
 /// measures the learner and asks about the next round, and the session's last one records it.
 pub fn label(
     store: &Store,
-    recording: Option<&RecordingTarget>,
+    recording: Option<SessionRecording>,
     owner: &str,
     id: i64,
     label: &Label,
@@ -126,10 +142,7 @@ pub fn label(
         Vec::new()
     };
     store.finish_dagger_round(id, label.round, &report, &next)?;
-    if next.is_empty() {
-        record(store, recording, owner, &session)?;
-    }
-    Ok(())
+    record_round(store, recording, owner, &session, &dagger, &queries)
 }
 
 /// The session as a file `policylab dagger --student FILE` replays: its environment, map,
@@ -273,50 +286,110 @@ fn check_label(
     }
 }
 
-/// A finished session as a Rerun recording (`dagger-session-ID`), one step per round, listed
-/// with the runs' recordings.
-fn record(
+fn recording_id(session: &DaggerSession) -> String {
+    format!("dagger-session-{}", session.id)
+}
+
+/// The round that just ended as the next step of the session's recording, listed with the
+/// runs' recordings; the last round finishes it. A recording not open (the first round, or the
+/// first since the server restarted) is started and given every earlier round first.
+fn record_round(
     store: &Store,
-    target: Option<&RecordingTarget>,
+    recording: Option<SessionRecording>,
     owner: &str,
     session: &DaggerSession,
+    dagger: &StudentDagger,
+    queries: &[Query],
 ) -> Result<(), DaggerError> {
-    let Some(target) = target else {
+    let Some(recording) = recording else {
         return Ok(());
     };
+    let id = recording_id(session);
     let reports: Vec<Value> = store
         .dagger_reports(session.id)?
         .iter()
         .map(|r| serde_json::from_str(r).unwrap_or(Value::Null))
         .collect();
-    let steps: Vec<StepReport> = reports
-        .iter()
-        .map(|report| StepReport {
-            progress: report["round"].as_u64().unwrap_or(0),
+    let steps = steps_of(dagger, &reports, queries)?;
+    let (recorder, logged) = match recording.open.get(&id) {
+        Some(recorder) => (recorder, reports.len().saturating_sub(1)),
+        None => (open(store, recording, owner, session)?, 0),
+    };
+    for (round, step) in steps.iter().enumerate().skip(logged) {
+        recorder.log_step(round as u64 + 1, step, &SCALARS);
+    }
+    recording.open.keep(&id, recorder);
+    if reports.len() < dagger.rounds() {
+        return Ok(());
+    }
+    recording.open.finish(&id);
+    let outcome = RunOutcome {
+        state: "finished",
+        steps: Some(reports.len() as u64),
+        final_return: reports.last().and_then(|r| r["learner_return"].as_f64()),
+        command: None,
+    };
+    Ok(store.finish_recording(&id, &outcome)?)
+}
+
+/// Each finished round as a step: its report's scalars and, on a gridworld, the learner on the
+/// map with the states labelled up to that round framed.
+fn steps_of(
+    dagger: &StudentDagger,
+    reports: &[Value],
+    queries: &[Query],
+) -> Result<Vec<StepReport>, DaggerError> {
+    let mut steps = Vec::new();
+    for (index, report) in reports.iter().enumerate() {
+        let round = index + 1;
+        let earlier: Vec<Query> = queries
+            .iter()
+            .filter(|q| q.round <= round)
+            .cloned()
+            .collect();
+        let views = dagger
+            .learner_on_the_map(round, &labels_of(&earlier)?)
+            .map(|layers| (GRID_VIEWS[0].name, View::Grid(layers)))
+            .into_iter()
+            .collect();
+        steps.push(StepReport {
+            progress: round as u64,
             scalars: SCALARS.iter().map(|s| report[s.name].as_f64()).collect(),
             detail: report.clone(),
-            views: Vec::new(),
+            views,
             logs: Vec::new(),
             ended: None,
-        })
-        .collect();
-    let outline = JobOutline {
-        progress: "rounds",
-        scalars: SCALARS.to_vec(),
-        views: Vec::new(),
-    };
-    let (id, name) = (
-        format!("dagger-session-{}", session.id),
-        format!(
-            "{} dagger with you as the expert, session {}",
-            session.env, session.id
-        ),
+        });
+    }
+    Ok(steps)
+}
+
+/// The session's recording begun and listed (again, after a restart).
+fn open(
+    store: &Store,
+    recording: SessionRecording,
+    owner: &str,
+    session: &DaggerSession,
+) -> Result<Recorder, DaggerError> {
+    let id = recording_id(session);
+    let name = format!(
+        "{} dagger with you as the expert, session {}",
+        session.env, session.id
     );
     let config = json!({ "session": session, "params": serde_json::from_str::<Value>(&session.params).unwrap_or(Value::Null) });
     let grid = session
         .map_text
         .as_deref()
         .and_then(|t| GridMap::parse(t).ok());
+    let outline = JobOutline {
+        progress: "rounds",
+        scalars: SCALARS.to_vec(),
+        views: if grid.is_some() {
+            GRID_VIEWS.to_vec()
+        } else {
+            Vec::new()
+        },
+    };
     let description = RunDescription {
         id: &id,
         name: &name,
@@ -324,7 +397,7 @@ fn record(
         outline: &outline,
         grid: grid.as_ref(),
     };
-    target.record_all(&description, &steps).map_err(|e| {
+    let recorder = recording.target.start(&description).map_err(|e| {
         DaggerError::Failed(format!("the session is saved; its recording failed: {e}"))
     })?;
     let lab = format!("{} dagger (you as the expert)", session.env);
@@ -336,11 +409,5 @@ fn record(
         config: &config,
     };
     store.add_recording(owner, &new)?;
-    let outcome = RunOutcome {
-        state: "finished",
-        steps: Some(reports.len() as u64),
-        final_return: reports.last().and_then(|r| r["learner_return"].as_f64()),
-        command: None,
-    };
-    Ok(store.finish_recording(&id, &outcome)?)
+    Ok(recorder)
 }

@@ -1,6 +1,7 @@
 //! MaxEnt IRL, apprenticeship learning and GAIL, each drawn from the server's numbers.
 
 use super::*;
+use std::collections::BTreeSet;
 
 /// A number with four significant digits, as JavaScript's `+x.toPrecision(4)` writes it.
 fn four_digits(value: f64) -> String {
@@ -253,4 +254,121 @@ async fn irl_page_opens_on_a_reward_whose_visits_match_the_demonstrations() {
         "small's goal at row 4, column 4: {rewards:?}"
     );
     finish(session.client.clone(), "irl-defaults").await;
+}
+
+/// The pixels of a PNG screenshot, as RGB.
+fn rgb_pixels(png_bytes: &[u8]) -> Vec<[u8; 3]> {
+    let mut reader = png::Decoder::new(std::io::Cursor::new(png_bytes))
+        .read_info()
+        .expect("a PNG screenshot");
+    let mut buffer = vec![0; reader.output_buffer_size().expect("a screenshot's size")];
+    let info = reader.next_frame(&mut buffer).unwrap();
+    let channels = info.color_type.samples();
+    buffer[..info.buffer_size()]
+        .chunks(channels)
+        .map(|p| [p[0], p[1], p[2]])
+        .collect()
+}
+
+/// The page's diverging scale (blue below zero, white at it, red above), read from its colour
+/// map module, sampled finely.
+fn diverging_scale() -> Vec<(f64, [f64; 3])> {
+    let module = include_str!("../../static/js/colormap.js");
+    let table = module
+        .split("const DIVERGING = [")
+        .nth(1)
+        .and_then(|rest| rest.split("];").next())
+        .expect("colormap.js has its diverging table");
+    let numbers: Vec<f64> = table
+        .split(|c: char| !c.is_ascii_digit())
+        .filter(|n| !n.is_empty())
+        .map(|n| n.parse().unwrap())
+        .collect();
+    let stops: Vec<[f64; 3]> = numbers.chunks(3).map(|c| [c[0], c[1], c[2]]).collect();
+    (0..=256)
+        .map(|i| {
+            let t = f64::from(i) / 256.0;
+            let x = t * (stops.len() - 1) as f64;
+            let k = (x.floor() as usize).min(stops.len() - 2);
+            let f = x - k as f64;
+            (
+                t,
+                std::array::from_fn(|c| stops[k][c] + (stops[k + 1][c] - stops[k][c]) * f),
+            )
+        })
+        .collect()
+}
+
+/// Whether a pixel is one of the scale's colours away from its white middle: what a reward
+/// other than about 0 is drawn in, and nothing else the viewer draws.
+fn on_the_scale(scale: &[(f64, [f64; 3])], pixel: [u8; 3]) -> bool {
+    let distance = |colour: &[f64; 3]| -> f64 {
+        (0..3)
+            .map(|c| (colour[c] - f64::from(pixel[c])).powi(2))
+            .sum::<f64>()
+            .sqrt()
+    };
+    let (t, nearest) = scale
+        .iter()
+        .min_by(|a, b| distance(&a.1).total_cmp(&distance(&b.1)))
+        .unwrap();
+    distance(nearest) <= 6.0 && (t - 0.5).abs() > 0.1
+}
+
+/// The Rerun web viewer this server hosts opens a finished MaxEnt IRL run's recording and
+/// draws the recovered reward as the page does: a map in the diverging colours, not a blank
+/// panel.
+#[tokio::test]
+async fn the_hosted_viewer_draws_an_irl_runs_recovered_reward() {
+    let _turn = one_at_a_time().await;
+    let server = Server::start();
+    let body = json!({"env": "gridworld", "map": "maze", "algo": "irl", "params": {"max_iterations": 10}, "seed": 1});
+    let id = server.create_run(&body).await;
+    wait_for_state(&server, &id, &["finished"]).await;
+    let recordings = server.get_json("/api/recordings").await;
+    let key = recordings["recordings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["recording"]["id"] == id)
+        .and_then(|r| r["recording"]["key"].as_str())
+        .expect("the run's recording is listed with its key")
+        .to_string();
+    let (viewer, _) = server.rerun.clone().expect("the server hosts the viewer");
+    let file = server.url(&format!("/recordings/{id}.rrd?key={key}"));
+    let (_driver, client) = webgl_browser().await;
+    let page = reqwest::Url::parse_with_params(
+        &format!("{}/", viewer.trim_end_matches('/')),
+        [("url", file)],
+    )
+    .unwrap();
+    client.goto(page.as_str()).await.unwrap();
+    // A maze's worth of cells (at least 1/400 of the window) in the diverging colours, in at
+    // least 6 shades: the reward map drawn, cell by cell, in the page's scale.
+    let scale = diverging_scale();
+    let deadline = Instant::now() + Duration::from_secs(120);
+    loop {
+        let pixels = rgb_pixels(&client.screenshot().await.unwrap());
+        let coloured: Vec<[u8; 3]> = pixels
+            .iter()
+            .copied()
+            .filter(|&p| on_the_scale(&scale, p))
+            .collect();
+        let shades: BTreeSet<[u8; 3]> = coloured.iter().copied().collect();
+        if coloured.len() * 400 >= pixels.len() && shades.len() >= 6 {
+            break;
+        }
+        if Instant::now() > deadline {
+            screenshot(&client, "rerun-viewer-irl").await;
+            panic!(
+                "the viewer drew no reward map in 2 minutes: {} diverging pixels of {}, {} shades",
+                coloured.len(),
+                pixels.len(),
+                shades.len()
+            );
+        }
+        tokio::time::sleep(Duration::from_secs(2)).await;
+    }
+    screenshot(&client, "rerun-viewer-irl").await;
+    client.close().await.unwrap();
 }

@@ -123,7 +123,22 @@ fn chromedriver_on_a_free_port() -> (Child, u16) {
     (process, port)
 }
 
+/// Chromium without a GPU, drawing pages as a screen would.
 async fn browser() -> (Driver, Client) {
+    browser_with(&["--disable-gpu"]).await
+}
+
+/// Chromium drawing WebGL in software (SwiftShader), for the Rerun web viewer.
+async fn webgl_browser() -> (Driver, Client) {
+    browser_with(&[
+        "--use-angle=swiftshader",
+        "--enable-unsafe-swiftshader",
+        "--ignore-gpu-blocklist",
+    ])
+    .await
+}
+
+async fn browser_with(drawing: &[&str]) -> (Driver, Client) {
     require("chromium");
     require("chromedriver");
     let (process, port) = chromedriver_on_a_free_port();
@@ -133,13 +148,27 @@ async fn browser() -> (Driver, Client) {
         process,
         profile: profile.clone(),
     };
+    let profile_dir = format!("--user-data-dir={}", profile.display());
+    let args: Vec<&str> = [
+        "--headless",
+        "--no-sandbox",
+        "--disable-quic",
+        "--no-first-run",
+        "--disable-background-networking",
+        "--disable-component-update",
+        "--disable-sync",
+        "--disable-dev-shm-usage",
+        "--window-size=1400,1100",
+        &profile_dir,
+    ]
+    .into_iter()
+    .chain(drawing.iter().copied())
+    .collect();
     let capabilities = json!({
         "goog:chromeOptions": {
             "binary": "/usr/bin/chromium",
             "prefs": { "download.default_directory": downloads(&profile).display().to_string(), "download.prompt_for_download": false },
-            "args": ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-                "--disable-background-networking", "--disable-component-update", "--disable-sync",
-                "--disable-dev-shm-usage", "--window-size=1400,1100", format!("--user-data-dir={}", profile.display())],
+            "args": args,
         }
     });
     let capabilities = capabilities.as_object().unwrap().clone();

@@ -552,7 +552,7 @@ impl crate::job::Watchable for Gridworld {
     const VIEW: crate::job::ViewSpec = crate::job::ViewSpec {
         name: "env/grid",
         label: "gridworld",
-        kind: crate::job::ViewKind::Grid,
+        kind: crate::job::ViewKind::Grid(&[crate::job::GridLayer::Agent]),
     };
 
     fn frame(&self) -> crate::job::View {

@@ -3,7 +3,9 @@
 
 use super::lab::{BcSession, DaggerSession, Setting, round_json};
 use crate::Rng;
-use crate::job::{GridLayers, Job, JobError, ScalarSpec, StepReport, View, ViewKind, ViewSpec};
+use crate::job::{
+    GridLayer, GridLayers, Job, JobError, ScalarSpec, StepReport, View, ViewKind, ViewSpec,
+};
 use crate::params::{ParamError, ParamValues};
 
 /// What a DAgger round reports, with the scripted expert or with a person as the expert.
@@ -35,10 +37,11 @@ pub const SCALARS: [ScalarSpec; 5] = [
     },
 ];
 
-const GRID_VIEWS: [ViewSpec; 1] = [ViewSpec {
+/// DAgger's map, also the map of a session with a person as the expert.
+pub const GRID_VIEWS: [ViewSpec; 1] = [ViewSpec {
     name: "dagger/grid",
     label: "the learner's policy, labelled states highlighted",
-    kind: ViewKind::Grid,
+    kind: ViewKind::Grid(&[GridLayer::Policy, GridLayer::Framed("labelled")]),
 }];
 
 pub struct DaggerJob {
@@ -149,7 +152,13 @@ const BC_SCALARS: [ScalarSpec; 6] = [
 const BC_GRID_VIEWS: [ViewSpec; 1] = [ViewSpec {
     name: "bc/grid",
     label: "the clone's policy, undemonstrated states it reaches highlighted",
-    kind: ViewKind::Grid,
+    kind: ViewKind::Grid(&[GridLayer::Policy, GridLayer::Framed("undemonstrated")]),
+}];
+
+const BC_CARTPOLE_VIEWS: [ViewSpec; 1] = [ViewSpec {
+    name: "bc/replays",
+    label: "the clone's episodes, marked where they leave the demonstrated states",
+    kind: ViewKind::CartPoleReplays,
 }];
 
 pub struct BcJob {
@@ -186,7 +195,7 @@ impl Job for BcJob {
         if self.on_gridworld {
             &BC_GRID_VIEWS
         } else {
-            &[]
+            &BC_CARTPOLE_VIEWS
         }
     }
 
@@ -225,12 +234,14 @@ impl Job for BcJob {
                     detail[name] = value.clone();
                 }
             }
-            if self.on_gridworld {
-                views.push((
+            views.push(if self.on_gridworld {
+                (
                     BC_GRID_VIEWS[0].name,
                     View::Grid(clone_on_the_map(&summary)),
-                ));
-            }
+                )
+            } else {
+                (BC_CARTPOLE_VIEWS[0].name, replays_of(&summary))
+            });
         }
         let scalars = BC_SCALARS
             .iter()
@@ -245,6 +256,12 @@ impl Job for BcJob {
             ended,
         })
     }
+}
+
+/// The CartPole clone's episodes, from the summary that replayed them.
+fn replays_of(summary: &serde_json::Value) -> View {
+    let replays = serde_json::from_value(summary["replays"].clone()).unwrap_or_default();
+    View::CartPoleReplays { replays }
 }
 
 /// The gridworld clone's policy, with the undemonstrated states it reaches highlighted, from

@@ -13,6 +13,7 @@ use crate::Rng;
 use crate::env::Env;
 use crate::env::cartpole::CartPole;
 use crate::env::gridworld::{Features, GridLayout, Gridworld};
+use crate::job::CartPoleReplay;
 use crate::params::{ParamSpec, ParamValues};
 use serde_json::{Value, json};
 
@@ -522,7 +523,7 @@ impl BcSession {
             }
             BcKind::CartPole { clone, .. } => {
                 let region = DemonstratedRegion::of(&self.data);
-                let replays: Vec<Value> = (0..REPLAYS)
+                let replays: Vec<CartPoleReplay> = (0..REPLAYS)
                     .map(|_| region.replay(clone.as_mut(), rng))
                     .collect();
                 summary["region"] = json!(region);
@@ -582,7 +583,7 @@ impl DemonstratedRegion {
 
     /// One episode of the clone: its observations, and the first step outside the region (or
     /// null).
-    fn replay(&self, clone: &mut dyn Imitator, rng: &mut Rng) -> Value {
+    fn replay(&self, clone: &mut dyn Imitator, rng: &mut Rng) -> CartPoleReplay {
         let mut env = CartPole::default();
         env.reset(rng);
         let mut states = vec![env.obs()];
@@ -595,7 +596,7 @@ impl DemonstratedRegion {
             }
         }
         let leaves_at = states.iter().position(|obs| !self.contains(obs));
-        json!({ "states": states, "leaves_at": leaves_at })
+        CartPoleReplay { states, leaves_at }
     }
 }
 

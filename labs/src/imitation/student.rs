@@ -16,6 +16,7 @@ use crate::Rng;
 use crate::env::cartpole::CartPole;
 use crate::env::gridworld::{GridLayout, GridMap};
 use crate::imitation::trajectory::Trajectory;
+use crate::job::GridLayers;
 use crate::params::{ParamSpec, ParamValues};
 use serde::Serialize;
 
@@ -154,6 +155,31 @@ impl StudentDagger {
         crate::seeded_rng(self.seed ^ (round as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15))
     }
 
+    /// The stream a round's report fits and measures its learner with: not the one
+    /// `states_to_label` uses for the next round.
+    fn report_rng(&self, round: usize) -> Rng {
+        self.rng(round + 1_000_000)
+    }
+
+    /// On a gridworld, once round `round` is labelled: the learner its report measured, on the
+    /// map, with every state it has a label for framed.
+    pub fn learner_on_the_map(&self, round: usize, labels: &Dataset) -> Option<GridLayers> {
+        let Ground::Grid(lab) = &self.ground else {
+            return None;
+        };
+        let data = self.aggregate(labels);
+        let mut learner = GridClone::for_layout(&lab.layout, &self.params);
+        learner.fit(&data, &mut self.report_rng(round));
+        let mut framed: Vec<usize> = data.obs.iter().map(|o| o[0] as usize).collect();
+        framed.sort_unstable();
+        framed.dedup();
+        Some(GridLayers {
+            policy: Some(learner.rows()),
+            highlighted: framed,
+            ..GridLayers::default()
+        })
+    }
+
     /// The demonstrations and then every label given so far.
     fn aggregate(&self, labels: &Dataset) -> Dataset {
         let mut data = self.demonstrations.clone();
@@ -202,8 +228,7 @@ impl StudentDagger {
     /// Once round `round` is labelled (`labels` holding every round's labels so far, `asked`
     /// of them this round's; round 1 asks none): the learner refitted and measured.
     pub fn report(&self, round: usize, labels: &Dataset, asked: usize) -> StudentRound {
-        // Not the stream `states_to_label` uses for the next round.
-        let mut rng = self.rng(round + 1_000_000);
+        let mut rng = self.report_rng(round);
         let data = self.aggregate(labels);
         let mut learner = self.learner(&data, &mut rng);
         let episodes = self.params.usize("evaluation_episodes");
@@ -348,6 +373,43 @@ mod tests {
             last.round.disagreement < first.round.disagreement / 2.0,
             "{first:?} {last:?}"
         );
+    }
+
+    /// What a session's recording draws after a round: every state with a label so far framed
+    /// (the demonstrated ones and the student's), and the learner taking a label where it has
+    /// one state's only label.
+    #[test]
+    fn the_learner_on_the_map_frames_every_labelled_state_and_follows_its_label() {
+        let layout = station();
+        let dagger = session(&layout, 1, 10.0);
+        let mut labels = Dataset::default();
+        let asked = dagger.states_to_label(2, &labels);
+        for obs in &asked {
+            labels.push(obs.clone(), 3);
+        }
+        let layers = dagger.learner_on_the_map(2, &labels).unwrap();
+        let data = dagger.aggregate(&labels);
+        let mut labelled: Vec<usize> = data.obs.iter().map(|o| o[0] as usize).collect();
+        labelled.sort_unstable();
+        labelled.dedup();
+        assert_eq!(layers.highlighted, labelled);
+        let policy = layers.policy.unwrap();
+        assert_eq!(policy.len(), layout.n_states());
+        let only_left: Vec<usize> = labelled
+            .iter()
+            .copied()
+            .filter(|&s| {
+                data.obs
+                    .iter()
+                    .zip(&data.acts)
+                    .all(|(o, &a)| o[0] as usize != s || a == 3)
+            })
+            .collect();
+        assert!(!only_left.is_empty());
+        for state in only_left {
+            let greedy = (0..4).max_by(|&a, &b| policy[state][a].total_cmp(&policy[state][b]));
+            assert_eq!(greedy, Some(3), "state {state}: {:?}", policy[state]);
+        }
     }
 
     #[test]

@@ -15,8 +15,8 @@ use crate::imitation::experts::{GridExpert, demonstrate_cartpole};
 use crate::imitation::lab::checked;
 use crate::imitation::trajectory::Trajectory;
 use crate::job::{
-    Animation, EnvAnimation, GridLayers, Job, JobError, Policy, ScalarSpec, StepReport, View,
-    ViewKind, ViewSpec, Watchable, named_scalars,
+    Animation, EnvAnimation, GridLayer, GridLayers, Job, JobError, Policy, ScalarSpec, StepReport,
+    View, ViewKind, ViewSpec, Watchable, named_scalars,
 };
 use crate::params::{ParamError, ParamValues};
 use crate::pg::job::NetworkPolicy;
@@ -45,12 +45,12 @@ const VIEWS: [ViewSpec; 2] = [
     ViewSpec {
         name: "irl/reward",
         label: "the recovered reward and its soft-optimal policy",
-        kind: ViewKind::Grid,
+        kind: ViewKind::Grid(&[GridLayer::Reward, GridLayer::Policy]),
     },
     ViewSpec {
         name: "irl/visitation",
         label: "the learner's expected visits",
-        kind: ViewKind::Grid,
+        kind: ViewKind::Grid(&[GridLayer::Visits]),
     },
 ];
 
@@ -177,7 +177,7 @@ const APPRENTICESHIP_SCALARS: [ScalarSpec; 4] = [
 const APPRENTICESHIP_VIEWS: [ViewSpec; 1] = [ViewSpec {
     name: "apprenticeship/grid",
     label: "the iteration's reward w^T x and the optimal policy for it",
-    kind: ViewKind::Grid,
+    kind: ViewKind::Grid(&[GridLayer::Reward, GridLayer::Policy]),
 }];
 
 /// Apprenticeship learning by projection as a run: one iteration per step, the iteration's
@@ -306,7 +306,7 @@ impl GailViews for Gridworld {
     const MAPS: &'static [ViewSpec] = &[ViewSpec {
         name: "gail/grid",
         label: "the learned reward under the policy, and the policy",
-        kind: ViewKind::Grid,
+        kind: ViewKind::Grid(&[GridLayer::Reward, GridLayer::Policy]),
     }];
 
     fn maps(gail: &mut Gail<Self>) -> Vec<(&'static str, View)> {
@@ -499,6 +499,28 @@ mod tests {
         // return is one episode's, the goal's 1, the pit's -1 or 0 for neither.
         let greedy = last.detail["evaluation"]["greedy_return"].as_f64().unwrap();
         assert!([-1.0, 0.0, 1.0].contains(&greedy), "{greedy}");
+    }
+
+    /// What a recording lays out: the reward map the job declares, and the gridworld its policy
+    /// is animated in, which it does not.
+    #[test]
+    fn a_gail_runs_outline_has_its_reward_map_and_the_view_it_is_animated_in() {
+        let layout = GridLayout::new(maps::named("small").unwrap());
+        let params = ParamValues::defaults(super::super::gail::schema(true));
+        let job = gail_on_gridworld(&layout, None, params, 4).unwrap();
+        let outline = crate::job::JobOutline::of(&job);
+        let views: Vec<(&str, &[GridLayer])> = outline
+            .views
+            .iter()
+            .map(|v| (v.name, v.grid_layers()))
+            .collect();
+        assert_eq!(
+            views,
+            [
+                ("gail/grid", &[GridLayer::Reward, GridLayer::Policy][..]),
+                ("env/grid", &[GridLayer::Agent][..]),
+            ]
+        );
     }
 
     /// The run's iterations are the projection's: its margins step by step, and at the end

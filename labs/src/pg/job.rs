@@ -6,26 +6,41 @@ use super::trainer::{PolicyGradient, SCALARS, UpdateReport};
 use crate::env::cartpole::CartPole;
 use crate::env::gridworld::Gridworld;
 use crate::job::{
-    Animation, EnvAnimation, GridLayers, Job, JobError, Policy, ScalarSpec, StepReport, View,
-    ViewSpec, Watchable,
+    Animation, EnvAnimation, GridLayer, GridLayers, Job, JobError, Policy, ScalarSpec, StepReport,
+    View, ViewKind, ViewSpec, Watchable,
 };
 use crate::nn::categorical;
 use crate::nn::mlp::{Mlp, Tape};
 use crate::params::{ParamError, ParamValues};
 use std::sync::Arc;
 
-/// What an environment adds to a policy-gradient run's views after each update.
+/// What an environment shows of a policy-gradient run: its view (the animation's, by the same
+/// name), and what each update adds to it.
 pub trait TrainingViews: Watchable + Sized {
+    const TRAINING_VIEW: ViewSpec;
     fn update_views(trainer: &mut PolicyGradient<Self>) -> Vec<(&'static str, View)>;
 }
 
 impl TrainingViews for CartPole {
+    const TRAINING_VIEW: ViewSpec = CartPole::VIEW;
+
     fn update_views(_: &mut PolicyGradient<Self>) -> Vec<(&'static str, View)> {
         Vec::new()
     }
 }
 
 impl TrainingViews for Gridworld {
+    const TRAINING_VIEW: ViewSpec = ViewSpec {
+        name: Gridworld::VIEW.name,
+        label: "values, visits and the policy, with the agent",
+        kind: ViewKind::Grid(&[
+            GridLayer::Values,
+            GridLayer::Visits,
+            GridLayer::Policy,
+            GridLayer::Agent,
+        ]),
+    };
+
     fn update_views(trainer: &mut PolicyGradient<Self>) -> Vec<(&'static str, View)> {
         let policy = trainer.policy_table();
         let layers = GridLayers {
@@ -39,7 +54,7 @@ impl TrainingViews for Gridworld {
             ),
             ..GridLayers::default()
         };
-        vec![(Self::VIEW.name, View::Grid(layers))]
+        vec![(Self::TRAINING_VIEW.name, View::Grid(layers))]
     }
 }
 
@@ -54,7 +69,7 @@ impl<E: TrainingViews> PolicyGradientJob<E> {
         PolicyGradientJob {
             trainer: PolicyGradient::new(algorithm, params, prototype.clone(), seed),
             prototype,
-            views: [E::VIEW],
+            views: [E::TRAINING_VIEW],
         }
     }
 }

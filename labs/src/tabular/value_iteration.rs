@@ -3,7 +3,9 @@
 
 use super::mdp::TabularMdp;
 use super::policy_evaluation::{SolveError, check_gamma};
-use crate::job::{GridLayers, Job, JobError, ScalarSpec, StepReport, View, ViewKind, ViewSpec};
+use crate::job::{
+    GridLayer, GridLayers, Job, JobError, ScalarSpec, StepReport, View, ViewKind, ViewSpec,
+};
 use crate::params::{ParamError, ParamSpec, ParamValues};
 use nalgebra::{DMatrix, DVector};
 
@@ -116,7 +118,7 @@ const SCALARS: [ScalarSpec; 3] = [
 const VIEWS: [ViewSpec; 1] = [ViewSpec {
     name: "value_iteration/grid",
     label: "values and greedy policy",
-    kind: ViewKind::Grid,
+    kind: ViewKind::Grid(&[GridLayer::Values, GridLayer::Policy]),
 }];
 
 impl ValueIterationJob {

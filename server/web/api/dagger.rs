@@ -51,7 +51,7 @@ pub async fn create(
     let demonstrations = for_a_run(&state, &visitor, &request.demonstrations).await?;
     let env = demonstrations.env.clone().unwrap_or_default();
     let params = student_dagger::params_for(env == "gridworld", &request.params)?;
-    let store = Arc::clone(&state.store);
+    let (store, runs) = (Arc::clone(&state.store), Arc::clone(&state.runs));
     let shown = blocking(move || {
         let start = Start {
             owner: &visitor.0,
@@ -63,7 +63,7 @@ pub async fn create(
             params,
             seed: request.seed,
         };
-        let id = student_dagger::start(&store, start)?;
+        let id = student_dagger::start(&store, runs.session_recording(), start)?;
         Ok(student_dagger::view(&store, &visitor.0, id)?)
     })
     .await?;
@@ -112,10 +112,9 @@ pub async fn label(
     body: Result<Json<Label>, JsonRejection>,
 ) -> Result<Json<Value>, ApiError> {
     let Json(label) = body.map_err(body_error)?;
-    let store = Arc::clone(&state.store);
-    let recording = state.runs.recording().cloned();
+    let (store, runs) = (Arc::clone(&state.store), Arc::clone(&state.runs));
     let shown = blocking(move || {
-        student_dagger::label(&store, recording.as_ref(), &visitor.0, id, &label)?;
+        student_dagger::label(&store, runs.session_recording(), &visitor.0, id, &label)?;
         Ok(student_dagger::view(&store, &visitor.0, id)?)
     })
     .await?;

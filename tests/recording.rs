@@ -800,6 +800,57 @@ fn quick_params(kind: &str, env: &str) -> Value {
     }
 }
 
+/// A recording's default layout: every panel holds data of a kind it draws at the last step,
+/// every layer a map panel names was logged with such data, and every map image is in a panel.
+fn assert_every_panel_drawn(
+    run: &str,
+    archetypes: &BTreeMap<String, BTreeSet<String>>,
+    views: &[LayoutView],
+) {
+    assert!(!views.is_empty(), "{run}: no layout");
+    for view in views {
+        let drawn = drawn_by(&view.class);
+        let draws = |entity: &str| {
+            archetypes
+                .get(entity)
+                .is_some_and(|kinds| kinds.iter().any(|k| drawn.contains(&k.as_str())))
+        };
+        let taken: Vec<&String> = archetypes
+            .keys()
+            .filter(|e| view.contents.iter().any(|q| takes(q, &view.origin, e)))
+            .collect();
+        assert!(
+            taken.iter().any(|e| draws(e)),
+            "{run}: the panel {:?} ({}) draws nothing: it takes {taken:?}",
+            view.name,
+            view.class
+        );
+        // A chart may name a series its run never has (the clip range of a VPG run); a map
+        // panel draws every layer it names.
+        let named_layers = view
+            .contents
+            .iter()
+            .filter(|q| view.class == "2D" && !q.contains("**"));
+        for named in named_layers {
+            let entity = named.trim_start_matches("+ ");
+            assert!(
+                draws(entity),
+                "{run}: the panel {:?} names {entity}, which holds nothing it draws: {:?}",
+                view.name,
+                archetypes.get(entity)
+            );
+        }
+    }
+    for image in archetypes.keys().filter(|e| e.ends_with("/image")) {
+        assert!(
+            views
+                .iter()
+                .any(|v| v.class == "2D" && v.contents.iter().any(|q| takes(q, &v.origin, image))),
+            "{run}: {image} is in no panel"
+        );
+    }
+}
+
 /// For each kind of run the registry declares, on each environment it runs on, its recording's
 /// default layout: every panel holds data of a kind it draws at the last step, every layer a
 /// map panel names was logged with such data, and every map image is in a panel.
@@ -824,49 +875,7 @@ async fn every_panel_of_every_runs_recording_is_drawn() {
     server.terminate();
     for (run, id) in runs {
         let Decoded { archetypes, views } = decode_layout(&recordings.join(format!("{id}.rrd")));
-        assert!(!views.is_empty(), "{run}: no layout");
-        for view in &views {
-            let drawn = drawn_by(&view.class);
-            let draws = |entity: &str| {
-                archetypes
-                    .get(entity)
-                    .is_some_and(|kinds| kinds.iter().any(|k| drawn.contains(&k.as_str())))
-            };
-            let taken: Vec<&String> = archetypes
-                .keys()
-                .filter(|e| view.contents.iter().any(|q| takes(q, &view.origin, e)))
-                .collect();
-            assert!(
-                taken.iter().any(|e| draws(e)),
-                "{run}: the panel {:?} ({}) draws nothing: it takes {taken:?}",
-                view.name,
-                view.class
-            );
-            // A chart may name a series its run never has (the clip range of a VPG run); a map
-            // panel draws every layer it names.
-            let named_layers = view
-                .contents
-                .iter()
-                .filter(|q| view.class == "2D" && !q.contains("**"));
-            for named in named_layers {
-                let entity = named.trim_start_matches("+ ");
-                assert!(
-                    draws(entity),
-                    "{run}: the panel {:?} names {entity}, which holds nothing it draws: {:?}",
-                    view.name,
-                    archetypes.get(entity)
-                );
-            }
-        }
-        for image in archetypes.keys().filter(|e| e.ends_with("/image")) {
-            assert!(
-                views
-                    .iter()
-                    .any(|v| v.class == "2D"
-                        && v.contents.iter().any(|q| takes(q, &v.origin, image))),
-                "{run}: {image} is in no panel"
-            );
-        }
+        assert_every_panel_drawn(&run, &archetypes, &views);
         if run.ends_with("cartpole") {
             assert!(
                 !archetypes.keys().any(|e| e.ends_with("/map")),
@@ -954,4 +963,74 @@ async fn a_students_dagger_session_streams_a_step_per_round_as_it_ends() {
     let done = listed(server.get_json("/api/recordings").await).unwrap();
     assert_eq!(done["recording"]["outcome"], "finished", "{done}");
     assert_eq!(done["recording"]["steps"], 3, "{done}");
+}
+
+/// The values a series was logged with, in the order they were logged.
+fn series(path: &Path, entity: &str) -> Vec<f64> {
+    let file = std::io::BufReader::new(std::fs::File::open(path).expect("the recording exists"));
+    let mut values = Vec::new();
+    for message in DecoderApp::decode_lazy(file) {
+        if let LogMsg::ArrowMsg(_, arrow) = message.expect("the recording decodes to its end") {
+            let chunk = Chunk::from_arrow_msg(&arrow).unwrap();
+            if chunk.entity_path().to_string() == entity {
+                values.extend(chunk.iter_slices::<f64>("Scalars:scalars".into()).flatten());
+            }
+        }
+    }
+    values
+}
+
+/// "record this" on an exact lab's page: each lab whose answers are recorded has every panel
+/// of its recording drawn, the surrogate's series are its answer's numbers along alpha (in
+/// tenths) with pi_alpha on the map at each, and a lab that is not recorded is refused by name.
+#[tokio::test]
+async fn an_exact_labs_answer_is_recorded_with_its_curves_as_series_and_its_maps() {
+    use policylab::runs::exact_recording::is_recorded;
+    use policylab::runs::registry::{LABS, Page};
+    let server = Server::start_with(&["--no-rerun"]);
+    let mut recorded = Vec::new();
+    for lab in LABS.iter().filter_map(|spec| match spec.page {
+        Page::Exact(lab) | Page::Gae(lab) => Some(lab),
+        _ => None,
+    }) {
+        let path = format!("/api/recordings/exact/{}", lab.name());
+        let (status, answer) = server.post(&path, json!({"seed": 1})).await;
+        if !is_recorded(lab) {
+            assert_eq!(
+                (status, answer["field"].as_str()),
+                (400, Some("lab")),
+                "{answer}"
+            );
+            continue;
+        }
+        assert_eq!(status, 200, "{}: {answer}", lab.name());
+        let id = answer["recording"]["id"].as_str().unwrap().to_string();
+        recorded.push((lab.name(), id));
+    }
+    let names: Vec<&str> = recorded.iter().map(|(name, _)| *name).collect();
+    assert_eq!(names, ["is", "surrogate", "compounding", "apprenticeship"]);
+    let (_, surrogate) = server
+        .post("/api/theory/surrogate", json!({"seed": 1}))
+        .await;
+    let recordings = server.data.join("recordings");
+    server.terminate();
+    for (lab, id) in &recorded {
+        let Decoded { archetypes, views } = decode_layout(&recordings.join(format!("{id}.rrd")));
+        assert_every_panel_drawn(lab, &archetypes, &views);
+    }
+    let path = recordings.join(format!("{}.rrd", recorded[1].1));
+    let candidates = surrogate["candidates"].as_array().unwrap();
+    for name in ["improvement", "surrogate", "bound", "mean_kl"] {
+        let answered: Vec<f64> = candidates
+            .iter()
+            .map(|c| c[name].as_f64().unwrap())
+            .collect();
+        assert_eq!(series(&path, &format!("/train/{name}")), answered, "{name}");
+    }
+    let rows = decode(&path).0;
+    assert_eq!(
+        rows["/surrogate/grid/policy"],
+        candidates.len(),
+        "pi_alpha at every alpha"
+    );
 }

@@ -282,6 +282,27 @@ impl OpenRecordings {
     }
 }
 
+impl RecordingTarget {
+    /// A whole recording at once, for work that is over when it is recorded (an exact lab's
+    /// answer): one step per report, with its log lines.
+    pub fn record_all(
+        &self,
+        run: &RunDescription,
+        steps: &[StepReport],
+    ) -> Result<(), RecordingError> {
+        let recorder = self.start(run)?;
+        for (index, step) in steps.iter().enumerate() {
+            let update = index as u64 + 1;
+            recorder.log_step(update, step, &run.outline.scalars);
+            for line in &step.logs {
+                recorder.log_text(update, line);
+            }
+        }
+        recorder.finish();
+        Ok(())
+    }
+}
+
 pub fn recordings_dir(data_dir: &Path) -> PathBuf {
     data_dir.join("recordings")
 }

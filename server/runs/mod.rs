@@ -6,6 +6,7 @@
 mod animator;
 pub mod budget;
 pub mod catalogue;
+pub mod exact_recording;
 pub mod export;
 pub mod headless;
 pub mod hub;

@@ -112,6 +112,17 @@ pub enum ExactLab {
 }
 
 impl ExactLab {
+    /// The exact lab of a page by its name (is, surrogate, clip, gae-bias, compounding,
+    /// apprenticeship).
+    pub fn named(name: &str) -> Option<ExactLab> {
+        LABS.iter()
+            .filter_map(|lab| match lab.page {
+                Page::Exact(exact) | Page::Gae(exact) => Some(exact),
+                _ => None,
+            })
+            .find(|exact| exact.name() == name)
+    }
+
     pub fn name(self) -> &'static str {
         match self {
             ExactLab::Theory(lab) => lab.name(),

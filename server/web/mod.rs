@@ -96,6 +96,7 @@ pub fn router(state: AppState) -> Router {
         .route("/api/theory/{lab}/schema", get(api::exact::theory_schema))
         .route("/api/imitation/{lab}", post(api::exact::compounding))
         .route("/api/irl/apprenticeship", post(api::exact::apprenticeship))
+        .route("/api/recordings/exact/{lab}", post(api::exact::record))
         .route(
             "/api/dagger",
             get(api::dagger::list).post(api::dagger::create),

@@ -71,6 +71,8 @@ struct ExactSection {
     maps: String,
     /// The map the section opens on: the one that shows the lab's point.
     default_map: &'static str,
+    /// Whether its answer can be recorded for Rerun ("record this").
+    recorded: bool,
 }
 
 #[derive(Template)]
@@ -298,6 +300,7 @@ async fn exact_section(
         schema: json!(exact.schema()).to_string(),
         maps,
         default_map: exact.default_map(),
+        recorded: crate::runs::exact_recording::is_recorded(exact),
     })
 }
 

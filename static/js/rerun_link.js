@@ -30,3 +30,13 @@ export async function showRerunLink(anchor, runId) {
   anchor.title = rerun.live ? `recording ${runId} on ${rerun.proxy}` : `the recording of ${runId}`;
   anchor.hidden = false;
 }
+
+// A finished recording (an exact lab's answer): the viewer opening its file, or the file itself
+// when this server hosts no viewer.
+export async function showRecordingLink(anchor, recording) {
+  const rerun = await links;
+  anchor.href = rerun ? recordingInViewer(rerun.viewer, recording.id, recording.key) : recordingFile(recording.id, recording.key);
+  anchor.textContent = rerun ? `open “${recording.name}” in Rerun` : `download “${recording.name}”`;
+  anchor.dataset.recordingId = recording.id;
+  anchor.hidden = false;
+}

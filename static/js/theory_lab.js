@@ -5,6 +5,7 @@
 import { postJson } from '/static/js/ws_client.js';
 import { readState, writeState } from '/static/js/url_state.js';
 import { createControl } from '/static/js/sliders.js';
+import { showRecordingLink } from '/static/js/rerun_link.js';
 
 // `root` carries data-endpoint (where it POSTs), data-schema and, for labs on a map, data-maps
 // ({name: rows}) and data-default-map (the map it opens on);
@@ -73,5 +74,28 @@ export function createTheoryLab(root, draw, prefix = '', choices = {}) {
   for (const spec of schema) {
     createControl(sliders, spec, +state[key(spec.name)], (name, value) => { state[key(name)] = value; compute(); });
   }
+  offerRecording(root, status);
   compute();
+}
+
+// "record this": the answer on the page (its latest request) recorded for Rerun, on the labs
+// whose answers are recorded, and a link to the recording.
+function offerRecording(root, status) {
+  const button = root.querySelector('.record-this');
+  if (!button) return;
+  button.addEventListener('click', async () => {
+    button.disabled = true;
+    status.textContent = 'recording…';
+    status.classList.remove('error');
+    try {
+      const { recording } = await postJson(`/api/recordings/exact/${root.dataset.lab}`, JSON.parse(root.dataset.request));
+      await showRecordingLink(root.querySelector('.recording-link'), recording);
+      status.textContent = '';
+    } catch (error) {
+      status.textContent = error.message;
+      status.classList.add('error');
+    } finally {
+      button.disabled = false;
+    }
+  });
 }

@@ -88,6 +88,63 @@ async fn surrogate_lab_draws_the_exact_path_the_bound_and_the_trainers_steps() {
     finish(client, "theory-surrogate").await;
 }
 
+/// "record this" records the answer the page shows, with the page's parameters, and links to it
+/// in the Rerun web viewer the server hosts.
+#[tokio::test]
+async fn record_this_links_the_pages_answer_in_the_hosted_viewer() {
+    let session = session().await;
+    let (server, client) = (&session.server, session.client.clone());
+    let page = "/lab/theory/surrogate?map=small&gamma=0.9&seed=3";
+    client.goto(&server.url(page)).await.unwrap();
+    let answered = "return !!document.getElementById('theory-lab').dataset.request;";
+    wait_for(&client, answered, "the page's answer").await;
+    press(&client, Locator::Css("#theory-lab .record-this")).await;
+    let linked = "return !document.querySelector('#theory-lab .recording-link').hidden;";
+    wait_for(&client, linked, "the recording's link").await;
+    let link = client
+        .find(Locator::Css("#theory-lab .recording-link"))
+        .await
+        .unwrap();
+    let id = link.attr("data-recording-id").await.unwrap().unwrap();
+    let href = link.attr("href").await.unwrap().unwrap();
+    let recordings = server.get_json("/api/recordings").await;
+    let entry = recordings["recordings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| &r["recording"])
+        .find(|r| r["id"] == id.as_str())
+        .unwrap_or_else(|| panic!("{id} is not listed: {recordings}"));
+    let config: Value = serde_json::from_str(entry["config"].as_str().unwrap()).unwrap();
+    assert_eq!(
+        (&config["map"], &config["params"]["gamma"], &config["seed"]),
+        (&json!("small"), &json!(0.9), &json!(3)),
+        "{config}"
+    );
+    let viewer = server
+        .rerun
+        .as_ref()
+        .unwrap()
+        .0
+        .trim_end_matches('/')
+        .to_string();
+    let file = server.url(&format!(
+        "/recordings/{id}.rrd?key={}",
+        entry["key"].as_str().unwrap()
+    ));
+    let expected = reqwest::Url::parse_with_params(&format!("{viewer}/"), [("url", file)]).unwrap();
+    assert_eq!(
+        reqwest::Url::parse(&href)
+            .unwrap()
+            .query_pairs()
+            .collect::<Vec<_>>(),
+        expected.query_pairs().collect::<Vec<_>>(),
+        "{href}"
+    );
+    assert!(href.starts_with(&viewer), "{href}");
+    finish(client, "theory-surrogate-recorded").await;
+}
+
 #[tokio::test]
 async fn clip_lab_shows_the_flat_regions_and_the_ratios_of_real_updates() {
     let first = "ratios after the first update";

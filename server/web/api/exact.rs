@@ -3,9 +3,10 @@
 //! and `POST /api/irl/apprenticeship`. (Behavioral cloning, DAgger, MaxEnt IRL and GAIL train
 //! as runs, `/api/runs`.) The computation runs on a blocking thread, off the async runtime.
 
-use super::{ApiError, body_error};
+use super::{ApiError, blocking, body_error, storage_error};
 use crate::error::FieldError;
 use crate::runs::catalogue::{find_map, parse_map, with_params};
+use crate::runs::exact_recording::{self, Asked, RecordError};
 use crate::runs::registry::ExactLab;
 use crate::web::AppState;
 use crate::web::session::Session;
@@ -67,10 +68,20 @@ async fn compute(
     body: Result<Json<ComputeRequest>, JsonRejection>,
 ) -> Result<Json<Value>, ApiError> {
     let Json(request) = body.map_err(body_error)?;
+    Ok(Json(answer(lab, state, session, &request).await?.0))
+}
+
+/// `lab`'s answer to `request`, and the map it was computed on.
+async fn answer(
+    lab: ExactLab,
+    state: &AppState,
+    session: &Session,
+    request: &ComputeRequest,
+) -> Result<(Value, Option<GridMap>), ApiError> {
     let params = with_params(lab.schema(), &request.params)?;
     let map = lab
         .needs_map()
-        .then(|| map_of(state, session, lab, &request))
+        .then(|| map_of(state, session, lab, request))
         .transpose()?;
     let features = request
         .features
@@ -79,9 +90,9 @@ async fn compute(
         .unwrap_or(APPRENTICESHIP_OPENING.features);
     let features = FeatureSet::parse(features)
         .map_err(|e| FieldError::new("features", json!(features), FeatureSet::NAMES, e))?;
-    let seed = request.seed;
+    let (seed, grid) = (request.seed, map.clone());
     let figures = tokio::task::spawn_blocking(move || {
-        let layout = map.map(GridLayout::new);
+        let layout = grid.map(GridLayout::new);
         lab.compute(layout.as_ref(), features, &params, seed)
     })
     .await
@@ -90,7 +101,64 @@ async fn compute(
         let allowed = "parameters the lab can compute with";
         FieldError::new("params", Value::Null, allowed, refused.0)
     })?;
-    Ok(Json(figures))
+    Ok((figures, map))
+}
+
+/// `POST /api/recordings/exact/{lab}`: the lab's answer to the request (the page's, the same
+/// body as the lab's own endpoint) recorded for Rerun and listed with the runs' recordings; its
+/// entry, with the key that opens it in the viewer.
+pub async fn record(
+    State(state): State<AppState>,
+    Extension(session): Extension<Session>,
+    Path(name): Path<String>,
+    body: Result<Json<ComputeRequest>, JsonRejection>,
+) -> Result<Json<Value>, ApiError> {
+    let recorded = "is, surrogate, compounding, apprenticeship";
+    let lab = ExactLab::named(&name)
+        .filter(|&lab| exact_recording::is_recorded(lab))
+        .ok_or_else(|| {
+            let why = format!("'{name}' is not an exact lab whose answers are recorded");
+            FieldError::new("lab", json!(name), recorded, why)
+        })?;
+    let Json(request) = body.map_err(body_error)?;
+    let target = state
+        .runs
+        .recording()
+        .cloned()
+        .ok_or_else(|| ApiError::Conflict("this server keeps no recordings".into()))?;
+    let (answer, map) = answer(lab, &state, &session, &request).await?;
+    let config = json!({
+        "lab": lab.name(),
+        "map": lab.needs_map().then(|| request.map.as_deref().unwrap_or(lab.default_map())),
+        "params": request.params,
+        "features": request.features,
+        "seed": request.seed,
+    });
+    let store = state.store.clone();
+    let entry = blocking(move || {
+        let asked = Asked {
+            owner: &session.0,
+            lab,
+            grid: map.as_ref(),
+            config: &config,
+            seed: request.seed,
+        };
+        let id =
+            exact_recording::record(&store, &target, &asked, &answer).map_err(|e| match e {
+                RecordError::NotRecorded(why) => {
+                    FieldError::new("lab", json!(lab.name()), recorded, why).into()
+                }
+                RecordError::Store(e) => storage_error(e),
+                RecordError::Recording(e) => {
+                    ApiError::Internal(format!("the recording failed: {e}"))
+                }
+            })?;
+        let entries = store.recordings(&session.0).map_err(storage_error)?;
+        let entry = entries.into_iter().find(|e| e.id == id);
+        Ok(json!({ "recording": entry }))
+    })
+    .await?;
+    Ok(Json(entry))
 }
 
 /// `POST /api/theory/{lab}`.

@@ -871,11 +871,22 @@ async fn every_panel_of_every_runs_recording_is_drawn() {
             runs.push((format!("{} on {env}", kind.name), id));
         }
     }
+    // Inverse RL's reward taken to a changed map, drawn on that map.
+    let body = json!({"env": "gridworld", "map": "small", "algo": "irl", "transfer_map": "two_goals", "params": {"max_iterations": 3}});
+    let id = server.create_run(&body).await;
+    server.events_until_over(&id).await;
+    runs.push(("irl taken to two_goals".to_string(), id));
     let recordings = server.data.join("recordings");
     server.terminate();
     for (run, id) in runs {
         let Decoded { archetypes, views } = decode_layout(&recordings.join(format!("{id}.rrd")));
         assert_every_panel_drawn(&run, &archetypes, &views);
+        if run.ends_with("two_goals") {
+            assert!(
+                archetypes.contains_key("/irl/transfer/reward/image"),
+                "{run}: {archetypes:?}"
+            );
+        }
         if run.ends_with("cartpole") {
             assert!(
                 !archetypes.keys().any(|e| e.ends_with("/map")),

@@ -86,6 +86,10 @@ pub struct GridLayers {
     /// Action probabilities per state, in the order up, right, down, left.
     pub policy: Option<Vec<Vec<f64>>>,
     pub highlighted: Vec<usize>,
+    /// The rows of the map the layers are on, when it is not the run's own (a changed map the
+    /// result is taken to); its states number its non-wall cells row by row.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rows: Option<Vec<String>>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]

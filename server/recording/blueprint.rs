@@ -1,7 +1,8 @@
 //! The default layout of a recording, built from what the job declares: one time-series chart
 //! per scalar group, and the panels of each view: a CartPole's one, a gridworld's one per
 //! heatmap layer (the map beneath, the policy, the frames and the agent on top), or one when it
-//! has no heatmap. Nothing else: no gridworld panel on CartPole, no panel a view does not fill.
+//! has no heatmap; the charts and the log on the left, the views in a grid on the right.
+//! Nothing else: no gridworld panel on CartPole, no panel a view does not fill.
 
 use super::grid;
 use labs::job::{GridLayer, JobOutline, ViewKind, ViewSpec};
@@ -22,11 +23,16 @@ pub fn for_job(outline: &JobOutline) -> Blueprint {
     let charts = Grid::new(groups.into_iter().map(|(group, paths)| {
         ContainerLike::from(TimeSeriesView::new(group).with_contents(paths))
     }));
-    let mut panels: Vec<ContainerLike> = outline.views.iter().flat_map(panels_of).collect();
-    panels.push(TextLogView::new("log").with_origin("/log").into());
+    let log = TextLogView::new("log").with_origin("/log");
+    let panels: Vec<ContainerLike> = outline.views.iter().flat_map(panels_of).collect();
+    if panels.is_empty() {
+        return Blueprint::new(Horizontal::new(vec![charts.into(), log.into()]));
+    }
+    // The charts and the log on the left, the views on the right, side by side when there are
+    // several: as large as the window lets them be.
     Blueprint::new(Horizontal::new(vec![
-        charts.into(),
-        Vertical::new(panels).into(),
+        Vertical::new(vec![charts.into(), log.into()]).into(),
+        Grid::new(panels).into(),
     ]))
 }
 

@@ -22,7 +22,7 @@ mod grid;
 use grid::GridPicture;
 use labs::env::gridworld::GridMap;
 use labs::job::JobOutline;
-use labs::job::{ScalarSpec, StepReport, View, ViewKind, ViewSpec, named_scalars};
+use labs::job::{GridLayers, ScalarSpec, StepReport, View, ViewKind, ViewSpec, named_scalars};
 use rerun::{RecordingStream, RecordingStreamBuilder};
 use serde_json::Value;
 use std::collections::HashMap;
@@ -224,6 +224,9 @@ impl Recorder {
             (View::CartPoleReplays { replays }, _) => {
                 cartpole::log_replays(&self.stream, name, replays)
             }
+            (View::Grid(layers), _) if layers.rows.is_some() => {
+                self.log_on_another_map(name, layers)
+            }
             (View::Grid(layers), Some(grid)) => {
                 let declared = self.declared(name).map_or(&[][..], ViewSpec::grid_layers);
                 grid.log_layers(&self.stream, name, declared, layers)
@@ -233,6 +236,23 @@ impl Recorder {
         };
         // A view the recording could not take costs the recording that view, never the run.
         let _ = logged;
+    }
+
+    /// Layers on a map other than the run's (a changed map the result is taken to): that map
+    /// becomes the view's ground, in place of the run's.
+    fn log_on_another_map(
+        &self,
+        name: &str,
+        layers: &GridLayers,
+    ) -> rerun::RecordingStreamResult<()> {
+        let rows = layers.rows.as_deref().unwrap_or_default().join("\n");
+        let Ok(map) = GridMap::parse(&rows) else {
+            return Ok(());
+        };
+        let picture = GridPicture::of(&map);
+        let declared = self.declared(name).map_or(&[][..], ViewSpec::grid_layers);
+        picture.log_ground(&self.stream, name, declared)?;
+        picture.log_layers(&self.stream, name, declared, layers)
     }
 
     fn declared(&self, name: &str) -> Option<&ViewSpec> {

@@ -14,8 +14,8 @@ const $ = (id) => document.getElementById(id);
 // `onSetup(state)` (the form changed), `onStart()`, `onReport(report, progress)`,
 // `onEnd(report)` (the last report of a finished run); optionally `schema(state)` (other
 // parameters than the run's) and `startsItself(state)` with `start(params)` (the start button
-// begins something else than a run), `onView(event)` (the page draws the job's views itself) and
-// `gridworldOnly`.
+// begins something else than a run), `onOutline(job)` (what the run's job declares, as it
+// starts), `onView(event)` (the page draws the job's views itself) and `gridworldOnly`.
 export function createImitationLab(lab) {
   const root = $('imitation-lab');
   const schemas = JSON.parse(root.dataset.schemas);
@@ -76,6 +76,7 @@ export function createImitationLab(lab) {
   const handlers = {
     hello(event) {
       buildCharts(event.job);
+      lab.onOutline?.(event.job);
       setStatus(`run ${event.run.id}: ${event.run.state}`);
     },
     metrics(event) {

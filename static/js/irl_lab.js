@@ -28,16 +28,11 @@ const transferField = document.createElement('label');
 transferField.append('then take the reward to ', transfer);
 featuresField.after(transferField);
 
-// The four maps, in place of the single run view.
+// The maps the job declares (the recovered reward, the map's own, both visits and, when asked,
+// the changed map's), in place of the single run view, titled as it names them.
 const maps = Object.assign(document.createElement('div'), { className: 'map-view', id: 'irl-maps' });
 $('env-view').after(maps);
-const panels = {
-  reward: createMapPanel(maps, 'recovered reward over the floor, and the soft-optimal policy'),
-  truth: createMapPanel(maps, "the map's own reward over the floor"),
-  expert: createMapPanel(maps, "the demonstrations' expected visits"),
-  learner: createMapPanel(maps, "the learner's expected visits"),
-};
-let transferPanel = null;
+let panels = new Map();
 const ambiguity = Object.assign(document.createElement('div'), { className: 'map-view', id: 'irl-ambiguity' });
 maps.after(ambiguity);
 
@@ -55,12 +50,8 @@ function showAmbiguity(candidates) {
   });
 }
 
-// The recovered reward on the changed map, the policy that follows it, and the three returns.
+// The three returns on the changed map (its map is one of the job's views).
 function showTransfer(moved) {
-  const rows = JSON.parse($('imitation-lab').dataset.maps)[lab.state.transfer];
-  transferPanel = transferPanel || createMapPanel(maps, 'on the changed map: the recovered reward and the policy it gives');
-  const reward = moved.reward_map.flat().filter((v) => v !== null);
-  transferPanel.show(rows, { values: reward, policy: moved.irl_policy, diverging: true });
   summaryLine(`on ${lab.state.transfer}: the true return of the recovered reward's policy`, moved.irl_return, 'irl_return');
   summaryLine(`on ${lab.state.transfer}: the behavioral clone's`, moved.clone_return, 'clone_return');
   summaryLine(`on ${lab.state.transfer}: the expert's (optimal there)`, moved.expert_return, 'expert_return');
@@ -83,16 +74,15 @@ const lab = createImitationLab({
       none: 'No saved demonstrations of this map: the reward is recovered from the optimal policy.',
     });
   },
-  onReport(report) {
-    if (!report.fixed) return;
-    panels.truth.show(lab.rows(), { values: report.fixed.true_reward, diverging: true });
-    panels.expert.show(lab.rows(), { values: report.fixed.expert_visitation });
+  onOutline(job) {
+    maps.replaceChildren();
+    panels = new Map(job.views.map((view) => [view.name, createMapPanel(maps, view.label)]));
   },
   onView(event) {
-    // Each panel draws the view with its layer, whatever the job names it.
-    const layers = event.view;
-    if (layers.reward) panels.reward.show(lab.rows(), { values: layers.reward, policy: layers.policy, diverging: true });
-    if (layers.visits) panels.learner.show(lab.rows(), { values: layers.visits });
+    // A reward has a sign: it is drawn about a white 0. A view on a changed map carries its rows.
+    const { reward, visits, policy, rows } = event.view;
+    const values = reward ?? visits;
+    panels.get(event.name)?.show(rows ?? lab.rows(), { values, policy, diverging: !!reward });
   },
   onEnd(report) {
     summaryLine('iterations', report.summary.iterations, 'iterations');

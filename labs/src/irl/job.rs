@@ -41,16 +41,34 @@ const SCALARS: [ScalarSpec; 3] = [
     },
 ];
 
-const VIEWS: [ViewSpec; 2] = [
+/// The page's four maps, in its order: what is learned and, beside it, what it is learned
+/// toward (drawn once, at the first iteration).
+const VIEWS: [ViewSpec; 5] = [
     ViewSpec {
         name: "irl/reward",
-        label: "the recovered reward and its soft-optimal policy",
+        label: "recovered reward over the floor, and the soft-optimal policy",
         kind: ViewKind::Grid(&[GridLayer::Reward, GridLayer::Policy]),
+    },
+    ViewSpec {
+        name: "irl/true_reward",
+        label: "the map's own reward over the floor",
+        kind: ViewKind::Grid(&[GridLayer::Reward]),
+    },
+    ViewSpec {
+        name: "irl/expert_visitation",
+        label: "the demonstrations' expected visits",
+        kind: ViewKind::Grid(&[GridLayer::Visits]),
     },
     ViewSpec {
         name: "irl/visitation",
         label: "the learner's expected visits",
         kind: ViewKind::Grid(&[GridLayer::Visits]),
+    },
+    // Only when the reward is taken to a changed map, at the end.
+    ViewSpec {
+        name: "irl/transfer",
+        label: "on the changed map: the recovered reward and the policy it gives",
+        kind: ViewKind::Grid(&[GridLayer::Reward, GridLayer::Policy]),
     },
 ];
 
@@ -97,9 +115,30 @@ impl IrlJob {
                 }),
             ),
             (
-                VIEWS[1].name,
+                VIEWS[3].name,
                 View::Grid(GridLayers {
                     visits: Some(visits.iter().copied().collect()),
+                    ..GridLayers::default()
+                }),
+            ),
+        ]
+    }
+
+    /// The map's own reward over the floor and the demonstrations' expected visits.
+    fn fixed_maps(&self) -> Vec<(&'static str, View)> {
+        let (true_reward, expert_visits) = self.session.fixed_layers();
+        vec![
+            (
+                VIEWS[1].name,
+                View::Grid(GridLayers {
+                    reward: Some(true_reward),
+                    ..GridLayers::default()
+                }),
+            ),
+            (
+                VIEWS[2].name,
+                View::Grid(GridLayers {
+                    visits: Some(expert_visits),
                     ..GridLayers::default()
                 }),
             ),
@@ -117,7 +156,11 @@ impl Job for IrlJob {
     }
 
     fn views(&self) -> &[ViewSpec] {
-        &VIEWS
+        if self.transfer.is_some() {
+            &VIEWS
+        } else {
+            &VIEWS[..4]
+        }
     }
 
     fn params(&self) -> &ParamValues {
@@ -137,21 +180,28 @@ impl Job for IrlJob {
                 format!("stopped at {} iterations", report.iteration)
             }
         });
-        let mut detail = serde_json::json!(report);
-        if report.iteration == 1 {
-            detail["fixed"] = self.session.fixed_layers();
-        }
-        if ended.is_some() {
-            detail["summary"] = self.session.summary();
-            if let Some(changed) = &self.transfer {
-                detail["summary"]["transfer"] = self.session.transfer(changed);
-            }
-        }
-        let views = if ended.is_some() || report.iteration % MAPS_EVERY == 1 {
+        let mut views = if ended.is_some() || report.iteration % MAPS_EVERY == 1 {
             self.maps()
         } else {
             Vec::new()
         };
+        if report.iteration == 1 {
+            views.extend(self.fixed_maps());
+        }
+        let mut detail = serde_json::json!(report);
+        let mut logs = Vec::new();
+        if ended.is_some() {
+            detail["summary"] = self.session.summary();
+            if let Some(changed) = &self.transfer {
+                let moved = self.session.transfer(changed);
+                views.push((
+                    VIEWS[4].name,
+                    View::Grid(on_the_changed_map(changed, &moved)),
+                ));
+                detail["summary"]["transfer"] = moved;
+            }
+            logs = end_lines(&detail["summary"]);
+        }
         Ok(StepReport {
             progress: report.iteration as u64,
             scalars: vec![
@@ -161,10 +211,58 @@ impl Job for IrlJob {
             ],
             detail,
             views,
-            logs: Vec::new(),
+            logs,
             ended,
         })
     }
+}
+
+/// The recovered reward taken to `changed` and the policy it gives there, on that map.
+fn on_the_changed_map(changed: &GridLayout, moved: &serde_json::Value) -> GridLayers {
+    let reward = moved["reward_map"]
+        .as_array()
+        .into_iter()
+        .flatten()
+        .flat_map(|row| {
+            row.as_array()
+                .into_iter()
+                .flatten()
+                .filter_map(|v| v.as_f64())
+        })
+        .collect();
+    GridLayers {
+        reward: Some(reward),
+        policy: serde_json::from_value(moved["irl_policy"].clone()).ok(),
+        rows: Some(changed.map.rows()),
+        ..GridLayers::default()
+    }
+}
+
+/// What the page shows at the end beside its maps, as lines of the run's log: how well each
+/// candidate reward explains the demonstrator, and the returns on the changed map.
+fn end_lines(summary: &serde_json::Value) -> Vec<String> {
+    let number = |v: &serde_json::Value| v.as_f64().map_or("n/a".into(), |x| format!("{x:.4}"));
+    let candidates = summary["ambiguity"].as_array().into_iter().flatten();
+    let mut lines: Vec<String> = candidates
+        .map(|c| {
+            format!(
+                "which reward? {}: the demonstrator falls {} short of the best under it, log-likelihood {}",
+                c["name"].as_str().unwrap_or_default(),
+                number(&c["expert_shortfall"]),
+                number(&c["log_likelihood"]),
+            )
+        })
+        .collect();
+    let moved = &summary["transfer"];
+    if !moved.is_null() {
+        lines.push(format!(
+            "on the changed map: the recovered reward's policy returns {}, the behavioral clone {}, the expert {}",
+            number(&moved["irl_return"]),
+            number(&moved["clone_return"]),
+            number(&moved["expert_return"]),
+        ));
+    }
+    lines
 }
 
 const APPRENTICESHIP_SCALARS: [ScalarSpec; 4] = [

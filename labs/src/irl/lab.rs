@@ -471,11 +471,13 @@ impl IrlSession {
 
     /// What stays the same while the reward is learned, a value per state: the map's own reward
     /// over the floor and the demonstrations' visits.
-    pub fn fixed_layers(&self) -> Value {
-        json!({
-            "true_reward": over_the_floor(&self.layout, &self.layout.state_reward()).as_slice(),
-            "expert_visitation": self.irl.expert_visitation().as_slice(),
-        })
+    pub fn fixed_layers(&self) -> (Vec<f64>, Vec<f64>) {
+        let true_reward = over_the_floor(&self.layout, &self.layout.state_reward());
+        let expert = self.irl.expert_visitation();
+        (
+            true_reward.iter().copied().collect(),
+            expert.iter().copied().collect(),
+        )
     }
 
     /// What `policylab irl` prints and the page draws at the end.

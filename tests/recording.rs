@@ -801,7 +801,8 @@ fn quick_params(kind: &str, env: &str) -> Value {
 }
 
 /// A recording's default layout: every panel holds data of a kind it draws at the last step,
-/// every layer a map panel names was logged with such data, and every map image is in a panel.
+/// every entity a panel names (a series, a map's layer) was logged with such data, and every
+/// map image is in a panel.
 fn assert_every_panel_drawn(
     run: &str,
     archetypes: &BTreeMap<String, BTreeSet<String>>,
@@ -825,13 +826,8 @@ fn assert_every_panel_drawn(
             view.name,
             view.class
         );
-        // A chart may name a series its run never has (the clip range of a VPG run); a map
-        // panel draws every layer it names.
-        let named_layers = view
-            .contents
-            .iter()
-            .filter(|q| view.class == "2D" && !q.contains("**"));
-        for named in named_layers {
+        // Every series a chart names, every layer a map panel names, holds what it draws.
+        for named in view.contents.iter().filter(|q| !q.contains("**")) {
             let entity = named.trim_start_matches("+ ");
             assert!(
                 draws(entity),
@@ -851,9 +847,8 @@ fn assert_every_panel_drawn(
     }
 }
 
-/// For each kind of run the registry declares, on each environment it runs on, its recording's
-/// default layout: every panel holds data of a kind it draws at the last step, every layer a
-/// map panel names was logged with such data, and every map image is in a panel.
+/// For each kind of run the registry declares, on each environment it runs on, every panel of
+/// its recording's default layout is drawn (`assert_every_panel_drawn`).
 #[tokio::test]
 async fn every_panel_of_every_runs_recording_is_drawn() {
     let server = Server::start_with(&["--no-rerun"]);

@@ -16,7 +16,7 @@ use labs::job::{StepReport, named_scalars};
 use labs::params::ParamValues;
 use labs::pg::job::step_report;
 use labs::pg::schema::Algorithm;
-use labs::pg::trainer::{SCALARS, UpdateReport};
+use labs::pg::trainer::UpdateReport;
 use serde_json::{Value, json};
 use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
@@ -406,9 +406,9 @@ fn train_seed(
     let total_steps = config.params.get("total_steps");
     let mut on_update = |report: &UpdateReport, seconds: f64| {
         if recorder.is_some() || csv.is_some() {
-            let step = step_report(report, total_steps);
+            let step = step_report(algorithm, report, total_steps);
             if let Some(recorder) = &recorder {
-                recorder.log_step(report.update, &step, &SCALARS);
+                recorder.log_step(report.update, &step, &outline.scalars);
             }
             if let Some(csv) = csv.as_mut() {
                 csv.write(report.update, &step);

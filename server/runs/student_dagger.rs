@@ -310,13 +310,13 @@ fn record_round(
         .iter()
         .map(|r| serde_json::from_str(r).unwrap_or(Value::Null))
         .collect();
-    let steps = steps_of(dagger, &reports, queries)?;
     let (recorder, logged) = match recording.open.get(&id) {
         Some(recorder) => (recorder, reports.len().saturating_sub(1)),
         None => (open(store, recording, owner, session)?, 0),
     };
-    for (round, step) in steps.iter().enumerate().skip(logged) {
-        recorder.log_step(round as u64 + 1, step, &SCALARS);
+    for (round, report) in reports.iter().enumerate().skip(logged) {
+        let step = step_of(dagger, round + 1, report, queries)?;
+        recorder.log_step(round as u64 + 1, &step, &SCALARS);
     }
     recording.open.keep(&id, recorder);
     if reports.len() < dagger.rounds() {
@@ -332,36 +332,32 @@ fn record_round(
     Ok(store.finish_recording(&id, &outcome)?)
 }
 
-/// Each finished round as a step: its report's scalars and, on a gridworld, the learner on the
+/// A finished round as a step: its report's scalars and, on a gridworld, the learner on the
 /// map with the states labelled up to that round framed.
-fn steps_of(
+fn step_of(
     dagger: &StudentDagger,
-    reports: &[Value],
+    round: usize,
+    report: &Value,
     queries: &[Query],
-) -> Result<Vec<StepReport>, DaggerError> {
-    let mut steps = Vec::new();
-    for (index, report) in reports.iter().enumerate() {
-        let round = index + 1;
-        let earlier: Vec<Query> = queries
-            .iter()
-            .filter(|q| q.round <= round)
-            .cloned()
-            .collect();
-        let views = dagger
-            .learner_on_the_map(round, &labels_of(&earlier)?)
-            .map(|layers| (GRID_VIEWS[0].name, View::Grid(layers)))
-            .into_iter()
-            .collect();
-        steps.push(StepReport {
-            progress: round as u64,
-            scalars: SCALARS.iter().map(|s| report[s.name].as_f64()).collect(),
-            detail: report.clone(),
-            views,
-            logs: Vec::new(),
-            ended: None,
-        });
-    }
-    Ok(steps)
+) -> Result<StepReport, DaggerError> {
+    let earlier: Vec<Query> = queries
+        .iter()
+        .filter(|q| q.round <= round)
+        .cloned()
+        .collect();
+    let views = dagger
+        .learner_on_the_map(round, &labels_of(&earlier)?)
+        .map(|layers| (GRID_VIEWS[0].name, View::Grid(layers)))
+        .into_iter()
+        .collect();
+    Ok(StepReport {
+        progress: round as u64,
+        scalars: SCALARS.iter().map(|s| report[s.name].as_f64()).collect(),
+        detail: report.clone(),
+        views,
+        logs: Vec::new(),
+        ended: None,
+    })
 }
 
 /// The session's recording begun and listed (again, after a restart).

@@ -213,7 +213,11 @@ async fn the_class_as_the_expert_becomes_one_shown_clone_and_who_has_what_is_the
         json!(shared),
         "the instructor's own run, on the ticked ones"
     );
-    // Who has what: the table's counts are the server's.
+    // Who has what: the table's counts are the server's, once the class's run is over (its
+    // recording is listed as it starts, so the page and the server are read after it).
+    let id = shown["run"]["id"].as_str().unwrap();
+    wait_for_state(&server, id, &["finished"]).await;
+    client.refresh().await.unwrap();
     let holdings = common::json_of(
         server
             .client()

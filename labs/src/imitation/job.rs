@@ -166,6 +166,7 @@ pub struct BcJob {
     params: ParamValues,
     rng: Rng,
     on_gridworld: bool,
+    scalars: Vec<ScalarSpec>,
 }
 
 impl BcJob {
@@ -173,11 +174,19 @@ impl BcJob {
         let on_gridworld = matches!(setting, Setting::Gridworld { .. });
         let mut rng = crate::seeded_rng(seed);
         let session = BcSession::new(setting, &params, &mut rng)?;
+        // A gridworld clone is fitted in one pass on every pair, and a network holding nothing
+        // out has nothing to score: neither reports a held-out loss.
+        let holds_out = !on_gridworld && params.get("validation_fraction") > 0.0;
+        let scalars = BC_SCALARS
+            .into_iter()
+            .filter(|s| holds_out || !s.name.starts_with("validation_"))
+            .collect();
         Ok(BcJob {
             session,
             params,
             rng,
             on_gridworld,
+            scalars,
         })
     }
 }
@@ -188,7 +197,7 @@ impl Job for BcJob {
     }
 
     fn scalars(&self) -> &[ScalarSpec] {
-        &BC_SCALARS
+        &self.scalars
     }
 
     fn views(&self) -> &[ViewSpec] {
@@ -243,7 +252,8 @@ impl Job for BcJob {
                 (BC_CARTPOLE_VIEWS[0].name, replays_of(&summary))
             });
         }
-        let scalars = BC_SCALARS
+        let scalars = self
+            .scalars
             .iter()
             .map(|spec| detail[spec.name].as_f64())
             .collect();

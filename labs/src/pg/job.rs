@@ -2,7 +2,7 @@
 //! gridworld's value map, visits and policy after each update, and the policy to animate.
 
 use super::schema::Algorithm;
-use super::trainer::{PolicyGradient, SCALARS, UpdateReport};
+use super::trainer::{PolicyGradient, UpdateReport, scalars_of};
 use crate::env::cartpole::CartPole;
 use crate::env::gridworld::Gridworld;
 use crate::job::{
@@ -61,6 +61,7 @@ impl TrainingViews for Gridworld {
 pub struct PolicyGradientJob<E: TrainingViews> {
     trainer: PolicyGradient<E>,
     prototype: E,
+    scalars: Vec<ScalarSpec>,
     views: [ViewSpec; 1],
 }
 
@@ -69,16 +70,18 @@ impl<E: TrainingViews> PolicyGradientJob<E> {
         PolicyGradientJob {
             trainer: PolicyGradient::new(algorithm, params, prototype.clone(), seed),
             prototype,
+            scalars: scalars_of(algorithm),
             views: [E::TRAINING_VIEW],
         }
     }
 }
 
-/// A report as the job's step: progress in environment steps, the run ends at `total_steps`.
-pub fn step_report(report: &UpdateReport, total_steps: f64) -> StepReport {
+/// A report of `algorithm`'s as the job's step: progress in environment steps, the run ends at
+/// `total_steps`.
+pub fn step_report(algorithm: Algorithm, report: &UpdateReport, total_steps: f64) -> StepReport {
     StepReport {
         progress: report.env_steps,
-        scalars: report.scalars().to_vec(),
+        scalars: report.scalars_for(algorithm),
         detail: serde_json::to_value(report).expect("reports serialise"),
         views: Vec::new(),
         logs: Vec::new(),
@@ -93,7 +96,7 @@ impl<E: TrainingViews> Job for PolicyGradientJob<E> {
     }
 
     fn scalars(&self) -> &[ScalarSpec] {
-        &SCALARS
+        &self.scalars
     }
 
     fn views(&self) -> &[ViewSpec] {
@@ -110,7 +113,8 @@ impl<E: TrainingViews> Job for PolicyGradientJob<E> {
 
     fn step(&mut self) -> Result<StepReport, JobError> {
         let report = self.trainer.step().map_err(|e| JobError(e.to_string()))?;
-        let mut step = step_report(&report, self.trainer.params().get("total_steps"));
+        let total_steps = self.trainer.params().get("total_steps");
+        let mut step = step_report(self.trainer.algorithm(), &report, total_steps);
         step.views = E::update_views(&mut self.trainer);
         Ok(step)
     }

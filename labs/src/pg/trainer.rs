@@ -76,7 +76,37 @@ pub const SCALARS: [ScalarSpec; 15] = [
     ScalarSpec::new("step_size", "TRPO step size", "coefficients"),
 ];
 
+/// Whether `algorithm`'s updates report `scalar`: each algorithm's own coefficient (PPO-Clip's
+/// clip range, PPO-KL's beta, TRPO's step size) only it does; everything else every one does.
+fn reports(algorithm: Algorithm, scalar: &ScalarSpec) -> bool {
+    match scalar.name {
+        "clip_eps" => algorithm == Algorithm::PpoClip,
+        "beta" => algorithm == Algorithm::PpoKl,
+        "step_size" => algorithm == Algorithm::Trpo,
+        _ => true,
+    }
+}
+
+/// The scalars `algorithm`'s updates report, in `SCALARS`' order: no chart, column or series
+/// is declared that the run would leave empty.
+pub fn scalars_of(algorithm: Algorithm) -> Vec<ScalarSpec> {
+    SCALARS
+        .into_iter()
+        .filter(|scalar| reports(algorithm, scalar))
+        .collect()
+}
+
 impl UpdateReport {
+    /// The figures of `scalars_of(algorithm)`, in its order.
+    pub fn scalars_for(&self, algorithm: Algorithm) -> Vec<Option<f64>> {
+        SCALARS
+            .iter()
+            .zip(self.scalars())
+            .filter(|(scalar, _)| reports(algorithm, scalar))
+            .map(|(_, value)| value)
+            .collect()
+    }
+
     /// Each of `SCALARS`' figures; None where it does not apply (yet) or is not finite.
     pub fn scalars(&self) -> [Option<f64>; 15] {
         [

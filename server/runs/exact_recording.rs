@@ -191,6 +191,18 @@ pub fn is_recorded(lab: ExactLab) -> bool {
     !matches!(lab, ExactLab::Theory(TheoryLab::Clip | TheoryLab::GaeBias))
 }
 
+/// The names of the labs whose answers are recorded, for an error that lists them.
+pub fn recorded_names() -> String {
+    super::registry::LABS
+        .iter()
+        .filter_map(|spec| match spec.page {
+            Page::Exact(lab) | Page::Gae(lab) if is_recorded(lab) => Some(lab.name()),
+            _ => None,
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 /// The figures of `lab`'s answer; None for a lab that is not recorded.
 pub fn figures(lab: ExactLab, answer: &Value) -> Option<Result<Figures, Refused>> {
     let policy = |key: &str| policy_rows(&answer[key]);

@@ -113,12 +113,12 @@ pub async fn record(
     Path(name): Path<String>,
     body: Result<Json<ComputeRequest>, JsonRejection>,
 ) -> Result<Json<Value>, ApiError> {
-    let recorded = "is, surrogate, compounding, apprenticeship";
+    let recorded = exact_recording::recorded_names();
     let lab = ExactLab::named(&name)
         .filter(|&lab| exact_recording::is_recorded(lab))
         .ok_or_else(|| {
             let why = format!("'{name}' is not an exact lab whose answers are recorded");
-            FieldError::new("lab", json!(name), recorded, why)
+            FieldError::new("lab", json!(name), &recorded, why)
         })?;
     let Json(request) = body.map_err(body_error)?;
     let target = state

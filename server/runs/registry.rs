@@ -777,7 +777,7 @@ fn layout_of(inputs: &JobInputs) -> Result<GridLayout, Refused> {
 
 fn value_iteration_job(inputs: &JobInputs) -> Result<Box<dyn Job>, Refused> {
     Ok(Box::new(ValueIterationJob::new(
-        layout_of(inputs)?.model(),
+        layout_of(inputs)?,
         inputs.params.clone(),
     )))
 }

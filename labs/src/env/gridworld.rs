@@ -19,6 +19,8 @@ use std::sync::Arc;
 pub const ACTION_NAMES: [&str; 4] = ["up", "right", "down", "left"];
 /// Row and column change of each action.
 const MOVES: [(isize, isize); 4] = [(-1, 0), (0, 1), (1, 0), (0, -1)];
+/// A gridworld's actions: up, right, down, left.
+pub const GRID_ACTIONS: usize = MOVES.len();
 const DEFAULT_TIME_LIMIT: u32 = 100;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]

@@ -3,6 +3,7 @@
 
 use super::mdp::TabularMdp;
 use super::policy_evaluation::{SolveError, check_gamma};
+use crate::env::gridworld::{GRID_ACTIONS, GridLayout};
 use crate::job::{
     GridLayer, GridLayers, Job, JobError, ScalarSpec, StepReport, View, ViewKind, ViewSpec,
 };
@@ -78,7 +79,8 @@ pub fn bellman_sweep(
 /// Value iteration as a lab job, one sweep per step: the residual shrinks by gamma or better
 /// each sweep, and the value map fills in outwards from the goals.
 pub struct ValueIterationJob {
-    mdp: TabularMdp,
+    /// Swept on the layout's own moves, the few cells each reaches, not a dense model.
+    layout: GridLayout,
     params: ParamValues,
     values: DVector<f64>,
     greedy: DMatrix<f64>,
@@ -122,12 +124,12 @@ const VIEWS: [ViewSpec; 1] = [ViewSpec {
 }];
 
 impl ValueIterationJob {
-    pub fn new(mdp: TabularMdp, params: ParamValues) -> Self {
-        let (n, a) = (mdp.n_states(), mdp.n_actions());
+    pub fn new(layout: GridLayout, params: ParamValues) -> Self {
+        let n = layout.n_states();
         ValueIterationJob {
             values: DVector::zeros(n),
-            greedy: DMatrix::zeros(n, a),
-            mdp,
+            greedy: DMatrix::zeros(n, GRID_ACTIONS),
+            layout,
             params,
             sweeps: 0,
         }
@@ -157,10 +159,10 @@ impl Job for ValueIterationJob {
 
     fn step(&mut self) -> Result<StepReport, JobError> {
         let gamma = self.params.get("gamma");
-        let (values, residual) = bellman_sweep(&self.mdp, &self.values, gamma);
+        let (values, residual) = bellman_sweep(&self.layout, &self.values, gamma);
         self.values = values;
         self.sweeps += 1;
-        let q = self.mdp.q_from_values(&self.values, gamma);
+        let q = self.layout.q_from_values(&self.values, gamma);
         let greedy = TabularMdp::greedy_policy(&q);
         let changes = (0..greedy.nrows())
             .filter(|&s| greedy.row(s) != self.greedy.row(s))
@@ -183,7 +185,7 @@ impl Job for ValueIterationJob {
             ),
             ..GridLayers::default()
         };
-        let start_value = self.mdp.start.dot(&self.values);
+        let start_value = self.layout.start_distribution().dot(&self.values);
         Ok(StepReport {
             progress: self.sweeps,
             scalars: vec![Some(residual), Some(start_value), Some(changes as f64)],
@@ -198,7 +200,7 @@ impl Job for ValueIterationJob {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::env::gridworld::{GridLayout, GridMap};
+    use crate::env::gridworld::GridMap;
 
     /// The gridworld's own sparse Q is the dense model's: the same optimal values and the same
     /// greedy policy on every shipped map, at its slip and with more slip.
@@ -257,7 +259,10 @@ mod tests {
         let mut params = ParamValues::defaults(schema());
         params.set("tolerance", 1e-9).unwrap();
         params.set("gamma", 0.9).unwrap();
-        let mut job = ValueIterationJob::new(mdp.clone(), params);
+        let mut job = ValueIterationJob::new(
+            GridLayout::new(crate::env::maps::named("maze").unwrap()),
+            params,
+        );
         let mut residuals = Vec::new();
         let last = loop {
             let step = job.step().unwrap();
@@ -286,11 +291,10 @@ mod tests {
     #[test]
     fn the_job_fails_with_a_reason_when_values_never_converge() {
         let map = GridMap::parse("step_reward = -1\nS.#G").unwrap();
-        let mdp = GridLayout::new(map).model();
         let mut params = ParamValues::defaults(schema());
         params.set("gamma", 1.0).unwrap();
         params.set("max_sweeps", 50.0).unwrap();
-        let mut job = ValueIterationJob::new(mdp, params);
+        let mut job = ValueIterationJob::new(GridLayout::new(map), params);
         let error = (0..50).find_map(|_| job.step().err()).expect("an error");
         assert!(error.0.contains("did not converge in 50 sweeps"), "{error}");
     }

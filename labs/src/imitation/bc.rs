@@ -42,6 +42,15 @@ impl Dataset {
         self.acts.is_empty()
     }
 
+    /// The gridworld states (a recorded observation's number) the dataset has a label for, in
+    /// order, each once.
+    pub fn labelled_states(&self) -> Vec<usize> {
+        let mut states: Vec<usize> = self.obs.iter().map(|o| o[0] as usize).collect();
+        states.sort_unstable();
+        states.dedup();
+        states
+    }
+
     /// n(s, a): how often each gridworld state (a recorded observation's number) was shown
     /// with each action.
     pub fn state_action_counts(&self, n_states: usize, n_actions: usize) -> DMatrix<f64> {

@@ -713,12 +713,9 @@ impl DaggerSession {
         let DaggerKind::Grid { dagger, .. } = &self.kind else {
             return None;
         };
-        let mut labelled: Vec<usize> = dagger.data.obs.iter().map(|o| o[0] as usize).collect();
-        labelled.sort_unstable();
-        labelled.dedup();
         Some(crate::job::GridLayers {
             policy: Some(dagger.learner.rows()),
-            highlighted: labelled,
+            highlighted: dagger.data.labelled_states(),
             ..crate::job::GridLayers::default()
         })
     }

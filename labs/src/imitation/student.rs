@@ -170,12 +170,9 @@ impl StudentDagger {
         let data = self.aggregate(labels);
         let mut learner = GridClone::for_layout(&lab.layout, &self.params);
         learner.fit(&data, &mut self.report_rng(round));
-        let mut framed: Vec<usize> = data.obs.iter().map(|o| o[0] as usize).collect();
-        framed.sort_unstable();
-        framed.dedup();
         Some(GridLayers {
             policy: Some(learner.rows()),
-            highlighted: framed,
+            highlighted: data.labelled_states(),
             ..GridLayers::default()
         })
     }
@@ -389,9 +386,10 @@ mod tests {
         }
         let layers = dagger.learner_on_the_map(2, &labels).unwrap();
         let data = dagger.aggregate(&labels);
-        let mut labelled: Vec<usize> = data.obs.iter().map(|o| o[0] as usize).collect();
-        labelled.sort_unstable();
-        labelled.dedup();
+        let counts = data.state_action_counts(layout.n_states(), 4);
+        let labelled: Vec<usize> = (0..layout.n_states())
+            .filter(|&s| counts.row(s).sum() > 0.0)
+            .collect();
         assert_eq!(layers.highlighted, labelled);
         let policy = layers.policy.unwrap();
         assert_eq!(policy.len(), layout.n_states());

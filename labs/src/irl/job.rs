@@ -193,11 +193,8 @@ impl Job for IrlJob {
         if ended.is_some() {
             detail["summary"] = self.session.summary();
             if let Some(changed) = &self.transfer {
-                let moved = self.session.transfer(changed);
-                views.push((
-                    VIEWS[4].name,
-                    View::Grid(on_the_changed_map(changed, &moved)),
-                ));
+                let (moved, on_the_changed_map) = self.session.transfer_with_map(changed);
+                views.push((VIEWS[4].name, View::Grid(on_the_changed_map)));
                 detail["summary"]["transfer"] = moved;
             }
             logs = end_lines(&detail["summary"]);
@@ -214,27 +211,6 @@ impl Job for IrlJob {
             logs,
             ended,
         })
-    }
-}
-
-/// The recovered reward taken to `changed` and the policy it gives there, on that map.
-fn on_the_changed_map(changed: &GridLayout, moved: &serde_json::Value) -> GridLayers {
-    let reward = moved["reward_map"]
-        .as_array()
-        .into_iter()
-        .flatten()
-        .flat_map(|row| {
-            row.as_array()
-                .into_iter()
-                .flatten()
-                .filter_map(|v| v.as_f64())
-        })
-        .collect();
-    GridLayers {
-        reward: Some(reward),
-        policy: serde_json::from_value(moved["irl_policy"].clone()).ok(),
-        rows: Some(changed.map.rows()),
-        ..GridLayers::default()
     }
 }
 

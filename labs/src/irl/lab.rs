@@ -7,6 +7,7 @@ use super::maxent::{IterationReport, MaxEntIrl, StoppingRule};
 use crate::env::gridworld::{Cell, Features, GridLayout};
 use crate::imitation::bc::{Dataset, Imitator, TabularClone};
 use crate::imitation::trajectory::{Trajectory, validate};
+use crate::job::GridLayers;
 use crate::params::{ParamSpec, ParamValues};
 use crate::tabular::soft_value_iteration::{occupancy, soft_value_iteration};
 use nalgebra::{DMatrix, DVector};
@@ -571,6 +572,12 @@ impl IrlSession {
     /// demonstrations (its table followed cell by cell), each's true expected return over the
     /// horizon, exactly.
     pub fn transfer(&self, changed: &GridLayout) -> Value {
+        self.transfer_with_map(changed).0
+    }
+
+    /// `transfer`'s figures, and the recovered reward over the floor of `changed` with the
+    /// policy it gives there, as layers on that map.
+    pub fn transfer_with_map(&self, changed: &GridLayout) -> (Value, GridLayers) {
         let horizon = self.irl.horizon();
         let dynamics = changed.slip_dynamics();
         let start = changed.start_distribution();
@@ -583,7 +590,8 @@ impl IrlSession {
         let optimal_for = |reward: &DVector<f64>| {
             soft_value_iteration(&dynamics, &(reward * 1e3), horizon, 1.0).policy
         };
-        let irl_policy = optimal_for(&self.reward_on(changed));
+        let reward = self.reward_on(changed);
+        let irl_policy = optimal_for(&reward);
         let expert_policy = optimal_for(&truth);
         let clone = self.clone_on(changed);
         let clone_policy = vec![clone.clone(); horizon];
@@ -593,14 +601,22 @@ impl IrlSession {
                 .map(|r| r.iter().copied().collect())
                 .collect()
         };
-        json!({
-            "reward_map": on_the_map(changed, &over_the_floor(changed, &self.reward_on(changed))),
+        let floor_reward = over_the_floor(changed, &reward);
+        let figures = json!({
+            "reward_map": on_the_map(changed, &floor_reward),
             "irl_return": true_return(&irl_policy),
             "expert_return": true_return(&expert_policy),
             "clone_return": true_return(&clone_policy),
             "irl_policy": stationary(&irl_policy),
             "clone_policy": stationary(&clone_policy),
-        })
+        });
+        let layers = GridLayers {
+            reward: Some(floor_reward.iter().copied().collect()),
+            policy: Some(stationary(&irl_policy)),
+            rows: Some(changed.map.rows()),
+            ..GridLayers::default()
+        };
+        (figures, layers)
     }
 
     /// Behavioral cloning of the demonstrations, its table carried to `changed` cell by cell

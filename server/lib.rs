@@ -3,6 +3,7 @@
 
 pub mod cli;
 pub mod error;
+pub mod homework;
 pub mod imitation_npz;
 pub mod recording;
 pub mod runs;

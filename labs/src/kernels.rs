@@ -74,3 +74,12 @@ pub fn on_this_processor() -> KernelPaths {
         },
     }
 }
+
+/// The processor's model name as the operating system gives it ("unknown" where it does not).
+pub fn processor_model() -> String {
+    let cpuinfo = std::fs::read_to_string("/proc/cpuinfo").unwrap_or_default();
+    cpuinfo
+        .lines()
+        .find_map(|line| line.strip_prefix("model name")?.split_once(':'))
+        .map_or("unknown".to_string(), |(_, name)| name.trim().to_string())
+}

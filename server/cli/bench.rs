@@ -56,12 +56,7 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
 
 /// The processor the figures were measured on, and the instruction set each kernel ran.
 fn machine() -> Value {
-    let cpuinfo = std::fs::read_to_string("/proc/cpuinfo").unwrap_or_default();
-    let model = cpuinfo
-        .lines()
-        .find_map(|line| line.strip_prefix("model name")?.split_once(':'))
-        .map_or("unknown", |(_, name)| name.trim());
-    json!({ "cpu": model, "kernels": labs::kernels::on_this_processor() })
+    json!({ "cpu": labs::kernels::processor_model(), "kernels": labs::kernels::on_this_processor() })
 }
 
 /// The figures of `groups`, printed; a measurement that fails says why.

@@ -197,6 +197,7 @@ pub fn classroom(seconds: u64) -> Result<Value, String> {
         rerun: None,
         rate: crate::web::rate::RateLimit::per_second(1e9),
         classroom: std::sync::Arc::new(crate::web::instructor::Classroom::without_instructor()),
+        homework: Arc::new(crate::homework::Homework::lecture()),
     };
     let listener = server
         .block_on(tokio::net::TcpListener::bind("127.0.0.1:0"))

@@ -3,6 +3,7 @@
 
 mod bench;
 mod gae;
+mod homework;
 mod imitation;
 mod irl;
 mod load_bench;
@@ -93,6 +94,9 @@ pub enum Command {
     Gae(gae::GaeArgs),
     /// Measure the engine's speed and print the figures.
     Bench(bench::BenchArgs),
+    /// Homework: verify a student's submission by rerunning its runs, and grade it.
+    #[command(subcommand)]
+    Homework(homework::HomeworkCommand),
 }
 
 /// The whole command line: the tools, `theory LAB` for each theory lab, and `NAME` for each
@@ -205,5 +209,6 @@ pub fn run(matches: ArgMatches) -> Result<(), CliError> {
         Command::Train(args) => train::run(&args),
         Command::Gae(_) => gae::run(std::io::stdin().lock()),
         Command::Bench(args) => bench::run(&args),
+        Command::Homework(command) => homework::run(&command),
     }
 }

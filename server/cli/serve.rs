@@ -53,6 +53,10 @@ pub struct ServeArgs {
     /// Largest request body, in KiB (a file of demonstrations is the largest thing sent).
     #[arg(long, default_value_t = 8192)]
     pub max_request_kb: usize,
+    /// The homework: an assignment file (TOML, as labs/assignments/lecture.toml) whose tasks
+    /// each lab page shows and the server checks [default: the lecture's own]
+    #[arg(long, value_name = "FILE")]
+    pub assignment: Option<PathBuf>,
 }
 
 /// Where the data of a server started without `--data-dir` lives: a `./data` that an earlier
@@ -105,6 +109,7 @@ pub fn run(args: ServeArgs) -> Result<(), CliError> {
         forget_runs_after_seconds: args.forget_runs_after_seconds,
         max_requests_per_second: args.max_requests_per_second,
         max_recording_kb: args.max_recording_kb,
+        assignment: args.assignment,
     })
     .map_err(CliError::Failed)
 }

@@ -79,6 +79,7 @@ pub fn watched_run() -> Result<Value, String> {
         rerun: None,
         rate: crate::web::rate::RateLimit::per_second(1e9),
         classroom: std::sync::Arc::new(crate::web::instructor::Classroom::without_instructor()),
+        homework: Arc::new(crate::homework::Homework::lecture()),
     };
     let config = request()
         .validate(&|_| Err("a saved map".into()))

@@ -2,10 +2,11 @@
 //! metrics as CSV (the columns its job declared), its summary, and the command line that reruns
 //! it, plus a PNG of the charts.
 
-use super::Run;
 use super::catalogue::RunConfig;
+use super::{Run, RunState};
 use labs::job::ScalarSpec;
 use serde_json::Value;
+use std::collections::BTreeMap;
 use std::io::Write;
 use std::sync::Arc;
 use zip::write::SimpleFileOptions;
@@ -138,32 +139,55 @@ impl<W: Write + std::io::Seek> Zip<W> {
         Ok(self.zip.finish()?)
     }
 
-    /// A run's folder: configuration, metrics, summary, the command that reruns it, and the
-    /// map, changed map and demonstrations it needs. Its command.
+    /// A run's folder (see `run_folder`) under `dir`. Its command.
     fn add_run(&mut self, dir: &str, run: &Run) -> Result<String, BundleError> {
-        let summary = run.summary();
-        let config = serde_json::json!({ "request": summary.config, "params": summary.params, "changes": summary.changes });
-        self.add(format!("{dir}/config.json"), pretty(&config).as_bytes())?;
-        self.add(format!("{dir}/metrics.csv"), metrics_csv(run).as_bytes())?;
-        self.add(format!("{dir}/summary.json"), pretty(&summary).as_bytes())?;
-        let command = command_line(&run.config, &summary.changes);
-        self.add(
-            format!("{dir}/command.txt"),
-            format!("{command}\n").as_bytes(),
-        )?;
-        if let Some(map) = &run.config.grid {
-            self.add(format!("{dir}/map.txt"), map.to_text().as_bytes())?;
+        let files = run_folder(run, None);
+        for (name, text) in &files {
+            self.add(format!("{dir}/{name}"), text.as_bytes())?;
         }
-        if let Some(changed) = &run.config.transfer {
-            let file = format!("{dir}/{TRANSFER_MAP_FILE}");
-            self.add(file, changed.to_text().as_bytes())?;
-        }
-        if let Some(demonstrations) = &run.config.demonstrations {
-            let file = pretty(&demonstrations.file);
-            self.add(format!("{dir}/{DEMONSTRATIONS_FILE}"), file.as_bytes())?;
-        }
-        Ok(command)
+        Ok(files[COMMAND_FILE].trim_end().to_string())
     }
+}
+
+/// The file in a run's folder that holds the command line that reruns it.
+pub const COMMAND_FILE: &str = "command.txt";
+
+/// A run's folder, file name to text: configuration (as requested, the parameters it started
+/// with and ended with, and its live changes), metrics, summary, the command that reruns it,
+/// and the map, changed map and demonstrations that command needs. `ending`: how the run
+/// ends, for a folder written as it ends (before its state says so).
+pub fn run_folder(
+    run: &Run,
+    ending: Option<(RunState, Option<String>)>,
+) -> BTreeMap<String, String> {
+    let mut summary = run.summary();
+    if let Some((state, message)) = ending {
+        (summary.state, summary.message) = (state, message);
+    }
+    let started_with: BTreeMap<&str, f64> = run.config.params.iter().collect();
+    let config = serde_json::json!({
+        "request": summary.config, "started_with": started_with, "params": summary.params,
+        "changes": summary.changes,
+    });
+    let mut files = BTreeMap::new();
+    files.insert("config.json".to_string(), pretty(&config));
+    files.insert("metrics.csv".to_string(), metrics_csv(run));
+    files.insert("summary.json".to_string(), pretty(&summary));
+    let command = command_line(&run.config, &summary.changes);
+    files.insert(COMMAND_FILE.to_string(), format!("{command}\n"));
+    if let Some(map) = &run.config.grid {
+        files.insert("map.txt".to_string(), map.to_text());
+    }
+    if let Some(changed) = &run.config.transfer {
+        files.insert(TRANSFER_MAP_FILE.to_string(), changed.to_text());
+    }
+    if let Some(demonstrations) = &run.config.demonstrations {
+        files.insert(
+            DEMONSTRATIONS_FILE.to_string(),
+            pretty(&demonstrations.file),
+        );
+    }
+    files
 }
 
 pub fn bundle(runs: &[Arc<Run>], charts_png: Option<&[u8]>) -> Result<Vec<u8>, BundleError> {

@@ -53,8 +53,10 @@ fn open_recording(run: &Run, recording: Option<&Recording>) {
     }
 }
 
-/// Notes in the store how the run ended: its state, progress and last mean return.
-fn list_outcome(run: &Run, recording: Option<&Recording>, state: RunState) {
+/// Notes in the store how the run ended: its state, progress and last mean return, and its
+/// folder as a bundle holds it, the evidence homework is checked on.
+fn list_outcome(run: &Run, recording: Option<&Recording>, ending: (RunState, Option<String>)) {
+    let state = ending.0;
     let Some(store) = recording.and_then(|r| r.store.as_ref()) else {
         return;
     };
@@ -69,6 +71,10 @@ fn list_outcome(run: &Run, recording: Option<&Recording>, state: RunState) {
     };
     if let Err(error) = store.finish_recording(&run.id, &outcome) {
         publish_error(run, format!("the run's outcome is not listed: {error}"));
+    }
+    let folder = super::export::run_folder(run, Some(ending));
+    if let Err(error) = store.save_run_result(&run.id, &run.owner, &folder) {
+        publish_error(run, format!("the run's result is not kept: {error}"));
     }
 }
 
@@ -198,7 +204,7 @@ pub(super) fn proceed(run: &Arc<Run>, mut execution: Execution) {
         recorder.log_text(run.updates() as u64, &ending.to_lowercase());
         recorder.clone().finish();
     }
-    list_outcome(run, execution.recording.as_ref(), outcome.0);
+    list_outcome(run, execution.recording.as_ref(), outcome.clone());
     run.set_state(outcome.0, outcome.1);
     run.close();
 }

@@ -2,6 +2,7 @@
 //! directory. Every write is committed with full sync before the caller is told it is saved.
 
 pub mod dagger;
+pub mod homework;
 pub mod inventory;
 
 use rusqlite::{Connection, OptionalExtension, params};
@@ -10,7 +11,7 @@ use std::sync::Mutex;
 
 /// The schema's history, oldest first: a database at `PRAGMA user_version = n` has had the
 /// first n applied. Never edit one that has shipped; add the next.
-const MIGRATIONS: [&str; 8] = [
+const MIGRATIONS: [&str; 9] = [
     "CREATE TABLE IF NOT EXISTS maps (name TEXT PRIMARY KEY, text TEXT NOT NULL, saved_at TEXT NOT NULL);
      CREATE TABLE IF NOT EXISTS presets (lab TEXT NOT NULL, name TEXT NOT NULL, query TEXT NOT NULL,
          saved_at TEXT NOT NULL, PRIMARY KEY (lab, name));
@@ -56,6 +57,14 @@ const MIGRATIONS: [&str; 8] = [
     // The command line that reruns a run, kept when it ends: a student's bundle carries it
     // after the run has left memory.
     "ALTER TABLE recordings ADD COLUMN command TEXT;",
+    // Homework's evidence: each run's folder as it ended (kept when its recording is removed),
+    // each task's answer, and the submissions imported from students' own machines.
+    "CREATE TABLE run_results (id TEXT PRIMARY KEY, owner TEXT NOT NULL, files TEXT NOT NULL,
+         ended_at TEXT NOT NULL);
+     CREATE TABLE homework_answers (owner TEXT NOT NULL, task TEXT NOT NULL, value REAL NOT NULL,
+         answered_at TEXT NOT NULL, PRIMARY KEY (owner, task));
+     CREATE TABLE submissions (id INTEGER PRIMARY KEY AUTOINCREMENT, student TEXT NOT NULL,
+         verified INTEGER NOT NULL, report TEXT NOT NULL, imported_at TEXT NOT NULL);",
 ];
 
 /// Applies the migrations the database has not had yet, each in one transaction.

@@ -101,7 +101,7 @@ fn not_found() -> ApiError {
 }
 
 /// The instructor's answer, or 404 for everybody else.
-fn instructor_only(state: &AppState, headers: &HeaderMap) -> Result<(), ApiError> {
+pub(super) fn instructor_only(state: &AppState, headers: &HeaderMap) -> Result<(), ApiError> {
     if is_instructor(state, headers) {
         Ok(())
     } else {

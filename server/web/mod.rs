@@ -3,6 +3,7 @@
 
 pub mod api;
 mod assets;
+mod gradebook;
 pub mod instructor;
 mod origin;
 pub mod pages;
@@ -41,6 +42,8 @@ pub struct ServerOptions {
     pub forget_runs_after_seconds: u64,
     pub max_requests_per_second: f64,
     pub max_recording_kb: u64,
+    /// The homework's assignment file; None: the lecture's own.
+    pub assignment: Option<std::path::PathBuf>,
 }
 
 #[derive(Clone)]
@@ -53,6 +56,8 @@ pub struct AppState {
     pub rate: Arc<rate::RateLimit>,
     /// The instructor's token (printed at start) and the run shown to the class.
     pub classroom: Arc<instructor::Classroom>,
+    /// The assignment every session's work is checked against.
+    pub homework: Arc<crate::homework::Homework>,
 }
 
 /// Every lab's page at the path the registry gives it.
@@ -144,6 +149,17 @@ pub fn router(state: AppState) -> Router {
         )
         .route("/api/instructor/class-run", post(instructor::class_run))
         .route("/api/instructor/sessions", get(instructor::holdings))
+        .route("/api/instructor/gradebook", get(gradebook::sheet))
+        .route("/api/instructor/gradebook.csv", get(gradebook::csv))
+        .route("/api/instructor/submissions", post(gradebook::import))
+        .route(
+            "/api/instructor/evidence/{kind}/{id}",
+            get(gradebook::evidence),
+        )
+        .route("/homework", get(pages::homework))
+        .route("/api/homework", get(api::homework::show))
+        .route("/api/homework/{task}/answer", post(api::homework::answer))
+        .route("/api/homework/submission", get(api::homework::submission))
         .route("/api/shown", get(instructor::shown))
         .route("/api/shown/ws", get(ws::shown_run_socket))
         .route("/follow", get(pages::follow))

@@ -138,6 +138,10 @@ struct RecordingsPage {
 #[template(path = "follow.html")]
 struct FollowPage;
 
+#[derive(Template)]
+#[template(path = "homework.html")]
+struct HomeworkPage;
+
 pub fn render(page: impl Template) -> Response {
     match page.render() {
         Ok(html) => Html(html).into_response(),
@@ -169,6 +173,12 @@ fn sheet(lab: &LabSpec) -> String {
 
 pub async fn home() -> Response {
     render(HomePage { groups: nav() })
+}
+
+/// Every homework task with its points and its state for this session (drawn by homework.js
+/// from `/api/homework`).
+pub async fn homework() -> Response {
+    render(HomeworkPage)
 }
 
 /// The run the instructor shows the class, followed live.

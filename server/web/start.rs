@@ -22,6 +22,8 @@ async fn shutdown_signal() {
 
 pub fn serve(args: ServerOptions) -> Result<(), String> {
     crate::runs::pool::a_heap_per_thread();
+    let homework = crate::homework::Homework::load(args.assignment.as_deref())
+        .map_err(|e| format!("--assignment: {e}"))?;
     let runtime = tokio::runtime::Runtime::new()
         .map_err(|e| format!("cannot start the async runtime: {e}"))?;
     let rerun = if args.no_rerun {
@@ -58,6 +60,7 @@ pub fn serve(args: ServerOptions) -> Result<(), String> {
         rerun,
         rate: rate::RateLimit::per_second(args.max_requests_per_second),
         classroom: Arc::new(instructor::Classroom::with_instructor(crate::random_id())),
+        homework: Arc::new(homework),
     };
     let runs = state.runs.clone();
     runtime.block_on(async move {
@@ -82,6 +85,13 @@ pub fn serve(args: ServerOptions) -> Result<(), String> {
             );
         }
         println!("Data: {} (runs, demonstrations, maps and recordings)", args.data_dir.display());
+        let assignment = &state.homework.assignment;
+        println!(
+            "Homework: {} ({} tasks, {} points) at http://{local}/homework",
+            assignment.title,
+            assignment.tasks.len(),
+            assignment.total_points()
+        );
         if let Some(token) = state.classroom.token() {
             println!("Instructor (keep this link to yourself): http://{local}/instructor?token={token}");
         }

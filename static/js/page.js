@@ -16,6 +16,13 @@ if (presetBar) {
   import('/static/js/presets.js').then(({ createPresetBar }) => createPresetBar(presetBar, presetBar.dataset.lab));
 }
 
+// A lab page shows its homework tasks below its sheet; the homework page lists them all.
+const sheet = document.querySelector('details.sheet');
+const homework = document.getElementById('homework');
+if (sheet || homework) {
+  import('/static/js/homework.js').then(({ showHomework }) => showHomework(sheet, homework));
+}
+
 // A link that carries a configuration (a preset, a copied address) opens straight on the lab:
 // its sheet starts folded, one click away.
 if (location.search) {

@@ -25,14 +25,26 @@ export function openSocket(path, handlers) {
   };
 }
 
+// Announced on the window when the server may hold new evidence for homework (a run ended,
+// something was saved): the homework panel checks its tasks again.
+export const EVIDENCE_EVENT = 'policylab:evidence';
+const evidenceChanged = () => window.dispatchEvent(new Event(EVIDENCE_EVENT));
+
 export async function postJson(url, body) {
   const response = await fetch(url, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify(body) });
   const data = await response.json().catch(() => ({}));
   if (!response.ok) throw new Error(data.error ? `${data.field}: ${data.error} (allowed: ${data.allowed})` : response.statusText);
+  evidenceChanged();
   return data;
 }
 
+const OVER = ['finished', 'stopped', 'failed'];
+
 // The WebSocket of one run: events in, dispatched by type; controls out.
 export function connectRun(runId, handlers) {
-  return openSocket(`/api/runs/${runId}/ws`, handlers);
+  const state = (event) => {
+    if (OVER.includes(event.state)) evidenceChanged();
+    if (handlers.state) handlers.state(event);
+  };
+  return openSocket(`/api/runs/${runId}/ws`, { ...handlers, state });
 }

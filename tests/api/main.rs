@@ -11,6 +11,7 @@ use std::time::{Duration, Instant};
 use tokio_tungstenite::tungstenite::Message;
 
 mod compute;
+mod homework;
 mod instructor;
 mod limits;
 mod runs;

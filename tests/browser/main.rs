@@ -17,6 +17,7 @@ use std::time::{Duration, Instant};
 mod accessibility;
 mod gae;
 mod home;
+mod homework;
 mod imitation;
 mod instructor;
 mod inverse_rl;

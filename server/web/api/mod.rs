@@ -14,6 +14,7 @@ pub mod compute;
 pub mod dagger;
 pub mod demonstrations;
 pub mod exact;
+pub mod homework;
 pub mod maps;
 pub mod presets;
 pub mod recordings;

@@ -1,0 +1,381 @@
+//! Homework over HTTP: tasks completed by a session's own runs and answers, checked by the
+//! server; the instructor's sheet and CSV; a submission verified by rerunning its runs, and
+//! refused, naming the run, once a metric in it is edited.
+
+use super::*;
+
+const ASSIGNMENT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/homework.toml");
+
+fn start() -> Server {
+    Server::start_with(&["--no-rerun", "--assignment", ASSIGNMENT])
+}
+
+/// Each task's status by id, as `/api/homework` gives it to `client`.
+async fn statuses(server: &Server, client: &reqwest::Client) -> Vec<(String, String)> {
+    let homework = common::json_of(client.get(server.url("/api/homework"))).await;
+    homework["tasks"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|t| {
+            (
+                t["id"].as_str().unwrap().into(),
+                t["status"].as_str().unwrap().into(),
+            )
+        })
+        .collect()
+}
+
+fn status_of<'a>(statuses: &'a [(String, String)], task: &str) -> &'a str {
+    &statuses.iter().find(|(id, _)| id == task).unwrap().1
+}
+
+async fn task(server: &Server, client: &reqwest::Client, id: &str) -> Value {
+    let homework = common::json_of(client.get(server.url("/api/homework"))).await;
+    homework["tasks"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|t| t["id"] == id)
+        .unwrap()
+        .clone()
+}
+
+/// The exact variance the IS lab computes for the task's setting, as the lab's page reads it.
+async fn exact_variance(server: &Server) -> f64 {
+    let body = json!({"map": "small", "params": {"mix": 0.3, "horizon": 20}});
+    let figures = server.post_json("/api/theory/is", &body).await;
+    figures["horizons"][19]["exact_variance"].as_f64().unwrap()
+}
+
+fn instructor(server: &Server, path: &str) -> reqwest::RequestBuilder {
+    reqwest::Client::new()
+        .get(server.url(path))
+        .header("x-instructor-token", &server.instructor_token)
+}
+
+#[tokio::test]
+async fn a_task_is_done_by_the_sessions_own_evidence_and_by_no_request_that_claims_it() {
+    let server = start();
+    server.go_by("Ada").await;
+    let (_, bob) = common::named_session(&server, "Bob").await;
+    let ada = server.client();
+    assert!(
+        statuses(&server, &ada)
+            .await
+            .iter()
+            .all(|(_, s)| s == "todo")
+    );
+
+    // Requests that claim a task are refused, and change nothing.
+    let claim = json!({"status": "done", "tasks": [{"id": "short-ppo", "status": "done"}]});
+    for method in [Method::POST, Method::PUT, Method::PATCH] {
+        let response = ada
+            .request(method.clone(), server.url("/api/homework"))
+            .json(&claim)
+            .send()
+            .await
+            .unwrap();
+        assert_eq!(response.status(), 405, "{method} /api/homework");
+    }
+    let (status, refused) = server
+        .post("/api/homework/short-ppo/answer", json!({"value": 1}))
+        .await;
+    assert_eq!(status, 400);
+    assert!(
+        refused["error"]
+            .as_str()
+            .unwrap()
+            .contains("takes no answer"),
+        "{refused}"
+    );
+    let (status, _) = server
+        .post("/api/homework/short-ppo", json!({"status": "done"}))
+        .await;
+    assert!(status == 404 || status == 405, "{status}");
+
+    // A run stopped before its end does not count where the task wants it run to its end.
+    let short =
+        json!({"env": "cartpole", "algo": "ppo-clip", "params": {"total_steps": 8192}, "seed": 2});
+    let stopped = server.create_run(&short).await;
+    server.stop_run(&stopped).await;
+    server.events_until_over(&stopped).await;
+    assert_eq!(
+        status_of(&statuses(&server, &ada).await, "short-ppo"),
+        "todo"
+    );
+    // Nor does one started outside the task's range of steps.
+    let long = json!({"env": "cartpole", "algo": "ppo-clip", "params": {"total_steps": 10240}});
+    server.run_to_its_end(&long).await;
+    assert_eq!(
+        status_of(&statuses(&server, &ada).await, "short-ppo"),
+        "todo"
+    );
+
+    // Run to its end, it does; the task links the run and its recording.
+    let finished = server.create_run(&short).await;
+    server.events_until_over(&finished).await;
+    let done = task(&server, &ada, "short-ppo").await;
+    assert_eq!(done["status"], "done", "{done}");
+    assert_eq!(done["evidence"][0]["id"], finished.as_str());
+    let recording = done["evidence"][0]["href"].as_str().unwrap();
+    let opened = reqwest::get(server.url(recording)).await.unwrap();
+    assert_eq!(opened.status(), 200, "the recording opens from its link");
+
+    let vi = json!({"env": "gridworld", "map": "small", "algo": "value-iteration"});
+    server.run_to_its_end(&vi).await;
+    let mine = statuses(&server, &ada).await;
+    assert_eq!(status_of(&mine, "value-iteration-converges"), "done");
+    // Another session's tasks are its own.
+    let theirs = statuses(&server, &bob).await;
+    assert!(theirs.iter().all(|(_, s)| s == "todo"), "{theirs:?}");
+}
+
+#[tokio::test]
+async fn an_answer_is_checked_against_the_labs_own_computation_with_the_tasks_tolerance() {
+    let server = start();
+    let exact = exact_variance(&server).await;
+    let (status, wrong) = server
+        .post(
+            "/api/homework/weight-variance/answer",
+            json!({"value": exact * 1.05}),
+        )
+        .await;
+    assert_eq!(status, 200, "{wrong}");
+    assert_eq!(wrong["status"], "wrong");
+    let checked = wrong["checked"].as_str().unwrap();
+    assert!(
+        checked.contains("the exact variance of w at T = 20")
+            && checked.contains("within 2%")
+            && checked.contains("mix = 0.3"),
+        "{checked}"
+    );
+    let (_, right) = server
+        .post(
+            "/api/homework/weight-variance/answer",
+            json!({"value": exact * 1.01}),
+        )
+        .await;
+    assert_eq!(right["status"], "done", "{right}");
+    let (status, refused) = server
+        .post(
+            "/api/homework/weight-variance/answer",
+            json!({"value": "a lot"}),
+        )
+        .await;
+    assert_eq!(status, 400, "{refused}");
+    let (status, refused) = server
+        .post("/api/homework/no-such-task/answer", json!({"value": 1}))
+        .await;
+    assert_eq!(status, 400);
+    assert!(
+        refused["error"]
+            .as_str()
+            .unwrap()
+            .contains("no task 'no-such-task'")
+    );
+}
+
+/// The cells of the instructor's sheet for `student`: task id to (status, points earned).
+fn row_of(sheet: &Value, name: &str) -> Vec<(String, String, u64)> {
+    let student = sheet["students"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|s| s["name"] == name)
+        .unwrap_or_else(|| panic!("no row {name} in {sheet}"));
+    student["cells"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| {
+            (
+                c["id"].as_str().unwrap().to_string(),
+                c["status"].as_str().unwrap().to_string(),
+                c["earned"].as_u64().unwrap(),
+            )
+        })
+        .collect()
+}
+
+#[tokio::test]
+async fn the_grade_sheet_and_its_csv_agree_with_each_sessions_tasks_and_a_submission_verifies() {
+    let server = start();
+    server.go_by("Ada").await;
+    let (_, bob) = common::named_session(&server, "Bob").await;
+    let short =
+        json!({"env": "cartpole", "algo": "ppo-clip", "params": {"total_steps": 4096}, "seed": 5});
+    let run = server.create_run(&short).await;
+    server.events_until_over(&run).await;
+    let exact = exact_variance(&server).await;
+    let (_, _) = server
+        .post(
+            "/api/homework/weight-variance/answer",
+            json!({"value": exact}),
+        )
+        .await;
+    let (_, _) = common::status_and_json(
+        bob.post(server.url("/api/homework/weight-variance/answer"))
+            .json(&json!({"value": 0.0}))
+            .send()
+            .await
+            .unwrap(),
+    )
+    .await;
+
+    // Students see none of it.
+    assert_eq!(
+        server
+            .client()
+            .get(server.url("/api/instructor/gradebook.csv"))
+            .send()
+            .await
+            .unwrap()
+            .status(),
+        404
+    );
+    let sheet: Value = instructor(&server, "/api/instructor/gradebook")
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    for (name, client) in [("Ada", server.client()), ("Bob", bob.clone())] {
+        let cells = row_of(&sheet, name);
+        let seen = statuses(&server, &client).await;
+        let from_sheet: Vec<(String, String)> = cells
+            .iter()
+            .map(|(id, s, _)| (id.clone(), s.clone()))
+            .collect();
+        assert_eq!(from_sheet, seen, "{name}'s row is what {name} sees");
+    }
+    assert_eq!(
+        row_of(&sheet, "Ada")
+            .iter()
+            .map(|c| c.2)
+            .collect::<Vec<_>>(),
+        [0, 2, 5]
+    );
+    assert_eq!(row_of(&sheet, "Bob")[2].1, "wrong");
+    let csv = instructor(&server, "/api/instructor/gradebook.csv")
+        .send()
+        .await
+        .unwrap()
+        .text()
+        .await
+        .unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(
+        lines[0],
+        "student,value-iteration-converges,short-ppo,weight-variance,total"
+    );
+    assert!(lines.contains(&"Ada,0,2,5,7"), "{csv}");
+    assert!(lines.contains(&"Bob,0,0,0,0"), "{csv}");
+
+    // Ada's submission verifies on the command line, and again when the instructor imports it.
+    let zip = server
+        .client()
+        .get(server.url("/api/homework/submission"))
+        .send()
+        .await
+        .unwrap()
+        .bytes()
+        .await
+        .unwrap()
+        .to_vec();
+    let file = server.data.join("ada-submission.zip");
+    std::fs::write(&file, &zip).unwrap();
+    let checked = common::policylab(&[
+        "homework",
+        "check",
+        file.to_str().unwrap(),
+        "--assignment",
+        ASSIGNMENT,
+        "--json",
+    ]);
+    assert!(
+        checked.status.success(),
+        "{}",
+        String::from_utf8_lossy(&checked.stderr)
+    );
+    let report: Value = serde_json::from_slice(&checked.stdout).unwrap();
+    assert_eq!(report["verified"], true, "{report}");
+    assert_eq!(report["points"], 7);
+    assert_eq!(report["runs"][0]["id"], run.as_str());
+
+    let imported: Value = reqwest::Client::new()
+        .post(server.url("/api/instructor/submissions"))
+        .header("x-instructor-token", &server.instructor_token)
+        .header("content-type", "application/zip")
+        .body(zip.clone())
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    assert_eq!(imported["verified"], true, "{imported}");
+    let csv = instructor(&server, "/api/instructor/gradebook.csv")
+        .send()
+        .await
+        .unwrap()
+        .text()
+        .await
+        .unwrap();
+    assert!(
+        csv.contains("\"Ada (submission, verified)\",0,2,5,7"),
+        "{csv}"
+    );
+
+    // One metric edited by hand: refused, naming the run.
+    let edited = edit_one_metric(&zip, &run);
+    let file = server.data.join("ada-edited.zip");
+    std::fs::write(&file, &edited).unwrap();
+    let checked = common::policylab(&[
+        "homework",
+        "check",
+        file.to_str().unwrap(),
+        "--assignment",
+        ASSIGNMENT,
+        "--json",
+    ]);
+    assert!(!checked.status.success(), "an edited submission is refused");
+    let report: Value = serde_json::from_slice(&checked.stdout).unwrap();
+    assert_eq!(report["verified"], false);
+    let refusal = report["refused"][0].as_str().unwrap();
+    assert!(refusal.contains(&format!("run {run}")), "{refusal}");
+    assert!(String::from_utf8_lossy(&checked.stderr).contains(&run));
+    assert_eq!(
+        report["points"], 5,
+        "the edited run earns nothing; the answer still does"
+    );
+}
+
+/// The submission with the first update's value loss of run `id` changed in its metrics.
+fn edit_one_metric(zip: &[u8], id: &str) -> Vec<u8> {
+    use std::io::{Read, Write};
+    let mut archive = zip::ZipArchive::new(std::io::Cursor::new(zip.to_vec())).unwrap();
+    let mut out = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
+    let target = format!("runs/{id}/metrics.csv");
+    for index in 0..archive.len() {
+        let mut entry = archive.by_index(index).unwrap();
+        let name = entry.name().unwrap().to_string();
+        let mut text = String::new();
+        entry.read_to_string(&mut text).unwrap();
+        if name == target {
+            let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+            let header: Vec<&str> = lines[0].split(',').collect();
+            let column = header.iter().position(|c| *c == "value_loss").unwrap();
+            let mut cells: Vec<String> = lines[1].split(',').map(str::to_string).collect();
+            let value: f64 = cells[column].parse().unwrap();
+            cells[column] = (value * 0.9).to_string();
+            lines[1] = cells.join(",");
+            text = lines.join("\n") + "\n";
+        }
+        out.start_file(name, zip::write::SimpleFileOptions::default())
+            .unwrap();
+        out.write_all(text.as_bytes()).unwrap();
+    }
+    out.finish().unwrap().into_inner()
+}

@@ -5,9 +5,9 @@
 mod common;
 
 use common::{Server, policylab, policylab_json_lines};
-use rerun::external::re_log_encoding::DecoderApp;
-use rerun::external::re_log_types::StoreKind;
-use rerun::log::{Chunk, LogMsg};
+use re_sdk::external::re_log_encoding::DecoderApp;
+use re_sdk::external::re_log_types::StoreKind;
+use re_sdk::log::{Chunk, LogMsg};
 use serde_json::{Value, json};
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;

@@ -6,7 +6,7 @@
 
 use super::grid;
 use labs::job::{GridLayer, JobOutline, ViewKind, ViewSpec};
-use rerun::blueprint::{
+use re_sdk::blueprint::{
     Blueprint, ContainerLike, Grid, Horizontal, Spatial2DView, TextLogView, TimeSeriesView,
     Vertical,
 };

@@ -4,7 +4,7 @@
 //! the states its demonstrations cover, and that moment written to the log.
 
 use labs::job::CartPoleReplay;
-use rerun::RecordingStream;
+use re_sdk::RecordingStream;
 
 const INSIDE: [u8; 3] = [0x00, 0x72, 0xb2];
 const OUTSIDE: [u8; 3] = [0xd5, 0x5e, 0x00];
@@ -17,18 +17,19 @@ pub fn log_state(
     view: &str,
     state: [f64; 4],
     colour: [u8; 3],
-) -> rerun::RecordingStreamResult<()> {
+) -> re_sdk::RecordingStreamResult<()> {
     let [x, _, theta, _] = state;
     let [r, g, b] = colour;
-    let colour = rerun::Color::from_rgb(r, g, b);
-    let cart = rerun::Boxes2D::from_centers_and_sizes([(x as f32, 0.0)], [(0.5, 0.3)])
-        .with_colors([colour]);
+    let colour = re_sdk_types::components::Color::from_rgb(r, g, b);
+    let cart =
+        re_sdk_types::archetypes::Boxes2D::from_centers_and_sizes([(x as f32, 0.0)], [(0.5, 0.3)])
+            .with_colors([colour]);
     let tip = (
         (x + POLE_LENGTH * theta.sin()) as f32,
         -(CART_TOP + POLE_LENGTH * theta.cos()) as f32,
     );
-    let pole =
-        rerun::LineStrips2D::new([[(x as f32, -CART_TOP as f32), tip]]).with_colors([colour]);
+    let pole = re_sdk_types::archetypes::LineStrips2D::new([[(x as f32, -CART_TOP as f32), tip]])
+        .with_colors([colour]);
     stream.log(format!("{view}/cart"), &cart)?;
     stream.log(format!("{view}/pole"), &pole)
 }
@@ -38,7 +39,7 @@ pub fn log_frame(
     stream: &RecordingStream,
     view: &str,
     state: [f64; 4],
-) -> rerun::RecordingStreamResult<()> {
+) -> re_sdk::RecordingStreamResult<()> {
     log_state(stream, view, state, INSIDE)
 }
 
@@ -47,7 +48,7 @@ pub fn log_replays(
     stream: &RecordingStream,
     view: &str,
     replays: &[CartPoleReplay],
-) -> rerun::RecordingStreamResult<()> {
+) -> re_sdk::RecordingStreamResult<()> {
     let mut frame = 0i64;
     for (episode, replay) in replays.iter().enumerate() {
         for (t, obs) in replay.states.iter().enumerate() {
@@ -65,7 +66,8 @@ pub fn log_replays(
                 );
                 stream.log(
                     format!("log/{view}"),
-                    &rerun::TextLog::new(text).with_level(rerun::TextLogLevel::WARN),
+                    &re_sdk_types::archetypes::TextLog::new(text)
+                        .with_level(re_sdk_types::components::TextLogLevel::WARN),
                 )?;
             }
         }

@@ -7,7 +7,7 @@
 use super::colormap::Scale;
 use labs::env::gridworld::{Cell, GridLayout, GridMap};
 use labs::job::{GridLayer, GridLayers};
-use rerun::RecordingStream;
+use re_sdk::RecordingStream;
 
 const WALL: [u8; 3] = [0x33, 0x33, 0x33];
 const FLOOR: [u8; 3] = [0xdd, 0xdd, 0xdd];
@@ -84,7 +84,7 @@ impl GridPicture {
     }
 
     /// An RGB image of the map, walls dark, with `colour_of(state)` in each state's cell.
-    fn image(&self, colour_of: impl Fn(usize) -> [u8; 3]) -> rerun::Image {
+    fn image(&self, colour_of: impl Fn(usize) -> [u8; 3]) -> re_sdk_types::archetypes::Image {
         let (width, height) = (self.map.width, self.map.height);
         let mut pixels: Vec<[u8; 3]> = self
             .map
@@ -95,7 +95,7 @@ impl GridPicture {
         for (state, &(r, c)) in self.positions.iter().enumerate() {
             pixels[r * width + c] = colour_of(state);
         }
-        rerun::Image::from_rgb24(pixels.concat(), [width as u32, height as u32])
+        re_sdk_types::archetypes::Image::from_rgb24(pixels.concat(), [width as u32, height as u32])
     }
 
     /// The map itself and its start, goals and pits, once: they never change; the agent, when
@@ -105,7 +105,7 @@ impl GridPicture {
         stream: &RecordingStream,
         view: &str,
         declared: &[GridLayer],
-    ) -> rerun::RecordingStreamResult<()> {
+    ) -> re_sdk::RecordingStreamResult<()> {
         let map = self.image(|_| FLOOR).with_draw_order(MAP_ORDER);
         stream.log_static(format!("{view}/map"), &map)?;
         let landmarks: Vec<((f32, f32), &str)> = (0..self.positions.len())
@@ -120,10 +120,10 @@ impl GridPicture {
             })
             .collect();
         let (centres, labels): (Vec<_>, Vec<_>) = landmarks.into_iter().unzip();
-        let points = rerun::Points2D::new(centres)
+        let points = re_sdk_types::archetypes::Points2D::new(centres)
             .with_labels(labels)
             .with_radii([0.06])
-            .with_colors([rerun::Color::from_rgb(255, 255, 255)])
+            .with_colors([re_sdk_types::components::Color::from_rgb(255, 255, 255)])
             .with_draw_order(LANDMARK_ORDER);
         stream.log_static(format!("{view}/landmarks"), &points)?;
         let start = (0..self.positions.len()).find(|&s| self.cell(s) == Some(Cell::Start));
@@ -142,7 +142,7 @@ impl GridPicture {
         view: &str,
         declared: &[GridLayer],
         layers: &GridLayers,
-    ) -> rerun::RecordingStreamResult<()> {
+    ) -> re_sdk::RecordingStreamResult<()> {
         let heatmaps = [
             (GridLayer::Values, &layers.values),
             (GridLayer::Visits, &layers.visits),
@@ -177,34 +177,34 @@ impl GridPicture {
         stream: &RecordingStream,
         view: &str,
         state: usize,
-    ) -> rerun::RecordingStreamResult<()> {
+    ) -> re_sdk::RecordingStreamResult<()> {
         let Some(centre) = self.centre(state) else {
             return Ok(());
         };
         let [r, g, b] = AGENT;
-        let agent = rerun::Points2D::new([centre])
+        let agent = re_sdk_types::archetypes::Points2D::new([centre])
             .with_radii([0.18])
-            .with_colors([rerun::Color::from_rgb(r, g, b)])
+            .with_colors([re_sdk_types::components::Color::from_rgb(r, g, b)])
             .with_draw_order(AGENT_ORDER);
         stream.log(format!("{view}/agent"), &agent)
     }
 
     /// A layer's numbers as a rows x columns tensor, NaN on the walls.
-    fn tensor(&self, per_state: &[f64]) -> rerun::Tensor {
+    fn tensor(&self, per_state: &[f64]) -> re_sdk_types::archetypes::Tensor {
         let (rows, cols) = (self.map.height, self.map.width);
         let mut cells = vec![f32::NAN; rows * cols];
         for (&(r, c), &v) in self.positions.iter().zip(per_state) {
             cells[r * cols + c] = v as f32;
         }
-        rerun::Tensor::new(rerun::datatypes::TensorData::new(
+        re_sdk_types::archetypes::Tensor::new(re_sdk_types::datatypes::TensorData::new(
             vec![rows as u64, cols as u64],
-            rerun::datatypes::TensorBuffer::F32(cells.into()),
+            re_sdk_types::datatypes::TensorBuffer::F32(cells.into()),
         ))
     }
 
     /// An arrow per action, as long as its probability; none on a goal or a pit, where the
     /// episode is over.
-    fn arrows(&self, policy: &[Vec<f64>]) -> rerun::Arrows2D {
+    fn arrows(&self, policy: &[Vec<f64>]) -> re_sdk_types::archetypes::Arrows2D {
         let (origins, vectors): (Vec<_>, Vec<_>) = policy
             .iter()
             .enumerate()
@@ -222,15 +222,15 @@ impl GridPicture {
             })
             .unzip();
         let [r, g, b] = ARROW;
-        rerun::Arrows2D::from_vectors(vectors)
+        re_sdk_types::archetypes::Arrows2D::from_vectors(vectors)
             .with_origins(origins)
             .with_radii([0.05])
-            .with_colors([rerun::Color::from_rgb(r, g, b)])
+            .with_colors([re_sdk_types::components::Color::from_rgb(r, g, b)])
             .with_draw_order(POLICY_ORDER)
     }
 
     /// A frame inside each of `states`' cells.
-    fn frames(&self, states: &[usize]) -> rerun::Boxes2D {
+    fn frames(&self, states: &[usize]) -> re_sdk_types::archetypes::Boxes2D {
         let mins: Vec<(f32, f32)> = states
             .iter()
             .filter_map(|&s| self.centre(s))
@@ -238,9 +238,9 @@ impl GridPicture {
             .collect();
         let sizes = vec![(0.84, 0.84); mins.len()];
         let [r, g, b] = FRAME;
-        rerun::Boxes2D::from_mins_and_sizes(mins, sizes)
+        re_sdk_types::archetypes::Boxes2D::from_mins_and_sizes(mins, sizes)
             .with_radii([0.05])
-            .with_colors([rerun::Color::from_rgb(r, g, b)])
+            .with_colors([re_sdk_types::components::Color::from_rgb(r, g, b)])
             .with_draw_order(FRAMED_ORDER)
     }
 }

@@ -23,7 +23,7 @@ use grid::GridPicture;
 use labs::env::gridworld::GridMap;
 use labs::job::JobOutline;
 use labs::job::{GridLayers, ScalarSpec, StepReport, View, ViewKind, ViewSpec, named_scalars};
-use rerun::{RecordingStream, RecordingStreamBuilder};
+use re_sdk::{RecordingStream, RecordingStreamBuilder};
 use serde_json::Value;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -109,20 +109,20 @@ impl Recorder {
     /// Opens the recording of a run and logs what never changes: its configuration, the series
     /// styles and the layout built from what the job declares.
     pub fn start(sinks: Sinks, run: &RunDescription) -> Result<Recorder, RecordingError> {
-        let file = rerun::sink::FileSink::new(sinks.path).map_err(|e| RecordingError::File {
+        let file = re_sdk::sink::FileSink::new(sinks.path).map_err(|e| RecordingError::File {
             path: sinks.path.display().to_string(),
             reason: e.to_string(),
         })?;
-        let mut all: Vec<Box<dyn rerun::sink::LogSink>> = vec![Box::new(file)];
+        let mut all: Vec<Box<dyn re_sdk::sink::LogSink>> = vec![Box::new(file)];
         if let Some(url) = sinks.proxy_url {
-            let uri: rerun::external::re_uri::ProxyUri =
-                url.parse().map_err(|e: rerun::external::re_uri::Error| {
+            let uri: re_sdk::external::re_uri::ProxyUri =
+                url.parse().map_err(|e: re_sdk::external::re_uri::Error| {
                     RecordingError::ProxyAddress {
                         url: url.to_string(),
                         reason: e.to_string(),
                     }
                 })?;
-            all.push(Box::new(rerun::sink::GrpcSink::new(uri)));
+            all.push(Box::new(re_sdk::sink::GrpcSink::new(uri)));
         }
         let stream = RecordingStreamBuilder::new(APPLICATION_ID)
             .recording_id(run.id)
@@ -145,23 +145,24 @@ impl Recorder {
         name: &str,
         config: &Value,
         outline: &JobOutline,
-    ) -> rerun::RecordingStreamResult<()> {
+    ) -> re_sdk::RecordingStreamResult<()> {
         // With an explicit recording id the builder sends no recording info: name it here.
         self.stream.send_recording_name(name)?;
         let text = serde_json::to_string_pretty(config).expect("configurations serialise");
         self.stream.send_property(
             "configuration",
-            &rerun::TextDocument::new(text).with_media_type(rerun::MediaType::markdown()),
+            &re_sdk_types::archetypes::TextDocument::new(text)
+                .with_media_type(re_sdk_types::components::MediaType::markdown()),
         )?;
         self.stream.send_property(
             "version",
-            &rerun::TextDocument::new(env!("CARGO_PKG_VERSION")),
+            &re_sdk_types::archetypes::TextDocument::new(env!("CARGO_PKG_VERSION")),
         )?;
         for (i, scalar) in outline.scalars.iter().enumerate() {
             let [r, g, b] = PALETTE[i % PALETTE.len()];
-            let style = rerun::SeriesLines::new()
+            let style = re_sdk_types::archetypes::SeriesLines::new()
                 .with_names([scalar.label])
-                .with_colors([rerun::Color::from_rgb(r, g, b)]);
+                .with_colors([re_sdk_types::components::Color::from_rgb(r, g, b)]);
             self.stream
                 .log_static(format!("train/{}", scalar.name), &style)?;
         }
@@ -180,7 +181,7 @@ impl Recorder {
         }
         blueprint::for_job(outline).send(
             &self.stream,
-            rerun::blueprint::BlueprintActivation {
+            re_sdk::blueprint::BlueprintActivation {
                 make_active: true,
                 make_default: true,
             },
@@ -192,9 +193,10 @@ impl Recorder {
         self.stream.set_time_sequence("update", update as i64);
         self.stream.set_time_sequence("step", step.progress as i64);
         for (name, value) in named_scalars(scalars, &step.scalars) {
-            let _ = self
-                .stream
-                .log(format!("train/{name}"), &rerun::Scalars::new([value]));
+            let _ = self.stream.log(
+                format!("train/{name}"),
+                &re_sdk_types::archetypes::Scalars::new([value]),
+            );
         }
         for (name, view) in &step.views {
             self.log_view(name, view);
@@ -206,7 +208,8 @@ impl Recorder {
         self.stream.set_time_sequence("update", update as i64);
         let _ = self.stream.log(
             "log/params",
-            &rerun::TextLog::new(text).with_level(rerun::TextLogLevel::INFO),
+            &re_sdk_types::archetypes::TextLog::new(text)
+                .with_level(re_sdk_types::components::TextLogLevel::INFO),
         );
     }
 
@@ -244,7 +247,7 @@ impl Recorder {
         &self,
         name: &str,
         layers: &GridLayers,
-    ) -> rerun::RecordingStreamResult<()> {
+    ) -> re_sdk::RecordingStreamResult<()> {
         let rows = layers.rows.as_deref().unwrap_or_default().join("\n");
         let Ok(map) = GridMap::parse(&rows) else {
             return Ok(());

@@ -16,7 +16,7 @@ use axum::Json;
 use axum::body::Bytes;
 use axum::extract::{Path, State};
 use axum::http::HeaderMap;
-use axum::response::{IntoResponse, Response};
+use axum::response::Response;
 use serde_json::{Value, json};
 
 /// One row of the sheet: a student, how their work came in, and a cell per task (the task's
@@ -152,14 +152,11 @@ pub async fn csv(State(state): State<AppState>, headers: HeaderMap) -> Result<Re
         Ok(String::from_utf8(bytes).expect("the CSV is of strings"))
     })
     .await?;
-    let headers = [
-        (axum::http::header::CONTENT_TYPE, "text/csv; charset=utf-8"),
-        (
-            axum::http::header::CONTENT_DISPOSITION,
-            "attachment; filename=\"gradebook.csv\"",
-        ),
-    ];
-    Ok((headers, text).into_response())
+    Ok(super::api::attachment(
+        "text/csv; charset=utf-8",
+        "gradebook.csv",
+        text,
+    ))
 }
 
 /// `POST /api/instructor/submissions` with a submission's zip as the body: verified here by

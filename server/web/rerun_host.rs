@@ -29,8 +29,8 @@ pub fn host_rerun(
             )
         });
     let (address, listener) = listener?;
-    let options = rerun::ServerOptions {
-        memory_limit: rerun::MemoryLimit::from_bytes(args.rerun_memory_mb * 1024 * 1024),
+    let options = re_sdk::ServerOptions {
+        memory_limit: re_sdk::MemoryLimit::from_bytes(args.rerun_memory_mb * 1024 * 1024),
         ..Default::default()
     };
     runtime.spawn(async move {
@@ -39,7 +39,7 @@ pub fn host_rerun(
         }
     });
     let proxy = format!("rerun+http://{address}/proxy");
-    let viewer = rerun::web_viewer::WebViewerConfig {
+    let viewer = re_sdk::web_viewer::WebViewerConfig {
         bind_ip: args.host.clone(),
         web_port: args.viewer_port.into(),
         connect_to: vec![proxy.clone()],
@@ -66,10 +66,10 @@ pub fn host_rerun(
 /// keep-alive pings), but on a listener already bound, which `serve` cannot take.
 async fn serve_proxy(
     listener: tokio::net::TcpListener,
-    options: rerun::ServerOptions,
+    options: re_sdk::ServerOptions,
 ) -> Result<(), tonic::transport::Error> {
     use re_protos::sdk_comms::v1alpha1::message_proxy_service_server::MessageProxyServiceServer;
-    use rerun::external::re_grpc_server::{
+    use re_sdk::external::re_grpc_server::{
         self, MAX_DECODING_MESSAGE_SIZE, MAX_ENCODING_MESSAGE_SIZE, MessageProxy,
     };
     let cors = re_grpc_server::cors_layer(&options.cors_allowed_origins);

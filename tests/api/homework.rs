@@ -198,6 +198,31 @@ fn row_of(sheet: &Value, name: &str) -> Vec<(String, String, u64)> {
         .collect()
 }
 
+/// `policylab homework check FILE --json` against the test assignment: the process and its report.
+fn check_submission(file: &std::path::Path) -> (std::process::Output, Value) {
+    let args = [
+        "homework",
+        "check",
+        file.to_str().unwrap(),
+        "--assignment",
+        ASSIGNMENT,
+        "--json",
+    ];
+    let checked = common::policylab(&args);
+    let report = serde_json::from_slice(&checked.stdout).unwrap();
+    (checked, report)
+}
+
+async fn gradebook_csv(server: &Server) -> String {
+    instructor(server, "/api/instructor/gradebook.csv")
+        .send()
+        .await
+        .unwrap()
+        .text()
+        .await
+        .unwrap()
+}
+
 #[tokio::test]
 async fn the_grade_sheet_and_its_csv_agree_with_each_sessions_tasks_and_a_submission_verifies() {
     let server = start();
@@ -258,13 +283,7 @@ async fn the_grade_sheet_and_its_csv_agree_with_each_sessions_tasks_and_a_submis
         [0, 2, 5]
     );
     assert_eq!(row_of(&sheet, "Bob")[2].1, "wrong");
-    let csv = instructor(&server, "/api/instructor/gradebook.csv")
-        .send()
-        .await
-        .unwrap()
-        .text()
-        .await
-        .unwrap();
+    let csv = gradebook_csv(&server).await;
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(
         lines[0],
@@ -286,20 +305,12 @@ async fn the_grade_sheet_and_its_csv_agree_with_each_sessions_tasks_and_a_submis
         .to_vec();
     let file = server.data.join("ada-submission.zip");
     std::fs::write(&file, &zip).unwrap();
-    let checked = common::policylab(&[
-        "homework",
-        "check",
-        file.to_str().unwrap(),
-        "--assignment",
-        ASSIGNMENT,
-        "--json",
-    ]);
+    let (checked, report) = check_submission(&file);
     assert!(
         checked.status.success(),
         "{}",
         String::from_utf8_lossy(&checked.stderr)
     );
-    let report: Value = serde_json::from_slice(&checked.stdout).unwrap();
     assert_eq!(report["verified"], true, "{report}");
     assert_eq!(report["points"], 7);
     assert_eq!(report["runs"][0]["id"], run.as_str());
@@ -316,13 +327,7 @@ async fn the_grade_sheet_and_its_csv_agree_with_each_sessions_tasks_and_a_submis
         .await
         .unwrap();
     assert_eq!(imported["verified"], true, "{imported}");
-    let csv = instructor(&server, "/api/instructor/gradebook.csv")
-        .send()
-        .await
-        .unwrap()
-        .text()
-        .await
-        .unwrap();
+    let csv = gradebook_csv(&server).await;
     assert!(
         csv.contains("\"Ada (submission, verified)\",0,2,5,7"),
         "{csv}"
@@ -332,16 +337,8 @@ async fn the_grade_sheet_and_its_csv_agree_with_each_sessions_tasks_and_a_submis
     let edited = edit_one_metric(&zip, &run);
     let file = server.data.join("ada-edited.zip");
     std::fs::write(&file, &edited).unwrap();
-    let checked = common::policylab(&[
-        "homework",
-        "check",
-        file.to_str().unwrap(),
-        "--assignment",
-        ASSIGNMENT,
-        "--json",
-    ]);
+    let (checked, report) = check_submission(&file);
     assert!(!checked.status.success(), "an edited submission is refused");
-    let report: Value = serde_json::from_slice(&checked.stdout).unwrap();
     assert_eq!(report["verified"], false);
     let refusal = report["refused"][0].as_str().unwrap();
     assert!(refusal.contains(&format!("run {run}")), "{refusal}");
@@ -378,4 +375,58 @@ fn edit_one_metric(zip: &[u8], id: &str) -> Vec<u8> {
         out.write_all(text.as_bytes()).unwrap();
     }
     out.finish().unwrap().into_inner()
+}
+
+/// Labels every state DAgger asks about until `rounds` rounds after the first are labelled.
+async fn label_dagger_rounds(server: &Server, demonstrations: &Value, rounds: u64) {
+    let params = json!({"rounds": rounds + 1, "labels_per_round": 4});
+    let body = json!({"demonstrations": demonstrations, "params": params});
+    let mut shown = server.post_json("/api/dagger", &body).await;
+    let id = shown["id"].as_i64().unwrap();
+    while !shown["pending"].is_null() {
+        let pending = &shown["pending"];
+        let label =
+            json!({"round": pending["round"], "position": pending["position"], "action": 1});
+        shown = server
+            .post_json(&format!("/api/dagger/{id}/labels"), &label)
+            .await;
+    }
+}
+
+/// The lecture's own assignment can be done in full at the labs' defaults: every task that is
+/// not a number read off a page is marked done by the server's check of runs, demonstrations
+/// and labels made as its question says (PPO, TRPO, GAIL and IRL at their defaults, the clip
+/// range narrowed to 0.0005 on seeds 0 to 2, three demonstrations cloned, three DAgger rounds).
+#[tokio::test]
+async fn every_task_of_the_lectures_assignment_can_be_done_as_its_question_says() {
+    let server = Server::start_with(&["--no-rerun"]);
+    for seed in 0..3 {
+        let defaults = json!({"env": "cartpole", "algo": "ppo-clip", "seed": seed});
+        server.run_to_its_end(&defaults).await;
+        let narrow = json!({"env": "cartpole", "algo": "ppo-clip", "seed": seed, "params": {"clip_eps": 0.0005}});
+        server.run_to_its_end(&narrow).await;
+    }
+    for run in [
+        json!({"env": "cartpole", "algo": "trpo"}),
+        json!({"env": "gridworld", "map": "maze", "algo": "gail"}),
+        json!({"env": "gridworld", "map": "small", "algo": "irl"}),
+    ] {
+        server.run_to_its_end(&run).await;
+    }
+    let file = common::scripted_demonstrations("small", 3);
+    let saved = server.post_json("/api/demonstrations", &file).await;
+    let clone = json!({"env": "gridworld", "map": "small", "algo": "bc",
+        "demonstrations": saved["saved"], "params": {"tabular_clone": 1}});
+    server.run_to_its_end(&clone).await;
+    label_dagger_rounds(&server, &saved["saved"], 3).await;
+
+    let homework = common::json_of(server.client().get(server.url("/api/homework"))).await;
+    let tasks = homework["tasks"].as_array().unwrap();
+    let undone: Vec<String> = tasks
+        .iter()
+        .filter(|t| t["answer"] == false && t["status"] != "done")
+        .map(|t| format!("{}: {}", t["id"], t["checked"]))
+        .collect();
+    assert!(undone.is_empty(), "{undone:#?}");
+    assert_eq!(tasks.iter().filter(|t| t["answer"] == false).count(), 8);
 }

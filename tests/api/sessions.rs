@@ -201,15 +201,7 @@ async fn another_session_cannot_see_or_touch_what_a_session_saved() {
         )
         .await;
     assert_eq!(status, 200);
-    let file = common::policylab_json_lines(&[
-        "demonstrate",
-        "--map",
-        "small",
-        "--demonstrations",
-        "2",
-        "--json",
-    ])
-    .remove(0);
+    let file = common::scripted_demonstrations("small", 2);
     let (status, saved) = server.post("/api/demonstrations", file).await;
     assert_eq!(status, 200, "{saved}");
     let demo = saved["saved"][0].as_i64().unwrap();

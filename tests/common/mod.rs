@@ -356,6 +356,20 @@ pub fn policylab_json_lines<S: AsRef<std::ffi::OsStr> + std::fmt::Debug>(
         .collect()
 }
 
+/// The scripted expert's `count` demonstrations on the shipped map `map`, as the lab's file.
+pub fn scripted_demonstrations(map: &str, count: usize) -> serde_json::Value {
+    let count = count.to_string();
+    let args = [
+        "demonstrate",
+        "--map",
+        map,
+        "--demonstrations",
+        &count,
+        "--json",
+    ];
+    policylab_json_lines(&args).remove(0)
+}
+
 /// A zip bundle's files, read as text by name.
 pub struct Bundle(zip::ZipArchive<std::io::Cursor<Vec<u8>>>);
 

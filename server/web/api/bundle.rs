@@ -7,7 +7,7 @@ use crate::web::AppState;
 use crate::web::session::Session;
 use axum::extract::State;
 use axum::extract::rejection::JsonRejection;
-use axum::response::{IntoResponse, Response};
+use axum::response::Response;
 use axum::{Extension, Json};
 use serde::Deserialize;
 use serde_json::json;
@@ -71,15 +71,9 @@ pub async fn bundle(
     } else {
         "comparison".into()
     };
-    let headers = [
-        (
-            axum::http::header::CONTENT_TYPE,
-            "application/zip".to_string(),
-        ),
-        (
-            axum::http::header::CONTENT_DISPOSITION,
-            format!("attachment; filename=\"policylab-{name}.zip\""),
-        ),
-    ];
-    Ok((headers, zip).into_response())
+    Ok(super::attachment(
+        "application/zip",
+        &format!("policylab-{name}.zip"),
+        zip,
+    ))
 }

@@ -16,7 +16,6 @@ use crate::web::AppState;
 use crate::web::session::Session;
 use axum::extract::rejection::JsonRejection;
 use axum::extract::{Path, Query, State};
-use axum::http::header;
 use axum::response::{IntoResponse, Response};
 use axum::{Extension, Json};
 use labs::env::cartpole::CartPole;
@@ -455,14 +454,11 @@ fn exported(file: DemonstrationFile, format: Format, name: &str) -> Result<Respo
         .collect();
     let bytes = imitation_npz::write(&trajectories, observations)
         .map_err(|e| ApiError::Internal(format!("the npz could not be written: {e}")))?;
-    let headers = [
-        (header::CONTENT_TYPE, "application/octet-stream".to_string()),
-        (
-            header::CONTENT_DISPOSITION,
-            format!("attachment; filename=\"{name}.npz\""),
-        ),
-    ];
-    Ok((headers, bytes).into_response())
+    Ok(super::attachment(
+        "application/octet-stream",
+        &format!("{name}.npz"),
+        bytes,
+    ))
 }
 
 /// GET /api/demonstrations/export?ids=1,2[&format=npz]: those demonstrations as one file.

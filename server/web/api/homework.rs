@@ -12,7 +12,7 @@ use crate::web::AppState;
 use crate::web::session::Session;
 use axum::extract::rejection::JsonRejection;
 use axum::extract::{Path, State};
-use axum::response::{IntoResponse, Response};
+use axum::response::Response;
 use axum::{Extension, Json};
 use serde::Deserialize;
 use serde_json::{Value, json};
@@ -180,12 +180,9 @@ pub async fn submission(
             .map_err(|e| ApiError::Internal(format!("the submission could not be written: {e}")))
     })
     .await?;
-    let headers = [
-        (axum::http::header::CONTENT_TYPE, "application/zip"),
-        (
-            axum::http::header::CONTENT_DISPOSITION,
-            "attachment; filename=\"policylab-submission.zip\"",
-        ),
-    ];
-    Ok((headers, zip).into_response())
+    Ok(super::attachment(
+        "application/zip",
+        "policylab-submission.zip",
+        zip,
+    ))
 }

@@ -5,7 +5,7 @@ use crate::error::FieldError;
 use crate::store::StoreError;
 use axum::Json;
 use axum::extract::rejection::JsonRejection;
-use axum::http::StatusCode;
+use axum::http::{StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use serde_json::{Value, json};
 
@@ -20,6 +20,22 @@ pub mod presets;
 pub mod recordings;
 pub mod runs;
 pub mod session;
+
+/// A file the browser saves as `filename` instead of showing it.
+pub(crate) fn attachment(
+    content_type: &'static str,
+    filename: &str,
+    body: impl IntoResponse,
+) -> Response {
+    let headers = [
+        (header::CONTENT_TYPE, content_type.to_string()),
+        (
+            header::CONTENT_DISPOSITION,
+            format!("attachment; filename=\"{filename}\""),
+        ),
+    ];
+    (headers, body).into_response()
+}
 
 pub enum ApiError {
     BadRequest(FieldError),

@@ -6,7 +6,7 @@ use crate::web::AppState;
 use crate::web::session::Session;
 use axum::extract::{Path, Query, State};
 use axum::http::StatusCode;
-use axum::response::{IntoResponse, Response};
+use axum::response::Response;
 use axum::{Extension, Json};
 use serde_json::{Value, json};
 
@@ -72,22 +72,13 @@ pub async fn download_recording(
     let bytes = tokio::fs::read(&path)
         .await
         .map_err(|_| ApiError::NotFound(format!("recording '{id}'")))?;
-    let headers = [
-        (
-            axum::http::header::CONTENT_TYPE,
-            "application/octet-stream".to_string(),
-        ),
-        (
-            axum::http::header::CONTENT_DISPOSITION,
-            format!("attachment; filename=\"{id}.rrd\""),
-        ),
-        // The web viewer, on its own port, fetches recordings from here.
-        (
-            axum::http::header::ACCESS_CONTROL_ALLOW_ORIGIN,
-            "*".to_string(),
-        ),
-    ];
-    Ok((headers, bytes).into_response())
+    let mut response = super::attachment("application/octet-stream", &format!("{id}.rrd"), bytes);
+    // The web viewer, on its own port, fetches recordings from here.
+    response.headers_mut().insert(
+        axum::http::header::ACCESS_CONTROL_ALLOW_ORIGIN,
+        axum::http::HeaderValue::from_static("*"),
+    );
+    Ok(response)
 }
 
 /// Deletes one of the session's recordings (the list entry and the file).

@@ -50,7 +50,6 @@ pub async fn bundle(
     State(state): State<AppState>,
     Extension(session): Extension<Session>,
 ) -> Result<axum::response::Response, ApiError> {
-    use axum::response::IntoResponse;
     let (store, runs) = (state.store.clone(), state.runs.list_owned(&session.0));
     let target = state.runs.recording().cloned();
     let file = blocking(move || {
@@ -92,12 +91,9 @@ pub async fn bundle(
     let body = axum::body::Body::from_stream(tokio_util::io::ReaderStream::new(
         tokio::fs::File::from_std(file),
     ));
-    let headers = [
-        (axum::http::header::CONTENT_TYPE, "application/zip"),
-        (
-            axum::http::header::CONTENT_DISPOSITION,
-            "attachment; filename=\"policylab-my-work.zip\"",
-        ),
-    ];
-    Ok((headers, body).into_response())
+    Ok(super::attachment(
+        "application/zip",
+        "policylab-my-work.zip",
+        body,
+    ))
 }

@@ -7,3 +7,4 @@ pub mod policy_evaluation;
 pub mod policy_iteration;
 pub mod soft_value_iteration;
 pub mod value_iteration;
+pub mod vector_math;

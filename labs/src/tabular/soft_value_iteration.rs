@@ -7,6 +7,7 @@
 //! These are the conventions of the `imitation` library's `mce_partition_fh` and
 //! `mce_occupancy_measures`.
 
+use super::vector_math::{exp_of_nonnegative, ln_of_positive};
 use nalgebra::{DMatrix, DVector};
 use simdeez::math::SimdMathF64Core;
 use simdeez::prelude::*;
@@ -283,9 +284,7 @@ simd_runtime_generate!(
             let u = scale * S::Vf64::load_from_slice(&v[first..]);
             let k = (u / unit).floor();
             k.copy_to_slice(&mut count[first..]);
-            (u - k * unit)
-                .exp_u35()
-                .copy_to_slice(&mut scaled_exp[first..]);
+            exp_of_nonnegative::<S>(u - k * unit).copy_to_slice(&mut scaled_exp[first..]);
         }
     }
 );
@@ -340,7 +339,7 @@ simd_runtime_generate!(
                 // not needed may have no successor computed (every term 0): at least 1 keeps it
                 // finite, so the forward pass's zero mass there stays 0.
                 let total = total.max(one);
-                let log_sum_exp = top * unit + total.ln_u35();
+                let log_sum_exp = top * unit + ln_of_positive::<S>(total);
                 let v = S::Vf64::load_from_slice(&reward[first..end])
                     + gamma_shared * later_sum
                     + log_sum_exp;

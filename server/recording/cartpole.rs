@@ -5,6 +5,8 @@
 
 use labs::job::CartPoleReplay;
 use re_sdk::RecordingStream;
+use re_sdk_types::archetypes::{Boxes2D, LineStrips2D, TextLog};
+use re_sdk_types::components::{Color, TextLogLevel};
 
 const INSIDE: [u8; 3] = [0x00, 0x72, 0xb2];
 const OUTSIDE: [u8; 3] = [0xd5, 0x5e, 0x00];
@@ -20,16 +22,14 @@ pub fn log_state(
 ) -> re_sdk::RecordingStreamResult<()> {
     let [x, _, theta, _] = state;
     let [r, g, b] = colour;
-    let colour = re_sdk_types::components::Color::from_rgb(r, g, b);
+    let colour = Color::from_rgb(r, g, b);
     let cart =
-        re_sdk_types::archetypes::Boxes2D::from_centers_and_sizes([(x as f32, 0.0)], [(0.5, 0.3)])
-            .with_colors([colour]);
+        Boxes2D::from_centers_and_sizes([(x as f32, 0.0)], [(0.5, 0.3)]).with_colors([colour]);
     let tip = (
         (x + POLE_LENGTH * theta.sin()) as f32,
         -(CART_TOP + POLE_LENGTH * theta.cos()) as f32,
     );
-    let pole = re_sdk_types::archetypes::LineStrips2D::new([[(x as f32, -CART_TOP as f32), tip]])
-        .with_colors([colour]);
+    let pole = LineStrips2D::new([[(x as f32, -CART_TOP as f32), tip]]).with_colors([colour]);
     stream.log(format!("{view}/cart"), &cart)?;
     stream.log(format!("{view}/pole"), &pole)
 }
@@ -66,8 +66,7 @@ pub fn log_replays(
                 );
                 stream.log(
                     format!("log/{view}"),
-                    &re_sdk_types::archetypes::TextLog::new(text)
-                        .with_level(re_sdk_types::components::TextLogLevel::WARN),
+                    &TextLog::new(text).with_level(TextLogLevel::WARN),
                 )?;
             }
         }

@@ -8,6 +8,9 @@ use super::colormap::Scale;
 use labs::env::gridworld::{Cell, GridLayout, GridMap};
 use labs::job::{GridLayer, GridLayers};
 use re_sdk::RecordingStream;
+use re_sdk_types::archetypes::{Arrows2D, Boxes2D, Image, Points2D, Tensor};
+use re_sdk_types::components::Color;
+use re_sdk_types::datatypes;
 
 const WALL: [u8; 3] = [0x33, 0x33, 0x33];
 const FLOOR: [u8; 3] = [0xdd, 0xdd, 0xdd];
@@ -84,7 +87,7 @@ impl GridPicture {
     }
 
     /// An RGB image of the map, walls dark, with `colour_of(state)` in each state's cell.
-    fn image(&self, colour_of: impl Fn(usize) -> [u8; 3]) -> re_sdk_types::archetypes::Image {
+    fn image(&self, colour_of: impl Fn(usize) -> [u8; 3]) -> Image {
         let (width, height) = (self.map.width, self.map.height);
         let mut pixels: Vec<[u8; 3]> = self
             .map
@@ -95,7 +98,7 @@ impl GridPicture {
         for (state, &(r, c)) in self.positions.iter().enumerate() {
             pixels[r * width + c] = colour_of(state);
         }
-        re_sdk_types::archetypes::Image::from_rgb24(pixels.concat(), [width as u32, height as u32])
+        Image::from_rgb24(pixels.concat(), [width as u32, height as u32])
     }
 
     /// The map itself and its start, goals and pits, once: they never change; the agent, when
@@ -120,10 +123,10 @@ impl GridPicture {
             })
             .collect();
         let (centres, labels): (Vec<_>, Vec<_>) = landmarks.into_iter().unzip();
-        let points = re_sdk_types::archetypes::Points2D::new(centres)
+        let points = Points2D::new(centres)
             .with_labels(labels)
             .with_radii([0.06])
-            .with_colors([re_sdk_types::components::Color::from_rgb(255, 255, 255)])
+            .with_colors([Color::from_rgb(255, 255, 255)])
             .with_draw_order(LANDMARK_ORDER);
         stream.log_static(format!("{view}/landmarks"), &points)?;
         let start = (0..self.positions.len()).find(|&s| self.cell(s) == Some(Cell::Start));
@@ -182,29 +185,29 @@ impl GridPicture {
             return Ok(());
         };
         let [r, g, b] = AGENT;
-        let agent = re_sdk_types::archetypes::Points2D::new([centre])
+        let agent = Points2D::new([centre])
             .with_radii([0.18])
-            .with_colors([re_sdk_types::components::Color::from_rgb(r, g, b)])
+            .with_colors([Color::from_rgb(r, g, b)])
             .with_draw_order(AGENT_ORDER);
         stream.log(format!("{view}/agent"), &agent)
     }
 
     /// A layer's numbers as a rows x columns tensor, NaN on the walls.
-    fn tensor(&self, per_state: &[f64]) -> re_sdk_types::archetypes::Tensor {
+    fn tensor(&self, per_state: &[f64]) -> Tensor {
         let (rows, cols) = (self.map.height, self.map.width);
         let mut cells = vec![f32::NAN; rows * cols];
         for (&(r, c), &v) in self.positions.iter().zip(per_state) {
             cells[r * cols + c] = v as f32;
         }
-        re_sdk_types::archetypes::Tensor::new(re_sdk_types::datatypes::TensorData::new(
+        Tensor::new(datatypes::TensorData::new(
             vec![rows as u64, cols as u64],
-            re_sdk_types::datatypes::TensorBuffer::F32(cells.into()),
+            datatypes::TensorBuffer::F32(cells.into()),
         ))
     }
 
     /// An arrow per action, as long as its probability; none on a goal or a pit, where the
     /// episode is over.
-    fn arrows(&self, policy: &[Vec<f64>]) -> re_sdk_types::archetypes::Arrows2D {
+    fn arrows(&self, policy: &[Vec<f64>]) -> Arrows2D {
         let (origins, vectors): (Vec<_>, Vec<_>) = policy
             .iter()
             .enumerate()
@@ -222,15 +225,15 @@ impl GridPicture {
             })
             .unzip();
         let [r, g, b] = ARROW;
-        re_sdk_types::archetypes::Arrows2D::from_vectors(vectors)
+        Arrows2D::from_vectors(vectors)
             .with_origins(origins)
             .with_radii([0.05])
-            .with_colors([re_sdk_types::components::Color::from_rgb(r, g, b)])
+            .with_colors([Color::from_rgb(r, g, b)])
             .with_draw_order(POLICY_ORDER)
     }
 
     /// A frame inside each of `states`' cells.
-    fn frames(&self, states: &[usize]) -> re_sdk_types::archetypes::Boxes2D {
+    fn frames(&self, states: &[usize]) -> Boxes2D {
         let mins: Vec<(f32, f32)> = states
             .iter()
             .filter_map(|&s| self.centre(s))
@@ -238,9 +241,9 @@ impl GridPicture {
             .collect();
         let sizes = vec![(0.84, 0.84); mins.len()];
         let [r, g, b] = FRAME;
-        re_sdk_types::archetypes::Boxes2D::from_mins_and_sizes(mins, sizes)
+        Boxes2D::from_mins_and_sizes(mins, sizes)
             .with_radii([0.05])
-            .with_colors([re_sdk_types::components::Color::from_rgb(r, g, b)])
+            .with_colors([Color::from_rgb(r, g, b)])
             .with_draw_order(FRAMED_ORDER)
     }
 }

@@ -24,6 +24,8 @@ use labs::env::gridworld::GridMap;
 use labs::job::JobOutline;
 use labs::job::{GridLayers, ScalarSpec, StepReport, View, ViewKind, ViewSpec, named_scalars};
 use re_sdk::{RecordingStream, RecordingStreamBuilder};
+use re_sdk_types::archetypes::{Scalars, SeriesLines, TextDocument, TextLog};
+use re_sdk_types::components::{Color, MediaType, TextLogLevel};
 use serde_json::Value;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -151,18 +153,15 @@ impl Recorder {
         let text = serde_json::to_string_pretty(config).expect("configurations serialise");
         self.stream.send_property(
             "configuration",
-            &re_sdk_types::archetypes::TextDocument::new(text)
-                .with_media_type(re_sdk_types::components::MediaType::markdown()),
+            &TextDocument::new(text).with_media_type(MediaType::markdown()),
         )?;
-        self.stream.send_property(
-            "version",
-            &re_sdk_types::archetypes::TextDocument::new(env!("CARGO_PKG_VERSION")),
-        )?;
+        self.stream
+            .send_property("version", &TextDocument::new(env!("CARGO_PKG_VERSION")))?;
         for (i, scalar) in outline.scalars.iter().enumerate() {
             let [r, g, b] = PALETTE[i % PALETTE.len()];
-            let style = re_sdk_types::archetypes::SeriesLines::new()
+            let style = SeriesLines::new()
                 .with_names([scalar.label])
-                .with_colors([re_sdk_types::components::Color::from_rgb(r, g, b)]);
+                .with_colors([Color::from_rgb(r, g, b)]);
             self.stream
                 .log_static(format!("train/{}", scalar.name), &style)?;
         }
@@ -193,10 +192,9 @@ impl Recorder {
         self.stream.set_time_sequence("update", update as i64);
         self.stream.set_time_sequence("step", step.progress as i64);
         for (name, value) in named_scalars(scalars, &step.scalars) {
-            let _ = self.stream.log(
-                format!("train/{name}"),
-                &re_sdk_types::archetypes::Scalars::new([value]),
-            );
+            let _ = self
+                .stream
+                .log(format!("train/{name}"), &Scalars::new([value]));
         }
         for (name, view) in &step.views {
             self.log_view(name, view);
@@ -208,8 +206,7 @@ impl Recorder {
         self.stream.set_time_sequence("update", update as i64);
         let _ = self.stream.log(
             "log/params",
-            &re_sdk_types::archetypes::TextLog::new(text)
-                .with_level(re_sdk_types::components::TextLogLevel::INFO),
+            &TextLog::new(text).with_level(TextLogLevel::INFO),
         );
     }
 

@@ -78,17 +78,8 @@ async fn a_task_is_done_by_the_sessions_own_evidence_and_by_no_request_that_clai
             .unwrap();
         assert_eq!(response.status(), 405, "{method} /api/homework");
     }
-    let (status, refused) = server
-        .post("/api/homework/short-ppo/answer", json!({"value": 1}))
-        .await;
-    assert_eq!(status, 400);
-    assert!(
-        refused["error"]
-            .as_str()
-            .unwrap()
-            .contains("takes no answer"),
-        "{refused}"
-    );
+    let refused = refused_answer(&server, "short-ppo", json!(1)).await;
+    assert!(refused.contains("takes no answer"), "{refused}");
     let (status, _) = server
         .post("/api/homework/short-ppo", json!({"status": "done"}))
         .await;
@@ -157,23 +148,18 @@ async fn an_answer_is_checked_against_the_labs_own_computation_with_the_tasks_to
         )
         .await;
     assert_eq!(right["status"], "done", "{right}");
-    let (status, refused) = server
-        .post(
-            "/api/homework/weight-variance/answer",
-            json!({"value": "a lot"}),
-        )
-        .await;
+    let refused = refused_answer(&server, "weight-variance", json!("a lot")).await;
+    assert!(refused.contains("value: invalid type"), "{refused}");
+    let refused = refused_answer(&server, "no-such-task", json!(1)).await;
+    assert!(refused.contains("no task 'no-such-task'"), "{refused}");
+}
+
+/// Why the server refuses, with a 400, the answer `value` to `task`.
+async fn refused_answer(server: &Server, task: &str, value: Value) -> String {
+    let path = format!("/api/homework/{task}/answer");
+    let (status, refused) = server.post(&path, json!({ "value": value })).await;
     assert_eq!(status, 400, "{refused}");
-    let (status, refused) = server
-        .post("/api/homework/no-such-task/answer", json!({"value": 1}))
-        .await;
-    assert_eq!(status, 400);
-    assert!(
-        refused["error"]
-            .as_str()
-            .unwrap()
-            .contains("no task 'no-such-task'")
-    );
+    refused["error"].as_str().unwrap().to_string()
 }
 
 /// The cells of the instructor's sheet for `student`: task id to (status, points earned).

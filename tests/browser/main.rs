@@ -101,8 +101,15 @@ fn downloads(profile: &std::path::Path) -> std::path::PathBuf {
     profile.with_extension("downloads")
 }
 
-/// chromedriver on a port it binds itself (`--port=0`), read from what it prints.
+/// chromedriver on a port it binds itself (`--port=0`), read from what it prints. A start
+/// that ends before it names its port (seen once in a busy suite) is tried again.
 fn chromedriver_on_a_free_port() -> (Child, u16) {
+    (0..3)
+        .find_map(|_| start_chromedriver())
+        .expect("chromedriver says the port it listens on")
+}
+
+fn start_chromedriver() -> Option<(Child, u16)> {
     use std::io::BufRead;
     let mut process = Command::new("chromedriver")
         .arg("--port=0")
@@ -111,17 +118,19 @@ fn chromedriver_on_a_free_port() -> (Child, u16) {
         .spawn()
         .unwrap();
     let mut said = std::io::BufReader::new(process.stdout.take().unwrap()).lines();
-    let port = said
-        .by_ref()
-        .find_map(|line| {
-            let line = line.ok()?;
-            let rest = line.split("started successfully on port ").nth(1)?;
-            rest.trim_end_matches('.').parse().ok()
-        })
-        .expect("chromedriver says the port it listens on");
+    let port = said.by_ref().find_map(|line| {
+        let line = line.ok()?;
+        let rest = line.split("started successfully on port ").nth(1)?;
+        rest.trim_end_matches('.').parse().ok()
+    });
+    let Some(port) = port else {
+        let _ = process.kill();
+        let _ = process.wait();
+        return None;
+    };
     // Keep reading, so chromedriver never writes into a closed pipe.
     std::thread::spawn(move || said.for_each(drop));
-    (process, port)
+    Some((process, port))
 }
 
 /// Chromium without a GPU, drawing pages as a screen would.

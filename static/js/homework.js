@@ -68,6 +68,32 @@ function summary(text, ...links) {
   return element('p', { className: 'task-summary', textContent: text }, ...links);
 }
 
+// The name the grade sheet shows for this session, and, once it has one, the zip a student
+// working on their own machine hands in (it carries the name).
+function submission(student, hooks) {
+  const field = element('input', { type: 'text', id: 'student-name', maxLength: 60, value: student ?? '', autocomplete: 'name' });
+  const label = element('label', { htmlFor: field.id, textContent: 'Your name, as the grade sheet shows it ' });
+  const problem = element('span', { className: 'task-problem', role: 'alert' });
+  const form = element('form', { className: 'task-name' }, label, field, element('button', { type: 'submit', textContent: 'Save name' }), problem);
+  form.addEventListener('submit', async (e) => {
+    e.preventDefault();
+    const response = await fetch('/api/session', { method: 'PUT', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ display_name: field.value.trim() }) });
+    const data = await response.json().catch(() => ({}));
+    if (!response.ok) {
+      problem.textContent = data.error ? `${data.error} (allowed: ${data.allowed})` : response.statusText;
+      return;
+    }
+    hooks.announce(`Saved: your name is ${data.display_name}.`);
+    await hooks.refresh();
+    document.getElementById('student-name')?.focus();
+  });
+  const rerun = ' Working on your own machine? Hand this zip in: your instructor\'s server reruns every run in it.';
+  const handIn = student
+    ? element('p', { className: 'task-submission' }, element('a', { href: '/api/homework/submission', textContent: `Download ${student}'s submission` }), '.', rerun)
+    : element('p', { className: 'task-submission', textContent: `Save your name to download your submission.${rerun}` });
+  return element('div', {}, form, handIn);
+}
+
 // The homework page: every task with its points, each linked to its lab.
 function drawPage(content, hooks) {
   return (homework) => {
@@ -76,11 +102,8 @@ function drawPage(content, hooks) {
       const link = element('a', { href: task.path, textContent: `Open the ${task.lab} lab` });
       list.children[i].querySelector('.task-question').append(' ', link);
     });
-    const download = element('a', { href: '/api/homework/submission', textContent: 'Download your submission' });
     content.replaceChildren(element('h1', { textContent: homework.title }),
-      summary(`${homework.points} of ${homework.total} points. `, download,
-        ' (working on your own machine? Hand this zip in: your instructor\'s server reruns every run in it.)'),
-      list);
+      summary(`${homework.points} of ${homework.total} points.`), submission(homework.student, hooks), list);
   };
 }
 

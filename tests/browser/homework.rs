@@ -143,9 +143,45 @@ async fn a_task_answered_on_its_lab_page_is_checked_by_the_server_and_only_this_
     assert!(cell.as_str().unwrap().starts_with("5"), "{cell}");
     clean_screenshot(client, "homework-grade-sheet").await;
 
-    // A new session (the cookie gone) has it still to do.
+    // A new session (the cookie gone) has it still to do, and no submission until it saves a
+    // name on the homework page, which the instructor's sheet then shows.
     client.delete_all_cookies().await.unwrap();
     client.goto(&server.url("/lab/theory/is")).await.unwrap();
     wait_for_status(client, "To do").await;
+    client.goto(&server.url("/homework")).await.unwrap();
+    wait_for_status(client, "To do").await;
+    let hand_in = text_of(client, Locator::Css("#homework .task-submission")).await;
+    assert!(hand_in.starts_with("Save your name"), "{hand_in}");
+    client
+        .find(Locator::Css("#student-name"))
+        .await
+        .unwrap()
+        .send_keys("Cy\u{E007}")
+        .await
+        .unwrap();
+    wait_for(
+        client,
+        "return !!document.querySelector('#homework .task-submission a');",
+        "the submission's link",
+    )
+    .await;
+    let link = text_of(client, Locator::Css("#homework .task-submission a")).await;
+    assert_eq!(link, "Download Cy's submission");
+    let sheet = reqwest::Client::new()
+        .get(server.url("/api/instructor/gradebook"))
+        .header("x-instructor-token", &server.instructor_token)
+        .send()
+        .await
+        .unwrap()
+        .json::<Value>()
+        .await
+        .unwrap();
+    let named: Vec<&str> = sheet["students"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|s| s["name"].as_str())
+        .collect();
+    assert!(named.contains(&"Cy"), "{sheet}");
     session.client.clone().close().await.unwrap();
 }

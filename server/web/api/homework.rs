@@ -72,15 +72,19 @@ async fn graded(state: &AppState, owner: &str) -> Result<Vec<TaskState>, ApiErro
     .await
 }
 
-/// `GET /api/homework`: the assignment, each task with its state for this session.
+/// `GET /api/homework`: the assignment, each task with its state for this session, and the
+/// session's display name (null without one), which a submission carries.
 pub async fn show(
     State(state): State<AppState>,
     Extension(session): Extension<Session>,
 ) -> Result<Json<Value>, ApiError> {
     let tasks = graded(&state, &session.0).await?;
+    let (store, owner) = (state.store.clone(), session.0.clone());
+    let student = blocking(move || store.display_name(&owner).map_err(storage_error)).await?;
     let assignment = &state.homework.assignment;
     Ok(Json(json!({
         "title": assignment.title,
+        "student": student,
         "points": tasks.iter().map(TaskState::earned).sum::<u32>(),
         "total": assignment.total_points(),
         "tasks": tasks.iter().map(|t| task_json(t, Reader::Student)).collect::<Vec<_>>(),
@@ -134,7 +138,7 @@ fn submission_of(state: &AppState, owner: &str) -> Result<Submission, ApiError> 
         .map_err(storage_error)?
         .ok_or_else(|| {
             ApiError::Conflict(
-                "a submission carries your name: give one in the name box at the top of the page first"
+                "a submission carries your name: save one on the homework page (/homework) first"
                     .into(),
             )
         })?;

@@ -25,8 +25,9 @@ pub struct Homework {
 pub struct TaskState {
     pub id: String,
     pub lab: String,
-    /// The lab page that shows the task.
+    /// The lab page that shows the task, and its title.
     pub path: &'static str,
+    pub lab_title: &'static str,
     pub question: String,
     pub points: u32,
     /// Whether the page takes a number for it.
@@ -83,6 +84,7 @@ impl Homework {
             id: task.id.clone(),
             lab: task.lab.clone(),
             path: page.path,
+            lab_title: page.title,
             question: task.question.clone(),
             points: task.points,
             answer: matches!(task.check, Check::Answer(_)),

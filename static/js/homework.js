@@ -99,7 +99,7 @@ function drawPage(content, hooks) {
   return (homework) => {
     const list = taskList(homework.tasks, hooks);
     homework.tasks.forEach((task, i) => {
-      const link = element('a', { href: task.path, textContent: `Open the ${task.lab} lab` });
+      const link = element('a', { href: task.path, textContent: `Open ${task.lab_title}` });
       list.children[i].querySelector('.task-question').append(' ', link);
     });
     content.replaceChildren(element('h1', { textContent: homework.title }),

@@ -1246,7 +1246,14 @@ fn bench_names_the_processor_and_each_kernels_instruction_set() {
     let fma = has("avx2") && has("fma");
     let avx512 = has("avx512f") && has("avx512bw") && has("avx512dq");
     let kernels = &machine["kernels"];
-    assert_eq!(kernels["elementwise"], if fma { "avx2" } else { "sse2" });
+    let elementwise = if avx512 && has("avx512vl") && fma {
+        "avx512"
+    } else if fma {
+        "avx2"
+    } else {
+        "sse2"
+    };
+    assert_eq!(kernels["elementwise"], elementwise);
     assert_eq!(
         kernels["matrix_products"],
         if has("fma") { "avx2" } else { "scalar" }

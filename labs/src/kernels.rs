@@ -47,9 +47,35 @@ fn has(_feature: &str) -> bool {
     false
 }
 
+/// Whether `vectorized_fn!` may run its AVX-512 form (the subsets it is compiled for).
+#[cfg(target_arch = "x86_64")]
+pub fn has_avx512() -> bool {
+    std::arch::is_x86_feature_detected!("avx512f")
+        && std::arch::is_x86_feature_detected!("avx512bw")
+        && std::arch::is_x86_feature_detected!("avx512dq")
+        && std::arch::is_x86_feature_detected!("avx512vl")
+        && has_avx2_fma()
+}
+
+/// Whether `vectorized_fn!` may run its AVX2 form.
+#[cfg(target_arch = "x86_64")]
+pub fn has_avx2_fma() -> bool {
+    std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+}
+
+#[cfg(not(target_arch = "x86_64"))]
+pub fn has_avx512() -> bool {
+    false
+}
+
+#[cfg(not(target_arch = "x86_64"))]
+pub fn has_avx2_fma() -> bool {
+    false
+}
+
 /// What this processor makes each kernel run.
 pub fn on_this_processor() -> KernelPaths {
-    let avx2_fma = has("avx2") && has("fma");
+    let avx2_fma = has_avx2_fma();
     let avx512 = has("avx512f") && has("avx512bw") && has("avx512dq");
     KernelPaths {
         // gemm-common's `init_gemm_fn`: FMA kernels when the processor has FMA, else scalar.
@@ -60,6 +86,7 @@ pub fn on_this_processor() -> KernelPaths {
         },
         // Baseline x86-64 has SSE2.
         elementwise: match () {
+            _ if has_avx512() => SimdPath::Avx512,
             _ if avx2_fma => SimdPath::Avx2,
             _ if has("sse2") => SimdPath::Sse2,
             _ => SimdPath::Scalar,

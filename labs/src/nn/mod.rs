@@ -98,10 +98,11 @@ fn tanh_f64(values: &mut [f64]) {
     values.iter_mut().for_each(|v| *v = v.tanh());
 }
 
-/// Defines a function whose body is compiled twice, for baseline x86-64 and for AVX2 with FMA,
-/// and run in the widest form the processor has (checked at run time): the elementwise loops
-/// over activations and parameters then run 8 lanes wide instead of 4. Only `mul_add` fuses,
-/// so both forms compute the same bits.
+/// Defines a function whose body is compiled three times, for baseline x86-64, for AVX2 with
+/// FMA and for AVX-512, and run in the widest form the processor has (checked at run time): the
+/// elementwise loops over activations and parameters then run 8 or 16 lanes wide instead of 4.
+/// Only `mul_add` fuses, and Rust never reorders a float sum, so every form computes the same
+/// bits.
 macro_rules! vectorized_fn {
     (
         $(#[$meta:meta])*
@@ -120,9 +121,18 @@ macro_rules! vectorized_fn {
             }
 
             #[cfg(target_arch = "x86_64")]
-            if std::arch::is_x86_feature_detected!("avx2")
-                && std::arch::is_x86_feature_detected!("fma")
-            {
+            #[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl,avx2,fma")]
+            fn avx512 $(<$($g: $bound),*>)? ($($arg: $ty),*) $(-> $ret)? {
+                baseline($($arg),*)
+            }
+
+            #[cfg(target_arch = "x86_64")]
+            if $crate::kernels::has_avx512() {
+                // SAFETY: the processor has these AVX-512 subsets, AVX2 and FMA, checked just above.
+                return unsafe { avx512($($arg),*) };
+            }
+            #[cfg(target_arch = "x86_64")]
+            if $crate::kernels::has_avx2_fma() {
                 // SAFETY: the processor has AVX2 and FMA, checked just above.
                 return unsafe { avx2($($arg),*) };
             }

@@ -11,7 +11,7 @@
 
 use super::{Env, EnvError, StepOutcome, check_action};
 use crate::Rng;
-use crate::tabular::mdp::TabularMdp;
+use crate::tabular::mdp::{SparseTransitions, TabularMdp};
 use nalgebra::{DMatrix, DVector};
 use rand::Rng as _;
 use std::sync::Arc;
@@ -453,37 +453,41 @@ impl GridLayout {
         q
     }
 
-    /// The exact model: P[s][a][s'], expected reward r(s, a), start distribution and terminal
-    /// mask. Terminal states are absorbing with zero reward, so every row sums to 1.
+    /// The exact model: each (state, action)'s successors, expected reward r(s, a), start
+    /// distribution and terminal mask. Terminal states are absorbing with zero reward, so every
+    /// (state, action)'s probabilities sum to 1.
     pub fn model(&self) -> TabularMdp {
         let (n, n_actions) = (self.n_states(), MOVES.len());
-        let mut transition = vec![DMatrix::zeros(n, n); n_actions];
+        let mut successors = vec![Vec::new(); n * n_actions];
         let mut reward = DMatrix::zeros(n, n_actions);
         for s in 0..n {
             for a in 0..n_actions {
+                let list: &mut Vec<(usize, f64)> = &mut successors[a * n + s];
                 if self.is_terminal(s) {
-                    transition[a][(s, s)] = 1.0;
+                    list.push((s, 1.0));
                     continue;
                 }
                 for taken in 0..n_actions {
                     let p = self.executed_probability(a, taken);
                     let next = self.next_state(s, taken);
-                    transition[a][(s, next)] += p;
+                    match list.iter_mut().find(|(state, _)| *state == next) {
+                        Some((_, total)) => *total += p,
+                        None => list.push((next, p)),
+                    }
                     reward[(s, a)] += p * self.transition_reward(next);
                 }
             }
         }
         let terminal = (0..n).map(|s| self.is_terminal(s)).collect();
         TabularMdp {
-            transition,
+            transition: SparseTransitions::new(n, n_actions, successors),
             reward,
             start: self.start_distribution(),
             terminal,
         }
     }
 
-    /// mu_0: uniform over the start cells. (The model has it too, but building the model costs
-    /// |S|^2 |A| for what is |S| here.)
+    /// mu_0: uniform over the start cells (the model's, without building the model).
     pub fn start_distribution(&self) -> DVector<f64> {
         let mut start = DVector::zeros(self.n_states());
         for &s in &self.starts {
@@ -622,14 +626,15 @@ mod tests {
             let mut map = maps::named(name).unwrap();
             map.slip = 0.3;
             let model = GridLayout::new(map).model();
-            for (a, p) in model.transition.iter().enumerate() {
+            for a in 0..model.n_actions() {
                 for s in 0..model.n_states() {
-                    let sum: f64 = p.row(s).sum();
+                    let successors = model.transition.successors(s, a);
+                    let sum: f64 = successors.iter().map(|&(_, p)| p).sum();
                     assert!(
                         (sum - 1.0).abs() < 1e-12,
                         "{name}: state {s} action {a} sums to {sum}"
                     );
-                    assert!(p.row(s).iter().all(|&x| x >= 0.0));
+                    assert!(successors.iter().all(|&(_, p)| p > 0.0));
                 }
             }
         }
@@ -643,11 +648,12 @@ mod tests {
         let corner = grid.state_at(0, 0).unwrap();
         let right = grid.state_at(0, 1).unwrap();
         let down = grid.state_at(1, 0).unwrap();
-        let p_right = &model.transition[1];
-        assert!((p_right[(corner, right)] - (0.6 + 0.1)).abs() < 1e-12);
-        assert!((p_right[(corner, down)] - 0.1).abs() < 1e-12);
+        let p_right = |next| model.transition.probability(corner, 1, next);
+        assert!((p_right(right) - (0.6 + 0.1)).abs() < 1e-12);
+        assert!((p_right(down) - 0.1).abs() < 1e-12);
         // Up and left both bump into the edge.
-        assert!((p_right[(corner, corner)] - 0.2).abs() < 1e-12);
+        assert!((p_right(corner) - 0.2).abs() < 1e-12);
+        assert_eq!(model.transition.successors(corner, 1).len(), 3);
     }
 
     #[test]
@@ -660,7 +666,7 @@ mod tests {
         let goal = grid.state_at(0, 2).unwrap();
         let model = grid.model();
         for a in 0..4 {
-            assert_eq!(model.transition[a][(goal, goal)], 1.0);
+            assert_eq!(model.transition.successors(goal, a), [(goal, 1.0)]);
             assert_eq!(model.reward[(goal, a)], 0.0);
         }
         assert!(model.terminal[goal] && !model.terminal[start]);
@@ -798,7 +804,7 @@ mod tests {
             counts[env.state()] += 1;
         }
         for (s, &count) in counts.iter().enumerate() {
-            let p = model.transition[0][(centre, s)];
+            let p = model.transition.probability(centre, 0, s);
             let freq = count as f64 / trials as f64;
             let bound = 4.0 * (p * (1.0 - p) / trials as f64).sqrt() + 1e-9;
             assert!(

@@ -64,7 +64,7 @@ fn per_step(
     (0..steps)
         .map(|_| {
             let step = (mass.dot(&unlike), mass.dot(&reward));
-            mass = transition.tr_mul(&mass);
+            mass = transition.advance(&mass);
             step
         })
         .collect()
@@ -167,7 +167,7 @@ fn disagreement_on_expert_states(
             total += mass[s] * (1.0 - clone[(s, expert[s])]);
             taken += mass[s];
         }
-        mass = transition.tr_mul(&mass);
+        mass = transition.advance(&mass);
     }
     (total, taken)
 }

@@ -324,7 +324,7 @@ impl GridLab {
         let transition = mdp.policy_transition(table);
         let (mut mass, mut reached) = (mdp.start.clone(), mdp.start.clone());
         for _ in 0..self.layout.map.time_limit {
-            mass = transition.tr_mul(&mass);
+            mass = transition.advance(&mass);
             reached += &mass;
         }
         (0..self.layout.n_states())

@@ -1,5 +1,6 @@
-//! A finite MDP given explicitly: P[a][(s, s')], expected reward r(s, a), start distribution
-//! mu_0 and a terminal mask. Policies are |S| x |A| matrices of action probabilities.
+//! A finite MDP given explicitly: P(s' | s, a) as each (state, action)'s few successors,
+//! expected reward r(s, a), start distribution mu_0 and a terminal mask. Policies are
+//! |S| x |A| matrices of action probabilities.
 
 use nalgebra::{DMatrix, DVector};
 use rand::distr::Distribution;
@@ -7,13 +8,114 @@ use rand::distr::weighted::WeightedIndex;
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct TabularMdp {
-    /// One |S| x |S| matrix per action: `transition[a][(s, s2)] = P(s2 | s, a)`.
-    pub transition: Vec<DMatrix<f64>>,
+    pub transition: SparseTransitions,
     /// Expected immediate reward r(s, a), |S| x |A|.
     pub reward: DMatrix<f64>,
     pub start: DVector<f64>,
     /// Terminal states are absorbing and pay nothing; their value is 0 by definition.
     pub terminal: Vec<bool>,
+}
+
+/// P(s' | s, a) kept, for each (state, action), as its few successors: a gridworld step reaches
+/// at most five states, so a pass over the dynamics costs |S| |A| times a handful, not
+/// |S|^2 |A|.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SparseTransitions {
+    n_states: usize,
+    n_actions: usize,
+    /// At a * n_states + s: (s', P(s' | s, a)) for every s' with P > 0, in order of s'.
+    successors: Vec<Vec<(usize, f64)>>,
+}
+
+impl SparseTransitions {
+    /// From each (state, action)'s successors, listed at `a * n_states + s`.
+    pub fn new(n_states: usize, n_actions: usize, mut successors: Vec<Vec<(usize, f64)>>) -> Self {
+        assert_eq!(
+            successors.len(),
+            n_states * n_actions,
+            "a list per (state, action)"
+        );
+        for list in &mut successors {
+            list.retain(|&(_, p)| p > 0.0);
+            list.sort_by_key(|&(next, _)| next);
+        }
+        SparseTransitions {
+            n_states,
+            n_actions,
+            successors,
+        }
+    }
+
+    /// From one |S| x |S| matrix per action, `transition[a][(s, s')]`.
+    pub fn from_dense(transition: &[DMatrix<f64>]) -> Self {
+        let (n_states, n_actions) = (transition[0].nrows(), transition.len());
+        let mut successors = vec![Vec::new(); n_states * n_actions];
+        for (a, p_a) in transition.iter().enumerate() {
+            // Column-major: column s' holds P(s' | s, a) for every s.
+            for (next, column) in p_a.as_slice().chunks_exact(n_states).enumerate() {
+                for (s, &p) in column.iter().enumerate().filter(|&(_, &p)| p > 0.0) {
+                    successors[a * n_states + s].push((next, p));
+                }
+            }
+        }
+        SparseTransitions::new(n_states, n_actions, successors)
+    }
+
+    pub fn n_states(&self) -> usize {
+        self.n_states
+    }
+
+    pub fn n_actions(&self) -> usize {
+        self.n_actions
+    }
+
+    /// (s', P(s' | s, a)) for every s' that (s, a) may lead to.
+    pub fn successors(&self, state: usize, action: usize) -> &[(usize, f64)] {
+        &self.successors[action * self.n_states + state]
+    }
+
+    /// Every (state, action)'s list, action-major: entry a * |S| + s is (s, a)'s.
+    pub fn action_major(&self) -> &[Vec<(usize, f64)>] {
+        &self.successors
+    }
+
+    pub fn probability(&self, state: usize, action: usize, next: usize) -> f64 {
+        self.successors(state, action)
+            .iter()
+            .find(|&&(s2, _)| s2 == next)
+            .map_or(0.0, |&(_, p)| p)
+    }
+}
+
+/// P_pi(s, s') = sum_a pi(a|s) P(s'|s, a), each state's row as its few successors.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PolicyTransition {
+    rows: Vec<Vec<(usize, f64)>>,
+}
+
+impl PolicyTransition {
+    /// One step of the state distribution: mass'(s') = sum_s mass(s) P_pi(s, s').
+    pub fn advance(&self, mass: &DVector<f64>) -> DVector<f64> {
+        let mut next = DVector::zeros(mass.len());
+        for (row, &m) in self.rows.iter().zip(mass.iter()) {
+            for &(s2, p) in row {
+                next[s2] += m * p;
+            }
+        }
+        next
+    }
+
+    /// The matrix itself, for a linear solve.
+    pub fn to_dense(&self) -> DMatrix<f64> {
+        let n = self.rows.len();
+        let mut dense = DMatrix::zeros(n, n);
+        for (s, row) in self.rows.iter().enumerate() {
+            for &(s2, p) in row {
+                dense[(s, s2)] = p;
+            }
+        }
+        dense
+    }
 }
 
 impl TabularMdp {
@@ -22,32 +124,30 @@ impl TabularMdp {
     }
 
     pub fn n_actions(&self) -> usize {
-        self.transition.len()
+        self.transition.n_actions()
     }
 
-    /// P_pi(s, s') = sum_a pi(a|s) P(s'|s, a), with terminal rows zeroed so values there are 0.
-    pub fn policy_transition(&self, policy: &DMatrix<f64>) -> DMatrix<f64> {
-        let n = self.n_states();
-        let mut p_pi = DMatrix::zeros(n, n);
-        for (a, p_a) in self.transition.iter().enumerate() {
-            // The weight of row s, so that the loop runs down nalgebra's contiguous columns.
-            let weights: Vec<f64> = (0..n)
-                .map(|s| {
-                    if self.terminal[s] {
-                        0.0
-                    } else {
-                        policy[(s, a)]
-                    }
-                })
-                .collect();
-            let columns = p_pi.as_mut_slice().chunks_exact_mut(n);
-            for (column, p_column) in columns.zip(p_a.as_slice().chunks_exact(n)) {
-                for ((acc, &p), &w) in column.iter_mut().zip(p_column).zip(&weights) {
-                    *acc += w * p;
+    /// P_pi, with terminal rows empty so values there are 0.
+    pub fn policy_transition(&self, policy: &DMatrix<f64>) -> PolicyTransition {
+        let rows = (0..self.n_states())
+            .map(|s| {
+                let mut row: Vec<(usize, f64)> = Vec::new();
+                if self.terminal[s] {
+                    return row;
                 }
-            }
-        }
-        p_pi
+                for a in 0..self.n_actions() {
+                    for &(s2, p) in self.transition.successors(s, a) {
+                        let flow = policy[(s, a)] * p;
+                        match row.iter_mut().find(|(next, _)| *next == s2) {
+                            Some((_, total)) => *total += flow,
+                            None => row.push((s2, flow)),
+                        }
+                    }
+                }
+                row
+            })
+            .collect();
+        PolicyTransition { rows }
     }
 
     /// r_pi(s) = sum_a pi(a|s) r(s, a).
@@ -61,18 +161,18 @@ impl TabularMdp {
 
     /// Q(s, a) = r(s, a) + gamma sum_s' P(s'|s, a) V(s'), zero in terminal states.
     pub fn q_from_values(&self, values: &DVector<f64>, gamma: f64) -> DMatrix<f64> {
-        let mut q = self.reward.clone();
-        for (a, p_a) in self.transition.iter().enumerate() {
-            let expected_next = p_a * values;
-            for s in 0..self.n_states() {
-                q[(s, a)] = if self.terminal[s] {
-                    0.0
-                } else {
-                    q[(s, a)] + gamma * expected_next[s]
-                };
+        DMatrix::from_fn(self.n_states(), self.n_actions(), |s, a| {
+            if self.terminal[s] {
+                return 0.0;
             }
-        }
-        q
+            let expected_next: f64 = self
+                .transition
+                .successors(s, a)
+                .iter()
+                .map(|&(s2, p)| p * values[s2])
+                .sum();
+            self.reward[(s, a)] + gamma * expected_next
+        })
     }
 
     pub fn uniform_policy(&self) -> DMatrix<f64> {
@@ -112,19 +212,11 @@ pub struct Successors {
 impl Successors {
     pub fn of(mdp: &TabularMdp) -> Self {
         let (n, n_actions) = (mdp.n_states(), mdp.n_actions());
-        let mut nonzero = vec![(Vec::new(), Vec::new()); n * n_actions];
-        for (a, p_a) in mdp.transition.iter().enumerate() {
-            for (next, column) in p_a.as_slice().chunks_exact(n).enumerate() {
-                for (s, &p) in column.iter().enumerate().filter(|&(_, &p)| p > 0.0) {
-                    let (states, probabilities) = &mut nonzero[s * n_actions + a];
-                    states.push(next);
-                    probabilities.push(p);
-                }
-            }
-        }
-        let lists = nonzero
-            .into_iter()
-            .map(|(states, probabilities)| {
+        let lists = (0..n * n_actions)
+            .map(|i| {
+                let (s, a) = (i / n_actions, i % n_actions);
+                let (states, probabilities): (Vec<usize>, Vec<f64>) =
+                    mdp.transition.successors(s, a).iter().copied().unzip();
                 WeightedIndex::new(probabilities)
                     .ok()
                     .map(|index| (states, index))

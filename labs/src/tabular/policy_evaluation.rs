@@ -83,7 +83,7 @@ pub fn evaluate(
     check_gamma(gamma)?;
     check_policy(mdp, policy)?;
     solve_discounted(
-        mdp.policy_transition(policy),
+        mdp.policy_transition(policy).to_dense(),
         &mdp.policy_reward(policy),
         gamma,
     )
@@ -129,7 +129,11 @@ pub fn discounted_visits(
 ) -> Result<DVector<f64>, SolveError> {
     check_gamma(gamma)?;
     check_policy(mdp, policy)?;
-    solve_discounted(mdp.policy_transition(policy).transpose(), &mdp.start, gamma)
+    solve_discounted(
+        mdp.policy_transition(policy).to_dense().transpose(),
+        &mdp.start,
+        gamma,
+    )
 }
 
 /// d^pi, the discounted visits normalised to a distribution (their sum is 1 / (1 - gamma) for

@@ -7,6 +7,7 @@
 //! These are the conventions of the `imitation` library's `mce_partition_fh` and
 //! `mce_occupancy_measures`.
 
+pub use super::mdp::SparseTransitions;
 use super::vector_math::{exp_of_nonnegative, ln_of_positive};
 use nalgebra::{DMatrix, DVector};
 use simdeez::math::SimdMathF64Core;
@@ -42,55 +43,24 @@ fn any_needed(needed: Option<&[bool]>, states: std::ops::Range<usize>) -> bool {
     needed.is_none_or(|needed| needed[states].contains(&true))
 }
 
-/// P(s' | s, a) kept, for each (state, action), as its few successors: a gridworld step reaches
-/// at most five states, so both passes cost |S| |A| times a handful, not |S|^2 |A|.
-#[derive(Debug, Clone, PartialEq)]
-pub struct SparseTransitions {
-    n_states: usize,
-    n_actions: usize,
-    /// At a * n_states + s: (s', P(s' | s, a)) for every s' with P > 0.
-    successors: Vec<Vec<(usize, f64)>>,
-}
-
-impl SparseTransitions {
-    /// From one |S| x |S| matrix per action, `transition[a][(s, s')]`.
-    pub fn from_dense(transition: &[DMatrix<f64>]) -> Self {
-        let (n_states, n_actions) = (transition[0].nrows(), transition.len());
-        let mut successors = vec![Vec::new(); n_states * n_actions];
-        for (a, p_a) in transition.iter().enumerate() {
-            // Column-major: column s' holds P(s' | s, a) for every s.
-            for (next, column) in p_a.as_slice().chunks_exact(n_states).enumerate() {
-                for (s, &p) in column.iter().enumerate().filter(|&(_, &p)| p > 0.0) {
-                    successors[a * n_states + s].push((next, p));
-                }
-            }
-        }
-        SparseTransitions {
-            n_states,
-            n_actions,
-            successors,
-        }
-    }
-}
-
 impl Dynamics for SparseTransitions {
     fn n_states(&self) -> usize {
-        self.n_states
+        SparseTransitions::n_states(self)
     }
 
     fn n_actions(&self) -> usize {
-        self.n_actions
+        SparseTransitions::n_actions(self)
     }
 
     fn soft_backup(&self, step: &BackupStep<'_>, value: &mut [f64], policy: &mut [f64]) {
         // E_a(s) = sum_s' P(s'|s, a) V_{t+1}(s').
         let expected: Vec<f64> = match step.later {
             Some(v) => self
-                .successors
+                .action_major()
                 .iter()
                 .map(|successors| successors.iter().map(|&(s2, p)| p * v[s2]).sum())
                 .collect(),
-            None => vec![0.0; self.successors.len()],
+            None => vec![0.0; self.action_major().len()],
         };
         let backup = SoftBackup {
             reward: step.reward,
@@ -103,7 +73,7 @@ impl Dynamics for SparseTransitions {
     fn reach(&self, from: &[bool], into: &mut [bool]) {
         // The successor lists are action-major: entry a * |S| + s is state s's.
         let marked = from.iter().cycle();
-        for (_, successors) in marked.zip(&self.successors).filter(|(m, _)| **m) {
+        for (_, successors) in marked.zip(self.action_major()).filter(|(m, _)| **m) {
             for &(s2, _) in successors {
                 into[s2] = true;
             }
@@ -112,9 +82,9 @@ impl Dynamics for SparseTransitions {
 
     fn advance(&self, d: &[f64], policy: &[f64], next: &mut [f64]) {
         let flow = policy
-            .chunks_exact(self.n_states)
+            .chunks_exact(SparseTransitions::n_states(self))
             .flat_map(|pi_a| pi_a.iter().zip(d));
-        for ((&p_a, &d_s), successors) in flow.zip(&self.successors) {
+        for ((&p_a, &d_s), successors) in flow.zip(self.action_major()) {
             for &(s2, p) in successors {
                 next[s2] += d_s * p_a * p;
             }
@@ -576,10 +546,7 @@ mod tests {
         use crate::env::gridworld::{GridLayout, GridMap};
         let layout = GridLayout::new(GridMap::parse("slip = 0.3\nS..#\n.#.G\n...X\n").unwrap());
         let model = layout.model();
-        let (sparse, slips) = (
-            SparseTransitions::from_dense(&model.transition),
-            layout.slip_dynamics(),
-        );
+        let (sparse, slips) = (model.transition.clone(), layout.slip_dynamics());
         let reward = DVector::from_fn(layout.n_states(), |s, _| (s as f64 * 0.37).sin());
         let (a, b) = (
             soft_value_iteration(&sparse, &reward, 12, 0.95),
@@ -603,7 +570,7 @@ mod tests {
     fn slip_dynamics_keep_their_precision_where_exponentials_overflow() {
         use crate::env::gridworld::{GridLayout, GridMap};
         let layout = GridLayout::new(GridMap::parse("slip = 0.2\nS...\n.#..\n...G\n").unwrap());
-        let sparse = SparseTransitions::from_dense(&layout.model().transition);
+        let sparse = layout.model().transition;
         let reward = DVector::from_fn(layout.n_states(), |s, _| 400.0 + 3.0 * (s as f64).sin());
         let (a, b) = (
             soft_value_iteration(&sparse, &reward, 30, 1.0),
@@ -633,7 +600,7 @@ mod tests {
         let reward = DVector::from_fn(layout.n_states(), |s, _| (s as f64 * 0.37).sin());
         let far = layout.n_states() - 1;
         let reachable = Reachable::new(&slips, &model.start, [(5, far)], 12);
-        let sparse = SparseTransitions::from_dense(&model.transition);
+        let sparse = model.transition.clone();
         assert_eq!(
             reachable,
             Reachable::new(&sparse, &model.start, [(5, far)], 12)

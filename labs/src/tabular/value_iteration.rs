@@ -19,9 +19,9 @@ pub struct OptimalSolution {
     pub iterations: usize,
 }
 
-/// What value iteration needs of an MDP: its size and Q from V. The dense model computes Q with
-/// an |S| x |S| product per action; a gridworld's own layout with the few cells a move reaches
-/// (`GridLayout`'s implementation), which on a 32 x 32 map is about 200 times less work.
+/// What value iteration needs of an MDP: its size and Q from V. The explicit model computes Q
+/// from each (state, action)'s successors; a gridworld's own layout from the cells a move
+/// reaches (`GridLayout`'s implementation), without building the model.
 pub trait ActionValues {
     fn n_states(&self) -> usize;
     /// Q(s, a) = r(s, a) + gamma sum_s' P(s'|s, a) V(s'), zero in terminal states: |S| x |A|.
@@ -202,10 +202,10 @@ mod tests {
     use super::*;
     use crate::env::gridworld::GridMap;
 
-    /// The gridworld's own sparse Q is the dense model's: the same optimal values and the same
-    /// greedy policy on every shipped map, at its slip and with more slip.
+    /// The gridworld layout's own Q is the explicit model's: the same optimal values and the
+    /// same greedy policy on every shipped map, at its slip and with more slip.
     #[test]
-    fn the_sparse_gridworld_model_solves_to_the_dense_models_optimum() {
+    fn the_layouts_own_q_solves_to_the_explicit_models_optimum() {
         for name in crate::env::maps::NAMES {
             let shipped = crate::env::maps::named(name).unwrap();
             let slippery = GridMap {
@@ -214,12 +214,12 @@ mod tests {
             };
             for map in [shipped, slippery] {
                 let layout = GridLayout::new(map);
-                let dense = value_iteration(&layout.model(), 0.95, 1e-11, 100_000).unwrap();
-                let sparse = value_iteration(&layout, 0.95, 1e-11, 100_000).unwrap();
-                let gap = (&dense.values - &sparse.values).amax();
+                let model = value_iteration(&layout.model(), 0.95, 1e-11, 100_000).unwrap();
+                let own = value_iteration(&layout, 0.95, 1e-11, 100_000).unwrap();
+                let gap = (&model.values - &own.values).amax();
                 assert!(gap < 1e-9, "{name}: values differ by {gap}");
-                assert_eq!(dense.policy, sparse.policy, "{name}");
-                assert!((&dense.q - &sparse.q).amax() < 1e-9, "{name}");
+                assert_eq!(model.policy, own.policy, "{name}");
+                assert!((&model.q - &own.q).amax() < 1e-9, "{name}");
             }
         }
     }

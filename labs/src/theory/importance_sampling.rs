@@ -79,16 +79,13 @@ fn propagate(
 ) -> DVector<f64> {
     let n = mdp.n_states();
     let mut next = DVector::from_fn(n, |s, _| if mdp.terminal[s] { mass[s] } else { 0.0 });
-    for (a, p_a) in mdp.transition.iter().enumerate() {
-        let leaving = DVector::from_fn(n, |s, _| {
-            if mdp.terminal[s] {
-                0.0
-            } else {
-                mass[s] * weight(s, a)
+    for s in (0..n).filter(|&s| !mdp.terminal[s] && mass[s] != 0.0) {
+        for a in 0..mdp.n_actions() {
+            let leaving = mass[s] * weight(s, a);
+            for &(s2, p) in mdp.transition.successors(s, a) {
+                next[s2] += leaving * p;
             }
-        });
-        // next += P_a^T leaving: each entry a dot product down one of P_a's stored columns.
-        next.gemv_tr(1.0, p_a, &leaving, 1.0);
+        }
     }
     next
 }
@@ -269,8 +266,8 @@ mod tests {
         let (mut first, mut second) = (0.0, 0.0);
         for a in 0..mdp.n_actions() {
             let ratio = target[(state, a)] / pi[(state, a)];
-            for next in 0..mdp.n_states() {
-                let p = pi[(state, a)] * mdp.transition[a][(state, next)];
+            for &(next, p_next) in mdp.transition.successors(state, a) {
+                let p = pi[(state, a)] * p_next;
                 if p > 0.0 {
                     let (f, s) = enumerate(mdp, pi, target, next, steps - 1);
                     first += p * ratio * f;

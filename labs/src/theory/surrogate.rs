@@ -311,7 +311,10 @@ mod tests {
     #[test]
     fn the_constant_and_the_mean_kl_are_those_of_a_bandit_worked_by_hand() {
         let mdp = TabularMdp {
-            transition: vec![DMatrix::from_row_slice(2, 2, &[0.0, 1.0, 0.0, 1.0]); 2],
+            transition: crate::tabular::mdp::SparseTransitions::from_dense(&[
+                DMatrix::from_row_slice(2, 2, &[0.0, 1.0, 0.0, 1.0]),
+                DMatrix::from_row_slice(2, 2, &[0.0, 1.0, 0.0, 1.0]),
+            ]),
             reward: DMatrix::from_row_slice(2, 2, &[1.0, 0.0, 0.0, 0.0]),
             start: nalgebra::DVector::from_vec(vec![1.0, 0.0]),
             terminal: vec![false, true],

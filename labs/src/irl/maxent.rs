@@ -15,7 +15,7 @@
 
 use crate::imitation::trajectory::Trajectory;
 use crate::tabular::soft_value_iteration::{
-    Dynamics, Reachable, SoftValues, occupancy, soft_value_iteration, soft_value_iteration_on,
+    Dynamics, Reachable, SoftValues, soft_value_iteration, soft_value_iteration_on,
 };
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
@@ -247,12 +247,19 @@ impl MaxEntIrl {
     /// sum_{t<H} gamma^t D_t under `policy` (one matrix per step): the visits of the states
     /// where it acts, weighted as the expert's are.
     pub fn visits_under(&self, policy: &[DMatrix<f64>]) -> DVector<f64> {
-        let (per_step, _) = occupancy(&*self.dynamics, policy, &self.start, self.gamma);
-        let mut visits = DVector::zeros(self.start.len());
+        let n = self.start.len();
+        let (mut current, mut next) = (self.start.clone(), DVector::zeros(n));
+        let mut visits = DVector::zeros(n);
         let mut weight = 1.0;
-        for d in &per_step[..self.horizon] {
-            visits.axpy(weight, d, 1.0);
+        for (t, pi_t) in policy[..self.horizon].iter().enumerate() {
+            visits.axpy(weight, &current, 1.0);
             weight *= self.gamma;
+            if t + 1 < self.horizon {
+                next.fill(0.0);
+                let (d, d_next) = (current.as_slice(), next.as_mut_slice());
+                self.dynamics.advance(d, pi_t.as_slice(), d_next);
+                std::mem::swap(&mut current, &mut next);
+            }
         }
         visits
     }
@@ -337,6 +344,7 @@ mod tests {
     use super::*;
     use crate::env::gridworld::{Features, GridLayout, GridMap};
     use crate::imitation::trajectory::Trajectory;
+    use crate::tabular::soft_value_iteration::occupancy;
     use rand::Rng as _;
 
     const HORIZON: usize = 20;

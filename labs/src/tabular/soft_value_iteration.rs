@@ -167,13 +167,22 @@ impl Dynamics for SlipDynamics {
     }
 
     /// The mass executed as `taken` from s is d(s) (shared + own pi(taken|s)), since the
-    /// policy's probabilities add up to 1.
+    /// policy's probabilities add up to 1. Early in an episode most states hold no mass yet:
+    /// chunks of states that hold none add nothing and are skipped.
     fn advance(&self, d: &[f64], policy: &[f64], next: &mut [f64]) {
         let (shared, own) = self.shared_and_own();
+        let occupied: Vec<std::ops::Range<usize>> = (0..self.n_states)
+            .step_by(CHUNK)
+            .map(|first| first..(first + CHUNK).min(self.n_states))
+            .filter(|states| d[states.clone()].iter().any(|&mass| mass != 0.0))
+            .collect();
         for (taken, pi_taken) in policy.chunks_exact(self.n_states).enumerate() {
             let reached = self.reached_by(taken);
-            for ((&s2, &d_s), &p) in reached.iter().zip(d).zip(pi_taken) {
-                next[s2] += d_s * (shared + own * p);
+            for states in &occupied {
+                let flow = reached[states.clone()].iter().zip(&d[states.clone()]);
+                for ((&s2, &d_s), &p) in flow.zip(&pi_taken[states.clone()]) {
+                    next[s2] += d_s * (shared + own * p);
+                }
             }
         }
     }

@@ -14,39 +14,66 @@
 //! dominance in each remaining block, so no pivot is ever small and no row exchange, which
 //! would widen the band, is needed.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DVector;
 
-/// The widest reach below and above the diagonal: (lower, upper).
-fn bandwidths(a: &DMatrix<f64>) -> (usize, usize) {
-    let (mut lower, mut upper) = (0, 0);
-    for (j, column) in a.as_slice().chunks_exact(a.nrows()).enumerate() {
-        if let Some(first) = column.iter().position(|&v| v != 0.0) {
-            upper = upper.max(j.saturating_sub(first));
+/// A square matrix kept as its band: the diagonal, `lower` diagonals below it and `upper`
+/// above, so that neither building nor solving it touches the |S|^2 entries outside.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BandMatrix {
+    n: usize,
+    lower: usize,
+    upper: usize,
+    /// Column j holds rows j - upper ..= j + lower, contiguously, at j (lower + upper + 1).
+    data: Vec<f64>,
+}
+
+impl BandMatrix {
+    /// The n x n matrix whose nonzero entries are `entries` (row, column, value); an entry
+    /// given twice is the sum of its values, added in the order given.
+    pub fn from_entries(n: usize, entries: &[(usize, usize, f64)]) -> Self {
+        let nonzero = || entries.iter().filter(|&&(_, _, v)| v != 0.0);
+        let lower = nonzero().map(|&(i, j, _)| i.saturating_sub(j)).max();
+        let upper = nonzero().map(|&(i, j, _)| j.saturating_sub(i)).max();
+        let (lower, upper) = (lower.unwrap_or(0), upper.unwrap_or(0));
+        let mut band = BandMatrix {
+            n,
+            lower,
+            upper,
+            data: vec![0.0; n * (lower + upper + 1)],
+        };
+        for &(i, j, v) in nonzero() {
+            let at = band.index(i, j);
+            band.data[at] += v;
         }
-        if let Some(last) = column.iter().rposition(|&v| v != 0.0) {
-            lower = lower.max(last.saturating_sub(j));
-        }
+        band
     }
-    (lower, upper)
+
+    /// Where entry (i, j), inside the band, is kept.
+    fn index(&self, i: usize, j: usize) -> usize {
+        j * (self.lower + self.upper + 1) + i + self.upper - j
+    }
+
+    fn at(&self, i: usize, j: usize) -> f64 {
+        self.data[self.index(i, j)]
+    }
 }
 
 /// x with a x = b, for a square, diagonally dominant `a` (rows or columns); consumes `a`.
-pub fn solve_diagonally_dominant(mut a: DMatrix<f64>, b: &DVector<f64>) -> DVector<f64> {
-    let n = a.nrows();
-    let (lower, upper) = bandwidths(&a);
+pub fn solve_diagonally_dominant(mut a: BandMatrix, b: &DVector<f64>) -> DVector<f64> {
+    let (n, lower, upper) = (a.n, a.lower, a.upper);
     let mut x = b.clone();
     let mut factors = Vec::with_capacity(lower);
-    // nalgebra stores columns contiguously: entry (i, j) is at j n + i.
-    let data = a.as_mut_slice();
     for k in 0..n {
         let end = n.min(k + lower + 1);
-        let pivot = data[k * n + k];
+        let pivot = a.at(k, k);
         factors.clear();
-        factors.extend(data[k * n + k + 1..k * n + end].iter().map(|v| v / pivot));
+        factors.extend((k + 1..end).map(|i| a.at(i, k) / pivot));
         for j in k + 1..n.min(k + upper + 1) {
-            let pivot_row = data[j * n + k];
+            let pivot_row = a.at(k, j);
             if pivot_row != 0.0 {
-                let below = &mut data[j * n + k + 1..j * n + end];
+                // Rows k + 1 .. end of column j: inside the band, and contiguous.
+                let first = a.index(k + 1, j);
+                let below = &mut a.data[first..first + factors.len()];
                 for (entry, factor) in below.iter_mut().zip(&factors) {
                     *entry -= factor * pivot_row;
                 }
@@ -59,9 +86,9 @@ pub fn solve_diagonally_dominant(mut a: DMatrix<f64>, b: &DVector<f64>) -> DVect
     }
     for k in (0..n).rev() {
         let known: f64 = (k + 1..n.min(k + upper + 1))
-            .map(|j| data[j * n + k] * x[j])
+            .map(|j| a.at(k, j) * x[j])
             .sum();
-        x[k] = (x[k] - known) / data[k * n + k];
+        x[k] = (x[k] - known) / a.at(k, k);
     }
     x
 }
@@ -69,6 +96,17 @@ pub fn solve_diagonally_dominant(mut a: DMatrix<f64>, b: &DVector<f64>) -> DVect
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    use nalgebra::DMatrix;
+
+    fn band_of(a: &DMatrix<f64>) -> BandMatrix {
+        let n = a.nrows();
+        let entries: Vec<(usize, usize, f64)> = (0..n)
+            .flat_map(|i| (0..n).map(move |j| (i, j)))
+            .map(|(i, j)| (i, j, a[(i, j)]))
+            .collect();
+        BandMatrix::from_entries(n, &entries)
+    }
 
     #[test]
     fn it_agrees_with_a_pivoting_lu_on_a_banded_dominant_system() {
@@ -87,7 +125,7 @@ mod tests {
         let b = DVector::from_fn(n, |i, _| (i as f64).sin());
         for m in [p.clone(), p.transpose()] {
             let a = DMatrix::identity(n, n) - &m * 0.99;
-            let banded = solve_diagonally_dominant(a.clone(), &b);
+            let banded = solve_diagonally_dominant(band_of(&a), &b);
             let dense = a.clone().lu().solve(&b).unwrap();
             assert!(
                 (&banded - &dense).amax() < 1e-10,

@@ -105,16 +105,10 @@ impl PolicyTransition {
         next
     }
 
-    /// The matrix itself, for a linear solve.
-    pub fn to_dense(&self) -> DMatrix<f64> {
-        let n = self.rows.len();
-        let mut dense = DMatrix::zeros(n, n);
-        for (s, row) in self.rows.iter().enumerate() {
-            for &(s2, p) in row {
-                dense[(s, s2)] = p;
-            }
-        }
-        dense
+    /// Every entry P_pi(s, s') that may be nonzero, as (s, s', P_pi(s, s')).
+    pub fn entries(&self) -> impl Iterator<Item = (usize, usize, f64)> + '_ {
+        let rows = self.rows.iter().enumerate();
+        rows.flat_map(|(s, row)| row.iter().map(move |&(s2, p)| (s, s2, p)))
     }
 }
 

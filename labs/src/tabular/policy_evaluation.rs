@@ -2,8 +2,8 @@
 //! expectation equation), then Q^pi, A^pi = Q^pi - V^pi, and the normalised discounted state
 //! visitation d^pi(s) = (1 - gamma) sum_t gamma^t P(s_t = s).
 
-use super::banded_solve::solve_diagonally_dominant;
-use super::mdp::TabularMdp;
+use super::banded_solve::{BandMatrix, solve_diagonally_dominant};
+use super::mdp::{PolicyTransition, TabularMdp};
 use nalgebra::{DMatrix, DVector};
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -52,21 +52,31 @@ fn check_policy(mdp: &TabularMdp, policy: &DMatrix<f64>) -> Result<(), SolveErro
     Ok(())
 }
 
-/// Solves (I - gamma M) x = b, for M a (possibly zero-rowed) transition matrix.
+/// Solves (I - gamma M) x = b, for M = P_pi or its transpose (`transposed`), kept as its band.
 fn solve_discounted(
-    m: DMatrix<f64>,
+    transition: &PolicyTransition,
+    transposed: bool,
     b: &DVector<f64>,
     gamma: f64,
 ) -> Result<DVector<f64>, SolveError> {
-    // I - gamma M, built in M's own storage: at 400 states every fresh matrix costs page faults.
-    let mut system = m * -gamma;
-    for i in 0..system.nrows() {
-        system[(i, i)] += 1.0;
-    }
+    let n = b.len();
+    let off_identity = transition.entries().map(|(s, s2, p)| {
+        let (i, j) = if transposed { (s2, s) } else { (s, s2) };
+        (i, j, p * -gamma)
+    });
+    let identity = (0..n).map(|i| (i, i, 1.0));
+    let entries: Vec<(usize, usize, f64)> = off_identity.chain(identity).collect();
     if gamma < 1.0 {
-        return Ok(solve_diagonally_dominant(system, b));
+        return Ok(solve_diagonally_dominant(
+            BandMatrix::from_entries(n, &entries),
+            b,
+        ));
     }
     // At gamma = 1 the system may be singular, which the LU reports.
+    let mut system = DMatrix::zeros(n, n);
+    for (i, j, v) in entries {
+        system[(i, j)] += v;
+    }
     system
         .lu()
         .solve(b)
@@ -83,7 +93,8 @@ pub fn evaluate(
     check_gamma(gamma)?;
     check_policy(mdp, policy)?;
     solve_discounted(
-        mdp.policy_transition(policy).to_dense(),
+        &mdp.policy_transition(policy),
+        false,
         &mdp.policy_reward(policy),
         gamma,
     )
@@ -129,11 +140,7 @@ pub fn discounted_visits(
 ) -> Result<DVector<f64>, SolveError> {
     check_gamma(gamma)?;
     check_policy(mdp, policy)?;
-    solve_discounted(
-        mdp.policy_transition(policy).to_dense().transpose(),
-        &mdp.start,
-        gamma,
-    )
+    solve_discounted(&mdp.policy_transition(policy), true, &mdp.start, gamma)
 }
 
 /// d^pi, the discounted visits normalised to a distribution (their sum is 1 / (1 - gamma) for

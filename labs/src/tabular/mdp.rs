@@ -46,7 +46,8 @@ impl SparseTransitions {
         }
     }
 
-    /// From one |S| x |S| matrix per action, `transition[a][(s, s')]`.
+    /// From one |S| x |S| matrix per action, `transition[a][(s, s')]`: MDPs written out by hand.
+    #[cfg(test)]
     pub fn from_dense(transition: &[DMatrix<f64>]) -> Self {
         let (n_states, n_actions) = (transition[0].nrows(), transition.len());
         let mut successors = vec![Vec::new(); n_states * n_actions];
@@ -79,6 +80,7 @@ impl SparseTransitions {
         &self.successors
     }
 
+    #[cfg(test)]
     pub fn probability(&self, state: usize, action: usize, next: usize) -> f64 {
         self.successors(state, action)
             .iter()

@@ -7,7 +7,7 @@
 //! These are the conventions of the `imitation` library's `mce_partition_fh` and
 //! `mce_occupancy_measures`.
 
-pub use super::mdp::SparseTransitions;
+use super::mdp::SparseTransitions;
 use super::vector_math::{exp_of_nonnegative, ln_of_positive};
 use nalgebra::{DMatrix, DVector};
 use simdeez::math::SimdMathF64Core;

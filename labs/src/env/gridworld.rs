@@ -436,23 +436,6 @@ impl GridLayout {
         crate::tabular::soft_value_iteration::SlipDynamics::new(next, n_actions, self.map.slip)
     }
 
-    /// Q(s, a) = sum_k P(k | a) [r(n_k(s)) + gamma V(n_k(s))] over the moves k executed (n_k(s)
-    /// where executing k leads): the exact model's Q, from the cells a move reaches.
-    fn sparse_q_from_values(&self, values: &DVector<f64>, gamma: f64) -> DMatrix<f64> {
-        let n_actions = MOVES.len();
-        let mut q = DMatrix::zeros(self.n_states(), n_actions);
-        for s in (0..self.n_states()).filter(|&s| !self.is_terminal(s)) {
-            for taken in 0..n_actions {
-                let next = self.next_state(s, taken);
-                let backup = self.transition_reward(next) + gamma * values[next];
-                for a in 0..n_actions {
-                    q[(s, a)] += self.executed_probability(a, taken) * backup;
-                }
-            }
-        }
-        q
-    }
-
     /// The exact model: each (state, action)'s successors, expected reward r(s, a), start
     /// distribution and terminal mask. Terminal states are absorbing with zero reward, so every
     /// (state, action)'s probabilities sum to 1.
@@ -494,16 +477,6 @@ impl GridLayout {
             start[s] = 1.0 / self.starts.len() as f64;
         }
         start
-    }
-}
-
-impl crate::tabular::value_iteration::ActionValues for GridLayout {
-    fn n_states(&self) -> usize {
-        GridLayout::n_states(self)
-    }
-
-    fn q_from_values(&self, values: &DVector<f64>, gamma: f64) -> DMatrix<f64> {
-        self.sparse_q_from_values(values, gamma)
     }
 }
 

@@ -20,7 +20,7 @@ pub struct GridExpert {
 
 impl GridExpert {
     pub fn new(layout: &GridLayout, gamma: f64, noise: f64) -> Result<Self, SolveError> {
-        let solution = value_iteration(layout, gamma, 1e-10, 1_000_000)?;
+        let solution = value_iteration(&layout.model(), gamma, 1e-10, 1_000_000)?;
         let actions = solution
             .policy
             .row_iter()

@@ -19,27 +19,8 @@ pub struct OptimalSolution {
     pub iterations: usize,
 }
 
-/// What value iteration needs of an MDP: its size and Q from V. The explicit model computes Q
-/// from each (state, action)'s successors; a gridworld's own layout from the cells a move
-/// reaches (`GridLayout`'s implementation), without building the model.
-pub trait ActionValues {
-    fn n_states(&self) -> usize;
-    /// Q(s, a) = r(s, a) + gamma sum_s' P(s'|s, a) V(s'), zero in terminal states: |S| x |A|.
-    fn q_from_values(&self, values: &DVector<f64>, gamma: f64) -> DMatrix<f64>;
-}
-
-impl ActionValues for TabularMdp {
-    fn n_states(&self) -> usize {
-        TabularMdp::n_states(self)
-    }
-
-    fn q_from_values(&self, values: &DVector<f64>, gamma: f64) -> DMatrix<f64> {
-        TabularMdp::q_from_values(self, values, gamma)
-    }
-}
-
 pub fn value_iteration(
-    mdp: &impl ActionValues,
+    mdp: &TabularMdp,
     gamma: f64,
     tolerance: f64,
     max_iterations: usize,
@@ -65,11 +46,7 @@ pub fn value_iteration(
 
 /// One application of the Bellman optimality operator, and the largest change it made (the
 /// Bellman residual).
-pub fn bellman_sweep(
-    mdp: &impl ActionValues,
-    values: &DVector<f64>,
-    gamma: f64,
-) -> (DVector<f64>, f64) {
+pub fn bellman_sweep(mdp: &TabularMdp, values: &DVector<f64>, gamma: f64) -> (DVector<f64>, f64) {
     let q = mdp.q_from_values(values, gamma);
     let next = DVector::from_fn(mdp.n_states(), |s, _| q.row(s).max());
     let change = (&next - values).amax();
@@ -79,8 +56,8 @@ pub fn bellman_sweep(
 /// Value iteration as a lab job, one sweep per step: the residual shrinks by gamma or better
 /// each sweep, and the value map fills in outwards from the goals.
 pub struct ValueIterationJob {
-    /// Swept on the layout's own moves, the few cells each reaches, not a dense model.
-    layout: GridLayout,
+    /// The map's model: each (state, action)'s few successors.
+    model: TabularMdp,
     params: ParamValues,
     values: DVector<f64>,
     greedy: DMatrix<f64>,
@@ -129,7 +106,7 @@ impl ValueIterationJob {
         ValueIterationJob {
             values: DVector::zeros(n),
             greedy: DMatrix::zeros(n, GRID_ACTIONS),
-            layout,
+            model: layout.model(),
             params,
             sweeps: 0,
         }
@@ -159,10 +136,10 @@ impl Job for ValueIterationJob {
 
     fn step(&mut self) -> Result<StepReport, JobError> {
         let gamma = self.params.get("gamma");
-        let (values, residual) = bellman_sweep(&self.layout, &self.values, gamma);
+        let (values, residual) = bellman_sweep(&self.model, &self.values, gamma);
         self.values = values;
         self.sweeps += 1;
-        let q = self.layout.q_from_values(&self.values, gamma);
+        let q = self.model.q_from_values(&self.values, gamma);
         let greedy = TabularMdp::greedy_policy(&q);
         let changes = (0..greedy.nrows())
             .filter(|&s| greedy.row(s) != self.greedy.row(s))
@@ -185,7 +162,7 @@ impl Job for ValueIterationJob {
             ),
             ..GridLayers::default()
         };
-        let start_value = self.layout.start_distribution().dot(&self.values);
+        let start_value = self.model.start.dot(&self.values);
         Ok(StepReport {
             progress: self.sweeps,
             scalars: vec![Some(residual), Some(start_value), Some(changes as f64)],
@@ -201,28 +178,6 @@ impl Job for ValueIterationJob {
 mod tests {
     use super::*;
     use crate::env::gridworld::GridMap;
-
-    /// The gridworld layout's own Q is the explicit model's: the same optimal values and the
-    /// same greedy policy on every shipped map, at its slip and with more slip.
-    #[test]
-    fn the_layouts_own_q_solves_to_the_explicit_models_optimum() {
-        for name in crate::env::maps::NAMES {
-            let shipped = crate::env::maps::named(name).unwrap();
-            let slippery = GridMap {
-                slip: 0.3,
-                ..shipped.clone()
-            };
-            for map in [shipped, slippery] {
-                let layout = GridLayout::new(map);
-                let model = value_iteration(&layout.model(), 0.95, 1e-11, 100_000).unwrap();
-                let own = value_iteration(&layout, 0.95, 1e-11, 100_000).unwrap();
-                let gap = (&model.values - &own.values).amax();
-                assert!(gap < 1e-9, "{name}: values differ by {gap}");
-                assert_eq!(model.policy, own.policy, "{name}");
-                assert!((&model.q - &own.q).amax() < 1e-9, "{name}");
-            }
-        }
-    }
 
     #[test]
     fn cliff_optimum_walks_along_the_edge() {

@@ -1,5 +1,4 @@
-//! Gaussian elimination inside a matrix's band, for the discounted Bellman systems
-//! (I - gamma M) x = b with gamma < 1.
+//! Gaussian elimination inside a matrix's band, for the Bellman systems (I - gamma M) x = b.
 //!
 //! A gridworld numbers its cells row by row, so a move reaches only states within one map row
 //! of its own index: a 400-state map has a band about 20 wide on each side, and elimination
@@ -12,7 +11,9 @@
 //! Why no pivoting: for gamma < 1, I - gamma P is strictly diagonally dominant by rows (and
 //! I - gamma P^T by columns), since every row of P sums to at most 1. Elimination keeps that
 //! dominance in each remaining block, so no pivot is ever small and no row exchange, which
-//! would widen the band, is needed.
+//! would widen the band, is needed. At gamma = 1 the dominance is weak, but when every state
+//! can reach one whose row loses mass (a terminal state), I - P is a nonsingular M-matrix, and
+//! those factor without pivoting too: every pivot stays positive.
 
 use nalgebra::DVector;
 

@@ -107,6 +107,31 @@ impl PolicyTransition {
         next
     }
 
+    /// Whether from every state some path of positive probability reaches a state whose row
+    /// sums to less than 1 (a terminal one, whose row is empty): exactly when I - P_pi is
+    /// invertible, so that the undiscounted Bellman equation has one solution.
+    pub fn every_state_can_end(&self) -> bool {
+        let mut predecessors = vec![Vec::new(); self.rows.len()];
+        for (s, s2, p) in self.entries() {
+            if p > 0.0 {
+                predecessors[s2].push(s);
+            }
+        }
+        let mut can_end: Vec<bool> = (self.rows.iter())
+            .map(|row| row.iter().map(|&(_, p)| p).sum::<f64>() < 1.0 - 1e-9)
+            .collect();
+        let mut reached: Vec<usize> = (0..can_end.len()).filter(|&s| can_end[s]).collect();
+        while let Some(s2) = reached.pop() {
+            for &s in &predecessors[s2] {
+                if !can_end[s] {
+                    can_end[s] = true;
+                    reached.push(s);
+                }
+            }
+        }
+        can_end.into_iter().all(|c| c)
+    }
+
     /// Every entry P_pi(s, s') that may be nonzero, as (s, s', P_pi(s, s')).
     pub fn entries(&self) -> impl Iterator<Item = (usize, usize, f64)> + '_ {
         let rows = self.rows.iter().enumerate();

@@ -59,6 +59,9 @@ fn solve_discounted(
     b: &DVector<f64>,
     gamma: f64,
 ) -> Result<DVector<f64>, SolveError> {
+    if gamma == 1.0 && !transition.every_state_can_end() {
+        return Err(SolveError::Singular);
+    }
     let n = b.len();
     let off_identity = transition.entries().map(|(s, s2, p)| {
         let (i, j) = if transposed { (s2, s) } else { (s, s2) };
@@ -66,22 +69,10 @@ fn solve_discounted(
     });
     let identity = (0..n).map(|i| (i, i, 1.0));
     let entries: Vec<(usize, usize, f64)> = off_identity.chain(identity).collect();
-    if gamma < 1.0 {
-        return Ok(solve_diagonally_dominant(
-            BandMatrix::from_entries(n, &entries),
-            b,
-        ));
-    }
-    // At gamma = 1 the system may be singular, which the LU reports.
-    let mut system = DMatrix::zeros(n, n);
-    for (i, j, v) in entries {
-        system[(i, j)] += v;
-    }
-    system
-        .lu()
-        .solve(b)
-        .filter(|x| x.iter().all(|v| v.is_finite()))
-        .ok_or(SolveError::Singular)
+    Ok(solve_diagonally_dominant(
+        BandMatrix::from_entries(n, &entries),
+        b,
+    ))
 }
 
 /// V^pi, the solution of V = r_pi + gamma P_pi V.
@@ -255,6 +246,29 @@ mod tests {
         for s in 0..mdp.n_states() {
             assert!((visits[s] / total - d[s]).abs() < 0.01, "state {s}");
         }
+    }
+
+    #[test]
+    fn undiscounted_values_and_visits_solve_their_bellman_equations() {
+        // gamma = 1 on a slippery map with walls and a pit: V = r_pi + P_pi V and
+        // d = mu_0 + P_pi^T d, solved in the band like the discounted systems.
+        let map = GridMap::parse("slip = 0.3\nS..#..\n.#..X#\n...#.G\n#.....").unwrap();
+        let mdp = Gridworld::new(map, Features::OneHot).layout().model();
+        let policy = DMatrix::from_fn(mdp.n_states(), 4, |s, a| [0.1, 0.4, 0.3, 0.2][(a + s) % 4]);
+        let transition = mdp.policy_transition(&policy);
+        let values = evaluate(&mdp, &policy, 1.0).unwrap();
+        let mut backed_up = mdp.policy_reward(&policy);
+        for (s, s2, p) in transition.entries() {
+            backed_up[s] += p * values[s2];
+        }
+        assert!((&backed_up - &values).amax() < 1e-9, "{values}");
+        let visits = discounted_visits(&mdp, &policy, 1.0).unwrap();
+        let arrived = transition.advance(&visits) + &mdp.start;
+        assert!((&arrived - &visits).amax() < 1e-9, "{visits}");
+        assert!(
+            visits.sum() > 10.0,
+            "an episode lasts more than 10 steps here"
+        );
     }
 
     #[test]

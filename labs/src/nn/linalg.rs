@@ -71,9 +71,37 @@ pub fn gemm<T: Float>(
     );
     let (rsa, csa) = a.strides();
     let (rsb, csb) = b.strides();
-    T::raw_gemm(
-        m, ak, n, alpha, a.data, rsa, csa, b.data, rsb, csb, beta, c, 1, m as isize,
-    );
+    if ak <= K_BLOCK || !takes_blocked_kernels(&a, &b, m, n) {
+        return T::raw_gemm(
+            m, ak, n, alpha, a.data, rsa, csa, b.data, rsb, csb, beta, c, 1, m as isize,
+        );
+    }
+    // gemm's blocked kernels sum k in blocks, and each block's sum is added to c: past 64 rows
+    // or columns gemm sizes the blocks from the L1 cache (512 on a 32 KiB 8-way L1, 1024 on a
+    // 48 KiB 12-way one, equal parts of k), and other blocks round differently. Cut here in
+    // blocks of 512 from the start, as gemm cuts smaller products itself, a long k sums the
+    // same way on every processor, and a seed trains the same run.
+    for start in (0..ak).step_by(K_BLOCK) {
+        let depth = K_BLOCK.min(ak - start);
+        let a_block = &a.data[start * csa as usize..];
+        let b_block = &b.data[start * rsb as usize..];
+        let beta = if start == 0 { beta } else { T::one() };
+        T::raw_gemm(
+            m, depth, n, alpha, a_block, rsa, csa, b_block, rsb, csb, beta, c, 1, m as isize,
+        );
+    }
+}
+
+/// The depth gemm sums in one block wherever it runs.
+const K_BLOCK: usize = 512;
+
+/// Whether gemm takes its blocked kernels for this product rather than one of its
+/// matrix-vector or dot-product paths (gemm-common 0.19's `gemm_basic_generic`), which sum k
+/// in fixed blocks of their own: outer products for k <= 2, matrix-vector products for a
+/// single row or column, and dot products for at most 256 entries read along k on both sides.
+fn takes_blocked_kernels<T>(a: &MatRef<T>, b: &MatRef<T>, m: usize, n: usize) -> bool {
+    let dot_products = a.transposed && !b.transposed && m * n <= 256;
+    m > 1 && n > 1 && !dot_products
 }
 
 #[cfg(test)]
@@ -93,6 +121,55 @@ mod tests {
             (20, 19, 17),
         ] {
             matches_nalgebra(m, k, n);
+        }
+    }
+
+    #[test]
+    fn a_long_k_is_summed_in_blocks_of_512_on_every_processor() {
+        // 100 x 100 outputs: gemm alone would size its blocks of k from this processor's L1
+        // cache (three of 367 here on a 32 KiB 8-way L1, one of 1100 on a 48 KiB 12-way one).
+        if !crate::kernels::has_avx2_fma() {
+            return;
+        }
+        let (m, k, n) = (100, 1100, 100);
+        let a: Vec<f32> = (0..m * k)
+            .map(|i| ((i * 37 % 101) as f32 - 50.0) / 7.0)
+            .collect();
+        let b: Vec<f32> = (0..k * n)
+            .map(|i| ((i * 53 % 97) as f32 - 48.0) / 11.0)
+            .collect();
+        let start: Vec<f32> = (0..m * n).map(|i| (i % 13) as f32 * 0.37).collect();
+        for (a_view, b_view) in [
+            (MatRef::new(&a, m, k), MatRef::new(&b, k, n)),
+            (MatRef::new(&a, k, m).t(), MatRef::new(&b, n, k).t()),
+        ] {
+            for beta in [0.0, 1.0] {
+                let mut c = start.clone();
+                gemm(1.0, a_view, b_view, beta, &mut c, m, n);
+                for (index, &got) in c.iter().enumerate() {
+                    let (i, j) = (index % m, index / m);
+                    let blocks = (0..k).step_by(512).map(|first| {
+                        (first..k.min(first + 512)).fold(0.0f32, |sum, depth| {
+                            entry(&a_view, i, depth).mul_add(entry(&b_view, depth, j), sum)
+                        })
+                    });
+                    let want = blocks.fold(beta * start[index], |total, block| block + total);
+                    assert_eq!(
+                        got.to_bits(),
+                        want.to_bits(),
+                        "entry ({i}, {j}), beta {beta}"
+                    );
+                }
+            }
+        }
+    }
+
+    /// Entry (i, j) of a matrix as read.
+    fn entry(matrix: &MatRef<f32>, i: usize, j: usize) -> f32 {
+        if matrix.transposed {
+            matrix.data[i * matrix.rows + j]
+        } else {
+            matrix.data[j * matrix.rows + i]
         }
     }
 

@@ -127,7 +127,7 @@ mod tests {
     #[test]
     fn a_long_k_is_summed_in_blocks_of_512_on_every_processor() {
         // 100 x 100 outputs: gemm alone would size its blocks of k from this processor's L1
-        // cache (three of 367 here on a 32 KiB 8-way L1, one of 1100 on a 48 KiB 12-way one).
+        // cache (three of 367 here on a 32 KiB 8-way L1, two of 550 on a 48 KiB 12-way one).
         if !crate::kernels::has_avx2_fma() {
             return;
         }

@@ -514,11 +514,17 @@ impl IrlSession {
         let dynamics = self.irl.dynamics();
         let start = self.layout.start_distribution();
         let truth = self.layout.state_reward();
-        let expert = super::apprenticeship::optimal_policy(dynamics, &truth, horizon);
-        let return_of = |policy: &[DMatrix<f64>], reward: &DVector<f64>| -> f64 {
-            let (per_step, _) = occupancy(dynamics, policy, &start, 1.0);
-            per_step[..horizon].iter().map(|d| d.dot(reward)).sum()
+        // Per-step visits of the optimal policy under a reward.
+        let best_visits = |reward: &DVector<f64>| -> Vec<DVector<f64>> {
+            let policy = super::apprenticeship::optimal_policy(dynamics, reward, horizon);
+            let (per_step, _) = occupancy(dynamics, &policy, &start, 1.0);
+            per_step.into_iter().take(horizon).collect()
         };
+        let return_of = |visits: &[DVector<f64>], reward: &DVector<f64>| -> f64 {
+            visits.iter().map(|d| d.dot(reward)).sum()
+        };
+        // The demonstrator is the optimal policy under the map's own reward.
+        let expert = best_visits(&truth);
         let candidates = [
             ("zero", DVector::zeros(self.layout.n_states())),
             ("the map's own", truth.clone()),
@@ -528,7 +534,11 @@ impl IrlSession {
         candidates
             .into_iter()
             .map(|(name, reward)| {
-                let best = super::apprenticeship::optimal_policy(dynamics, &reward, horizon);
+                let best = if reward == truth {
+                    expert.clone()
+                } else {
+                    best_visits(&reward)
+                };
                 json!({
                     "name": name,
                     "reward_map": on_the_map(&self.layout, &over_the_floor(&self.layout, &reward)),

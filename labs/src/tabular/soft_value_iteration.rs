@@ -213,17 +213,17 @@ impl<'a> SlipBackup<'a> {
         computed: Option<&[bool]>,
     ) -> Self {
         let (shared, own) = dynamics.shared_and_own();
-        let (mut count, mut scaled_exp) = (vec![0.0; later.len()], vec![0.0; later.len()]);
+        let mut successor = Vec::with_capacity(later.len());
         for chunk in (0..later.len()).step_by(CHUNK) {
             let states = chunk..(chunk + CHUNK).min(later.len());
+            let (mut count, mut scaled_exp) = ([0.0; CHUNK], [0.0; CHUNK]);
+            let (k, e) = (&mut count[..states.len()], &mut scaled_exp[..states.len()]);
             if any_needed(computed, states.clone()) {
-                let (k, e) = (&mut count[states.clone()], &mut scaled_exp[states.clone()]);
-                split_exponents(&later[states], gamma * own, k, e);
+                split_exponents(&later[states.clone()], gamma * own, k, e);
             }
+            let triples = later[states].iter().zip(k.iter()).zip(e.iter());
+            successor.extend(triples.map(|((&v, &k), &e)| [v, k, e]));
         }
-        let successor = (later.iter().zip(&count).zip(&scaled_exp))
-            .map(|((&v, &k), &e)| [v, k, e])
-            .collect();
         SlipBackup {
             dynamics,
             gamma_shared: gamma * shared,

@@ -259,6 +259,12 @@ impl Recorder {
         self.views.iter().find(|v| v.name == name)
     }
 
+    /// Writes out what has been logged, waiting at most `timeout` for it (a slow live viewer
+    /// must not hold the run up), so that the file's size counts everything logged so far.
+    pub fn write_out(&self, timeout: std::time::Duration) {
+        let _ = self.stream.flush_with_timeout(timeout);
+    }
+
     /// Writes everything out and closes the file, so it is complete when the run is over.
     pub fn finish(self) {
         let _ = self.stream.flush_blocking();

@@ -33,6 +33,9 @@ use std::time::{Duration, Instant};
 /// Events a lagging viewer may miss before it resynchronises from the history.
 const HUB_CAPACITY: usize = 1024;
 
+/// The longest a run waits for its recording to be written out before its size is checked.
+const RECORDING_WRITE_OUT: Duration = Duration::from_millis(250);
+
 /// Live parameter changes one run may take: each is kept (for the viewers and the bundle's
 /// command line), so they are bounded too.
 pub const MAX_CHANGES: usize = 1000;
@@ -159,10 +162,18 @@ impl Run {
     }
 
     /// Stops recording once the file at `path` is over the limit, saying so in the recording
-    /// and to the viewers; the run goes on.
+    /// and to the viewers; the run goes on. What was logged is written out first: rerun's
+    /// batcher and file sink write behind the run, and on a busy processor the file lagged
+    /// hundreds of KiB behind what was queued, all of it written past the limit.
     pub(super) fn check_recording_size(&self, path: &std::path::Path) {
+        if self.recording_full.load(Ordering::Relaxed) {
+            return;
+        }
+        if let Some(recorder) = self.recorder.get() {
+            recorder.write_out(RECORDING_WRITE_OUT);
+        }
         let size = std::fs::metadata(path).map_or(0, |m| m.len());
-        if size <= self.recording_cap || self.recording_full.load(Ordering::Relaxed) {
+        if size <= self.recording_cap {
             return;
         }
         let why = format!(

@@ -534,15 +534,17 @@ impl IrlSession {
         candidates
             .into_iter()
             .map(|(name, reward)| {
+                let solved;
                 let best = if reward == truth {
-                    expert.clone()
+                    &expert
                 } else {
-                    best_visits(&reward)
+                    solved = best_visits(&reward);
+                    &solved
                 };
                 json!({
                     "name": name,
                     "reward_map": on_the_map(&self.layout, &over_the_floor(&self.layout, &reward)),
-                    "expert_shortfall": return_of(&best, &reward) - return_of(&expert, &reward),
+                    "expert_shortfall": return_of(best, &reward) - return_of(&expert, &reward),
                     "log_likelihood": self.irl.log_likelihood_under(&reward),
                 })
             })

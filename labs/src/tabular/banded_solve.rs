@@ -59,7 +59,8 @@ impl BandMatrix {
     }
 }
 
-/// x with a x = b, for a square, diagonally dominant `a` (rows or columns); consumes `a`.
+/// x with a x = b, for a square `a` that is diagonally dominant (rows or columns) or a
+/// nonsingular M-matrix; consumes `a`.
 pub fn solve_diagonally_dominant(mut a: BandMatrix, b: &DVector<f64>) -> DVector<f64> {
     let (n, lower, upper) = (a.n, a.lower, a.upper);
     let mut x = b.clone();

@@ -1254,10 +1254,16 @@ fn bench_names_the_processor_and_each_kernels_instruction_set() {
         "sse2"
     };
     assert_eq!(kernels["elementwise"], elementwise);
-    assert_eq!(
-        kernels["matrix_products"],
-        if has("fma") { "avx2" } else { "scalar" }
-    );
+    let gemm = if has("fma") { "avx2" } else { "scalar" };
+    let tiles = if avx512 && has("avx512vl") && fma {
+        "avx512"
+    } else if fma {
+        "avx2"
+    } else {
+        gemm
+    };
+    assert_eq!(kernels["matrix_products"], tiles);
+    assert_eq!(kernels["thin_products"], gemm);
     let soft = if avx512 {
         "avx512"
     } else if fma {

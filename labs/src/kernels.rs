@@ -18,10 +18,14 @@ pub enum SimdPath {
 /// The paths of the engine's kernels on this processor.
 #[derive(Debug, Clone, Serialize)]
 pub struct KernelPaths {
-    /// Every matrix product of the networks (`gemm`). gemm takes its AVX-512 kernels only when
-    /// built with its `x86-v4` feature, which this build does not ask for: on an AVX-512
-    /// processor it runs its 256-bit FMA kernels.
+    /// The networks' matrix products whose rows fill whole vectors, as a hidden layer of the
+    /// default 64 units does: this crate's FMA tiles (`nn::fma_tiles`), the same bits at
+    /// either width; gemm's kernels where a processor has no FMA.
     pub matrix_products: SimdPath,
+    /// The products of fewer rows, such as the output layers' (one value, two logits): gemm's
+    /// kernels, which take AVX-512 only when built with its `x86-v4` feature, which this build
+    /// does not ask for, so an AVX-512 processor runs its 256-bit FMA kernels.
+    pub thin_products: SimdPath,
     /// tanh and the elementwise loops over activations and parameters (`vectorized_fn!`).
     pub elementwise: SimdPath,
     /// Soft value iteration's log-sum-exp (`simdeez`, which also takes AVX-512 when it can).
@@ -77,13 +81,15 @@ pub fn has_avx2_fma() -> bool {
 pub fn on_this_processor() -> KernelPaths {
     let avx2_fma = has_avx2_fma();
     let avx512 = has("avx512f") && has("avx512bw") && has("avx512dq");
+    // gemm-common's `init_gemm_fn`: FMA kernels when the processor has FMA, else scalar.
+    let gemm = if has("fma") {
+        SimdPath::Avx2
+    } else {
+        SimdPath::Scalar
+    };
     KernelPaths {
-        // gemm-common's `init_gemm_fn`: FMA kernels when the processor has FMA, else scalar.
-        matrix_products: if has("fma") {
-            SimdPath::Avx2
-        } else {
-            SimdPath::Scalar
-        },
+        matrix_products: crate::nn::fma_tiles::path_for_rows(64).unwrap_or(gemm),
+        thin_products: gemm,
         // Baseline x86-64 has SSE2.
         elementwise: match () {
             _ if has_avx512() => SimdPath::Avx512,

@@ -71,10 +71,28 @@ pub fn gemm<T: Float>(
     );
     let (rsa, csa) = a.strides();
     let (rsb, csb) = b.strides();
-    if ak <= K_BLOCK || !takes_blocked_kernels(&a, &b, m, n) {
-        return T::raw_gemm(
-            m, ak, n, alpha, a.data, rsa, csa, b.data, rsb, csb, beta, c, 1, m as isize,
-        );
+    let blocked = takes_blocked_kernels(&a, &b, m, n);
+    // The tiles sum as gemm's blocked kernels do (see `fma_tiles`), so either may run a block.
+    let tiled = blocked && alpha == T::one() && (beta == T::zero() || beta == T::one());
+    let multiply_block = |start: usize, depth: usize, beta: T, c: &mut [T]| {
+        let a_block = &a.data[start * csa as usize..];
+        let b_block = &b.data[start * rsb as usize..];
+        let on_tiles = tiled
+            && T::fma_tiles(
+                (m, depth, n),
+                (a_block, rsa as usize, csa as usize),
+                (b_block, rsb as usize, csb as usize),
+                beta == T::one(),
+                c,
+            );
+        if !on_tiles {
+            T::raw_gemm(
+                m, depth, n, alpha, a_block, rsa, csa, b_block, rsb, csb, beta, c, 1, m as isize,
+            );
+        }
+    };
+    if ak <= K_BLOCK || !blocked {
+        return multiply_block(0, ak, beta, c);
     }
     // gemm's blocked kernels sum k in blocks, and each block's sum is added to c: past 64 rows
     // or columns gemm sizes the blocks from the L1 cache (512 on a 32 KiB 8-way L1, 1024 on a
@@ -82,13 +100,8 @@ pub fn gemm<T: Float>(
     // blocks of 512 from the start, as gemm cuts smaller products itself, a long k sums the
     // same way on every processor, and a seed trains the same run.
     for start in (0..ak).step_by(K_BLOCK) {
-        let depth = K_BLOCK.min(ak - start);
-        let a_block = &a.data[start * csa as usize..];
-        let b_block = &b.data[start * rsb as usize..];
         let beta = if start == 0 { beta } else { T::one() };
-        T::raw_gemm(
-            m, depth, n, alpha, a_block, rsa, csa, b_block, rsb, csb, beta, c, 1, m as isize,
-        );
+        multiply_block(start, K_BLOCK.min(ak - start), beta, c);
     }
 }
 
@@ -126,12 +139,18 @@ mod tests {
 
     #[test]
     fn a_long_k_is_summed_in_blocks_of_512_on_every_processor() {
-        // 100 x 100 outputs: gemm alone would size its blocks of k from this processor's L1
-        // cache (three of 367 here on a 32 KiB 8-way L1, two of 550 on a 48 KiB 12-way one).
+        // 100 outputs a side: gemm alone would size its blocks of k from this processor's L1
+        // cache (three of 367 on a 32 KiB 8-way L1, two of 550 on a 48 KiB 12-way one).
         if !crate::kernels::has_avx2_fma() {
             return;
         }
-        let (m, k, n) = (100, 1100, 100);
+        // 64 rows run on this crate's FMA tiles, 100 on gemm's kernels.
+        for m in [100, 64] {
+            sums_blocks_of_512(m, 1100, 100);
+        }
+    }
+
+    fn sums_blocks_of_512(m: usize, k: usize, n: usize) {
         let a: Vec<f32> = (0..m * k)
             .map(|i| ((i * 37 % 101) as f32 - 50.0) / 7.0)
             .collect();
@@ -157,7 +176,7 @@ mod tests {
                     assert_eq!(
                         got.to_bits(),
                         want.to_bits(),
-                        "entry ({i}, {j}), beta {beta}"
+                        "{m} rows, entry ({i}, {j}), beta {beta}"
                     );
                 }
             }

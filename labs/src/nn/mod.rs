@@ -3,6 +3,7 @@
 
 pub mod adam;
 pub mod categorical;
+pub mod fma_tiles;
 pub mod grad_clip;
 pub mod linalg;
 pub mod mlp;
@@ -35,10 +36,20 @@ pub trait Float:
         rsc: isize,
         csc: isize,
     );
+    /// `c = a b`, or `c = c + a b` when `accumulate`, on `fma_tiles` (f32 only) where they run
+    /// this product; false where they do not, leaving `c` alone. Operands are (data, row stride,
+    /// column stride); `c` is column-major `m x n`.
+    fn fma_tiles(
+        shape: (usize, usize, usize),
+        a: (&[Self], usize, usize),
+        b: (&[Self], usize, usize),
+        accumulate: bool,
+        c: &mut [Self],
+    ) -> bool;
 }
 
 macro_rules! impl_float {
-    ($t:ty, $gemm:path, $tanh:path) => {
+    ($t:ty, $gemm:path, $tanh:path, $tiles:expr) => {
         impl Float for $t {
             #[inline]
             fn of_f64(x: f64) -> Self {
@@ -87,12 +98,29 @@ macro_rules! impl_float {
                     )
                 }
             }
+            fn fma_tiles(
+                shape: (usize, usize, usize),
+                a: (&[Self], usize, usize),
+                b: (&[Self], usize, usize),
+                accumulate: bool,
+                c: &mut [Self],
+            ) -> bool {
+                $tiles(shape, a, b, accumulate, c)
+            }
         }
     };
 }
 
-impl_float!(f32, faer_sgemm, tanh_f32);
-impl_float!(f64, faer_dgemm, tanh_f64);
+impl_float!(f32, faer_sgemm, tanh_f32, |shape, a, b, accumulate, c| {
+    let strided = |(data, row_stride, column_stride)| fma_tiles::Strided {
+        data,
+        row_stride,
+        column_stride,
+    };
+    fma_tiles::multiply(shape, strided(a), strided(b), accumulate, c)
+});
+// f64 runs only the gradient checks: gemm's kernels are fast enough there.
+impl_float!(f64, faer_dgemm, tanh_f64, |_, _, _, _, _| false);
 
 fn tanh_f64(values: &mut [f64]) {
     values.iter_mut().for_each(|v| *v = v.tanh());

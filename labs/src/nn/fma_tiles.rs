@@ -1,0 +1,374 @@
+//! The networks' f32 products `c = a b` or `c = c + a b`, as tiles of fused multiply-adds: each
+//! entry of `c` is summed from zero in order of k, one multiply-add at a time, and only then
+//! added to `c`. That is the order gemm's blocked kernels sum in, so both give the same bits,
+//! and so do this file's 256-bit and 512-bit tiles, whatever the vector width.
+//!
+//! gemm packs both operands into panels and dispatches through several layers on every call;
+//! for a layer of 64 units on a minibatch of 256 that costs as much as the arithmetic of the
+//! smaller products, and its 512-bit kernels come only with its `x86-v4` feature, whose
+//! dot-product paths then sum in 16 lanes instead of 8: another run on every AVX-512
+//! processor. The tiles read `a` in place when it is column-major (a layer's weights, a batch
+//! of derivatives) and `b` through its strides; a transposed `a` is copied into column-major
+//! order first.
+
+use crate::kernels::SimdPath;
+use std::cell::RefCell;
+
+/// A matrix read through strides: entry (i, j) is `data[i * row_stride + j * column_stride]`.
+#[derive(Clone, Copy)]
+pub struct Strided<'a> {
+    pub data: &'a [f32],
+    pub row_stride: usize,
+    pub column_stride: usize,
+}
+
+impl Strided<'_> {
+    /// Whether every entry of a `rows x columns` matrix lies inside `data`.
+    fn holds(&self, rows: usize, columns: usize) -> bool {
+        rows == 0
+            || columns == 0
+            || (rows - 1) * self.row_stride + (columns - 1) * self.column_stride < self.data.len()
+    }
+
+    fn is_column_major(&self, rows: usize) -> bool {
+        self.row_stride == 1 && self.column_stride == rows
+    }
+}
+
+/// The tiles this processor runs for products of `rows` rows, or `None` where gemm keeps them
+/// (no FMA, or rows that are not a whole number of vectors).
+pub fn path_for_rows(rows: usize) -> Option<SimdPath> {
+    if crate::kernels::has_avx512() && rows % 16 == 0 {
+        Some(SimdPath::Avx512)
+    } else if crate::kernels::has_avx2_fma() && rows % 8 == 0 {
+        Some(SimdPath::Avx2)
+    } else {
+        None
+    }
+}
+
+/// `c = a b`, or `c = c + a b` when `accumulate`, with `a` `m x k`, `b` `k x n` and `c`
+/// column-major `m x n`, on this processor's tiles, `a` column-major or row-major (a transposed
+/// column-major matrix). Returns false, leaving `c` alone, where there are no tiles for the
+/// product (see `path_for_rows`) or `a` is neither.
+pub fn multiply(
+    (m, k, n): (usize, usize, usize),
+    a: Strided,
+    b: Strided,
+    accumulate: bool,
+    c: &mut [f32],
+) -> bool {
+    assert!(
+        a.holds(m, k) && b.holds(k, n) && c.len() == m * n,
+        "tile operands do not fit {m}x{k} * {k}x{n}"
+    );
+    let Some(path) = path_for_rows(m) else {
+        return false;
+    };
+    let product = Product {
+        m,
+        k,
+        n,
+        b,
+        accumulate,
+    };
+    if a.is_column_major(m) {
+        product.run(path, a.data, c);
+    } else if a.column_stride == 1 {
+        COLUMN_MAJOR_COPY.with_borrow_mut(|copy| {
+            copy_row_major_to_column_major(a.data, a.row_stride, (m, k), copy);
+            product.run(path, copy, c);
+        });
+    } else {
+        return false;
+    }
+    true
+}
+
+/// Copies the `m x k` matrix whose rows start every `row_stride` entries into column-major
+/// order, eight rows at a time so that every write fills a run of eight entries.
+fn copy_row_major_to_column_major(
+    data: &[f32],
+    row_stride: usize,
+    (m, k): (usize, usize),
+    copy: &mut Vec<f32>,
+) {
+    const ROWS: usize = 8;
+    copy.resize(m * k, 0.0);
+    for first_row in (0..m).step_by(ROWS) {
+        let rows: [&[f32]; ROWS] =
+            std::array::from_fn(|r| &data[(first_row + r) * row_stride..][..k]);
+        for (depth, column) in copy.chunks_exact_mut(m).enumerate() {
+            for (entry, row) in column[first_row..first_row + ROWS].iter_mut().zip(&rows) {
+                *entry = row[depth];
+            }
+        }
+    }
+}
+
+thread_local! {
+    /// A transposed `a`, copied column-major for the tiles to read down its columns.
+    static COLUMN_MAJOR_COPY: RefCell<Vec<f32>> = const { RefCell::new(Vec::new()) };
+}
+
+/// One product's shape and `b`, checked by `multiply`.
+struct Product<'a> {
+    m: usize,
+    k: usize,
+    n: usize,
+    b: Strided<'a>,
+    accumulate: bool,
+}
+
+impl Product<'_> {
+    /// Runs the product with `a` column-major `m x k`.
+    fn run(&self, path: SimdPath, a: &[f32], c: &mut [f32]) {
+        debug_assert!(a.len() >= self.m * self.k);
+        let (b, rsb, csb) = (
+            self.b.data.as_ptr(),
+            self.b.row_stride,
+            self.b.column_stride,
+        );
+        let (a, c) = (a.as_ptr(), c.as_mut_ptr());
+        let (m, k, n, accumulate) = (self.m, self.k, self.n, self.accumulate);
+        // SAFETY: `multiply` checked that `a` is column-major `m x k`, that `b`'s strides stay
+        // inside it for `k x n` entries and that `c` holds `m x n`; `path_for_rows` checked
+        // that the processor has the tile's instructions and that m is whole vectors of it.
+        #[cfg(target_arch = "x86_64")]
+        unsafe {
+            match path {
+                SimdPath::Avx512 => avx512::multiply(m, k, n, a, b, rsb, csb, accumulate, c),
+                SimdPath::Avx2 => avx2::multiply(m, k, n, a, b, rsb, csb, accumulate, c),
+                _ => unreachable!("no tiles for {path:?}"),
+            }
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        unreachable!("no tiles for {path:?} off x86-64");
+    }
+}
+
+/// Defines the tiles for one vector width: `COLUMNS` columns of `c` at a time, and as many
+/// vectors of rows as the registers hold (the widest first, down to one vector), each entry a
+/// chain of multiply-adds in order of k kept in a register.
+macro_rules! fma_tiles {
+    ($isa:ident, $features:literal, $lanes:literal, [$($vectors:literal),+],
+     $zero:ident, $load:ident, $splat:ident, $fma:ident, $add:ident, $store:ident) => {
+        #[cfg(target_arch = "x86_64")]
+        mod $isa {
+            use std::arch::x86_64::*;
+
+            /// Columns of `c` a tile covers: with the widest rows, 12 or 24 accumulators.
+            const COLUMNS: usize = 6;
+
+            /// SAFETY: `a` is column-major `m x k`, `b` holds `k x n` entries at its strides,
+            /// `c` is column-major `m x n`, m is a multiple of the lanes, and the processor
+            /// has these instructions.
+            #[target_feature(enable = $features)]
+            #[allow(clippy::too_many_arguments)]
+            pub unsafe fn multiply(
+                m: usize,
+                k: usize,
+                n: usize,
+                a: *const f32,
+                b: *const f32,
+                rsb: usize,
+                csb: usize,
+                accumulate: bool,
+                c: *mut f32,
+            ) {
+                let mut column = 0;
+                let tile_columns = |column: usize| (b.wrapping_add(column * csb), c.wrapping_add(column * m));
+                while column + COLUMNS <= n {
+                    let (b, c) = tile_columns(column);
+                    unsafe { rows::<COLUMNS>(m, k, a, b, rsb, csb, accumulate, c) };
+                    column += COLUMNS;
+                }
+                let (b, c) = tile_columns(column);
+                unsafe {
+                    match n - column {
+                        0 => {}
+                        1 => rows::<1>(m, k, a, b, rsb, csb, accumulate, c),
+                        2 => rows::<2>(m, k, a, b, rsb, csb, accumulate, c),
+                        3 => rows::<3>(m, k, a, b, rsb, csb, accumulate, c),
+                        4 => rows::<4>(m, k, a, b, rsb, csb, accumulate, c),
+                        _ => rows::<5>(m, k, a, b, rsb, csb, accumulate, c),
+                    }
+                }
+            }
+
+            /// Every row of `N` columns of `c`.
+            #[target_feature(enable = $features)]
+            #[allow(clippy::too_many_arguments)]
+            unsafe fn rows<const N: usize>(
+                m: usize,
+                k: usize,
+                a: *const f32,
+                b: *const f32,
+                rsb: usize,
+                csb: usize,
+                accumulate: bool,
+                c: *mut f32,
+            ) {
+                let mut row = 0;
+                $(
+                    while row + $vectors * $lanes <= m {
+                        unsafe {
+                            tile::<$vectors, N>(m, k, a.add(row), b, rsb, csb, accumulate, c.add(row))
+                        };
+                        row += $vectors * $lanes;
+                    }
+                )+
+            }
+
+            /// `V` vectors of rows by `N` columns of `c`; `a` and `c` point at the tile's first
+            /// row, `b` at its first column, and `m` is both matrices' column stride.
+            #[target_feature(enable = $features)]
+            #[allow(clippy::too_many_arguments)]
+            unsafe fn tile<const V: usize, const N: usize>(
+                m: usize,
+                k: usize,
+                a: *const f32,
+                b: *const f32,
+                rsb: usize,
+                csb: usize,
+                accumulate: bool,
+                c: *mut f32,
+            ) {
+                let mut sums = [[$zero(); V]; N];
+                for depth in 0..k {
+                    let a_column = unsafe { a.add(depth * m) };
+                    let b_row = unsafe { b.add(depth * rsb) };
+                    let a_part: [_; V] =
+                        std::array::from_fn(|v| unsafe { $load(a_column.add(v * $lanes)) });
+                    for (column, sum) in sums.iter_mut().enumerate() {
+                        let b_entry = $splat(unsafe { *b_row.add(column * csb) });
+                        for (s, &a_v) in sum.iter_mut().zip(&a_part) {
+                            *s = $fma(a_v, b_entry, *s);
+                        }
+                    }
+                }
+                for (column, sum) in sums.iter().enumerate() {
+                    for (v, &s) in sum.iter().enumerate() {
+                        let out = unsafe { c.add(column * m + v * $lanes) };
+                        let value = if accumulate { $add(s, unsafe { $load(out) }) } else { s };
+                        unsafe { $store(out, value) };
+                    }
+                }
+            }
+        }
+    };
+}
+
+fma_tiles!(
+    avx2,
+    "avx2,fma",
+    8,
+    [2, 1],
+    _mm256_setzero_ps,
+    _mm256_loadu_ps,
+    _mm256_set1_ps,
+    _mm256_fmadd_ps,
+    _mm256_add_ps,
+    _mm256_storeu_ps
+);
+fma_tiles!(
+    avx512,
+    "avx512f,avx2,fma",
+    16,
+    [4, 2, 1],
+    _mm512_setzero_ps,
+    _mm512_loadu_ps,
+    _mm512_set1_ps,
+    _mm512_fmadd_ps,
+    _mm512_add_ps,
+    _mm512_storeu_ps
+);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn numbers(len: usize, seed: usize) -> Vec<f32> {
+        (0..len)
+            .map(|i| (((i * 37 + seed * 11) % 101) as f32 - 50.0) / 7.3)
+            .collect()
+    }
+
+    /// Entry (i, j) of c as the tiles promise it: a chain of multiply-adds from zero in order
+    /// of k, then added to c.
+    fn in_order(a: &Strided, b: &Strided, k: usize, (i, j): (usize, usize), start: f32) -> f32 {
+        (0..k).fold(0.0f32, |sum, depth| {
+            let a_entry = a.data[i * a.row_stride + depth * a.column_stride];
+            let b_entry = b.data[depth * b.row_stride + j * b.column_stride];
+            a_entry.mul_add(b_entry, sum)
+        }) + start
+    }
+
+    #[test]
+    fn every_entry_is_summed_in_order_of_k_then_added_to_c() {
+        if path_for_rows(8).is_none() {
+            return;
+        }
+        // 24 and 80 rows are not whole 512-bit vectors: an AVX-512 processor runs those on its
+        // 256-bit tiles and the others on its 512-bit ones. Six columns fill a tile; 5 and 13
+        // leave remainders; k = 1 is one product per entry.
+        for m in [8, 24, 64, 80] {
+            for k in [1, 3, 64, 100] {
+                for n in [1, 5, 6, 13] {
+                    let (a_data, b_data) = (numbers(m * k, 1), numbers(k * n, 2));
+                    let start = numbers(m * n, 3);
+                    let a_layouts = [(1, m), (k, 1)];
+                    let b_layouts = [(1, k), (n, 1)];
+                    for (row_stride, column_stride) in a_layouts {
+                        for (b_rows, b_columns) in b_layouts {
+                            let a = Strided {
+                                data: &a_data,
+                                row_stride,
+                                column_stride,
+                            };
+                            let b = Strided {
+                                data: &b_data,
+                                row_stride: b_rows,
+                                column_stride: b_columns,
+                            };
+                            for accumulate in [false, true] {
+                                let mut c = start.clone();
+                                assert!(multiply((m, k, n), a, b, accumulate, &mut c));
+                                for (index, &got) in c.iter().enumerate() {
+                                    let (i, j) = (index % m, index / m);
+                                    let from = if accumulate { start[index] } else { 0.0 };
+                                    let want = in_order(&a, &b, k, (i, j), from);
+                                    assert_eq!(
+                                        got.to_bits(),
+                                        want.to_bits(),
+                                        "{m}x{k} * {k}x{n}, a strides ({row_stride}, \
+                                         {column_stride}), entry ({i}, {j}), {accumulate}"
+                                    );
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn products_with_rows_that_fill_no_vector_are_left_to_gemm() {
+        let (a, b) = (numbers(2 * 4, 1), numbers(4 * 3, 2));
+        let mut c = vec![7.0; 2 * 3];
+        let strided = |data, rows| Strided {
+            data,
+            row_stride: 1,
+            column_stride: rows,
+        };
+        assert!(!multiply(
+            (2, 4, 3),
+            strided(&a, 2),
+            strided(&b, 4),
+            true,
+            &mut c
+        ));
+        assert_eq!(c, vec![7.0; 6]);
+    }
+}

@@ -1,6 +1,6 @@
-//! The networks' f32 products `c = a b` or `c = c + a b`, as tiles of fused multiply-adds: each
-//! entry of `c` is summed from zero in order of k, one multiply-add at a time, and only then
-//! added to `c`. That is the order gemm's blocked kernels sum in, so both give the same bits,
+//! The networks' f32 products `c = a b`, `c = c + a b` and `c = a b + bias`, as tiles of fused
+//! multiply-adds: each entry of `c` is summed from zero in order of k, one multiply-add at a
+//! time, and only then added to what it starts from. That is the order gemm's blocked kernels sum in, so both give the same bits,
 //! and so do this file's 256-bit and 512-bit tiles, whatever the vector width.
 //!
 //! gemm packs both operands into panels and dispatches through several layers on every call;
@@ -11,6 +11,7 @@
 //! of derivatives) and `b` through its strides; a transposed `a` is copied into column-major
 //! order first.
 
+use super::linalg::Start;
 use crate::kernels::SimdPath;
 use std::cell::RefCell;
 
@@ -33,6 +34,14 @@ impl Strided<'_> {
     fn is_column_major(&self, rows: usize) -> bool {
         self.row_stride == 1 && self.column_stride == rows
     }
+
+    fn transposed(self) -> Self {
+        Strided {
+            row_stride: self.column_stride,
+            column_stride: self.row_stride,
+            ..self
+        }
+    }
 }
 
 /// The tiles this processor runs for products of `rows` rows, or `None` where gemm keeps them
@@ -47,41 +56,55 @@ pub fn path_for_rows(rows: usize) -> Option<SimdPath> {
     }
 }
 
-/// `c = a b`, or `c = c + a b` when `accumulate`, with `a` `m x k`, `b` `k x n` and `c`
-/// column-major `m x n`, on this processor's tiles, `a` column-major or row-major (a transposed
-/// column-major matrix). Returns false, leaving `c` alone, where there are no tiles for the
-/// product (see `path_for_rows`) or `a` is neither.
+/// `c = start + a b`, with `a` `m x k`, `b` `k x n` and `c` column-major `m x n`, on this processor's tiles, `a` column-major or row-major (a transposed
+/// column-major matrix). A product whose rows fill no vector but whose columns do, with `b`
+/// row-major (a layer's weight gradient through an output layer of one or two units), runs
+/// transposed. Returns false, leaving `c` alone, where neither applies (see `path_for_rows`).
 pub fn multiply(
     (m, k, n): (usize, usize, usize),
     a: Strided,
     b: Strided,
-    accumulate: bool,
+    start: Start<f32>,
     c: &mut [f32],
 ) -> bool {
     assert!(
         a.holds(m, k) && b.holds(k, n) && c.len() == m * n,
         "tile operands do not fit {m}x{k} * {k}x{n}"
     );
-    let Some(path) = path_for_rows(m) else {
-        return false;
-    };
-    let product = Product {
-        m,
-        k,
-        n,
-        b,
-        accumulate,
-    };
-    if a.is_column_major(m) {
-        product.run(path, a.data, c);
-    } else if a.column_stride == 1 {
-        COLUMN_MAJOR_COPY.with_borrow_mut(|copy| {
-            copy_row_major_to_column_major(a.data, a.row_stride, (m, k), copy);
-            product.run(path, copy, c);
-        });
-    } else {
-        return false;
+    if let Start::PerRow(values) = start {
+        assert_eq!(values.len(), m, "a start per row needs {m} entries");
     }
+    if let Some(path) = path_for_rows(m) {
+        let product = Product { m, k, n, b, start };
+        return product.run_on_any(path, a, c);
+    }
+    let b_transposed = b.transposed();
+    let Some(path) = path_for_rows(n).filter(|_| b_transposed.is_column_major(n)) else {
+        return false;
+    };
+    // c^T = b^T a^T sums the same products in the same order (a float product does not
+    // depend on the order of its factors), so it gives c's bits.
+    let transposed = Product {
+        m: n,
+        k,
+        n: m,
+        b: a.transposed(),
+        start: Start::Zero,
+    };
+    TRANSPOSED_PRODUCT.with_borrow_mut(|c_transposed| {
+        c_transposed.resize(n * m, 0.0);
+        transposed.run(path, b_transposed.data, c_transposed);
+        for (column, c_column) in c.chunks_exact_mut(m).enumerate() {
+            for (row, entry) in c_column.iter_mut().enumerate() {
+                let sum = c_transposed[column + row * n];
+                *entry = match start {
+                    Start::Zero => sum,
+                    Start::Existing => sum + *entry,
+                    Start::PerRow(values) => sum + values[row],
+                };
+            }
+        }
+    });
     true
 }
 
@@ -109,6 +132,8 @@ fn copy_row_major_to_column_major(
 thread_local! {
     /// A transposed `a`, copied column-major for the tiles to read down its columns.
     static COLUMN_MAJOR_COPY: RefCell<Vec<f32>> = const { RefCell::new(Vec::new()) };
+    /// c^T, for a product run transposed.
+    static TRANSPOSED_PRODUCT: RefCell<Vec<f32>> = const { RefCell::new(Vec::new()) };
 }
 
 /// One product's shape and `b`, checked by `multiply`.
@@ -117,10 +142,26 @@ struct Product<'a> {
     k: usize,
     n: usize,
     b: Strided<'a>,
-    accumulate: bool,
+    start: Start<'a, f32>,
 }
 
 impl Product<'_> {
+    /// Runs the product with `a` read in place if it is column-major and copied first if it
+    /// is row-major; false, and nothing run, if it is neither.
+    fn run_on_any(&self, path: SimdPath, a: Strided, c: &mut [f32]) -> bool {
+        if a.is_column_major(self.m) {
+            self.run(path, a.data, c);
+        } else if a.column_stride == 1 {
+            COLUMN_MAJOR_COPY.with_borrow_mut(|copy| {
+                copy_row_major_to_column_major(a.data, a.row_stride, (self.m, self.k), copy);
+                self.run(path, copy, c);
+            });
+        } else {
+            return false;
+        }
+        true
+    }
+
     /// Runs the product with `a` column-major `m x k`.
     fn run(&self, path: SimdPath, a: &[f32], c: &mut [f32]) {
         debug_assert!(a.len() >= self.m * self.k);
@@ -130,15 +171,21 @@ impl Product<'_> {
             self.b.column_stride,
         );
         let (a, c) = (a.as_ptr(), c.as_mut_ptr());
-        let (m, k, n, accumulate) = (self.m, self.k, self.n, self.accumulate);
+        let (m, k, n) = (self.m, self.k, self.n);
+        // Where entry (i, j)'s start is, as a pointer to row 0 of column 0 and a column stride.
+        let start = match self.start {
+            Start::Zero => None,
+            Start::Existing => Some((c.cast_const(), m)),
+            Start::PerRow(values) => Some((values.as_ptr(), 0)),
+        };
         // SAFETY: `multiply` checked that `a` is column-major `m x k`, that `b`'s strides stay
-        // inside it for `k x n` entries and that `c` holds `m x n`; `path_for_rows` checked
+        // inside it for `k x n` entries, that `c` holds `m x n` and a start per row m entries; `path_for_rows` checked
         // that the processor has the tile's instructions and that m is whole vectors of it.
         #[cfg(target_arch = "x86_64")]
         unsafe {
             match path {
-                SimdPath::Avx512 => avx512::multiply(m, k, n, a, b, rsb, csb, accumulate, c),
-                SimdPath::Avx2 => avx2::multiply(m, k, n, a, b, rsb, csb, accumulate, c),
+                SimdPath::Avx512 => avx512::multiply(m, k, n, a, b, rsb, csb, start, c),
+                SimdPath::Avx2 => avx2::multiply(m, k, n, a, b, rsb, csb, start, c),
                 _ => unreachable!("no tiles for {path:?}"),
             }
         }
@@ -161,8 +208,9 @@ macro_rules! fma_tiles {
             const COLUMNS: usize = 6;
 
             /// SAFETY: `a` is column-major `m x k`, `b` holds `k x n` entries at its strides,
-            /// `c` is column-major `m x n`, m is a multiple of the lanes, and the processor
-            /// has these instructions.
+            /// `c` is column-major `m x n`, the start (if any) holds `m` rows for each of n
+            /// columns at its stride, m is a multiple of the lanes, and the processor has
+            /// these instructions.
             #[target_feature(enable = $features)]
             #[allow(clippy::too_many_arguments)]
             pub unsafe fn multiply(
@@ -173,25 +221,28 @@ macro_rules! fma_tiles {
                 b: *const f32,
                 rsb: usize,
                 csb: usize,
-                accumulate: bool,
+                start: Option<(*const f32, usize)>,
                 c: *mut f32,
             ) {
                 let mut column = 0;
-                let tile_columns = |column: usize| (b.wrapping_add(column * csb), c.wrapping_add(column * m));
+                let tile_columns = |column: usize| {
+                    let start = start.map(|(entry, stride)| (entry.wrapping_add(column * stride), stride));
+                    (b.wrapping_add(column * csb), start, c.wrapping_add(column * m))
+                };
                 while column + COLUMNS <= n {
-                    let (b, c) = tile_columns(column);
-                    unsafe { rows::<COLUMNS>(m, k, a, b, rsb, csb, accumulate, c) };
+                    let (b, start, c) = tile_columns(column);
+                    unsafe { rows::<COLUMNS>(m, k, a, b, rsb, csb, start, c) };
                     column += COLUMNS;
                 }
-                let (b, c) = tile_columns(column);
+                let (b, start, c) = tile_columns(column);
                 unsafe {
                     match n - column {
                         0 => {}
-                        1 => rows::<1>(m, k, a, b, rsb, csb, accumulate, c),
-                        2 => rows::<2>(m, k, a, b, rsb, csb, accumulate, c),
-                        3 => rows::<3>(m, k, a, b, rsb, csb, accumulate, c),
-                        4 => rows::<4>(m, k, a, b, rsb, csb, accumulate, c),
-                        _ => rows::<5>(m, k, a, b, rsb, csb, accumulate, c),
+                        1 => rows::<1>(m, k, a, b, rsb, csb, start, c),
+                        2 => rows::<2>(m, k, a, b, rsb, csb, start, c),
+                        3 => rows::<3>(m, k, a, b, rsb, csb, start, c),
+                        4 => rows::<4>(m, k, a, b, rsb, csb, start, c),
+                        _ => rows::<5>(m, k, a, b, rsb, csb, start, c),
                     }
                 }
             }
@@ -206,22 +257,24 @@ macro_rules! fma_tiles {
                 b: *const f32,
                 rsb: usize,
                 csb: usize,
-                accumulate: bool,
+                start: Option<(*const f32, usize)>,
                 c: *mut f32,
             ) {
                 let mut row = 0;
                 $(
                     while row + $vectors * $lanes <= m {
+                        let start = start.map(|(entry, stride)| (unsafe { entry.add(row) }, stride));
                         unsafe {
-                            tile::<$vectors, N>(m, k, a.add(row), b, rsb, csb, accumulate, c.add(row))
+                            tile::<$vectors, N>(m, k, a.add(row), b, rsb, csb, start, c.add(row))
                         };
                         row += $vectors * $lanes;
                     }
                 )+
             }
 
-            /// `V` vectors of rows by `N` columns of `c`; `a` and `c` point at the tile's first
-            /// row, `b` at its first column, and `m` is both matrices' column stride.
+            /// `V` vectors of rows by `N` columns of `c`, each entry's sum added to its start (if
+            /// any); `a`, `c` and the start point at the tile's first row, `b` and `c` at its
+            /// first column, and `m` is both matrices' column stride.
             #[target_feature(enable = $features)]
             #[allow(clippy::too_many_arguments)]
             unsafe fn tile<const V: usize, const N: usize>(
@@ -231,7 +284,7 @@ macro_rules! fma_tiles {
                 b: *const f32,
                 rsb: usize,
                 csb: usize,
-                accumulate: bool,
+                start: Option<(*const f32, usize)>,
                 c: *mut f32,
             ) {
                 let mut sums = [[$zero(); V]; N];
@@ -250,7 +303,12 @@ macro_rules! fma_tiles {
                 for (column, sum) in sums.iter().enumerate() {
                     for (v, &s) in sum.iter().enumerate() {
                         let out = unsafe { c.add(column * m + v * $lanes) };
-                        let value = if accumulate { $add(s, unsafe { $load(out) }) } else { s };
+                        let value = match start {
+                            Some((entry, stride)) => {
+                                $add(s, unsafe { $load(entry.add(column * stride + v * $lanes)) })
+                            }
+                            None => s,
+                        };
                         unsafe { $store(out, value) };
                     }
                 }
@@ -304,8 +362,26 @@ mod tests {
         }) + start
     }
 
+    /// The three starts: zero, c as it is, a value per row.
+    fn starts(kind: usize, per_row: &[f32]) -> Start<'_, f32> {
+        match kind {
+            0 => Start::Zero,
+            1 => Start::Existing,
+            _ => Start::PerRow(per_row),
+        }
+    }
+
+    /// What entry (i, j) (at `index`) starts from, `before` being c before the product.
+    fn start_of(start: Start<f32>, before: &[f32], i: usize, index: usize) -> f32 {
+        match start {
+            Start::Zero => 0.0,
+            Start::Existing => before[index],
+            Start::PerRow(values) => values[i],
+        }
+    }
+
     #[test]
-    fn every_entry_is_summed_in_order_of_k_then_added_to_c() {
+    fn every_entry_is_summed_in_order_of_k_then_added_to_its_start() {
         if path_for_rows(8).is_none() {
             return;
         }
@@ -331,23 +407,65 @@ mod tests {
                                 row_stride: b_rows,
                                 column_stride: b_columns,
                             };
-                            for accumulate in [false, true] {
-                                let mut c = start.clone();
-                                assert!(multiply((m, k, n), a, b, accumulate, &mut c));
+                            for kind in 0..3 {
+                                let (mut c, bias) = (start.clone(), numbers(m, 4));
+                                let from = starts(kind, &bias);
+                                assert!(multiply((m, k, n), a, b, from, &mut c));
                                 for (index, &got) in c.iter().enumerate() {
                                     let (i, j) = (index % m, index / m);
-                                    let from = if accumulate { start[index] } else { 0.0 };
-                                    let want = in_order(&a, &b, k, (i, j), from);
+                                    let want = in_order(
+                                        &a,
+                                        &b,
+                                        k,
+                                        (i, j),
+                                        start_of(from, &start, i, index),
+                                    );
                                     assert_eq!(
                                         got.to_bits(),
                                         want.to_bits(),
                                         "{m}x{k} * {k}x{n}, a strides ({row_stride}, \
-                                         {column_stride}), entry ({i}, {j}), {accumulate}"
+                                         {column_stride}), entry ({i}, {j}), {from:?}"
                                     );
                                 }
                             }
                         }
                     }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_product_of_two_rows_and_row_major_b_runs_transposed_to_the_same_sums() {
+        if path_for_rows(8).is_none() {
+            return;
+        }
+        // An output layer's weight gradient: 1 or 2 rows, k samples, b the transposed inputs.
+        for (m, k, n) in [(2, 256, 64), (1, 7, 8), (3, 100, 24)] {
+            let (a_data, b_data) = (numbers(m * k, 1), numbers(n * k, 2));
+            let a = Strided {
+                data: &a_data,
+                row_stride: 1,
+                column_stride: m,
+            };
+            let b = Strided {
+                data: &b_data,
+                row_stride: n,
+                column_stride: 1,
+            };
+            let start = numbers(m * n, 3);
+            for kind in 0..3 {
+                let (mut c, bias) = (start.clone(), numbers(m, 4));
+                let from = starts(kind, &bias);
+                assert!(multiply((m, k, n), a, b, from, &mut c));
+                for (index, &got) in c.iter().enumerate() {
+                    let (i, j) = (index % m, index / m);
+                    let want = in_order(&a, &b, k, (i, j), start_of(from, &start, i, index));
+                    assert_eq!(
+                        got.to_bits(),
+                        want.to_bits(),
+                        "{m}x{k} * {k}x{n} ({i}, {j})"
+                    );
                 }
             }
         }
@@ -366,7 +484,7 @@ mod tests {
             (2, 4, 3),
             strided(&a, 2),
             strided(&b, 4),
-            true,
+            Start::Existing,
             &mut c
         ));
         assert_eq!(c, vec![7.0; 6]);

@@ -53,6 +53,44 @@ impl<'a, T> MatRef<'a, T> {
     }
 }
 
+/// What each entry of a product's `c` starts from before the products are added to it.
+#[derive(Debug, Clone, Copy)]
+pub enum Start<'a, T> {
+    Zero,
+    /// c as it is.
+    Existing,
+    /// One value for each row, such as a layer's bias.
+    PerRow(&'a [T]),
+}
+
+/// `c = a b + bias` in every column (a layer's pre-activations), with `c` column-major `m x n`.
+pub fn affine<T: Float>(a: MatRef<T>, b: MatRef<T>, bias: &[T], c: &mut [T], m: usize, n: usize) {
+    assert_eq!(bias.len(), m, "a bias per row");
+    let (am, ak) = a.shape();
+    let (bk, bn) = b.shape();
+    assert!(
+        am == m && bn == n && ak == bk && c.len() == m * n,
+        "affine shapes: {am}x{ak} * {bk}x{bn} into {m}x{n}"
+    );
+    let (rsa, csa) = a.strides();
+    let (rsb, csb) = b.strides();
+    let on_tiles = ak <= K_BLOCK
+        && takes_blocked_kernels(&a, &b, m, n)
+        && T::fma_tiles(
+            (m, ak, n),
+            (a.data, rsa as usize, csa as usize),
+            (b.data, rsb as usize, csb as usize),
+            Start::PerRow(bias),
+            c,
+        );
+    if !on_tiles {
+        for column in c.chunks_mut(m) {
+            column.copy_from_slice(bias);
+        }
+        gemm(T::one(), a, b, T::one(), c, m, n);
+    }
+}
+
 /// `c = alpha * a * b + beta * c`, with `c` column-major `m x n`.
 pub fn gemm<T: Float>(
     alpha: T,
@@ -82,7 +120,11 @@ pub fn gemm<T: Float>(
                 (m, depth, n),
                 (a_block, rsa as usize, csa as usize),
                 (b_block, rsb as usize, csb as usize),
-                beta == T::one(),
+                if beta == T::one() {
+                    Start::Existing
+                } else {
+                    Start::Zero
+                },
                 c,
             );
         if !on_tiles {
@@ -180,6 +222,28 @@ mod tests {
                     );
                 }
             }
+        }
+    }
+
+    #[test]
+    fn a_bias_fused_into_the_product_gives_the_bits_of_adding_the_product_to_it() {
+        // 64 rows take the tiles (the bias as their start), 2 rows gemm, a depth past 512 its
+        // blocks after the bias is copied in.
+        for (m, k, n) in [(64, 64, 256), (2, 64, 256), (64, 600, 9), (16, 4, 1)] {
+            let a: Vec<f32> = (0..m * k)
+                .map(|i| ((i * 37 % 101) as f32 - 50.0) / 9.0)
+                .collect();
+            let b: Vec<f32> = (0..k * n)
+                .map(|i| ((i * 53 % 97) as f32 - 48.0) / 5.0)
+                .collect();
+            let bias: Vec<f32> = (0..m).map(|i| i as f32 * 0.31 - 3.0).collect();
+            let (a, b) = (MatRef::new(&a, m, k), MatRef::new(&b, k, n));
+            let mut fused = vec![f32::NAN; m * n];
+            affine(a, b, &bias, &mut fused, m, n);
+            let mut added: Vec<f32> = bias.iter().copied().cycle().take(m * n).collect();
+            gemm(1.0, a, b, 1.0, &mut added, m, n);
+            let bits = |values: &[f32]| values.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&fused), bits(&added), "{m}x{k} * {k}x{n}");
         }
     }
 

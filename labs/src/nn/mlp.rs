@@ -5,7 +5,7 @@
 //! and TRPO's conjugate gradient all work on plain slices.
 
 use super::Float;
-use super::linalg::{MatRef, gemm};
+use super::linalg::{MatRef, affine, gemm};
 use super::vectorized_fn;
 use crate::Rng;
 use nalgebra::DMatrix;
@@ -224,15 +224,10 @@ impl<T: Float> Mlp<T> {
             let (done, rest) = tape.outputs.split_at_mut(l + 1);
             let (h_in, z) = (&done[l], &mut rest[0]);
             z.resize(layer.outputs * batch, T::zero());
-            let bias = &self.params[layer.bias_offset()..layer.end()];
-            for column in z.chunks_mut(layer.outputs) {
-                column.copy_from_slice(bias);
-            }
-            gemm(
-                T::one(),
+            affine(
                 self.weights(layer),
                 MatRef::new(h_in, layer.inputs, batch),
-                T::one(),
+                &self.params[layer.bias_offset()..layer.end()],
                 z,
                 layer.outputs,
                 batch,
@@ -299,20 +294,15 @@ impl<T: Float> Mlp<T> {
             let dh_in = MatRef::new(&tape.delta, layer.inputs, batch);
             // dz = dW h_in + W dh_in + db.
             tape.delta_next.resize(layer.outputs * batch, T::zero());
-            let db = &direction[layer.bias_offset()..layer.end()];
-            for column in tape.delta_next.chunks_mut(layer.outputs) {
-                column.copy_from_slice(db);
-            }
             let dw = MatRef::new(
                 &direction[layer.offset..layer.bias_offset()],
                 layer.outputs,
                 layer.inputs,
             );
-            gemm(
-                T::one(),
+            affine(
                 dw,
                 h_in,
-                T::one(),
+                &direction[layer.bias_offset()..layer.end()],
                 &mut tape.delta_next,
                 layer.outputs,
                 batch,

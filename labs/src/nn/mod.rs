@@ -36,14 +36,14 @@ pub trait Float:
         rsc: isize,
         csc: isize,
     );
-    /// `c = a b`, or `c = c + a b` when `accumulate`, on `fma_tiles` (f32 only) where they run
-    /// this product; false where they do not, leaving `c` alone. Operands are (data, row stride,
-    /// column stride); `c` is column-major `m x n`.
+    /// `c = start + a b` on `fma_tiles` (f32 only) where they run this product; false where
+    /// they do not, leaving `c` alone. Operands are (data, row stride, column stride); `c` is
+    /// column-major `m x n`.
     fn fma_tiles(
         shape: (usize, usize, usize),
         a: (&[Self], usize, usize),
         b: (&[Self], usize, usize),
-        accumulate: bool,
+        start: linalg::Start<Self>,
         c: &mut [Self],
     ) -> bool;
 }
@@ -102,22 +102,22 @@ macro_rules! impl_float {
                 shape: (usize, usize, usize),
                 a: (&[Self], usize, usize),
                 b: (&[Self], usize, usize),
-                accumulate: bool,
+                start: linalg::Start<Self>,
                 c: &mut [Self],
             ) -> bool {
-                $tiles(shape, a, b, accumulate, c)
+                $tiles(shape, a, b, start, c)
             }
         }
     };
 }
 
-impl_float!(f32, faer_sgemm, tanh_f32, |shape, a, b, accumulate, c| {
+impl_float!(f32, faer_sgemm, tanh_f32, |shape, a, b, start, c| {
     let strided = |(data, row_stride, column_stride)| fma_tiles::Strided {
         data,
         row_stride,
         column_stride,
     };
-    fma_tiles::multiply(shape, strided(a), strided(b), accumulate, c)
+    fma_tiles::multiply(shape, strided(a), strided(b), start, c)
 });
 // f64 runs only the gradient checks: gemm's kernels are fast enough there.
 impl_float!(f64, faer_dgemm, tanh_f64, |_, _, _, _, _| false);

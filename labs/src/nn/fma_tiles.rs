@@ -47,9 +47,9 @@ impl Strided<'_> {
 /// The tiles this processor runs for products of `rows` rows, or `None` where gemm keeps them
 /// (no FMA, or rows that are not a whole number of vectors).
 pub fn path_for_rows(rows: usize) -> Option<SimdPath> {
-    if crate::kernels::has_avx512() && rows % 16 == 0 {
+    if crate::kernels::has_avx512() && rows.is_multiple_of(16) {
         Some(SimdPath::Avx512)
-    } else if crate::kernels::has_avx2_fma() && rows % 8 == 0 {
+    } else if crate::kernels::has_avx2_fma() && rows.is_multiple_of(8) {
         Some(SimdPath::Avx2)
     } else {
         None

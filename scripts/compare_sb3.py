@@ -3,6 +3,12 @@
 the last 20 finished episodes >= 475 after an update, confirmed by an untimed 20-episode
 deterministic evaluation), then the median and the maximum, as one JSON object.
 
+With `--policylab target/release/policylab` each SB3 seed is followed by the same seed of
+policylab's headline configuration (`bench`'s: the zoo's, with the clip range annealed), so that
+both are timed in the same minutes on a host whose speed drifts, and the object also holds
+policylab's seeds and the two ratios, time to solve (SB3's median over policylab's) and
+throughput (env steps per second over all solved seeds).
+
 Not part of the test suite: it needs torch. On a machine with PyPI:
     python3 -m venv /tmp/sb3 && /tmp/sb3/bin/pip install stable-baselines3
     /tmp/sb3/bin/python scripts/compare_sb3.py --seeds 0-9
@@ -11,6 +17,7 @@ Not part of the test suite: it needs torch. On a machine with PyPI:
 import argparse
 import json
 import statistics
+import subprocess
 import time
 
 import gymnasium as gym
@@ -86,25 +93,54 @@ def run(seed):
             "eval_return": eval_return}
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--seeds", default="0-9", help="a range A-B, inclusive")
-    first, last = (int(s) for s in parser.parse_args().seeds.split("-"))
-    torch.set_num_threads(1)
-    seeds = [run(seed) for seed in range(first, last + 1)]
+def run_policylab(binary, seed):
+    command = [binary, "train", "--algo", "ppo-clip", "--seed", str(seed),
+               "--set", "anneal_clip=1", "--json"]
+    lines = subprocess.run(command, capture_output=True, text=True, check=True).stdout.splitlines()
+    result = json.loads(lines[-1])["summary"]["seeds"][0]
+    return {key: result[key] for key in ("seed", "steps_to_solve", "seconds_to_solve",
+                                         "eval_return")}
+
+
+def summary(seeds):
     solved = [s for s in seeds if s["steps_to_solve"] is not None]
 
     def median(key):
         return statistics.median(s[key] for s in solved) if solved else None
 
     everyone_solved = len(solved) == len(seeds)
-    print(json.dumps({"sb3_cartpole_ppo_zoo": {
+    return {
         "seeds": seeds,
         "unsolved_seeds": len(seeds) - len(solved),
         "median_seconds_to_solve": median("seconds_to_solve"),
         "median_steps_to_solve": median("steps_to_solve"),
         "max_steps_to_solve": max(s["steps_to_solve"] for s in solved) if everyone_solved else None,
-    }}))
+        "steps_per_second": (sum(s["steps_to_solve"] for s in solved)
+                             / sum(s["seconds_to_solve"] for s in solved)) if solved else None,
+    }
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seeds", default="0-9", help="a range A-B, inclusive")
+    parser.add_argument("--policylab", help="a policylab binary to time seed by seed beside SB3")
+    args = parser.parse_args()
+    first, last = (int(s) for s in args.seeds.split("-"))
+    torch.set_num_threads(1)
+    sb3, ours = [], []
+    for seed in range(first, last + 1):
+        sb3.append(run(seed))
+        if args.policylab:
+            ours.append(run_policylab(args.policylab, seed))
+    figures = {"sb3_cartpole_ppo_zoo": summary(sb3)}
+    if args.policylab:
+        theirs, mine = figures["sb3_cartpole_ppo_zoo"], summary(ours)
+        figures["policylab_cartpole_ppo_zoo"] = mine
+        if theirs["median_seconds_to_solve"] and mine["median_seconds_to_solve"]:
+            figures["times_faster_to_solve"] = (theirs["median_seconds_to_solve"]
+                                                / mine["median_seconds_to_solve"])
+            figures["times_the_throughput"] = mine["steps_per_second"] / theirs["steps_per_second"]
+    print(json.dumps(figures))
 
 
 if __name__ == "__main__":

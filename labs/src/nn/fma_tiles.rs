@@ -165,32 +165,66 @@ impl Product<'_> {
     /// Runs the product with `a` column-major `m x k`.
     fn run(&self, path: SimdPath, a: &[f32], c: &mut [f32]) {
         debug_assert!(a.len() >= self.m * self.k);
-        let (b, rsb, csb) = (
-            self.b.data.as_ptr(),
-            self.b.row_stride,
-            self.b.column_stride,
-        );
-        let (a, c) = (a.as_ptr(), c.as_mut_ptr());
-        let (m, k, n) = (self.m, self.k, self.n);
-        // Where entry (i, j)'s start is, as a pointer to row 0 of column 0 and a column stride.
-        let start = match self.start {
-            Start::Zero => None,
-            Start::Existing => Some((c.cast_const(), m)),
-            Start::PerRow(values) => Some((values.as_ptr(), 0)),
+        let c = c.as_mut_ptr();
+        let operands = Operands {
+            m: self.m,
+            k: self.k,
+            a: a.as_ptr(),
+            b: self.b.data.as_ptr(),
+            rsb: self.b.row_stride,
+            csb: self.b.column_stride,
+            start: match self.start {
+                Start::Zero => None,
+                Start::Existing => Some((c.cast_const(), self.m)),
+                Start::PerRow(values) => Some((values.as_ptr(), 0)),
+            },
+            c,
         };
         // SAFETY: `multiply` checked that `a` is column-major `m x k`, that `b`'s strides stay
-        // inside it for `k x n` entries, that `c` holds `m x n` and a start per row m entries; `path_for_rows` checked
-        // that the processor has the tile's instructions and that m is whole vectors of it.
+        // inside it for `k x n` entries, that `c` holds `m x n` and a start per row m entries;
+        // `path_for_rows` checked that the processor has the tile's instructions and that m is
+        // whole vectors of it.
         #[cfg(target_arch = "x86_64")]
         unsafe {
             match path {
-                SimdPath::Avx512 => avx512::multiply(m, k, n, a, b, rsb, csb, start, c),
-                SimdPath::Avx2 => avx2::multiply(m, k, n, a, b, rsb, csb, start, c),
+                SimdPath::Avx512 => avx512::multiply(self.n, operands),
+                SimdPath::Avx2 => avx2::multiply(self.n, operands),
                 _ => unreachable!("no tiles for {path:?}"),
             }
         }
         #[cfg(not(target_arch = "x86_64"))]
         unreachable!("no tiles for {path:?} off x86-64");
+    }
+}
+
+/// A product's operands as the tiles read them: `a` column-major `m x k`, `b` at strides
+/// (`rsb`, `csb`), `c` column-major with `m` rows, and where each entry of `c` starts from (a
+/// pointer to its row 0 of column 0 and a column stride), all moved to a tile's first row and
+/// column by `at`.
+#[derive(Clone, Copy)]
+struct Operands {
+    m: usize,
+    k: usize,
+    a: *const f32,
+    b: *const f32,
+    rsb: usize,
+    csb: usize,
+    start: Option<(*const f32, usize)>,
+    c: *mut f32,
+}
+
+impl Operands {
+    /// The operands from row `row` and column `column` of `c` on.
+    fn at(self, row: usize, column: usize) -> Self {
+        Operands {
+            a: self.a.wrapping_add(row),
+            b: self.b.wrapping_add(column * self.csb),
+            start: self
+                .start
+                .map(|(entry, stride)| (entry.wrapping_add(row + column * stride), stride)),
+            c: self.c.wrapping_add(row + column * self.m),
+            ..self
+        }
     }
 }
 
@@ -202,6 +236,7 @@ macro_rules! fma_tiles {
      $zero:ident, $load:ident, $splat:ident, $fma:ident, $add:ident, $store:ident) => {
         #[cfg(target_arch = "x86_64")]
         mod $isa {
+            use super::Operands;
             use std::arch::x86_64::*;
 
             /// Columns of `c` a tile covers: with the widest rows, 12 or 24 accumulators.
@@ -212,81 +247,42 @@ macro_rules! fma_tiles {
             /// columns at its stride, m is a multiple of the lanes, and the processor has
             /// these instructions.
             #[target_feature(enable = $features)]
-            #[allow(clippy::too_many_arguments)]
-            pub unsafe fn multiply(
-                m: usize,
-                k: usize,
-                n: usize,
-                a: *const f32,
-                b: *const f32,
-                rsb: usize,
-                csb: usize,
-                start: Option<(*const f32, usize)>,
-                c: *mut f32,
-            ) {
+            pub unsafe fn multiply(n: usize, operands: Operands) {
                 let mut column = 0;
-                let tile_columns = |column: usize| {
-                    let start = start.map(|(entry, stride)| (entry.wrapping_add(column * stride), stride));
-                    (b.wrapping_add(column * csb), start, c.wrapping_add(column * m))
-                };
                 while column + COLUMNS <= n {
-                    let (b, start, c) = tile_columns(column);
-                    unsafe { rows::<COLUMNS>(m, k, a, b, rsb, csb, start, c) };
+                    unsafe { rows::<COLUMNS>(operands.at(0, column)) };
                     column += COLUMNS;
                 }
-                let (b, start, c) = tile_columns(column);
+                let rest = operands.at(0, column);
                 unsafe {
                     match n - column {
                         0 => {}
-                        1 => rows::<1>(m, k, a, b, rsb, csb, start, c),
-                        2 => rows::<2>(m, k, a, b, rsb, csb, start, c),
-                        3 => rows::<3>(m, k, a, b, rsb, csb, start, c),
-                        4 => rows::<4>(m, k, a, b, rsb, csb, start, c),
-                        _ => rows::<5>(m, k, a, b, rsb, csb, start, c),
+                        1 => rows::<1>(rest),
+                        2 => rows::<2>(rest),
+                        3 => rows::<3>(rest),
+                        4 => rows::<4>(rest),
+                        _ => rows::<5>(rest),
                     }
                 }
             }
 
             /// Every row of `N` columns of `c`.
             #[target_feature(enable = $features)]
-            #[allow(clippy::too_many_arguments)]
-            unsafe fn rows<const N: usize>(
-                m: usize,
-                k: usize,
-                a: *const f32,
-                b: *const f32,
-                rsb: usize,
-                csb: usize,
-                start: Option<(*const f32, usize)>,
-                c: *mut f32,
-            ) {
+            unsafe fn rows<const N: usize>(operands: Operands) {
                 let mut row = 0;
                 $(
-                    while row + $vectors * $lanes <= m {
-                        let start = start.map(|(entry, stride)| (unsafe { entry.add(row) }, stride));
-                        unsafe {
-                            tile::<$vectors, N>(m, k, a.add(row), b, rsb, csb, start, c.add(row))
-                        };
+                    while row + $vectors * $lanes <= operands.m {
+                        unsafe { tile::<$vectors, N>(operands.at(row, 0)) };
                         row += $vectors * $lanes;
                     }
                 )+
             }
 
-            /// `V` vectors of rows by `N` columns of `c`, each entry's sum added to its start (if
-            /// any); `a`, `c` and the start point at the tile's first row, `b` and `c` at its
-            /// first column, and `m` is both matrices' column stride.
+            /// `V` vectors of rows by `N` columns of `c` from the operands' first row and
+            /// column, each entry's sum added to its start (if any).
             #[target_feature(enable = $features)]
-            #[allow(clippy::too_many_arguments)]
-            unsafe fn tile<const V: usize, const N: usize>(
-                m: usize,
-                k: usize,
-                a: *const f32,
-                b: *const f32,
-                rsb: usize,
-                csb: usize,
-                start: Option<(*const f32, usize)>,
-                c: *mut f32,
-            ) {
+            unsafe fn tile<const V: usize, const N: usize>(operands: Operands) {
+                let Operands { m, k, a, b, rsb, csb, start, c } = operands;
                 let mut sums = [[$zero(); V]; N];
                 for depth in 0..k {
                     let a_column = unsafe { a.add(depth * m) };
@@ -362,21 +358,28 @@ mod tests {
         }) + start
     }
 
-    /// The three starts: zero, c as it is, a value per row.
-    fn starts(kind: usize, per_row: &[f32]) -> Start<'_, f32> {
-        match kind {
-            0 => Start::Zero,
-            1 => Start::Existing,
-            _ => Start::PerRow(per_row),
-        }
-    }
-
-    /// What entry (i, j) (at `index`) starts from, `before` being c before the product.
-    fn start_of(start: Start<f32>, before: &[f32], i: usize, index: usize) -> f32 {
-        match start {
-            Start::Zero => 0.0,
-            Start::Existing => before[index],
-            Start::PerRow(values) => values[i],
+    /// Runs the product from each of the three starts (zero, c as it is, a value per row) and
+    /// checks every entry against `in_order`, bit for bit.
+    fn assert_summed_in_order(shape: (usize, usize, usize), a: Strided, b: Strided, case: &str) {
+        let (m, k, n) = shape;
+        let (before, per_row) = (numbers(m * n, 3), numbers(m, 4));
+        for start in [Start::Zero, Start::Existing, Start::PerRow(&per_row)] {
+            let mut c = before.clone();
+            assert!(multiply(shape, a, b, start, &mut c));
+            for (index, &got) in c.iter().enumerate() {
+                let (i, j) = (index % m, index / m);
+                let from = match start {
+                    Start::Zero => 0.0,
+                    Start::Existing => before[index],
+                    Start::PerRow(values) => values[i],
+                };
+                let want = in_order(&a, &b, k, (i, j), from);
+                assert_eq!(
+                    got.to_bits(),
+                    want.to_bits(),
+                    "{m}x{k} * {k}x{n}, {case}, entry ({i}, {j}), {start:?}"
+                );
+            }
         }
     }
 
@@ -392,7 +395,6 @@ mod tests {
             for k in [1, 3, 64, 100] {
                 for n in [1, 5, 6, 13] {
                     let (a_data, b_data) = (numbers(m * k, 1), numbers(k * n, 2));
-                    let start = numbers(m * n, 3);
                     let a_layouts = [(1, m), (k, 1)];
                     let b_layouts = [(1, k), (n, 1)];
                     for (row_stride, column_stride) in a_layouts {
@@ -407,27 +409,8 @@ mod tests {
                                 row_stride: b_rows,
                                 column_stride: b_columns,
                             };
-                            for kind in 0..3 {
-                                let (mut c, bias) = (start.clone(), numbers(m, 4));
-                                let from = starts(kind, &bias);
-                                assert!(multiply((m, k, n), a, b, from, &mut c));
-                                for (index, &got) in c.iter().enumerate() {
-                                    let (i, j) = (index % m, index / m);
-                                    let want = in_order(
-                                        &a,
-                                        &b,
-                                        k,
-                                        (i, j),
-                                        start_of(from, &start, i, index),
-                                    );
-                                    assert_eq!(
-                                        got.to_bits(),
-                                        want.to_bits(),
-                                        "{m}x{k} * {k}x{n}, a strides ({row_stride}, \
-                                         {column_stride}), entry ({i}, {j}), {from:?}"
-                                    );
-                                }
-                            }
+                            let case = format!("a strides ({row_stride}, {column_stride})");
+                            assert_summed_in_order((m, k, n), a, b, &case);
                         }
                     }
                 }
@@ -453,21 +436,7 @@ mod tests {
                 row_stride: n,
                 column_stride: 1,
             };
-            let start = numbers(m * n, 3);
-            for kind in 0..3 {
-                let (mut c, bias) = (start.clone(), numbers(m, 4));
-                let from = starts(kind, &bias);
-                assert!(multiply((m, k, n), a, b, from, &mut c));
-                for (index, &got) in c.iter().enumerate() {
-                    let (i, j) = (index % m, index / m);
-                    let want = in_order(&a, &b, k, (i, j), start_of(from, &start, i, index));
-                    assert_eq!(
-                        got.to_bits(),
-                        want.to_bits(),
-                        "{m}x{k} * {k}x{n} ({i}, {j})"
-                    );
-                }
-            }
+            assert_summed_in_order((m, k, n), a, b, "transposed");
         }
     }
 

@@ -66,18 +66,12 @@ pub enum Start<'a, T> {
 /// `c = a b + bias` in every column (a layer's pre-activations), with `c` column-major `m x n`.
 pub fn affine<T: Float>(a: MatRef<T>, b: MatRef<T>, bias: &[T], c: &mut [T], m: usize, n: usize) {
     assert_eq!(bias.len(), m, "a bias per row");
-    let (am, ak) = a.shape();
-    let (bk, bn) = b.shape();
-    assert!(
-        am == m && bn == n && ak == bk && c.len() == m * n,
-        "affine shapes: {am}x{ak} * {bk}x{bn} into {m}x{n}"
-    );
-    let (rsa, csa) = a.strides();
-    let (rsb, csb) = b.strides();
-    let on_tiles = ak <= K_BLOCK
+    let k = depth_of(&a, &b, c, m, n);
+    let ((rsa, csa), (rsb, csb)) = (a.strides(), b.strides());
+    let on_tiles = k <= K_BLOCK
         && takes_blocked_kernels(&a, &b, m, n)
         && T::fma_tiles(
-            (m, ak, n),
+            (m, k, n),
             (a.data, rsa as usize, csa as usize),
             (b.data, rsb as usize, csb as usize),
             Start::PerRow(bias),
@@ -101,12 +95,7 @@ pub fn gemm<T: Float>(
     m: usize,
     n: usize,
 ) {
-    let (am, ak) = a.shape();
-    let (bk, bn) = b.shape();
-    assert!(
-        am == m && bn == n && ak == bk && c.len() == m * n,
-        "gemm shapes: {am}x{ak} * {bk}x{bn} into {m}x{n}"
-    );
+    let ak = depth_of(&a, &b, c, m, n);
     let (rsa, csa) = a.strides();
     let (rsb, csb) = b.strides();
     let blocked = takes_blocked_kernels(&a, &b, m, n);
@@ -145,6 +134,16 @@ pub fn gemm<T: Float>(
         let beta = if start == 0 { beta } else { T::one() };
         multiply_block(start, K_BLOCK.min(ak - start), beta, c);
     }
+}
+
+/// The depth k of the product `a b` into `c` (`m x n`), after checking that the shapes fit.
+fn depth_of<T>(a: &MatRef<T>, b: &MatRef<T>, c: &[T], m: usize, n: usize) -> usize {
+    let ((am, ak), (bk, bn)) = (a.shape(), b.shape());
+    assert!(
+        am == m && bn == n && ak == bk && c.len() == m * n,
+        "product shapes: {am}x{ak} * {bk}x{bn} into {m}x{n}"
+    );
+    ak
 }
 
 /// The depth gemm sums in one block wherever it runs.
@@ -192,13 +191,15 @@ mod tests {
         }
     }
 
+    /// A repeatable spread of values around zero.
+    fn numbers(len: usize, step: usize, modulus: usize, scale: f32) -> Vec<f32> {
+        (0..len)
+            .map(|i| ((i * step % modulus) as f32 - (modulus / 2) as f32) / scale)
+            .collect()
+    }
+
     fn sums_blocks_of_512(m: usize, k: usize, n: usize) {
-        let a: Vec<f32> = (0..m * k)
-            .map(|i| ((i * 37 % 101) as f32 - 50.0) / 7.0)
-            .collect();
-        let b: Vec<f32> = (0..k * n)
-            .map(|i| ((i * 53 % 97) as f32 - 48.0) / 11.0)
-            .collect();
+        let (a, b) = (numbers(m * k, 37, 101, 7.0), numbers(k * n, 53, 97, 11.0));
         let start: Vec<f32> = (0..m * n).map(|i| (i % 13) as f32 * 0.37).collect();
         for (a_view, b_view) in [
             (MatRef::new(&a, m, k), MatRef::new(&b, k, n)),
@@ -230,12 +231,7 @@ mod tests {
         // 64 rows take the tiles (the bias as their start), 2 rows gemm, a depth past 512 its
         // blocks after the bias is copied in.
         for (m, k, n) in [(64, 64, 256), (2, 64, 256), (64, 600, 9), (16, 4, 1)] {
-            let a: Vec<f32> = (0..m * k)
-                .map(|i| ((i * 37 % 101) as f32 - 50.0) / 9.0)
-                .collect();
-            let b: Vec<f32> = (0..k * n)
-                .map(|i| ((i * 53 % 97) as f32 - 48.0) / 5.0)
-                .collect();
+            let (a, b) = (numbers(m * k, 37, 101, 9.0), numbers(k * n, 53, 97, 5.0));
             let bias: Vec<f32> = (0..m).map(|i| i as f32 * 0.31 - 3.0).collect();
             let (a, b) = (MatRef::new(&a, m, k), MatRef::new(&b, k, n));
             let mut fused = vec![f32::NAN; m * n];

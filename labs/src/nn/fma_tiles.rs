@@ -12,6 +12,7 @@
 //! order first.
 
 use super::linalg::Start;
+use super::scratch;
 use crate::kernels::SimdPath;
 use std::cell::RefCell;
 
@@ -91,8 +92,8 @@ pub fn multiply(
         b: a.transposed(),
         start: Start::Zero,
     };
-    TRANSPOSED_PRODUCT.with_borrow_mut(|c_transposed| {
-        c_transposed.resize(n * m, 0.0);
+    TRANSPOSED_PRODUCT.with_borrow_mut(|buffer| {
+        let c_transposed = scratch(buffer, n * m);
         transposed.run(path, b_transposed.data, c_transposed);
         for (column, c_column) in c.chunks_exact_mut(m).enumerate() {
             for (row, entry) in c_column.iter_mut().enumerate() {
@@ -108,16 +109,15 @@ pub fn multiply(
     true
 }
 
-/// Copies the `m x k` matrix whose rows start every `row_stride` entries into column-major
-/// order, eight rows at a time so that every write fills a run of eight entries.
+/// Copies the `m x k` matrix whose rows start every `row_stride` entries into `copy` in
+/// column-major order, eight rows at a time so that every write fills a run of eight entries.
 fn copy_row_major_to_column_major(
     data: &[f32],
     row_stride: usize,
     (m, k): (usize, usize),
-    copy: &mut Vec<f32>,
+    copy: &mut [f32],
 ) {
     const ROWS: usize = 8;
-    copy.resize(m * k, 0.0);
     for first_row in (0..m).step_by(ROWS) {
         let rows: [&[f32]; ROWS] =
             std::array::from_fn(|r| &data[(first_row + r) * row_stride..][..k]);
@@ -152,7 +152,8 @@ impl Product<'_> {
         if a.is_column_major(self.m) {
             self.run(path, a.data, c);
         } else if a.column_stride == 1 {
-            COLUMN_MAJOR_COPY.with_borrow_mut(|copy| {
+            COLUMN_MAJOR_COPY.with_borrow_mut(|buffer| {
+                let copy = scratch(buffer, self.m * self.k);
                 copy_row_major_to_column_major(a.data, a.row_stride, (self.m, self.k), copy);
                 self.run(path, copy, c);
             });

@@ -6,7 +6,7 @@
 
 use super::Float;
 use super::linalg::{MatRef, affine, gemm};
-use super::vectorized_fn;
+use super::{scratch, vectorized_fn};
 use crate::Rng;
 use nalgebra::DMatrix;
 use rand_distr::{Distribution, StandardNormal};
@@ -244,11 +244,11 @@ impl<T: Float> Mlp<T> {
         let batch = tape.batch;
         assert_eq!(d_output.len(), self.output_size() * batch);
         assert_eq!(grad.len(), self.params.len());
-        tape.delta.clear();
-        tape.delta.extend_from_slice(d_output);
+        scratch(&mut tape.delta, d_output.len()).copy_from_slice(d_output);
         for (l, layer) in self.layers.iter().enumerate().rev() {
             let h_in = &tape.outputs[l];
-            let dz = MatRef::new(&tape.delta, layer.outputs, batch);
+            let delta = &tape.delta[..layer.outputs * batch];
+            let dz = MatRef::new(delta, layer.outputs, batch);
             // dL/dW = dZ h_in^T, dL/db = dZ 1.
             let (dw, db) = grad[layer.offset..layer.end()].split_at_mut(layer.weights_len());
             gemm(
@@ -260,22 +260,22 @@ impl<T: Float> Mlp<T> {
                 layer.outputs,
                 layer.inputs,
             );
-            sum_columns(&tape.delta, db);
+            sum_columns(delta, db);
             if l == 0 {
                 break;
             }
             // dL/dh_in = W^T dZ, then through the previous layer's activation.
-            tape.delta_next.resize(layer.inputs * batch, T::zero());
+            let delta_next = scratch(&mut tape.delta_next, layer.inputs * batch);
             gemm(
                 T::one(),
                 self.weights(layer).t(),
                 dz,
                 T::zero(),
-                &mut tape.delta_next,
+                delta_next,
                 layer.inputs,
                 batch,
             );
-            self.activation.chain_through(&mut tape.delta_next, h_in);
+            self.activation.chain_through(delta_next, h_in);
             std::mem::swap(&mut tape.delta, &mut tape.delta_next);
         }
     }
@@ -287,13 +287,12 @@ impl<T: Float> Mlp<T> {
         let batch = tape.batch;
         let last = self.layers.len() - 1;
         // The input does not move with the parameters.
-        tape.delta.clear();
-        tape.delta.resize(self.input_size() * batch, T::zero());
+        scratch(&mut tape.delta, self.input_size() * batch).fill(T::zero());
         for (l, layer) in self.layers.iter().enumerate() {
             let h_in = MatRef::new(&tape.outputs[l], layer.inputs, batch);
-            let dh_in = MatRef::new(&tape.delta, layer.inputs, batch);
+            let dh_in = MatRef::new(&tape.delta[..layer.inputs * batch], layer.inputs, batch);
             // dz = dW h_in + W dh_in + db.
-            tape.delta_next.resize(layer.outputs * batch, T::zero());
+            let delta_next = scratch(&mut tape.delta_next, layer.outputs * batch);
             let dw = MatRef::new(
                 &direction[layer.offset..layer.bias_offset()],
                 layer.outputs,
@@ -303,7 +302,7 @@ impl<T: Float> Mlp<T> {
                 dw,
                 h_in,
                 &direction[layer.bias_offset()..layer.end()],
-                &mut tape.delta_next,
+                delta_next,
                 layer.outputs,
                 batch,
             );
@@ -312,18 +311,18 @@ impl<T: Float> Mlp<T> {
                 self.weights(layer),
                 dh_in,
                 T::one(),
-                &mut tape.delta_next,
+                delta_next,
                 layer.outputs,
                 batch,
             );
             if l != last {
                 self.activation
-                    .chain_through(&mut tape.delta_next, &tape.outputs[l + 1]);
+                    .chain_through(delta_next, &tape.outputs[l + 1]);
             }
             std::mem::swap(&mut tape.delta, &mut tape.delta_next);
         }
         out.clear();
-        out.extend_from_slice(&tape.delta);
+        out.extend_from_slice(&tape.delta[..self.output_size() * batch]);
     }
 
     fn weights(&self, layer: &Layer) -> MatRef<'_, T> {

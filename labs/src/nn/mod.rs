@@ -10,6 +10,16 @@ pub mod mlp;
 pub mod schedule;
 pub mod tabular_softmax;
 
+/// The first `len` entries of a scratch buffer, grown if it is shorter. It never shrinks, so a
+/// buffer that steps of different sizes share (a hidden layer's derivatives, then an output
+/// layer's) is not refilled with zeros each time it grows back.
+pub(crate) fn scratch<T: Copy + Default>(buffer: &mut Vec<T>, len: usize) -> &mut [T] {
+    if buffer.len() < len {
+        buffer.resize(len, T::default());
+    }
+    &mut buffer[..len]
+}
+
 /// The scalar of a network: f32 for training speed, f64 for gradient checks.
 pub trait Float:
     nalgebra::RealField + Copy + Default + Send + Sync + std::iter::Sum + std::fmt::Debug + 'static

@@ -1,7 +1,8 @@
 //! The networks' f32 products `c = a b`, `c = c + a b` and `c = a b + bias`, as tiles of fused
 //! multiply-adds: each entry of `c` is summed from zero in order of k, one multiply-add at a
-//! time, and only then added to what it starts from. That is the order gemm's blocked kernels sum in, so both give the same bits,
-//! and so do this file's 256-bit and 512-bit tiles, whatever the vector width.
+//! time, and only then added to what it starts from. That is the order gemm's blocked kernels
+//! sum in, so both give the same bits, and so do this file's 256-bit and 512-bit tiles,
+//! whatever the vector width.
 //!
 //! gemm packs both operands into panels and dispatches through several layers on every call;
 //! for a layer of 64 units on a minibatch of 256 that costs as much as the arithmetic of the
@@ -57,10 +58,11 @@ pub fn path_for_rows(rows: usize) -> Option<SimdPath> {
     }
 }
 
-/// `c = start + a b`, with `a` `m x k`, `b` `k x n` and `c` column-major `m x n`, on this processor's tiles, `a` column-major or row-major (a transposed
-/// column-major matrix). A product whose rows fill no vector but whose columns do, with `b`
-/// row-major (a layer's weight gradient through an output layer of one or two units), runs
-/// transposed. Returns false, leaving `c` alone, where neither applies (see `path_for_rows`).
+/// `c = start + a b`, with `a` `m x k`, `b` `k x n` and `c` column-major `m x n`, on this
+/// processor's tiles, `a` column-major or row-major (a transposed column-major matrix). A
+/// product whose rows fill no vector but whose columns do, with `b` row-major (a layer's weight
+/// gradient through an output layer of one or two units), runs transposed. Returns false,
+/// leaving `c` alone, where neither applies (see `path_for_rows`).
 pub fn multiply(
     (m, k, n): (usize, usize, usize),
     a: Strided,

@@ -1,4 +1,5 @@
-//! Column-major matrix products for the networks, on the `gemm` crate's blocked kernels.
+//! Column-major matrix products for the networks: on this crate's FMA tiles (`fma_tiles`)
+//! where they apply, on the `gemm` crate's kernels elsewhere, the same bits either way.
 
 use super::Float;
 

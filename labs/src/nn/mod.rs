@@ -233,8 +233,8 @@ mod tests {
 /// `c = alpha a b + beta c` in matrixmultiply's argument order, on the `gemm` crate's kernels
 /// (which write `dst = alpha dst + beta lhs rhs`); they are a fifth faster than matrixmultiply
 /// at these small shapes, except when each entry sums one or two products (the backward pass
-/// through a 1-value or 2-logit output layer): there matrixmultiply took 3.8 us where gemm took
-/// 11.7 us, on a batch of 256.
+/// through a 1-value or 2-logit output layer, where the tiles do not take it): there
+/// matrixmultiply took 3.8 us where gemm took 11.7 us, on a batch of 256.
 macro_rules! gemm_adapter {
     ($name:ident, $t:ty, $matrixmultiply:path) => {
         #[allow(clippy::too_many_arguments)]

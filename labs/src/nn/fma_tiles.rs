@@ -62,7 +62,7 @@ pub fn path_for_rows(rows: usize) -> Option<SimdPath> {
 /// processor's tiles, `a` column-major or row-major (a transposed column-major matrix). A
 /// product whose rows fill no vector but whose columns do, with `b` row-major (a layer's weight
 /// gradient through an output layer of one or two units), runs transposed. Returns false,
-/// leaving `c` alone, where neither applies (see `path_for_rows`).
+/// leaving `c` alone, where neither applies (see `path_for_rows`) or k is 0.
 pub fn multiply(
     (m, k, n): (usize, usize, usize),
     a: Strided,
@@ -76,6 +76,9 @@ pub fn multiply(
     );
     if let Start::PerRow(values) = start {
         assert_eq!(values.len(), m, "a start per row needs {m} entries");
+    }
+    if k == 0 {
+        return false;
     }
     if let Some(path) = path_for_rows(m) {
         let product = Product { m, k, n, b, start };
@@ -444,7 +447,7 @@ mod tests {
     }
 
     #[test]
-    fn products_with_rows_that_fill_no_vector_are_left_to_gemm() {
+    fn products_with_rows_that_fill_no_vector_or_no_depth_are_left_to_gemm() {
         let (a, b) = (numbers(2 * 4, 1), numbers(4 * 3, 2));
         let mut c = vec![7.0; 2 * 3];
         let strided = |data, rows| Strided {
@@ -452,6 +455,20 @@ mod tests {
             row_stride: 1,
             column_stride: rows,
         };
+        let empty = Strided {
+            data: &[],
+            row_stride: 4,
+            column_stride: 1,
+        };
+        let mut untouched = vec![7.0; 8 * 3];
+        assert!(!multiply(
+            (8, 0, 3),
+            empty,
+            empty,
+            Start::Existing,
+            &mut untouched
+        ));
+        assert_eq!(untouched, vec![7.0; 24]);
         assert!(!multiply(
             (2, 4, 3),
             strided(&a, 2),

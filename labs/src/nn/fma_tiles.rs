@@ -19,13 +19,13 @@ use std::cell::RefCell;
 
 /// A matrix read through strides: entry (i, j) is `data[i * row_stride + j * column_stride]`.
 #[derive(Clone, Copy)]
-pub struct Strided<'a> {
-    pub data: &'a [f32],
+pub struct Strided<'a, T> {
+    pub data: &'a [T],
     pub row_stride: usize,
     pub column_stride: usize,
 }
 
-impl Strided<'_> {
+impl<T> Strided<'_, T> {
     /// Whether every entry of a `rows x columns` matrix lies inside `data`.
     fn holds(&self, rows: usize, columns: usize) -> bool {
         rows == 0
@@ -65,8 +65,8 @@ pub fn path_for_rows(rows: usize) -> Option<SimdPath> {
 /// leaving `c` alone, where neither applies (see `path_for_rows`) or k is 0.
 pub fn multiply(
     (m, k, n): (usize, usize, usize),
-    a: Strided,
-    b: Strided,
+    a: Strided<f32>,
+    b: Strided<f32>,
     start: Start<f32>,
     c: &mut [f32],
 ) -> bool {
@@ -146,14 +146,14 @@ struct Product<'a> {
     m: usize,
     k: usize,
     n: usize,
-    b: Strided<'a>,
+    b: Strided<'a, f32>,
     start: Start<'a, f32>,
 }
 
 impl Product<'_> {
     /// Runs the product with `a` read in place if it is column-major and copied first if it
     /// is row-major; false, and nothing run, if it is neither.
-    fn run_on_any(&self, path: SimdPath, a: Strided, c: &mut [f32]) -> bool {
+    fn run_on_any(&self, path: SimdPath, a: Strided<f32>, c: &mut [f32]) -> bool {
         if a.is_column_major(self.m) {
             self.run(path, a.data, c);
         } else if a.column_stride == 1 {
@@ -356,7 +356,13 @@ mod tests {
 
     /// Entry (i, j) of c as the tiles promise it: a chain of multiply-adds from zero in order
     /// of k, then added to c.
-    fn in_order(a: &Strided, b: &Strided, k: usize, (i, j): (usize, usize), start: f32) -> f32 {
+    fn in_order(
+        a: &Strided<f32>,
+        b: &Strided<f32>,
+        k: usize,
+        (i, j): (usize, usize),
+        start: f32,
+    ) -> f32 {
         (0..k).fold(0.0f32, |sum, depth| {
             let a_entry = a.data[i * a.row_stride + depth * a.column_stride];
             let b_entry = b.data[depth * b.row_stride + j * b.column_stride];
@@ -366,7 +372,12 @@ mod tests {
 
     /// Runs the product from each of the three starts (zero, c as it is, a value per row) and
     /// checks every entry against `in_order`, bit for bit.
-    fn assert_summed_in_order(shape: (usize, usize, usize), a: Strided, b: Strided, case: &str) {
+    fn assert_summed_in_order(
+        shape: (usize, usize, usize),
+        a: Strided<f32>,
+        b: Strided<f32>,
+        case: &str,
+    ) {
         let (m, k, n) = shape;
         let (before, per_row) = (numbers(m * n, 3), numbers(m, 4));
         for start in [Start::Zero, Start::Existing, Start::PerRow(&per_row)] {

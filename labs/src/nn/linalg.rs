@@ -2,6 +2,7 @@
 //! where they apply, on the `gemm` crate's kernels elsewhere, the same bits either way.
 
 use super::Float;
+use super::fma_tiles::Strided;
 
 /// A column-major matrix stored in a slice, optionally read transposed.
 #[derive(Clone, Copy)]
@@ -43,6 +44,16 @@ impl<'a, T> MatRef<'a, T> {
         }
     }
 
+    /// The matrix as read, from entry `offset` of its data on (a block of depth further in).
+    fn strided_from(&self, offset: usize) -> Strided<'a, T> {
+        let (row_stride, column_stride) = self.strides();
+        Strided {
+            data: &self.data[offset..],
+            row_stride: row_stride as usize,
+            column_stride: column_stride as usize,
+        }
+    }
+
     /// Row and column strides as read.
     fn strides(&self) -> (isize, isize) {
         let column_stride = self.rows as isize;
@@ -68,13 +79,12 @@ pub enum Start<'a, T> {
 pub fn affine<T: Float>(a: MatRef<T>, b: MatRef<T>, bias: &[T], c: &mut [T], m: usize, n: usize) {
     assert_eq!(bias.len(), m, "a bias per row");
     let k = depth_of(&a, &b, c, m, n);
-    let ((rsa, csa), (rsb, csb)) = (a.strides(), b.strides());
     let on_tiles = k <= K_BLOCK
         && takes_blocked_kernels(&a, &b, m, n)
         && T::fma_tiles(
             (m, k, n),
-            (a.data, rsa as usize, csa as usize),
-            (b.data, rsb as usize, csb as usize),
+            a.strided_from(0),
+            b.strided_from(0),
             Start::PerRow(bias),
             c,
         );
@@ -103,13 +113,13 @@ pub fn gemm<T: Float>(
     // The tiles sum as gemm's blocked kernels do (see `fma_tiles`), so either may run a block.
     let tiled = blocked && alpha == T::one() && (beta == T::zero() || beta == T::one());
     let multiply_block = |start: usize, depth: usize, beta: T, c: &mut [T]| {
-        let a_block = &a.data[start * csa as usize..];
-        let b_block = &b.data[start * rsb as usize..];
+        let a_block = a.strided_from(start * csa as usize);
+        let b_block = b.strided_from(start * rsb as usize);
         let on_tiles = tiled
             && T::fma_tiles(
                 (m, depth, n),
-                (a_block, rsa as usize, csa as usize),
-                (b_block, rsb as usize, csb as usize),
+                a_block,
+                b_block,
                 if beta == T::one() {
                     Start::Existing
                 } else {
@@ -119,7 +129,20 @@ pub fn gemm<T: Float>(
             );
         if !on_tiles {
             T::raw_gemm(
-                m, depth, n, alpha, a_block, rsa, csa, b_block, rsb, csb, beta, c, 1, m as isize,
+                m,
+                depth,
+                n,
+                alpha,
+                a_block.data,
+                rsa,
+                csa,
+                b_block.data,
+                rsb,
+                csb,
+                beta,
+                c,
+                1,
+                m as isize,
             );
         }
     };

@@ -46,20 +46,22 @@ pub trait Float:
         rsc: isize,
         csc: isize,
     );
-    /// `c = start + a b` on `fma_tiles` (f32 only) where they run this product; false where
-    /// they do not, leaving `c` alone. Operands are (data, row stride, column stride); `c` is
-    /// column-major `m x n`.
+    /// `c = start + a b` on `fma_tiles` where they run this product; false where they do not,
+    /// leaving `c` alone. `c` is column-major `m x n`. Only f32 has tiles: f64 runs the
+    /// gradient checks alone, where gemm's kernels are fast enough.
     fn fma_tiles(
-        shape: (usize, usize, usize),
-        a: (&[Self], usize, usize),
-        b: (&[Self], usize, usize),
-        start: linalg::Start<Self>,
-        c: &mut [Self],
-    ) -> bool;
+        _shape: (usize, usize, usize),
+        _a: fma_tiles::Strided<Self>,
+        _b: fma_tiles::Strided<Self>,
+        _start: linalg::Start<Self>,
+        _c: &mut [Self],
+    ) -> bool {
+        false
+    }
 }
 
 macro_rules! impl_float {
-    ($t:ty, $gemm:path, $tanh:path, $tiles:expr) => {
+    ($t:ty, $gemm:path, $tanh:path $(, $override:item)*) => {
         impl Float for $t {
             #[inline]
             fn of_f64(x: f64) -> Self {
@@ -108,29 +110,26 @@ macro_rules! impl_float {
                     )
                 }
             }
-            fn fma_tiles(
-                shape: (usize, usize, usize),
-                a: (&[Self], usize, usize),
-                b: (&[Self], usize, usize),
-                start: linalg::Start<Self>,
-                c: &mut [Self],
-            ) -> bool {
-                $tiles(shape, a, b, start, c)
-            }
+            $($override)*
         }
     };
 }
 
-impl_float!(f32, faer_sgemm, tanh_f32, |shape, a, b, start, c| {
-    let strided = |(data, row_stride, column_stride)| fma_tiles::Strided {
-        data,
-        row_stride,
-        column_stride,
-    };
-    fma_tiles::multiply(shape, strided(a), strided(b), start, c)
-});
-// f64 runs only the gradient checks: gemm's kernels are fast enough there.
-impl_float!(f64, faer_dgemm, tanh_f64, |_, _, _, _, _| false);
+impl_float!(
+    f32,
+    faer_sgemm,
+    tanh_f32,
+    fn fma_tiles(
+        shape: (usize, usize, usize),
+        a: fma_tiles::Strided<f32>,
+        b: fma_tiles::Strided<f32>,
+        start: linalg::Start<f32>,
+        c: &mut [f32],
+    ) -> bool {
+        fma_tiles::multiply(shape, a, b, start, c)
+    }
+);
+impl_float!(f64, faer_dgemm, tanh_f64);
 
 fn tanh_f64(values: &mut [f64]) {
     values.iter_mut().for_each(|v| *v = v.tanh());

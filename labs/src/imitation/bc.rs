@@ -333,7 +333,8 @@ impl MlpClone {
     /// One pass of minibatch steps over `train`: the mean of -log pi(a_i | s_i).
     fn epoch(&mut self, data: &Dataset, train: &[usize], rng: &mut Rng) {
         let n_actions = self.learner.n_actions;
-        let (mut obs, mut log_probs, mut d_logits) = (Vec::new(), Vec::new(), Vec::new());
+        let (mut obs, mut log_probs, mut probs, mut d_logits) =
+            (Vec::new(), Vec::new(), Vec::new(), Vec::new());
         for batch in shuffled_minibatches(train.len(), self.params.usize("minibatch_size"), rng) {
             let m = batch.len();
             obs.clear();
@@ -344,12 +345,14 @@ impl MlpClone {
             d_logits.clear();
             d_logits.resize(m * n_actions, 0.0);
             self.learner.log_probs(&obs, m, &mut log_probs);
+            categorical::probabilities_into(&log_probs, &mut probs);
             for (k, &i) in batch.iter().enumerate() {
                 let range = k * n_actions..(k + 1) * n_actions;
                 let action = data.acts[train[i]];
                 // d(-log pi(a))/dz = pi - onehot(a), averaged over the minibatch.
                 categorical::accumulate_grad(
                     &log_probs[range.clone()],
+                    &probs[range.clone()],
                     action,
                     -1.0 / m as f32,
                     0.0,

@@ -15,27 +15,42 @@ pub fn log_softmax<T: Float>(logits: &[T], n_actions: usize, out: &mut [T]) {
     }
 }
 
-/// H(pi) = -sum_a pi(a) log pi(a) of one distribution given by its log-probabilities.
-pub fn entropy<T: Float>(log_probs: &[T]) -> T {
-    -log_probs.iter().map(|&lp| lp.exp() * lp).sum::<T>()
+/// pi(a) = exp(log pi(a)) of each entry: the probabilities that the functions below take beside
+/// the log-probabilities, so that a loss reading them several times a state takes each exp once.
+pub fn probabilities_into<T: Float>(log_probs: &[T], probs: &mut Vec<T>) {
+    probs.clear();
+    probs.extend(log_probs.iter().map(|&lp| lp.exp()));
+}
+
+/// H(pi) = -sum_a pi(a) log pi(a) of one distribution.
+pub fn entropy<T: Float>(log_probs: &[T], probs: &[T]) -> T {
+    -log_probs
+        .iter()
+        .zip(probs)
+        .map(|(&lp, &p)| p * lp)
+        .sum::<T>()
 }
 
 /// KL(old || new) = sum_a old(a) (log old(a) - log new(a)) of one state's distributions.
-pub fn kl<T: Float>(old_log_probs: &[T], new_log_probs: &[T]) -> T {
+pub fn kl<T: Float>(old_log_probs: &[T], old_probs: &[T], new_log_probs: &[T]) -> T {
     old_log_probs
         .iter()
+        .zip(old_probs)
         .zip(new_log_probs)
-        .map(|(&o, &n)| o.exp() * (o - n))
+        .map(|((&o, &p), &n)| p * (o - n))
         .sum()
 }
 
 /// The mean over states of KL(old || new), for `n_actions`-wide rows of log-probabilities.
 pub fn mean_kl(old_log_probs: &[f32], new_log_probs: &[f32], n_actions: usize) -> f64 {
     let states = old_log_probs.len() / n_actions;
+    let mut old_probs = Vec::new();
+    probabilities_into(old_log_probs, &mut old_probs);
     let total: f64 = old_log_probs
         .chunks(n_actions)
+        .zip(old_probs.chunks(n_actions))
         .zip(new_log_probs.chunks(n_actions))
-        .map(|(old, new)| f64::from(kl(old, new)))
+        .map(|((old, probs), new)| f64::from(kl(old, probs, new)))
         .sum();
     total / states as f64
 }
@@ -69,14 +84,15 @@ pub fn argmax<T: Float>(log_probs: &[T]) -> usize {
 /// d log pi(a) / dz_j = 1[j = a] - pi_j, and dH / dz_j = -pi_j (log pi_j + H).
 pub fn accumulate_grad<T: Float>(
     log_probs: &[T],
+    probs: &[T],
     action: usize,
     d_log_prob: T,
     d_entropy: T,
     d_logits: &mut [T],
 ) {
-    let h = entropy(log_probs);
-    for (j, (d, &lp)) in d_logits.iter_mut().zip(log_probs).enumerate() {
-        let p = lp.exp();
+    let h = entropy(log_probs, probs);
+    let entries = d_logits.iter_mut().zip(log_probs).zip(probs);
+    for (j, ((d, &lp), &p)) in entries.enumerate() {
         let indicator = if j == action { T::one() } else { T::zero() };
         *d += d_log_prob * (indicator - p) - d_entropy * p * (lp + h);
     }
@@ -85,13 +101,13 @@ pub fn accumulate_grad<T: Float>(
 /// Adds to `d_logits` the gradient of `weight * KL(old || new)` with respect to the new logits:
 /// d KL / dz_j = pi_new(j) - pi_old(j).
 pub fn accumulate_kl_grad<T: Float>(
-    old_log_probs: &[T],
-    new_log_probs: &[T],
+    old_probs: &[T],
+    new_probs: &[T],
     weight: T,
     d_logits: &mut [T],
 ) {
-    for ((d, &o), &n) in d_logits.iter_mut().zip(old_log_probs).zip(new_log_probs) {
-        *d += weight * (n.exp() - o.exp());
+    for ((d, &o), &n) in d_logits.iter_mut().zip(old_probs).zip(new_probs) {
+        *d += weight * (n - o);
     }
 }
 
@@ -127,6 +143,20 @@ mod tests {
         out
     }
 
+    fn probs(log_probs: &[f64]) -> Vec<f64> {
+        let mut out = Vec::new();
+        probabilities_into(log_probs, &mut out);
+        out
+    }
+
+    fn entropy_of(log_probs: &[f64]) -> f64 {
+        entropy(log_probs, &probs(log_probs))
+    }
+
+    fn kl_of(old: &[f64], new: &[f64]) -> f64 {
+        kl(old, &probs(old), new)
+    }
+
     fn assert_close(analytic: &[f64], numeric: &[f64]) {
         for (a, n) in analytic.iter().zip(numeric) {
             let rel = (a - n).abs() / (a.abs() + n.abs()).max(1e-8);
@@ -140,10 +170,11 @@ mod tests {
         let (action, d_lp, d_h) = (2, -0.7, 0.05);
         let loss = |z: &[f64]| {
             let lp = log_probs(z);
-            d_lp * lp[action] + d_h * entropy(&lp)
+            d_lp * lp[action] + d_h * entropy_of(&lp)
         };
         let mut analytic = vec![0.0; 4];
-        accumulate_grad(&log_probs(&z), action, d_lp, d_h, &mut analytic);
+        let lp = log_probs(&z);
+        accumulate_grad(&lp, &probs(&lp), action, d_lp, d_h, &mut analytic);
         assert_close(&analytic, &numeric_grad(loss, &z));
     }
 
@@ -152,13 +183,13 @@ mod tests {
         let old = log_probs(&[0.5, 0.1, -0.3]);
         let z = [1.0, -0.4, 0.2];
         let mut analytic = vec![0.0; 3];
-        accumulate_kl_grad(&old, &log_probs(&z), 2.5, &mut analytic);
+        accumulate_kl_grad(&probs(&old), &probs(&log_probs(&z)), 2.5, &mut analytic);
         assert_close(
             &analytic,
-            &numeric_grad(|z| 2.5 * kl(&old, &log_probs(z)), &z),
+            &numeric_grad(|z| 2.5 * kl_of(&old, &log_probs(z)), &z),
         );
-        assert!(kl(&old, &old).abs() < 1e-15);
-        assert!(kl(&old, &log_probs(&z)) > 0.0);
+        assert!(kl_of(&old, &old).abs() < 1e-15);
+        assert!(kl_of(&old, &log_probs(&z)) > 0.0);
     }
 
     #[test]
@@ -173,7 +204,7 @@ mod tests {
         let moved = |s: f64| -> Vec<f64> {
             let shifted: Vec<f64> = z.iter().zip(&u).map(|(a, b)| a + s * h * b).collect();
             let mut g = vec![0.0; 3];
-            accumulate_kl_grad(&old, &log_probs(&shifted), 1.0, &mut g);
+            accumulate_kl_grad(&probs(&old), &probs(&log_probs(&shifted)), 1.0, &mut g);
             g
         };
         let (plus, minus) = (moved(1.0), moved(-1.0));
@@ -194,6 +225,6 @@ mod tests {
         let ones = (0..n).filter(|_| sample(&lp, &mut rng) == 1).count() as f64 / n as f64;
         assert!((ones - 2.0 / 3.0).abs() < 4.0 * (2.0 / 9.0 / n as f64).sqrt());
         assert_eq!(argmax(&lp), 1);
-        assert!((entropy(&log_probs(&[0.0; 4])) - 4f64.ln()).abs() < 1e-12);
+        assert!((entropy_of(&log_probs(&[0.0; 4])) - 4f64.ln()).abs() < 1e-12);
     }
 }

@@ -39,12 +39,15 @@ pub fn policy_loss_and_grad(
     let (m, a) = (mb.size, learner.n_actions);
     learner.policy.forward(&mb.obs, m, &mut learner.policy_tape);
     categorical::log_softmax(learner.policy_tape.output(), a, &mut mb.log_probs);
+    categorical::probabilities_into(&mb.log_probs, &mut mb.probs);
+    categorical::probabilities_into(&mb.old_log_probs, &mut mb.old_probs);
     mb.d_logits.fill(0.0);
     let scale = 1.0 / m as f64;
     let mut stats = PolicyStats::default();
     for i in 0..m {
-        let lp = &mb.log_probs[i * a..(i + 1) * a];
-        let old = &mb.old_log_probs[i * a..(i + 1) * a];
+        let state = i * a..(i + 1) * a;
+        let (lp, probs) = (&mb.log_probs[state.clone()], &mb.probs[state.clone()]);
+        let (old, old_probs) = (&mb.old_log_probs[state.clone()], &mb.old_probs[state]);
         let action = mb.actions[i];
         let log_ratio = f64::from(lp[action] - mb.old_log_prob_taken[i]);
         let ratio = log_ratio.exp();
@@ -65,21 +68,22 @@ pub fn policy_loss_and_grad(
                 }
             }
         };
-        let kl = f64::from(categorical::kl(old, lp));
+        let kl = f64::from(categorical::kl(old, old_probs, lp));
         let d_logits = &mut mb.d_logits[i * a..(i + 1) * a];
         if let Surrogate::KlPenalty { beta } = surrogate {
             stats.loss += beta * kl * scale;
-            categorical::accumulate_kl_grad(old, lp, (beta * scale) as f32, d_logits);
+            categorical::accumulate_kl_grad(old_probs, probs, (beta * scale) as f32, d_logits);
         }
         categorical::accumulate_grad(
             lp,
+            probs,
             action,
             (d_log_prob * scale) as f32,
             (-ent_coef * scale) as f32,
             d_logits,
         );
         stats.loss -= objective * scale;
-        stats.entropy += f64::from(categorical::entropy(lp)) * scale;
+        stats.entropy += f64::from(categorical::entropy(lp, probs)) * scale;
         stats.approx_kl += (ratio - 1.0 - log_ratio) * scale;
         stats.kl += kl * scale;
     }

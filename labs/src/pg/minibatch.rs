@@ -14,8 +14,11 @@ pub struct Minibatch {
     pub old_values: Vec<f32>,
     pub advantages: Vec<f32>,
     pub returns: Vec<f32>,
-    /// Scratch: the current policy's log-probabilities and their gradient.
+    /// Scratch: the current policy's log-probabilities and both policies' probabilities (their
+    /// exp, taken once a sample), and the logits' gradient.
     pub log_probs: Vec<f32>,
+    pub probs: Vec<f32>,
+    pub old_probs: Vec<f32>,
     pub d_logits: Vec<f32>,
     /// Scratch: the current value predictions and their gradient.
     pub values: Vec<f32>,

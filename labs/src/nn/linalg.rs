@@ -89,8 +89,10 @@ pub fn affine<T: Float>(a: MatRef<T>, b: MatRef<T>, bias: &[T], c: &mut [T], m: 
             c,
         );
     if !on_tiles {
-        for column in c.chunks_mut(m) {
-            column.copy_from_slice(bias);
+        // Entry by entry rather than a column at a time: a value head's columns are one entry
+        // each, and a copy call per entry was 0.6% of a training profile.
+        for (entry, &value) in c.iter_mut().zip(bias.iter().cycle()) {
+            *entry = value;
         }
         gemm(T::one(), a, b, T::one(), c, m, n);
     }

@@ -12,8 +12,8 @@
 //! of derivatives) and `b` through its strides; a transposed `a` is copied into column-major
 //! order first.
 
+use super::Scratch;
 use super::linalg::Start;
-use super::scratch;
 use crate::kernels::SimdPath;
 use std::cell::RefCell;
 
@@ -108,7 +108,7 @@ pub fn multiply(
         start: Start::Zero,
     };
     TRANSPOSED_PRODUCT.with_borrow_mut(|buffer| {
-        let c_transposed = scratch(buffer, n * m);
+        let c_transposed = buffer.get_mut(n * m);
         transposed.run(path, b_transposed.data, c_transposed);
         for (column, c_column) in c.chunks_exact_mut(m).enumerate() {
             for (row, entry) in c_column.iter_mut().enumerate() {
@@ -146,9 +146,9 @@ fn copy_row_major_to_column_major(
 
 thread_local! {
     /// A transposed `a`, copied column-major for the tiles to read down its columns.
-    static COLUMN_MAJOR_COPY: RefCell<Vec<f32>> = const { RefCell::new(Vec::new()) };
+    static COLUMN_MAJOR_COPY: RefCell<Scratch<f32>> = const { RefCell::new(Scratch::new()) };
     /// c^T, for a product run transposed.
-    static TRANSPOSED_PRODUCT: RefCell<Vec<f32>> = const { RefCell::new(Vec::new()) };
+    static TRANSPOSED_PRODUCT: RefCell<Scratch<f32>> = const { RefCell::new(Scratch::new()) };
 }
 
 /// One product's shape and `b`, checked by `multiply`.
@@ -168,7 +168,7 @@ impl Product<'_> {
             self.run(path, a.data, c);
         } else if a.column_stride == 1 {
             COLUMN_MAJOR_COPY.with_borrow_mut(|buffer| {
-                let copy = scratch(buffer, self.m * self.k);
+                let copy = buffer.get_mut(self.m * self.k);
                 copy_row_major_to_column_major(a.data, a.row_stride, (self.m, self.k), copy);
                 self.run(path, copy, c);
             });

@@ -6,7 +6,7 @@
 
 use super::Float;
 use super::linalg::{MatRef, affine, gemm};
-use super::{scratch, vectorized_fn};
+use super::{Scratch, vectorized_fn};
 use crate::Rng;
 use nalgebra::DMatrix;
 use rand_distr::{Distribution, StandardNormal};
@@ -142,8 +142,8 @@ pub struct Tape<T> {
     /// layers, linear for the last).
     outputs: Vec<Vec<T>>,
     /// Scratch for backpropagated and forward-mode derivatives.
-    delta: Vec<T>,
-    delta_next: Vec<T>,
+    delta: Scratch<T>,
+    delta_next: Scratch<T>,
 }
 
 impl<T: Float> Tape<T> {
@@ -244,10 +244,10 @@ impl<T: Float> Mlp<T> {
         let batch = tape.batch;
         assert_eq!(d_output.len(), self.output_size() * batch);
         assert_eq!(grad.len(), self.params.len());
-        scratch(&mut tape.delta, d_output.len()).copy_from_slice(d_output);
+        tape.delta.get_mut(d_output.len()).copy_from_slice(d_output);
         for (l, layer) in self.layers.iter().enumerate().rev() {
             let h_in = &tape.outputs[l];
-            let delta = &tape.delta[..layer.outputs * batch];
+            let delta = tape.delta.get(layer.outputs * batch);
             let dz = MatRef::new(delta, layer.outputs, batch);
             // dL/dW = dZ h_in^T, dL/db = dZ 1.
             let (dw, db) = grad[layer.offset..layer.end()].split_at_mut(layer.weights_len());
@@ -265,7 +265,7 @@ impl<T: Float> Mlp<T> {
                 break;
             }
             // dL/dh_in = W^T dZ, then through the previous layer's activation.
-            let delta_next = scratch(&mut tape.delta_next, layer.inputs * batch);
+            let delta_next = tape.delta_next.get_mut(layer.inputs * batch);
             gemm(
                 T::one(),
                 self.weights(layer).t(),
@@ -287,12 +287,14 @@ impl<T: Float> Mlp<T> {
         let batch = tape.batch;
         let last = self.layers.len() - 1;
         // The input does not move with the parameters.
-        scratch(&mut tape.delta, self.input_size() * batch).fill(T::zero());
+        tape.delta
+            .get_mut(self.input_size() * batch)
+            .fill(T::zero());
         for (l, layer) in self.layers.iter().enumerate() {
             let h_in = MatRef::new(&tape.outputs[l], layer.inputs, batch);
-            let dh_in = MatRef::new(&tape.delta[..layer.inputs * batch], layer.inputs, batch);
+            let dh_in = MatRef::new(tape.delta.get(layer.inputs * batch), layer.inputs, batch);
             // dz = dW h_in + W dh_in + db.
-            let delta_next = scratch(&mut tape.delta_next, layer.outputs * batch);
+            let delta_next = tape.delta_next.get_mut(layer.outputs * batch);
             let dw = MatRef::new(
                 &direction[layer.offset..layer.bias_offset()],
                 layer.outputs,
@@ -322,7 +324,7 @@ impl<T: Float> Mlp<T> {
             std::mem::swap(&mut tape.delta, &mut tape.delta_next);
         }
         out.clear();
-        out.extend_from_slice(&tape.delta[..self.output_size() * batch]);
+        out.extend_from_slice(tape.delta.get(self.output_size() * batch));
     }
 
     fn weights(&self, layer: &Layer) -> MatRef<'_, T> {

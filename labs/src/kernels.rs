@@ -22,9 +22,10 @@ pub struct KernelPaths {
     /// default 64 units does: this crate's FMA tiles (`nn::fma_tiles`), the same bits at
     /// either width; gemm's kernels where a processor has no FMA.
     pub matrix_products: SimdPath,
-    /// The products of fewer rows, such as the output layers' (one value, two logits): gemm's
-    /// kernels, which take AVX-512 only when built with its `x86-v4` feature, which this build
-    /// does not ask for, so an AVX-512 processor runs its 256-bit FMA kernels.
+    /// The products of fewer rows, such as the output layers' (one value, two logits): the
+    /// logits on a batch on this crate's AVX2 kernel (`fma_tiles::columns_in_vectors`), the
+    /// rest on gemm's kernels, which take AVX-512 only when built with its `x86-v4` feature,
+    /// which this build does not ask for, so an AVX-512 processor runs its 256-bit FMA kernels.
     pub thin_products: SimdPath,
     /// tanh and the elementwise loops over activations and parameters (`vectorized_fn!`).
     pub elementwise: SimdPath,

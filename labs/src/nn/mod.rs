@@ -14,10 +14,18 @@ pub mod tabular_softmax;
 /// (a hidden layer's derivatives, then an output layer's) do not refill it with zeros each time
 /// it grows back, and whose entries start on a cache line: a tile reads a column of 16 floats
 /// in one line rather than two (on a Zen 3, a 64 x 256 by 256 x 64 weight gradient took 22.5 us
-/// from an aligned batch and 27-29 us from one 16, 32 or 48 bytes further on).
-#[derive(Debug, Clone, Default)]
+/// from an aligned batch and 27-29 us from one 16, 32 or 48 bytes further on). What it holds
+/// is valid from a `get_mut` to the `get`s after it: a clone starts empty, since its own
+/// allocation starts elsewhere on a line.
+#[derive(Debug, Default)]
 pub(crate) struct Scratch<T> {
     buffer: Vec<T>,
+}
+
+impl<T> Clone for Scratch<T> {
+    fn clone(&self) -> Self {
+        Scratch { buffer: Vec::new() }
+    }
 }
 
 impl<T: Copy + Default> Scratch<T> {
@@ -37,7 +45,7 @@ impl<T: Copy + Default> Scratch<T> {
         &mut self.buffer[start..start + len]
     }
 
-    /// The first `len` entries as `get_mut` last left them.
+    /// The first `len` entries as the last `get_mut` left them.
     pub fn get(&self, len: usize) -> &[T] {
         let start = self.start();
         &self.buffer[start..start + len]

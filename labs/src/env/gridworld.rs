@@ -408,11 +408,11 @@ impl GridLayout {
         let mut row = vec![0.0f32; dim];
         for s in 0..self.n_states() {
             self.write_features(s, features, &mut row);
-            matrix
-                .row_mut(s)
-                .iter_mut()
-                .zip(&row)
-                .for_each(|(m, &x)| *m = f64::from(x));
+            // Only the few entries that are not zero: a row of the column-major matrix is
+            // strided, and writing all of a one-hot row costs a cache line per entry.
+            for (j, &x) in row.iter().enumerate().filter(|&(_, &x)| x != 0.0) {
+                matrix[(s, j)] = f64::from(x);
+            }
         }
         matrix
     }

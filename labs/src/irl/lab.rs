@@ -304,6 +304,9 @@ impl FeatureSet {
 
     /// One row per state: each set's columns, one set after another.
     pub fn matrix(&self, layout: &GridLayout) -> DMatrix<f64> {
+        if let [only] = self.0[..] {
+            return layout.feature_matrix(only);
+        }
         let blocks: Vec<DMatrix<f64>> = self.0.iter().map(|&f| layout.feature_matrix(f)).collect();
         let columns: Vec<_> = blocks.iter().flat_map(|b| b.column_iter()).collect();
         DMatrix::from_columns(&columns)

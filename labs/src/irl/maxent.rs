@@ -85,16 +85,16 @@ struct SparseFeatures {
 
 impl SparseFeatures {
     fn of(matrix: &DMatrix<f64>) -> Self {
-        let rows = matrix
-            .row_iter()
-            .map(|row| {
-                row.iter()
-                    .enumerate()
-                    .filter(|&(_, &x)| x != 0.0)
-                    .map(|(j, &x)| (j, x))
-                    .collect()
-            })
-            .collect();
+        // Read down the columns, as the matrix is stored (a one-hot matrix of 1024 states is
+        // 8 MB), which still gives each row its entries in order of j.
+        let mut rows = vec![Vec::new(); matrix.nrows()];
+        for (j, column) in matrix.column_iter().enumerate() {
+            for (row, &x) in rows.iter_mut().zip(column.iter()) {
+                if x != 0.0 {
+                    row.push((j, x));
+                }
+            }
+        }
         SparseFeatures {
             dim: matrix.ncols(),
             rows,

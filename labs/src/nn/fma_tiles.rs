@@ -82,7 +82,14 @@ pub fn multiply(
         return false;
     }
     if let Some(path) = path_for_rows(m) {
-        let product = Product { m, k, n, b, start };
+        let product = Product {
+            m,
+            k,
+            n,
+            b,
+            start,
+            tanh_outputs: None,
+        };
         return product.run_on_any(path, a, c);
     }
     if sums_columns_in_vectors((m, n), &b) {
@@ -106,6 +113,7 @@ pub fn multiply(
         n: m,
         b: a.transposed(),
         start: Start::Zero,
+        tanh_outputs: None,
     };
     TRANSPOSED_PRODUCT.with_borrow_mut(|buffer| {
         let c_transposed = buffer.get_mut(n * m);
@@ -122,6 +130,35 @@ pub fn multiply(
         }
     });
     true
+}
+
+/// `c = (a b) * (1 - h^2)` entry by entry, with `h` column-major `m x n` like `c`: a hidden
+/// layer's backpropagated derivative W^T dZ through its tanh, multiplied in as each tile stores
+/// its sums instead of in a pass of its own (the same operations, so the same bits). Returns
+/// false, leaving `c` alone, where the rows do not fill the tiles' vectors or k is 0.
+pub fn multiply_times_tanh_derivative(
+    (m, k, n): (usize, usize, usize),
+    a: Strided<f32>,
+    b: Strided<f32>,
+    h: &[f32],
+    c: &mut [f32],
+) -> bool {
+    assert!(
+        a.holds(m, k) && b.holds(k, n) && c.len() == m * n && h.len() == m * n,
+        "tile operands do not fit {m}x{k} * {k}x{n}"
+    );
+    let Some(path) = path_for_rows(m).filter(|_| k > 0) else {
+        return false;
+    };
+    let product = Product {
+        m,
+        k,
+        n,
+        b,
+        start: Start::Zero,
+        tanh_outputs: Some(h),
+    };
+    product.run_on_any(path, a, c)
 }
 
 /// Copies the `m x k` matrix whose rows start every `row_stride` entries into `copy` in
@@ -158,6 +195,8 @@ struct Product<'a> {
     n: usize,
     b: Strided<'a, f32>,
     start: Start<'a, f32>,
+    /// The tanh outputs h whose derivative 1 - h^2 multiplies each entry, laid out as c.
+    tanh_outputs: Option<&'a [f32]>,
 }
 
 impl Product<'_> {
@@ -194,10 +233,12 @@ impl Product<'_> {
                 Start::Existing => Some((c.cast_const(), self.m)),
                 Start::PerRow(values) => Some((values.as_ptr(), 0)),
             },
+            tanh_outputs: self.tanh_outputs.map(<[f32]>::as_ptr),
             c,
         };
         // SAFETY: `multiply` checked that `a` is column-major `m x k`, that `b`'s strides stay
-        // inside it for `k x n` entries, that `c` holds `m x n` and a start per row m entries;
+        // inside it for `k x n` entries, that `c` (and h, if any) holds `m x n` and a start per
+        // row m entries;
         // `path_for_rows` checked that the processor has the tile's instructions and that m is
         // whole vectors of it.
         #[cfg(target_arch = "x86_64")]
@@ -226,6 +267,8 @@ struct Operands {
     rsb: usize,
     csb: usize,
     start: Option<(*const f32, usize)>,
+    /// h laid out as c, when each entry is multiplied by 1 - h^2.
+    tanh_outputs: Option<*const f32>,
     c: *mut f32,
 }
 
@@ -238,6 +281,9 @@ impl Operands {
             start: self
                 .start
                 .map(|(entry, stride)| (entry.wrapping_add(row + column * stride), stride)),
+            tanh_outputs: self
+                .tanh_outputs
+                .map(|h| h.wrapping_add(row + column * self.m)),
             c: self.c.wrapping_add(row + column * self.m),
             ..self
         }
@@ -411,7 +457,8 @@ mod columns_in_vectors {
 /// chain of multiply-adds in order of k kept in a register.
 macro_rules! fma_tiles {
     ($isa:ident, $features:literal, $lanes:literal, [$($vectors:literal),+],
-     $zero:ident, $load:ident, $splat:ident, $fma:ident, $add:ident, $store:ident) => {
+     $zero:ident, $load:ident, $splat:ident, $fma:ident, $add:ident, $sub:ident, $mul:ident,
+     $store:ident) => {
         #[cfg(target_arch = "x86_64")]
         mod $isa {
             use super::Operands;
@@ -460,7 +507,7 @@ macro_rules! fma_tiles {
             /// column, each entry's sum added to its start (if any).
             #[target_feature(enable = $features)]
             unsafe fn tile<const V: usize, const N: usize>(operands: Operands) {
-                let Operands { m, k, a, b, rsb, csb, start, c } = operands;
+                let Operands { m, k, a, b, rsb, csb, start, tanh_outputs, c } = operands;
                 let mut sums = [[$zero(); V]; N];
                 for depth in 0..k {
                     let a_column = unsafe { a.add(depth * m) };
@@ -483,6 +530,13 @@ macro_rules! fma_tiles {
                             }
                             None => s,
                         };
+                        let value = match tanh_outputs {
+                            Some(h) => {
+                                let h = unsafe { $load(h.add(column * m + v * $lanes)) };
+                                $mul(value, $sub($splat(1.0), $mul(h, h)))
+                            }
+                            None => value,
+                        };
                         unsafe { $store(out, value) };
                     }
                 }
@@ -501,6 +555,8 @@ fma_tiles!(
     _mm256_set1_ps,
     _mm256_fmadd_ps,
     _mm256_add_ps,
+    _mm256_sub_ps,
+    _mm256_mul_ps,
     _mm256_storeu_ps
 );
 fma_tiles!(
@@ -513,6 +569,8 @@ fma_tiles!(
     _mm512_set1_ps,
     _mm512_fmadd_ps,
     _mm512_add_ps,
+    _mm512_sub_ps,
+    _mm512_mul_ps,
     _mm512_storeu_ps
 );
 
@@ -653,6 +711,58 @@ mod tests {
                 assert_summed_in_order((m, k, n), a, b, &case);
             }
         }
+    }
+
+    #[test]
+    fn a_product_through_the_tanh_derivative_gives_the_bits_of_the_product_then_the_pass() {
+        if path_for_rows(8).is_none() {
+            return;
+        }
+        // W^T dZ into a hidden layer of 8 or 64 units (W^T read row-major, as the backward
+        // pass does, and column-major); h within (-1, 1) like a tanh layer's outputs.
+        for (m, k, n) in [(64, 64, 256), (8, 2, 13), (64, 3, 7)] {
+            let (a_data, b_data) = (numbers(m * k, 1), numbers(k * n, 2));
+            let h: Vec<f32> = numbers(m * n, 3).iter().map(|x| x / 8.0).collect();
+            let b = Strided {
+                data: &b_data,
+                row_stride: 1,
+                column_stride: k,
+            };
+            for (row_stride, column_stride) in [(k, 1), (1, m)] {
+                let a = Strided {
+                    data: &a_data,
+                    row_stride,
+                    column_stride,
+                };
+                let mut c = vec![f32::NAN; m * n];
+                assert!(multiply_times_tanh_derivative((m, k, n), a, b, &h, &mut c));
+                for (index, &got) in c.iter().enumerate() {
+                    let (i, j) = (index % m, index / m);
+                    let want = in_order(&a, &b, k, (i, j), 0.0) * (1.0 - h[index] * h[index]);
+                    assert_eq!(
+                        got.to_bits(),
+                        want.to_bits(),
+                        "{m}x{k}x{n}, entry ({i}, {j})"
+                    );
+                }
+            }
+        }
+        let (a, b, h) = (numbers(2 * 4, 1), numbers(4 * 9, 2), numbers(2 * 9, 3));
+        let strided = |data, rows| Strided {
+            data,
+            row_stride: 1,
+            column_stride: rows,
+        };
+        let mut c = vec![7.0; 2 * 9];
+        let shape = (2, 4, 9);
+        assert!(!multiply_times_tanh_derivative(
+            shape,
+            strided(&a, 2),
+            strided(&b, 4),
+            &h,
+            &mut c
+        ));
+        assert_eq!(c, vec![7.0; 18]);
     }
 
     #[test]

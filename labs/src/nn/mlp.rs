@@ -5,7 +5,7 @@
 //! and TRPO's conjugate gradient all work on plain slices.
 
 use super::Float;
-use super::linalg::{MatRef, affine, gemm};
+use super::linalg::{MatRef, affine, gemm, product_times_tanh_derivative};
 use super::{Scratch, vectorized_fn};
 use crate::Rng;
 use nalgebra::DMatrix;
@@ -264,18 +264,16 @@ impl<T: Float> Mlp<T> {
             if l == 0 {
                 break;
             }
-            // dL/dh_in = W^T dZ, then through the previous layer's activation.
+            // dL/dh_in = W^T dZ, then through the previous layer's activation (for tanh, as
+            // the tiles store the product where they take it).
             let delta_next = tape.delta_next.get_mut(layer.inputs * batch);
-            gemm(
-                T::one(),
-                self.weights(layer).t(),
-                dz,
-                T::zero(),
-                delta_next,
-                layer.inputs,
-                batch,
-            );
-            self.activation.chain_through(delta_next, h_in);
+            let (w_t, rows) = (self.weights(layer).t(), layer.inputs);
+            let fused = self.activation == Activation::Tanh
+                && product_times_tanh_derivative(w_t, dz, h_in, delta_next, rows, batch);
+            if !fused {
+                gemm(T::one(), w_t, dz, T::zero(), delta_next, rows, batch);
+                self.activation.chain_through(delta_next, h_in);
+            }
             std::mem::swap(&mut tape.delta, &mut tape.delta_next);
         }
     }

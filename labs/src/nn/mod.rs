@@ -98,6 +98,17 @@ pub trait Float:
     ) -> bool {
         false
     }
+    /// `c = (a b) * (1 - h^2)` on `fma_tiles`, where they run it; false, leaving `c` alone,
+    /// where they do not.
+    fn fma_tiles_times_tanh_derivative(
+        _shape: (usize, usize, usize),
+        _a: fma_tiles::Strided<Self>,
+        _b: fma_tiles::Strided<Self>,
+        _h: &[Self],
+        _c: &mut [Self],
+    ) -> bool {
+        false
+    }
 }
 
 macro_rules! impl_float {
@@ -167,6 +178,15 @@ impl_float!(
         c: &mut [f32],
     ) -> bool {
         fma_tiles::multiply(shape, a, b, start, c)
+    },
+    fn fma_tiles_times_tanh_derivative(
+        shape: (usize, usize, usize),
+        a: fma_tiles::Strided<f32>,
+        b: fma_tiles::Strided<f32>,
+        h: &[f32],
+        c: &mut [f32],
+    ) -> bool {
+        fma_tiles::multiply_times_tanh_derivative(shape, a, b, h, c)
     }
 );
 impl_float!(f64, faer_dgemm, tanh_f64);

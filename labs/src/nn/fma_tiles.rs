@@ -120,12 +120,7 @@ pub fn multiply(
         transposed.run(path, b_transposed.data, c_transposed);
         for (column, c_column) in c.chunks_exact_mut(m).enumerate() {
             for (row, entry) in c_column.iter_mut().enumerate() {
-                let sum = c_transposed[column + row * n];
-                *entry = match start {
-                    Start::Zero => sum,
-                    Start::Existing => sum + *entry,
-                    Start::PerRow(values) => sum + values[row],
-                };
+                *entry = start.added_to(c_transposed[column + row * n], row, *entry);
             }
         }
     });
@@ -358,7 +353,7 @@ mod columns_in_vectors {
                     a_entry(row, depth).mul_add(b.data[depth + column * csb], sum)
                 });
                 let index = row + column * M;
-                c[index] = sum + start_of(start, row, c[index]);
+                c[index] = start.added_to(sum, row, c[index]);
             }
         }
     }
@@ -410,16 +405,8 @@ mod columns_in_vectors {
             unsafe { _mm256_storeu_ps(lanes.as_mut_ptr(), vector) };
             for (lane, sum) in lanes.into_iter().enumerate() {
                 let index = row + (first + lane) * M;
-                c[index] = sum + start_of(start, row, c[index]);
+                c[index] = start.added_to(sum, row, c[index]);
             }
-        }
-    }
-
-    fn start_of(start: Start<f32>, row: usize, existing: f32) -> f32 {
-        match start {
-            Start::Zero => 0.0,
-            Start::Existing => existing,
-            Start::PerRow(values) => values[row],
         }
     }
 

@@ -75,6 +75,18 @@ pub enum Start<'a, T> {
     PerRow(&'a [T]),
 }
 
+impl<T: Float> Start<'_, T> {
+    /// A product's `sum` for an entry in row `row`, added to this start (`existing`: the entry
+    /// as c holds it).
+    pub(crate) fn added_to(self, sum: T, row: usize, existing: T) -> T {
+        match self {
+            Start::Zero => sum,
+            Start::Existing => sum + existing,
+            Start::PerRow(values) => sum + values[row],
+        }
+    }
+}
+
 /// `c = a b + bias` in every column (a layer's pre-activations), with `c` column-major `m x n`.
 pub fn affine<T: Float>(a: MatRef<T>, b: MatRef<T>, bias: &[T], c: &mut [T], m: usize, n: usize) {
     assert_eq!(bias.len(), m, "a bias per row");

@@ -189,6 +189,7 @@ fn imitation_timings() -> Result<Value, String> {
 /// fastest of 50) and the seconds of a whole run to the default stopping rule. One thread.
 fn irl_timings() -> Result<Value, String> {
     use labs::env::gridworld::{Features, GridLayout, GridMap};
+    use labs::irl::lab::FeatureSet;
     use labs::irl::maxent::{MaxEntIrl, StoppingRule};
     use labs::tabular::soft_value_iteration::{occupancy, soft_value_iteration};
     const HORIZON: usize = 100;
@@ -211,7 +212,7 @@ fn irl_timings() -> Result<Value, String> {
     let expert = soft_value_iteration(&*dynamics, &layout.state_reward(), HORIZON, 1.0);
     let (per_step, _) = occupancy(&*dynamics, &expert.policy, &start, 1.0);
     let visits = per_step[..HORIZON].iter().sum();
-    let features = layout.feature_matrix(Features::OneHot);
+    let features = FeatureSet::one(Features::OneHot).sparse(&layout);
     let irl = MaxEntIrl::from_visitation(dynamics, features, start, visits, HORIZON, 1.0)?;
     // Each iteration timed on its own: the median says what an iteration costs on a machine
     // that other work interrupts now and then; the mean and the fastest are given beside it.

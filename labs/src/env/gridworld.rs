@@ -382,13 +382,18 @@ impl GridLayout {
 
     pub fn write_features(&self, state: usize, features: Features, out: &mut [f32]) {
         out.fill(0.0);
+        for j in self.active_features(state, features) {
+            out[j] = 1.0;
+        }
+    }
+
+    /// Where `state`'s feature row is 1, in increasing order; every other entry is 0. Each set
+    /// is of indicators, one or two a state, so a row is these few indices.
+    pub fn active_features(&self, state: usize, features: Features) -> impl Iterator<Item = usize> {
         let (r, c) = self.positions[state];
-        match features {
-            Features::OneHot => out[state] = 1.0,
-            Features::Coordinates => {
-                out[r] = 1.0;
-                out[self.map.height + c] = 1.0;
-            }
+        let (first, second) = match features {
+            Features::OneHot => (state, None),
+            Features::Coordinates => (r, Some(self.map.height + c)),
             Features::CellType => {
                 let index = match self.cell_of(state) {
                     Cell::Floor | Cell::Wall => 0,
@@ -396,22 +401,18 @@ impl GridLayout {
                     Cell::Goal => 2,
                     Cell::Pit => 3,
                 };
-                out[index] = 1.0;
+                (index, None)
             }
-        }
+        };
+        std::iter::once(first).chain(second)
     }
 
     /// The feature matrix, one row per state.
     pub fn feature_matrix(&self, features: Features) -> DMatrix<f64> {
-        let dim = self.feature_dim(features);
-        let mut matrix = DMatrix::zeros(self.n_states(), dim);
-        let mut row = vec![0.0f32; dim];
+        let mut matrix = DMatrix::zeros(self.n_states(), self.feature_dim(features));
         for s in 0..self.n_states() {
-            self.write_features(s, features, &mut row);
-            // Only the few entries that are not zero: a row of the column-major matrix is
-            // strided, and writing all of a one-hot row costs a cache line per entry.
-            for (j, &x) in row.iter().enumerate().filter(|&(_, &x)| x != 0.0) {
-                matrix[(s, j)] = f64::from(x);
+            for j in self.active_features(s, features) {
+                matrix[(s, j)] = 1.0;
             }
         }
         matrix

@@ -46,8 +46,12 @@ pub fn optimal_policy(
     reward: &DVector<f64>,
     horizon: usize,
 ) -> Vec<DMatrix<f64>> {
-    let scale = 1e3 / reward.amax().max(1e-12);
-    soft_value_iteration(dynamics, &(reward * scale), horizon, 1.0).policy
+    soft_value_iteration(dynamics, &sharpened(reward), horizon, 1.0).policy
+}
+
+/// `reward` at that inverse temperature: scaled so that its largest magnitude is 1000.
+pub fn sharpened(reward: &DVector<f64>) -> DVector<f64> {
+    reward * (1e3 / reward.amax().max(1e-12))
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]

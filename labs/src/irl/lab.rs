@@ -3,13 +3,16 @@
 //! and the true one on the map, expert and learner visits, the soft-optimal policy), and the
 //! transfer of the recovered reward to a changed map, beside a cloned policy on the same map.
 
-use super::maxent::{IterationReport, MaxEntIrl, StoppingRule};
+use super::apprenticeship::sharpened;
+use super::maxent::{IterationReport, MaxEntIrl, SparseFeatures, StoppingRule};
 use crate::env::gridworld::{Cell, Features, GridLayout};
 use crate::imitation::bc::{Dataset, Imitator, TabularClone};
 use crate::imitation::trajectory::{Trajectory, validate};
 use crate::job::GridLayers;
 use crate::params::{ParamSpec, ParamValues};
-use crate::tabular::soft_value_iteration::{occupancy, soft_value_iteration};
+use crate::tabular::soft_value_iteration::{
+    SoftValues, occupancy, soft_value_iteration, soft_value_iteration_on,
+};
 use nalgebra::{DMatrix, DVector};
 use rand::Rng as _;
 use serde_json::{Value, json};
@@ -312,6 +315,24 @@ impl FeatureSet {
         DMatrix::from_columns(&columns)
     }
 
+    /// The same rows as `matrix`, kept as their nonzero entries: MaxEnt IRL reads only those,
+    /// and a one-hot matrix of a 32 x 32 map would be 8 MB of zeros.
+    pub fn sparse(&self, layout: &GridLayout) -> SparseFeatures {
+        let rows = (0..layout.n_states())
+            .map(|s| {
+                let mut offset = 0;
+                let mut row = Vec::new();
+                for &f in &self.0 {
+                    row.extend(layout.active_features(s, f).map(|j| (offset + j, 1.0)));
+                    offset += layout.feature_dim(f);
+                }
+                row
+            })
+            .collect();
+        let dim = self.0.iter().map(|&f| layout.feature_dim(f)).sum();
+        SparseFeatures::new(dim, rows)
+    }
+
     /// Each set with its slice of the weights, on `layout`.
     fn blocks<'w>(
         &self,
@@ -327,7 +348,14 @@ impl FeatureSet {
     }
 }
 
-/// A vector over states as the map's rows, null on walls.
+/// A policy's table, a row of action probabilities per state.
+fn rows_of(policy: &DMatrix<f64>) -> Vec<Vec<f64>> {
+    policy
+        .row_iter()
+        .map(|r| r.iter().copied().collect())
+        .collect()
+}
+
 /// A reward per state less its mean over the plain floor (the start included): the footing the
 /// recovered reward and the map's own are shown on. MaxEnt's reward is paid at every step, and
 /// in its absorbing model a terminal state goes on paying it, so only differences between
@@ -346,6 +374,7 @@ pub fn over_the_floor(layout: &GridLayout, reward: &DVector<f64>) -> DVector<f64
     reward.add_scalar(-level)
 }
 
+/// A vector over states as the map's rows, null on walls.
 pub fn on_the_map(layout: &GridLayout, values: &DVector<f64>) -> Vec<Vec<Option<f64>>> {
     (0..layout.map.height)
         .map(|r| {
@@ -418,7 +447,7 @@ impl IrlSession {
         let horizon = params.usize("horizon");
         let irl = MaxEntIrl::from_demonstrations(
             Arc::new(layout.slip_dynamics()),
-            features.matrix(layout),
+            features.sparse(layout),
             layout.start_distribution(),
             &demonstrations,
             horizon,
@@ -429,7 +458,7 @@ impl IrlSession {
             max_iterations: params.usize("max_iterations"),
             ..StoppingRule::for_horizon(horizon)
         };
-        let exact_expert = demonstrator.map(|policy| irl.visits_under(&vec![policy; horizon]));
+        let exact_expert = demonstrator.map(|policy| irl.visits_under_stationary(&policy));
         Ok(IrlSession {
             layout: layout.clone(),
             features,
@@ -462,15 +491,15 @@ impl IrlSession {
     /// t = 0, and the learner's visits.
     pub fn picture(&self) -> (DVector<f64>, Vec<Vec<f64>>, DVector<f64>) {
         let (soft, visits) = self.irl.solve();
-        let policy = soft.policy[0]
-            .row_iter()
-            .map(|r| r.iter().copied().collect())
-            .collect();
         (
-            over_the_floor(&self.layout, &self.irl.reward()),
-            policy,
+            self.recovered_over_the_floor(),
+            rows_of(&soft.policy[0]),
             visits,
         )
+    }
+
+    fn recovered_over_the_floor(&self) -> DVector<f64> {
+        over_the_floor(&self.layout, &self.irl.reward())
     }
 
     /// What stays the same while the reward is learned, a value per state: the map's own reward
@@ -486,24 +515,24 @@ impl IrlSession {
 
     /// What `policylab irl` prints and the page draws at the end.
     pub fn summary(&self) -> Value {
-        let (reward, policy, visits) = self.picture();
+        let (soft, visits) = self.irl.solve();
         let exact = self.exact_expert.as_ref();
         json!({
             "exact_expert_visitation": exact.map(|d| on_the_map(&self.layout, d)),
             "gap_to_exact_expert": exact.map(|d| (d - &visits).amax()),
             "weights": self.irl.weights.as_slice(),
-            "reward_map": on_the_map(&self.layout, &reward),
+            "reward_map": on_the_map(&self.layout, &self.recovered_over_the_floor()),
             "true_reward_map": on_the_map(
                 &self.layout,
                 &over_the_floor(&self.layout, &self.layout.state_reward()),
             ),
             "expert_visitation": on_the_map(&self.layout, self.irl.expert_visitation()),
             "learner_visitation": on_the_map(&self.layout, &visits),
-            "policy": policy,
+            "policy": rows_of(&soft.policy[0]),
             "iterations": self.irl.iteration,
             "converged": self.converged(),
             "demonstrations": self.demonstrations.len(),
-            "ambiguity": self.ambiguity(),
+            "ambiguity": self.ambiguity(&soft),
         })
     }
 
@@ -511,47 +540,65 @@ impl IrlSession {
     /// (w = 0, under which every policy is; the map's own; ten times it), beside the one MaxEnt
     /// recovered. For each: its map, how far the demonstrator's policy falls short of the best
     /// return under it (0: optimal), and how likely it makes the demonstrations, which is what
-    /// MaxEnt maximises.
-    pub fn ambiguity(&self) -> Vec<Value> {
-        let horizon = self.irl.horizon();
-        let dynamics = self.irl.dynamics();
-        let start = self.layout.start_distribution();
+    /// MaxEnt maximises. `recovered` is the soft-optimal policy under the recovered reward.
+    pub fn ambiguity(&self, recovered: &SoftValues) -> Vec<Value> {
         let truth = self.layout.state_reward();
-        // Per-step visits of the optimal policy under a reward.
-        let best_visits = |reward: &DVector<f64>| -> Vec<DVector<f64>> {
-            let policy = super::apprenticeship::optimal_policy(dynamics, reward, horizon);
-            let (per_step, _) = occupancy(dynamics, &policy, &start, 1.0);
-            per_step.into_iter().take(horizon).collect()
-        };
+        // Every solve below writes into one set of arrays, where the visits from the start and
+        // the demonstrations read it.
+        let mut soft = SoftValues::zeros(self.layout.n_states(), 4, self.irl.horizon());
+        let expert = self.optimal_visits(&truth, &mut soft);
         let return_of = |visits: &[DVector<f64>], reward: &DVector<f64>| -> f64 {
             visits.iter().map(|d| d.dot(reward)).sum()
         };
-        // The demonstrator is the optimal policy under the map's own reward.
-        let expert = best_visits(&truth);
         let candidates = [
-            ("zero", DVector::zeros(self.layout.n_states())),
-            ("the map's own", truth.clone()),
-            ("ten times the map's own", &truth * 10.0),
-            ("recovered by MaxEnt", self.irl.reward()),
+            ("zero", DVector::zeros(self.layout.n_states()), None),
+            ("the map's own", truth.clone(), None),
+            ("ten times the map's own", &truth * 10.0, None),
+            ("recovered by MaxEnt", self.irl.reward(), Some(recovered)),
         ];
         candidates
             .into_iter()
-            .map(|(name, reward)| {
-                let solved;
-                let best = if reward == truth {
-                    &expert
+            .map(|(name, reward, solved)| {
+                // The demonstrator is the optimal policy under the map's own reward, and under
+                // the zero reward every policy returns 0.
+                let expert_shortfall = if reward == truth || reward.iter().all(|&r| r == 0.0) {
+                    0.0
                 } else {
-                    solved = best_visits(&reward);
-                    &solved
+                    let best = self.optimal_visits(&reward, &mut soft);
+                    return_of(&best, &reward) - return_of(&expert, &reward)
+                };
+                let log_likelihood = match solved {
+                    Some(solved) => self.irl.log_likelihood(solved),
+                    None => self.irl.log_likelihood_under(&reward, &mut soft),
                 };
                 json!({
                     "name": name,
                     "reward_map": on_the_map(&self.layout, &over_the_floor(&self.layout, &reward)),
-                    "expert_shortfall": return_of(best, &reward) - return_of(&expert, &reward),
-                    "log_likelihood": self.irl.log_likelihood_under(&reward),
+                    "expert_shortfall": expert_shortfall,
+                    "log_likelihood": log_likelihood,
                 })
             })
             .collect()
+    }
+
+    /// Per-step visits of the optimal policy under `reward`, solved into `soft` where the
+    /// visits read it.
+    fn optimal_visits(&self, reward: &DVector<f64>, soft: &mut SoftValues) -> Vec<DVector<f64>> {
+        let dynamics = self.irl.dynamics();
+        soft_value_iteration_on(
+            dynamics,
+            &sharpened(reward),
+            1.0,
+            self.irl.reachable(),
+            soft,
+        );
+        let (per_step, _) = occupancy(
+            dynamics,
+            &soft.policy,
+            &self.layout.start_distribution(),
+            1.0,
+        );
+        per_step.into_iter().take(self.irl.horizon()).collect()
     }
 
     /// The recovered reward on `changed` (walls or starts moved, or a map of another size):
@@ -610,24 +657,18 @@ impl IrlSession {
         let expert_policy = optimal_for(&truth);
         let clone = self.clone_on(changed);
         let clone_policy = vec![clone.clone(); horizon];
-        let stationary = |policy: &[DMatrix<f64>]| -> Vec<Vec<f64>> {
-            policy[0]
-                .row_iter()
-                .map(|r| r.iter().copied().collect())
-                .collect()
-        };
         let floor_reward = over_the_floor(changed, &reward);
         let figures = json!({
             "reward_map": on_the_map(changed, &floor_reward),
             "irl_return": true_return(&irl_policy),
             "expert_return": true_return(&expert_policy),
             "clone_return": true_return(&clone_policy),
-            "irl_policy": stationary(&irl_policy),
-            "clone_policy": stationary(&clone_policy),
+            "irl_policy": rows_of(&irl_policy[0]),
+            "clone_policy": rows_of(&clone_policy[0]),
         });
         let layers = GridLayers {
             reward: Some(floor_reward.iter().copied().collect()),
-            policy: Some(stationary(&irl_policy)),
+            policy: Some(rows_of(&irl_policy[0])),
             rows: Some(changed.map.rows()),
             ..GridLayers::default()
         };
@@ -798,7 +839,8 @@ mod tests {
         while !session.finished() {
             session.step();
         }
-        let candidates = session.ambiguity();
+        let summary = session.summary();
+        let candidates = summary["ambiguity"].as_array().unwrap();
         let likelihood = |i: usize| candidates[i]["log_likelihood"].as_f64().unwrap();
         for candidate in &candidates[..3] {
             let shortfall = candidate["expert_shortfall"].as_f64().unwrap();

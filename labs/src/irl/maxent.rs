@@ -78,13 +78,18 @@ pub struct MaxEntIrl {
 /// A row of features per state, kept as its nonzero entries: one-hot, coordinate and cell-type
 /// features have one or two a state.
 #[derive(Debug, Clone)]
-struct SparseFeatures {
+pub struct SparseFeatures {
     dim: usize,
     rows: Vec<Vec<(usize, f64)>>,
 }
 
 impl SparseFeatures {
-    fn of(matrix: &DMatrix<f64>) -> Self {
+    /// Rows of `dim` features, each given by its nonzero entries (j, x) in order of j.
+    pub fn new(dim: usize, rows: Vec<Vec<(usize, f64)>>) -> Self {
+        SparseFeatures { dim, rows }
+    }
+
+    pub fn of(matrix: &DMatrix<f64>) -> Self {
         // Read down the columns, as the matrix is stored (a one-hot matrix of 1024 states is
         // 8 MB), which still gives each row its entries in order of j.
         let mut rows = vec![Vec::new(); matrix.nrows()];
@@ -95,10 +100,7 @@ impl SparseFeatures {
                 }
             }
         }
-        SparseFeatures {
-            dim: matrix.ncols(),
-            rows,
-        }
+        SparseFeatures::new(matrix.ncols(), rows)
     }
 
     /// x(s)^T w for every state.
@@ -152,7 +154,7 @@ impl MaxEntIrl {
     /// Learning from demonstrations (gridworld trajectories: each observation a state index).
     pub fn from_demonstrations(
         dynamics: Arc<dyn Dynamics>,
-        features: DMatrix<f64>,
+        features: SparseFeatures,
         start: DVector<f64>,
         demonstrations: &[Trajectory],
         horizon: usize,
@@ -181,7 +183,7 @@ impl MaxEntIrl {
     /// Learning from an expert's exact expected visits D_E.
     pub fn from_visitation(
         dynamics: Arc<dyn Dynamics>,
-        features: DMatrix<f64>,
+        features: SparseFeatures,
         start: DVector<f64>,
         expert_visitation: DVector<f64>,
         horizon: usize,
@@ -190,15 +192,14 @@ impl MaxEntIrl {
         if horizon == 0 {
             return Err("the horizon must be at least 1".into());
         }
-        if features.nrows() != dynamics.n_states() {
+        if features.rows.len() != dynamics.n_states() {
             return Err(format!(
                 "{} feature rows for {} states",
-                features.nrows(),
+                features.rows.len(),
                 dynamics.n_states()
             ));
         }
-        let k = features.ncols();
-        let features = SparseFeatures::of(&features);
+        let k = features.dim;
         let reachable = Reachable::new(&*dynamics, &start, [], horizon);
         let soft = SoftValues::zeros(dynamics.n_states(), dynamics.n_actions(), horizon);
         Ok(MaxEntIrl {
@@ -247,11 +248,23 @@ impl MaxEntIrl {
     /// sum_{t<H} gamma^t D_t under `policy` (one matrix per step): the visits of the states
     /// where it acts, weighted as the expert's are.
     pub fn visits_under(&self, policy: &[DMatrix<f64>]) -> DVector<f64> {
+        self.visits_following(&policy[..self.horizon])
+    }
+
+    /// The visits of a policy that is the same at every step.
+    pub fn visits_under_stationary(&self, policy: &DMatrix<f64>) -> DVector<f64> {
+        self.visits_following(std::iter::repeat_n(policy, self.horizon))
+    }
+
+    fn visits_following<'a>(
+        &self,
+        policy: impl IntoIterator<Item = &'a DMatrix<f64>>,
+    ) -> DVector<f64> {
         let n = self.start.len();
         let (mut current, mut next) = (self.start.clone(), DVector::zeros(n));
         let mut visits = DVector::zeros(n);
         let mut weight = 1.0;
-        for (t, pi_t) in policy[..self.horizon].iter().enumerate() {
+        for (t, pi_t) in policy.into_iter().enumerate() {
             visits.axpy(weight, &current, 1.0);
             weight *= self.gamma;
             if t + 1 < self.horizon {
@@ -279,14 +292,24 @@ impl MaxEntIrl {
     }
 
     /// The demonstrations' mean log-likelihood under the soft-optimal policy of another state
-    /// reward: how well that reward explains them.
-    pub fn log_likelihood_under(&self, reward: &DVector<f64>) -> Option<f64> {
-        let soft = soft_value_iteration(&*self.dynamics, reward, self.horizon, self.gamma);
-        self.log_likelihood(&soft)
+    /// reward: how well that reward explains them. The policy is solved into `soft` where it
+    /// is `reachable`, which is all the likelihood reads.
+    pub fn log_likelihood_under(
+        &self,
+        reward: &DVector<f64>,
+        soft: &mut SoftValues,
+    ) -> Option<f64> {
+        soft_value_iteration_on(&*self.dynamics, reward, self.gamma, &self.reachable, soft);
+        self.log_likelihood(soft)
     }
 
     pub fn dynamics(&self) -> &dyn Dynamics {
         &*self.dynamics
+    }
+
+    /// Where the learner from the start, or a demonstration, can be at each step.
+    pub fn reachable(&self) -> &Reachable {
+        &self.reachable
     }
 
     /// mu_E - mu(pi) at the current reward, with the visits it came from; the policy is left in
@@ -351,11 +374,11 @@ mod tests {
 
     /// A 5 x 5 room (slipping with probability `slip`) whose true reward (one-hot features, so
     /// in their span) pays most in the far corner.
-    fn room_with(slip: f64) -> (GridLayout, Arc<dyn Dynamics>, DMatrix<f64>, DVector<f64>) {
+    fn room_with(slip: f64) -> (GridLayout, Arc<dyn Dynamics>, SparseFeatures, DVector<f64>) {
         let text = format!("slip = {slip}\nS....\n.....\n..#..\n.....\n.....\n");
         let layout = GridLayout::new(GridMap::parse(&text).unwrap());
         let transitions: Arc<dyn Dynamics> = Arc::new(layout.slip_dynamics());
-        let features = layout.feature_matrix(Features::OneHot);
+        let features = SparseFeatures::of(&layout.feature_matrix(Features::OneHot));
         let n = layout.n_states();
         let truth = DVector::from_fn(n, |s, _| {
             let (r, c) = layout.positions[s];
@@ -364,7 +387,7 @@ mod tests {
         (layout, transitions, features, truth)
     }
 
-    fn room() -> (GridLayout, Arc<dyn Dynamics>, DMatrix<f64>, DVector<f64>) {
+    fn room() -> (GridLayout, Arc<dyn Dynamics>, SparseFeatures, DVector<f64>) {
         room_with(0.1)
     }
 

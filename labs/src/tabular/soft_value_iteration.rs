@@ -102,19 +102,51 @@ pub struct SlipDynamics {
     n_actions: usize,
     /// At taken * n_states + s: the state the executed action leads to.
     next: Vec<usize>,
+    /// At taken * (chunks of CHUNK states) + chunk: where that chunk's states lead, as runs.
+    runs: Vec<Vec<Run>>,
     slip: f64,
+}
+
+/// States `first..first + len` that one executed action leads to `to..to + len`, in order. On
+/// a gridworld a move shifts most of a row by the same offset, so a chunk of states leads to a
+/// few runs, and both passes copy or add whole slices instead of an entry at a time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Run {
+    first: usize,
+    to: usize,
+    len: usize,
+}
+
+impl Run {
+    fn states(&self) -> std::ops::Range<usize> {
+        self.first..self.first + self.len
+    }
+
+    fn successors(&self) -> std::ops::Range<usize> {
+        self.to..self.to + self.len
+    }
 }
 
 impl SlipDynamics {
     /// `next[s * |A| + taken]` is the state that executing `taken` in s leads to.
     pub fn new(next: Vec<usize>, n_actions: usize, slip: f64) -> Self {
         let n_states = next.len() / n_actions;
+        let next: Vec<usize> = (0..next.len())
+            .map(|i| next[(i % n_states) * n_actions + i / n_states])
+            .collect();
+        let runs = next
+            .chunks_exact(n_states.max(1))
+            .flat_map(|reached| {
+                (0..n_states)
+                    .step_by(CHUNK)
+                    .map(|chunk| runs_of(reached, chunk))
+            })
+            .collect();
         SlipDynamics {
             n_states,
             n_actions,
-            next: (0..next.len())
-                .map(|i| next[(i % n_states) * n_actions + i / n_states])
-                .collect(),
+            next,
+            runs,
             slip,
         }
     }
@@ -123,11 +155,32 @@ impl SlipDynamics {
         &self.next[taken * self.n_states..(taken + 1) * self.n_states]
     }
 
+    /// The runs executing `taken` makes of the chunk that starts at state `chunk`.
+    fn runs_from(&self, taken: usize, chunk: usize) -> &[Run] {
+        &self.runs[taken * self.n_states.div_ceil(CHUNK) + chunk / CHUNK]
+    }
+
     /// (slip / |A|, 1 - slip): the probability any action is executed, and what the chosen one
     /// adds to it.
     fn shared_and_own(&self) -> (f64, f64) {
         (self.slip / self.n_actions as f64, 1.0 - self.slip)
     }
+}
+
+/// The runs `reached` (one action's successors) makes of the chunk that starts at `chunk`.
+fn runs_of(reached: &[usize], chunk: usize) -> Vec<Run> {
+    let mut runs: Vec<Run> = Vec::new();
+    for s in chunk..(chunk + CHUNK).min(reached.len()) {
+        match runs.last_mut() {
+            Some(run) if run.to + run.len == reached[s] => run.len += 1,
+            _ => runs.push(Run {
+                first: s,
+                to: reached[s],
+                len: 1,
+            }),
+        }
+    }
+    runs
 }
 
 /// The exponent unit of `SlipBackup`'s scaled exponentials: e^L = 2^512, so a scale of 2^-512
@@ -171,17 +224,22 @@ impl Dynamics for SlipDynamics {
     /// chunks of states that hold none add nothing and are skipped.
     fn advance(&self, d: &[f64], policy: &[f64], next: &mut [f64]) {
         let (shared, own) = self.shared_and_own();
-        let occupied: Vec<std::ops::Range<usize>> = (0..self.n_states)
+        let occupied: Vec<usize> = (0..self.n_states)
             .step_by(CHUNK)
-            .map(|first| first..(first + CHUNK).min(self.n_states))
-            .filter(|states| d[states.clone()].iter().any(|&mass| mass != 0.0))
+            .filter(|&first| {
+                let states = first..(first + CHUNK).min(self.n_states);
+                d[states].iter().any(|&mass| mass != 0.0)
+            })
             .collect();
         for (taken, pi_taken) in policy.chunks_exact(self.n_states).enumerate() {
-            let reached = self.reached_by(taken);
-            for states in &occupied {
-                let flow = reached[states.clone()].iter().zip(&d[states.clone()]);
-                for ((&s2, &d_s), &p) in flow.zip(&pi_taken[states.clone()]) {
-                    next[s2] += d_s * (shared + own * p);
+            for &chunk in &occupied {
+                // Runs in order of state: a state two runs lead to gets its parts in that
+                // order, as it would one state at a time.
+                for run in self.runs_from(taken, chunk) {
+                    let flow = d[run.states()].iter().zip(&pi_taken[run.states()]);
+                    for (to, (&d_s, &p)) in next[run.successors()].iter_mut().zip(flow) {
+                        *to += d_s * (shared + own * p);
+                    }
                 }
             }
         }
@@ -200,8 +258,10 @@ impl Dynamics for SlipDynamics {
 struct SlipBackup<'a> {
     dynamics: &'a SlipDynamics,
     gamma_shared: f64,
-    /// V_{t+1}, K and e^f of every state, side by side since a backup reads them together.
-    successor: Vec<[f64; 3]>,
+    /// V_{t+1}, and the K and e^f of every state where it was computed (0 elsewhere).
+    later: &'a [f64],
+    count: Vec<f64>,
+    scaled_exp: Vec<f64>,
 }
 
 impl<'a> SlipBackup<'a> {
@@ -209,25 +269,24 @@ impl<'a> SlipBackup<'a> {
     fn new(
         dynamics: &'a SlipDynamics,
         gamma: f64,
-        later: &[f64],
+        later: &'a [f64],
         computed: Option<&[bool]>,
     ) -> Self {
         let (shared, own) = dynamics.shared_and_own();
-        let mut successor = Vec::with_capacity(later.len());
+        let (mut count, mut scaled_exp) = (vec![0.0; later.len()], vec![0.0; later.len()]);
         for chunk in (0..later.len()).step_by(CHUNK) {
             let states = chunk..(chunk + CHUNK).min(later.len());
-            let (mut count, mut scaled_exp) = ([0.0; CHUNK], [0.0; CHUNK]);
-            let (k, e) = (&mut count[..states.len()], &mut scaled_exp[..states.len()]);
             if any_needed(computed, states.clone()) {
-                split_exponents(&later[states.clone()], gamma * own, k, e);
+                let (k, e) = (&mut count[states.clone()], &mut scaled_exp[states.clone()]);
+                split_exponents(&later[states], gamma * own, k, e);
             }
-            let triples = later[states].iter().zip(k.iter()).zip(e.iter());
-            successor.extend(triples.map(|((&v, &k), &e)| [v, k, e]));
         }
         SlipBackup {
             dynamics,
             gamma_shared: gamma * shared,
-            successor,
+            later,
+            count,
+            scaled_exp,
         }
     }
 
@@ -243,13 +302,16 @@ impl<'a> SlipBackup<'a> {
         slip_backup(self, reward, value, policy, needed);
     }
 
-    /// Each successor's V, K and e^f for the states in `chunk`, copied into contiguous rows
-    /// so that vectors load whole rows (a vector assembled lane by lane stalls on its stores).
-    fn gather(&self, chunk: std::ops::Range<usize>, rows: &mut [[[f64; CHUNK]; 3]]) {
+    /// Each successor's V, K and e^f for the chunk of states that starts at `chunk`, copied
+    /// into contiguous rows so that vectors load whole rows (a vector assembled lane by lane
+    /// stalls on its stores); a run of successors is copied as one slice.
+    fn gather(&self, chunk: usize, rows: &mut [[[f64; CHUNK]; 3]]) {
         for (taken, [later, count, term]) in rows.iter_mut().enumerate() {
-            let reached = &self.dynamics.reached_by(taken)[chunk.clone()];
-            for (i, &s) in reached.iter().enumerate() {
-                [later[i], count[i], term[i]] = self.successor[s];
+            for run in self.dynamics.runs_from(taken, chunk) {
+                let at = run.first - chunk..run.first - chunk + run.len;
+                later[at.clone()].copy_from_slice(&self.later[run.successors()]);
+                count[at.clone()].copy_from_slice(&self.count[run.successors()]);
+                term[at].copy_from_slice(&self.scaled_exp[run.successors()]);
             }
         }
     }
@@ -293,7 +355,7 @@ simd_runtime_generate!(
             if !any_needed(needed, chunk..end) {
                 continue;
             }
-            backup.gather(chunk..end, &mut rows);
+            backup.gather(chunk, &mut rows);
             for first in (chunk..end).step_by(S::Vf64::WIDTH) {
                 if !any_needed(needed, first..(first + S::Vf64::WIDTH).min(end)) {
                     continue;
@@ -553,22 +615,33 @@ mod tests {
     #[test]
     fn slip_dynamics_are_the_models_transitions() {
         use crate::env::gridworld::{GridLayout, GridMap};
-        let layout = GridLayout::new(GridMap::parse("slip = 0.3\nS..#\n.#.G\n...X\n").unwrap());
-        let model = layout.model();
-        let (sparse, slips) = (model.transition.clone(), layout.slip_dynamics());
-        let reward = DVector::from_fn(layout.n_states(), |s, _| (s as f64 * 0.37).sin());
-        let (a, b) = (
-            soft_value_iteration(&sparse, &reward, 12, 0.95),
-            soft_value_iteration(&slips, &reward, 12, 0.95),
-        );
-        for t in 0..12 {
-            assert!((&a.values[t] - &b.values[t]).amax() < 1e-12);
-            assert!((&a.policy[t] - &b.policy[t]).amax() < 1e-12);
-        }
-        let (d_a, _) = occupancy(&sparse, &a.policy, &model.start, 0.95);
-        let (d_b, _) = occupancy(&slips, &b.policy, &model.start, 0.95);
-        for (x, y) in d_a.iter().zip(&d_b) {
-            assert!((x - y).amax() < 1e-12);
+        // The second map has more states than a chunk, walls inside it and a chunk boundary
+        // in the middle of a row, so runs of successors break at walls, edges and chunks.
+        let maps = [
+            "slip = 0.3\nS..#\n.#.G\n...X\n",
+            "slip = 0.2\nS..........\n.#.#.#.#.#.\n...........\n..##...##..\n....X....G.\n\
+             ...........\n...........\n...........\n...........\n",
+        ];
+        for text in maps {
+            let layout = GridLayout::new(GridMap::parse(text).unwrap());
+            assert_eq!(layout.n_states() > CHUNK, text.len() > 40);
+            let model = layout.model();
+            let (sparse, slips) = (model.transition.clone(), layout.slip_dynamics());
+            let reward = DVector::from_fn(layout.n_states(), |s, _| (s as f64 * 0.37).sin());
+            let (a, b) = (
+                soft_value_iteration(&sparse, &reward, 12, 0.95),
+                soft_value_iteration(&slips, &reward, 12, 0.95),
+            );
+            for t in 0..12 {
+                assert!((&a.values[t] - &b.values[t]).amax() < 1e-12);
+                assert!((&a.policy[t] - &b.policy[t]).amax() < 1e-12);
+            }
+            let (d_a, _) = occupancy(&sparse, &a.policy, &model.start, 0.95);
+            let (d_b, _) = occupancy(&slips, &b.policy, &model.start, 0.95);
+            for (x, y) in d_a.iter().zip(&d_b) {
+                assert!((x - y).amax() < 1e-12);
+            }
+            assert!(d_a[12].sum() > 0.99, "the mass stays on the map");
         }
     }
 

@@ -356,11 +356,18 @@ simd_runtime_generate!(
                 continue;
             }
             backup.gather(chunk, &mut rows);
+            // V = (r + gamma shared sum_k V(n_k)) + (K_max L + log(sum of the terms)): the
+            // first two parts and the sum are kept for the chunk, and the logarithms are taken
+            // in a loop of their own, where one vector's long chain of multiplies and adds can
+            // overlap the next one's.
+            let mut parts = [[0.0; CHUNK]; 3];
+            let mut computed = [false; CHUNK];
             for first in (chunk..end).step_by(S::Vf64::WIDTH) {
                 if !any_needed(needed, first..(first + S::Vf64::WIDTH).min(end)) {
                     continue;
                 }
                 let lanes = first - chunk..end - chunk;
+                computed[lanes.start] = true;
                 let load = |row: &[f64; CHUNK]| S::Vf64::load_from_slice(&row[lanes.clone()]);
                 let (mut later_sum, mut top) = (zero, S::Vf64::set1(f64::MIN));
                 for [later, count, _] in &rows {
@@ -380,14 +387,23 @@ simd_runtime_generate!(
                 // not needed may have no successor computed (every term 0): at least 1 keeps it
                 // finite, so the forward pass's zero mass there stays 0.
                 let total = total.max(one);
-                let log_sum_exp = top * unit + ln_of_positive::<S>(total);
-                let v = S::Vf64::load_from_slice(&reward[first..end])
-                    + gamma_shared * later_sum
-                    + log_sum_exp;
-                v.copy_to_slice(&mut value[first..end]);
+                let [known, whole_units, sums] = &mut parts;
+                let reward = S::Vf64::load_from_slice(&reward[first..end]);
+                (reward + gamma_shared * later_sum).copy_to_slice(&mut known[lanes.clone()]);
+                (top * unit).copy_to_slice(&mut whole_units[lanes.clone()]);
+                total.copy_to_slice(&mut sums[lanes]);
                 let inverse = one / total;
                 for (a, &t) in terms[..n_actions].iter().enumerate() {
                     (t * inverse).copy_to_slice(&mut policy[a * n + first..a * n + end]);
+                }
+            }
+            let [known, whole_units, sums] = &parts;
+            for first in (chunk..end).step_by(S::Vf64::WIDTH) {
+                let lanes = first - chunk..end - chunk;
+                if computed[lanes.start] {
+                    let load = |row: &[f64; CHUNK]| S::Vf64::load_from_slice(&row[lanes.clone()]);
+                    let log_sum_exp = load(whole_units) + ln_of_positive::<S>(load(sums));
+                    (load(known) + log_sum_exp).copy_to_slice(&mut value[first..end]);
                 }
             }
         }

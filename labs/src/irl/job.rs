@@ -103,7 +103,7 @@ impl IrlJob {
         self
     }
 
-    fn maps(&self) -> Vec<(&'static str, View)> {
+    fn maps(&mut self) -> Vec<(&'static str, View)> {
         let (reward, policy, visits) = self.session.picture();
         vec![
             (

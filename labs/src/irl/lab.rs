@@ -10,9 +10,7 @@ use crate::imitation::bc::{Dataset, Imitator, TabularClone};
 use crate::imitation::trajectory::{Trajectory, validate};
 use crate::job::GridLayers;
 use crate::params::{ParamSpec, ParamValues};
-use crate::tabular::soft_value_iteration::{
-    SoftValues, occupancy, soft_value_iteration, soft_value_iteration_on,
-};
+use crate::tabular::soft_value_iteration::{occupancy, soft_value_iteration};
 use nalgebra::{DMatrix, DVector};
 use rand::Rng as _;
 use serde_json::{Value, json};
@@ -489,13 +487,10 @@ impl IrlSession {
 
     /// The recovered reward over the floor, a row per state of the soft-optimal policy at
     /// t = 0, and the learner's visits.
-    pub fn picture(&self) -> (DVector<f64>, Vec<Vec<f64>>, DVector<f64>) {
-        let (soft, visits) = self.irl.solve();
-        (
-            self.recovered_over_the_floor(),
-            rows_of(&soft.policy[0]),
-            visits,
-        )
+    pub fn picture(&mut self) -> (DVector<f64>, Vec<Vec<f64>>, DVector<f64>) {
+        let visits = self.irl.solve();
+        let policy = rows_of(&self.irl.soft().policy[0]);
+        (self.recovered_over_the_floor(), policy, visits)
     }
 
     fn recovered_over_the_floor(&self) -> DVector<f64> {
@@ -514,10 +509,12 @@ impl IrlSession {
     }
 
     /// What `policylab irl` prints and the page draws at the end.
-    pub fn summary(&self) -> Value {
-        let (soft, visits) = self.irl.solve();
+    pub fn summary(&mut self) -> Value {
+        let visits = self.irl.solve();
+        let policy = rows_of(&self.irl.soft().policy[0]);
+        let recovered_likelihood = self.irl.log_likelihood(self.irl.soft());
         let exact = self.exact_expert.as_ref();
-        json!({
+        let mut summary = json!({
             "exact_expert_visitation": exact.map(|d| on_the_map(&self.layout, d)),
             "gap_to_exact_expert": exact.map(|d| (d - &visits).amax()),
             "weights": self.irl.weights.as_slice(),
@@ -528,76 +525,64 @@ impl IrlSession {
             ),
             "expert_visitation": on_the_map(&self.layout, self.irl.expert_visitation()),
             "learner_visitation": on_the_map(&self.layout, &visits),
-            "policy": rows_of(&soft.policy[0]),
+            "policy": policy,
             "iterations": self.irl.iteration,
             "converged": self.converged(),
             "demonstrations": self.demonstrations.len(),
-            "ambiguity": self.ambiguity(&soft),
-        })
+        });
+        summary["ambiguity"] = self.ambiguity(recovered_likelihood).into();
+        summary
     }
 
     /// The ambiguity of the problem: rewards under which the optimal demonstrator is optimal
     /// (w = 0, under which every policy is; the map's own; ten times it), beside the one MaxEnt
     /// recovered. For each: its map, how far the demonstrator's policy falls short of the best
     /// return under it (0: optimal), and how likely it makes the demonstrations, which is what
-    /// MaxEnt maximises. `recovered` is the soft-optimal policy under the recovered reward.
-    pub fn ambiguity(&self, recovered: &SoftValues) -> Vec<Value> {
+    /// MaxEnt maximises (the recovered reward's, `recovered_likelihood`, is already known).
+    fn ambiguity(&mut self, recovered_likelihood: Option<f64>) -> Vec<Value> {
         let truth = self.layout.state_reward();
-        // Every solve below writes into one set of arrays, where the visits from the start and
-        // the demonstrations read it.
-        let mut soft = SoftValues::zeros(self.layout.n_states(), 4, self.irl.horizon());
-        let expert = self.optimal_visits(&truth, &mut soft);
+        let recovered = self.irl.reward();
+        let expert = self.optimal_visits(&truth);
         let return_of = |visits: &[DVector<f64>], reward: &DVector<f64>| -> f64 {
             visits.iter().map(|d| d.dot(reward)).sum()
         };
         let candidates = [
-            ("zero", DVector::zeros(self.layout.n_states()), None),
-            ("the map's own", truth.clone(), None),
-            ("ten times the map's own", &truth * 10.0, None),
-            ("recovered by MaxEnt", self.irl.reward(), Some(recovered)),
+            ("zero", DVector::zeros(self.layout.n_states())),
+            ("the map's own", truth.clone()),
+            ("ten times the map's own", &truth * 10.0),
+            ("recovered by MaxEnt", recovered.clone()),
         ];
-        candidates
-            .into_iter()
-            .map(|(name, reward, solved)| {
-                // The demonstrator is the optimal policy under the map's own reward, and under
-                // the zero reward every policy returns 0.
-                let expert_shortfall = if reward == truth || reward.iter().all(|&r| r == 0.0) {
-                    0.0
-                } else {
-                    let best = self.optimal_visits(&reward, &mut soft);
-                    return_of(&best, &reward) - return_of(&expert, &reward)
-                };
-                let log_likelihood = match solved {
-                    Some(solved) => self.irl.log_likelihood(solved),
-                    None => self.irl.log_likelihood_under(&reward, &mut soft),
-                };
-                json!({
-                    "name": name,
-                    "reward_map": on_the_map(&self.layout, &over_the_floor(&self.layout, &reward)),
-                    "expert_shortfall": expert_shortfall,
-                    "log_likelihood": log_likelihood,
-                })
-            })
-            .collect()
+        let mut rows = Vec::new();
+        for (name, reward) in candidates {
+            // The demonstrator is the optimal policy under the map's own reward, and under the
+            // zero reward every policy returns 0.
+            let expert_shortfall = if reward == truth || reward.iter().all(|&r| r == 0.0) {
+                0.0
+            } else {
+                let best = self.optimal_visits(&reward);
+                return_of(&best, &reward) - return_of(&expert, &reward)
+            };
+            let log_likelihood = if reward == recovered {
+                recovered_likelihood
+            } else {
+                self.irl.log_likelihood_under(&reward)
+            };
+            rows.push(json!({
+                "name": name,
+                "reward_map": on_the_map(&self.layout, &over_the_floor(&self.layout, &reward)),
+                "expert_shortfall": expert_shortfall,
+                "log_likelihood": log_likelihood,
+            }));
+        }
+        rows
     }
 
-    /// Per-step visits of the optimal policy under `reward`, solved into `soft` where the
-    /// visits read it.
-    fn optimal_visits(&self, reward: &DVector<f64>, soft: &mut SoftValues) -> Vec<DVector<f64>> {
-        let dynamics = self.irl.dynamics();
-        soft_value_iteration_on(
-            dynamics,
-            &sharpened(reward),
-            1.0,
-            self.irl.reachable(),
-            soft,
-        );
-        let (per_step, _) = occupancy(
-            dynamics,
-            &soft.policy,
-            &self.layout.start_distribution(),
-            1.0,
-        );
+    /// Per-step visits of the optimal policy under `reward`.
+    fn optimal_visits(&mut self, reward: &DVector<f64>) -> Vec<DVector<f64>> {
+        let start = self.layout.start_distribution();
+        self.irl.solve_where_read(&sharpened(reward), 1.0);
+        let policy = &self.irl.soft().policy;
+        let (per_step, _) = occupancy(self.irl.dynamics(), policy, &start, 1.0);
         per_step.into_iter().take(self.irl.horizon()).collect()
     }
 
@@ -854,6 +839,33 @@ mod tests {
         let steps: usize = session.demonstrations.iter().map(|d| d.len().min(15)).sum();
         let uniform = steps as f64 / session.demonstrations.len() as f64 * 0.25f64.ln();
         assert!((likelihood(0) - uniform).abs() < 1e-9);
+    }
+
+    /// The page draws the picture every few iterations and the summary at the end, and both
+    /// solve into the arrays the iterations reuse: looking must not change what is learned.
+    #[test]
+    fn drawing_the_picture_between_iterations_leaves_the_learning_as_it_was() {
+        let map = layout("slip = 0.2\nS.......\n.##..#..\n......#.\n.#......\n...X...G\n");
+        let mut params = ParamValues::defaults(schema());
+        params.set("horizon", 14.0).unwrap();
+        let session =
+            || IrlSession::new(&map, FeatureSet::one(Features::OneHot), None, &params, 3).unwrap();
+        let (mut watched, mut unwatched) = (session(), session());
+        for _ in 0..25 {
+            let (seen, unseen) = (watched.step(), unwatched.step());
+            assert_eq!(seen, unseen);
+            watched.picture();
+            watched.summary();
+        }
+        let bits = |s: &IrlSession| {
+            s.irl
+                .weights
+                .iter()
+                .map(|w| w.to_bits())
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(bits(&watched), bits(&unwatched));
+        assert!(unwatched.irl.weights.amax() > 0.1, "the reward was learned");
     }
 
     /// The page's account of sampling: the fewer the demonstrations, the farther the learner's

@@ -15,7 +15,7 @@
 
 use crate::imitation::trajectory::Trajectory;
 use crate::tabular::soft_value_iteration::{
-    Dynamics, Reachable, SoftValues, soft_value_iteration, soft_value_iteration_on,
+    Dynamics, Reachable, SoftValues, soft_value_iteration_on,
 };
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
@@ -238,11 +238,25 @@ impl MaxEntIrl {
         &self.expert_visitation
     }
 
-    /// The soft-optimal policy under the current reward, and its expected visits.
-    pub fn solve(&self) -> (SoftValues, DVector<f64>) {
-        let soft = soft_value_iteration(&*self.dynamics, &self.reward(), self.horizon, self.gamma);
-        let visits = self.visits_under(&soft.policy);
-        (soft, visits)
+    /// Solves for the soft-optimal policy under the current reward at every state, and returns
+    /// its expected visits. The policy is written into the iteration's arrays (`soft`), which
+    /// the next iteration writes over.
+    pub fn solve(&mut self) -> DVector<f64> {
+        let reward = self.reward();
+        soft_value_iteration_on(&*self.dynamics, &reward, self.gamma, None, &mut self.soft);
+        self.visits_under(&self.soft.policy)
+    }
+
+    /// Solves for the soft-optimal policy under `reward` at discount `gamma` where it is read
+    /// (see `reachable`), into the iteration's arrays as `solve` does.
+    pub fn solve_where_read(&mut self, reward: &DVector<f64>, gamma: f64) {
+        let reachable = Some(&self.reachable);
+        soft_value_iteration_on(&*self.dynamics, reward, gamma, reachable, &mut self.soft);
+    }
+
+    /// The last solve's, or iteration's, soft values and policy.
+    pub fn soft(&self) -> &SoftValues {
+        &self.soft
     }
 
     /// sum_{t<H} gamma^t D_t under `policy` (one matrix per step): the visits of the states
@@ -292,15 +306,10 @@ impl MaxEntIrl {
     }
 
     /// The demonstrations' mean log-likelihood under the soft-optimal policy of another state
-    /// reward: how well that reward explains them. The policy is solved into `soft` where it
-    /// is `reachable`, which is all the likelihood reads.
-    pub fn log_likelihood_under(
-        &self,
-        reward: &DVector<f64>,
-        soft: &mut SoftValues,
-    ) -> Option<f64> {
-        soft_value_iteration_on(&*self.dynamics, reward, self.gamma, &self.reachable, soft);
-        self.log_likelihood(soft)
+    /// reward: how well that reward explains them.
+    pub fn log_likelihood_under(&mut self, reward: &DVector<f64>) -> Option<f64> {
+        self.solve_where_read(reward, self.gamma);
+        self.log_likelihood(&self.soft)
     }
 
     pub fn dynamics(&self) -> &dyn Dynamics {
@@ -318,7 +327,13 @@ impl MaxEntIrl {
     pub fn gradient(&mut self) -> (DVector<f64>, DVector<f64>) {
         let reward = self.reward();
         let (dynamics, reachable) = (&*self.dynamics, &self.reachable);
-        soft_value_iteration_on(dynamics, &reward, self.gamma, reachable, &mut self.soft);
+        soft_value_iteration_on(
+            dynamics,
+            &reward,
+            self.gamma,
+            Some(reachable),
+            &mut self.soft,
+        );
         let visits = self.visits_under(&self.soft.policy);
         let gradient = &self.expert_counts - self.features.weighted_sum(&visits);
         (gradient, visits)
@@ -367,7 +382,7 @@ mod tests {
     use super::*;
     use crate::env::gridworld::{Features, GridLayout, GridMap};
     use crate::imitation::trajectory::Trajectory;
-    use crate::tabular::soft_value_iteration::occupancy;
+    use crate::tabular::soft_value_iteration::{occupancy, soft_value_iteration};
     use rand::Rng as _;
 
     const HORIZON: usize = 20;
@@ -511,7 +526,8 @@ mod tests {
             let at = |delta: f64| {
                 let mut shifted = irl.clone();
                 shifted.weights[i] += delta;
-                shifted.log_likelihood(&shifted.solve().0).unwrap()
+                shifted.solve();
+                shifted.log_likelihood(shifted.soft()).unwrap()
             };
             let numeric = (at(h) - at(-h)) / (2.0 * h);
             assert!(
@@ -545,7 +561,7 @@ mod tests {
             )
             .unwrap();
             irl.run(rule(2000));
-            (&irl.solve().1 - &exact).amax()
+            (&irl.solve() - &exact).amax()
         };
         let (few, many) = (gap_with(5), gap_with(500));
         assert!(many < 0.5 * few, "5 episodes: {few}, 500: {many}");

@@ -470,18 +470,18 @@ pub fn soft_value_iteration(
     soft
 }
 
-/// The backward pass where it is read, into `soft` (its horizon is its length): V_t and pi_t
-/// are exact at the states `reachable` at t; elsewhere they are finite and mean nothing. A
-/// learner iterating on one map writes into the same arrays every time, instead of zeroing
-/// megabytes.
+/// The backward pass into `soft` (its horizon is its length), where it is read: V_t and pi_t
+/// are exact at the states `reachable` at t (None: every state); elsewhere they are finite and
+/// mean nothing. A learner iterating on one map writes into the same arrays every time,
+/// instead of allocating and zeroing megabytes.
 pub fn soft_value_iteration_on(
     dynamics: &dyn Dynamics,
     state_reward: &DVector<f64>,
     gamma: f64,
-    reachable: &Reachable,
+    reachable: Option<&Reachable>,
     soft: &mut SoftValues,
 ) {
-    backward(dynamics, state_reward, gamma, Some(reachable), soft);
+    backward(dynamics, state_reward, gamma, reachable, soft);
 }
 
 impl SoftValues {
@@ -706,7 +706,7 @@ mod tests {
         assert!(reachable.at(5)[far] && !reachable.at(4)[far] && !reachable.at(2)[far]);
         let whole = soft_value_iteration(&slips, &reward, 12, 1.0);
         let mut part = SoftValues::zeros(layout.n_states(), 4, 12);
-        soft_value_iteration_on(&slips, &reward, 1.0, &reachable, &mut part);
+        soft_value_iteration_on(&slips, &reward, 1.0, Some(&reachable), &mut part);
         let mut unread = 0;
         for t in 0..12 {
             for s in 0..layout.n_states() {

@@ -170,12 +170,12 @@ impl SlipDynamics {
 /// The runs `reached` (one action's successors) makes of the chunk that starts at `chunk`.
 fn runs_of(reached: &[usize], chunk: usize) -> Vec<Run> {
     let mut runs: Vec<Run> = Vec::new();
-    for s in chunk..(chunk + CHUNK).min(reached.len()) {
+    for (s, &to) in reached.iter().enumerate().skip(chunk).take(CHUNK) {
         match runs.last_mut() {
-            Some(run) if run.to + run.len == reached[s] => run.len += 1,
+            Some(run) if run.to + run.len == to => run.len += 1,
             _ => runs.push(Run {
                 first: s,
-                to: reached[s],
+                to,
                 len: 1,
             }),
         }

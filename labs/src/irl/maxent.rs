@@ -282,7 +282,7 @@ impl MaxEntIrl {
             visits.axpy(weight, &current, 1.0);
             weight *= self.gamma;
             if t + 1 < self.horizon {
-                next.fill(0.0);
+                next.as_mut_slice().fill(0.0);
                 let (d, d_next) = (current.as_slice(), next.as_mut_slice());
                 self.dynamics.advance(d, pi_t.as_slice(), d_next);
                 std::mem::swap(&mut current, &mut next);

@@ -309,6 +309,14 @@ impl<'a> SlipBackup<'a> {
         for (taken, [later, count, term]) in rows.iter_mut().enumerate() {
             for run in self.dynamics.runs_from(taken, chunk) {
                 let at = run.first - chunk..run.first - chunk + run.len;
+                if run.len == 1 {
+                    // A run of one (a state at an edge, which stays put) is assigned, not copied
+                    // by a call.
+                    later[at.start] = self.later[run.to];
+                    count[at.start] = self.count[run.to];
+                    term[at.start] = self.scaled_exp[run.to];
+                    continue;
+                }
                 later[at.clone()].copy_from_slice(&self.later[run.successors()]);
                 count[at.clone()].copy_from_slice(&self.count[run.successors()]);
                 term[at].copy_from_slice(&self.scaled_exp[run.successors()]);

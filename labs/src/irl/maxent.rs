@@ -63,8 +63,7 @@ pub struct MaxEntIrl {
     gamma: f64,
     expert_visitation: DVector<f64>,
     expert_counts: DVector<f64>,
-    /// Per demonstration: the states and actions of its steps within the horizon.
-    demonstrated: Vec<Vec<(usize, usize)>>,
+    demonstrated: DemonstratedSteps,
     /// Where the learner or a demonstration can be at each step: all an iteration reads.
     reachable: Reachable,
     /// The last iteration's backward pass, written over by the next.
@@ -125,6 +124,52 @@ impl SparseFeatures {
     }
 }
 
+/// The demonstrations' steps within the horizon, (t, s, a), each distinct one kept once:
+/// demonstrations from one start share their first steps, and the likelihood takes one
+/// logarithm a distinct step.
+#[derive(Debug, Clone, Default)]
+struct DemonstratedSteps {
+    distinct: Vec<(usize, usize, usize)>,
+    /// Every step of every demonstration in turn, as its place in `distinct`.
+    in_order: Vec<usize>,
+    demonstrations: usize,
+}
+
+impl DemonstratedSteps {
+    /// Per demonstration, the states and actions of its steps.
+    fn new(demonstrated: &[Vec<(usize, usize)>]) -> Self {
+        let mut steps = DemonstratedSteps {
+            demonstrations: demonstrated.len(),
+            ..Self::default()
+        };
+        let mut place = std::collections::HashMap::new();
+        for (t, &(s, a)) in demonstrated.iter().flat_map(|d| d.iter().enumerate()) {
+            let next = steps.distinct.len();
+            let i = *place.entry((t, s, a)).or_insert(next);
+            if i == next {
+                steps.distinct.push((t, s, a));
+            }
+            steps.in_order.push(i);
+        }
+        steps
+    }
+
+    /// The mean over demonstrations of the sum of log pi_t(a|s) over their steps, added in
+    /// the demonstrations' order.
+    fn mean_log_likelihood(&self, soft: &SoftValues) -> Option<f64> {
+        if self.demonstrations == 0 {
+            return None;
+        }
+        let logs: Vec<f64> = self
+            .distinct
+            .iter()
+            .map(|&(t, s, a)| soft.policy[t][(s, a)].ln())
+            .collect();
+        let total: f64 = self.in_order.iter().map(|&i| logs[i]).sum();
+        Some(total / self.demonstrations as f64)
+    }
+}
+
 /// Expected visits per demonstration within the horizon, each step weighted gamma^t; a
 /// terminal demonstration's last state repeats to the horizon.
 pub fn demonstrated_visits(
@@ -165,7 +210,7 @@ impl MaxEntIrl {
         }
         let n = dynamics.n_states();
         let visits = demonstrated_visits(demonstrations, n, horizon, gamma);
-        let demonstrated = demonstrations
+        let demonstrated: Vec<Vec<(usize, usize)>> = demonstrations
             .iter()
             .map(|d| {
                 let states = d.obs.iter().map(|o| o[0] as usize);
@@ -173,9 +218,8 @@ impl MaxEntIrl {
             })
             .collect();
         let mut irl = Self::from_visitation(dynamics, features, start, visits, horizon, gamma)?;
-        irl.demonstrated = demonstrated;
-        let steps = irl.demonstrated.iter().flat_map(|d| d.iter().enumerate());
-        let visited: Vec<(usize, usize)> = steps.map(|(t, &(s, _))| (t, s)).collect();
+        irl.demonstrated = DemonstratedSteps::new(&demonstrated);
+        let visited = irl.demonstrated.distinct.iter().map(|&(t, s, _)| (t, s));
         irl.reachable = Reachable::new(&*irl.dynamics, &irl.start, visited, horizon);
         Ok(irl)
     }
@@ -212,7 +256,7 @@ impl MaxEntIrl {
             horizon,
             gamma,
             expert_visitation,
-            demonstrated: Vec::new(),
+            demonstrated: DemonstratedSteps::default(),
             weights: DVector::zeros(k),
             learning_rate: 0.3,
             moments: (DVector::zeros(k), DVector::zeros(k)),
@@ -293,16 +337,7 @@ impl MaxEntIrl {
 
     /// The mean log-likelihood of a demonstration's actions under `soft`'s policy.
     pub fn log_likelihood(&self, soft: &SoftValues) -> Option<f64> {
-        if self.demonstrated.is_empty() {
-            return None;
-        }
-        let total: f64 = self
-            .demonstrated
-            .iter()
-            .flat_map(|steps| steps.iter().enumerate())
-            .map(|(t, &(s, a))| soft.policy[t][(s, a)].ln())
-            .sum();
-        Some(total / self.demonstrated.len() as f64)
+        self.demonstrated.mean_log_likelihood(soft)
     }
 
     /// The demonstrations' mean log-likelihood under the soft-optimal policy of another state

@@ -543,6 +543,7 @@ impl IrlSession {
         let truth = self.layout.state_reward();
         let recovered = self.irl.reward();
         let expert = self.optimal_visits(&truth);
+        let sharp_truth = sharpened(&truth);
         let return_of = |visits: &[DVector<f64>], reward: &DVector<f64>| -> f64 {
             visits.iter().map(|d| d.dot(reward)).sum()
         };
@@ -554,9 +555,11 @@ impl IrlSession {
         ];
         let mut rows = Vec::new();
         for (name, reward) in candidates {
-            // The demonstrator is the optimal policy under the map's own reward, and under the
-            // zero reward every policy returns 0.
-            let expert_shortfall = if reward == truth || reward.iter().all(|&r| r == 0.0) {
+            // The demonstrator is the optimal policy under the map's own reward and under any
+            // reward that sharpens to the same (ten times it, when the scaling is exact), and
+            // under the zero reward every policy returns 0.
+            let same_policy = sharpened(&reward) == sharp_truth;
+            let expert_shortfall = if same_policy || reward.iter().all(|&r| r == 0.0) {
                 0.0
             } else {
                 let best = self.optimal_visits(&reward);

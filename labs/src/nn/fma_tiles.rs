@@ -89,6 +89,7 @@ pub fn multiply(
             b,
             start,
             tanh_outputs: None,
+            row_sums: None,
         };
         return product.run_on_any(path, a, c);
     }
@@ -114,6 +115,7 @@ pub fn multiply(
         b: a.transposed(),
         start: Start::Zero,
         tanh_outputs: None,
+        row_sums: None,
     };
     TRANSPOSED_PRODUCT.with_borrow_mut(|buffer| {
         let c_transposed = buffer.get_mut(n * m);
@@ -129,22 +131,28 @@ pub fn multiply(
 
 /// `c = (a b) * (1 - h^2)` entry by entry, with `h` column-major `m x n` like `c`: a hidden
 /// layer's backpropagated derivative W^T dZ through its tanh, multiplied in as each tile stores
-/// its sums instead of in a pass of its own (the same operations, so the same bits). Returns
-/// false, leaving `c` alone, where the rows do not fill the tiles' vectors or k is 0.
+/// its sums instead of in a pass of its own (the same operations, so the same bits). Each row
+/// of `c` is also summed over its columns into `row_sums`, in order of column from zero, as
+/// the tiles store them: the bias gradient of the layer below, with the bits of a pass over
+/// `c`. Returns false, leaving `c` and `row_sums` alone, where the rows do not fill the tiles'
+/// vectors or k is 0.
 pub fn multiply_times_tanh_derivative(
     (m, k, n): (usize, usize, usize),
     a: Strided<f32>,
     b: Strided<f32>,
     h: &[f32],
     c: &mut [f32],
+    row_sums: &mut [f32],
 ) -> bool {
     assert!(
         a.holds(m, k) && b.holds(k, n) && c.len() == m * n && h.len() == m * n,
         "tile operands do not fit {m}x{k} * {k}x{n}"
     );
+    assert_eq!(row_sums.len(), m, "a sum per row");
     let Some(path) = path_for_rows(m).filter(|_| k > 0) else {
         return false;
     };
+    row_sums.fill(0.0);
     let product = Product {
         m,
         k,
@@ -152,6 +160,7 @@ pub fn multiply_times_tanh_derivative(
         b,
         start: Start::Zero,
         tanh_outputs: Some(h),
+        row_sums: Some(row_sums.as_mut_ptr()),
     };
     product.run_on_any(path, a, c)
 }
@@ -192,6 +201,8 @@ struct Product<'a> {
     start: Start<'a, f32>,
     /// The tanh outputs h whose derivative 1 - h^2 multiplies each entry, laid out as c.
     tanh_outputs: Option<&'a [f32]>,
+    /// Where each row of c is added up, column by column, when it is (m entries).
+    row_sums: Option<*mut f32>,
 }
 
 impl Product<'_> {
@@ -229,6 +240,7 @@ impl Product<'_> {
                 Start::PerRow(values) => Some((values.as_ptr(), 0)),
             },
             tanh_outputs: self.tanh_outputs.map(<[f32]>::as_ptr),
+            row_sums: self.row_sums,
             c,
         };
         // SAFETY: `multiply` checked that `a` is column-major `m x k`, that `b`'s strides stay
@@ -264,6 +276,8 @@ struct Operands {
     start: Option<(*const f32, usize)>,
     /// h laid out as c, when each entry is multiplied by 1 - h^2.
     tanh_outputs: Option<*const f32>,
+    /// A sum per row of c, to which each entry is added as it is stored.
+    row_sums: Option<*mut f32>,
     c: *mut f32,
 }
 
@@ -279,6 +293,7 @@ impl Operands {
             tanh_outputs: self
                 .tanh_outputs
                 .map(|h| h.wrapping_add(row + column * self.m)),
+            row_sums: self.row_sums.map(|sums| sums.wrapping_add(row)),
             c: self.c.wrapping_add(row + column * self.m),
             ..self
         }
@@ -494,7 +509,8 @@ macro_rules! fma_tiles {
             /// column, each entry's sum added to its start (if any).
             #[target_feature(enable = $features)]
             unsafe fn tile<const V: usize, const N: usize>(operands: Operands) {
-                let Operands { m, k, a, b, rsb, csb, start, tanh_outputs, c } = operands;
+                let Operands { m, k, a, b, rsb, csb, start, tanh_outputs, row_sums, c } =
+                    operands;
                 let mut sums = [[$zero(); V]; N];
                 for depth in 0..k {
                     let a_column = unsafe { a.add(depth * m) };
@@ -508,6 +524,10 @@ macro_rules! fma_tiles {
                         }
                     }
                 }
+                // The tiles run a row's columns in order, so each row's sum adds them in order.
+                let mut totals = row_sums.map(|totals| -> [_; V] {
+                    std::array::from_fn(|v| unsafe { $load(totals.add(v * $lanes)) })
+                });
                 for (column, sum) in sums.iter().enumerate() {
                     for (v, &s) in sum.iter().enumerate() {
                         let out = unsafe { c.add(column * m + v * $lanes) };
@@ -525,6 +545,14 @@ macro_rules! fma_tiles {
                             None => value,
                         };
                         unsafe { $store(out, value) };
+                        if let Some(totals) = &mut totals {
+                            totals[v] = $add(totals[v], value);
+                        }
+                    }
+                }
+                if let (Some(totals), Some(row_sums)) = (totals, row_sums) {
+                    for (v, &total) in totals.iter().enumerate() {
+                        unsafe { $store(row_sums.add(v * $lanes), total) };
                     }
                 }
             }
@@ -701,7 +729,7 @@ mod tests {
     }
 
     #[test]
-    fn a_product_through_the_tanh_derivative_gives_the_bits_of_the_product_then_the_pass() {
+    fn a_product_through_the_tanh_derivative_gives_the_bits_of_the_product_then_the_passes() {
         if path_for_rows(8).is_none() {
             return;
         }
@@ -721,8 +749,10 @@ mod tests {
                     row_stride,
                     column_stride,
                 };
-                let mut c = vec![f32::NAN; m * n];
-                assert!(multiply_times_tanh_derivative((m, k, n), a, b, &h, &mut c));
+                let (mut c, mut row_sums) = (vec![f32::NAN; m * n], vec![f32::NAN; m]);
+                let product = multiply_times_tanh_derivative;
+                assert!(product((m, k, n), a, b, &h, &mut c, &mut row_sums));
+                let mut want_sums = vec![0.0f32; m];
                 for (index, &got) in c.iter().enumerate() {
                     let (i, j) = (index % m, index / m);
                     let want = in_order(&a, &b, k, (i, j), 0.0) * (1.0 - h[index] * h[index]);
@@ -731,7 +761,11 @@ mod tests {
                         want.to_bits(),
                         "{m}x{k}x{n}, entry ({i}, {j})"
                     );
+                    // The bias gradient's pass: each row from zero, column by column.
+                    want_sums[i] += want;
                 }
+                let bits = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(&row_sums), bits(&want_sums), "{m}x{k}x{n}, row sums");
             }
         }
         let (a, b, h) = (numbers(2 * 4, 1), numbers(4 * 9, 2), numbers(2 * 9, 3));
@@ -740,16 +774,11 @@ mod tests {
             row_stride: 1,
             column_stride: rows,
         };
-        let mut c = vec![7.0; 2 * 9];
-        let shape = (2, 4, 9);
-        assert!(!multiply_times_tanh_derivative(
-            shape,
-            strided(&a, 2),
-            strided(&b, 4),
-            &h,
-            &mut c
-        ));
-        assert_eq!(c, vec![7.0; 18]);
+        let (mut c, mut row_sums) = (vec![7.0; 2 * 9], vec![7.0; 2]);
+        let (a, b) = (strided(&a, 2), strided(&b, 4));
+        let product = multiply_times_tanh_derivative;
+        assert!(!product((2, 4, 9), a, b, &h, &mut c, &mut row_sums));
+        assert_eq!((c, row_sums), (vec![7.0; 18], vec![7.0; 2]));
     }
 
     #[test]

@@ -111,20 +111,29 @@ pub fn affine<T: Float>(a: MatRef<T>, b: MatRef<T>, bias: &[T], c: &mut [T], m: 
 }
 
 /// `c = (a b) * (1 - h^2)` entry by entry (a derivative backpropagated through a tanh layer
-/// whose outputs are h), on the tiles in one pass where they take the product; false, leaving
-/// `c` alone, where they do not.
+/// whose outputs are h), with each row of c summed over its columns into `row_sums` (the bias
+/// gradient of that layer), on the tiles in one pass where they take the product; false,
+/// leaving `c` and `row_sums` alone, where they do not.
 pub fn product_times_tanh_derivative<T: Float>(
     a: MatRef<T>,
     b: MatRef<T>,
     h: &[T],
-    c: &mut [T],
+    (c, row_sums): (&mut [T], &mut [T]),
     m: usize,
     n: usize,
 ) -> bool {
     let k = depth_of(&a, &b, c, m, n);
+    let product = (m, k, n);
     k <= K_BLOCK
         && takes_blocked_kernels(&a, &b, m, n)
-        && T::fma_tiles_times_tanh_derivative((m, k, n), a.strided_from(0), b.strided_from(0), h, c)
+        && T::fma_tiles_times_tanh_derivative(
+            product,
+            a.strided_from(0),
+            b.strided_from(0),
+            h,
+            c,
+            row_sums,
+        )
 }
 
 /// `c = alpha * a * b + beta * c`, with `c` column-major `m x n`.

@@ -245,12 +245,15 @@ impl<T: Float> Mlp<T> {
         assert_eq!(d_output.len(), self.output_size() * batch);
         assert_eq!(grad.len(), self.params.len());
         tape.delta.get_mut(d_output.len()).copy_from_slice(d_output);
+        let mut bias_summed = false;
         for (l, layer) in self.layers.iter().enumerate().rev() {
             let h_in = &tape.outputs[l];
             let delta = tape.delta.get(layer.outputs * batch);
             let dz = MatRef::new(delta, layer.outputs, batch);
             // dL/dW = dZ h_in^T, dL/db = dZ 1.
-            let (dw, db) = grad[layer.offset..layer.end()].split_at_mut(layer.weights_len());
+            let (below, grad_here) = grad.split_at_mut(layer.offset);
+            let (dw, db) =
+                grad_here[..layer.end() - layer.offset].split_at_mut(layer.weights_len());
             gemm(
                 T::one(),
                 dz,
@@ -260,16 +263,29 @@ impl<T: Float> Mlp<T> {
                 layer.outputs,
                 layer.inputs,
             );
-            sum_columns(delta, db);
+            if !bias_summed {
+                sum_columns(delta, db);
+            }
             if l == 0 {
                 break;
             }
-            // dL/dh_in = W^T dZ, then through the previous layer's activation (for tanh, as
-            // the tiles store the product where they take it).
+            // dL/dh_in = W^T dZ, then through the previous layer's activation: for tanh, as
+            // the tiles store the product where they take it, which also sums that layer's
+            // bias gradient.
             let delta_next = tape.delta_next.get_mut(layer.inputs * batch);
             let (w_t, rows) = (self.weights(layer).t(), layer.inputs);
+            let lower = &self.layers[l - 1];
+            let lower_db = &mut below[lower.bias_offset()..lower.end()];
             let fused = self.activation == Activation::Tanh
-                && product_times_tanh_derivative(w_t, dz, h_in, delta_next, rows, batch);
+                && product_times_tanh_derivative(
+                    w_t,
+                    dz,
+                    h_in,
+                    (delta_next, lower_db),
+                    rows,
+                    batch,
+                );
+            bias_summed = fused;
             if !fused {
                 gemm(T::one(), w_t, dz, T::zero(), delta_next, rows, batch);
                 self.activation.chain_through(delta_next, h_in);

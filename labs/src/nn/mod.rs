@@ -98,14 +98,15 @@ pub trait Float:
     ) -> bool {
         false
     }
-    /// `c = (a b) * (1 - h^2)` on `fma_tiles`, where they run it; false, leaving `c` alone,
-    /// where they do not.
+    /// `c = (a b) * (1 - h^2)` and c's row sums on `fma_tiles`, where they run it; false,
+    /// leaving both alone, where they do not.
     fn fma_tiles_times_tanh_derivative(
         _shape: (usize, usize, usize),
         _a: fma_tiles::Strided<Self>,
         _b: fma_tiles::Strided<Self>,
         _h: &[Self],
         _c: &mut [Self],
+        _row_sums: &mut [Self],
     ) -> bool {
         false
     }
@@ -185,8 +186,9 @@ impl_float!(
         b: fma_tiles::Strided<f32>,
         h: &[f32],
         c: &mut [f32],
+        row_sums: &mut [f32],
     ) -> bool {
-        fma_tiles::multiply_times_tanh_derivative(shape, a, b, h, c)
+        fma_tiles::multiply_times_tanh_derivative(shape, a, b, h, c, row_sums)
     }
 );
 impl_float!(f64, faer_dgemm, tanh_f64);

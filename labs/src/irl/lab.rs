@@ -490,11 +490,11 @@ impl IrlSession {
     pub fn picture(&mut self) -> (DVector<f64>, Vec<Vec<f64>>, DVector<f64>) {
         let visits = self.irl.solve();
         let policy = rows_of(&self.irl.soft().policy[0]);
-        (self.recovered_over_the_floor(), policy, visits)
-    }
-
-    fn recovered_over_the_floor(&self) -> DVector<f64> {
-        over_the_floor(&self.layout, &self.irl.reward())
+        (
+            over_the_floor(&self.layout, &self.irl.reward()),
+            policy,
+            visits,
+        )
     }
 
     /// What stays the same while the reward is learned, a value per state: the map's own reward
@@ -510,15 +510,14 @@ impl IrlSession {
 
     /// What `policylab irl` prints and the page draws at the end.
     pub fn summary(&mut self) -> Value {
-        let visits = self.irl.solve();
-        let policy = rows_of(&self.irl.soft().policy[0]);
+        let (reward, policy, visits) = self.picture();
         let recovered_likelihood = self.irl.log_likelihood(self.irl.soft());
         let exact = self.exact_expert.as_ref();
         let mut summary = json!({
             "exact_expert_visitation": exact.map(|d| on_the_map(&self.layout, d)),
             "gap_to_exact_expert": exact.map(|d| (d - &visits).amax()),
             "weights": self.irl.weights.as_slice(),
-            "reward_map": on_the_map(&self.layout, &self.recovered_over_the_floor()),
+            "reward_map": on_the_map(&self.layout, &reward),
             "true_reward_map": on_the_map(
                 &self.layout,
                 &over_the_floor(&self.layout, &self.layout.state_reward()),

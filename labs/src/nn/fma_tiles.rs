@@ -1,5 +1,6 @@
 //! The networks' f32 products `c = a b`, `c = c + a b` and `c = a b + bias` (and a hidden
-//! layer's backpropagated `c = (a b) * (1 - h^2)`), as tiles of fused multiply-adds: each entry
+//! layer's backpropagated `c = (a b) * (1 - h^2)`, with its rows summed for the bias
+//! gradient), as tiles of fused multiply-adds: each entry
 //! of `c` is summed from zero in order of k, one multiply-add at a time, and only then added to
 //! what it starts from. That is the order gemm's blocked kernels sum in, so both give the same
 //! bits, and so do this file's 256-bit and 512-bit tiles, whatever the vector width.

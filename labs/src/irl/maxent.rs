@@ -88,20 +88,6 @@ impl SparseFeatures {
         SparseFeatures { dim, rows }
     }
 
-    pub fn of(matrix: &DMatrix<f64>) -> Self {
-        // Read down the columns, as the matrix is stored (a one-hot matrix of 1024 states is
-        // 8 MB), which still gives each row its entries in order of j.
-        let mut rows = vec![Vec::new(); matrix.nrows()];
-        for (j, column) in matrix.column_iter().enumerate() {
-            for (row, &x) in rows.iter_mut().zip(column.iter()) {
-                if x != 0.0 {
-                    row.push((j, x));
-                }
-            }
-        }
-        SparseFeatures::new(matrix.ncols(), rows)
-    }
-
     /// x(s)^T w for every state.
     fn times(&self, w: &DVector<f64>) -> DVector<f64> {
         DVector::from_iterator(
@@ -351,24 +337,11 @@ impl MaxEntIrl {
         &*self.dynamics
     }
 
-    /// Where the learner from the start, or a demonstration, can be at each step.
-    pub fn reachable(&self) -> &Reachable {
-        &self.reachable
-    }
-
     /// mu_E - mu(pi) at the current reward, with the visits it came from; the policy is left in
     /// `self.soft`. It is computed only where the learner or a demonstration can be: that is
     /// all the visits and the likelihood read.
     pub fn gradient(&mut self) -> (DVector<f64>, DVector<f64>) {
-        let reward = self.reward();
-        let (dynamics, reachable) = (&*self.dynamics, &self.reachable);
-        soft_value_iteration_on(
-            dynamics,
-            &reward,
-            self.gamma,
-            Some(reachable),
-            &mut self.soft,
-        );
+        self.solve_where_read(&self.reward(), self.gamma);
         let visits = self.visits_under(&self.soft.policy);
         let gradient = &self.expert_counts - self.features.weighted_sum(&visits);
         (gradient, visits)
@@ -417,6 +390,7 @@ mod tests {
     use super::*;
     use crate::env::gridworld::{Features, GridLayout, GridMap};
     use crate::imitation::trajectory::Trajectory;
+    use crate::irl::lab::FeatureSet;
     use crate::tabular::soft_value_iteration::{occupancy, soft_value_iteration};
     use rand::Rng as _;
 
@@ -428,7 +402,7 @@ mod tests {
         let text = format!("slip = {slip}\nS....\n.....\n..#..\n.....\n.....\n");
         let layout = GridLayout::new(GridMap::parse(&text).unwrap());
         let transitions: Arc<dyn Dynamics> = Arc::new(layout.slip_dynamics());
-        let features = SparseFeatures::of(&layout.feature_matrix(Features::OneHot));
+        let features = FeatureSet::one(Features::OneHot).sparse(&layout);
         let n = layout.n_states();
         let truth = DVector::from_fn(n, |s, _| {
             let (r, c) = layout.positions[s];

@@ -1,6 +1,6 @@
-//! The networks' f32 products `c = a b`, `c = c + a b` and `c = a b + bias` (and a hidden
-//! layer's backpropagated `c = (a b) * (1 - h^2)`, with its rows summed for the bias
-//! gradient), as tiles of fused multiply-adds: each entry
+//! The networks' f32 products `c = a b`, `c = c + a b` and `c = a b + bias` (and a tanh hidden
+//! layer's outputs `c = tanh(a b + bias)` and its backpropagated `c = (a b) * (1 - h^2)`, with
+//! its rows summed for the bias gradient), as tiles of fused multiply-adds: each entry
 //! of `c` is summed from zero in order of k, one multiply-add at a time, and only then added to
 //! what it starts from. That is the order gemm's blocked kernels sum in, so both give the same
 //! bits, and so do this file's 256-bit and 512-bit tiles, whatever the vector width.
@@ -91,6 +91,7 @@ pub fn multiply(
             start,
             tanh_outputs: None,
             row_sums: None,
+            then_tanh: false,
         };
         return product.run_on_any(path, a, c);
     }
@@ -117,6 +118,7 @@ pub fn multiply(
         start: Start::Zero,
         tanh_outputs: None,
         row_sums: None,
+        then_tanh: false,
     };
     TRANSPOSED_PRODUCT.with_borrow_mut(|buffer| {
         let c_transposed = buffer.get_mut(n * m);
@@ -162,6 +164,41 @@ pub fn multiply_times_tanh_derivative(
         start: Start::Zero,
         tanh_outputs: Some(h),
         row_sums: Some(row_sums.as_mut_ptr()),
+        then_tanh: false,
+    };
+    product.run_on_any(path, a, c)
+}
+
+/// `c = tanh(start + a b)`: a tanh hidden layer's outputs, each tile taking the tanh of its
+/// entries while they are still in the L1 cache rather than in a pass of its own over c (the
+/// same function, so the same bits). Returns false, leaving `c` alone, where the rows do not
+/// fill the tiles' vectors or k is 0.
+pub fn multiply_then_tanh(
+    (m, k, n): (usize, usize, usize),
+    a: Strided<f32>,
+    b: Strided<f32>,
+    start: Start<f32>,
+    c: &mut [f32],
+) -> bool {
+    assert!(
+        a.holds(m, k) && b.holds(k, n) && c.len() == m * n,
+        "tile operands do not fit {m}x{k} * {k}x{n}"
+    );
+    if let Start::PerRow(values) = start {
+        assert_eq!(values.len(), m, "a start per row needs {m} entries");
+    }
+    let Some(path) = path_for_rows(m).filter(|_| k > 0) else {
+        return false;
+    };
+    let product = Product {
+        m,
+        k,
+        n,
+        b,
+        start,
+        tanh_outputs: None,
+        row_sums: None,
+        then_tanh: true,
     };
     product.run_on_any(path, a, c)
 }
@@ -204,6 +241,8 @@ struct Product<'a> {
     tanh_outputs: Option<&'a [f32]>,
     /// Where each row of c is added up, column by column, when it is (m entries).
     row_sums: Option<*mut f32>,
+    /// Whether each entry of c is then replaced by its tanh (never with `tanh_outputs`).
+    then_tanh: bool,
 }
 
 impl Product<'_> {
@@ -242,6 +281,7 @@ impl Product<'_> {
             },
             tanh_outputs: self.tanh_outputs.map(<[f32]>::as_ptr),
             row_sums: self.row_sums,
+            then_tanh: self.then_tanh,
             c,
         };
         // SAFETY: `multiply` checked that `a` is column-major `m x k`, that `b`'s strides stay
@@ -279,6 +319,8 @@ struct Operands {
     tanh_outputs: Option<*const f32>,
     /// A sum per row of c, to which each entry is added as it is stored.
     row_sums: Option<*mut f32>,
+    /// Whether each entry of c is replaced by its tanh once stored.
+    then_tanh: bool,
     c: *mut f32,
 }
 
@@ -510,8 +552,9 @@ macro_rules! fma_tiles {
             /// column, each entry's sum added to its start (if any).
             #[target_feature(enable = $features)]
             unsafe fn tile<const V: usize, const N: usize>(operands: Operands) {
-                let Operands { m, k, a, b, rsb, csb, start, tanh_outputs, row_sums, c } =
-                    operands;
+                let Operands {
+                    m, k, a, b, rsb, csb, start, tanh_outputs, row_sums, then_tanh, c,
+                } = operands;
                 let mut sums = [[$zero(); V]; N];
                 for depth in 0..k {
                     let a_column = unsafe { a.add(depth * m) };
@@ -554,6 +597,17 @@ macro_rules! fma_tiles {
                 if let (Some(totals), Some(row_sums)) = (totals, row_sums) {
                     for (v, &total) in totals.iter().enumerate() {
                         unsafe { $store(row_sums.add(v * $lanes), total) };
+                    }
+                }
+                if then_tanh {
+                    for column in 0..N {
+                        // SAFETY: this tile's rows of the column, just stored above.
+                        let entries = unsafe {
+                            std::slice::from_raw_parts_mut(c.add(column * m), V * $lanes)
+                        };
+                        for entry in entries {
+                            *entry = crate::nn::rational_tanh(*entry);
+                        }
                     }
                 }
             }
@@ -780,6 +834,64 @@ mod tests {
         let product = multiply_times_tanh_derivative;
         assert!(!product((2, 4, 9), a, b, &h, &mut c, &mut row_sums));
         assert_eq!((c, row_sums), (vec![7.0; 18], vec![7.0; 2]));
+    }
+
+    #[test]
+    fn a_product_then_tanh_gives_the_bits_of_the_product_then_the_tanh_pass() {
+        if path_for_rows(8).is_none() {
+            return;
+        }
+        // A hidden layer's outputs on a minibatch, the input layer's, and edge tiles; a scaled
+        // by 1/8k and the bias by 1/8 so that most pre-activations are where tanh is not flat.
+        for (m, k, n) in [(64, 64, 256), (64, 4, 256), (16, 3, 7), (8, 1, 8)] {
+            let scaled = |len, seed, by: usize| -> Vec<f32> {
+                numbers(len, seed).iter().map(|x| x / by as f32).collect()
+            };
+            let (a_data, b_data, bias) =
+                (scaled(m * k, 1, 8 * k), numbers(k * n, 2), scaled(m, 4, 8));
+            let b = Strided {
+                data: &b_data,
+                row_stride: 1,
+                column_stride: k,
+            };
+            for (row_stride, column_stride) in [(1, m), (k, 1)] {
+                let a = Strided {
+                    data: &a_data,
+                    row_stride,
+                    column_stride,
+                };
+                let mut c = vec![f32::NAN; m * n];
+                assert!(multiply_then_tanh(
+                    (m, k, n),
+                    a,
+                    b,
+                    Start::PerRow(&bias),
+                    &mut c
+                ));
+                let mut unsaturated = 0;
+                for (index, &got) in c.iter().enumerate() {
+                    let (i, j) = (index % m, index / m);
+                    let want = crate::nn::rational_tanh(in_order(&a, &b, k, (i, j), bias[i]));
+                    assert_eq!(
+                        got.to_bits(),
+                        want.to_bits(),
+                        "{m}x{k}x{n}, entry ({i}, {j})"
+                    );
+                    unsaturated += usize::from(want.abs() < 0.9);
+                }
+                assert!(2 * unsaturated > m * n, "{m}x{k}x{n}: mostly saturated");
+            }
+        }
+        let (a, b) = (numbers(2 * 4, 1), numbers(4 * 9, 2));
+        let strided = |data, rows| Strided {
+            data,
+            row_stride: 1,
+            column_stride: rows,
+        };
+        let mut c = vec![7.0; 2 * 9];
+        let (a, b) = (strided(&a, 2), strided(&b, 4));
+        assert!(!multiply_then_tanh((2, 4, 9), a, b, Start::Zero, &mut c));
+        assert_eq!(c, vec![7.0; 18]);
     }
 
     #[test]

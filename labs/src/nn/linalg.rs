@@ -110,6 +110,34 @@ pub fn affine<T: Float>(a: MatRef<T>, b: MatRef<T>, bias: &[T], c: &mut [T], m: 
     }
 }
 
+/// `c = tanh(a b + bias)` in every column (a tanh hidden layer's outputs): on the tiles with
+/// the tanh taken as they store each tile where they take the product, otherwise `affine` and
+/// then the tanh of every entry; the same bits either way.
+pub fn affine_tanh<T: Float>(
+    a: MatRef<T>,
+    b: MatRef<T>,
+    bias: &[T],
+    c: &mut [T],
+    m: usize,
+    n: usize,
+) {
+    assert_eq!(bias.len(), m, "a bias per row");
+    let k = depth_of(&a, &b, c, m, n);
+    let on_tiles = k <= K_BLOCK
+        && takes_blocked_kernels(&a, &b, m, n)
+        && T::fma_tiles_then_tanh(
+            (m, k, n),
+            a.strided_from(0),
+            b.strided_from(0),
+            Start::PerRow(bias),
+            c,
+        );
+    if !on_tiles {
+        affine(a, b, bias, c, m, n);
+        T::tanh_in_place(c);
+    }
+}
+
 /// `c = (a b) * (1 - h^2)` entry by entry (a derivative backpropagated through a tanh layer
 /// whose outputs are h), with each row of c summed over its columns into `row_sums` (the bias
 /// gradient of that layer), on the tiles in one pass where they take the product; false,
@@ -304,6 +332,32 @@ mod tests {
             gemm(1.0, a, b, 1.0, &mut added, m, n);
             let bits = |values: &[f32]| values.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
             assert_eq!(bits(&fused), bits(&added), "{m}x{k} * {k}x{n}");
+        }
+    }
+
+    #[test]
+    fn a_tanh_layer_gives_the_bits_of_the_affine_product_then_its_tanh() {
+        // 64 rows take the tiles with the tanh in their pass; one column (a single state), two
+        // rows and a depth past 512 take affine and then the pass over every entry.
+        for (m, k, n) in [(64, 64, 256), (64, 4, 1), (2, 64, 256), (64, 600, 9)] {
+            let (a, b) = (
+                numbers(m * k, 37, 101, 9.0 * k as f32),
+                numbers(k * n, 53, 97, 5.0),
+            );
+            let bias: Vec<f32> = (0..m).map(|i| i as f32 * 0.031 - 1.0).collect();
+            let (a, b) = (MatRef::new(&a, m, k), MatRef::new(&b, k, n));
+            let mut fused = vec![f32::NAN; m * n];
+            affine_tanh(a, b, &bias, &mut fused, m, n);
+            let mut passes = vec![f32::NAN; m * n];
+            affine(a, b, &bias, &mut passes, m, n);
+            passes.iter_mut().for_each(|v| *v = v.tanh());
+            let close = fused.iter().zip(&passes).all(|(x, y)| (x - y).abs() < 1e-6);
+            assert!(close, "{m}x{k} * {k}x{n}: not tanh of the affine product");
+            let mut exact = vec![f32::NAN; m * n];
+            affine(a, b, &bias, &mut exact, m, n);
+            f32::tanh_in_place(&mut exact);
+            let bits = |values: &[f32]| values.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&fused), bits(&exact), "{m}x{k} * {k}x{n}");
         }
     }
 

@@ -5,7 +5,7 @@
 //! and TRPO's conjugate gradient all work on plain slices.
 
 use super::Float;
-use super::linalg::{MatRef, affine, gemm, product_times_tanh_derivative};
+use super::linalg::{MatRef, affine, affine_tanh, gemm, product_times_tanh_derivative};
 use super::{Scratch, vectorized_fn};
 use crate::Rng;
 use nalgebra::DMatrix;
@@ -19,11 +19,21 @@ pub enum Activation {
 }
 
 impl Activation {
-    /// Applies the activation to every entry.
-    fn apply_all<T: Float>(self, z: &mut [T]) {
+    /// A hidden layer's outputs `h = act(w x + bias)`, `m x n` (tanh in the product's own
+    /// pass where the tiles take it).
+    fn layer_outputs<T: Float>(
+        self,
+        (w, x): (MatRef<T>, MatRef<T>),
+        bias: &[T],
+        h: &mut [T],
+        (m, n): (usize, usize),
+    ) {
         match self {
-            Activation::Tanh => T::tanh_in_place(z),
-            Activation::Relu => relu_in_place(z),
+            Activation::Tanh => affine_tanh(w, x, bias, h, m, n),
+            Activation::Relu => {
+                affine(w, x, bias, h, m, n);
+                relu_in_place(h);
+            }
         }
     }
 
@@ -224,16 +234,13 @@ impl<T: Float> Mlp<T> {
             let (done, rest) = tape.outputs.split_at_mut(l + 1);
             let (h_in, z) = (&done[l], &mut rest[0]);
             z.resize(layer.outputs * batch, T::zero());
-            affine(
-                self.weights(layer),
-                MatRef::new(h_in, layer.inputs, batch),
-                &self.params[layer.bias_offset()..layer.end()],
-                z,
-                layer.outputs,
-                batch,
-            );
-            if l != last {
-                self.activation.apply_all(z);
+            let operands = (self.weights(layer), MatRef::new(h_in, layer.inputs, batch));
+            let bias = &self.params[layer.bias_offset()..layer.end()];
+            if l == last {
+                affine(operands.0, operands.1, bias, z, layer.outputs, batch);
+            } else {
+                let shape = (layer.outputs, batch);
+                self.activation.layer_outputs(operands, bias, z, shape);
             }
         }
     }

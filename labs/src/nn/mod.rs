@@ -98,6 +98,17 @@ pub trait Float:
     ) -> bool {
         false
     }
+    /// `c = tanh(start + a b)` on `fma_tiles`, where they run it; false, leaving `c` alone,
+    /// where they do not.
+    fn fma_tiles_then_tanh(
+        _shape: (usize, usize, usize),
+        _a: fma_tiles::Strided<Self>,
+        _b: fma_tiles::Strided<Self>,
+        _start: linalg::Start<Self>,
+        _c: &mut [Self],
+    ) -> bool {
+        false
+    }
     /// `c = (a b) * (1 - h^2)` and c's row sums on `fma_tiles`, where they run it; false,
     /// leaving both alone, where they do not.
     fn fma_tiles_times_tanh_derivative(
@@ -179,6 +190,15 @@ impl_float!(
         c: &mut [f32],
     ) -> bool {
         fma_tiles::multiply(shape, a, b, start, c)
+    },
+    fn fma_tiles_then_tanh(
+        shape: (usize, usize, usize),
+        a: fma_tiles::Strided<f32>,
+        b: fma_tiles::Strided<f32>,
+        start: linalg::Start<f32>,
+        c: &mut [f32],
+    ) -> bool {
+        fma_tiles::multiply_then_tanh(shape, a, b, start, c)
     },
     fn fma_tiles_times_tanh_derivative(
         shape: (usize, usize, usize),

@@ -204,20 +204,39 @@ pub fn multiply_then_tanh(
 }
 
 /// Copies the `m x k` matrix whose rows start every `row_stride` entries into `copy` in
-/// column-major order, eight rows at a time so that every write fills a run of eight entries.
-fn copy_row_major_to_column_major(
+/// column-major order, eight rows at a time: eight depths of them loaded as vectors and
+/// transposed in registers, so that every read and write of a whole block is a run of eight
+/// entries (entry by entry, 64 x 64 took as long as a tenth of the product it feeds).
+///
+/// SAFETY: m is a multiple of eight and the processor has AVX2 (as the tiles that read the
+/// copy need).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn copy_row_major_to_column_major(
     data: &[f32],
     row_stride: usize,
     (m, k): (usize, usize),
     copy: &mut [f32],
 ) {
+    use std::arch::x86_64::{_mm256_loadu_ps, _mm256_storeu_ps};
     const ROWS: usize = 8;
+    assert!(m.is_multiple_of(ROWS) && copy.len() >= m * k);
+    let whole_depths = k - k % ROWS;
     for first_row in (0..m).step_by(ROWS) {
         let rows: [&[f32]; ROWS] =
             std::array::from_fn(|r| &data[(first_row + r) * row_stride..][..k]);
-        for (depth, column) in copy.chunks_exact_mut(m).enumerate() {
-            for (entry, row) in column[first_row..first_row + ROWS].iter_mut().zip(&rows) {
-                *entry = row[depth];
+        for depth in (0..whole_depths).step_by(ROWS) {
+            // SAFETY: each row holds k >= depth + 8 entries.
+            let loaded = rows.map(|row| unsafe { _mm256_loadu_ps(row.as_ptr().add(depth)) });
+            for (offset, column) in transpose(loaded).into_iter().enumerate() {
+                let out = &mut copy[(depth + offset) * m + first_row..][..ROWS];
+                // SAFETY: `out` holds the eight entries stored.
+                unsafe { _mm256_storeu_ps(out.as_mut_ptr(), column) };
+            }
+        }
+        for depth in whole_depths..k {
+            for (r, row) in rows.iter().enumerate() {
+                copy[depth * m + first_row + r] = row[depth];
             }
         }
     }
@@ -254,7 +273,12 @@ impl Product<'_> {
         } else if a.column_stride == 1 {
             COLUMN_MAJOR_COPY.with_borrow_mut(|buffer| {
                 let copy = buffer.get_mut(self.m * self.k);
-                copy_row_major_to_column_major(a.data, a.row_stride, (self.m, self.k), copy);
+                // SAFETY: `path_for_rows` checked that the rows are whole vectors and that
+                // the processor has AVX2.
+                #[cfg(target_arch = "x86_64")]
+                unsafe {
+                    copy_row_major_to_column_major(a.data, a.row_stride, (self.m, self.k), copy)
+                };
                 self.run(path, copy, c);
             });
         } else {
@@ -356,7 +380,7 @@ fn sums_columns_in_vectors((m, n): (usize, usize), b: &Strided<f32>) -> bool {
 /// do, so it has gemm's bits (twice as fast as gemm on a 2 x 64 by 64 x 256 product).
 #[cfg(target_arch = "x86_64")]
 mod columns_in_vectors {
-    use super::{Start, Strided};
+    use super::{Start, Strided, transpose};
     use std::arch::x86_64::*;
 
     const LANES: usize = 8;
@@ -467,34 +491,36 @@ mod columns_in_vectors {
             }
         }
     }
+}
 
-    /// The 8 x 8 transpose: vector d of the result holds entry d of each input vector.
-    #[target_feature(enable = "avx2")]
-    fn transpose(rows: [__m256; LANES]) -> [__m256; LANES] {
-        let [r0, r1, r2, r3, r4, r5, r6, r7] = rows;
-        let (t0, t1) = (_mm256_unpacklo_ps(r0, r1), _mm256_unpackhi_ps(r0, r1));
-        let (t2, t3) = (_mm256_unpacklo_ps(r2, r3), _mm256_unpackhi_ps(r2, r3));
-        let (t4, t5) = (_mm256_unpacklo_ps(r4, r5), _mm256_unpackhi_ps(r4, r5));
-        let (t6, t7) = (_mm256_unpacklo_ps(r6, r7), _mm256_unpackhi_ps(r6, r7));
-        let s0 = _mm256_shuffle_ps::<0x44>(t0, t2);
-        let s1 = _mm256_shuffle_ps::<0xEE>(t0, t2);
-        let s2 = _mm256_shuffle_ps::<0x44>(t1, t3);
-        let s3 = _mm256_shuffle_ps::<0xEE>(t1, t3);
-        let s4 = _mm256_shuffle_ps::<0x44>(t4, t6);
-        let s5 = _mm256_shuffle_ps::<0xEE>(t4, t6);
-        let s6 = _mm256_shuffle_ps::<0x44>(t5, t7);
-        let s7 = _mm256_shuffle_ps::<0xEE>(t5, t7);
-        [
-            _mm256_permute2f128_ps::<0x20>(s0, s4),
-            _mm256_permute2f128_ps::<0x20>(s1, s5),
-            _mm256_permute2f128_ps::<0x20>(s2, s6),
-            _mm256_permute2f128_ps::<0x20>(s3, s7),
-            _mm256_permute2f128_ps::<0x31>(s0, s4),
-            _mm256_permute2f128_ps::<0x31>(s1, s5),
-            _mm256_permute2f128_ps::<0x31>(s2, s6),
-            _mm256_permute2f128_ps::<0x31>(s3, s7),
-        ]
-    }
+/// The 8 x 8 transpose: vector d of the result holds entry d of each input vector.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn transpose(rows: [std::arch::x86_64::__m256; 8]) -> [std::arch::x86_64::__m256; 8] {
+    use std::arch::x86_64::*;
+    let [r0, r1, r2, r3, r4, r5, r6, r7] = rows;
+    let (t0, t1) = (_mm256_unpacklo_ps(r0, r1), _mm256_unpackhi_ps(r0, r1));
+    let (t2, t3) = (_mm256_unpacklo_ps(r2, r3), _mm256_unpackhi_ps(r2, r3));
+    let (t4, t5) = (_mm256_unpacklo_ps(r4, r5), _mm256_unpackhi_ps(r4, r5));
+    let (t6, t7) = (_mm256_unpacklo_ps(r6, r7), _mm256_unpackhi_ps(r6, r7));
+    let s0 = _mm256_shuffle_ps::<0x44>(t0, t2);
+    let s1 = _mm256_shuffle_ps::<0xEE>(t0, t2);
+    let s2 = _mm256_shuffle_ps::<0x44>(t1, t3);
+    let s3 = _mm256_shuffle_ps::<0xEE>(t1, t3);
+    let s4 = _mm256_shuffle_ps::<0x44>(t4, t6);
+    let s5 = _mm256_shuffle_ps::<0xEE>(t4, t6);
+    let s6 = _mm256_shuffle_ps::<0x44>(t5, t7);
+    let s7 = _mm256_shuffle_ps::<0xEE>(t5, t7);
+    [
+        _mm256_permute2f128_ps::<0x20>(s0, s4),
+        _mm256_permute2f128_ps::<0x20>(s1, s5),
+        _mm256_permute2f128_ps::<0x20>(s2, s6),
+        _mm256_permute2f128_ps::<0x20>(s3, s7),
+        _mm256_permute2f128_ps::<0x31>(s0, s4),
+        _mm256_permute2f128_ps::<0x31>(s1, s5),
+        _mm256_permute2f128_ps::<0x31>(s2, s6),
+        _mm256_permute2f128_ps::<0x31>(s3, s7),
+    ]
 }
 
 /// Defines the tiles for one vector width: `COLUMNS` columns of `c` at a time, and as many

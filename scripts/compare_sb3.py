@@ -9,6 +9,12 @@ both are timed in the same minutes on a host whose speed drifts, and the object 
 policylab's seeds and the two ratios, time to solve (SB3's median over policylab's) and
 throughput (env steps per second over all solved seeds).
 
+With `--repeats N` every seed of each runs N times, in turn (SB3, policylab, SB3, ...), and
+each seed's seconds are the median of its N runs (its steps are the same every time: both are
+seeded): a burst of load on a shared host then moves neither side's figure, where it could add
+half a second to one of policylab's 0.6 s runs and move the ratio by a third. Each seed's
+`seconds_of_runs` lists them all.
+
 Not part of the test suite: it needs torch. On a machine with PyPI:
     python3 -m venv /tmp/sb3 && /tmp/sb3/bin/pip install stable-baselines3
     /tmp/sb3/bin/python scripts/compare_sb3.py --seeds 0-9
@@ -102,6 +108,17 @@ def run_policylab(binary, seed):
                                          "eval_return")}
 
 
+def median_of_runs(runs):
+    """One seed's runs as one: the steps of the first run, the median of their seconds."""
+    assert len({r["steps_to_solve"] for r in runs}) == 1, f"a seed solved at different steps: {runs}"
+    seconds = [r["seconds_to_solve"] for r in runs]
+    merged = dict(runs[0])
+    if None not in seconds:
+        merged["seconds_to_solve"] = statistics.median(seconds)
+    merged["seconds_of_runs"] = seconds
+    return merged
+
+
 def summary(seeds):
     solved = [s for s in seeds if s["steps_to_solve"] is not None]
 
@@ -124,14 +141,21 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", default="0-9", help="a range A-B, inclusive")
     parser.add_argument("--policylab", help="a policylab binary to time seed by seed beside SB3")
+    parser.add_argument("--repeats", type=int, default=1,
+                        help="runs of every seed on each side, the median of their seconds kept")
     args = parser.parse_args()
     first, last = (int(s) for s in args.seeds.split("-"))
     torch.set_num_threads(1)
     sb3, ours = [], []
     for seed in range(first, last + 1):
-        sb3.append(run(seed))
+        sb3_runs, our_runs = [], []
+        for _ in range(args.repeats):
+            sb3_runs.append(run(seed))
+            if args.policylab:
+                our_runs.append(run_policylab(args.policylab, seed))
+        sb3.append(median_of_runs(sb3_runs))
         if args.policylab:
-            ours.append(run_policylab(args.policylab, seed))
+            ours.append(median_of_runs(our_runs))
     figures = {"sb3_cartpole_ppo_zoo": summary(sb3)}
     if args.policylab:
         theirs, mine = figures["sb3_cartpole_ppo_zoo"], summary(ours)

@@ -41,11 +41,15 @@ pub fn kl<T: Float>(old_log_probs: &[T], old_probs: &[T], new_log_probs: &[T]) -
         .sum()
 }
 
-/// The mean over states of KL(old || new), for `n_actions`-wide rows of log-probabilities.
-pub fn mean_kl(old_log_probs: &[f32], new_log_probs: &[f32], n_actions: usize) -> f64 {
+/// The mean over states of KL(old || new), for `n_actions`-wide rows of log-probabilities (and
+/// the old ones' probabilities).
+pub fn mean_kl(
+    old_log_probs: &[f32],
+    old_probs: &[f32],
+    new_log_probs: &[f32],
+    n_actions: usize,
+) -> f64 {
     let states = old_log_probs.len() / n_actions;
-    let mut old_probs = Vec::new();
-    probabilities_into(old_log_probs, &mut old_probs);
     let total: f64 = old_log_probs
         .chunks(n_actions)
         .zip(old_probs.chunks(n_actions))

@@ -40,7 +40,6 @@ pub fn policy_loss_and_grad(
     learner.policy.forward(&mb.obs, m, &mut learner.policy_tape);
     categorical::log_softmax(learner.policy_tape.output(), a, &mut mb.log_probs);
     categorical::probabilities_into(&mb.log_probs, &mut mb.probs);
-    categorical::probabilities_into(&mb.old_log_probs, &mut mb.old_probs);
     mb.d_logits.fill(0.0);
     let scale = 1.0 / m as f64;
     let mut stats = PolicyStats::default();

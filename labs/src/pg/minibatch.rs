@@ -10,15 +10,16 @@ pub struct Minibatch {
     pub obs: Vec<f32>,
     pub actions: Vec<usize>,
     pub old_log_probs: Vec<f32>,
+    /// The behaviour policy's probabilities, as the rollout took them.
+    pub old_probs: Vec<f32>,
     pub old_log_prob_taken: Vec<f32>,
     pub old_values: Vec<f32>,
     pub advantages: Vec<f32>,
     pub returns: Vec<f32>,
-    /// Scratch: the current policy's log-probabilities and both policies' probabilities (their
-    /// exp, taken once a sample), and the logits' gradient.
+    /// Scratch: the current policy's log-probabilities and probabilities (their exp, taken
+    /// once a sample), and the logits' gradient.
     pub log_probs: Vec<f32>,
     pub probs: Vec<f32>,
-    pub old_probs: Vec<f32>,
     pub d_logits: Vec<f32>,
     /// Scratch: the current value predictions and their gradient.
     pub values: Vec<f32>,
@@ -34,14 +35,17 @@ impl Minibatch {
         self.obs.clear();
         self.actions.clear();
         self.old_log_probs.clear();
+        self.old_probs.clear();
         self.old_log_prob_taken.clear();
         self.old_values.clear();
         self.advantages.clear();
         self.returns.clear();
         for &i in indices {
             self.obs.extend_from_slice(&rollout.obs[i * d..(i + 1) * d]);
+            let actions = i * a..(i + 1) * a;
             self.old_log_probs
-                .extend_from_slice(&rollout.log_probs[i * a..(i + 1) * a]);
+                .extend_from_slice(&rollout.log_probs()[actions.clone()]);
+            self.old_probs.extend_from_slice(&rollout.probs()[actions]);
             self.actions.push(rollout.actions[i]);
             self.old_log_prob_taken.push(rollout.log_prob_taken[i]);
             self.old_values.push(rollout.values[i]);

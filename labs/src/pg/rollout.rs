@@ -14,8 +14,11 @@ pub struct Rollout {
     pub n_actions: usize,
     pub obs: Vec<f32>,
     pub actions: Vec<usize>,
-    /// Every action's log-probability under the behaviour policy, `n_actions` per sample.
-    pub log_probs: Vec<f32>,
+    /// Every action's log-probability under the behaviour policy, `n_actions` per sample, and
+    /// their exp (taken once a rollout, not in every minibatch of every epoch): private, so
+    /// that the two are only set together.
+    log_probs: Vec<f32>,
+    probs: Vec<f32>,
     /// log pi_old(a_t | s_t) of the action taken.
     pub log_prob_taken: Vec<f32>,
     pub values: Vec<f32>,
@@ -36,6 +39,23 @@ impl Rollout {
 
     pub fn is_empty(&self) -> bool {
         self.actions.is_empty()
+    }
+
+    /// log pi_old(. | s_t): every action's log-probability under the behaviour policy.
+    pub fn log_probs(&self) -> &[f32] {
+        &self.log_probs
+    }
+
+    /// pi_old(. | s_t), the exp of `log_probs`.
+    pub fn probs(&self) -> &[f32] {
+        &self.probs
+    }
+
+    /// Replaces the behaviour policy's log-probabilities (and so its probabilities).
+    pub fn set_log_probs(&mut self, log_probs: &[f32]) {
+        self.log_probs.clear();
+        self.log_probs.extend_from_slice(log_probs);
+        categorical::probabilities_into(&self.log_probs, &mut self.probs);
     }
 
     /// Runs the policy for `num_steps` in every environment, sampling actions.
@@ -89,6 +109,7 @@ impl Rollout {
                 });
             }
         }
+        categorical::probabilities_into(&self.log_probs, &mut self.probs);
         let mut last_values = vec![0.0; n];
         learner.values(venv.obs(), n, &mut last_values);
         for t in 0..num_steps {

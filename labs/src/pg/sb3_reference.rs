@@ -80,7 +80,7 @@ impl Batch {
         rollout.n_actions = 2;
         rollout.obs.clone_from(&self.obs);
         rollout.actions.clone_from(&self.actions);
-        rollout.log_probs.clone_from(&self.log_probs);
+        rollout.set_log_probs(&self.log_probs);
         rollout.log_prob_taken.clone_from(&self.log_prob_taken);
         rollout.values.clone_from(&self.values);
         rollout.advantages.clone_from(&self.advantages);

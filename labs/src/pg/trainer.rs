@@ -365,7 +365,8 @@ impl<E: Env> PolicyGradient<E> {
         let mut new_log_probs = vec![0.0; n * a];
         self.learner
             .log_probs(&self.rollout.obs, n, &mut new_log_probs);
-        categorical::mean_kl(&self.rollout.log_probs, &new_log_probs, a)
+        let rollout = &self.rollout;
+        categorical::mean_kl(rollout.log_probs(), rollout.probs(), &new_log_probs, a)
     }
 
     fn check_finite(&self, report: &UpdateReport) -> Result<(), TrainError> {

@@ -193,7 +193,7 @@ fn objective_and_kl(learner: &mut Learner, mb: &mut Minibatch, ent_coef: f64) ->
             &mb.probs[state],
         ));
     }
-    let kl = categorical::mean_kl(&mb.old_log_probs, &mb.log_probs, a);
+    let kl = categorical::mean_kl(&mb.old_log_probs, &mb.old_probs, &mb.log_probs, a);
     let objective = surrogate / m as f64 + ent_coef * (entropy / m as f64);
     (objective, kl)
 }
@@ -317,10 +317,12 @@ mod tests {
         // A confident policy, far from the entropy's maximum at the uniform one.
         learner.policy.params.iter_mut().for_each(|p| *p *= 30.0);
         let mut rollout = cases[0].batch.rollout();
-        learner.log_probs(&rollout.obs, rollout.len(), &mut rollout.log_probs);
         let a = rollout.n_actions;
+        let mut log_probs = vec![0.0; rollout.len() * a];
+        learner.log_probs(&rollout.obs, rollout.len(), &mut log_probs);
+        rollout.set_log_probs(&log_probs);
         for (i, &action) in rollout.actions.iter().enumerate() {
-            rollout.log_prob_taken[i] = rollout.log_probs[i * a + action];
+            rollout.log_prob_taken[i] = log_probs[i * a + action];
         }
         let mut mb = Minibatch::default();
         mb.gather(&rollout, &(0..rollout.len()).collect::<Vec<_>>(), false);

@@ -10,7 +10,16 @@ use rand::Rng as _;
 pub fn log_softmax<T: Float>(logits: &[T], n_actions: usize, out: &mut [T]) {
     for (z, lp) in logits.chunks(n_actions).zip(out.chunks_mut(n_actions)) {
         let max = z.iter().copied().fold(T::min_value().unwrap(), T::max);
-        let log_norm = max + z.iter().map(|&v| (v - max).exp()).sum::<T>().ln();
+        // e^0 is exactly 1: the largest logit's term needs no exp (half of them for two
+        // actions). An infinite maximum keeps the exp of inf - inf, NaN, as before.
+        let shifted_exp = |v: T| {
+            if v == max && max.is_finite() {
+                T::one()
+            } else {
+                (v - max).exp()
+            }
+        };
+        let log_norm = max + z.iter().map(|&v| shifted_exp(v)).sum::<T>().ln();
         lp.iter_mut().zip(z).for_each(|(o, &v)| *o = v - log_norm);
     }
 }

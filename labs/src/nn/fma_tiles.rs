@@ -562,10 +562,28 @@ macro_rules! fma_tiles {
                 }
             }
 
-            /// Every row of `N` columns of `c`.
+            /// Every row of `N` columns of `c`. One or two columns (a product run transposed
+            /// for an output layer's weight gradient, the last columns of a rollout's batch)
+            /// take taller tiles first: with only one vector of rows, their one or two chains
+            /// of multiply-adds would each wait on the one before.
             #[target_feature(enable = $features)]
             unsafe fn rows<const N: usize>(operands: Operands) {
                 let mut row = 0;
+                match N {
+                    1 => {
+                        while row + 8 * $lanes <= operands.m {
+                            unsafe { tile::<8, N>(operands.at(row, 0)) };
+                            row += 8 * $lanes;
+                        }
+                    }
+                    2 => {
+                        while row + 4 * $lanes <= operands.m {
+                            unsafe { tile::<4, N>(operands.at(row, 0)) };
+                            row += 4 * $lanes;
+                        }
+                    }
+                    _ => {}
+                }
                 $(
                     while row + $vectors * $lanes <= operands.m {
                         unsafe { tile::<$vectors, N>(operands.at(row, 0)) };
@@ -732,11 +750,12 @@ mod tests {
             return;
         }
         // 24 and 80 rows are not whole 512-bit vectors: an AVX-512 processor runs those on its
-        // 256-bit tiles and the others on its 512-bit ones. Six columns fill a tile; 5 and 13
-        // leave remainders; k = 1 is one product per entry.
+        // 256-bit tiles and the others on its 512-bit ones. Six columns fill a tile; 5, 13 and
+        // 14 leave remainders; one or two columns take taller tiles; k = 1 is one product per
+        // entry.
         for m in [8, 24, 64, 80] {
             for k in [1, 3, 64, 100] {
-                for n in [1, 5, 6, 13] {
+                for n in [1, 2, 5, 6, 13, 14] {
                     let (a_data, b_data) = (numbers(m * k, 1), numbers(k * n, 2));
                     let a_layouts = [(1, m), (k, 1)];
                     let b_layouts = [(1, k), (n, 1)];

@@ -47,6 +47,15 @@ impl<T> Strided<'_, T> {
     }
 }
 
+/// What each entry of `c` is as the tiles store it: its sum (added to its start), or the
+/// tanh of that (a tanh hidden layer's outputs, taken while the tile is still in the L1 cache
+/// rather than in a pass of its own over c: the same function, so the same bits).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Store {
+    Sum,
+    Tanh,
+}
+
 /// The tiles this processor runs for products of `rows` rows, or `None` where gemm keeps them
 /// (no FMA, or rows that are not a whole number of vectors).
 pub fn path_for_rows(rows: usize) -> Option<SimdPath> {
@@ -64,12 +73,14 @@ pub fn path_for_rows(rows: usize) -> Option<SimdPath> {
 /// product whose rows fill no vector but whose columns do runs with each row's sums across
 /// columns if `b` is column-major (an output layer of two units on a batch; see
 /// `columns_in_vectors`) and transposed if it is row-major (that layer's weight gradient).
-/// Returns false, leaving `c` alone, where none applies (see `path_for_rows`) or k is 0.
+/// With `Store::Tanh` only the tiles of whole vectors of rows take the product. Returns false,
+/// leaving `c` alone, where none applies (see `path_for_rows`) or k is 0.
 pub fn multiply(
     (m, k, n): (usize, usize, usize),
     a: Strided<f32>,
     b: Strided<f32>,
     start: Start<f32>,
+    store: Store,
     c: &mut [f32],
 ) -> bool {
     assert!(
@@ -91,9 +102,12 @@ pub fn multiply(
             start,
             tanh_outputs: None,
             row_sums: None,
-            then_tanh: false,
+            then_tanh: store == Store::Tanh,
         };
         return product.run_on_any(path, a, c);
+    }
+    if store == Store::Tanh {
+        return false;
     }
     if sums_columns_in_vectors((m, n), &b) {
         // SAFETY: the operands fit (checked above) and `sums_columns_in_vectors` checked the
@@ -165,40 +179,6 @@ pub fn multiply_times_tanh_derivative(
         tanh_outputs: Some(h),
         row_sums: Some(row_sums.as_mut_ptr()),
         then_tanh: false,
-    };
-    product.run_on_any(path, a, c)
-}
-
-/// `c = tanh(start + a b)`: a tanh hidden layer's outputs, each tile taking the tanh of its
-/// entries while they are still in the L1 cache rather than in a pass of its own over c (the
-/// same function, so the same bits). Returns false, leaving `c` alone, where the rows do not
-/// fill the tiles' vectors or k is 0.
-pub fn multiply_then_tanh(
-    (m, k, n): (usize, usize, usize),
-    a: Strided<f32>,
-    b: Strided<f32>,
-    start: Start<f32>,
-    c: &mut [f32],
-) -> bool {
-    assert!(
-        a.holds(m, k) && b.holds(k, n) && c.len() == m * n,
-        "tile operands do not fit {m}x{k} * {k}x{n}"
-    );
-    if let Start::PerRow(values) = start {
-        assert_eq!(values.len(), m, "a start per row needs {m} entries");
-    }
-    let Some(path) = path_for_rows(m).filter(|_| k > 0) else {
-        return false;
-    };
-    let product = Product {
-        m,
-        k,
-        n,
-        b,
-        start,
-        tanh_outputs: None,
-        row_sums: None,
-        then_tanh: true,
     };
     product.run_on_any(path, a, c)
 }
@@ -698,6 +678,15 @@ mod tests {
             .collect()
     }
 
+    /// An `m x k` matrix's data read column-major and row-major, as the tiles take `a`.
+    fn both_layouts(data: &[f32], (m, k): (usize, usize)) -> [Strided<'_, f32>; 2] {
+        [(1, m), (k, 1)].map(|(row_stride, column_stride)| Strided {
+            data,
+            row_stride,
+            column_stride,
+        })
+    }
+
     /// Entry (i, j) of c as the tiles promise it: a chain of multiply-adds from zero in order
     /// of k, then added to c.
     fn in_order(
@@ -726,7 +715,7 @@ mod tests {
         let (before, per_row) = (numbers(m * n, 3), numbers(m, 4));
         for start in [Start::Zero, Start::Existing, Start::PerRow(&per_row)] {
             let mut c = before.clone();
-            assert!(multiply(shape, a, b, start, &mut c));
+            assert!(multiply(shape, a, b, start, Store::Sum, &mut c));
             for (index, &got) in c.iter().enumerate() {
                 let (i, j) = (index % m, index / m);
                 let from = match start {
@@ -816,13 +805,8 @@ mod tests {
                 row_stride: 1,
                 column_stride: k,
             };
-            for (row_stride, column_stride) in [(1, m), (k, 1)] {
-                let a = Strided {
-                    data: &a_data,
-                    row_stride,
-                    column_stride,
-                };
-                let case = format!("a strides ({row_stride}, {column_stride})");
+            for a in both_layouts(&a_data, (m, k)) {
+                let case = format!("a strides ({}, {})", a.row_stride, a.column_stride);
                 assert_summed_in_order((m, k, n), a, b, &case);
             }
         }
@@ -882,7 +866,7 @@ mod tests {
     }
 
     #[test]
-    fn a_product_then_tanh_gives_the_bits_of_the_product_then_the_tanh_pass() {
+    fn a_product_stored_as_its_tanh_gives_the_bits_of_the_product_then_the_tanh_pass() {
         if path_for_rows(8).is_none() {
             return;
         }
@@ -899,18 +883,14 @@ mod tests {
                 row_stride: 1,
                 column_stride: k,
             };
-            for (row_stride, column_stride) in [(1, m), (k, 1)] {
-                let a = Strided {
-                    data: &a_data,
-                    row_stride,
-                    column_stride,
-                };
+            for a in both_layouts(&a_data, (m, k)) {
                 let mut c = vec![f32::NAN; m * n];
-                assert!(multiply_then_tanh(
+                assert!(multiply(
                     (m, k, n),
                     a,
                     b,
                     Start::PerRow(&bias),
+                    Store::Tanh,
                     &mut c
                 ));
                 let mut unsaturated = 0;
@@ -935,7 +915,7 @@ mod tests {
         };
         let mut c = vec![7.0; 2 * 9];
         let (a, b) = (strided(&a, 2), strided(&b, 4));
-        assert!(!multiply_then_tanh((2, 4, 9), a, b, Start::Zero, &mut c));
+        assert!(!multiply((2, 4, 9), a, b, Start::Zero, Store::Tanh, &mut c));
         assert_eq!(c, vec![7.0; 18]);
     }
 
@@ -959,6 +939,7 @@ mod tests {
             empty,
             empty,
             Start::Existing,
+            Store::Sum,
             &mut untouched
         ));
         assert_eq!(untouched, vec![7.0; 24]);
@@ -967,6 +948,7 @@ mod tests {
             strided(&a, 2),
             strided(&b, 4),
             Start::Existing,
+            Store::Sum,
             &mut c
         ));
         assert_eq!(c, vec![7.0; 6]);

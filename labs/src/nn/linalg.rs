@@ -2,7 +2,7 @@
 //! where they apply, on the `gemm` crate's kernels elsewhere, the same bits either way.
 
 use super::Float;
-use super::fma_tiles::Strided;
+use super::fma_tiles::{Store, Strided};
 
 /// A column-major matrix stored in a slice, optionally read transposed.
 #[derive(Clone, Copy)]
@@ -89,18 +89,7 @@ impl<T: Float> Start<'_, T> {
 
 /// `c = a b + bias` in every column (a layer's pre-activations), with `c` column-major `m x n`.
 pub fn affine<T: Float>(a: MatRef<T>, b: MatRef<T>, bias: &[T], c: &mut [T], m: usize, n: usize) {
-    assert_eq!(bias.len(), m, "a bias per row");
-    let k = depth_of(&a, &b, c, m, n);
-    let on_tiles = k <= K_BLOCK
-        && takes_blocked_kernels(&a, &b, m, n)
-        && T::fma_tiles(
-            (m, k, n),
-            a.strided_from(0),
-            b.strided_from(0),
-            Start::PerRow(bias),
-            c,
-        );
-    if !on_tiles {
+    if !affine_on_tiles(a, b, bias, c, (m, n), Store::Sum) {
         // Entry by entry rather than a column at a time: a value head's columns are one entry
         // each, and a copy call per entry was 0.6% of a training profile.
         for (entry, &value) in c.iter_mut().zip(bias.iter().cycle()) {
@@ -121,21 +110,36 @@ pub fn affine_tanh<T: Float>(
     m: usize,
     n: usize,
 ) {
-    assert_eq!(bias.len(), m, "a bias per row");
-    let k = depth_of(&a, &b, c, m, n);
-    let on_tiles = k <= K_BLOCK
-        && takes_blocked_kernels(&a, &b, m, n)
-        && T::fma_tiles_then_tanh(
-            (m, k, n),
-            a.strided_from(0),
-            b.strided_from(0),
-            Start::PerRow(bias),
-            c,
-        );
-    if !on_tiles {
+    if !affine_on_tiles(a, b, bias, c, (m, n), Store::Tanh) {
         affine(a, b, bias, c, m, n);
         T::tanh_in_place(c);
     }
+}
+
+/// The tiles' product from the bias (or its tanh), where gemm would have taken its blocked
+/// kernels and summed k in one block, so that either gives the same bits; false, leaving `c`
+/// alone, where not.
+fn affine_on_tiles<T: Float>(
+    a: MatRef<T>,
+    b: MatRef<T>,
+    bias: &[T],
+    c: &mut [T],
+    (m, n): (usize, usize),
+    store: Store,
+) -> bool {
+    assert_eq!(bias.len(), m, "a bias per row");
+    let k = depth_of(&a, &b, c, m, n);
+    let start = Start::PerRow(bias);
+    k <= K_BLOCK
+        && takes_blocked_kernels(&a, &b, m, n)
+        && T::fma_tiles(
+            (m, k, n),
+            a.strided_from(0),
+            b.strided_from(0),
+            start,
+            store,
+            c,
+        )
 }
 
 /// `c = (a b) * (1 - h^2)` entry by entry (a derivative backpropagated through a tanh layer
@@ -193,6 +197,7 @@ pub fn gemm<T: Float>(
                 } else {
                     Start::Zero
                 },
+                Store::Sum,
                 c,
             );
         if !on_tiles {

@@ -86,25 +86,15 @@ pub trait Float:
         rsc: isize,
         csc: isize,
     );
-    /// `c = start + a b` on `fma_tiles` where they run this product; false where they do not,
-    /// leaving `c` alone. `c` is column-major `m x n`. Only f32 has tiles: f64 runs the
-    /// gradient checks alone, where gemm's kernels are fast enough.
+    /// `c = start + a b` (or its tanh, as `store` says) on `fma_tiles` where they run this
+    /// product; false where they do not, leaving `c` alone. `c` is column-major `m x n`. Only
+    /// f32 has tiles: f64 runs the gradient checks alone, where gemm's kernels are fast enough.
     fn fma_tiles(
         _shape: (usize, usize, usize),
         _a: fma_tiles::Strided<Self>,
         _b: fma_tiles::Strided<Self>,
         _start: linalg::Start<Self>,
-        _c: &mut [Self],
-    ) -> bool {
-        false
-    }
-    /// `c = tanh(start + a b)` on `fma_tiles`, where they run it; false, leaving `c` alone,
-    /// where they do not.
-    fn fma_tiles_then_tanh(
-        _shape: (usize, usize, usize),
-        _a: fma_tiles::Strided<Self>,
-        _b: fma_tiles::Strided<Self>,
-        _start: linalg::Start<Self>,
+        _store: fma_tiles::Store,
         _c: &mut [Self],
     ) -> bool {
         false
@@ -187,18 +177,10 @@ impl_float!(
         a: fma_tiles::Strided<f32>,
         b: fma_tiles::Strided<f32>,
         start: linalg::Start<f32>,
+        store: fma_tiles::Store,
         c: &mut [f32],
     ) -> bool {
-        fma_tiles::multiply(shape, a, b, start, c)
-    },
-    fn fma_tiles_then_tanh(
-        shape: (usize, usize, usize),
-        a: fma_tiles::Strided<f32>,
-        b: fma_tiles::Strided<f32>,
-        start: linalg::Start<f32>,
-        c: &mut [f32],
-    ) -> bool {
-        fma_tiles::multiply_then_tanh(shape, a, b, start, c)
+        fma_tiles::multiply(shape, a, b, start, store, c)
     },
     fn fma_tiles_times_tanh_derivative(
         shape: (usize, usize, usize),

@@ -186,7 +186,8 @@ pub fn multiply_times_tanh_derivative(
 /// Copies the `m x k` matrix whose rows start every `row_stride` entries into `copy` in
 /// column-major order, eight rows at a time: eight depths of them loaded as vectors and
 /// transposed in registers, so that every read and write of a whole block is a run of eight
-/// entries (entry by entry, 64 x 64 took as long as a tenth of the product it feeds).
+/// entries (W^T dZ of 64 x 64 by 64 x 256 took 25.3 us with an entry-by-entry copy, 23.4 us
+/// with this one).
 ///
 /// SAFETY: m is a multiple of eight and the processor has AVX2 (as the tiles that read the
 /// copy need).

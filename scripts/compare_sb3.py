@@ -12,7 +12,8 @@ throughput (env steps per second over all solved seeds).
 With `--repeats N` every seed of each runs N times, in turn (SB3, policylab, SB3, ...), and
 each seed's seconds are the median of its N runs (its steps are the same every time: both are
 seeded): a burst of load on a shared host then moves neither side's figure, where it could add
-half a second to one of policylab's 0.6 s runs and move the ratio by a third. Each seed's
+0.4 s to one of policylab's 0.7 s runs (seen on the project's machine) and move the ratio by a
+third. Each seed's
 `seconds_of_runs` lists them all.
 
 Not part of the test suite: it needs torch. On a machine with PyPI:

@@ -13,8 +13,7 @@ With `--repeats N` every seed of each runs N times, in turn (SB3, policylab, SB3
 each seed's seconds are the median of its N runs (its steps are the same every time: both are
 seeded): a burst of load on a shared host then moves neither side's figure, where it could add
 0.4 s to one of policylab's 0.7 s runs (seen on the project's machine) and move the ratio by a
-third. Each seed's
-`seconds_of_runs` lists them all.
+third. Each seed's `seconds_of_runs` lists them all.
 
 Not part of the test suite: it needs torch. On a machine with PyPI:
     python3 -m venv /tmp/sb3 && /tmp/sb3/bin/pip install stable-baselines3

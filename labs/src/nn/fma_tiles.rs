@@ -100,9 +100,7 @@ pub fn multiply(
             n,
             b,
             start,
-            tanh_outputs: None,
-            row_sums: None,
-            then_tanh: store == Store::Tanh,
+            epilogue: Epilogue::Store(store),
         };
         return product.run_on_any(path, a, c);
     }
@@ -130,9 +128,7 @@ pub fn multiply(
         n: m,
         b: a.transposed(),
         start: Start::Zero,
-        tanh_outputs: None,
-        row_sums: None,
-        then_tanh: false,
+        epilogue: Epilogue::Store(Store::Sum),
     };
     TRANSPOSED_PRODUCT.with_borrow_mut(|buffer| {
         let c_transposed = buffer.get_mut(n * m);
@@ -176,9 +172,10 @@ pub fn multiply_times_tanh_derivative(
         n,
         b,
         start: Start::Zero,
-        tanh_outputs: Some(h),
-        row_sums: Some(row_sums.as_mut_ptr()),
-        then_tanh: false,
+        epilogue: Epilogue::TanhDerivative {
+            h: h.as_ptr(),
+            row_sums: row_sums.as_mut_ptr(),
+        },
     };
     product.run_on_any(path, a, c)
 }
@@ -237,12 +234,30 @@ struct Product<'a> {
     n: usize,
     b: Strided<'a, f32>,
     start: Start<'a, f32>,
-    /// The tanh outputs h whose derivative 1 - h^2 multiplies each entry, laid out as c.
-    tanh_outputs: Option<&'a [f32]>,
-    /// Where each row of c is added up, column by column, when it is (m entries).
-    row_sums: Option<*mut f32>,
-    /// Whether each entry of c is then replaced by its tanh (never with `tanh_outputs`).
-    then_tanh: bool,
+    epilogue: Epilogue,
+}
+
+/// What a tile does with each entry's sum, once added to its start, as it stores it.
+#[derive(Clone, Copy)]
+enum Epilogue {
+    /// Stores it, or its tanh.
+    Store(Store),
+    /// Multiplies it by 1 - h^2 (h laid out as c), and adds it to its row's sum (`row_sums`
+    /// holds one for each of c's rows).
+    TanhDerivative { h: *const f32, row_sums: *mut f32 },
+}
+
+impl Epilogue {
+    /// The same, from row `row` and column `column` of a c of `m` rows on.
+    fn at(self, row: usize, column: usize, m: usize) -> Self {
+        match self {
+            Epilogue::TanhDerivative { h, row_sums } => Epilogue::TanhDerivative {
+                h: h.wrapping_add(row + column * m),
+                row_sums: row_sums.wrapping_add(row),
+            },
+            store => store,
+        }
+    }
 }
 
 impl Product<'_> {
@@ -284,9 +299,7 @@ impl Product<'_> {
                 Start::Existing => Some((c.cast_const(), self.m)),
                 Start::PerRow(values) => Some((values.as_ptr(), 0)),
             },
-            tanh_outputs: self.tanh_outputs.map(<[f32]>::as_ptr),
-            row_sums: self.row_sums,
-            then_tanh: self.then_tanh,
+            epilogue: self.epilogue,
             c,
         };
         // SAFETY: `multiply` checked that `a` is column-major `m x k`, that `b`'s strides stay
@@ -320,12 +333,7 @@ struct Operands {
     rsb: usize,
     csb: usize,
     start: Option<(*const f32, usize)>,
-    /// h laid out as c, when each entry is multiplied by 1 - h^2.
-    tanh_outputs: Option<*const f32>,
-    /// A sum per row of c, to which each entry is added as it is stored.
-    row_sums: Option<*mut f32>,
-    /// Whether each entry of c is replaced by its tanh once stored.
-    then_tanh: bool,
+    epilogue: Epilogue,
     c: *mut f32,
 }
 
@@ -338,10 +346,7 @@ impl Operands {
             start: self
                 .start
                 .map(|(entry, stride)| (entry.wrapping_add(row + column * stride), stride)),
-            tanh_outputs: self
-                .tanh_outputs
-                .map(|h| h.wrapping_add(row + column * self.m)),
-            row_sums: self.row_sums.map(|sums| sums.wrapping_add(row)),
+            epilogue: self.epilogue.at(row, column, self.m),
             c: self.c.wrapping_add(row + column * self.m),
             ..self
         }
@@ -577,9 +582,8 @@ macro_rules! fma_tiles {
             /// column, each entry's sum added to its start (if any).
             #[target_feature(enable = $features)]
             unsafe fn tile<const V: usize, const N: usize>(operands: Operands) {
-                let Operands {
-                    m, k, a, b, rsb, csb, start, tanh_outputs, row_sums, then_tanh, c,
-                } = operands;
+                use super::{Epilogue, Store};
+                let Operands { m, k, a, b, rsb, csb, start, epilogue, c } = operands;
                 let mut sums = [[$zero(); V]; N];
                 for depth in 0..k {
                     let a_column = unsafe { a.add(depth * m) };
@@ -594,9 +598,12 @@ macro_rules! fma_tiles {
                     }
                 }
                 // The tiles run a row's columns in order, so each row's sum adds them in order.
-                let mut totals = row_sums.map(|totals| -> [_; V] {
-                    std::array::from_fn(|v| unsafe { $load(totals.add(v * $lanes)) })
-                });
+                let mut totals = match epilogue {
+                    Epilogue::TanhDerivative { row_sums, .. } => Some::<[_; V]>(
+                        std::array::from_fn(|v| unsafe { $load(row_sums.add(v * $lanes)) }),
+                    ),
+                    Epilogue::Store(_) => None,
+                };
                 for (column, sum) in sums.iter().enumerate() {
                     for (v, &s) in sum.iter().enumerate() {
                         let out = unsafe { c.add(column * m + v * $lanes) };
@@ -606,12 +613,12 @@ macro_rules! fma_tiles {
                             }
                             None => s,
                         };
-                        let value = match tanh_outputs {
-                            Some(h) => {
+                        let value = match epilogue {
+                            Epilogue::TanhDerivative { h, .. } => {
                                 let h = unsafe { $load(h.add(column * m + v * $lanes)) };
                                 $mul(value, $sub($splat(1.0), $mul(h, h)))
                             }
-                            None => value,
+                            Epilogue::Store(_) => value,
                         };
                         unsafe { $store(out, value) };
                         if let Some(totals) = &mut totals {
@@ -619,12 +626,13 @@ macro_rules! fma_tiles {
                         }
                     }
                 }
-                if let (Some(totals), Some(row_sums)) = (totals, row_sums) {
+                if let (Some(totals), Epilogue::TanhDerivative { row_sums, .. }) = (totals, epilogue)
+                {
                     for (v, &total) in totals.iter().enumerate() {
                         unsafe { $store(row_sums.add(v * $lanes), total) };
                     }
                 }
-                if then_tanh {
+                if let Epilogue::Store(Store::Tanh) = epilogue {
                     for column in 0..N {
                         // SAFETY: this tile's rows of the column, just stored above.
                         let entries = unsafe {

@@ -234,13 +234,13 @@ impl<T: Float> Mlp<T> {
             let (done, rest) = tape.outputs.split_at_mut(l + 1);
             let (h_in, z) = (&done[l], &mut rest[0]);
             z.resize(layer.outputs * batch, T::zero());
-            let operands = (self.weights(layer), MatRef::new(h_in, layer.inputs, batch));
+            let (w, x) = (self.weights(layer), MatRef::new(h_in, layer.inputs, batch));
             let bias = &self.params[layer.bias_offset()..layer.end()];
             if l == last {
-                affine(operands.0, operands.1, bias, z, layer.outputs, batch);
+                affine(w, x, bias, z, layer.outputs, batch);
             } else {
                 let shape = (layer.outputs, batch);
-                self.activation.layer_outputs(operands, bias, z, shape);
+                self.activation.layer_outputs((w, x), bias, z, shape);
             }
         }
     }

@@ -184,7 +184,10 @@ pub fn multiply_times_tanh_derivative(
 /// column-major order, eight rows at a time: eight depths of them loaded as vectors and
 /// transposed in registers, so that every read and write of a whole block is a run of eight
 /// entries (W^T dZ of 64 x 64 by 64 x 256 took 25.3 us with an entry-by-entry copy, 23.4 us
-/// with this one).
+/// with this one). Two such blocks of rows are stored together, so that each column's
+/// cache line of 16 entries is written whole before the next: a copy's columns lie a column
+/// length apart, as few sets of the L1 cache as a 256 x 64 copy's 1 KiB apart keep
+/// only 32 of their lines between two passes.
 ///
 /// SAFETY: m is a multiple of eight and the processor has AVX2 (as the tiles that read the
 /// copy need).
@@ -198,23 +201,29 @@ unsafe fn copy_row_major_to_column_major(
 ) {
     use std::arch::x86_64::{_mm256_loadu_ps, _mm256_storeu_ps};
     const ROWS: usize = 8;
+    const LINE: usize = 16;
     assert!(m.is_multiple_of(ROWS) && copy.len() >= m * k);
+    assert!(m == 0 || k == 0 || (m - 1) * row_stride + k <= data.len());
     let whole_depths = k - k % ROWS;
-    for first_row in (0..m).step_by(ROWS) {
-        let rows: [&[f32]; ROWS] =
-            std::array::from_fn(|r| &data[(first_row + r) * row_stride..][..k]);
+    let (from, to) = (data.as_ptr(), copy.as_mut_ptr());
+    for first_row in (0..m).step_by(LINE) {
+        let rows_here = LINE.min(m - first_row);
         for depth in (0..whole_depths).step_by(ROWS) {
-            // SAFETY: each row holds k >= depth + 8 entries.
-            let loaded = rows.map(|row| unsafe { _mm256_loadu_ps(row.as_ptr().add(depth)) });
-            for (offset, column) in transpose(loaded).into_iter().enumerate() {
-                let out = &mut copy[(depth + offset) * m + first_row..][..ROWS];
-                // SAFETY: `out` holds the eight entries stored.
-                unsafe { _mm256_storeu_ps(out.as_mut_ptr(), column) };
+            for block in (first_row..first_row + rows_here).step_by(ROWS) {
+                // SAFETY: rows block..block + 8 < m each hold k >= depth + 8 entries (asserted).
+                let loaded: [_; ROWS] = std::array::from_fn(|r| unsafe {
+                    _mm256_loadu_ps(from.add((block + r) * row_stride + depth))
+                });
+                for (offset, column) in transpose(loaded).into_iter().enumerate() {
+                    // SAFETY: entries block..block + 8 of column depth + offset < k of the
+                    // m x k copy (asserted to fit).
+                    unsafe { _mm256_storeu_ps(to.add((depth + offset) * m + block), column) };
+                }
             }
         }
         for depth in whole_depths..k {
-            for (r, row) in rows.iter().enumerate() {
-                copy[depth * m + first_row + r] = row[depth];
+            for row in first_row..first_row + rows_here {
+                copy[depth * m + row] = data[row * row_stride + depth];
             }
         }
     }
@@ -223,11 +232,14 @@ unsafe fn copy_row_major_to_column_major(
 thread_local! {
     /// A transposed `a`, copied column-major for the tiles to read down its columns.
     static COLUMN_MAJOR_COPY: RefCell<Scratch<f32>> = const { RefCell::new(Scratch::new()) };
+    /// A row-major `b`, copied column-major for the tiles to read down its columns.
+    static COLUMN_MAJOR_B: RefCell<Scratch<f32>> = const { RefCell::new(Scratch::new()) };
     /// c^T, for a product run transposed.
     static TRANSPOSED_PRODUCT: RefCell<Scratch<f32>> = const { RefCell::new(Scratch::new()) };
 }
 
 /// One product's shape and `b`, checked by `multiply`.
+#[derive(Clone, Copy)]
 struct Product<'a> {
     m: usize,
     k: usize,
@@ -261,9 +273,53 @@ impl Epilogue {
 }
 
 impl Product<'_> {
+    /// Runs the product with `b` copied into column-major order first where reading it in
+    /// place would evict itself from the L1 cache (see `reads_b_better_copied`), and `a` read
+    /// in place if it is column-major and copied first if it is row-major; false, and nothing
+    /// run, if `a` is neither.
+    fn run_on_any(&self, path: SimdPath, a: Strided<f32>, c: &mut [f32]) -> bool {
+        if !self.reads_b_better_copied() {
+            return self.run_on_any_a(path, a, c);
+        }
+        COLUMN_MAJOR_B.with_borrow_mut(|buffer| {
+            let copy = buffer.get_mut(self.k * self.n);
+            // SAFETY: `reads_b_better_copied` checked that k is a multiple of eight, and
+            // `path_for_rows` that the processor has AVX2.
+            #[cfg(target_arch = "x86_64")]
+            unsafe {
+                copy_row_major_to_column_major(
+                    self.b.data,
+                    self.b.row_stride,
+                    (self.k, self.n),
+                    copy,
+                )
+            };
+            let b = Strided {
+                data: copy,
+                row_stride: 1,
+                column_stride: self.k,
+            };
+            Product { b, ..*self }.run_on_any_a(path, a, c)
+        })
+    }
+
+    /// Whether `b` is row-major with each depth's row on cache lines of its own and deep enough
+    /// that a tile's depths need more lines than the L1 cache's sets they fall in hold: a
+    /// weight gradient dZ H^T, whose b is the layer's inputs transposed. A 32 KiB 8-way L1
+    /// holds only 8 KiB of rows 256 bytes apart; dZ H^T of 64 x 256 by 256 x 64 took 29.2-31.0
+    /// us reading H in place and 22.8-23.3 us on a column-major copy (Zen 3).
+    fn reads_b_better_copied(&self) -> bool {
+        const LINE_ENTRIES: usize = 16;
+        const DEPTH: usize = 128;
+        self.b.column_stride == 1
+            && self.b.row_stride >= LINE_ENTRIES
+            && self.k >= DEPTH
+            && self.k.is_multiple_of(8)
+    }
+
     /// Runs the product with `a` read in place if it is column-major and copied first if it
     /// is row-major; false, and nothing run, if it is neither.
-    fn run_on_any(&self, path: SimdPath, a: Strided<f32>, c: &mut [f32]) -> bool {
+    fn run_on_any_a(&self, path: SimdPath, a: Strided<f32>, c: &mut [f32]) -> bool {
         if a.is_column_major(self.m) {
             self.run(path, a.data, c);
         } else if a.column_stride == 1 {
@@ -797,6 +853,28 @@ mod tests {
                 column_stride: 1,
             };
             assert_summed_in_order((m, k, n), a, b, "transposed");
+        }
+    }
+
+    #[test]
+    fn a_deep_row_major_b_copied_column_major_gives_the_same_sums() {
+        if path_for_rows(8).is_none() {
+            return;
+        }
+        // A hidden layer's weight gradient dZ H^T (64 units, a minibatch of 256), a depth that
+        // is not whole lines of 16, columns that leave a remainder of eight, and a b whose rows
+        // lie further apart than its columns (a window of a wider matrix).
+        for (m, k, n, row_stride) in [(64, 256, 64, 64), (16, 136, 70, 70), (8, 128, 16, 21)] {
+            let (a_data, b_data) = (numbers(m * k, 1), numbers(k * row_stride, 2));
+            let b = Strided {
+                data: &b_data,
+                row_stride,
+                column_stride: 1,
+            };
+            for a in both_layouts(&a_data, (m, k)) {
+                let case = format!("a strides ({}, {})", a.row_stride, a.column_stride);
+                assert_summed_in_order((m, k, n), a, b, &case);
+            }
         }
     }
 

@@ -22,10 +22,10 @@ pub struct KernelPaths {
     /// default 64 units does: this crate's FMA tiles (`nn::fma_tiles`), the same bits at
     /// either width; gemm's kernels where a processor has no FMA.
     pub matrix_products: SimdPath,
-    /// The products of fewer rows, such as the output layers' (one value, two logits): the
-    /// logits on a batch on this crate's AVX2 kernel (`fma_tiles::columns_in_vectors`), the
-    /// rest on gemm's kernels, which take AVX-512 only when built with its `x86-v4` feature,
-    /// which this build does not ask for, so an AVX-512 processor runs its 256-bit FMA kernels.
+    /// The products of fewer rows, such as the output layers' (one value, two logits): on this
+    /// crate's AVX2 kernels (`fma_tiles::columns_in_vectors` for the logits on a batch,
+    /// `fma_tiles::dot_products` for the values, the weight gradients on the tiles, run
+    /// transposed), on AVX-512 processors too; gemm's kernels where a processor has no AVX2.
     pub thin_products: SimdPath,
     /// tanh and the elementwise loops over activations and parameters (`vectorized_fn!`).
     pub elementwise: SimdPath,
@@ -90,7 +90,7 @@ pub fn on_this_processor() -> KernelPaths {
     };
     KernelPaths {
         matrix_products: crate::nn::fma_tiles::path_for_rows(64).unwrap_or(gemm),
-        thin_products: gemm,
+        thin_products: if avx2_fma { SimdPath::Avx2 } else { gemm },
         // Baseline x86-64 has SSE2.
         elementwise: match () {
             _ if has_avx512() => SimdPath::Avx512,

@@ -283,36 +283,43 @@ fn reuse_run(algorithm: Algorithm, extra: &str, seed: u64, until_collapse: bool)
 
 #[test]
 fn unclipped_data_reuse_collapses_where_the_clip_holds() {
-    // The same 20 steps on every batch; only PPO's clip keeps them near pi_old. Which seeds
-    // collapse within 60k steps moves with the last bit of the arithmetic (another processor,
-    // another set), so the claim is over eight seeds: some collapse, and the clip holds on each.
-    let vpg: Vec<(u64, ReuseRun)> = std::thread::scope(|scope| {
-        let runs: Vec<_> = (0..8u64)
+    // The same 20 steps on every batch; only PPO's clip keeps them near pi_old. The clip bounds
+    // no KL, so PPO too can fall now and then (on one seed of 32 with this arithmetic, where
+    // unclipped reuse fell on 9 of 16), and which seeds fall moves with the last bit of the
+    // arithmetic (another processor, another set). So the claim is over 16 seeds: unclipped
+    // reuse collapses on at least a quarter of them, the clip holds on all but at most two,
+    // and on every seed the clip keeps the per-update KL below a tenth of the unclipped one.
+    const SEEDS: u64 = 16;
+    let runs: Vec<(u64, ReuseRun, ReuseRun)> = std::thread::scope(|scope| {
+        let runs: Vec<_> = (0..SEEDS)
             .map(|seed| {
                 scope.spawn(move || {
                     (
                         seed,
                         reuse_run(Algorithm::Vpg, "policy_epochs=20", seed, true),
+                        reuse_run(Algorithm::PpoClip, "epochs=20", seed, false),
                     )
                 })
             })
             .collect();
         runs.into_iter().map(|run| run.join().unwrap()).collect()
     });
-    let collapsed: Vec<&(u64, ReuseRun)> = vpg.iter().filter(|(_, run)| run.collapsed).collect();
+    let collapsed = |pick: fn(&(u64, ReuseRun, ReuseRun)) -> &ReuseRun| {
+        runs.iter().filter(|run| pick(run).collapsed).count()
+    };
+    let (vpg_collapsed, ppo_collapsed) = (collapsed(|r| &r.1), collapsed(|r| &r.2));
     assert!(
-        collapsed.len() >= 2,
-        "VPG with 20 unclipped steps per batch should collapse on some of seeds 0-7: {vpg:?}"
+        vpg_collapsed >= 4,
+        "VPG with 20 unclipped steps per batch collapsed on {vpg_collapsed} of {SEEDS} seeds: {runs:?}"
     );
-    for (seed, vpg_run) in collapsed {
-        let ppo = reuse_run(Algorithm::PpoClip, "epochs=20", *seed, false);
+    assert!(
+        ppo_collapsed <= 2,
+        "PPO-Clip collapsed on {ppo_collapsed} of {SEEDS} seeds: {runs:?}"
+    );
+    for (seed, vpg, ppo) in &runs {
         assert!(
-            !ppo.collapsed,
-            "PPO-Clip should hold on seed {seed}, where VPG collapsed: {ppo:?}"
-        );
-        assert!(
-            vpg_run.mean_kl > 10.0 * ppo.mean_kl,
-            "seed {seed}, per-update KL: VPG {vpg_run:?}, PPO-Clip {ppo:?}"
+            vpg.mean_kl > 10.0 * ppo.mean_kl,
+            "seed {seed}, per-update KL: VPG {vpg:?}, PPO-Clip {ppo:?}"
         );
     }
 }

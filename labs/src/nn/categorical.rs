@@ -6,21 +6,45 @@ use super::Float;
 use crate::Rng;
 use rand::Rng as _;
 
-/// log softmax, column by column, shifted by the maximum for stability.
+/// log softmax, column by column, shifted by the maximum for stability: z - (max + ln sum
+/// e^(z - max)). The exponentials and the logarithms each take one pass over the whole batch
+/// (vectorised for f32: see `Float::exp_in_place`), in `out` itself: the exponentials where the
+/// log-probabilities go, each column's sum then in entry `column` (below any column not yet
+/// summed), and the log-probabilities written from the last column back (above any sum not
+/// yet read).
 pub fn log_softmax<T: Float>(logits: &[T], n_actions: usize, out: &mut [T]) {
-    for (z, lp) in logits.chunks(n_actions).zip(out.chunks_mut(n_actions)) {
-        let max = z.iter().copied().fold(T::min_value().unwrap(), T::max);
-        // e^0 is exactly 1: the largest logit's term needs no exp (half of them for two
-        // actions). An infinite maximum keeps the exp of inf - inf, NaN, as before.
-        let shifted_exp = |v: T| {
-            if v == max && max.is_finite() {
-                T::one()
-            } else {
-                (v - max).exp()
-            }
-        };
-        let log_norm = max + z.iter().map(|&v| shifted_exp(v)).sum::<T>().ln();
-        lp.iter_mut().zip(z).for_each(|(o, &v)| *o = v - log_norm);
+    assert_eq!(logits.len(), out.len(), "a log-probability for every logit");
+    // CartPole's two actions and a gridworld's four as constants, so that each column's loops
+    // unroll (the same operations).
+    match n_actions {
+        2 => log_softmax_of_columns(logits, 2, out),
+        4 => log_softmax_of_columns(logits, 4, out),
+        _ => log_softmax_of_columns(logits, n_actions, out),
+    }
+}
+
+#[inline(always)]
+fn log_softmax_of_columns<T: Float>(logits: &[T], n_actions: usize, out: &mut [T]) {
+    let max_of = |z: &[T]| z.iter().copied().fold(T::min_value().unwrap(), T::max);
+    for (z, shifted) in logits.chunks(n_actions).zip(out.chunks_mut(n_actions)) {
+        let max = max_of(z);
+        shifted.iter_mut().zip(z).for_each(|(s, &v)| *s = v - max);
+    }
+    T::exp_in_place(out);
+    let columns = logits.len() / n_actions;
+    for column in 0..columns {
+        let exps = &out[column * n_actions..(column + 1) * n_actions];
+        out[column] = exps.iter().fold(T::zero(), |sum, &e| sum + e);
+    }
+    T::ln_in_place(&mut out[..columns]);
+    for column in (0..columns).rev() {
+        let ln_sum = out[column];
+        let z = &logits[column * n_actions..(column + 1) * n_actions];
+        let log_norm = max_of(z) + ln_sum;
+        out[column * n_actions..(column + 1) * n_actions]
+            .iter_mut()
+            .zip(z)
+            .for_each(|(lp, &v)| *lp = v - log_norm);
     }
 }
 
@@ -28,7 +52,8 @@ pub fn log_softmax<T: Float>(logits: &[T], n_actions: usize, out: &mut [T]) {
 /// the log-probabilities, so that a loss reading them several times a state takes each exp once.
 pub fn probabilities_into<T: Float>(log_probs: &[T], probs: &mut Vec<T>) {
     probs.clear();
-    probs.extend(log_probs.iter().map(|&lp| lp.exp()));
+    probs.extend_from_slice(log_probs);
+    T::exp_in_place(probs);
 }
 
 /// H(pi) = -sum_a pi(a) log pi(a) of one distribution.
@@ -227,6 +252,41 @@ mod tests {
             .map(|(p, m)| (p - m) / (2.0 * h))
             .collect();
         assert_close(&fu, &numeric);
+    }
+
+    #[test]
+    fn a_batch_of_float_columns_gets_each_columns_log_softmax() {
+        // Batches of 1 to 5 actions, the f32 path (polynomial exp and ln, the batch's passes
+        // sharing `out`) against libm in f64, column by column.
+        for n_actions in 1..=5 {
+            let columns = 37;
+            let logits: Vec<f32> = (0..n_actions * columns)
+                .map(|i| ((i * 7919 % 4001) as f32 / 100.0) - 20.0)
+                .collect();
+            let mut got = vec![0.0f32; logits.len()];
+            log_softmax(&logits, n_actions, &mut got);
+            for (column, z) in logits.chunks(n_actions).enumerate() {
+                let z64: Vec<f64> = z.iter().map(|&v| f64::from(v)).collect();
+                let want = log_probs(&z64);
+                for (action, &w) in want.iter().enumerate() {
+                    let g = f64::from(got[column * n_actions + action]);
+                    assert!(
+                        (g - w).abs() < 1e-5,
+                        "{n_actions} actions, column {column}, action {action}: {g} against {w}"
+                    );
+                }
+            }
+        }
+        // A masked action has probability 0; large logits do not overflow.
+        let mut out = [0.0f32; 4];
+        log_softmax(&[f32::NEG_INFINITY, 0.0, 1000.0, 1000.0], 2, &mut out);
+        let mut probs = Vec::new();
+        probabilities_into(&out, &mut probs);
+        assert_eq!(probs[..2], [0.0, 1.0]);
+        assert!(
+            probs[2..].iter().all(|p| (p - 0.5).abs() < 1e-4),
+            "{probs:?}"
+        );
     }
 
     #[test]

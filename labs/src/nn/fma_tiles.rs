@@ -107,6 +107,15 @@ pub fn multiply(
     if store == Store::Tanh {
         return false;
     }
+    if m == 1 && b.row_stride == 1 && crate::kernels::has_avx2_fma() {
+        // SAFETY: the operands fit (checked above); the processor has AVX2 and FMA, and b is
+        // column-major, as just checked.
+        #[cfg(target_arch = "x86_64")]
+        unsafe {
+            dot_products::multiply((k, n), a, b, start, c)
+        };
+        return true;
+    }
     if sums_columns_in_vectors((m, n), &b) {
         // SAFETY: the operands fit (checked above) and `sums_columns_in_vectors` checked the
         // processor, the rows and that b is column-major.
@@ -535,6 +544,83 @@ mod columns_in_vectors {
     }
 }
 
+/// A product of one row on a column-major batch (a value head's values): each column's dot
+/// product with the row, eight depths to a vector (a chain of multiply-adds over the whole
+/// vectors of depth, then its lanes summed in pairs, the depths left over multiplied and added
+/// in order), eight columns at a time so that their chains overlap. Its own order, not the
+/// tiles' (the one entry of a column would be a single chain of k multiply-adds, each waiting
+/// on the one before), but the same on every processor with FMA.
+#[cfg(target_arch = "x86_64")]
+mod dot_products {
+    use super::{Start, Strided};
+    use std::arch::x86_64::*;
+
+    const LANES: usize = 8;
+    const COLUMNS: usize = 8;
+
+    /// SAFETY: a holds 1 x k entries at its strides, b k x n column-major, c n entries (and a
+    /// start per row 1); the processor has AVX2 and FMA.
+    #[target_feature(enable = "avx2,fma")]
+    pub unsafe fn multiply(
+        (k, n): (usize, usize),
+        a: Strided<f32>,
+        b: Strided<f32>,
+        start: Start<f32>,
+        c: &mut [f32],
+    ) {
+        let copied: Vec<f32>;
+        let row = if a.column_stride == 1 {
+            &a.data[..k]
+        } else {
+            copied = (0..k)
+                .map(|depth| a.data[depth * a.column_stride])
+                .collect();
+            &copied
+        };
+        let column = |j: usize| &b.data[j * b.column_stride..][..k];
+        let mut first = 0;
+        while first + COLUMNS <= n {
+            let sums = unsafe { dots::<COLUMNS>(row, std::array::from_fn(|i| column(first + i))) };
+            for (i, sum) in sums.into_iter().enumerate() {
+                c[first + i] = start.added_to(sum, 0, c[first + i]);
+            }
+            first += COLUMNS;
+        }
+        for j in first..n {
+            let [sum] = unsafe { dots::<1>(row, [column(j)]) };
+            c[j] = start.added_to(sum, 0, c[j]);
+        }
+    }
+
+    /// The dot products of `row` with each of `columns` (each as long as `row`).
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn dots<const C: usize>(row: &[f32], columns: [&[f32]; C]) -> [f32; C] {
+        let k = row.len();
+        let whole = k - k % LANES;
+        let mut sums = [_mm256_setzero_ps(); C];
+        for depth in (0..whole).step_by(LANES) {
+            // SAFETY: depth + 8 <= k entries of the row and of each column.
+            let weights = unsafe { _mm256_loadu_ps(row.as_ptr().add(depth)) };
+            for (sum, column) in sums.iter_mut().zip(&columns) {
+                let entries = unsafe { _mm256_loadu_ps(column.as_ptr().add(depth)) };
+                *sum = _mm256_fmadd_ps(weights, entries, *sum);
+            }
+        }
+        std::array::from_fn(|i| {
+            let halves = _mm_add_ps(
+                _mm256_castps256_ps128(sums[i]),
+                _mm256_extractf128_ps::<1>(sums[i]),
+            );
+            let pairs = _mm_add_ps(halves, _mm_movehl_ps(halves, halves));
+            let lanes = _mm_add_ss(pairs, _mm_movehdup_ps(pairs));
+            let total = _mm_cvtss_f32(lanes);
+            (whole..k).fold(total, |sum, depth| {
+                row[depth].mul_add(columns[i][depth], sum)
+            })
+        })
+    }
+}
+
 /// The 8 x 8 transpose: vector d of the result holds entry d of each input vector.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
@@ -874,6 +960,53 @@ mod tests {
             for a in both_layouts(&a_data, (m, k)) {
                 let case = format!("a strides ({}, {})", a.row_stride, a.column_stride);
                 assert_summed_in_order((m, k, n), a, b, &case);
+            }
+        }
+    }
+
+    #[test]
+    fn a_product_of_one_row_on_a_column_major_batch_sums_each_column_in_lanes_of_eight() {
+        if !crate::kernels::has_avx2_fma() {
+            return;
+        }
+        // Entry j as `dot_products` promises it: eight chains over the whole vectors of depth,
+        // lanes l and l + 4 added, then those pairs ((0 + 2) + (1 + 3)), then the depths left
+        // over in order, then the start.
+        let in_lanes = |row: &[f32], column: &[f32], start: f32| {
+            let whole = row.len() - row.len() % 8;
+            let lane = |l: usize| {
+                (l..whole)
+                    .step_by(8)
+                    .fold(0.0f32, |sum, d| row[d].mul_add(column[d], sum))
+            };
+            let halves: [f32; 4] = std::array::from_fn(|l| lane(l) + lane(l + 4));
+            let total = (halves[0] + halves[2]) + (halves[1] + halves[3]);
+            (whole..row.len()).fold(total, |sum, d| row[d].mul_add(column[d], sum)) + start
+        };
+        // A value head on a minibatch (four columns at a time) and on a rollout's eight
+        // environments, columns left over, depths left over, and a depth of less than a vector.
+        for (k, n) in [(64, 256), (64, 8), (13, 53), (5, 9)] {
+            let (a_data, b_data) = (numbers(k, 1), numbers(k * n, 2));
+            let b = Strided {
+                data: &b_data,
+                row_stride: 1,
+                column_stride: k,
+            };
+            let (before, bias) = (numbers(n, 3), [0.37f32]);
+            for a in both_layouts(&a_data, (1, k)) {
+                for start in [Start::Zero, Start::Existing, Start::PerRow(&bias)] {
+                    let mut c = before.clone();
+                    assert!(multiply((1, k, n), a, b, start, Store::Sum, &mut c));
+                    for (j, &got) in c.iter().enumerate() {
+                        let from = match start {
+                            Start::Zero => 0.0,
+                            Start::Existing => before[j],
+                            Start::PerRow(values) => values[0],
+                        };
+                        let want = in_lanes(&a_data, &b_data[j * k..][..k], from);
+                        assert_eq!(got.to_bits(), want.to_bits(), "1x{k} * {k}x{n}, column {j}");
+                    }
+                }
             }
         }
     }

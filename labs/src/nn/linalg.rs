@@ -116,9 +116,8 @@ pub fn affine_tanh<T: Float>(
     }
 }
 
-/// The tiles' product from the bias (or its tanh), where gemm would have taken its blocked
-/// kernels and summed k in one block, so that either gives the same bits; false, leaving `c`
-/// alone, where not.
+/// The tiles' product from the bias (or its tanh), where they may take it (`tiles_may_take`)
+/// and gemm would have summed k in one block; false, leaving `c` alone, where not.
 fn affine_on_tiles<T: Float>(
     a: MatRef<T>,
     b: MatRef<T>,
@@ -131,7 +130,7 @@ fn affine_on_tiles<T: Float>(
     let k = depth_of(&a, &b, c, m, n);
     let start = Start::PerRow(bias);
     k <= K_BLOCK
-        && takes_blocked_kernels(&a, &b, m, n)
+        && tiles_may_take(&a, &b, m, n)
         && T::fma_tiles(
             (m, k, n),
             a.strided_from(0),
@@ -183,7 +182,9 @@ pub fn gemm<T: Float>(
     let (rsb, csb) = b.strides();
     let blocked = takes_blocked_kernels(&a, &b, m, n);
     // The tiles sum as gemm's blocked kernels do (see `fma_tiles`), so either may run a block.
-    let tiled = blocked && alpha == T::one() && (beta == T::zero() || beta == T::one());
+    let tiled = tiles_may_take(&a, &b, m, n)
+        && alpha == T::one()
+        && (beta == T::zero() || beta == T::one());
     let multiply_block = |start: usize, depth: usize, beta: T, c: &mut [T]| {
         let a_block = a.strided_from(start * csa as usize);
         let b_block = b.strided_from(start * rsb as usize);
@@ -253,6 +254,15 @@ const K_BLOCK: usize = 512;
 fn takes_blocked_kernels<T>(a: &MatRef<T>, b: &MatRef<T>, m: usize, n: usize) -> bool {
     let dot_products = a.transposed && !b.transposed && m * n <= 256;
     m > 1 && n > 1 && !dot_products
+}
+
+/// Whether the tiles may take this product: where gemm would sum it in its blocked kernels'
+/// order, which they share, and a single row (a value head), whose sums gemm's matrix-vector
+/// path orders its own way: the tiles' own order there is the same on every processor with
+/// FMA (a third of gemm's time on 1 x 64 by 64 x 256, the forward pass and the weight
+/// gradient of a value head), and gemm keeps such a row only where there are no tiles.
+fn tiles_may_take<T>(a: &MatRef<T>, b: &MatRef<T>, m: usize, n: usize) -> bool {
+    m == 1 || takes_blocked_kernels(a, b, m, n)
 }
 
 #[cfg(test)]

@@ -71,28 +71,39 @@ vectorized_fn! {
 
 vectorized_fn! {
     /// Sums the columns of `matrix` (column-major, `sum.len()` rows) into `sum`, each entry
-    /// column by column in order. Blocks of 64 rows are summed in a local array, which stays in
-    /// registers: summing into `sum` itself waits on a store and a load every column (four
-    /// times slower for a 64 x 256 batch).
+    /// column by column in order. Blocks of 64, 8, 2 or 1 rows are summed in a local array,
+    /// which stays in registers: summing into `sum` itself waits on a store and a load every
+    /// column (four times slower for a 64 x 256 batch).
     fn sum_columns<T: Float>(matrix: &[T], sum: &mut [T]) {
-        const BLOCK: usize = 64;
         let rows = sum.len();
-        let mut blocks = sum.chunks_exact_mut(BLOCK);
-        for (start, block) in (0..).step_by(BLOCK).zip(&mut blocks) {
-            let mut running = [T::zero(); BLOCK];
-            for column in matrix.chunks_exact(rows) {
-                let part: &[T; BLOCK] = column[start..start + BLOCK].try_into().unwrap();
-                running.iter_mut().zip(part).for_each(|(s, &x)| *s += x);
-            }
-            block.copy_from_slice(&running);
-        }
-        let rest = blocks.into_remainder();
-        let start = rows - rest.len();
-        rest.fill(T::zero());
-        for column in matrix.chunks_exact(rows) {
-            rest.iter_mut().zip(&column[start..]).for_each(|(s, &x)| *s += x);
+        let mut start = 0;
+        while start < rows {
+            let out = &mut sum[start..];
+            start += match out.len() {
+                64.. => sum_rows::<T, 64>(matrix, rows, start, out),
+                8.. => sum_rows::<T, 8>(matrix, rows, start, out),
+                2.. => sum_rows::<T, 2>(matrix, rows, start, out),
+                _ => sum_rows::<T, 1>(matrix, rows, start, out),
+            };
         }
     }
+}
+
+/// The column sums of rows `start..start + R` into the first R entries of `out`; returns R.
+#[inline(always)]
+fn sum_rows<T: Float, const R: usize>(
+    matrix: &[T],
+    rows: usize,
+    start: usize,
+    out: &mut [T],
+) -> usize {
+    let mut running = [T::zero(); R];
+    for column in matrix.chunks_exact(rows) {
+        let part: &[T; R] = column[start..start + R].try_into().unwrap();
+        running.iter_mut().zip(part).for_each(|(s, &x)| *s += x);
+    }
+    out[..R].copy_from_slice(&running);
+    R
 }
 
 impl std::str::FromStr for Activation {
@@ -440,9 +451,10 @@ mod tests {
 
     #[test]
     fn bias_gradients_sum_each_row_in_column_order_past_a_block() {
-        // 64 rows fill one register block exactly, 100 leave a remainder, 3 have no block.
+        // 64 rows fill one register block exactly; 75 take one of each size (64, 8, 2, 1); an
+        // output layer's one or two rows, and 3, 100 and 130, leave remainders.
         let mut rng = seeded_rng(6);
-        for rows in [3, 64, 100, 130] {
+        for rows in [1, 2, 3, 64, 75, 100, 130] {
             let columns = 37;
             let matrix: Vec<f32> = (0..rows * columns)
                 .map(|_| StandardNormal.sample(&mut rng))

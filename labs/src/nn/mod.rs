@@ -3,6 +3,7 @@
 
 pub mod adam;
 pub mod categorical;
+pub(crate) mod exp_ln;
 pub mod fma_tiles;
 pub mod grad_clip;
 pub mod linalg;
@@ -68,6 +69,10 @@ pub trait Float:
     fn as_f64(self) -> f64;
     /// The hyperbolic tangent of every entry; f32 uses a vectorised rational approximation.
     fn tanh_in_place(values: &mut [Self]);
+    /// e^x of every entry; f32 uses `exp_ln`'s vectorised polynomial, f64 libm.
+    fn exp_in_place(values: &mut [Self]);
+    /// ln x of every entry; f32 uses `exp_ln`'s vectorised polynomial, f64 libm.
+    fn ln_in_place(values: &mut [Self]);
     /// `c = alpha * a * b + beta * c` with explicit strides (see `linalg::gemm`).
     #[allow(clippy::too_many_arguments)]
     fn raw_gemm(
@@ -114,7 +119,7 @@ pub trait Float:
 }
 
 macro_rules! impl_float {
-    ($t:ty, $gemm:path, $tanh:path $(, $override:item)*) => {
+    ($t:ty, $gemm:path, $tanh:path, $exp:path, $ln:path $(, $override:item)*) => {
         impl Float for $t {
             #[inline]
             fn of_f64(x: f64) -> Self {
@@ -126,6 +131,12 @@ macro_rules! impl_float {
             }
             fn tanh_in_place(values: &mut [Self]) {
                 $tanh(values)
+            }
+            fn exp_in_place(values: &mut [Self]) {
+                $exp(values)
+            }
+            fn ln_in_place(values: &mut [Self]) {
+                $ln(values)
             }
             fn raw_gemm(
                 m: usize,
@@ -172,6 +183,8 @@ impl_float!(
     f32,
     faer_sgemm,
     tanh_f32,
+    exp_ln::exp_in_place_f32,
+    exp_ln::ln_in_place_f32,
     fn fma_tiles(
         shape: (usize, usize, usize),
         a: fma_tiles::Strided<f32>,
@@ -193,10 +206,18 @@ impl_float!(
         fma_tiles::multiply_times_tanh_derivative(shape, a, b, h, c, row_sums)
     }
 );
-impl_float!(f64, faer_dgemm, tanh_f64);
+impl_float!(f64, faer_dgemm, tanh_f64, exp_f64, ln_f64);
 
 fn tanh_f64(values: &mut [f64]) {
     values.iter_mut().for_each(|v| *v = v.tanh());
+}
+
+fn exp_f64(values: &mut [f64]) {
+    values.iter_mut().for_each(|v| *v = v.exp());
+}
+
+fn ln_f64(values: &mut [f64]) {
+    values.iter_mut().for_each(|v| *v = v.ln());
 }
 
 /// Defines a function whose body is compiled three times, for baseline x86-64, for AVX2 with

@@ -40,7 +40,33 @@ pub fn policy_loss_and_grad(
     learner.policy.forward(&mb.obs, m, &mut learner.policy_tape);
     categorical::log_softmax(learner.policy_tape.output(), a, &mut mb.log_probs);
     categorical::probabilities_into(&mb.log_probs, &mut mb.probs);
+    mb.take_ratios(a);
     mb.d_logits.fill(0.0);
+    // CartPole's two actions and a gridworld's four as constants, so that each sample's loops
+    // over its actions unroll (the same operations).
+    let stats = match a {
+        2 => surrogate_and_logit_grads(mb, 2, surrogate, ent_coef),
+        4 => surrogate_and_logit_grads(mb, 4, surrogate, ent_coef),
+        _ => surrogate_and_logit_grads(mb, a, surrogate, ent_coef),
+    };
+    learner.policy.backward(
+        &mut learner.policy_tape,
+        &mb.d_logits,
+        &mut learner.policy_grad,
+    );
+    stats
+}
+
+/// The surrogate's statistics over the minibatch, and the gradient of
+/// `-surrogate - ent_coef * entropy` with respect to the logits, written into `mb.d_logits`.
+#[inline(always)]
+fn surrogate_and_logit_grads(
+    mb: &mut Minibatch,
+    a: usize,
+    surrogate: Surrogate,
+    ent_coef: f64,
+) -> PolicyStats {
+    let m = mb.size;
     let scale = 1.0 / m as f64;
     let mut stats = PolicyStats::default();
     for i in 0..m {
@@ -48,8 +74,7 @@ pub fn policy_loss_and_grad(
         let (lp, probs) = (&mb.log_probs[state.clone()], &mb.probs[state.clone()]);
         let (old, old_probs) = (&mb.old_log_probs[state.clone()], &mb.old_probs[state]);
         let action = mb.actions[i];
-        let log_ratio = f64::from(lp[action] - mb.old_log_prob_taken[i]);
-        let ratio = log_ratio.exp();
+        let (log_ratio, ratio) = (mb.log_ratios[i], mb.ratios[i]);
         let advantage = f64::from(mb.advantages[i]);
         // d(-surrogate_i)/d log pi(a_i|s_i) = -r A where the unclipped term is the one in force.
         let (objective, d_log_prob) = match surrogate {
@@ -87,11 +112,6 @@ pub fn policy_loss_and_grad(
         stats.kl += kl * scale;
     }
     stats.clip_fraction *= scale;
-    learner.policy.backward(
-        &mut learner.policy_tape,
-        &mb.d_logits,
-        &mut learner.policy_grad,
-    );
     stats
 }
 

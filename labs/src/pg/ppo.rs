@@ -25,13 +25,28 @@ pub fn update(
         _ => None,
     };
     let target_kl = params.find("target_kl").unwrap_or(0.0);
+    let (size, normalise) = (params.usize("minibatch_size"), params.flag("norm_adv"));
+    // A minibatch of the whole rollout holds the same samples every epoch, and their order
+    // changes only the rounding of its sums: it is gathered once, in the rollout's order, and
+    // not shuffled (the zoo's CartPole configuration, 256 samples a rollout and a minibatch).
+    let whole_rollout = size >= rollout.len();
+    if whole_rollout {
+        let all: Vec<usize> = (0..rollout.len()).collect();
+        minibatch.gather(rollout, &all, normalise);
+    }
     let mut stats = UpdateStats::default();
     let mut steps = 0;
     'epochs: for _ in 0..params.usize("epochs") {
-        for indices in
-            shuffled_minibatches(rollout.len(), params.usize("minibatch_size"), context.rng)
-        {
-            minibatch.gather(rollout, &indices, params.flag("norm_adv"));
+        let minibatches: Vec<Option<Vec<usize>>> = if whole_rollout {
+            vec![None]
+        } else {
+            let shuffled = shuffled_minibatches(rollout.len(), size, context.rng);
+            shuffled.into_iter().map(Some).collect()
+        };
+        for indices in minibatches {
+            if let Some(indices) = indices {
+                minibatch.gather(rollout, &indices, normalise);
+            }
             let policy = policy_loss_and_grad(learner, minibatch, surrogate, context.ent_coef);
             // Stable-Baselines3's early stop: check the KL before stepping further away.
             if target_kl > 0.0 && policy.approx_kl > 1.5 * target_kl {

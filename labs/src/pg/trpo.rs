@@ -183,11 +183,11 @@ fn objective_and_kl(learner: &mut Learner, mb: &mut Minibatch, ent_coef: f64) ->
     let (m, a) = (mb.size, learner.n_actions);
     learner.log_probs(&mb.obs, m, &mut mb.log_probs);
     categorical::probabilities_into(&mb.log_probs, &mut mb.probs);
+    mb.take_ratios(a);
     let (mut surrogate, mut entropy) = (0.0, 0.0);
     for i in 0..m {
         let state = i * a..(i + 1) * a;
-        let ratio = f64::from(mb.log_probs[i * a + mb.actions[i]] - mb.old_log_prob_taken[i]).exp();
-        surrogate += ratio * f64::from(mb.advantages[i]);
+        surrogate += mb.ratios[i] * f64::from(mb.advantages[i]);
         entropy += f64::from(categorical::entropy(
             &mb.log_probs[state.clone()],
             &mb.probs[state],

@@ -586,9 +586,9 @@ mod dot_products {
             }
             first += COLUMNS;
         }
-        for j in first..n {
+        for (j, entry) in c.iter_mut().enumerate().take(n).skip(first) {
             let [sum] = unsafe { dots::<1>(row, [column(j)]) };
-            c[j] = start.added_to(sum, 0, c[j]);
+            *entry = start.added_to(sum, 0, *entry);
         }
     }
 

@@ -1263,7 +1263,9 @@ fn bench_names_the_processor_and_each_kernels_instruction_set() {
         gemm
     };
     assert_eq!(kernels["matrix_products"], tiles);
-    assert_eq!(kernels["thin_products"], gemm);
+    // The output layers' own AVX2 kernels where there are AVX2 and FMA, gemm's elsewhere.
+    let thin = if fma { "avx2" } else { gemm };
+    assert_eq!(kernels["thin_products"], thin);
     let soft = if avx512 {
         "avx512"
     } else if fma {

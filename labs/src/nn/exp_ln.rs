@@ -14,45 +14,35 @@ const LN_2_LOW: f32 = -2.121_944_4e-4;
 const LN_2_HIGH_F64: f64 = 6.931_471_803_691_238e-1;
 const LN_2_LOW_F64: f64 = 1.908_214_929_270_587_7e-10;
 
-/// 1.5 * 2^23: y + this rounds y (|y| < 2^22) to an integer, held in the sum's low bits.
-const ROUNDING_F32: f32 = 12_582_912.0;
-/// 1.5 * 2^52, the same for doubles.
-const ROUNDING_F64: f64 = 6_755_399_441_055_744.0;
+/// For one float width: x rounded to the nearest integer n, as a float and as an integer (for
+/// |x| below a quarter of 2^mantissa bits: y + 1.5 * 2^mantissa bits rounds y and holds n in the
+/// sum's low bits), and 2^n as two factors of at most the square root of the largest power, so
+/// that a result from the smallest subnormal to the largest float, multiplied by both in turn,
+/// rounds once.
+macro_rules! integer_parts {
+    ($width:ident, $float:ty, $int:ty, $bits:ty, $mantissa_bits:literal, $bias:literal) => {
+        mod $width {
+            const ROUNDING: $float = 1.5 * (1u64 << $mantissa_bits) as $float;
 
-/// x rounded to the nearest integer n, as a float and as an integer (|x| < 2^22).
-#[inline(always)]
-fn nearest_integer(x: f32) -> (f32, i32) {
-    let shifted = x + ROUNDING_F32;
-    let n = shifted - ROUNDING_F32;
-    let bits = shifted.to_bits() as i32 - ROUNDING_F32.to_bits() as i32;
-    (n, bits)
-}
+            #[inline(always)]
+            pub(super) fn nearest_integer(x: $float) -> ($float, $int) {
+                let shifted = x + ROUNDING;
+                let n = shifted - ROUNDING;
+                (n, shifted.to_bits() as $int - ROUNDING.to_bits() as $int)
+            }
 
-/// The same for doubles (|x| < 2^51).
-#[inline(always)]
-fn nearest_integer_f64(x: f64) -> (f64, i64) {
-    let shifted = x + ROUNDING_F64;
-    let n = shifted - ROUNDING_F64;
-    let bits = shifted.to_bits() as i64 - ROUNDING_F64.to_bits() as i64;
-    (n, bits)
+            #[inline(always)]
+            pub(super) fn two_to_the(n: $int) -> ($float, $float) {
+                let half = n >> 1;
+                let factor =
+                    |e: $int| <$float>::from_bits(((e + $bias) as $bits) << $mantissa_bits);
+                (factor(half), factor(n - half))
+            }
+        }
+    };
 }
-
-/// 2^n for a float, in two factors of at most 2^64 each so that a result from 2^-149 to the
-/// largest float, multiplied by both in turn, rounds once (n in [-252, 254]).
-#[inline(always)]
-fn two_to_the(n: i32) -> (f32, f32) {
-    let half = n >> 1;
-    let factor = |e: i32| f32::from_bits(((e + 127) as u32) << 23);
-    (factor(half), factor(n - half))
-}
-
-/// The same for doubles (n in [-2044, 2046]).
-#[inline(always)]
-fn two_to_the_f64(n: i64) -> (f64, f64) {
-    let half = n >> 1;
-    let factor = |e: i64| f64::from_bits(((e + 1023) as u64) << 52);
-    (factor(half), factor(n - half))
-}
+integer_parts!(single, f32, i32, u32, 23, 127);
+integer_parts!(double, f64, i64, u64, 52, 1023);
 
 /// e^x within a float32 ulp: x = n ln 2 + r with |r| <= ln 2 / 2, e^r by Cephes' expf
 /// polynomial, times 2^n. Below -104 it is 0 and above 89 infinite, as e^x rounds there; NaN
@@ -60,7 +50,7 @@ fn two_to_the_f64(n: i64) -> (f64, f64) {
 #[inline(always)]
 pub(crate) fn exp_f32(x: f32) -> f32 {
     let x = x.clamp(-104.0, 89.0);
-    let (n, n_bits) = nearest_integer(x * std::f32::consts::LOG2_E);
+    let (n, n_bits) = single::nearest_integer(x * std::f32::consts::LOG2_E);
     let r = n.mul_add(-LN_2_LOW, n.mul_add(-LN_2_HIGH, x));
     let p = r.mul_add(1.987_569_1e-4, 1.398_199_9e-3);
     let p = p.mul_add(r, 8.333_452e-3);
@@ -69,7 +59,7 @@ pub(crate) fn exp_f32(x: f32) -> f32 {
     let p = p.mul_add(r, 0.5);
     // 1 + r (1 + r p): the last step's rounding is the only one at the result's scale.
     let exp_r = p.mul_add(r, 1.0).mul_add(r, 1.0);
-    let (low, high) = two_to_the(n_bits);
+    let (low, high) = single::two_to_the(n_bits);
     exp_r * low * high
 }
 
@@ -117,7 +107,7 @@ pub(crate) fn ln_f32(x: f32) -> f32 {
 #[inline(always)]
 pub(crate) fn exp_f64(x: f64) -> f64 {
     let x = x.clamp(-746.0, 710.0);
-    let (n, n_bits) = nearest_integer_f64(x * std::f64::consts::LOG2_E);
+    let (n, n_bits) = double::nearest_integer(x * std::f64::consts::LOG2_E);
     let r = n.mul_add(-LN_2_LOW_F64, n.mul_add(-LN_2_HIGH_F64, x));
     let mut p: f64 = 1.0 / 6_227_020_800.0;
     for factorial in [
@@ -136,7 +126,7 @@ pub(crate) fn exp_f64(x: f64) -> f64 {
         p = p.mul_add(r, 1.0 / factorial);
     }
     let exp_r = p.mul_add(r, 1.0).mul_add(r, 1.0);
-    let (low, high) = two_to_the_f64(n_bits);
+    let (low, high) = double::two_to_the(n_bits);
     exp_r * low * high
 }
 
@@ -236,30 +226,28 @@ mod tests {
         assert!(exp_f64(f64::NAN).is_nan());
     }
 
+    /// Runs `in_place` on `xs` and checks each entry against `scalar`, bit for bit.
+    fn assert_loop_matches<T: Copy + std::fmt::Debug>(
+        in_place: fn(&mut [T]),
+        scalar: fn(T) -> T,
+        bits: fn(T) -> u64,
+        xs: &[T],
+    ) {
+        let mut values = xs.to_vec();
+        in_place(&mut values);
+        for (&got, &x) in values.iter().zip(xs) {
+            assert_eq!(bits(got), bits(scalar(x)), "at {x:?}");
+        }
+    }
+
     #[test]
     fn the_vectorised_loops_give_the_same_bits_as_the_scalar_functions() {
         let xs: Vec<f32> = (0..1003).map(|i| (i as f32 - 500.0) * 0.173).collect();
-        let mut exps = xs.clone();
-        exp_in_place_f32(&mut exps);
-        assert!(
-            exps.iter()
-                .zip(&xs)
-                .all(|(&e, &x)| e.to_bits() == exp_f32(x).to_bits())
-        );
-        let mut lns = exps.clone();
-        ln_in_place_f32(&mut lns);
-        assert!(
-            lns.iter()
-                .zip(&exps)
-                .all(|(&l, &e)| l.to_bits() == ln_f32(e).to_bits())
-        );
+        let float_bits = |v: f32| u64::from(v.to_bits());
+        assert_loop_matches(exp_in_place_f32, exp_f32, float_bits, &xs);
+        let positive: Vec<f32> = xs.iter().map(|&x| exp_f32(x)).collect();
+        assert_loop_matches(ln_in_place_f32, ln_f32, float_bits, &positive);
         let doubles: Vec<f64> = xs.iter().map(|&x| f64::from(x) * 3.7).collect();
-        let mut exps = doubles.clone();
-        exp_in_place_f64(&mut exps);
-        assert!(
-            exps.iter()
-                .zip(&doubles)
-                .all(|(&e, &x)| e.to_bits() == exp_f64(x).to_bits())
-        );
+        assert_loop_matches(exp_in_place_f64, exp_f64, f64::to_bits, &doubles);
     }
 }

@@ -193,10 +193,10 @@ pub fn multiply_times_tanh_derivative(
 /// column-major order, eight rows at a time: eight depths of them loaded as vectors and
 /// transposed in registers, so that every read and write of a whole block is a run of eight
 /// entries (W^T dZ of 64 x 64 by 64 x 256 took 25.3 us with an entry-by-entry copy, 23.4 us
-/// with this one). Two such blocks of rows are stored together, so that each column's
-/// cache line of 16 entries is written whole before the next: a copy's columns lie a column
-/// length apart, as few sets of the L1 cache as a 256 x 64 copy's 1 KiB apart keep
-/// only 32 of their lines between two passes.
+/// with this one). Two such blocks of rows are stored together, so that each column's cache
+/// line of 16 entries is written whole at once: the columns of a 256 x 64 copy lie 1 KiB apart
+/// and fall in 4 of the L1 cache's sets, which keep only 32 of their lines from one pass over
+/// the rows to the next.
 ///
 /// SAFETY: m is a multiple of eight and the processor has AVX2 (as the tiles that read the
 /// copy need).
@@ -316,7 +316,8 @@ impl Product<'_> {
     /// that a tile's depths need more lines than the L1 cache's sets they fall in hold: a
     /// weight gradient dZ H^T, whose b is the layer's inputs transposed. A 32 KiB 8-way L1
     /// holds only 8 KiB of rows 256 bytes apart; dZ H^T of 64 x 256 by 256 x 64 took 29.2-31.0
-    /// us reading H in place and 22.8-23.3 us on a column-major copy (Zen 3).
+    /// us reading H in place and 25.2-25.5 us copying it first (22.8-23.3 of them the product;
+    /// Zen 3).
     fn reads_b_better_copied(&self) -> bool {
         const LINE_ENTRIES: usize = 16;
         const DEPTH: usize = 128;
@@ -983,7 +984,7 @@ mod tests {
             let total = (halves[0] + halves[2]) + (halves[1] + halves[3]);
             (whole..row.len()).fold(total, |sum, d| row[d].mul_add(column[d], sum)) + start
         };
-        // A value head on a minibatch (four columns at a time) and on a rollout's eight
+        // A value head on a minibatch (eight columns at a time) and on a rollout's eight
         // environments, columns left over, depths left over, and a depth of less than a vector.
         for (k, n) in [(64, 256), (64, 8), (13, 53), (5, 9)] {
             let (a_data, b_data) = (numbers(k, 1), numbers(k * n, 2));

@@ -257,10 +257,11 @@ fn takes_blocked_kernels<T>(a: &MatRef<T>, b: &MatRef<T>, m: usize, n: usize) ->
 }
 
 /// Whether the tiles may take this product: where gemm would sum it in its blocked kernels'
-/// order, which they share, and a single row (a value head), whose sums gemm's matrix-vector
-/// path orders its own way: the tiles' own order there is the same on every processor with
-/// FMA (a third of gemm's time on 1 x 64 by 64 x 256, the forward pass and the weight
-/// gradient of a value head), and gemm keeps such a row only where there are no tiles.
+/// order, which they share, and a single row (a value head), which gemm sums on its
+/// matrix-vector path in an order of its own. This crate's kernels for one row (the tiles run
+/// transposed, `fma_tiles::dot_products`) sum in theirs, the same on every processor with AVX2
+/// and FMA, and gemm keeps such a row only where they do not run: a value head's weight
+/// gradient took 0.82 us on them where gemm took 1.36, its forward pass about gemm's 1.7 us.
 fn tiles_may_take<T>(a: &MatRef<T>, b: &MatRef<T>, m: usize, n: usize) -> bool {
     m == 1 || takes_blocked_kernels(a, b, m, n)
 }

@@ -1,9 +1,9 @@
 //! e^x and ln x without libm: the categorical head takes an exponential and a logarithm for
 //! every log-softmax, an exponential for every probability and one for every PPO ratio, and
-//! libm's expf, logf and exp take a call each, one entry at a time (6.4% of a PPO run on
-//! CartPole). These are Cody and Waite's reductions and Cephes' polynomials in fused
-//! multiply-adds, without branches, so that loops over a minibatch vectorise in
-//! `vectorized_fn!`'s forms; every form computes the same bits.
+//! libm's expf, logf and exp take a call each, one entry at a time (3.5% of a PPO run on
+//! CartPole; 0.8% as these loops). These are Cody and Waite's reductions and Cephes'
+//! polynomials in fused multiply-adds, without branches, so that loops over a minibatch
+//! vectorise in `vectorized_fn!`'s forms; every form computes the same bits.
 
 use super::vectorized_fn;
 

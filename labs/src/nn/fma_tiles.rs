@@ -107,9 +107,9 @@ pub fn multiply(
     if store == Store::Tanh {
         return false;
     }
-    if m == 1 && b.row_stride == 1 && crate::kernels::has_avx2_fma() {
-        // SAFETY: the operands fit (checked above); the processor has AVX2 and FMA, and b is
-        // column-major, as just checked.
+    if m == 1 && a.column_stride == 1 && b.row_stride == 1 && crate::kernels::has_avx2_fma() {
+        // SAFETY: the operands fit (checked above); the processor has AVX2 and FMA, a's row is
+        // contiguous and b column-major, as just checked.
         #[cfg(target_arch = "x86_64")]
         unsafe {
             dot_products::multiply((k, n), a, b, start, c)
@@ -559,8 +559,8 @@ mod dot_products {
     const LANES: usize = 8;
     const COLUMNS: usize = 8;
 
-    /// SAFETY: a holds 1 x k entries at its strides, b k x n column-major, c n entries (and a
-    /// start per row 1); the processor has AVX2 and FMA.
+    /// SAFETY: a holds its 1 x k entries contiguously, b k x n column-major, c n entries (and
+    /// a start per row 1); the processor has AVX2 and FMA.
     #[target_feature(enable = "avx2,fma")]
     pub unsafe fn multiply(
         (k, n): (usize, usize),
@@ -569,15 +569,7 @@ mod dot_products {
         start: Start<f32>,
         c: &mut [f32],
     ) {
-        let copied: Vec<f32>;
-        let row = if a.column_stride == 1 {
-            &a.data[..k]
-        } else {
-            copied = (0..k)
-                .map(|depth| a.data[depth * a.column_stride])
-                .collect();
-            &copied
-        };
+        let row = &a.data[..k];
         let column = |j: usize| &b.data[j * b.column_stride..][..k];
         let mut first = 0;
         while first + COLUMNS <= n {

@@ -194,9 +194,8 @@ pub fn multiply_times_tanh_derivative(
 /// transposed in registers, so that every read and write of a whole block is a run of eight
 /// entries (W^T dZ of 64 x 64 by 64 x 256 took 25.3 us with an entry-by-entry copy, 23.4 us
 /// with this one). Two such blocks of rows are stored together, so that each column's cache
-/// line of 16 entries is written whole at once: the columns of a 256 x 64 copy lie 1 KiB apart
-/// and fall in 4 of the L1 cache's sets, which keep only 32 of their lines from one pass over
-/// the rows to the next.
+/// line of 16 entries is written whole at once (a 64 x 64 copy took 0.38 us, and 0.8 us a
+/// block of eight at a time).
 ///
 /// SAFETY: m is a multiple of eight and the processor has AVX2 (as the tiles that read the
 /// copy need).
@@ -241,8 +240,9 @@ unsafe fn copy_row_major_to_column_major(
 thread_local! {
     /// A transposed `a`, copied column-major for the tiles to read down its columns.
     static COLUMN_MAJOR_COPY: RefCell<Scratch<f32>> = const { RefCell::new(Scratch::new()) };
-    /// A row-major `b`, copied column-major for the tiles to read down its columns.
-    static COLUMN_MAJOR_B: RefCell<Scratch<f32>> = const { RefCell::new(Scratch::new()) };
+    /// The entries of `c` that a product summed in depth blocks adds to: c holds the partial
+    /// sums between blocks.
+    static EXISTING_START: RefCell<Scratch<f32>> = const { RefCell::new(Scratch::new()) };
     /// c^T, for a product run transposed.
     static TRANSPOSED_PRODUCT: RefCell<Scratch<f32>> = const { RefCell::new(Scratch::new()) };
 }
@@ -282,54 +282,9 @@ impl Epilogue {
 }
 
 impl Product<'_> {
-    /// Runs the product with `b` copied into column-major order first where reading it in
-    /// place would evict itself from the L1 cache (see `reads_b_better_copied`), and `a` read
-    /// in place if it is column-major and copied first if it is row-major; false, and nothing
-    /// run, if `a` is neither.
-    fn run_on_any(&self, path: SimdPath, a: Strided<f32>, c: &mut [f32]) -> bool {
-        if !self.reads_b_better_copied() {
-            return self.run_on_any_a(path, a, c);
-        }
-        COLUMN_MAJOR_B.with_borrow_mut(|buffer| {
-            let copy = buffer.get_mut(self.k * self.n);
-            // SAFETY: `reads_b_better_copied` checked that k is a multiple of eight, and
-            // `path_for_rows` that the processor has AVX2.
-            #[cfg(target_arch = "x86_64")]
-            unsafe {
-                copy_row_major_to_column_major(
-                    self.b.data,
-                    self.b.row_stride,
-                    (self.k, self.n),
-                    copy,
-                )
-            };
-            let b = Strided {
-                data: copy,
-                row_stride: 1,
-                column_stride: self.k,
-            };
-            Product { b, ..*self }.run_on_any_a(path, a, c)
-        })
-    }
-
-    /// Whether `b` is row-major with each depth's row on cache lines of its own and deep enough
-    /// that a tile's depths need more lines than the L1 cache's sets they fall in hold: a
-    /// weight gradient dZ H^T, whose b is the layer's inputs transposed. A 32 KiB 8-way L1
-    /// holds only 8 KiB of rows 256 bytes apart; dZ H^T of 64 x 256 by 256 x 64 took 29.2-31.0
-    /// us reading H in place and 25.2-25.5 us copying it first (22.8-23.3 of them the product;
-    /// Zen 3).
-    fn reads_b_better_copied(&self) -> bool {
-        const LINE_ENTRIES: usize = 16;
-        const DEPTH: usize = 128;
-        self.b.column_stride == 1
-            && self.b.row_stride >= LINE_ENTRIES
-            && self.k >= DEPTH
-            && self.k.is_multiple_of(8)
-    }
-
     /// Runs the product with `a` read in place if it is column-major and copied first if it
     /// is row-major; false, and nothing run, if it is neither.
-    fn run_on_any_a(&self, path: SimdPath, a: Strided<f32>, c: &mut [f32]) -> bool {
+    fn run_on_any(&self, path: SimdPath, a: Strided<f32>, c: &mut [f32]) -> bool {
         if a.is_column_major(self.m) {
             self.run(path, a.data, c);
         } else if a.column_stride == 1 {
@@ -349,42 +304,100 @@ impl Product<'_> {
         true
     }
 
-    /// Runs the product with `a` column-major `m x k`.
+    /// Runs the product with `a` column-major `m x k`, in blocks of depth where `b` is a deep
+    /// row-major matrix (see `sums_in_depth_blocks`): c holds each entry's chain of
+    /// multiply-adds between blocks, so the sums are those of one pass. A start of c as it is
+    /// is read from a copy, since the partial sums overwrite it.
     fn run(&self, path: SimdPath, a: &[f32], c: &mut [f32]) {
         debug_assert!(a.len() >= self.m * self.k);
+        let depth_block = if self.sums_in_depth_blocks() {
+            DEPTH_BLOCK
+        } else {
+            self.k
+        };
+        let start = match self.start {
+            Start::Zero => None,
+            Start::PerRow(values) => Some((values.as_ptr(), 0)),
+            Start::Existing if depth_block < self.k => {
+                return EXISTING_START.with_borrow_mut(|buffer| {
+                    let existing = buffer.get_mut(c.len());
+                    existing.copy_from_slice(c);
+                    let start = Some((existing.as_ptr(), self.m));
+                    self.run_blocks(path, a, (depth_block, start), c);
+                });
+            }
+            Start::Existing => Some((c.as_ptr(), self.m)),
+        };
+        self.run_blocks(path, a, (depth_block, start), c);
+    }
+
+    /// Runs the product in blocks of `depth_block` depths, each entry of c added at the end
+    /// to the entry at `start` (a pointer to row 0 of column 0 and a column stride), if any.
+    fn run_blocks(
+        &self,
+        path: SimdPath,
+        a: &[f32],
+        (depth_block, start): (usize, Option<(*const f32, usize)>),
+        c: &mut [f32],
+    ) {
         let c = c.as_mut_ptr();
-        let operands = Operands {
+        let whole = Operands {
             m: self.m,
             k: self.k,
             a: a.as_ptr(),
             b: self.b.data.as_ptr(),
             rsb: self.b.row_stride,
             csb: self.b.column_stride,
-            start: match self.start {
-                Start::Zero => None,
-                Start::Existing => Some((c.cast_const(), self.m)),
-                Start::PerRow(values) => Some((values.as_ptr(), 0)),
-            },
+            start,
             epilogue: self.epilogue,
+            from_partial_sums: false,
+            to_partial_sums: false,
             c,
         };
-        // SAFETY: `multiply` checked that `a` is column-major `m x k`, that `b`'s strides stay
-        // inside it for `k x n` entries, that `c` (and h, if any) holds `m x n` and a start per
-        // row m entries;
-        // `path_for_rows` checked that the processor has the tile's instructions and that m is
-        // whole vectors of it.
-        #[cfg(target_arch = "x86_64")]
-        unsafe {
-            match path {
-                SimdPath::Avx512 => avx512::multiply(self.n, operands),
-                SimdPath::Avx2 => avx2::multiply(self.n, operands),
-                _ => unreachable!("no tiles for {path:?}"),
+        for first in (0..self.k).step_by(depth_block) {
+            let depths = depth_block.min(self.k - first);
+            let operands = Operands {
+                k: depths,
+                a: whole.a.wrapping_add(first * self.m),
+                b: whole.b.wrapping_add(first * whole.rsb),
+                from_partial_sums: first > 0,
+                to_partial_sums: first + depths < self.k,
+                ..whole
+            };
+            // SAFETY: `multiply` checked that `a` is column-major `m x k`, that `b`'s strides
+            // stay inside it for `k x n` entries (so for this block's depths from `first`),
+            // that `c` (and h, if any) holds `m x n` and a start per row m entries, as does
+            // the copy of c that `start` may point to; `path_for_rows` checked that the processor has the
+            // tile's instructions and that m is whole vectors of it.
+            #[cfg(target_arch = "x86_64")]
+            unsafe {
+                match path {
+                    SimdPath::Avx512 => avx512::multiply(self.n, operands),
+                    SimdPath::Avx2 => avx2::multiply(self.n, operands),
+                    _ => unreachable!("no tiles for {path:?}"),
+                }
             }
+            #[cfg(not(target_arch = "x86_64"))]
+            unreachable!("no tiles for {path:?} off x86-64");
         }
-        #[cfg(not(target_arch = "x86_64"))]
-        unreachable!("no tiles for {path:?} off x86-64");
+    }
+
+    /// Whether `b` is row-major with each depth's row on cache lines of its own and deep enough
+    /// that a tile's depths need more lines than the L1 cache's sets they fall in hold: a
+    /// weight gradient dZ H^T, whose b is the layer's inputs transposed (and whose a, dZ, lies
+    /// the same way). A 32 KiB 8-way L1 holds only 8 KiB of rows 256 bytes apart; in blocks of
+    /// `DEPTH_BLOCK` depths each block's rows of a and b stay in it for every tile.
+    fn sums_in_depth_blocks(&self) -> bool {
+        const LINE_ENTRIES: usize = 16;
+        self.b.column_stride == 1 && self.b.row_stride >= LINE_ENTRIES && self.k > DEPTH_BLOCK
     }
 }
+
+/// The depths of a block of `sums_in_depth_blocks`: 64 rows of a and 64 columns of b take
+/// 16 KiB each. dZ H^T of 64 x 256 by 256 x 64 on a Zen 3 took 29.2-31.0 us in one pass,
+/// 24.4-26.7 us copying b column-major first, and 22.3-23.0 us in blocks of 64 depths (blocks
+/// of 16 25.1-25.7 us, of 32 23.3-23.6, of 128 22.2-24.7).
+const DEPTH_BLOCK: usize = 64;
 
 /// A product's operands as the tiles read them: `a` column-major `m x k`, `b` at strides
 /// (`rsb`, `csb`), `c` column-major with `m` rows, and where each entry of `c` starts from (a
@@ -400,6 +413,11 @@ struct Operands {
     csb: usize,
     start: Option<(*const f32, usize)>,
     epilogue: Epilogue,
+    /// The sums go on from the partial sums c holds (a depth block after the first).
+    from_partial_sums: bool,
+    /// The sums are stored as they are, without the start or the epilogue, for the next
+    /// depth block to go on from.
+    to_partial_sums: bool,
     c: *mut f32,
 }
 
@@ -718,8 +736,15 @@ macro_rules! fma_tiles {
             #[target_feature(enable = $features)]
             unsafe fn tile<const V: usize, const N: usize>(operands: Operands) {
                 use super::{Epilogue, Store};
-                let Operands { m, k, a, b, rsb, csb, start, epilogue, c } = operands;
+                let Operands { m, k, a, b, rsb, csb, start, epilogue, c, .. } = operands;
                 let mut sums = [[$zero(); V]; N];
+                if operands.from_partial_sums {
+                    for (column, sum) in sums.iter_mut().enumerate() {
+                        for (v, s) in sum.iter_mut().enumerate() {
+                            *s = unsafe { $load(c.add(column * m + v * $lanes)) };
+                        }
+                    }
+                }
                 for depth in 0..k {
                     let a_column = unsafe { a.add(depth * m) };
                     let b_row = unsafe { b.add(depth * rsb) };
@@ -731,6 +756,14 @@ macro_rules! fma_tiles {
                             *s = $fma(a_v, b_entry, *s);
                         }
                     }
+                }
+                if operands.to_partial_sums {
+                    for (column, sum) in sums.iter().enumerate() {
+                        for (v, &s) in sum.iter().enumerate() {
+                            unsafe { $store(c.add(column * m + v * $lanes), s) };
+                        }
+                    }
+                    return;
                 }
                 // The tiles run a row's columns in order, so each row's sum adds them in order.
                 let mut totals = match epilogue {
@@ -936,13 +969,13 @@ mod tests {
     }
 
     #[test]
-    fn a_deep_row_major_b_copied_column_major_gives_the_same_sums() {
+    fn a_deep_row_major_b_summed_in_depth_blocks_gives_the_same_sums() {
         if path_for_rows(8).is_none() {
             return;
         }
-        // A hidden layer's weight gradient dZ H^T (64 units, a minibatch of 256), a depth that
-        // is not whole lines of 16, columns that leave a remainder of eight, and a b whose rows
-        // lie further apart than its columns (a window of a wider matrix).
+        // A hidden layer's weight gradient dZ H^T (64 units, a minibatch of 256: four whole
+        // blocks), a depth that leaves a short last block, two blocks, and a b whose rows lie
+        // further apart than its columns (a window of a wider matrix).
         for (m, k, n, row_stride) in [(64, 256, 64, 64), (16, 136, 70, 70), (8, 128, 16, 21)] {
             let (a_data, b_data) = (numbers(m * k, 1), numbers(k * row_stride, 2));
             let b = Strided {
@@ -1031,14 +1064,21 @@ mod tests {
             return;
         }
         // W^T dZ into a hidden layer of 8 or 64 units (W^T read row-major, as the backward
-        // pass does, and column-major); h within (-1, 1) like a tanh layer's outputs.
-        for (m, k, n) in [(64, 64, 256), (8, 2, 13), (64, 3, 7)] {
+        // pass does, and column-major), and a deep row-major b, summed in depth blocks; h
+        // within (-1, 1) like a tanh layer's outputs.
+        for (m, k, n, b_rows_apart) in [
+            (64, 64, 256, false),
+            (8, 2, 13, false),
+            (64, 3, 7, false),
+            (16, 150, 20, true),
+        ] {
             let (a_data, b_data) = (numbers(m * k, 1), numbers(k * n, 2));
             let h: Vec<f32> = numbers(m * n, 3).iter().map(|x| x / 8.0).collect();
+            let (row_stride, column_stride) = if b_rows_apart { (n, 1) } else { (1, k) };
             let b = Strided {
                 data: &b_data,
-                row_stride: 1,
-                column_stride: k,
+                row_stride,
+                column_stride,
             };
             for (row_stride, column_stride) in [(k, 1), (1, m)] {
                 let a = Strided {
@@ -1083,18 +1123,26 @@ mod tests {
         if path_for_rows(8).is_none() {
             return;
         }
-        // A hidden layer's outputs on a minibatch, the input layer's, and edge tiles; a scaled
-        // by 1/8k and the bias by 1/8 so that most pre-activations are where tanh is not flat.
-        for (m, k, n) in [(64, 64, 256), (64, 4, 256), (16, 3, 7), (8, 1, 8)] {
+        // A hidden layer's outputs on a minibatch, the input layer's, edge tiles, and a deep
+        // row-major b, summed in depth blocks; a scaled by 1/8k and the bias by 1/8 so that
+        // most pre-activations are where tanh is not flat.
+        for (m, k, n, b_rows_apart) in [
+            (64, 64, 256, false),
+            (64, 4, 256, false),
+            (16, 3, 7, false),
+            (8, 1, 8, false),
+            (16, 150, 20, true),
+        ] {
             let scaled = |len, seed, by: usize| -> Vec<f32> {
                 numbers(len, seed).iter().map(|x| x / by as f32).collect()
             };
             let (a_data, b_data, bias) =
                 (scaled(m * k, 1, 8 * k), numbers(k * n, 2), scaled(m, 4, 8));
+            let (row_stride, column_stride) = if b_rows_apart { (n, 1) } else { (1, k) };
             let b = Strided {
                 data: &b_data,
-                row_stride: 1,
-                column_stride: k,
+                row_stride,
+                column_stride,
             };
             for a in both_layouts(&a_data, (m, k)) {
                 let mut c = vec![f32::NAN; m * n];

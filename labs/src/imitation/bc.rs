@@ -369,11 +369,9 @@ impl MlpClone {
             }
             let learner = &mut self.learner;
             learner.policy_grad.fill(0.0);
-            learner.policy.backward(
-                &mut learner.policy_tape,
-                &d_logits,
-                &mut learner.policy_grad,
-            );
+            learner
+                .policy
+                .backward(&mut learner.tape, &d_logits, &mut learner.policy_grad);
             learner.apply_gradients(self.params.get("learning_rate"), 0.0, true, false);
         }
     }

@@ -37,8 +37,8 @@ pub fn policy_loss_and_grad(
     ent_coef: f64,
 ) -> PolicyStats {
     let (m, a) = (mb.size, learner.n_actions);
-    learner.policy.forward(&mb.obs, m, &mut learner.policy_tape);
-    categorical::log_softmax(learner.policy_tape.output(), a, &mut mb.log_probs);
+    learner.policy.forward(&mb.obs, m, &mut learner.tape);
+    categorical::log_softmax(learner.tape.output(), a, &mut mb.log_probs);
     categorical::probabilities_into(&mb.log_probs, &mut mb.probs);
     mb.take_ratios(a);
     mb.d_logits.fill(0.0);
@@ -49,11 +49,9 @@ pub fn policy_loss_and_grad(
         4 => surrogate_and_logit_grads(mb, 4, surrogate, ent_coef),
         _ => surrogate_and_logit_grads(mb, a, surrogate, ent_coef),
     };
-    learner.policy.backward(
-        &mut learner.policy_tape,
-        &mb.d_logits,
-        &mut learner.policy_grad,
-    );
+    learner
+        .policy
+        .backward(&mut learner.tape, &mb.d_logits, &mut learner.policy_grad);
     stats
 }
 
@@ -125,8 +123,8 @@ pub fn value_loss_and_grad(
     clip: Option<f64>,
 ) -> f64 {
     let m = mb.size;
-    learner.value.forward(&mb.obs, m, &mut learner.value_tape);
-    mb.values.copy_from_slice(learner.value_tape.output());
+    learner.value.forward(&mb.obs, m, &mut learner.tape);
+    mb.values.copy_from_slice(learner.tape.output());
     let scale = 1.0 / m as f64;
     let mut loss = 0.0;
     for i in 0..m {
@@ -155,10 +153,8 @@ pub fn value_loss_and_grad(
         loss += sample_loss * scale;
         mb.d_values[i] = (vf_coef * d_v * scale) as f32;
     }
-    learner.value.backward(
-        &mut learner.value_tape,
-        &mb.d_values,
-        &mut learner.value_grad,
-    );
+    learner
+        .value
+        .backward(&mut learner.tape, &mb.d_values, &mut learner.value_grad);
     loss
 }

@@ -123,7 +123,7 @@ fn fisher_vector_product(
 ) {
     let (m, a) = (mb.size, learner.n_actions);
     let mut jv = Vec::new();
-    learner.policy.jvp(&mut learner.policy_tape, v, &mut jv);
+    learner.policy.jvp(&mut learner.tape, v, &mut jv);
     for i in 0..m {
         let range = i * a..(i + 1) * a;
         categorical::fisher_times(
@@ -137,7 +137,7 @@ fn fisher_vector_product(
     out.resize(v.len(), 0.0);
     learner
         .policy
-        .backward(&mut learner.policy_tape, &mb.d_logits, out);
+        .backward(&mut learner.tape, &mb.d_logits, out);
     out.iter_mut().zip(v).for_each(|(o, &x)| *o += damping * x);
 }
 

@@ -315,32 +315,33 @@ impl Product<'_> {
         } else {
             self.k
         };
+        if depth_block < self.k && matches!(self.start, Start::Existing) {
+            return EXISTING_START.with_borrow_mut(|buffer| {
+                let existing = buffer.get_mut(c.len());
+                existing.copy_from_slice(c);
+                let start = Some((existing.as_ptr(), self.m));
+                self.run_blocks(path, a, (depth_block, start), c.as_mut_ptr());
+            });
+        }
+        let c = c.as_mut_ptr();
         let start = match self.start {
             Start::Zero => None,
             Start::PerRow(values) => Some((values.as_ptr(), 0)),
-            Start::Existing if depth_block < self.k => {
-                return EXISTING_START.with_borrow_mut(|buffer| {
-                    let existing = buffer.get_mut(c.len());
-                    existing.copy_from_slice(c);
-                    let start = Some((existing.as_ptr(), self.m));
-                    self.run_blocks(path, a, (depth_block, start), c);
-                });
-            }
-            Start::Existing => Some((c.as_ptr(), self.m)),
+            Start::Existing => Some((c.cast_const(), self.m)),
         };
         self.run_blocks(path, a, (depth_block, start), c);
     }
 
-    /// Runs the product in blocks of `depth_block` depths, each entry of c added at the end
-    /// to the entry at `start` (a pointer to row 0 of column 0 and a column stride), if any.
+    /// Runs the product in blocks of `depth_block` depths into the `m x n` c at `c`, each
+    /// entry added at the end to the entry at `start` (a pointer to row 0 of column 0 and a
+    /// column stride), if any.
     fn run_blocks(
         &self,
         path: SimdPath,
         a: &[f32],
         (depth_block, start): (usize, Option<(*const f32, usize)>),
-        c: &mut [f32],
+        c: *mut f32,
     ) {
-        let c = c.as_mut_ptr();
         let whole = Operands {
             m: self.m,
             k: self.k,
@@ -367,8 +368,8 @@ impl Product<'_> {
             // SAFETY: `multiply` checked that `a` is column-major `m x k`, that `b`'s strides
             // stay inside it for `k x n` entries (so for this block's depths from `first`),
             // that `c` (and h, if any) holds `m x n` and a start per row m entries, as does
-            // the copy of c that `start` may point to; `path_for_rows` checked that the processor has the
-            // tile's instructions and that m is whole vectors of it.
+            // the copy of c that `start` may point to; `path_for_rows` checked that the
+            // processor has the tile's instructions and that m is whole vectors of it.
             #[cfg(target_arch = "x86_64")]
             unsafe {
                 match path {

@@ -3,7 +3,7 @@
 //! takes a page's word: it reads the runs' recorded metrics, the saved items and the answer.
 
 use super::assignment::{
-    AnswerCheck, Check, DaggerCheck, DemonstrationCheck, RunCheck, Slowdown, Task,
+    AnswerCheck, Check, DaggerCheck, DemonstrationCheck, RunCheck, Slowdown, Task, Threshold,
 };
 use super::evidence::{Evidence, RunResult};
 use crate::runs::registry::{self, Environment};
@@ -164,8 +164,26 @@ fn at_defaults_but(run: &RunResult, defaults: &BTreeMap<String, f64>, vary: &str
         })
 }
 
+/// Whether `run` needs at least `steps` to reach the threshold: it gets there that late, or
+/// not within that many, or never in a whole run (finished, not stopped) at least as long as
+/// `default_run`, which got there: such a run had every step the defaults' run had, under the
+/// same schedules (they anneal over a run's length), and still did not get there.
+fn takes_at_least(
+    run: &RunResult,
+    steps: f64,
+    default_run: &RunResult,
+    threshold: &Threshold,
+) -> bool {
+    if let Some(took) = run.first_progress_where(&threshold.scalar, |v| threshold.met_by(v)) {
+        return took as f64 >= steps;
+    }
+    let length = |run: &RunResult| run.started_with.get("total_steps").copied();
+    let whole_run_as_long = run.state == "finished" && length(run) >= length(default_run);
+    run.final_progress() as f64 >= steps || whole_run_as_long
+}
+
 /// Runs with only `vary` changed that need `by` times the steps the defaults need on the same
-/// seed to reach the threshold (or never reach it within that many).
+/// seed to reach the threshold (or never reach it within that many, or in a whole run as long).
 fn runs_slower(check: &RunCheck, slowdown: &Slowdown, runs: &[RunResult]) -> Verdict {
     let Ok(kind) = registry::run_kind(&check.algo) else {
         unreachable!("the assignment's run kinds are checked when it is loaded")
@@ -196,13 +214,10 @@ fn runs_slower(check: &RunCheck, slowdown: &Slowdown, runs: &[RunResult]) -> Ver
     // Slow runs, by the value `vary` had, one per seed.
     let mut slow: BTreeMap<u64, BTreeMap<u64, &RunResult>> = BTreeMap::new();
     for run in eligible.iter().filter(|run| varied(run) != default_value) {
-        let Some(&(needed, _)) = baseline.get(&run.seed()) else {
+        let Some(&(needed, default_run)) = baseline.get(&run.seed()) else {
             continue;
         };
-        let took = run
-            .first_progress_where(&threshold.scalar, |v| threshold.met_by(v))
-            .unwrap_or_else(|| run.final_progress());
-        if took as f64 >= slowdown.by * needed as f64 {
+        if takes_at_least(run, slowdown.by * needed as f64, default_run, threshold) {
             let value = varied(run).unwrap_or_default().to_bits();
             slow.entry(value)
                 .or_default()
@@ -214,8 +229,8 @@ fn runs_slower(check: &RunCheck, slowdown: &Slowdown, runs: &[RunResult]) -> Ver
     let found = best.map_or(0, BTreeMap::len);
     let checked = format!(
         "runs of {}: for each of {} seed(s), one at the defaults reaching {}, and one with only {} \
-         changed (the same value on every seed) taking at least {} times its steps to get there; \
-         {} seed(s) with the defaults, {found} slowed",
+         changed (the same value on every seed) taking at least {} times its steps to get there, or \
+         never getting there in a whole run as long; {} seed(s) with the defaults, {found} slowed",
         describe_runs(check),
         check.seeds,
         threshold.describe(),
@@ -242,9 +257,14 @@ fn runs_slower(check: &RunCheck, slowdown: &Slowdown, runs: &[RunResult]) -> Ver
         let note = match took {
             Some(took) => format!("{} = {value}, {took} steps", slowdown.vary),
             None => format!(
-                "{} = {value}, not within {} steps",
+                "{} = {value}, not within {} steps{}",
                 slowdown.vary,
-                run.final_progress()
+                run.final_progress(),
+                if run.state == "finished" {
+                    ", its whole run"
+                } else {
+                    ""
+                }
             ),
         };
         evidence.push(run_item(run, note));
@@ -469,6 +489,34 @@ mod tests {
             100_352,
         ));
         assert_eq!(graded(&task, two_changed).status, Status::Todo);
+    }
+
+    #[test]
+    fn a_run_that_never_gets_there_in_a_whole_run_as_long_as_the_defaults_is_slowed() {
+        let task = check(&format!("{SLOWDOWN}\nallow_stopped = true"));
+        // Seed 2's defaults need 60k steps: a whole 100k run cannot show twice that.
+        let mut runs: Vec<RunResult> = [(0, 40_960), (1, 30_720), (2, 61_440)]
+            .into_iter()
+            .map(|(seed, at)| ppo_run(seed, &[], Some(at), 100_352))
+            .collect();
+        runs.extend((0..2).map(|seed| ppo_run(seed, &[("clip_eps", 0.001)], None, 100_352)));
+        let whole = ppo_run(2, &[("clip_eps", 0.001)], None, 100_352);
+        let mut stopped = whole.clone();
+        stopped.state = "stopped".into();
+        let shorter = ppo_run(
+            2,
+            &[("clip_eps", 0.001), ("total_steps", 40_960.0)],
+            None,
+            40_960,
+        );
+        for (third, slowed) in [(whole, true), (stopped, false), (shorter, false)] {
+            let state = third.state.clone();
+            let mut evidence = runs.clone();
+            evidence.push(third);
+            let verdict = graded(&task, evidence);
+            let expected = if slowed { Status::Done } else { Status::Todo };
+            assert_eq!(verdict.status, expected, "{state}: {}", verdict.checked);
+        }
     }
 
     #[test]

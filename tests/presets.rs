@@ -1,5 +1,7 @@
-//! Every shipped preset shows what its name says: the PPO lab's over six seeds (a seed gives a
-//! different run on another processor, so each claim is a median or a count with a margin).
+//! Every shipped preset shows what its name says (a seed gives a different run on another
+//! processor, so each claim is a median or a count with a margin): the clip ranges' medians
+//! over 32 seeds, since six seeds' median of a 100-seed population that needs 2.1 times the
+//! defaults' steps falls under 1.4 times in about one draw in twelve.
 
 mod common;
 
@@ -7,6 +9,7 @@ use common::Server;
 use serde_json::Value;
 
 const SEEDS: &str = "0-5";
+const MEDIAN_SEEDS: &str = "0-31";
 
 /// The `policylab train` arguments of a preset's query (its seed left out: the tests choose).
 fn preset_args(query: &str) -> Vec<String> {
@@ -29,9 +32,9 @@ fn train_lines(query: &str, extra: &[&str]) -> Vec<Value> {
     common::policylab_json_lines(&args)
 }
 
-/// The summary of a preset's run over six seeds.
-fn train_preset(query: &str, extra: &[&str]) -> Value {
-    let mut all = vec!["--seeds", SEEDS];
+/// The summary of a preset's run over `seeds`.
+fn train_preset(query: &str, seeds: &str, extra: &[&str]) -> Value {
+    let mut all = vec!["--seeds", seeds];
     all.extend(extra);
     train_lines(query, &all).last().unwrap()["summary"].clone()
 }
@@ -45,7 +48,12 @@ fn median_steps(summary: &Value) -> f64 {
         .map(|s| s["steps_to_solve"].as_f64().unwrap_or(100_000.0))
         .collect();
     steps.sort_by(f64::total_cmp);
-    (steps[2] + steps[3]) / 2.0
+    let middle = steps.len() / 2;
+    if steps.len() % 2 == 0 {
+        (steps[middle - 1] + steps[middle]) / 2.0
+    } else {
+        steps[middle]
+    }
 }
 
 #[tokio::test]
@@ -74,20 +82,28 @@ async fn each_ppo_preset_shows_what_its_name_says() {
     };
     let budget = ["--steps", "100000", "--until-solved"];
 
-    let defaults = train_preset(&query("PPO-Clip, rl-zoo defaults"), &budget);
+    let defaults = train_preset(&query("PPO-Clip, rl-zoo defaults"), MEDIAN_SEEDS, &budget);
     assert_eq!(
         defaults["steps_to_solve"]["missing"], 0,
         "the defaults solve every seed: {defaults}"
     );
     let baseline = median_steps(&defaults);
 
-    let wide = median_steps(&train_preset(&query("clip range too wide"), &budget));
+    let wide = median_steps(&train_preset(
+        &query("clip range too wide"),
+        MEDIAN_SEEDS,
+        &budget,
+    ));
     assert!(
         wide >= 1.4 * baseline,
         "too wide: median {wide} steps against the defaults' {baseline}"
     );
 
-    let narrow = median_steps(&train_preset(&query("clip range too narrow"), &budget));
+    let narrow = median_steps(&train_preset(
+        &query("clip range too narrow"),
+        MEDIAN_SEEDS,
+        &budget,
+    ));
     assert!(
         narrow >= 1.8 * baseline,
         "too narrow: median {narrow} steps against the defaults' {baseline}"
@@ -115,7 +131,7 @@ async fn each_ppo_preset_shows_what_its_name_says() {
 
     // TRPO with a tabular policy learns the cliff walk: every seed reaches the goal on a path
     // within a fifth of the optimal cost.
-    let cliff = train_preset(&query("TRPO on the cliff, tabular"), &[]);
+    let cliff = train_preset(&query("TRPO on the cliff, tabular"), SEEDS, &[]);
     for seed in cliff["seeds"].as_array().unwrap() {
         let (value, optimal) = (
             seed["exact_value"].as_f64().unwrap(),

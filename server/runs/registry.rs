@@ -345,7 +345,7 @@ pub static LABS: [LabSpec; 15] = [
             },
             ShippedPreset {
                 name: "clip range too wide",
-                query: "env=cartpole&algo=ppo-clip&clip_eps=0.8&anneal_lr=0",
+                query: "env=cartpole&algo=ppo-clip&clip_eps=1&anneal_lr=0",
             },
             ShippedPreset {
                 name: "clip range too narrow",

@@ -366,7 +366,7 @@ async fn ppo_lab_preset_sets_the_sliders_it_names() {
     press(&client, Locator::LinkText("clip range too wide")).await;
     wait_for(
         &client,
-        "return document.querySelector('[data-param=clip_eps] .value')?.textContent === '0.8';",
+        "return document.querySelector('[data-param=clip_eps] .value')?.textContent === '1';",
         "the preset's epsilon",
     )
     .await;

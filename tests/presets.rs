@@ -49,7 +49,7 @@ fn median_steps(summary: &Value) -> f64 {
         .collect();
     steps.sort_by(f64::total_cmp);
     let middle = steps.len() / 2;
-    if steps.len() % 2 == 0 {
+    if steps.len().is_multiple_of(2) {
         (steps[middle - 1] + steps[middle]) / 2.0
     } else {
         steps[middle]

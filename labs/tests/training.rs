@@ -413,28 +413,35 @@ fn gail_returns(map: Option<&str>, reward_form: Option<f64>, seed: u64) -> (f64,
     }
 }
 
+/// Every seed: on CartPole twelve of them, since its network discriminator once let about one
+/// seed in fourteen fall from the expert's return late in a run (7 of seeds 0-95 before the
+/// gradient penalty, 1 of seeds 0-287 with it); each map's table of logits never did (24 of 24
+/// seeds on each).
 #[test]
 fn gail_imitates_within_10_percent_of_the_expert_on_every_map_and_cartpole() {
     let runs: Vec<(Option<&str>, u64)> = maps::NAMES
         .into_iter()
-        .map(Some)
-        .chain([None])
-        .flat_map(|map| (0..3).map(move |seed| (map, seed)))
+        .flat_map(|map| (0..3).map(move |seed| (Some(map), seed)))
+        .chain((0..12).map(|seed| (None, seed)))
         .collect();
-    let results: Vec<(f64, f64)> = std::thread::scope(|scope| {
-        let halves: Vec<_> = runs
-            .chunks(runs.len().div_ceil(2))
-            .map(|half| {
+    // Every other run on each of two threads, so that each takes half of the CartPole runs.
+    let results: Vec<Vec<(f64, f64)>> = std::thread::scope(|scope| {
+        let halves: Vec<_> = (0..2)
+            .map(|first| {
+                let runs = &runs;
                 scope.spawn(move || {
-                    half.iter()
+                    runs.iter()
+                        .skip(first)
+                        .step_by(2)
                         .map(|&(map, seed)| gail_returns(map, None, seed))
                         .collect::<Vec<_>>()
                 })
             })
             .collect();
-        halves.into_iter().flat_map(|h| h.join().unwrap()).collect()
+        halves.into_iter().map(|h| h.join().unwrap()).collect()
     });
-    for (&(map, seed), (greedy, expert)) in runs.iter().zip(results) {
+    let in_run_order = (0..runs.len()).map(|i| results[i % 2][i / 2]);
+    for (&(map, seed), (greedy, expert)) in runs.iter().zip(in_run_order) {
         assert!(
             (greedy - expert).abs() <= 0.1 * expert.abs(),
             "{} seed {seed}: greedy {greedy}, demonstrations {expert}",

@@ -5,7 +5,9 @@
 //! The policy is trained by the PPO trainer on a reward made of D instead of the environment's,
 //! so it learns to make pairs the discriminator takes for the expert's. Each step:
 //! 1. one rollout of the policy;
-//! 2. a few epochs of the discriminator on the rollout's pairs against the expert's;
+//! 2. a few epochs of the discriminator on the rollout's pairs against the expert's, its
+//!    logit kept smooth around the expert's pairs by a gradient penalty (R1, Mescheder et al.
+//!    2018; Orsini et al. 2021 found such a penalty the regulariser that matters most);
 //! 3. the rollout's rewards replaced by each pair's learned reward;
 //! 4. one PPO-Clip update.
 //!
@@ -89,6 +91,18 @@ pub fn schema(on_gridworld: bool) -> Vec<ParamSpec> {
             8192.0,
             "policy pairs per discriminator step (beside as many expert pairs)",
         ),
+        // A network's logit, left alone, grows steep between the expert's pairs and the
+        // policy's once it can tell them apart: on CartPole 7 seeds of 96 then fell from the
+        // expert's return late in the run (1 of 288 with the penalty). A table of logits over
+        // one-hot states has no nearby pairs to keep smooth: the penalty would only shrink it.
+        ParamSpec::float(
+            "disc_gradient_penalty",
+            if on_gridworld { 0.0 } else { 1.0 },
+            0.0,
+            100.0,
+            "weight of the R1 gradient penalty: the mean squared gradient of the logit in the expert's pairs (0: none)",
+        )
+        .live(),
         // On a gridworld the logit, of either sign: a reward that only pays (-log(1 - D))
         // makes wandering pay, one that only punishes (log D) makes the nearest pit pay.
         ParamSpec::integer(
@@ -183,6 +197,8 @@ pub struct Discriminator {
     tape: Tape<f32>,
     grad: Vec<f32>,
     obs_dim: usize,
+    /// The weight lambda of the R1 penalty lambda * mean_expert |d logit / dx|^2.
+    gradient_penalty: f64,
 }
 
 impl Discriminator {
@@ -208,6 +224,7 @@ impl Discriminator {
             adam,
             tape: Tape::default(),
             obs_dim,
+            gradient_penalty: params.get("disc_gradient_penalty"),
         }
     }
 
@@ -277,7 +294,7 @@ impl Discriminator {
     }
 
     /// One step on `count` policy pairs followed by `count` expert pairs. The cross-entropy's
-    /// derivative in a logit is sigmoid(z) - y.
+    /// derivative in a logit is sigmoid(z) - y; the gradient penalty adds its own.
     fn descend(&mut self, batch: &[f32], count: usize) {
         self.net.forward(batch, 2 * count, &mut self.tape);
         let scale = 1.0 / (2 * count) as f32;
@@ -289,6 +306,15 @@ impl Discriminator {
             .map(|(i, &z)| (sigmoid(z) - if i < count { 0.0 } else { 1.0 }) * scale)
             .collect();
         self.net.backward(&mut self.tape, &d_logits, &mut self.grad);
+        if self.gradient_penalty > 0.0 {
+            // R1: the penalty on the expert's pairs, which follow the policy's in the batch.
+            let weight = (self.gradient_penalty / count as f64) as f32;
+            let weights: Vec<f32> = (0..2 * count)
+                .map(|i| if i < count { 0.0 } else { weight })
+                .collect();
+            self.net
+                .input_gradient_penalty(&self.tape, &weights, &mut self.grad);
+        }
         self.adam.step(&mut self.net.params, &self.grad);
     }
 
@@ -385,8 +411,10 @@ impl<E: Demonstrated> Gail<E> {
 
     pub fn set_param(&mut self, name: &str, value: f64) -> Result<(), crate::params::ParamError> {
         self.trainer.set_param(name, value)?;
-        if name == "disc_learning_rate" {
-            self.discriminator.set_learning_rate(value);
+        match name {
+            "disc_learning_rate" => self.discriminator.set_learning_rate(value),
+            "disc_gradient_penalty" => self.discriminator.gradient_penalty = value,
+            _ => {}
         }
         Ok(())
     }
@@ -505,6 +533,47 @@ mod tests {
         assert!(after.loss < 0.5 * before.loss, "{before:?} -> {after:?}");
         assert_eq!(after.accuracy, 1.0);
         assert!(after.expert_d > 0.9 && after.policy_d < 0.1, "{after:?}");
+    }
+
+    /// The mean squared gradient of the logit in the expert's pairs, the quantity R1 penalises.
+    fn expert_steepness(discriminator: &mut Discriminator, expert: &[f32]) -> f32 {
+        let batch = expert.len() / discriminator.width();
+        discriminator
+            .net
+            .forward(expert, batch, &mut discriminator.tape);
+        let mut unused = vec![0.0; discriminator.net.num_params()];
+        let weights = vec![1.0 / batch as f32; batch];
+        let tape = &discriminator.tape;
+        discriminator
+            .net
+            .input_gradient_penalty(tape, &weights, &mut unused)
+    }
+
+    #[test]
+    fn the_gradient_penalty_flattens_the_logit_around_the_experts_pairs() {
+        let steepness_after_fitting = |penalty: f64| {
+            let mut params = ParamValues::defaults(schema(false));
+            params.set("disc_gradient_penalty", penalty).unwrap();
+            let mut rng = crate::seeded_rng(5);
+            let mut discriminator = Discriminator::new(3, 2, &params, &mut rng);
+            let obs: Vec<f32> = (0..200).flat_map(|i| [(i % 3) as f32, 1.0, -0.5]).collect();
+            let expert = discriminator.features(&obs, &[0; 200]);
+            let policy = discriminator.features(&obs, &[1; 200]);
+            let fit = discriminator.fit(&expert, &policy, 30, 32, &mut rng);
+            (expert_steepness(&mut discriminator, &expert), fit)
+        };
+        let (steep, free_fit) = steepness_after_fitting(0.0);
+        let (flat, penalised_fit) = steepness_after_fitting(10.0);
+        assert!(
+            flat < 0.25 * steep,
+            "{flat} against {steep} without the penalty"
+        );
+        // Flatter, it still tells the pairs apart, only less sharply.
+        assert_eq!(penalised_fit.accuracy, 1.0, "{penalised_fit:?}");
+        assert!(
+            penalised_fit.loss > free_fit.loss,
+            "{penalised_fit:?}, {free_fit:?}"
+        );
     }
 
     /// What each form pays, over every state and action of the learned table and on average

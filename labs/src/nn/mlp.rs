@@ -37,6 +37,28 @@ impl Activation {
         }
     }
 
+    /// act'(z) of each output h = act(z): 1 - h^2 for tanh, 1[h > 0] for ReLU.
+    fn slopes<T: Float>(self, h: &[T]) -> Vec<T> {
+        let mut slopes = vec![T::one(); h.len()];
+        self.chain_through(&mut slopes, h);
+        slopes
+    }
+
+    /// The derivative in z carried by a slope act'(z) that multiplied `d` and receives
+    /// `adjoint`: adjoint * d * act''(z), which is -2 h (1 - h^2) for tanh and 0 for ReLU.
+    fn through_slope<T: Float>(self, adjoint: &[T], d: &[T], h: &[T]) -> Vec<T> {
+        let minus_two = T::of_f64(-2.0);
+        adjoint
+            .iter()
+            .zip(d)
+            .zip(h)
+            .map(|((&a, &d), &h)| match self {
+                Activation::Tanh => a * d * minus_two * h * (T::one() - h * h),
+                Activation::Relu => T::zero(),
+            })
+            .collect()
+    }
+
     /// Multiplies each derivative `d` by act'(z), computed from the output h = act(z):
     /// 1 - h^2 for tanh, 1[h > 0] for ReLU.
     fn chain_through<T: Float>(self, d: &mut [T], h: &[T]) {
@@ -359,6 +381,158 @@ impl<T: Float> Mlp<T> {
         out.extend_from_slice(tape.delta.get(self.output_size() * batch));
     }
 
+    /// The gradient penalty P = sum_b weights_b |df/dx_b|^2 of a one-output network on the
+    /// taped batch (x_b its column b): returns P and adds dP/d(params) to `grad`. A
+    /// discriminator's regulariser: it keeps the logit from turning steeply between nearby
+    /// pairs (Gulrajani et al. 2017; R1 of Mescheder et al. 2018 on the real samples alone).
+    ///
+    /// df/dx is itself a backward pass, delta_l = (W_{l+1}^T delta_{l+1}) * act'(a_l) from
+    /// delta_L = 1 down to df/dx = W_1^T delta_1. P's derivative runs that pass in reverse, up
+    /// the layers: each W appears in it directly, and each slope act'(a_l) moves with its
+    /// pre-activation a_l, whose derivatives then go down an ordinary backward pass.
+    pub fn input_gradient_penalty(&self, tape: &Tape<T>, weights: &[T], grad: &mut [T]) -> T {
+        let batch = tape.batch;
+        assert_eq!(self.output_size(), 1, "a gradient penalty needs one output");
+        assert_eq!(weights.len(), batch, "one weight per taped sample");
+        assert_eq!(grad.len(), self.params.len());
+        let (zero, one, two) = (T::zero(), T::one(), T::of_f64(2.0));
+        let hidden = self.layers.len() - 1;
+        let slopes: Vec<Vec<T>> = (1..=hidden)
+            .map(|l| self.activation.slopes(&tape.outputs[l]))
+            .collect();
+        // The input-gradient pass, keeping each hidden layer's df/dh_l and df/da_l.
+        let mut d_pre = vec![Vec::new(); hidden + 1];
+        d_pre[hidden] = vec![one; batch];
+        let mut d_out = vec![Vec::new(); hidden];
+        for l in (1..=hidden).rev() {
+            let layer = self.layers[l];
+            let mut d_h = vec![zero; layer.inputs * batch];
+            let delta = MatRef::new(&d_pre[l], layer.outputs, batch);
+            gemm(
+                one,
+                self.weights(&layer).t(),
+                delta,
+                zero,
+                &mut d_h,
+                layer.inputs,
+                batch,
+            );
+            d_pre[l - 1] = d_h
+                .iter()
+                .zip(&slopes[l - 1])
+                .map(|(&d, &s)| d * s)
+                .collect();
+            d_out[l - 1] = d_h;
+        }
+        let first = self.layers[0];
+        let mut d_x = vec![zero; first.inputs * batch];
+        let delta = MatRef::new(&d_pre[0], first.outputs, batch);
+        gemm(
+            one,
+            self.weights(&first).t(),
+            delta,
+            zero,
+            &mut d_x,
+            first.inputs,
+            batch,
+        );
+        let mut penalty = zero;
+        for (column, &weight) in d_x.chunks_exact_mut(first.inputs).zip(weights) {
+            penalty += weight * column.iter().map(|&d| d * d).sum::<T>();
+            column.iter_mut().for_each(|d| *d *= two * weight);
+        }
+        // Up the layers: df/dx = W_1^T delta_1, then delta_l = d_h_l * act'(a_l) and
+        // d_h_l = W_{l+1}^T delta_{l+1}.
+        let mut adjoint = vec![zero; first.outputs * batch];
+        let d_x = MatRef::new(&d_x, first.inputs, batch);
+        self.add_weight_gradient(&first, (delta, d_x.t()), grad);
+        gemm(
+            one,
+            self.weights(&first),
+            d_x,
+            zero,
+            &mut adjoint,
+            first.outputs,
+            batch,
+        );
+        let mut through_slopes = Vec::with_capacity(hidden);
+        for l in 0..hidden {
+            let above = self.layers[l + 1];
+            let h = &tape.outputs[l + 1];
+            through_slopes.push(self.activation.through_slope(&adjoint, &d_out[l], h));
+            let d_h: Vec<T> = adjoint
+                .iter()
+                .zip(&slopes[l])
+                .map(|(&a, &s)| a * s)
+                .collect();
+            let d_h = MatRef::new(&d_h, above.inputs, batch);
+            let delta = MatRef::new(&d_pre[l + 1], above.outputs, batch);
+            self.add_weight_gradient(&above, (delta, d_h.t()), grad);
+            if l + 1 < hidden {
+                adjoint = vec![zero; above.outputs * batch];
+                gemm(
+                    one,
+                    self.weights(&above),
+                    d_h,
+                    zero,
+                    &mut adjoint,
+                    above.outputs,
+                    batch,
+                );
+            }
+        }
+        // Down the forward pass from the pre-activations (the output's value is not in P).
+        let mut d_h = vec![zero; self.layers[hidden].inputs * batch];
+        for l in (0..hidden).rev() {
+            let layer = self.layers[l];
+            let d_a: Vec<T> = d_h
+                .iter()
+                .zip(&slopes[l])
+                .zip(&through_slopes[l])
+                .map(|((&d, &s), &t)| d * s + t)
+                .collect();
+            let d_a = MatRef::new(&d_a, layer.outputs, batch);
+            let h_in = MatRef::new(&tape.outputs[l], layer.inputs, batch);
+            self.add_weight_gradient(&layer, (d_a, h_in.t()), grad);
+            let db = &mut grad[layer.bias_offset()..layer.end()];
+            for column in d_a.data.chunks_exact(layer.outputs) {
+                db.iter_mut().zip(column).for_each(|(g, &d)| *g += d);
+            }
+            if l > 0 {
+                d_h = vec![zero; layer.inputs * batch];
+                gemm(
+                    one,
+                    self.weights(&layer).t(),
+                    d_a,
+                    zero,
+                    &mut d_h,
+                    layer.inputs,
+                    batch,
+                );
+            }
+        }
+        penalty
+    }
+
+    /// Adds `left right` (an outputs x inputs product) to the layer's weight gradient.
+    fn add_weight_gradient(
+        &self,
+        layer: &Layer,
+        (left, right): (MatRef<T>, MatRef<T>),
+        grad: &mut [T],
+    ) {
+        let dw = &mut grad[layer.offset..layer.bias_offset()];
+        gemm(
+            T::one(),
+            left,
+            right,
+            T::one(),
+            dw,
+            layer.outputs,
+            layer.inputs,
+        );
+    }
+
     fn weights(&self, layer: &Layer) -> MatRef<'_, T> {
         MatRef::new(
             &self.params[layer.offset..layer.bias_offset()],
@@ -499,6 +673,64 @@ mod tests {
                 "output {i}: {} vs {numeric}",
                 jv[i]
             );
+        }
+    }
+
+    /// The penalty's value against input gradients taken by finite differences of the
+    /// output, and its parameter gradient against finite differences of that value.
+    #[test]
+    fn input_gradient_penalty_matches_finite_differences() {
+        let mut rng = seeded_rng(7);
+        for (sizes, activation) in [
+            (vec![3, 5, 4, 1], Activation::Tanh),
+            (vec![4, 6, 1], Activation::Tanh),
+            (vec![4, 6, 1], Activation::Relu),
+            (vec![5, 1], Activation::Tanh),
+        ] {
+            let mut net = Mlp::<f64>::new(&config(&sizes, activation), &mut rng);
+            net.params.iter_mut().for_each(|p| *p += 0.1);
+            let batch = 6;
+            let x = random_vec(sizes[0] * batch, &mut rng);
+            let weights: Vec<f64> = (0..batch).map(|b| [0.0, 0.5, 2.0][b % 3]).collect();
+            let penalty_of = |net: &Mlp<f64>, grad: &mut [f64]| {
+                let mut tape = Tape::default();
+                net.forward(&x, batch, &mut tape);
+                net.input_gradient_penalty(&tape, &weights, grad)
+            };
+            let mut grad = vec![0.0; net.num_params()];
+            let penalty = penalty_of(&net, &mut grad);
+            let h = 1e-5;
+            let numeric_penalty: f64 = (0..batch)
+                .map(|b| {
+                    let slope = |i: usize| {
+                        let moved = |by: f64| {
+                            let mut x = x[b * sizes[0]..(b + 1) * sizes[0]].to_vec();
+                            x[i] += by;
+                            loss(&net, &x, 1, &[1.0])
+                        };
+                        (moved(h) - moved(-h)) / (2.0 * h)
+                    };
+                    weights[b] * (0..sizes[0]).map(|i| slope(i).powi(2)).sum::<f64>()
+                })
+                .sum();
+            assert!(
+                relative_error(penalty, numeric_penalty) < 1e-6,
+                "{sizes:?}: {penalty} vs {numeric_penalty}"
+            );
+            let mut unused = vec![0.0; net.num_params()];
+            for i in 0..net.num_params() {
+                let mut shifted = |by: f64| {
+                    let mut moved = net.clone();
+                    moved.params[i] += by;
+                    penalty_of(&moved, &mut unused)
+                };
+                let numeric = (shifted(h) - shifted(-h)) / (2.0 * h);
+                assert!(
+                    relative_error(grad[i], numeric) < 1e-5 || (grad[i] - numeric).abs() < 1e-8,
+                    "{sizes:?} {activation:?} param {i}: {} vs {numeric}",
+                    grad[i]
+                );
+            }
         }
     }
 

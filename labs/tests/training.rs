@@ -19,38 +19,62 @@ fn params(algorithm: Algorithm, assignments: &[&str]) -> ParamValues {
     params
 }
 
-/// Trains until the last 20 episodes average 475 or the budget runs out; returns the steps used.
+/// Trains until solved as `policylab bench` counts it, or the budget runs out; returns the
+/// steps used. Solved: the last 20 episodes average 475, and so do 20 greedy episodes. The
+/// window alone is not enough: a stochastic policy that lasts can have a greedy one that does
+/// not (PPO-Clip's seed 0 at its window's first 475, 52,224 steps, evaluated at 213; PPO-KL's
+/// seed 3 at 26,880 at 233).
 fn steps_to_solve_cartpole(algorithm: Algorithm, seed: u64, budget: u64) -> Option<u64> {
     let params = params(algorithm, &[&format!("total_steps={budget}")]);
     let mut trainer = PolicyGradient::new(algorithm, params, CartPole::default(), seed);
     while trainer.env_steps() < budget {
         let report = trainer.step().unwrap();
-        if report.episodes >= 20 && report.mean_return.unwrap() >= 475.0 {
-            let greedy = trainer.evaluate(&CartPole::default(), 20, 99).unwrap();
-            assert!(
-                greedy >= 475.0,
-                "{} solved by its window but evaluates at {greedy}",
-                algorithm.name()
-            );
+        if report.episodes >= 20
+            && report.mean_return.unwrap() >= 475.0
+            && trainer.evaluate(&CartPole::default(), 20, 99).unwrap() >= 475.0
+        {
             return Some(report.env_steps);
         }
     }
     None
 }
 
+/// Each of seeds 0-7, half on each of two threads. Over seeds 0-99 at these defaults PPO-Clip
+/// and TRPO solved all 100 and PPO-KL 99 (within 100k steps; `train --until-solved`).
+fn solves_cartpole_within_100k_steps_on_8_seeds(algorithm: Algorithm) {
+    let unsolved: Vec<u64> = std::thread::scope(|scope| {
+        let halves: Vec<_> = (0..2u64)
+            .map(|first| {
+                scope.spawn(move || {
+                    (first..8)
+                        .step_by(2)
+                        .filter(|&seed| steps_to_solve_cartpole(algorithm, seed, 100_000).is_none())
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        halves.into_iter().flat_map(|h| h.join().unwrap()).collect()
+    });
+    assert!(
+        unsolved.is_empty(),
+        "{} did not solve on seeds {unsolved:?}",
+        algorithm.name()
+    );
+}
+
 #[test]
 fn ppo_clip_solves_cartpole_within_100k_steps() {
-    assert!(steps_to_solve_cartpole(Algorithm::PpoClip, 1, 100_000).is_some());
+    solves_cartpole_within_100k_steps_on_8_seeds(Algorithm::PpoClip);
 }
 
 #[test]
 fn ppo_kl_solves_cartpole_within_100k_steps() {
-    assert!(steps_to_solve_cartpole(Algorithm::PpoKl, 1, 100_000).is_some());
+    solves_cartpole_within_100k_steps_on_8_seeds(Algorithm::PpoKl);
 }
 
 #[test]
 fn trpo_solves_cartpole_within_100k_steps() {
-    assert!(steps_to_solve_cartpole(Algorithm::Trpo, 1, 100_000).is_some());
+    solves_cartpole_within_100k_steps_on_8_seeds(Algorithm::Trpo);
 }
 
 /// The exact value, from the start distribution, of the trainer's current policy.

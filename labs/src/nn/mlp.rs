@@ -587,6 +587,14 @@ mod tests {
         (0..n).map(|_| StandardNormal.sample(rng)).collect()
     }
 
+    /// A network with non-zero biases, so that their gradients are exercised away from the
+    /// initial point.
+    fn away_from_its_start(sizes: &[usize], activation: Activation, rng: &mut Rng) -> Mlp<f64> {
+        let mut net = Mlp::<f64>::new(&config(sizes, activation), rng);
+        net.params.iter_mut().for_each(|p| *p += 0.1);
+        net
+    }
+
     #[test]
     fn backward_matches_finite_differences_for_every_parameter() {
         let mut rng = seeded_rng(1);
@@ -595,9 +603,7 @@ mod tests {
             (vec![4, 6, 1], Activation::Relu),
             (vec![5, 3], Activation::Tanh),
         ] {
-            let mut net = Mlp::<f64>::new(&config(&sizes, activation), &mut rng);
-            // Non-zero biases, so their gradients are exercised away from the initial point.
-            net.params.iter_mut().for_each(|p| *p += 0.1);
+            let net = away_from_its_start(&sizes, activation, &mut rng);
             let batch = 7;
             let x = random_vec(sizes[0] * batch, &mut rng);
             let c = random_vec(sizes.last().unwrap() * batch, &mut rng);
@@ -687,8 +693,7 @@ mod tests {
             (vec![4, 6, 1], Activation::Relu),
             (vec![5, 1], Activation::Tanh),
         ] {
-            let mut net = Mlp::<f64>::new(&config(&sizes, activation), &mut rng);
-            net.params.iter_mut().for_each(|p| *p += 0.1);
+            let net = away_from_its_start(&sizes, activation, &mut rng);
             let batch = 6;
             let x = random_vec(sizes[0] * batch, &mut rng);
             let weights: Vec<f64> = (0..batch).map(|b| [0.0, 0.5, 2.0][b % 3]).collect();

@@ -381,42 +381,56 @@ impl<T: Float> Mlp<T> {
         out.extend_from_slice(tape.delta.get(self.output_size() * batch));
     }
 
-    /// The gradient penalty P = sum_b weights_b |df/dx_b|^2 of a one-output network on the
-    /// taped batch (x_b its column b): returns P and adds dP/d(params) to `grad`. A
-    /// discriminator's regulariser: it keeps the logit from turning steeply between nearby
-    /// pairs (Gulrajani et al. 2017; R1 of Mescheder et al. 2018 on the real samples alone).
+    /// The gradient penalty P = sum_b w_b |df/dx_b|^2 of a one-output network on the taped
+    /// batch (x_b its column b, w_b its entry of `sample_weights`): returns P and adds
+    /// dP/d(params) to `grad`. A discriminator's regulariser: it keeps the logit from turning
+    /// steeply between nearby pairs (Gulrajani et al. 2017; R1 of Mescheder et al. 2018 on the
+    /// real samples alone).
     ///
     /// df/dx is itself a backward pass, delta_l = (W_{l+1}^T delta_{l+1}) * act'(a_l) from
     /// delta_L = 1 down to df/dx = W_1^T delta_1. P's derivative runs that pass in reverse, up
     /// the layers: each W appears in it directly, and each slope act'(a_l) moves with its
     /// pre-activation a_l, whose derivatives then go down an ordinary backward pass.
-    pub fn input_gradient_penalty(&self, tape: &Tape<T>, weights: &[T], grad: &mut [T]) -> T {
-        let batch = tape.batch;
+    pub fn input_gradient_penalty(
+        &self,
+        tape: &Tape<T>,
+        sample_weights: &[T],
+        grad: &mut [T],
+    ) -> T {
         assert_eq!(self.output_size(), 1, "a gradient penalty needs one output");
-        assert_eq!(weights.len(), batch, "one weight per taped sample");
+        assert_eq!(
+            sample_weights.len(),
+            tape.batch,
+            "one weight per taped sample"
+        );
         assert_eq!(grad.len(), self.params.len());
-        let (zero, one, two) = (T::zero(), T::one(), T::of_f64(2.0));
-        let hidden = self.layers.len() - 1;
-        let slopes: Vec<Vec<T>> = (1..=hidden)
+        let slopes: Vec<Vec<T>> = (1..self.layers.len())
             .map(|l| self.activation.slopes(&tape.outputs[l]))
             .collect();
-        // The input-gradient pass, keeping each hidden layer's df/dh_l and df/da_l.
+        let mut pass = self.input_gradient_pass(tape.batch, &slopes);
+        let two = T::of_f64(2.0);
+        let mut penalty = T::zero();
+        let inputs = self.input_size();
+        for (column, &weight) in pass.d_x.chunks_exact_mut(inputs).zip(sample_weights) {
+            penalty += weight * column.iter().map(|&d| d * d).sum::<T>();
+            // dP/d(df/dx_b), what the reverse pass starts from.
+            column.iter_mut().for_each(|d| *d *= two * weight);
+        }
+        let through_slopes = self.reverse_input_gradient_pass(tape, &slopes, &pass, grad);
+        self.backward_from_pre_activations(tape, &slopes, &through_slopes, grad);
+        penalty
+    }
+
+    /// df/dx of every taped sample, with each hidden layer's df/dh_l and df/da_l on the way.
+    fn input_gradient_pass(&self, batch: usize, slopes: &[Vec<T>]) -> InputGradientPass<T> {
+        let hidden = self.layers.len() - 1;
         let mut d_pre = vec![Vec::new(); hidden + 1];
-        d_pre[hidden] = vec![one; batch];
+        d_pre[hidden] = vec![T::one(); batch];
         let mut d_out = vec![Vec::new(); hidden];
         for l in (1..=hidden).rev() {
-            let layer = self.layers[l];
-            let mut d_h = vec![zero; layer.inputs * batch];
+            let layer = &self.layers[l];
             let delta = MatRef::new(&d_pre[l], layer.outputs, batch);
-            gemm(
-                one,
-                self.weights(&layer).t(),
-                delta,
-                zero,
-                &mut d_h,
-                layer.inputs,
-                batch,
-            );
+            let d_h = product(self.weights(layer).t(), delta, layer.inputs);
             d_pre[l - 1] = d_h
                 .iter()
                 .zip(&slopes[l - 1])
@@ -424,94 +438,81 @@ impl<T: Float> Mlp<T> {
                 .collect();
             d_out[l - 1] = d_h;
         }
-        let first = self.layers[0];
-        let mut d_x = vec![zero; first.inputs * batch];
+        let first = &self.layers[0];
         let delta = MatRef::new(&d_pre[0], first.outputs, batch);
-        gemm(
-            one,
-            self.weights(&first).t(),
-            delta,
-            zero,
-            &mut d_x,
-            first.inputs,
-            batch,
-        );
-        let mut penalty = zero;
-        for (column, &weight) in d_x.chunks_exact_mut(first.inputs).zip(weights) {
-            penalty += weight * column.iter().map(|&d| d * d).sum::<T>();
-            column.iter_mut().for_each(|d| *d *= two * weight);
-        }
-        // Up the layers: df/dx = W_1^T delta_1, then delta_l = d_h_l * act'(a_l) and
-        // d_h_l = W_{l+1}^T delta_{l+1}.
-        let mut adjoint = vec![zero; first.outputs * batch];
-        let d_x = MatRef::new(&d_x, first.inputs, batch);
-        self.add_weight_gradient(&first, (delta, d_x.t()), grad);
-        gemm(
-            one,
-            self.weights(&first),
-            d_x,
-            zero,
-            &mut adjoint,
-            first.outputs,
-            batch,
-        );
+        let d_x = product(self.weights(first).t(), delta, first.inputs);
+        InputGradientPass { d_pre, d_out, d_x }
+    }
+
+    /// The input-gradient pass in reverse, from `pass.d_x` holding dP/d(df/dx): adds each W's
+    /// part to `grad` and returns, for each hidden layer, what its slopes pass on to its
+    /// pre-activations.
+    fn reverse_input_gradient_pass(
+        &self,
+        tape: &Tape<T>,
+        slopes: &[Vec<T>],
+        pass: &InputGradientPass<T>,
+        grad: &mut [T],
+    ) -> Vec<Vec<T>> {
+        let batch = tape.batch;
+        let hidden = self.layers.len() - 1;
+        let first = &self.layers[0];
+        // df/dx = W_1^T delta_1.
+        let d_x = MatRef::new(&pass.d_x, first.inputs, batch);
+        let delta = MatRef::new(&pass.d_pre[0], first.outputs, batch);
+        self.add_weight_gradient(first, (delta, d_x.t()), grad);
+        let mut adjoint = product(self.weights(first), d_x, first.outputs);
         let mut through_slopes = Vec::with_capacity(hidden);
         for l in 0..hidden {
-            let above = self.layers[l + 1];
+            // delta_l = d_h_l * act'(a_l), then d_h_l = W_{l+1}^T delta_{l+1}.
             let h = &tape.outputs[l + 1];
-            through_slopes.push(self.activation.through_slope(&adjoint, &d_out[l], h));
+            through_slopes.push(self.activation.through_slope(&adjoint, &pass.d_out[l], h));
             let d_h: Vec<T> = adjoint
                 .iter()
                 .zip(&slopes[l])
                 .map(|(&a, &s)| a * s)
                 .collect();
+            let above = &self.layers[l + 1];
             let d_h = MatRef::new(&d_h, above.inputs, batch);
-            let delta = MatRef::new(&d_pre[l + 1], above.outputs, batch);
-            self.add_weight_gradient(&above, (delta, d_h.t()), grad);
+            let delta = MatRef::new(&pass.d_pre[l + 1], above.outputs, batch);
+            self.add_weight_gradient(above, (delta, d_h.t()), grad);
             if l + 1 < hidden {
-                adjoint = vec![zero; above.outputs * batch];
-                gemm(
-                    one,
-                    self.weights(&above),
-                    d_h,
-                    zero,
-                    &mut adjoint,
-                    above.outputs,
-                    batch,
-                );
+                adjoint = product(self.weights(above), d_h, above.outputs);
             }
         }
-        // Down the forward pass from the pre-activations (the output's value is not in P).
-        let mut d_h = vec![zero; self.layers[hidden].inputs * batch];
+        through_slopes
+    }
+
+    /// A backward pass of the forward one from derivatives that arrive at the hidden layers'
+    /// pre-activations (`at_pre_activations`) rather than at the output, whose value P does
+    /// not contain: adds each layer's weight and bias gradients to `grad`.
+    fn backward_from_pre_activations(
+        &self,
+        tape: &Tape<T>,
+        slopes: &[Vec<T>],
+        at_pre_activations: &[Vec<T>],
+        grad: &mut [T],
+    ) {
+        let batch = tape.batch;
+        let hidden = self.layers.len() - 1;
+        let mut d_h = vec![T::zero(); self.layers[hidden].inputs * batch];
         for l in (0..hidden).rev() {
-            let layer = self.layers[l];
-            let d_a: Vec<T> = d_h
-                .iter()
-                .zip(&slopes[l])
-                .zip(&through_slopes[l])
-                .map(|((&d, &s), &t)| d * s + t)
+            let layer = &self.layers[l];
+            let d_a: Vec<T> = (d_h.iter().zip(&slopes[l]))
+                .zip(&at_pre_activations[l])
+                .map(|((&d, &s), &arriving)| d * s + arriving)
                 .collect();
             let d_a = MatRef::new(&d_a, layer.outputs, batch);
             let h_in = MatRef::new(&tape.outputs[l], layer.inputs, batch);
-            self.add_weight_gradient(&layer, (d_a, h_in.t()), grad);
+            self.add_weight_gradient(layer, (d_a, h_in.t()), grad);
             let db = &mut grad[layer.bias_offset()..layer.end()];
             for column in d_a.data.chunks_exact(layer.outputs) {
                 db.iter_mut().zip(column).for_each(|(g, &d)| *g += d);
             }
             if l > 0 {
-                d_h = vec![zero; layer.inputs * batch];
-                gemm(
-                    one,
-                    self.weights(&layer).t(),
-                    d_a,
-                    zero,
-                    &mut d_h,
-                    layer.inputs,
-                    batch,
-                );
+                d_h = product(self.weights(layer).t(), d_a, layer.inputs);
             }
         }
-        penalty
     }
 
     /// Adds `left right` (an outputs x inputs product) to the layer's weight gradient.
@@ -540,6 +541,22 @@ impl<T: Float> Mlp<T> {
             layer.inputs,
         )
     }
+}
+
+/// What the input-gradient pass keeps for its reverse: each layer's df/da_l (the output's
+/// is 1), each hidden layer's df/dh_l, and df/dx, each `size x batch`.
+struct InputGradientPass<T> {
+    d_pre: Vec<Vec<T>>,
+    d_out: Vec<Vec<T>>,
+    d_x: Vec<T>,
+}
+
+/// `a b` as a new column-major matrix of `rows` rows.
+fn product<T: Float>(a: MatRef<T>, b: MatRef<T>, rows: usize) -> Vec<T> {
+    let columns = if b.transposed { b.rows } else { b.cols };
+    let mut c = vec![T::zero(); rows * columns];
+    gemm(T::one(), a, b, T::zero(), &mut c, rows, columns);
+    c
 }
 
 /// A `rows x cols` matrix with orthonormal rows or columns (whichever are fewer), times `gain`:

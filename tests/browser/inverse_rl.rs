@@ -134,6 +134,7 @@ async fn gail_lab_charts_the_discriminator_and_ends_with_the_servers_returns() {
     .await;
     assert_plotted(&client, "D(s, a)", 2, &column("policy_d")).await;
     assert_plotted(&client, "learned reward", 1, &column("learned_reward")).await;
+    assert_plotted(&client, "logit slope", 1, &column("discriminator_slope")).await;
     let last = &metrics.last().unwrap()["report"];
     let evaluation = &last["evaluation"];
     assert_summary(&client, "greedy_return", &evaluation["greedy_return"]).await;

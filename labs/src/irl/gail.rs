@@ -188,6 +188,10 @@ pub struct DiscriminatorFit {
     /// pairs become indistinguishable from the expert's.
     pub expert_d: f64,
     pub policy_d: f64,
+    /// The mean squared slope |d logit / dx|^2 at the expert's pairs of the fit's minibatches,
+    /// each before its step: what the gradient penalty keeps down. It grows as the logit turns
+    /// into a cliff between the expert's pairs and the policy's.
+    pub expert_slope: f64,
 }
 
 /// D(s, a) = sigmoid(f(x(s, a))), f an MLP (with no hidden layer, a linear function).
@@ -275,7 +279,7 @@ impl Discriminator {
         let width = self.width();
         let n_expert = expert.len() / width;
         let mut order: Vec<usize> = (0..policy.len() / width).collect();
-        let mut batch = Vec::new();
+        let (mut batch, mut slopes) = (Vec::new(), Vec::new());
         for _ in 0..epochs {
             order.shuffle(rng);
             for chunk in order.chunks(minibatch) {
@@ -287,15 +291,17 @@ impl Discriminator {
                     let j = rng.random_range(0..n_expert);
                     batch.extend_from_slice(&expert[j * width..(j + 1) * width]);
                 }
-                self.descend(&batch, chunk.len());
+                slopes.push(self.descend(&batch, chunk.len()));
             }
         }
-        self.measure(expert, policy)
+        let expert_slope = slopes.iter().sum::<f64>() / slopes.len().max(1) as f64;
+        self.measure(expert, policy, expert_slope)
     }
 
     /// One step on `count` policy pairs followed by `count` expert pairs. The cross-entropy's
-    /// derivative in a logit is sigmoid(z) - y; the gradient penalty adds its own.
-    fn descend(&mut self, batch: &[f32], count: usize) {
+    /// derivative in a logit is sigmoid(z) - y; the gradient penalty adds its own. Returns the
+    /// mean squared slope of the logit at the expert's pairs, before the step.
+    fn descend(&mut self, batch: &[f32], count: usize) -> f64 {
         self.net.forward(batch, 2 * count, &mut self.tape);
         let scale = 1.0 / (2 * count) as f32;
         let d_logits: Vec<f32> = self
@@ -306,19 +312,39 @@ impl Discriminator {
             .map(|(i, &z)| (sigmoid(z) - if i < count { 0.0 } else { 1.0 }) * scale)
             .collect();
         self.net.backward(&mut self.tape, &d_logits, &mut self.grad);
-        if self.gradient_penalty > 0.0 {
-            // R1: the penalty on the expert's pairs, which follow the policy's in the batch.
-            let weight = (self.gradient_penalty / count as f64) as f32;
-            let weights: Vec<f32> = (0..2 * count)
-                .map(|i| if i < count { 0.0 } else { weight })
-                .collect();
-            self.net
-                .input_gradient_penalty(&self.tape, &weights, &mut self.grad);
-        }
+        let slope = self.penalise_slope(count);
         self.adam.step(&mut self.net.params, &self.grad);
+        slope
     }
 
-    fn measure(&mut self, expert: &[f32], policy: &[f32]) -> DiscriminatorFit {
+    /// The mean squared slope |d logit / dx|^2 at the taped minibatch's expert pairs, which
+    /// follow its `count` policy pairs; with a penalty (R1: on the expert's pairs alone) its
+    /// gradient times the penalty's weight is added to the step's. Without one the slope is
+    /// still measured, for the chart, and its gradient dropped.
+    fn penalise_slope(&mut self, count: usize) -> f64 {
+        let penalised = self.gradient_penalty > 0.0;
+        let scale = if penalised {
+            self.gradient_penalty
+        } else {
+            1.0
+        };
+        let weight = (scale / count as f64) as f32;
+        let weights: Vec<f32> = (0..2 * count)
+            .map(|i| if i < count { 0.0 } else { weight })
+            .collect();
+        let mut dropped = Vec::new();
+        let grad = if penalised {
+            &mut self.grad
+        } else {
+            dropped.resize(self.grad.len(), 0.0);
+            &mut dropped
+        };
+        let penalty = self.net.input_gradient_penalty(&self.tape, &weights, grad);
+        f64::from(penalty) / scale
+    }
+
+    /// How well the discriminator tells `expert` from `policy`, with the slope of its fit.
+    fn measure(&mut self, expert: &[f32], policy: &[f32], expert_slope: f64) -> DiscriminatorFit {
         let (expert_z, policy_z) = (self.logits(expert), self.logits(policy));
         let mean = |z: &[f32], f: &dyn Fn(f32) -> f32| {
             z.iter().map(|&z| f64::from(f(z))).sum::<f64>() / z.len().max(1) as f64
@@ -330,6 +356,7 @@ impl Discriminator {
                 * (mean(&expert_z, &|z| right(z, true)) + mean(&policy_z, &|z| right(z, false))),
             expert_d: mean(&expert_z, &sigmoid),
             policy_d: mean(&policy_z, &sigmoid),
+            expert_slope,
         }
     }
 }
@@ -528,7 +555,8 @@ mod tests {
         let obs: Vec<f32> = (0..200).flat_map(|i| [(i % 3) as f32, 1.0, -0.5]).collect();
         let expert = discriminator.features(&obs, &[0; 200]);
         let policy = discriminator.features(&obs, &[1; 200]);
-        let before = discriminator.measure(&expert, &policy);
+        // Before any fit there is no slope of one to report.
+        let before = discriminator.measure(&expert, &policy, f64::NAN);
         let after = discriminator.fit(&expert, &policy, 30, 32, &mut rng);
         assert!(after.loss < 0.5 * before.loss, "{before:?} -> {after:?}");
         assert_eq!(after.accuracy, 1.0);
@@ -567,6 +595,11 @@ mod tests {
         assert!(
             flat < 0.25 * steep,
             "{flat} against {steep} without the penalty"
+        );
+        // The fit reports its minibatches' slope, with the penalty and without.
+        assert!(
+            penalised_fit.expert_slope < 0.25 * free_fit.expert_slope,
+            "{penalised_fit:?}, {free_fit:?}"
         );
         // Flatter, it still tells the pairs apart, only less sharply.
         assert_eq!(penalised_fit.accuracy, 1.0, "{penalised_fit:?}");

@@ -331,7 +331,7 @@ impl Job for ApprenticeshipJob {
 }
 
 /// What a GAIL update reports, besides the PPO update's own figures (which its detail keeps).
-const GAIL_SCALARS: [ScalarSpec; 8] = [
+const GAIL_SCALARS: [ScalarSpec; 9] = [
     ScalarSpec::new("return", "the policy's true return", "return"),
     ScalarSpec::new("expert_return", "the demonstrations' return", "return"),
     ScalarSpec::new(
@@ -345,6 +345,11 @@ const GAIL_SCALARS: [ScalarSpec; 8] = [
         "discriminator_loss",
         "discriminator cross-entropy",
         "discriminator loss",
+    ),
+    ScalarSpec::new(
+        "discriminator_slope",
+        "mean squared slope of the logit at the expert's pairs",
+        "logit slope",
     ),
     ScalarSpec::new(
         "learned_reward",
@@ -363,6 +368,7 @@ fn gail_scalars(report: &GailReport) -> Vec<Option<f64>> {
         Some(fit.expert_d),
         Some(fit.policy_d),
         Some(fit.loss),
+        Some(fit.expert_slope),
         Some(report.learned_reward),
         Some(report.update.entropy),
     ]

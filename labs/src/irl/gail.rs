@@ -320,7 +320,7 @@ impl Discriminator {
     /// The mean squared slope |d logit / dx|^2 at the taped minibatch's expert pairs, which
     /// follow its `count` policy pairs; with a penalty (R1: on the expert's pairs alone) its
     /// gradient times the penalty's weight is added to the step's. Without one the slope is
-    /// still measured, for the chart, and its gradient dropped.
+    /// still measured, for the chart (by the input-gradient pass alone).
     fn penalise_slope(&mut self, count: usize) -> f64 {
         let penalised = self.gradient_penalty > 0.0;
         let scale = if penalised {
@@ -332,13 +332,7 @@ impl Discriminator {
         let weights: Vec<f32> = (0..2 * count)
             .map(|i| if i < count { 0.0 } else { weight })
             .collect();
-        let mut dropped = Vec::new();
-        let grad = if penalised {
-            &mut self.grad
-        } else {
-            dropped.resize(self.grad.len(), 0.0);
-            &mut dropped
-        };
+        let grad = penalised.then_some(&mut self.grad[..]);
         let penalty = self.net.input_gradient_penalty(&self.tape, &weights, grad);
         f64::from(penalty) / scale
     }
@@ -569,12 +563,11 @@ mod tests {
         discriminator
             .net
             .forward(expert, batch, &mut discriminator.tape);
-        let mut unused = vec![0.0; discriminator.net.num_params()];
         let weights = vec![1.0 / batch as f32; batch];
         let tape = &discriminator.tape;
         discriminator
             .net
-            .input_gradient_penalty(tape, &weights, &mut unused)
+            .input_gradient_penalty(tape, &weights, None)
     }
 
     #[test]

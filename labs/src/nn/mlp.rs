@@ -382,8 +382,8 @@ impl<T: Float> Mlp<T> {
     }
 
     /// The gradient penalty P = sum_b w_b |df/dx_b|^2 of a one-output network on the taped
-    /// batch (x_b its column b, w_b its entry of `sample_weights`): returns P and adds
-    /// dP/d(params) to `grad`. A discriminator's regulariser: it keeps the logit from turning
+    /// batch (x_b its column b, w_b its entry of `sample_weights`): returns P, and with `grad`
+    /// adds dP/d(params) to it. A discriminator's regulariser: it keeps the logit from turning
     /// steeply between nearby pairs (Gulrajani et al. 2017; R1 of Mescheder et al. 2018 on the
     /// real samples alone).
     ///
@@ -395,7 +395,7 @@ impl<T: Float> Mlp<T> {
         &self,
         tape: &Tape<T>,
         sample_weights: &[T],
-        grad: &mut [T],
+        grad: Option<&mut [T]>,
     ) -> T {
         assert_eq!(self.output_size(), 1, "a gradient penalty needs one output");
         assert_eq!(
@@ -403,7 +403,6 @@ impl<T: Float> Mlp<T> {
             tape.batch,
             "one weight per taped sample"
         );
-        assert_eq!(grad.len(), self.params.len());
         let slopes: Vec<Vec<T>> = (1..self.layers.len())
             .map(|l| self.activation.slopes(&tape.outputs[l]))
             .collect();
@@ -416,8 +415,11 @@ impl<T: Float> Mlp<T> {
             // dP/d(df/dx_b), what the reverse pass starts from.
             column.iter_mut().for_each(|d| *d *= two * weight);
         }
-        let through_slopes = self.reverse_input_gradient_pass(tape, &slopes, &pass, grad);
-        self.backward_from_pre_activations(tape, &slopes, &through_slopes, grad);
+        if let Some(grad) = grad {
+            assert_eq!(grad.len(), self.params.len());
+            let through_slopes = self.reverse_input_gradient_pass(tape, &slopes, &pass, grad);
+            self.backward_from_pre_activations(tape, &slopes, &through_slopes, grad);
+        }
         penalty
     }
 
@@ -495,6 +497,9 @@ impl<T: Float> Mlp<T> {
     ) {
         let batch = tape.batch;
         let hidden = self.layers.len() - 1;
+        if hidden == 0 {
+            return;
+        }
         let mut d_h = vec![T::zero(); self.layers[hidden].inputs * batch];
         for l in (0..hidden).rev() {
             let layer = &self.layers[l];
@@ -714,13 +719,13 @@ mod tests {
             let batch = 6;
             let x = random_vec(sizes[0] * batch, &mut rng);
             let weights: Vec<f64> = (0..batch).map(|b| [0.0, 0.5, 2.0][b % 3]).collect();
-            let penalty_of = |net: &Mlp<f64>, grad: &mut [f64]| {
+            let penalty_of = |net: &Mlp<f64>, grad: Option<&mut [f64]>| {
                 let mut tape = Tape::default();
                 net.forward(&x, batch, &mut tape);
                 net.input_gradient_penalty(&tape, &weights, grad)
             };
             let mut grad = vec![0.0; net.num_params()];
-            let penalty = penalty_of(&net, &mut grad);
+            let penalty = penalty_of(&net, Some(&mut grad));
             let h = 1e-5;
             let numeric_penalty: f64 = (0..batch)
                 .map(|b| {
@@ -739,12 +744,11 @@ mod tests {
                 relative_error(penalty, numeric_penalty) < 1e-6,
                 "{sizes:?}: {penalty} vs {numeric_penalty}"
             );
-            let mut unused = vec![0.0; net.num_params()];
             for i in 0..net.num_params() {
-                let mut shifted = |by: f64| {
+                let shifted = |by: f64| {
                     let mut moved = net.clone();
                     moved.params[i] += by;
-                    penalty_of(&moved, &mut unused)
+                    penalty_of(&moved, None)
                 };
                 let numeric = (shifted(h) - shifted(-h)) / (2.0 * h);
                 assert!(

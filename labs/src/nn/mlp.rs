@@ -465,15 +465,11 @@ impl<T: Float> Mlp<T> {
         self.add_weight_gradient(first, (delta, d_x.t()), grad);
         let mut adjoint = product(self.weights(first), d_x, first.outputs);
         let mut through_slopes = Vec::with_capacity(hidden);
-        for l in 0..hidden {
+        for (l, (slope, d_out)) in slopes.iter().zip(&pass.d_out).enumerate() {
             // delta_l = d_h_l * act'(a_l), then d_h_l = W_{l+1}^T delta_{l+1}.
             let h = &tape.outputs[l + 1];
-            through_slopes.push(self.activation.through_slope(&adjoint, &pass.d_out[l], h));
-            let d_h: Vec<T> = adjoint
-                .iter()
-                .zip(&slopes[l])
-                .map(|(&a, &s)| a * s)
-                .collect();
+            through_slopes.push(self.activation.through_slope(&adjoint, d_out, h));
+            let d_h: Vec<T> = adjoint.iter().zip(slope).map(|(&a, &s)| a * s).collect();
             let above = &self.layers[l + 1];
             let d_h = MatRef::new(&d_h, above.inputs, batch);
             let delta = MatRef::new(&pass.d_pre[l + 1], above.outputs, batch);
@@ -744,7 +740,7 @@ mod tests {
                 relative_error(penalty, numeric_penalty) < 1e-6,
                 "{sizes:?}: {penalty} vs {numeric_penalty}"
             );
-            for i in 0..net.num_params() {
+            for (i, &analytic) in grad.iter().enumerate() {
                 let shifted = |by: f64| {
                     let mut moved = net.clone();
                     moved.params[i] += by;
@@ -752,9 +748,8 @@ mod tests {
                 };
                 let numeric = (shifted(h) - shifted(-h)) / (2.0 * h);
                 assert!(
-                    relative_error(grad[i], numeric) < 1e-5 || (grad[i] - numeric).abs() < 1e-8,
-                    "{sizes:?} {activation:?} param {i}: {} vs {numeric}",
-                    grad[i]
+                    relative_error(analytic, numeric) < 1e-5 || (analytic - numeric).abs() < 1e-8,
+                    "{sizes:?} {activation:?} param {i}: {analytic} vs {numeric}"
                 );
             }
         }

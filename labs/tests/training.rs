@@ -39,22 +39,44 @@ fn steps_to_solve_cartpole(algorithm: Algorithm, seed: u64, budget: u64) -> Opti
     None
 }
 
-/// Each of seeds 0-7, half on each of two threads. Over seeds 0-99 at these defaults PPO-Clip
-/// and TRPO solved all 100 and PPO-KL 99 (within 100k steps; `train --until-solved`).
-fn solves_cartpole_within_100k_steps_on_8_seeds(algorithm: Algorithm) {
-    let unsolved: Vec<u64> = std::thread::scope(|scope| {
-        let halves: Vec<_> = (0..2u64)
+/// `run` of every item, every other item on each of two threads (so that runs of one kind,
+/// listed together, are shared out), in the items' order.
+fn on_two_threads<I: Sync, O: Send>(items: &[I], run: impl Fn(&I) -> O + Sync) -> Vec<O> {
+    let mut halves: Vec<std::vec::IntoIter<O>> = std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..2)
             .map(|first| {
+                let run = &run;
                 scope.spawn(move || {
-                    (first..8)
+                    items
+                        .iter()
+                        .skip(first)
                         .step_by(2)
-                        .filter(|&seed| steps_to_solve_cartpole(algorithm, seed, 100_000).is_none())
-                        .collect::<Vec<_>>()
+                        .map(run)
+                        .collect::<Vec<O>>()
                 })
             })
             .collect();
-        halves.into_iter().flat_map(|h| h.join().unwrap()).collect()
+        handles
+            .into_iter()
+            .map(|h| h.join().unwrap().into_iter())
+            .collect::<Vec<_>>()
     });
+    (0..items.len())
+        .map(|i| halves[i % 2].next().unwrap())
+        .collect()
+}
+
+/// Each of seeds 0-7. Over seeds 0-99 at these defaults PPO-Clip and TRPO solved all 100 and
+/// PPO-KL 99 (within 100k steps; `train --until-solved`).
+fn solves_cartpole_within_100k_steps_on_8_seeds(algorithm: Algorithm) {
+    let seeds: Vec<u64> = (0..8).collect();
+    let steps = on_two_threads(&seeds, |&seed| {
+        steps_to_solve_cartpole(algorithm, seed, 100_000)
+    });
+    let unsolved: Vec<u64> = (seeds.iter().zip(&steps))
+        .filter(|(_, steps)| steps.is_none())
+        .map(|(&seed, _)| seed)
+        .collect();
     assert!(
         unsolved.is_empty(),
         "{} did not solve on seeds {unsolved:?}",
@@ -448,24 +470,8 @@ fn gail_imitates_within_10_percent_of_the_expert_on_every_map_and_cartpole() {
         .flat_map(|map| (0..3).map(move |seed| (Some(map), seed)))
         .chain((0..12).map(|seed| (None, seed)))
         .collect();
-    // Every other run on each of two threads, so that each takes half of the CartPole runs.
-    let results: Vec<Vec<(f64, f64)>> = std::thread::scope(|scope| {
-        let halves: Vec<_> = (0..2)
-            .map(|first| {
-                let runs = &runs;
-                scope.spawn(move || {
-                    runs.iter()
-                        .skip(first)
-                        .step_by(2)
-                        .map(|&(map, seed)| gail_returns(map, None, seed))
-                        .collect::<Vec<_>>()
-                })
-            })
-            .collect();
-        halves.into_iter().map(|h| h.join().unwrap()).collect()
-    });
-    let in_run_order = (0..runs.len()).map(|i| results[i % 2][i / 2]);
-    for (&(map, seed), (greedy, expert)) in runs.iter().zip(in_run_order) {
+    let results = on_two_threads(&runs, |&(map, seed)| gail_returns(map, None, seed));
+    for (&(map, seed), (greedy, expert)) in runs.iter().zip(results) {
         assert!(
             (greedy - expert).abs() <= 0.1 * expert.abs(),
             "{} seed {seed}: greedy {greedy}, demonstrations {expert}",

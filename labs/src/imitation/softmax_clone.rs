@@ -23,11 +23,11 @@ use crate::env::gridworld::GridLayout;
 use crate::nn::categorical::log_softmax;
 use nalgebra::{DMatrix, DVector};
 
-/// Newton steps at most in one fit; from zero weights a few dozen reach the optimum.
+/// Newton steps at most in one fit; from zero weights about ten reach the optimum.
 const MAX_STEPS: usize = 200;
 
-/// The fit stops when the gradient's largest entry is below this.
-const TOLERANCE: f64 = 1e-10;
+/// The shortest fraction of a Newton step the line search tries.
+const SHORTEST_STEP: f64 = 1e-12;
 
 pub struct SoftmaxClone {
     /// phi(s), one row per state.
@@ -122,6 +122,62 @@ impl SoftmaxClone {
         gradient += DVector::from_column_slice(self.weights.as_slice()) * self.l2;
         (gradient, hessian)
     }
+
+    /// Newton's method on L from zero weights, each step halved until L falls, for the
+    /// demonstrations' counts n(s, a) out of `total`; returns the steps it took.
+    fn minimise(&mut self, counts: &DMatrix<f64>, total: f64) -> usize {
+        self.weights.fill(0.0);
+        let mut loss = self.loss(counts, total);
+        for steps in 0..MAX_STEPS {
+            let (gradient, hessian) = self.derivatives(counts, total);
+            let Some(cholesky) = hessian.cholesky() else {
+                return steps;
+            };
+            let direction = cholesky.solve(&gradient);
+            // The Newton decrement (Boyd and Vandenberghe, 9.5.1): what the whole step lowers L
+            // by, to second order. Once that is below L's own rounding no step can be seen to
+            // lower it: the minimum to float64 precision. (A bound on the gradient instead was
+            // never met by some fits, whose gradient stalls at its own rounding, a few 1e-10,
+            // and which then took 200 steps of 30 halvings each.)
+            if gradient.dot(&direction) / 2.0 <= f64::EPSILON * loss {
+                return steps;
+            }
+            let step = DMatrix::from_column_slice(
+                self.weights.nrows(),
+                self.weights.ncols(),
+                direction.as_slice(),
+            );
+            match self.line_search(&step, loss, counts, total) {
+                Some(lowered) => loss = lowered,
+                None => return steps,
+            }
+        }
+        MAX_STEPS
+    }
+
+    /// Moves the weights by `-length step`, `length` halved from 1 until L falls below `loss`,
+    /// and returns the lowered L; or, where no length down to `SHORTEST_STEP` lowers it, leaves
+    /// the weights as they were and returns None.
+    fn line_search(
+        &mut self,
+        step: &DMatrix<f64>,
+        loss: f64,
+        counts: &DMatrix<f64>,
+        total: f64,
+    ) -> Option<f64> {
+        let start = self.weights.clone();
+        let mut length = 1.0;
+        while length >= SHORTEST_STEP {
+            self.weights = &start - step * length;
+            let moved = self.loss(counts, total);
+            if moved < loss {
+                return Some(moved);
+            }
+            length /= 2.0;
+        }
+        self.weights = start;
+        None
+    }
 }
 
 /// pi(. | s) from its logits, by the policy heads' own log-softmax.
@@ -132,36 +188,11 @@ fn softmax(logits: &[f64]) -> Vec<f64> {
 }
 
 impl Imitator for SoftmaxClone {
-    /// Newton's method from zero weights, each step halved until the loss falls: L is strictly
-    /// convex, so this reaches its one minimum, and the same data give the same clone.
+    /// L is strictly convex, so Newton's method reaches its one minimum, and the same data give
+    /// the same clone.
     fn fit(&mut self, data: &Dataset, _rng: &mut Rng) -> Vec<EpochReport> {
         let counts = data.state_action_counts(self.features.nrows(), self.weights.ncols());
-        let total = data.len().max(1) as f64;
-        self.weights.fill(0.0);
-        let mut loss = self.loss(&counts, total);
-        for _ in 0..MAX_STEPS {
-            let (gradient, hessian) = self.derivatives(&counts, total);
-            if gradient.amax() < TOLERANCE {
-                break;
-            }
-            let Some(cholesky) = hessian.cholesky() else {
-                break;
-            };
-            let direction = cholesky.solve(&gradient);
-            let start = self.weights.clone();
-            let mut length = 1.0;
-            loop {
-                let step =
-                    DMatrix::from_column_slice(start.nrows(), start.ncols(), direction.as_slice());
-                self.weights = &start - step * length;
-                let moved = self.loss(&counts, total);
-                if moved <= loss || length < 1e-12 {
-                    loss = moved;
-                    break;
-                }
-                length /= 2.0;
-            }
-        }
+        self.minimise(&counts, data.len().max(1) as f64);
         one_pass(self, data)
     }
 
@@ -222,6 +253,32 @@ mod tests {
                 clone.weights[i] -= nudge;
             }
         }
+    }
+
+    /// Pairs in which no row explains the action (two of them at random, anywhere on a 20 x 20
+    /// map): the fitted clone's gradient stalls at its own rounding, above 1e-10 (the bound the
+    /// fit once waited for, through 200 steps of 30 halvings each); it stops at the minimum
+    /// within a few more steps than a fit from zero takes anyway.
+    #[test]
+    fn a_fit_whose_gradient_stalls_at_its_rounding_stops_in_a_few_newton_steps() {
+        use rand::Rng as _;
+        let open = format!("S{}\n", ".".repeat(19)) + &format!("{}\n", ".".repeat(20)).repeat(18);
+        let layout = GridLayout::new(
+            crate::env::gridworld::GridMap::parse(&(open + &".".repeat(19) + "G\n")).unwrap(),
+        );
+        let mut rng = crate::seeded_rng(0);
+        let mut data = Dataset::default();
+        for _ in 0..64 {
+            let state = rng.random_range(0..layout.n_states());
+            data.push(vec![state as f32], rng.random_range(1..3));
+        }
+        let mut clone = SoftmaxClone::new(row_features(&layout), 4, 0.002);
+        let counts = data.state_action_counts(layout.n_states(), 4);
+        let steps = clone.minimise(&counts, data.len() as f64);
+        let (gradient, _) = clone.derivatives(&counts, data.len() as f64);
+        assert!(gradient.amax() > 1e-10, "these pairs no longer stall");
+        assert!(gradient.amax() < 1e-8, "gradient {:e}", gradient.amax());
+        assert!(steps <= 15, "{steps} Newton steps");
     }
 
     /// The point of the clone: a state beside the demonstrated path, that nobody demonstrated,

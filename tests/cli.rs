@@ -296,10 +296,18 @@ fn gamma_one_without_a_reachable_terminal_is_an_error_that_says_so() {
 }
 
 #[test]
-fn bench_rejects_an_unknown_group_by_name() {
+fn bench_rejects_an_unknown_group_by_name_and_its_help_lists_the_groups() {
     let unknown = policylab(&["bench", "--only", "gpu"]);
     assert_eq!(unknown.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&unknown.stderr).contains("unknown benchmark group 'gpu'"));
+    let error = String::from_utf8_lossy(&unknown.stderr);
+    assert!(
+        error.contains("'gpu'") && error.contains("--only"),
+        "{error}"
+    );
+    let groups = "possible values: ppo, watch, gae, env, nn, theory, imitation, irl, load";
+    assert!(error.contains(groups), "{error}");
+    let help = policylab(&["bench", "--help"]);
+    assert!(String::from_utf8_lossy(&help.stdout).contains(groups));
 }
 
 #[test]

@@ -29,8 +29,9 @@ const BUDGET: u64 = 100_000;
 
 #[derive(Debug, clap::Args)]
 pub struct BenchArgs {
-    /// Run only one group of benchmarks (`nn`).
-    #[arg(long)]
+    /// Run only one group of benchmarks (`load`, a minute of a simulated classroom, runs only
+    /// this way).
+    #[arg(long, value_parser = groups())]
     pub only: Option<String>,
     /// Print JSON figures instead of a table.
     #[arg(long)]
@@ -43,15 +44,13 @@ pub struct BenchArgs {
 pub fn run(args: &BenchArgs) -> Result<(), CliError> {
     let groups: Vec<&str> = match args.only.as_deref() {
         None => GROUPS.to_vec(),
-        Some(group) if GROUPS.contains(&group) || group == LOAD => vec![group],
-        Some(other) => {
-            return Err(CliError::Usage(format!(
-                "--only: unknown benchmark group '{other}' ({}, {LOAD})",
-                GROUPS.join(", ")
-            )));
-        }
+        Some(group) => vec![group],
     };
     measure(args, &groups).map_err(CliError::Failed)
+}
+
+fn groups() -> clap::builder::PossibleValuesParser {
+    clap::builder::PossibleValuesParser::new(GROUPS.into_iter().chain([LOAD]))
 }
 
 /// The processor the figures were measured on, and the instruction set each kernel ran.

@@ -257,8 +257,8 @@ mod tests {
 
     /// Pairs in which no row explains the action (two of them at random, anywhere on a 20 x 20
     /// map): the fitted clone's gradient stalls at its own rounding, above 1e-10 (the bound the
-    /// fit once waited for, through 200 steps of 30 halvings each); it stops at the minimum
-    /// within a few more steps than a fit from zero takes anyway.
+    /// fit once waited for, through 200 steps of 30 halvings each). It stops at the minimum in
+    /// at most 15 Newton steps; about ten is what a fit from zero weights takes.
     #[test]
     fn a_fit_whose_gradient_stalls_at_its_rounding_stops_in_a_few_newton_steps() {
         use rand::Rng as _;

@@ -61,12 +61,20 @@ impl SoftmaxClone {
 
     /// The whole policy, |S| x |A|, for exact evaluation on the model.
     pub fn table(&self) -> DMatrix<f64> {
-        let logits = &self.features * &self.weights;
-        let rows: Vec<Vec<f64>> = logits
-            .row_iter()
-            .map(|row| softmax(&row.iter().copied().collect::<Vec<_>>()))
-            .collect();
-        DMatrix::from_fn(logits.nrows(), logits.ncols(), |s, a| rows[s][a])
+        self.policy_at(&self.features)
+    }
+
+    /// pi(. | s) of the states whose features are the rows of `features`, a row each.
+    fn policy_at(&self, features: &DMatrix<f64>) -> DMatrix<f64> {
+        let logits = features * &self.weights;
+        let (n_states, n_actions) = logits.shape();
+        // Each state's logits one after another, as the log-softmax reads them.
+        let by_state = logits.transpose();
+        let mut log_probs = vec![0.0; by_state.len()];
+        log_softmax(by_state.as_slice(), n_actions, &mut log_probs);
+        DMatrix::from_fn(n_states, n_actions, |s, a| {
+            log_probs[s * n_actions + a].exp()
+        })
     }
 
     /// The table a row per state, as the pages draw it.
@@ -77,45 +85,53 @@ impl SoftmaxClone {
             .collect()
     }
 
-    /// L(w), from the demonstrations' counts n(s, a) out of `total`.
-    fn loss(&self, counts: &DMatrix<f64>, total: f64) -> f64 {
-        let table = self.table();
-        let cross_entropy: f64 = counts
+    /// L(w) on the demonstrations.
+    fn loss(&self, demonstrated: &Demonstrated) -> f64 {
+        let table = self.policy_at(&demonstrated.features);
+        let cross_entropy: f64 = demonstrated
+            .counts
             .iter()
             .zip(table.iter())
             .filter(|(n, _)| **n > 0.0)
             .map(|(n, p)| -n * p.max(1e-300).ln())
             .sum();
-        cross_entropy / total + 0.5 * self.l2 * self.weights.norm_squared()
+        cross_entropy / demonstrated.total + 0.5 * self.l2 * self.weights.norm_squared()
     }
 
     /// The gradient and Hessian of L at the current weights, over w flattened action by
     /// action: (1/N) sum_s [n(s) pi_s - n(s, .)] (x) phi(s) + lambda w, and
     /// (1/N) sum_s n(s) (diag(pi_s) - pi_s pi_s^T) (x) phi(s) phi(s)^T + lambda I.
-    fn derivatives(&self, counts: &DMatrix<f64>, total: f64) -> (DVector<f64>, DMatrix<f64>) {
+    fn derivatives(&self, demonstrated: &Demonstrated) -> (DVector<f64>, DMatrix<f64>) {
         let (dim, n_actions) = self.weights.shape();
-        let table = self.table();
+        let Demonstrated {
+            features,
+            counts,
+            total,
+        } = demonstrated;
+        let table = self.policy_at(features);
         let mut gradient = DVector::zeros(dim * n_actions);
         let mut hessian = DMatrix::identity(dim * n_actions, dim * n_actions) * self.l2;
-        for s in 0..counts.nrows() {
+        for (s, phi) in features.row_iter().enumerate() {
             let visits = counts.row(s).sum();
-            if visits == 0.0 {
-                continue;
-            }
-            let phi = self.features.row(s).transpose();
-            let outer = &phi * phi.transpose() * (visits / total);
+            let share = visits / total;
             for a in 0..n_actions {
                 let pa = table[(s, a)];
                 let residual = (visits * pa - counts[(s, a)]) / total;
-                gradient.rows_mut(a * dim, dim).axpy(residual, &phi, 1.0);
+                for (i, &phi_i) in phi.iter().enumerate() {
+                    gradient[a * dim + i] += residual * phi_i;
+                }
                 for b in 0..n_actions {
                     let curvature = if a == b {
                         pa - pa * pa
                     } else {
                         -pa * table[(s, b)]
                     };
-                    let mut block = hessian.view_mut((a * dim, b * dim), (dim, dim));
-                    block += &outer * curvature;
+                    for (i, &phi_i) in phi.iter().enumerate() {
+                        for (j, &phi_j) in phi.iter().enumerate() {
+                            hessian[(a * dim + i, b * dim + j)] +=
+                                phi_i * phi_j * share * curvature;
+                        }
+                    }
                 }
             }
         }
@@ -123,13 +139,13 @@ impl SoftmaxClone {
         (gradient, hessian)
     }
 
-    /// Newton's method on L from zero weights, each step halved until L falls, for the
-    /// demonstrations' counts n(s, a) out of `total`; returns the steps it took.
-    fn minimise(&mut self, counts: &DMatrix<f64>, total: f64) -> usize {
+    /// Newton's method on L from zero weights, each step halved until L falls; returns the
+    /// steps it took.
+    fn minimise(&mut self, demonstrated: &Demonstrated) -> usize {
         self.weights.fill(0.0);
-        let mut loss = self.loss(counts, total);
+        let mut loss = self.loss(demonstrated);
         for steps in 0..MAX_STEPS {
-            let (gradient, hessian) = self.derivatives(counts, total);
+            let (gradient, hessian) = self.derivatives(demonstrated);
             let Some(cholesky) = hessian.cholesky() else {
                 return steps;
             };
@@ -147,7 +163,7 @@ impl SoftmaxClone {
                 self.weights.ncols(),
                 direction.as_slice(),
             );
-            match self.line_search(&step, loss, counts, total) {
+            match self.line_search(&step, loss, demonstrated) {
                 Some(lowered) => loss = lowered,
                 None => return steps,
             }
@@ -162,14 +178,13 @@ impl SoftmaxClone {
         &mut self,
         step: &DMatrix<f64>,
         loss: f64,
-        counts: &DMatrix<f64>,
-        total: f64,
+        demonstrated: &Demonstrated,
     ) -> Option<f64> {
         let start = self.weights.clone();
         let mut length = 1.0;
         while length >= SHORTEST_STEP {
             self.weights = &start - step * length;
-            let moved = self.loss(counts, total);
+            let moved = self.loss(demonstrated);
             if moved < loss {
                 return Some(moved);
             }
@@ -177,6 +192,29 @@ impl SoftmaxClone {
         }
         self.weights = start;
         None
+    }
+}
+
+/// The demonstrations as the fit reads them: only the states they visit (L and its derivatives
+/// take nothing from the others), in order, with their features and counts n(s, a), out of
+/// `total` pairs.
+struct Demonstrated {
+    features: DMatrix<f64>,
+    counts: DMatrix<f64>,
+    total: f64,
+}
+
+impl Demonstrated {
+    fn new(data: &Dataset, features: &DMatrix<f64>, n_actions: usize) -> Self {
+        let counts = data.state_action_counts(features.nrows(), n_actions);
+        let visited: Vec<usize> = (0..counts.nrows())
+            .filter(|&s| counts.row(s).sum() > 0.0)
+            .collect();
+        Demonstrated {
+            features: features.select_rows(&visited),
+            counts: counts.select_rows(&visited),
+            total: data.len().max(1) as f64,
+        }
     }
 }
 
@@ -191,14 +229,24 @@ impl Imitator for SoftmaxClone {
     /// L is strictly convex, so Newton's method reaches its one minimum, and the same data give
     /// the same clone.
     fn fit(&mut self, data: &Dataset, _rng: &mut Rng) -> Vec<EpochReport> {
-        let counts = data.state_action_counts(self.features.nrows(), self.weights.ncols());
-        self.minimise(&counts, data.len().max(1) as f64);
+        let demonstrated = Demonstrated::new(data, &self.features, self.weights.ncols());
+        self.minimise(&demonstrated);
         one_pass(self, data)
     }
 
     fn probabilities(&mut self, obs: &[f32]) -> Vec<f64> {
         let logits = self.features.row(obs[0] as usize) * &self.weights;
         softmax(logits.as_slice())
+    }
+
+    /// The table's rows, computed once for all the observations (a state's row is what
+    /// `probabilities` gives it, bit for bit).
+    fn probabilities_of(&mut self, observations: &[&[f32]]) -> Vec<Vec<f64>> {
+        let table = self.table();
+        observations
+            .iter()
+            .map(|obs| table.row(obs[0] as usize).iter().copied().collect())
+            .collect()
     }
 }
 
@@ -273,12 +321,29 @@ mod tests {
             data.push(vec![state as f32], rng.random_range(1..3));
         }
         let mut clone = SoftmaxClone::new(row_features(&layout), 4, 0.002);
-        let counts = data.state_action_counts(layout.n_states(), 4);
-        let steps = clone.minimise(&counts, data.len() as f64);
-        let (gradient, _) = clone.derivatives(&counts, data.len() as f64);
+        let demonstrated = Demonstrated::new(&data, &row_features(&layout), 4);
+        let steps = clone.minimise(&demonstrated);
+        let (gradient, _) = clone.derivatives(&demonstrated);
         assert!(gradient.amax() > 1e-10, "these pairs no longer stall");
         assert!(gradient.amax() < 1e-8, "gradient {:e}", gradient.amax());
         assert!(steps <= 15, "{steps} Newton steps");
+    }
+
+    /// A score reads the whole table once for its batch; each state's row is what the clone
+    /// gives that state alone.
+    #[test]
+    fn a_batch_of_observations_gets_each_states_own_probabilities() {
+        let layout = GridLayout::new(
+            crate::env::gridworld::GridMap::parse(".....\nG...S\n.....\n").unwrap(),
+        );
+        let mut clone = SoftmaxClone::new(row_features(&layout), 4, 0.01);
+        let pairs: Vec<(usize, usize)> = (0..layout.n_states()).map(|s| (s, s % 3)).collect();
+        clone.fit(&dataset(&pairs), &mut crate::seeded_rng(0));
+        let observations: Vec<[f32; 1]> = (0..layout.n_states()).map(|s| [s as f32]).collect();
+        let batch: Vec<&[f32]> = observations.iter().map(|obs| obs.as_slice()).collect();
+        for (obs, row) in observations.iter().zip(clone.probabilities_of(&batch)) {
+            assert_eq!(row, clone.probabilities(obs), "state {}", obs[0]);
+        }
     }
 
     /// The point of the clone: a state beside the demonstrated path, that nobody demonstrated,

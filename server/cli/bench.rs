@@ -49,6 +49,7 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
     measure(args, &groups).map_err(CliError::Failed)
 }
 
+/// The names `--only` takes: each group of a plain `policylab bench`, and `load`.
 fn groups() -> clap::builder::PossibleValuesParser {
     clap::builder::PossibleValuesParser::new(GROUPS.into_iter().chain([LOAD]))
 }

@@ -320,13 +320,14 @@ mod tests {
             let state = rng.random_range(0..layout.n_states());
             data.push(vec![state as f32], rng.random_range(1..3));
         }
-        let mut clone = SoftmaxClone::new(row_features(&layout), 4, 0.002);
-        let demonstrated = Demonstrated::new(&data, &row_features(&layout), 4);
+        let features = row_features(&layout);
+        let demonstrated = Demonstrated::new(&data, &features, 4);
+        let mut clone = SoftmaxClone::new(features, 4, 0.002);
         let steps = clone.minimise(&demonstrated);
         let (gradient, _) = clone.derivatives(&demonstrated);
+        assert!(steps <= 15, "{steps} Newton steps");
         assert!(gradient.amax() > 1e-10, "these pairs no longer stall");
         assert!(gradient.amax() < 1e-8, "gradient {:e}", gradient.amax());
-        assert!(steps <= 15, "{steps} Newton steps");
     }
 
     /// A score reads the whole table once for its batch; each state's row is what the clone

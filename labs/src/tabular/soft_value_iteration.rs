@@ -223,19 +223,28 @@ impl Dynamics for SlipDynamics {
     /// policy's probabilities add up to 1. Early in an episode most states hold no mass yet:
     /// chunks of states that hold none add nothing and are skipped.
     fn advance(&self, d: &[f64], policy: &[f64], next: &mut [f64]) {
-        let (shared, own) = self.shared_and_own();
-        let occupied: Vec<usize> = (0..self.n_states)
+        advance_along_runs(self, d, policy, next);
+    }
+}
+
+crate::nn::vectorized_fn! {
+    /// `SlipDynamics::advance`, compiled for the widest vectors the processor has: a run's
+    /// flows are one loop of multiplies and adds, which baseline x86-64 takes two lanes at a
+    /// time (the same operations in every form, so the same bits).
+    fn advance_along_runs(dynamics: &SlipDynamics, d: &[f64], policy: &[f64], next: &mut [f64]) {
+        let (shared, own) = dynamics.shared_and_own();
+        let occupied: Vec<usize> = (0..dynamics.n_states)
             .step_by(CHUNK)
             .filter(|&first| {
-                let states = first..(first + CHUNK).min(self.n_states);
+                let states = first..(first + CHUNK).min(dynamics.n_states);
                 d[states].iter().any(|&mass| mass != 0.0)
             })
             .collect();
-        for (taken, pi_taken) in policy.chunks_exact(self.n_states).enumerate() {
+        for (taken, pi_taken) in policy.chunks_exact(dynamics.n_states).enumerate() {
             for &chunk in &occupied {
                 // Runs in order of state: a state two runs lead to gets its parts in that
                 // order, as it would one state at a time.
-                for run in self.runs_from(taken, chunk) {
+                for run in dynamics.runs_from(taken, chunk) {
                     let flow = d[run.states()].iter().zip(&pi_taken[run.states()]);
                     for (to, (&d_s, &p)) in next[run.successors()].iter_mut().zip(flow) {
                         *to += d_s * (shared + own * p);

@@ -355,77 +355,95 @@ simd_runtime_generate!(
         policy: &mut [f64],
         needed: Option<&[bool]>,
     ) {
-        let dynamics = backup.dynamics;
-        let (n, n_actions) = (dynamics.n_states, dynamics.n_actions);
-        let (gamma_shared, unit) = (
-            S::Vf64::set1(backup.gamma_shared),
-            S::Vf64::set1(SCALE_EXPONENT),
-        );
-        let (one, zero, below) = (
-            S::Vf64::set1(1.0),
-            S::Vf64::zeroes(),
-            S::Vf64::set1(2f64.powi(-512)),
-        );
-        let mut rows = vec![[[0.0; CHUNK]; 3]; n_actions];
-        for chunk in (0..n).step_by(CHUNK) {
-            let end = (chunk + CHUNK).min(n);
-            if !any_needed(needed, chunk..end) {
-                continue;
-            }
-            backup.gather(chunk, &mut rows);
-            // V = (r + gamma shared sum_k V(n_k)) + (K_max L + log(sum of the terms)): the
-            // first two parts and the sum are kept for the chunk, and the logarithms are taken
-            // in a loop of their own, where one vector's long chain of multiplies and adds can
-            // overlap the next one's.
-            let mut parts = [[0.0; CHUNK]; 3];
-            let mut computed = [false; CHUNK];
-            for first in (chunk..end).step_by(S::Vf64::WIDTH) {
-                if !any_needed(needed, first..(first + S::Vf64::WIDTH).min(end)) {
-                    continue;
-                }
-                let lanes = first - chunk..end - chunk;
-                computed[lanes.start] = true;
-                let load = |row: &[f64; CHUNK]| S::Vf64::load_from_slice(&row[lanes.clone()]);
-                let (mut later_sum, mut top) = (zero, S::Vf64::set1(f64::MIN));
-                for [later, count, _] in &rows {
-                    later_sum += load(later);
-                    top = top.max(load(count));
-                }
-                let mut terms = [zero; MAX_ACTIONS];
-                let mut total = zero;
-                for (t, [_, count, term]) in terms.iter_mut().zip(&rows) {
-                    let k = load(count);
-                    let one_less = k.cmp_eq(top - one).blendv(zero, below);
-                    let scale = k.cmp_eq(top).blendv(one_less, one);
-                    *t = load(term) * scale;
-                    total += *t;
-                }
-                // A needed state's sum is at least its largest term, 1 or more. A lane that is
-                // not needed may have no successor computed (every term 0): at least 1 keeps it
-                // finite, so the forward pass's zero mass there stays 0.
-                let total = total.max(one);
-                let [known, whole_units, sums] = &mut parts;
-                let reward = S::Vf64::load_from_slice(&reward[first..end]);
-                (reward + gamma_shared * later_sum).copy_to_slice(&mut known[lanes.clone()]);
-                (top * unit).copy_to_slice(&mut whole_units[lanes.clone()]);
-                total.copy_to_slice(&mut sums[lanes]);
-                let inverse = one / total;
-                for (a, &t) in terms[..n_actions].iter().enumerate() {
-                    (t * inverse).copy_to_slice(&mut policy[a * n + first..a * n + end]);
-                }
-            }
-            let [known, whole_units, sums] = &parts;
-            for first in (chunk..end).step_by(S::Vf64::WIDTH) {
-                let lanes = first - chunk..end - chunk;
-                if computed[lanes.start] {
-                    let load = |row: &[f64; CHUNK]| S::Vf64::load_from_slice(&row[lanes.clone()]);
-                    let log_sum_exp = load(whole_units) + ln_of_positive::<S>(load(sums));
-                    (load(known) + log_sum_exp).copy_to_slice(&mut value[first..end]);
-                }
-            }
+        // A gridworld's four actions as a constant, so that each state's loops over them
+        // unroll (the same operations).
+        let outputs = (value, policy);
+        match backup.dynamics.n_actions {
+            4 => backup_chunks::<S>(backup, reward, outputs, needed, 4),
+            n_actions => backup_chunks::<S>(backup, reward, outputs, needed, n_actions),
         }
     }
 );
+
+/// `slip_backup` for `n_actions` actions: V_t into `value` and pi_t into `policy`, at least
+/// where `needed`.
+#[inline(always)]
+fn backup_chunks<S: Simd>(
+    backup: &SlipBackup<'_>,
+    reward: &[f64],
+    (value, policy): (&mut [f64], &mut [f64]),
+    needed: Option<&[bool]>,
+    n_actions: usize,
+) {
+    let n = backup.dynamics.n_states;
+    let (gamma_shared, unit) = (
+        S::Vf64::set1(backup.gamma_shared),
+        S::Vf64::set1(SCALE_EXPONENT),
+    );
+    let (one, zero, below) = (
+        S::Vf64::set1(1.0),
+        S::Vf64::zeroes(),
+        S::Vf64::set1(2f64.powi(-512)),
+    );
+    let mut rows = vec![[[0.0; CHUNK]; 3]; n_actions];
+    for chunk in (0..n).step_by(CHUNK) {
+        let end = (chunk + CHUNK).min(n);
+        if !any_needed(needed, chunk..end) {
+            continue;
+        }
+        backup.gather(chunk, &mut rows);
+        // V = (r + gamma shared sum_k V(n_k)) + (K_max L + log(sum of the terms)): the
+        // first two parts and the sum are kept for the chunk, and the logarithms are taken
+        // in a loop of their own, where one vector's long chain of multiplies and adds can
+        // overlap the next one's.
+        let mut parts = [[0.0; CHUNK]; 3];
+        let mut computed = [false; CHUNK];
+        for first in (chunk..end).step_by(S::Vf64::WIDTH) {
+            if !any_needed(needed, first..(first + S::Vf64::WIDTH).min(end)) {
+                continue;
+            }
+            let lanes = first - chunk..end - chunk;
+            computed[lanes.start] = true;
+            let load = |row: &[f64; CHUNK]| S::Vf64::load_from_slice(&row[lanes.clone()]);
+            let (mut later_sum, mut top) = (zero, S::Vf64::set1(f64::MIN));
+            for [later, count, _] in &rows[..n_actions] {
+                later_sum += load(later);
+                top = top.max(load(count));
+            }
+            let mut terms = [zero; MAX_ACTIONS];
+            let mut total = zero;
+            for (t, [_, count, term]) in terms[..n_actions].iter_mut().zip(&rows[..n_actions]) {
+                let k = load(count);
+                let one_less = k.cmp_eq(top - one).blendv(zero, below);
+                let scale = k.cmp_eq(top).blendv(one_less, one);
+                *t = load(term) * scale;
+                total += *t;
+            }
+            // A needed state's sum is at least its largest term, 1 or more. A lane that is
+            // not needed may have no successor computed (every term 0): at least 1 keeps it
+            // finite, so the forward pass's zero mass there stays 0.
+            let total = total.max(one);
+            let [known, whole_units, sums] = &mut parts;
+            let reward = S::Vf64::load_from_slice(&reward[first..end]);
+            (reward + gamma_shared * later_sum).copy_to_slice(&mut known[lanes.clone()]);
+            (top * unit).copy_to_slice(&mut whole_units[lanes.clone()]);
+            total.copy_to_slice(&mut sums[lanes]);
+            let inverse = one / total;
+            for (a, &t) in terms[..n_actions].iter().enumerate() {
+                (t * inverse).copy_to_slice(&mut policy[a * n + first..a * n + end]);
+            }
+        }
+        let [known, whole_units, sums] = &parts;
+        for first in (chunk..end).step_by(S::Vf64::WIDTH) {
+            let lanes = first - chunk..end - chunk;
+            if computed[lanes.start] {
+                let load = |row: &[f64; CHUNK]| S::Vf64::load_from_slice(&row[lanes.clone()]);
+                let log_sum_exp = load(whole_units) + ln_of_positive::<S>(load(sums));
+                (load(known) + log_sum_exp).copy_to_slice(&mut value[first..end]);
+            }
+        }
+    }
+}
 
 /// States a backup gathers at once: few enough that the rows stay in the first-level cache.
 const CHUNK: usize = 64;

@@ -357,10 +357,9 @@ simd_runtime_generate!(
     ) {
         // A gridworld's four actions as a constant, so that each state's loops over them
         // unroll (the same operations).
-        let outputs = (value, policy);
         match backup.dynamics.n_actions {
-            4 => backup_chunks::<S>(backup, reward, outputs, needed, 4),
-            n_actions => backup_chunks::<S>(backup, reward, outputs, needed, n_actions),
+            4 => backup_chunks::<S>(backup, reward, value, policy, needed, 4),
+            n_actions => backup_chunks::<S>(backup, reward, value, policy, needed, n_actions),
         }
     }
 );
@@ -371,7 +370,8 @@ simd_runtime_generate!(
 fn backup_chunks<S: Simd>(
     backup: &SlipBackup<'_>,
     reward: &[f64],
-    (value, policy): (&mut [f64], &mut [f64]),
+    value: &mut [f64],
+    policy: &mut [f64],
     needed: Option<&[bool]>,
     n_actions: usize,
 ) {

@@ -13,6 +13,7 @@ use nalgebra::{DMatrix, DVector};
 use simdeez::math::SimdMathF64Core;
 use simdeez::prelude::*;
 use simdeez::simd_runtime_generate;
+use std::ops::Range;
 
 /// The dynamics both passes need, for every state at once. Per-action arrays are action-major:
 /// entry a * |S| + s belongs to state s and action a, so each pass runs down contiguous columns.
@@ -35,12 +36,40 @@ pub struct BackupStep<'a> {
     pub later: Option<&'a [f64]>,
     /// The states whose V_t and pi_t are needed, and those where V_{t+1} was computed (None:
     /// all). The dynamics may compute more.
-    pub needed: Option<(&'a [bool], &'a [bool])>,
+    pub needed: Option<(&'a StateSet, &'a StateSet)>,
+}
+
+/// Some of a model's states: marked one by one, and as runs of consecutive states.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StateSet {
+    marked: Vec<bool>,
+    runs: Vec<Range<usize>>,
+}
+
+impl StateSet {
+    pub fn new(marked: Vec<bool>) -> Self {
+        let mut runs: Vec<Range<usize>> = Vec::new();
+        for s in (0..marked.len()).filter(|&s| marked[s]) {
+            match runs.last_mut() {
+                Some(run) if run.end == s => run.end += 1,
+                _ => runs.push(s..s + 1),
+            }
+        }
+        StateSet { marked, runs }
+    }
+
+    pub fn contains(&self, s: usize) -> bool {
+        self.marked[s]
+    }
+
+    fn any_of(&self, states: Range<usize>) -> bool {
+        self.marked[states].contains(&true)
+    }
 }
 
 /// Whether any state in `states` is needed (all are when nothing says which).
-fn any_needed(needed: Option<&[bool]>, states: std::ops::Range<usize>) -> bool {
-    needed.is_none_or(|needed| needed[states].contains(&true))
+fn any_needed(needed: Option<&StateSet>, states: Range<usize>) -> bool {
+    needed.is_none_or(|needed| needed.any_of(states))
 }
 
 impl Dynamics for SparseTransitions {
@@ -259,17 +288,23 @@ crate::nn::vectorized_fn! {
 /// Q(s, a) = r(s) + gamma shared sum_k V(n_k(s)) + gamma own V(n_a(s)), where n_k(s) is where
 /// executing k leads: only the last term depends on a. So pi(a|s) is the softmax of
 /// u(n_a(s)) with u = gamma own V, and exp(u) is taken once a state, not once an action.
-/// exp(u) would overflow, so each state keeps u = K L + f with K an integer and f in [0, L):
-/// the exponential e^f and the count K. Among a state's successors the largest K is kept
-/// whole, one less is scaled by e^-L = 2^-512, and anything smaller is below 2^-512 of the
-/// largest term and counts as 0. The log-sum-exp is then K_max L + log(sum of the terms),
-/// accurate to a few units in the last place of V.
+/// exp(u) would overflow, so each state keeps u = c + K L + f, with c the step's smallest u,
+/// K >= 0 an integer and f in [0, L): the exponential e^f and the count K. Among a state's
+/// successors the largest K is kept whole, one less is scaled by e^-L = 2^-512, and anything
+/// smaller is below 2^-512 of the largest term and counts as 0. The log-sum-exp is then
+/// c + K_max L + log(sum of the terms), accurate to a few units in the last place of V.
+/// On most steps every u lies within L of the smallest, so every K is 0: then no count is
+/// kept, gathered or compared, and each term is its exponential (the bits the counts would
+/// give).
 struct SlipBackup<'a> {
     dynamics: &'a SlipDynamics,
     gamma_shared: f64,
     /// V_{t+1}, and the K and e^f of every state where it was computed (0 elsewhere).
     later: &'a [f64],
-    count: Vec<f64>,
+    /// c: the smallest u where V_{t+1} was computed.
+    offset: f64,
+    /// None when every K is 0.
+    count: Option<Vec<f64>>,
     scaled_exp: Vec<f64>,
 }
 
@@ -279,21 +314,33 @@ impl<'a> SlipBackup<'a> {
         dynamics: &'a SlipDynamics,
         gamma: f64,
         later: &'a [f64],
-        computed: Option<&[bool]>,
+        computed: Option<&StateSet>,
     ) -> Self {
         let (shared, own) = dynamics.shared_and_own();
-        let (mut count, mut scaled_exp) = (vec![0.0; later.len()], vec![0.0; later.len()]);
-        for chunk in (0..later.len()).step_by(CHUNK) {
-            let states = chunk..(chunk + CHUNK).min(later.len());
-            if any_needed(computed, states.clone()) {
-                let (k, e) = (&mut count[states.clone()], &mut scaled_exp[states.clone()]);
-                split_exponents(&later[states], gamma * own, k, e);
-            }
+        let u_scale = gamma * own;
+        let split: Vec<Range<usize>> = (0..later.len())
+            .step_by(CHUNK)
+            .map(|chunk| chunk..(chunk + CHUNK).min(later.len()))
+            .filter(|states| any_needed(computed, states.clone()))
+            .collect();
+        // Only where V_{t+1} was computed: the other states hold whatever an earlier pass
+        // left, and the offset must not depend on it.
+        let everywhere = 0..later.len();
+        let exact = computed.map_or(std::slice::from_ref(&everywhere), |computed| &computed.runs);
+        let (lowest, highest) = extremes(later, u_scale, exact);
+        let offset = if lowest <= highest { lowest } else { 0.0 };
+        let mut count = (highest - offset >= SCALE_EXPONENT).then(|| vec![0.0; later.len()]);
+        let mut scaled_exp = vec![0.0; later.len()];
+        for states in split {
+            let k = count.as_mut().map(|count| &mut count[states.clone()]);
+            let e = &mut scaled_exp[states.clone()];
+            split_exponents(&later[states], u_scale, offset, k, e);
         }
         SlipBackup {
             dynamics,
             gamma_shared: gamma * shared,
             later,
+            offset,
             count,
             scaled_exp,
         }
@@ -305,7 +352,7 @@ impl<'a> SlipBackup<'a> {
         reward: &[f64],
         value: &mut [f64],
         policy: &mut [f64],
-        needed: Option<&[bool]>,
+        needed: Option<&StateSet>,
     ) {
         assert!(self.dynamics.n_actions <= MAX_ACTIONS);
         slip_backup(self, reward, value, policy, needed);
@@ -313,36 +360,87 @@ impl<'a> SlipBackup<'a> {
 
     /// Each successor's V, K and e^f for the chunk of states that starts at `chunk`, copied
     /// into contiguous rows so that vectors load whole rows (a vector assembled lane by lane
-    /// stalls on its stores); a run of successors is copied as one slice.
+    /// stalls on its stores); a run of successors is copied as one slice. K only when kept.
     fn gather(&self, chunk: usize, rows: &mut [[[f64; CHUNK]; 3]]) {
         for (taken, [later, count, term]) in rows.iter_mut().enumerate() {
             for run in self.dynamics.runs_from(taken, chunk) {
-                let at = run.first - chunk..run.first - chunk + run.len;
-                if run.len == 1 {
-                    // A run of one (a state at an edge, which stays put) is assigned, not copied
-                    // by a call.
-                    later[at.start] = self.later[run.to];
-                    count[at.start] = self.count[run.to];
-                    term[at.start] = self.scaled_exp[run.to];
-                    continue;
+                copy_run(run, chunk, self.later, later);
+                if let Some(counts) = &self.count {
+                    copy_run(run, chunk, counts, count);
                 }
-                later[at.clone()].copy_from_slice(&self.later[run.successors()]);
-                count[at.clone()].copy_from_slice(&self.count[run.successors()]);
-                term[at].copy_from_slice(&self.scaled_exp[run.successors()]);
+                copy_run(run, chunk, &self.scaled_exp, term);
             }
         }
     }
 }
 
+/// A run's successors' entries of `from` into the row of the chunk that starts at `chunk`.
+#[inline(always)]
+fn copy_run(run: &Run, chunk: usize, from: &[f64], row: &mut [f64; CHUNK]) {
+    let at = run.first - chunk;
+    if run.len == 1 {
+        // A run of one (a state at an edge, which stays put) is assigned, not copied by a call.
+        row[at] = from[run.to];
+    } else {
+        row[at..at + run.len].copy_from_slice(&from[run.successors()]);
+    }
+}
+
 simd_runtime_generate!(
-    /// K = floor(u / L) and e^(u - K L) for u = scale v.
-    fn split_exponents(v: &[f64], scale: f64, count: &mut [f64], scaled_exp: &mut [f64]) {
+    /// The smallest and largest u = scale v in the runs of states `runs`.
+    fn extremes(v: &[f64], scale: f64, runs: &[Range<usize>]) -> (f64, f64) {
+        let whole = S::Vf64::WIDTH;
+        let (mut lowest, mut highest) = (
+            S::Vf64::set1(f64::INFINITY),
+            S::Vf64::set1(f64::NEG_INFINITY),
+        );
+        let mut extremes = (f64::INFINITY, f64::NEG_INFINITY);
+        for run in runs {
+            let vectors_end = run.end - run.len() % whole;
+            for first in (run.start..vectors_end).step_by(whole) {
+                let u = S::Vf64::set1(scale) * S::Vf64::load_from_slice(&v[first..]);
+                (lowest, highest) = (lowest.min(u), highest.max(u));
+            }
+            for &v_s in &v[vectors_end..run.end] {
+                let u = scale * v_s;
+                extremes = (extremes.0.min(u), extremes.1.max(u));
+            }
+        }
+        // Reduced through arrays: indexing the vectors kept them in memory through the loop.
+        let (mut low, mut high) = ([0.0; 8], [0.0; 8]);
+        lowest.copy_to_slice(&mut low);
+        highest.copy_to_slice(&mut high);
+        low[..whole]
+            .iter()
+            .zip(&high[..whole])
+            .fold(extremes, |(lo, hi), (&l, &h)| (lo.min(l), hi.max(h)))
+    }
+);
+
+simd_runtime_generate!(
+    /// K = floor((u - c) / L) (0 when no count is kept) and e^(u - c - K L) for u = scale v.
+    fn split_exponents(
+        v: &[f64],
+        scale: f64,
+        offset: f64,
+        count: Option<&mut [f64]>,
+        scaled_exp: &mut [f64],
+    ) {
         let (unit, scale) = (S::Vf64::set1(SCALE_EXPONENT), S::Vf64::set1(scale));
+        let (offset, zero, mut count) = (S::Vf64::set1(offset), S::Vf64::zeroes(), count);
         for first in (0..v.len()).step_by(S::Vf64::WIDTH) {
-            let u = scale * S::Vf64::load_from_slice(&v[first..]);
-            let k = (u / unit).floor();
-            k.copy_to_slice(&mut count[first..]);
-            exp_of_nonnegative::<S>(u - k * unit).copy_to_slice(&mut scaled_exp[first..]);
+            // At least 0, and without counts at most L: a state that was not computed may
+            // lie anywhere, and must stay finite.
+            let above = (scale * S::Vf64::load_from_slice(&v[first..]) - offset).max(zero);
+            let argument = match count.as_deref_mut() {
+                Some(count) => {
+                    let k = (above / unit).floor();
+                    k.copy_to_slice(&mut count[first..]);
+                    above - k * unit
+                }
+                None => above.min(unit),
+            };
+            exp_of_nonnegative::<S>(argument).copy_to_slice(&mut scaled_exp[first..]);
         }
     }
 );
@@ -353,32 +451,37 @@ simd_runtime_generate!(
         reward: &[f64],
         value: &mut [f64],
         policy: &mut [f64],
-        needed: Option<&[bool]>,
+        needed: Option<&StateSet>,
     ) {
         // A gridworld's four actions as a constant, so that each state's loops over them
-        // unroll (the same operations).
-        match backup.dynamics.n_actions {
-            4 => backup_chunks::<S>(backup, reward, value, policy, needed, 4),
-            n_actions => backup_chunks::<S>(backup, reward, value, policy, needed, n_actions),
+        // unroll, and whether counts are kept, so that without them no lane compares any
+        // (the same operations).
+        let counted = backup.count.is_some();
+        match (backup.dynamics.n_actions, counted) {
+            (4, false) => backup_chunks::<S, false>(backup, reward, value, policy, needed, 4),
+            (4, true) => backup_chunks::<S, true>(backup, reward, value, policy, needed, 4),
+            (n, false) => backup_chunks::<S, false>(backup, reward, value, policy, needed, n),
+            (n, true) => backup_chunks::<S, true>(backup, reward, value, policy, needed, n),
         }
     }
 );
 
-/// `slip_backup` for `n_actions` actions: V_t into `value` and pi_t into `policy`, at least
-/// where `needed`.
+/// `slip_backup` for `n_actions` actions, with or without counts (`COUNTED`): V_t into
+/// `value` and pi_t into `policy`, at least where `needed`.
 #[inline(always)]
-fn backup_chunks<S: Simd>(
+fn backup_chunks<S: Simd, const COUNTED: bool>(
     backup: &SlipBackup<'_>,
     reward: &[f64],
     value: &mut [f64],
     policy: &mut [f64],
-    needed: Option<&[bool]>,
+    needed: Option<&StateSet>,
     n_actions: usize,
 ) {
     let n = backup.dynamics.n_states;
-    let (gamma_shared, unit) = (
+    let (gamma_shared, unit, offset) = (
         S::Vf64::set1(backup.gamma_shared),
         S::Vf64::set1(SCALE_EXPONENT),
+        S::Vf64::set1(backup.offset),
     );
     let (one, zero, below) = (
         S::Vf64::set1(1.0),
@@ -392,7 +495,7 @@ fn backup_chunks<S: Simd>(
             continue;
         }
         backup.gather(chunk, &mut rows);
-        // V = (r + gamma shared sum_k V(n_k)) + (K_max L + log(sum of the terms)): the
+        // V = (r + gamma shared sum_k V(n_k)) + (c + K_max L + log(sum of the terms)): the
         // first two parts and the sum are kept for the chunk, and the logarithms are taken
         // in a loop of their own, where one vector's long chain of multiplies and adds can
         // overlap the next one's.
@@ -405,18 +508,26 @@ fn backup_chunks<S: Simd>(
             let lanes = first - chunk..end - chunk;
             computed[lanes.start] = true;
             let load = |row: &[f64; CHUNK]| S::Vf64::load_from_slice(&row[lanes.clone()]);
-            let (mut later_sum, mut top) = (zero, S::Vf64::set1(f64::MIN));
-            for [later, count, _] in &rows[..n_actions] {
+            let mut later_sum = zero;
+            for [later, _, _] in &rows[..n_actions] {
                 later_sum += load(later);
-                top = top.max(load(count));
+            }
+            let mut top = zero;
+            if COUNTED {
+                top = S::Vf64::set1(f64::MIN);
+                for [_, count, _] in &rows[..n_actions] {
+                    top = top.max(load(count));
+                }
             }
             let mut terms = [zero; MAX_ACTIONS];
             let mut total = zero;
             for (t, [_, count, term]) in terms[..n_actions].iter_mut().zip(&rows[..n_actions]) {
-                let k = load(count);
-                let one_less = k.cmp_eq(top - one).blendv(zero, below);
-                let scale = k.cmp_eq(top).blendv(one_less, one);
-                *t = load(term) * scale;
+                *t = load(term);
+                if COUNTED {
+                    let k = load(count);
+                    let one_less = k.cmp_eq(top - one).blendv(zero, below);
+                    *t *= k.cmp_eq(top).blendv(one_less, one);
+                }
                 total += *t;
             }
             // A needed state's sum is at least its largest term, 1 or more. A lane that is
@@ -426,7 +537,7 @@ fn backup_chunks<S: Simd>(
             let [known, whole_units, sums] = &mut parts;
             let reward = S::Vf64::load_from_slice(&reward[first..end]);
             (reward + gamma_shared * later_sum).copy_to_slice(&mut known[lanes.clone()]);
-            (top * unit).copy_to_slice(&mut whole_units[lanes.clone()]);
+            (offset + top * unit).copy_to_slice(&mut whole_units[lanes.clone()]);
             total.copy_to_slice(&mut sums[lanes]);
             let inverse = one / total;
             for (a, &t) in terms[..n_actions].iter().enumerate() {
@@ -462,7 +573,7 @@ pub struct SoftValues {
 /// pass only there.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Reachable {
-    at: Vec<Vec<bool>>,
+    at: Vec<StateSet>,
 }
 
 impl Reachable {
@@ -485,10 +596,12 @@ impl Reachable {
             let (before, now) = at.split_at_mut(t);
             dynamics.reach(&before[t - 1], &mut now[0]);
         }
-        Reachable { at }
+        Reachable {
+            at: at.into_iter().map(StateSet::new).collect(),
+        }
     }
 
-    pub fn at(&self, t: usize) -> &[bool] {
+    pub fn at(&self, t: usize) -> &StateSet {
         &self.at[t]
     }
 }
@@ -720,6 +833,54 @@ mod tests {
         }
     }
 
+    /// One backup from values far from 0, level ones (every u within a unit of the smallest,
+    /// so no counts are kept) and ones that climb across the map (neighbours' exponentials in
+    /// different units), must be the full model's to the last few digits.
+    #[test]
+    fn a_slip_backup_is_the_models_from_level_values_and_from_climbing_ones() {
+        use crate::env::gridworld::{GridLayout, GridMap};
+        let layout = GridLayout::new(GridMap::parse("slip = 0.2\nS...\n.#..\n...G\n").unwrap());
+        let (sparse, slips, n) = (
+            layout.model().transition,
+            layout.slip_dynamics(),
+            layout.n_states(),
+        );
+        let (_, own) = slips.shared_and_own();
+        let reward: Vec<f64> = (0..n).map(|s| (s as f64 * 0.37).sin()).collect();
+        let level: Vec<f64> = (0..n).map(|s| 5000.0 + 30.0 * (s as f64).sin()).collect();
+        let climbing: Vec<f64> = (0..n).map(|s| 300.0 * s as f64).collect();
+        for (later, units_apart) in [(level, 0.0..1.0), (climbing, 3.0..f64::INFINITY)] {
+            let (lowest, highest) = later
+                .iter()
+                .fold((f64::MAX, f64::MIN), |(l, h), &v| (l.min(v), h.max(v)));
+            let spread = own * (highest - lowest) / SCALE_EXPONENT;
+            assert!(units_apart.contains(&spread), "{spread} units apart");
+            let step = BackupStep {
+                reward: &reward,
+                gamma: 1.0,
+                later: Some(&later),
+                needed: None,
+            };
+            let ((mut v_a, mut pi_a), (mut v_b, mut pi_b)) = (
+                (vec![0.0; n], vec![0.0; 4 * n]),
+                (vec![0.0; n], vec![0.0; 4 * n]),
+            );
+            sparse.soft_backup(&step, &mut v_a, &mut pi_a);
+            slips.soft_backup(&step, &mut v_b, &mut pi_b);
+            for s in 0..n {
+                assert!(
+                    (v_a[s] - v_b[s]).abs() < 1e-13 * highest,
+                    "V[{s}]: {} vs {}",
+                    v_a[s],
+                    v_b[s]
+                );
+            }
+            for (i, (p, q)) in pi_a.iter().zip(&pi_b).enumerate() {
+                assert!((p - q).abs() < 1e-12, "pi at {i}: {p} vs {q}");
+            }
+        }
+    }
+
     /// The pass restricted to where the learner or a demonstration can be is the whole pass
     /// there: the same values, policy and visits, including a demonstrated state the start
     /// cannot reach yet.
@@ -738,14 +899,15 @@ mod tests {
             reachable,
             Reachable::new(&sparse, &model.start, [(5, far)], 12)
         );
-        assert!(reachable.at(5)[far] && !reachable.at(4)[far] && !reachable.at(2)[far]);
+        let at = |t: usize| reachable.at(t).contains(far);
+        assert!(at(5) && !at(4) && !at(2));
         let whole = soft_value_iteration(&slips, &reward, 12, 1.0);
         let mut part = SoftValues::zeros(layout.n_states(), 4, 12);
         soft_value_iteration_on(&slips, &reward, 1.0, Some(&reachable), &mut part);
         let mut unread = 0;
         for t in 0..12 {
             for s in 0..layout.n_states() {
-                if !reachable.at(t)[s] {
+                if !reachable.at(t).contains(s) {
                     unread += usize::from(part.values[t][s] == 0.0);
                     continue;
                 }
@@ -773,9 +935,10 @@ mod tests {
         use crate::env::gridworld::{GridLayout, GridMap};
         let layout = GridLayout::new(GridMap::parse("S...\n....\n...G\n").unwrap());
         let (slips, n) = (layout.slip_dynamics(), layout.n_states());
-        let (reward, later, none) = (vec![0.5; n], vec![3.0; n], vec![false; n]);
-        let mut needed = vec![false; n];
-        needed[0] = true;
+        let (reward, later, none) = (vec![0.5; n], vec![3.0; n], StateSet::new(vec![false; n]));
+        let mut first = vec![false; n];
+        first[0] = true;
+        let needed = StateSet::new(first);
         let step = BackupStep {
             reward: &reward,
             gamma: 1.0,

@@ -318,23 +318,18 @@ impl<'a> SlipBackup<'a> {
     ) -> Self {
         let (shared, own) = dynamics.shared_and_own();
         let u_scale = gamma * own;
-        let split: Vec<Range<usize>> = (0..later.len())
-            .step_by(CHUNK)
-            .map(|chunk| chunk..(chunk + CHUNK).min(later.len()))
-            .filter(|states| any_needed(computed, states.clone()))
-            .collect();
         // Only where V_{t+1} was computed: the other states hold whatever an earlier pass
-        // left, and the offset must not depend on it.
+        // left, which the offset must not depend on, and no state needed now leads to them.
         let everywhere = 0..later.len();
         let exact = computed.map_or(std::slice::from_ref(&everywhere), |computed| &computed.runs);
         let (lowest, highest) = extremes(later, u_scale, exact);
         let offset = if lowest <= highest { lowest } else { 0.0 };
         let mut count = (highest - offset >= SCALE_EXPONENT).then(|| vec![0.0; later.len()]);
         let mut scaled_exp = vec![0.0; later.len()];
-        for states in split {
+        for states in exact {
             let k = count.as_mut().map(|count| &mut count[states.clone()]);
             let e = &mut scaled_exp[states.clone()];
-            split_exponents(&later[states], u_scale, offset, k, e);
+            split_exponents(&later[states.clone()], u_scale, offset, k, e);
         }
         SlipBackup {
             dynamics,
@@ -427,18 +422,16 @@ simd_runtime_generate!(
         scaled_exp: &mut [f64],
     ) {
         let (unit, scale) = (S::Vf64::set1(SCALE_EXPONENT), S::Vf64::set1(scale));
-        let (offset, zero, mut count) = (S::Vf64::set1(offset), S::Vf64::zeroes(), count);
+        let (offset, mut count) = (S::Vf64::set1(offset), count);
         for first in (0..v.len()).step_by(S::Vf64::WIDTH) {
-            // At least 0, and without counts at most L: a state that was not computed may
-            // lie anywhere, and must stay finite.
-            let above = (scale * S::Vf64::load_from_slice(&v[first..]) - offset).max(zero);
+            let above = scale * S::Vf64::load_from_slice(&v[first..]) - offset;
             let argument = match count.as_deref_mut() {
                 Some(count) => {
                     let k = (above / unit).floor();
                     k.copy_to_slice(&mut count[first..]);
                     above - k * unit
                 }
-                None => above.min(unit),
+                None => above,
             };
             exp_of_nonnegative::<S>(argument).copy_to_slice(&mut scaled_exp[first..]);
         }

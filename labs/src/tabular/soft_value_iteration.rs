@@ -61,15 +61,34 @@ impl StateSet {
     pub fn contains(&self, s: usize) -> bool {
         self.marked[s]
     }
-
-    fn any_of(&self, states: Range<usize>) -> bool {
-        self.marked[states].contains(&true)
-    }
 }
 
-/// Whether any state in `states` is needed (all are when nothing says which).
-fn any_needed(needed: Option<&StateSet>, states: Range<usize>) -> bool {
-    needed.is_none_or(|needed| needed.any_of(states))
+/// The first state of each vector of `width` states from `states.start` that holds a state
+/// of `set` (of every one, without a set), in order, into `firsts`.
+fn vectors_holding(
+    set: Option<&StateSet>,
+    states: Range<usize>,
+    width: usize,
+    firsts: &mut Vec<usize>,
+) {
+    firsts.clear();
+    let Some(set) = set else {
+        firsts.extend(states.step_by(width));
+        return;
+    };
+    let from = set.runs.partition_point(|run| run.end <= states.start);
+    let mut next = states.start;
+    for run in set.runs[from..]
+        .iter()
+        .take_while(|run| run.start < states.end)
+    {
+        // From the vector that holds the run's first state here (unless the run before
+        // ended in it) to the one that holds its last.
+        let start = states.start + (run.start.max(states.start) - states.start) / width * width;
+        let end = run.end.min(states.end);
+        firsts.extend((start.max(next)..end).step_by(width));
+        next = next.max(end.next_multiple_of(width));
+    }
 }
 
 impl Dynamics for SparseTransitions {
@@ -482,9 +501,11 @@ fn backup_chunks<S: Simd, const COUNTED: bool>(
         S::Vf64::set1(2f64.powi(-512)),
     );
     let mut rows = vec![[[0.0; CHUNK]; 3]; n_actions];
+    let mut firsts = Vec::with_capacity(CHUNK);
     for chunk in (0..n).step_by(CHUNK) {
         let end = (chunk + CHUNK).min(n);
-        if !any_needed(needed, chunk..end) {
+        vectors_holding(needed, chunk..end, S::Vf64::WIDTH, &mut firsts);
+        if firsts.is_empty() {
             continue;
         }
         backup.gather(chunk, &mut rows);
@@ -493,13 +514,8 @@ fn backup_chunks<S: Simd, const COUNTED: bool>(
         // in a loop of their own, where one vector's long chain of multiplies and adds can
         // overlap the next one's.
         let mut parts = [[0.0; CHUNK]; 3];
-        let mut computed = [false; CHUNK];
-        for first in (chunk..end).step_by(S::Vf64::WIDTH) {
-            if !any_needed(needed, first..(first + S::Vf64::WIDTH).min(end)) {
-                continue;
-            }
+        for &first in &firsts {
             let lanes = first - chunk..end - chunk;
-            computed[lanes.start] = true;
             let load = |row: &[f64; CHUNK]| S::Vf64::load_from_slice(&row[lanes.clone()]);
             let mut later_sum = zero;
             for [later, _, _] in &rows[..n_actions] {
@@ -538,13 +554,11 @@ fn backup_chunks<S: Simd, const COUNTED: bool>(
             }
         }
         let [known, whole_units, sums] = &parts;
-        for first in (chunk..end).step_by(S::Vf64::WIDTH) {
+        for &first in &firsts {
             let lanes = first - chunk..end - chunk;
-            if computed[lanes.start] {
-                let load = |row: &[f64; CHUNK]| S::Vf64::load_from_slice(&row[lanes.clone()]);
-                let log_sum_exp = load(whole_units) + ln_of_positive::<S>(load(sums));
-                (load(known) + log_sum_exp).copy_to_slice(&mut value[first..end]);
-            }
+            let load = |row: &[f64; CHUNK]| S::Vf64::load_from_slice(&row[lanes.clone()]);
+            let log_sum_exp = load(whole_units) + ln_of_positive::<S>(load(sums));
+            (load(known) + log_sum_exp).copy_to_slice(&mut value[first..end]);
         }
     }
 }

@@ -888,6 +888,79 @@ mod tests {
         }
     }
 
+    type SlipBackupOn = fn(&SlipBackup<'_>, &[f64], &mut [f64], &mut [f64], Option<&StateSet>);
+
+    /// The slip backup on every instruction set this processor can run it on, the widest last:
+    /// vectors of 1, 2, 4 or 8 states.
+    fn slip_backups_here() -> Vec<(&'static str, SlipBackupOn)> {
+        use crate::kernels::{SimdPath, on_this_processor};
+        use simdeez::engines::{avx2::Avx2, avx512::Avx512, sse2::Sse2, sse41::Sse41};
+        let all: [(&str, SlipBackupOn); 5] = [
+            ("scalar", slip_backup_scalar),
+            ("sse2", slip_backup_generic::<Sse2>),
+            ("sse4.1", slip_backup_generic::<Sse41>),
+            ("avx2", slip_backup_generic::<Avx2>),
+            ("avx-512", slip_backup_generic::<Avx512>),
+        ];
+        let widest = match on_this_processor().soft_value_iteration {
+            SimdPath::Scalar => 1,
+            SimdPath::Sse2 => 2,
+            SimdPath::Sse41 => 3,
+            SimdPath::Avx2 => 4,
+            SimdPath::Avx512 => 5,
+        };
+        all[..widest].to_vec()
+    }
+
+    /// A backup restricted to the reachable states gives the same bits at every vector width,
+    /// so a student's results do not depend on the processor: where the needed states' runs
+    /// end inside a vector, and with and without counts.
+    #[test]
+    fn a_slip_backup_gives_the_same_bits_on_every_instruction_set() {
+        use crate::env::gridworld::{GridLayout, GridMap};
+        let layout = GridLayout::new(
+            GridMap::parse(
+                "slip = 0.2\nS..........\n.#.#.#.#.#.\n...........\n..##...##..\n....X....G.\n\
+                 ...........\n...........\n...........\n...........\n",
+            )
+            .unwrap(),
+        );
+        let (slips, n) = (layout.slip_dynamics(), layout.n_states());
+        let reachable = Reachable::new(&slips, &layout.model().start, [], 12);
+        let (now, then) = (reachable.at(6), reachable.at(7));
+        assert!(now.runs.len() > 3 && (0..n).any(|s| !now.contains(s)));
+        let level: Vec<f64> = (0..n).map(|s| 3.0 * (s as f64 * 0.37).sin()).collect();
+        let climbing: Vec<f64> = (0..n).map(|s| 90.0 * s as f64).collect();
+        let reward: Vec<f64> = (0..n).map(|s| (s as f64 * 0.11).cos()).collect();
+        let engines = slip_backups_here();
+        for (later, counted) in [(level, false), (climbing, true)] {
+            let backup = SlipBackup::new(&slips, 1.0, &later, Some(then));
+            assert_eq!(backup.count.is_some(), counted);
+            let results: Vec<(&str, Vec<f64>, Vec<f64>)> = engines
+                .iter()
+                .map(|&(engine, backup_on)| {
+                    let (mut value, mut policy) = (vec![0.0; n], vec![0.0; 4 * n]);
+                    backup_on(&backup, &reward, &mut value, &mut policy, Some(now));
+                    (engine, value, policy)
+                })
+                .collect();
+            let (_, value, policy) = &results[0];
+            for (engine, other_value, other_policy) in &results[1..] {
+                for s in (0..n).filter(|&s| now.contains(s)) {
+                    assert_eq!(
+                        value[s].to_bits(),
+                        other_value[s].to_bits(),
+                        "{engine}: V[{s}]"
+                    );
+                    for a in 0..4 {
+                        let (x, y) = (policy[a * n + s], other_policy[a * n + s]);
+                        assert_eq!(x.to_bits(), y.to_bits(), "{engine}: pi[{s}][{a}]");
+                    }
+                }
+            }
+        }
+    }
+
     /// The pass restricted to where the learner or a demonstration can be is the whole pass
     /// there: the same values, policy and visits, including a demonstrated state the start
     /// cannot reach yet.

@@ -420,14 +420,9 @@ simd_runtime_generate!(
                 extremes = (extremes.0.min(u), extremes.1.max(u));
             }
         }
-        // Reduced through arrays: indexing the vectors kept them in memory through the loop.
-        let (mut low, mut high) = ([0.0; 8], [0.0; 8]);
-        lowest.copy_to_slice(&mut low);
-        highest.copy_to_slice(&mut high);
-        low[..whole]
-            .iter()
-            .zip(&high[..whole])
-            .fold(extremes, |(lo, hi), (&l, &h)| (lo.min(l), hi.max(h)))
+        (0..whole).fold(extremes, |(lo, hi), lane| {
+            (lo.min(lowest[lane]), hi.max(highest[lane]))
+        })
     }
 );
 

@@ -39,15 +39,15 @@ pub struct BackupStep<'a> {
     pub needed: Option<(&'a StateSet, &'a StateSet)>,
 }
 
-/// Some of a model's states: marked one by one, and as runs of consecutive states.
+/// Some of a model's states, as runs of consecutive states.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StateSet {
-    marked: Vec<bool>,
     runs: Vec<Range<usize>>,
 }
 
 impl StateSet {
-    pub fn new(marked: Vec<bool>) -> Self {
+    /// The states marked in `marked`.
+    pub fn new(marked: &[bool]) -> Self {
         let mut runs: Vec<Range<usize>> = Vec::new();
         for s in (0..marked.len()).filter(|&s| marked[s]) {
             match runs.last_mut() {
@@ -55,11 +55,12 @@ impl StateSet {
                 _ => runs.push(s..s + 1),
             }
         }
-        StateSet { marked, runs }
+        StateSet { runs }
     }
 
     pub fn contains(&self, s: usize) -> bool {
-        self.marked[s]
+        let after = self.runs.partition_point(|run| run.end <= s);
+        self.runs.get(after).is_some_and(|run| run.start <= s)
     }
 }
 
@@ -599,7 +600,7 @@ impl Reachable {
             dynamics.reach(&before[t - 1], &mut now[0]);
         }
         Reachable {
-            at: at.into_iter().map(StateSet::new).collect(),
+            at: at.iter().map(|marked| StateSet::new(marked)).collect(),
         }
     }
 
@@ -1010,10 +1011,10 @@ mod tests {
         use crate::env::gridworld::{GridLayout, GridMap};
         let layout = GridLayout::new(GridMap::parse("S...\n....\n...G\n").unwrap());
         let (slips, n) = (layout.slip_dynamics(), layout.n_states());
-        let (reward, later, none) = (vec![0.5; n], vec![3.0; n], StateSet::new(vec![false; n]));
+        let (reward, later, none) = (vec![0.5; n], vec![3.0; n], StateSet::new(&vec![false; n]));
         let mut first = vec![false; n];
         first[0] = true;
-        let needed = StateSet::new(first);
+        let needed = StateSet::new(&first);
         let step = BackupStep {
             reward: &reward,
             gamma: 1.0,

@@ -117,3 +117,31 @@ pub fn processor_model() -> String {
         .find_map(|line| line.strip_prefix("model name")?.split_once(':'))
         .map_or("unknown".to_string(), |(_, name)| name.trim().to_string())
 }
+
+/// A `simd_runtime_generate!` function (its `_scalar` and `_generic` forms, of type `$kind`)
+/// on every instruction set this processor can run soft value iteration's kernels on, named,
+/// the widest last: for tests that the widths give the same bits.
+#[cfg(test)]
+macro_rules! simd_engines_here {
+    ($kind:ty, $scalar:path, $generic:ident) => {{
+        use crate::kernels::{SimdPath, on_this_processor};
+        use simdeez::engines::{avx2::Avx2, avx512::Avx512, sse2::Sse2, sse41::Sse41};
+        let all: [(&'static str, $kind); 5] = [
+            ("scalar", $scalar),
+            ("sse2", $generic::<Sse2>),
+            ("sse4.1", $generic::<Sse41>),
+            ("avx2", $generic::<Avx2>),
+            ("avx-512", $generic::<Avx512>),
+        ];
+        let widest = match on_this_processor().soft_value_iteration {
+            SimdPath::Scalar => 1,
+            SimdPath::Sse2 => 2,
+            SimdPath::Sse41 => 3,
+            SimdPath::Avx2 => 4,
+            SimdPath::Avx512 => 5,
+        };
+        all[..widest].to_vec()
+    }};
+}
+#[cfg(test)]
+pub(crate) use simd_engines_here;

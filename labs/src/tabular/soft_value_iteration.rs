@@ -889,23 +889,7 @@ mod tests {
     /// The slip backup on every instruction set this processor can run it on, the widest last:
     /// vectors of 1, 2, 4 or 8 states.
     fn slip_backups_here() -> Vec<(&'static str, SlipBackupOn)> {
-        use crate::kernels::{SimdPath, on_this_processor};
-        use simdeez::engines::{avx2::Avx2, avx512::Avx512, sse2::Sse2, sse41::Sse41};
-        let all: [(&str, SlipBackupOn); 5] = [
-            ("scalar", slip_backup_scalar),
-            ("sse2", slip_backup_generic::<Sse2>),
-            ("sse4.1", slip_backup_generic::<Sse41>),
-            ("avx2", slip_backup_generic::<Avx2>),
-            ("avx-512", slip_backup_generic::<Avx512>),
-        ];
-        let widest = match on_this_processor().soft_value_iteration {
-            SimdPath::Scalar => 1,
-            SimdPath::Sse2 => 2,
-            SimdPath::Sse41 => 3,
-            SimdPath::Avx2 => 4,
-            SimdPath::Avx512 => 5,
-        };
-        all[..widest].to_vec()
+        crate::kernels::simd_engines_here!(SlipBackupOn, slip_backup_scalar, slip_backup_generic)
     }
 
     /// A backup restricted to the reachable states gives the same bits at every vector width,

@@ -110,23 +110,7 @@ mod tests {
 
     /// Every instruction set this processor can run the passes on, the widest last.
     fn engines_here() -> Vec<(&'static str, BothWays)> {
-        use crate::kernels::{SimdPath, on_this_processor};
-        use simdeez::engines::{avx2::Avx2, avx512::Avx512, sse2::Sse2, sse41::Sse41};
-        let all: [(&str, BothWays); 5] = [
-            ("scalar", both_ways_scalar),
-            ("sse2", both_ways_generic::<Sse2>),
-            ("sse4.1", both_ways_generic::<Sse41>),
-            ("avx2", both_ways_generic::<Avx2>),
-            ("avx-512", both_ways_generic::<Avx512>),
-        ];
-        let widest = match on_this_processor().soft_value_iteration {
-            SimdPath::Scalar => 1,
-            SimdPath::Sse2 => 2,
-            SimdPath::Sse41 => 3,
-            SimdPath::Avx2 => 4,
-            SimdPath::Avx512 => 5,
-        };
-        all[..widest].to_vec()
+        crate::kernels::simd_engines_here!(BothWays, both_ways_scalar, both_ways_generic)
     }
 
     fn compare(xs: &[f64], exp: bool) {

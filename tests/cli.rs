@@ -1227,8 +1227,8 @@ fn a_bad_input_exits_with_2_and_a_failed_command_with_1() {
     );
 }
 
-/// `bench` names the processor its figures come from, as the kernel reports it, and the
-/// instruction set each kernel ran on, as the processor's flags decide it.
+/// `bench` names the processor its figures come from, as the kernel reports it (its name, family
+/// and model), and the instruction set each kernel ran on, as the processor's flags decide it.
 #[test]
 fn bench_names_the_processor_and_each_kernels_instruction_set() {
     let output = policylab(&["bench", "--only", "gae", "--json"]);
@@ -1242,13 +1242,16 @@ fn bench_names_the_processor_and_each_kernels_instruction_set() {
     let field = |name: &str| {
         cpuinfo
             .lines()
-            .find(|l| l.starts_with(name))
-            .and_then(|l| l.split_once(':'))
+            .filter_map(|l| l.split_once(':'))
+            .find(|(key, _)| key.trim() == name)
             .map(|(_, value)| value.trim().to_string())
             .unwrap()
     };
     let machine = &figures["machine"];
     assert_eq!(machine["cpu"], field("model name"));
+    // A virtual machine may name every generation "AMD EPYC": the numbers tell them apart.
+    assert_eq!(machine["cpu_family"].to_string(), field("cpu family"));
+    assert_eq!(machine["cpu_model"].to_string(), field("model"));
     let flags = field("flags");
     let has = |flag: &str| flags.split_whitespace().any(|f| f == flag);
     let fma = has("avx2") && has("fma");

@@ -109,13 +109,34 @@ pub fn on_this_processor() -> KernelPaths {
     }
 }
 
-/// The processor's model name as the operating system gives it ("unknown" where it does not).
-pub fn processor_model() -> String {
+/// The machine a speed figure was measured on: the processor and the path each kernel took.
+#[derive(Debug, Clone, Serialize)]
+pub struct Machine {
+    /// The model name as the operating system gives it ("unknown" where it does not).
+    pub cpu: String,
+    /// The family and model numbers, which tell processors apart where a virtual machine names
+    /// every generation alike ("AMD EPYC" is Zen 2 as family 23 model 49, Zen 3 as family 25
+    /// model 1, Zen 5 as family 26).
+    pub cpu_family: Option<u32>,
+    pub cpu_model: Option<u32>,
+    pub kernels: KernelPaths,
+}
+
+/// This machine, read from `/proc/cpuinfo` and the processor's flags.
+pub fn this_machine() -> Machine {
     let cpuinfo = std::fs::read_to_string("/proc/cpuinfo").unwrap_or_default();
-    cpuinfo
-        .lines()
-        .find_map(|line| line.strip_prefix("model name")?.split_once(':'))
-        .map_or("unknown".to_string(), |(_, name)| name.trim().to_string())
+    let field = |key: &str| {
+        cpuinfo.lines().find_map(|line| {
+            let (name, value) = line.split_once(':')?;
+            (name.trim() == key).then(|| value.trim().to_string())
+        })
+    };
+    Machine {
+        cpu: field("model name").unwrap_or_else(|| "unknown".to_string()),
+        cpu_family: field("cpu family").and_then(|number| number.parse().ok()),
+        cpu_model: field("model").and_then(|number| number.parse().ok()),
+        kernels: on_this_processor(),
+    }
 }
 
 /// A `simd_runtime_generate!` function (its `_scalar` and `_generic` forms, of type `$kind`)

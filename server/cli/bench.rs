@@ -54,11 +54,6 @@ fn groups() -> clap::builder::PossibleValuesParser {
     clap::builder::PossibleValuesParser::new(GROUPS.into_iter().chain([LOAD]))
 }
 
-/// The processor the figures were measured on, and the instruction set each kernel ran.
-fn machine() -> Value {
-    json!({ "cpu": labs::kernels::processor_model(), "kernels": labs::kernels::on_this_processor() })
-}
-
 /// The figures of `groups`, printed; a measurement that fails says why.
 fn measure(args: &BenchArgs, groups: &[&str]) -> Result<(), String> {
     let mut figures = serde_json::Map::new();
@@ -103,7 +98,7 @@ fn measure(args: &BenchArgs, groups: &[&str]) -> Result<(), String> {
             }
         }
     }
-    figures.insert("machine".into(), machine());
+    figures.insert("machine".into(), json!(labs::kernels::this_machine()));
     let figures = Value::Object(figures);
     if args.json {
         println!("{figures}");

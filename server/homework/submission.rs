@@ -39,7 +39,7 @@ pub struct Submission {
 
 /// This machine, as a submission or a verification names it.
 pub fn this_machine() -> Value {
-    json!({ "cpu": labs::kernels::processor_model(), "kernels": labs::kernels::on_this_processor() })
+    json!(labs::kernels::this_machine())
 }
 
 impl Submission {

@@ -232,9 +232,8 @@ fn bad_input_is_a_clear_error_not_a_panic() {
 
 #[test]
 fn a_malformed_map_file_names_line_and_column() {
-    let dir = std::env::temp_dir().join(format!("policylab-map-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("bad.txt");
+    let scratch = common::scratch("map");
+    let path = scratch.path().join("bad.txt");
     std::fs::write(&path, "S..\n.Q.\n..G\n").unwrap();
     let output = policylab(&[
         "simulate",
@@ -254,10 +253,9 @@ fn a_malformed_map_file_names_line_and_column() {
 
 #[test]
 fn gamma_one_without_a_reachable_terminal_is_an_error_that_says_so() {
-    let dir = std::env::temp_dir().join(format!("policylab-gamma1-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let scratch = common::scratch("gamma1");
     // The goal is walled off and every step costs 1: undiscounted values are minus infinity.
-    let path = dir.join("walled.txt");
+    let path = scratch.path().join("walled.txt");
     std::fs::write(&path, "step_reward = -1\nS.#G\n").unwrap();
     let map = path.to_str().unwrap();
     let cases: [(&[&str], &str); 2] = [
@@ -436,7 +434,8 @@ fn train_prints_a_line_per_update_and_repeats_itself_for_a_seed() {
 
 #[test]
 fn train_runs_a_seed_range_and_writes_csv() {
-    let dir = std::env::temp_dir().join(format!("policylab-train-{}", std::process::id()));
+    let scratch = common::scratch("train");
+    let dir = scratch.path().join("out");
     let lines = train_lines(&[
         "train",
         "--algo",
@@ -726,8 +725,8 @@ fn bc_clones_the_scripted_gridworld_expert_to_its_value() {
 
 #[test]
 fn bc_reads_exported_demonstrations_and_names_a_bad_one() {
-    let dir = std::env::temp_dir().join(format!("policylab-demos-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let scratch = common::scratch("demos");
+    let dir = scratch.path();
     let good = dir.join("good.json");
     // Right twice, then down twice, from the top-left corner of a 3x3 room to its goal.
     let trajectory = json_demo(&[0.0, 1.0, 2.0, 5.0, 8.0], &[1, 1, 2, 2]);
@@ -907,11 +906,11 @@ fn irl_recovers_a_reward_whose_visits_match_the_optimal_demonstrations() {
 
 #[test]
 fn irl_names_what_is_wrong() {
-    let maze = std::env::temp_dir().join(format!("policylab-irl-maze-{}.json", std::process::id()));
+    let scratch = common::scratch("irl");
+    let maze = scratch.path().join("maze.json");
     let file = succeeded_json(&["demonstrate", "--map", "maze", "--demonstrations", "1"]);
     std::fs::write(&maze, file.to_string()).unwrap();
-    let startless =
-        std::env::temp_dir().join(format!("policylab-irl-nostart-{}.txt", std::process::id()));
+    let startless = scratch.path().join("nostart.txt");
     std::fs::write(&startless, "...\n..G\n").unwrap();
     assert_clear_errors(&[
         (
@@ -1210,7 +1209,8 @@ fn a_bad_input_exits_with_2_and_a_failed_command_with_1() {
     assert_eq!(bad.status.code(), Some(2));
     let taken = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
     let port = taken.local_addr().unwrap().port().to_string();
-    let data = std::env::temp_dir().join(format!("policylab-taken-{}", std::process::id()));
+    let scratch = common::scratch("taken");
+    let data = scratch.path().join("data");
     let failed = policylab(&[
         "serve",
         "--port",

@@ -136,8 +136,8 @@ async fn a_bad_import_names_the_field_and_saves_nothing() {
 
 #[tokio::test]
 async fn every_acknowledged_demonstration_survives_kill_9() {
-    let data = std::env::temp_dir().join(format!("policylab-demos-kill-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&data);
+    let scratch = common::scratch("demos-kill");
+    let data = scratch.path().join("data");
     let server = Server::start_in(&data);
     let base = server.url("/api/demonstrations");
     let acknowledged: Arc<Mutex<Vec<(i64, Value)>>> = Arc::default();
@@ -196,7 +196,8 @@ async fn an_exported_file_trains_a_clone_on_the_command_line_on_its_own_map() {
     let (_, exported) = server
         .get(&format!("/api/demonstrations/export?ids={ids}"))
         .await;
-    let path = std::env::temp_dir().join(format!("policylab-export-{}.json", std::process::id()));
+    let scratch = common::scratch("export");
+    let path = scratch.path().join("demonstrations.json");
     std::fs::write(&path, exported.to_string()).unwrap();
     let result =
         policylab_json_lines(&["bc", "--demos", path.to_str().unwrap(), "--json"]).remove(0);
@@ -373,10 +374,8 @@ async fn a_clone_learns_from_saved_demonstrations_and_its_bundle_reruns_it() {
     let mut bundle = server.bundle(&[&id]).await;
     let command = bundle.text(&format!("{id}/command.txt"));
     assert!(command.contains("--demos demonstrations.json"), "{command}");
-    let carried = std::env::temp_dir().join(format!(
-        "policylab-bundle-demos-{}.json",
-        std::process::id()
-    ));
+    let scratch = common::scratch("bundle-demos");
+    let carried = scratch.path().join("demonstrations.json");
     std::fs::write(&carried, bundle.text(&format!("{id}/demonstrations.json"))).unwrap();
     let args: Vec<String> = command
         .split_whitespace()
@@ -422,8 +421,8 @@ async fn label(server: &Server, id: i64, round: u64, position: u64, action: u64)
 
 #[tokio::test]
 async fn a_students_dagger_labels_survive_kill_9_and_the_round_resumes_where_it_stopped() {
-    let data = std::env::temp_dir().join(format!("policylab-dagger-kill-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&data);
+    let scratch = common::scratch("dagger-kill");
+    let data = scratch.path().join("data");
     let server = Server::start_in(&data);
     let file = policylab_json_lines(&["demonstrate", "--map", "station", "--demonstrations", "1"])
         .remove(0);

@@ -7,14 +7,8 @@ mod common;
 
 use common::{Server, policylab};
 use serde_json::{Value, json};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("policylab-interop-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
-}
 
 /// Runs one of the Python scripts of `tests/interop/` and returns what it printed.
 fn python(script: &str, args: &[&Path]) -> String {
@@ -71,6 +65,7 @@ fn as_imitation(trajectories: &Value, gridworld: bool) -> Vec<Value> {
 
 #[test]
 fn demonstrations_written_as_npz_load_as_the_imitation_library_reads_them() {
+    let scratch = common::scratch("interop");
     for (env, map, obs_dtype) in [("gridworld", "small", "int64"), ("cartpole", "", "float32")] {
         let mut args = vec![
             "demonstrate",
@@ -85,7 +80,7 @@ fn demonstrations_written_as_npz_load_as_the_imitation_library_reads_them() {
             args.extend(["--map", map, "--expert-noise", "0.2"]);
         }
         let json_file: Value = serde_json::from_str(&succeed(&args)).unwrap();
-        let npz = scratch(&format!("{env}.npz"));
+        let npz = scratch.path().join(format!("{env}.npz"));
         args.extend(["--out", npz.to_str().unwrap()]);
         let said: Value = serde_json::from_str(&succeed(&args)).unwrap();
         assert_eq!(said["trajectories"], 3, "{said}");
@@ -122,6 +117,7 @@ fn demonstrations_written_as_npz_load_as_the_imitation_library_reads_them() {
 /// JSON, on a gridworld (whose map the npz cannot say: `--map`) and on CartPole.
 #[test]
 fn an_npz_that_numpy_wrote_in_imitations_layout_trains_bc_as_its_json_does() {
+    let scratch = common::scratch("interop");
     for (env, map) in [("gridworld", "small"), ("cartpole", "")] {
         let mut args = vec![
             "demonstrate",
@@ -135,9 +131,9 @@ fn an_npz_that_numpy_wrote_in_imitations_layout_trains_bc_as_its_json_does() {
         if !map.is_empty() {
             args.extend(["--map", map, "--expert-noise", "0.3"]);
         }
-        let json_path = scratch(&format!("numpy-{env}.json"));
+        let json_path = scratch.path().join(format!("numpy-{env}.json"));
         std::fs::write(&json_path, succeed(&args)).unwrap();
-        let npz = scratch(&format!("numpy-{env}.npz"));
+        let npz = scratch.path().join(format!("numpy-{env}.npz"));
         python("imitation_save.py", &[&json_path, &npz]);
         let bc = |demos: &Path| {
             let mut args = vec![
@@ -162,7 +158,7 @@ fn an_npz_that_numpy_wrote_in_imitations_layout_trains_bc_as_its_json_does() {
     let no_map = policylab(&[
         "bc",
         "--demos",
-        scratch("numpy-gridworld.npz").to_str().unwrap(),
+        scratch.path().join("numpy-gridworld.npz").to_str().unwrap(),
     ]);
     let said = String::from_utf8_lossy(&no_map.stderr);
     assert_eq!(no_map.status.code(), Some(2), "{said}");
@@ -174,7 +170,7 @@ fn an_npz_that_numpy_wrote_in_imitations_layout_trains_bc_as_its_json_does() {
         "--map",
         "small",
         "--demos",
-        scratch("numpy-cartpole.npz").to_str().unwrap(),
+        scratch.path().join("numpy-cartpole.npz").to_str().unwrap(),
     ]);
     let said = String::from_utf8_lossy(&wrong_env.stderr);
     assert_eq!(wrong_env.status.code(), Some(2), "{said}");
@@ -190,8 +186,9 @@ fn an_npz_that_numpy_wrote_in_imitations_layout_trains_bc_as_its_json_does() {
 /// field at fault and nothing saved.
 #[tokio::test]
 async fn the_page_imports_and_exports_npz_as_imitation_reads_it() {
+    let scratch = common::scratch("interop");
     let server = Server::start();
-    let json_path = scratch("page.json");
+    let json_path = scratch.path().join("page.json");
     std::fs::write(
         &json_path,
         succeed(&[
@@ -205,7 +202,7 @@ async fn the_page_imports_and_exports_npz_as_imitation_reads_it() {
         ]),
     )
     .unwrap();
-    let npz = scratch("page.npz");
+    let npz = scratch.path().join("page.npz");
     python("imitation_save.py", &[&json_path, &npz]);
     let post = |query: &'static str, body: Vec<u8>| {
         let request = server
@@ -275,7 +272,7 @@ async fn the_page_imports_and_exports_npz_as_imitation_reads_it() {
         .await
         .unwrap();
     assert_eq!(exported.status(), 200);
-    let back = scratch("page-export.npz");
+    let back = scratch.path().join("page-export.npz");
     std::fs::write(&back, exported.bytes().await.unwrap()).unwrap();
     let loaded: Value = serde_json::from_str(&python("imitation_load.py", &[&back])).unwrap();
     let original: Value =

@@ -30,7 +30,8 @@ fn decode(path: &Path) -> (BTreeMap<String, usize>, String) {
 
 #[test]
 fn a_headless_run_records_every_update_and_its_configuration() {
-    let path = std::env::temp_dir().join(format!("policylab-record-{}.rrd", std::process::id()));
+    let scratch = common::scratch("record");
+    let path = scratch.path().join("run.rrd");
     let output = policylab(&[
         "train",
         "--steps",
@@ -82,7 +83,8 @@ fn a_headless_run_records_every_update_and_its_configuration() {
 
 #[test]
 fn an_unreachable_proxy_does_not_stop_a_run() {
-    let path = std::env::temp_dir().join(format!("policylab-noproxy-{}.rrd", std::process::id()));
+    let scratch = common::scratch("noproxy");
+    let path = scratch.path().join("run.rrd");
     let started = Instant::now();
     let output = policylab(&[
         "train",
@@ -185,7 +187,8 @@ async fn watching_a_run_and_recording_it_change_no_metric() {
 /// Runs a bundle's command line (its `command.txt`) into a fresh directory: the metrics CSV it
 /// writes.
 fn rerun_csv(command: &str, name: &str) -> String {
-    let out = std::env::temp_dir().join(format!("policylab-{name}-{}", std::process::id()));
+    let scratch = common::scratch(name);
+    let out = scratch.path().join("out");
     let mut args: Vec<&str> = command.split_whitespace().skip(1).collect();
     args.extend(["--out", out.to_str().unwrap()]);
     policylab_json_lines(&args);
@@ -202,9 +205,8 @@ fn stopping_the_server_finishes_open_recordings() {
         .unwrap()
         .to_string();
     std::thread::sleep(Duration::from_millis(1500));
-    let data = server.data.clone();
-    server.terminate();
-    let (rows, text) = decode(&data.join("recordings").join(format!("{id}.rrd")));
+    let data = server.terminate();
+    let (rows, text) = decode(&data.path.join("recordings").join(format!("{id}.rrd")));
     assert!(rows["/train/return"] > 2, "{rows:?}");
     assert!(
         text.contains("run stopped"),
@@ -228,9 +230,8 @@ fn stopping_the_server_ends_every_run_and_returns_when_that_is_done() {
     let pause = json!({"action": "pause"});
     runtime.block_on(server.post_json(&format!("/api/runs/{}/control", ids[0]), &pause));
     let _viewer = runtime.block_on(server.socket(&format!("/api/runs/{}/ws", ids[1])));
-    let data = server.data.clone();
     let asked = Instant::now();
-    server.terminate();
+    let data = server.terminate();
     let took = asked.elapsed();
     // Under the ten seconds the server would wait for a run that never ends.
     assert!(
@@ -238,7 +239,7 @@ fn stopping_the_server_ends_every_run_and_returns_when_that_is_done() {
         "the server took {took:?} to stop"
     );
     for id in &ids {
-        let (_, text) = decode(&data.join("recordings").join(format!("{id}.rrd")));
+        let (_, text) = decode(&data.path.join("recordings").join(format!("{id}.rrd")));
         assert!(
             text.contains("run stopped"),
             "{id}'s recording ends with its stop"
@@ -451,8 +452,8 @@ async fn a_gridworld_clone_shows_where_no_demonstration_went() {
         .iter()
         .map(|s| s.as_u64().unwrap())
         .collect();
-    let map_file =
-        std::env::temp_dir().join(format!("policylab-bc-map-{}.txt", std::process::id()));
+    let scratch = common::scratch("bc-map");
+    let map_file = scratch.path().join("map.txt");
     std::fs::write(&map_file, map).unwrap();
     let lines = policylab_json_lines(&[
         "bc",
@@ -602,8 +603,8 @@ async fn apprenticeship_is_a_run_one_projection_per_step_as_the_command_line_com
 
 #[tokio::test]
 async fn a_run_live_when_the_server_was_killed_is_marked_interrupted_at_the_next_start() {
-    let data = std::env::temp_dir().join(format!("policylab-interrupted-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&data);
+    let scratch = common::scratch("interrupted");
+    let data = scratch.path().join("data");
     let server = Server::start_in(&data);
     let body =
         json!({"env": "cartpole", "algo": "ppo-clip", "params": {"total_steps": 100_000_000}});
@@ -688,9 +689,8 @@ async fn a_recording_over_the_size_limit_stops_and_the_run_goes_on() {
     server
         .post_json(&format!("/api/runs/{id}/control"), &stop)
         .await;
-    let data = server.data.clone();
-    server.terminate();
-    let size = std::fs::metadata(data.join("recordings").join(format!("{id}.rrd")))
+    let data = server.terminate();
+    let size = std::fs::metadata(data.path.join("recordings").join(format!("{id}.rrd")))
         .unwrap()
         .len();
     assert!(
@@ -871,8 +871,8 @@ async fn every_panel_of_every_runs_recording_is_drawn() {
     let id = server.create_run(&body).await;
     server.events_until_over(&id).await;
     runs.push(("irl taken to two_goals".to_string(), id));
-    let recordings = server.data.join("recordings");
-    server.terminate();
+    let data = server.terminate();
+    let recordings = data.path.join("recordings");
     for (run, id) in runs {
         let Decoded { archetypes, views } = decode_layout(&recordings.join(format!("{id}.rrd")));
         assert_every_panel_drawn(&run, &archetypes, &views);
@@ -1018,8 +1018,8 @@ async fn an_exact_labs_answer_is_recorded_with_its_curves_as_series_and_its_maps
     let (_, surrogate) = server
         .post("/api/theory/surrogate", json!({"seed": 1}))
         .await;
-    let recordings = server.data.join("recordings");
-    server.terminate();
+    let data = server.terminate();
+    let recordings = data.path.join("recordings");
     for (lab, id) in &recorded {
         let Decoded { archetypes, views } = decode_layout(&recordings.join(format!("{id}.rrd")));
         assert_every_panel_drawn(lab, &archetypes, &views);

@@ -77,7 +77,8 @@ async fn assets_revalidate_to_304_and_vendored_ones_are_immutable() {
 #[test]
 fn the_start_message_says_who_can_reach_the_server() {
     use std::io::{BufRead, BufReader};
-    let data = std::env::temp_dir().join(format!("policylab-host-{}", std::process::id()));
+    let scratch = common::scratch("host");
+    let data = scratch.path().join("data");
     for (host, expected) in [
         ("0.0.0.0", "Open to the network"),
         ("127.0.0.1", "--host 0.0.0.0 opens it to a classroom"),
@@ -196,7 +197,8 @@ fn data_dir_chosen(cwd: &std::path::Path, env: &[(&str, &std::path::Path)]) -> (
 /// earlier version filled there is still used, and the server says so.
 #[test]
 fn data_lives_in_the_platforms_data_directory_unless_an_earlier_data_folder_is_here() {
-    let root = std::env::temp_dir().join(format!("policylab-xdg-{}", std::process::id()));
+    let scratch = common::scratch("xdg");
+    let root = scratch.path();
     let (home, xdg, work) = (root.join("home"), root.join("xdg"), root.join("work"));
     for dir in [&home, &xdg, &work] {
         std::fs::create_dir_all(dir).unwrap();
@@ -229,5 +231,4 @@ fn data_lives_in_the_platforms_data_directory_unless_an_earlier_data_folder_is_h
             && stderr.contains(xdg.join("policylab").to_str().unwrap()),
         "{stderr}"
     );
-    let _ = std::fs::remove_dir_all(&root);
 }

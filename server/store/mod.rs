@@ -401,17 +401,16 @@ mod tests {
 
     #[test]
     fn saved_maps_and_presets_survive_reopening() {
-        let dir = std::env::temp_dir().join(format!("policylab-store-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&dir);
+        let dir = tempfile::tempdir().unwrap();
         {
-            let store = Store::open(&dir).unwrap();
+            let store = Store::open(dir.path()).unwrap();
             store.save_map("me", "room", "S.G\n").unwrap();
             store.save_map("me", "room", "S..G\n").unwrap();
             store
                 .save_preset("me", "ppo", "wide clip", "clip_eps=0.8")
                 .unwrap();
         }
-        let store = Store::open(&dir).unwrap();
+        let store = Store::open(dir.path()).unwrap();
         assert_eq!(
             store.map("me", "room").unwrap().as_deref(),
             Some("S..G\n"),
@@ -428,11 +427,9 @@ mod tests {
 
     #[test]
     fn a_database_of_the_first_schema_is_migrated_and_keeps_its_rows() {
-        let dir = std::env::temp_dir().join(format!("policylab-migrate-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&dir);
-        std::fs::create_dir_all(&dir).unwrap();
+        let dir = tempfile::tempdir().unwrap();
         {
-            let old = Connection::open(dir.join("policylab.sqlite")).unwrap();
+            let old = Connection::open(dir.path().join("policylab.sqlite")).unwrap();
             old.execute_batch(MIGRATIONS[0]).unwrap();
             old.execute(
                 "INSERT INTO recordings VALUES ('run-1', 'cartpole ppo-clip seed 0', 'ppo', '{}', '2026-12-01 10:00:00')",
@@ -445,7 +442,7 @@ mod tests {
             )
             .unwrap();
         }
-        let store = Store::open(&dir).unwrap();
+        let store = Store::open(dir.path()).unwrap();
         let outcome = RunOutcome {
             state: "finished",
             steps: Some(4096),
@@ -473,7 +470,7 @@ mod tests {
         drop(store);
         // Opening again applies nothing twice.
         assert_eq!(
-            Store::open(&dir)
+            Store::open(dir.path())
                 .unwrap()
                 .recordings("anyone")
                 .unwrap()

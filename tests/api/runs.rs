@@ -219,7 +219,8 @@ async fn a_bundle_reruns_from_its_command_line_with_the_same_metrics() {
     assert_eq!(metrics.lines().count(), 1 + 24, "a header and 24 updates");
     assert!(bundle.has("charts.png") && bundle.has("README.txt"));
 
-    let out = std::env::temp_dir().join(format!("policylab-rerun-{}", std::process::id()));
+    let scratch = common::scratch("rerun");
+    let out = scratch.path().join("out");
     let mut args: Vec<String> = command
         .split_whitespace()
         .skip(1)

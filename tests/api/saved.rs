@@ -4,8 +4,8 @@ use super::*;
 
 #[tokio::test]
 async fn saved_maps_and_presets_outlive_the_server_and_train() {
-    let data = std::env::temp_dir().join(format!("policylab-saved-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&data);
+    let scratch = common::scratch("saved");
+    let data = scratch.path().join("data");
     {
         let server = Server::start_in(&data);
         let (status, error) = server

@@ -120,7 +120,8 @@ async fn demonstrate_lab_records_key_presses_and_keeps_the_episode() {
         ])
         .output()
         .unwrap();
-    let file = std::env::temp_dir().join(format!("policylab-import-{}.json", std::process::id()));
+    let scratch = common::scratch("import");
+    let file = scratch.path().join("demonstrations.json");
     std::fs::write(&file, &expert.stdout).unwrap();
     client
         .find(Locator::Id("import"))

@@ -25,20 +25,42 @@ mod ppo;
 mod theory;
 mod tools;
 
-/// chromedriver and the browser profile it runs, both ended when dropped (also when a test
-/// fails before closing its session, which would leave Chromium running).
+/// chromedriver and the browser it runs, both ended when dropped (also when a test fails before
+/// closing its session, which would leave Chromium running), and then the folder of the
+/// browser's profile, downloads and temporary files removed.
 struct Driver {
     process: Child,
-    profile: std::path::PathBuf,
+    folder: tempfile::TempDir,
+}
+
+impl Driver {
+    fn profile(&self) -> std::path::PathBuf {
+        self.folder.path().join("profile")
+    }
+
+    /// Where the browser saves downloads.
+    fn downloads(&self) -> std::path::PathBuf {
+        self.folder.path().join("downloads")
+    }
 }
 
 impl Drop for Driver {
     fn drop(&mut self) {
         let _ = self.process.kill();
         let _ = self.process.wait();
-        let _ = Command::new("pkill")
-            .args(["-f", &self.profile.display().to_string()])
-            .status();
+        let browser = self.profile().display().to_string();
+        let _ = Command::new("pkill").args(["-f", &browser]).status();
+        // Chromium writes its profile until it exits: the folder goes after it.
+        let deadline = Instant::now() + Duration::from_secs(10);
+        while Instant::now() < deadline
+            && Command::new("pgrep")
+                .args(["-f", &browser])
+                .stdout(Stdio::null())
+                .status()
+                .is_ok_and(|s| s.success())
+        {
+            std::thread::sleep(Duration::from_millis(50));
+        }
     }
 }
 
@@ -96,23 +118,20 @@ async fn session() -> Session {
     }
 }
 
-/// Where the browser of `profile` saves downloads.
-fn downloads(profile: &std::path::Path) -> std::path::PathBuf {
-    profile.with_extension("downloads")
-}
-
 /// chromedriver on a port it binds itself (`--port=0`), read from what it prints. A start
 /// that ends before it names its port (seen once in a busy suite) is tried again.
-fn chromedriver_on_a_free_port() -> (Child, u16) {
+/// chromedriver, and the browsers it starts, with `temporary` as their temporary directory.
+fn chromedriver_on_a_free_port(temporary: &std::path::Path) -> (Child, u16) {
     (0..3)
-        .find_map(|_| start_chromedriver())
+        .find_map(|_| start_chromedriver(temporary))
         .expect("chromedriver says the port it listens on")
 }
 
-fn start_chromedriver() -> Option<(Child, u16)> {
+fn start_chromedriver(temporary: &std::path::Path) -> Option<(Child, u16)> {
     use std::io::BufRead;
     let mut process = Command::new("chromedriver")
         .arg("--port=0")
+        .env("TMPDIR", temporary)
         .stdout(Stdio::piped())
         .stderr(Stdio::null())
         .spawn()
@@ -151,14 +170,10 @@ async fn webgl_browser() -> (Driver, Client) {
 async fn browser_with(drawing: &[&str]) -> (Driver, Client) {
     require("chromium");
     require("chromedriver");
-    let (process, port) = chromedriver_on_a_free_port();
-    let profile =
-        std::env::temp_dir().join(format!("policylab-chromium-{}-{port}", std::process::id()));
-    let driver = Driver {
-        process,
-        profile: profile.clone(),
-    };
-    let profile_dir = format!("--user-data-dir={}", profile.display());
+    let folder = common::scratch("chromium");
+    let (process, port) = chromedriver_on_a_free_port(folder.path());
+    let driver = Driver { process, folder };
+    let profile_dir = format!("--user-data-dir={}", driver.profile().display());
     let args: Vec<&str> = [
         "--headless",
         "--no-sandbox",
@@ -177,7 +192,7 @@ async fn browser_with(drawing: &[&str]) -> (Driver, Client) {
     let capabilities = json!({
         "goog:chromeOptions": {
             "binary": "/usr/bin/chromium",
-            "prefs": { "download.default_directory": downloads(&profile).display().to_string(), "download.prompt_for_download": false },
+            "prefs": { "download.default_directory": driver.downloads().display().to_string(), "download.prompt_for_download": false },
             "args": args,
         }
     });

@@ -92,6 +92,17 @@ async fn long_ppo_run(server: &Server, client: &Client) -> String {
     id.as_str().unwrap().to_string()
 }
 
+/// The median time between consecutive updates' metrics being sent, in ms.
+fn median_gap(metrics: &[Value]) -> f64 {
+    let sent: Vec<f64> = metrics
+        .iter()
+        .map(|m| m["sent_at_ms"].as_f64().unwrap())
+        .collect();
+    let mut gaps: Vec<f64> = sent.windows(2).map(|w| w[1] - w[0]).collect();
+    gaps.sort_by(f64::total_cmp);
+    gaps[gaps.len() / 2]
+}
+
 /// The page at `url` started with its defaults: 8 s later its run still trains at lecture pace,
 /// with at most a quarter of its steps done; switched to "full speed", the updates after the
 /// one under way when the switch arrived come without the pace's wait.
@@ -119,34 +130,46 @@ async fn assert_lecture_pace_then_full_speed(session: &Session, url: &str, root:
         "{url}: {done} of {total} steps after 8 s at lecture pace"
     );
 
+    let pace = eval(
+        client,
+        "return +document.getElementById('train-delay').value;",
+    )
+    .await
+    .as_f64()
+    .unwrap();
+    let updates = || async {
+        server.get_json(&format!("/api/runs/{id}")).await["updates"]
+            .as_u64()
+            .unwrap() as usize
+    };
+    let paced_updates = updates().await;
+    assert!(
+        paced_updates >= 12,
+        "{url}: {paced_updates} updates in 8 s at lecture pace"
+    );
     eval(client, "const s = document.getElementById('train-delay'); s.value = '0'; s.dispatchEvent(new Event('change')); return true;").await;
-    // The control reaches the run within one paced update (150 ms), and applies after it.
+    // The control reaches the run within one paced update, and applies after it.
     tokio::time::sleep(Duration::from_millis(400)).await;
-    let switched = server.get_json(&format!("/api/runs/{id}")).await["updates"]
-        .as_u64()
-        .unwrap() as usize;
+    let switched = updates().await;
     let wanted = switched + 12;
     let deadline = Instant::now() + Duration::from_secs(30);
-    while server.get_json(&format!("/api/runs/{id}")).await["updates"]
-        .as_u64()
-        .unwrap()
-        < wanted as u64
-    {
+    while updates().await < wanted {
         assert!(
             Instant::now() < deadline,
             "{url}: no full speed after the switch"
         );
         tokio::time::sleep(Duration::from_millis(50)).await;
     }
-    let sent: Vec<f64> = run_metrics(server, &id).await[switched..wanted]
-        .iter()
-        .map(|m| m["sent_at_ms"].as_f64().unwrap())
-        .collect();
-    let mut gaps: Vec<f64> = sent.windows(2).map(|w| w[1] - w[0]).collect();
-    gaps.sort_by(f64::total_cmp);
+    // A paced update is its computing and then the pace's wait, so on a busy machine both
+    // phases are slower alike; most of the wait must be gone after the switch.
+    let metrics = run_metrics(server, &id).await;
+    let (paced, full) = (
+        median_gap(&metrics[paced_updates - 11..paced_updates]),
+        median_gap(&metrics[switched..wanted]),
+    );
     assert!(
-        gaps[gaps.len() / 2] < 75.0,
-        "{url}: updates after the switch {gaps:?} ms apart, the pace's wait is 150 ms"
+        paced - full > pace * 2.0 / 3.0,
+        "{url}: updates {paced} ms apart in the median at lecture pace (a wait of {pace} ms), {full} ms after the switch"
     );
     server
         .post_json(
@@ -424,7 +447,7 @@ async fn ppo_lab_bundle_reruns_from_its_command_line_to_the_same_metrics() {
     .await;
     let short = short.as_str().unwrap().to_string();
     click(&client, "export").await;
-    let folder = downloads(&_driver.profile);
+    let folder = _driver.downloads();
     let deadline = Instant::now() + Duration::from_secs(20);
     let zip = loop {
         let done = std::fs::read_dir(&folder)
@@ -451,7 +474,8 @@ async fn ppo_lab_bundle_reruns_from_its_command_line_to_the_same_metrics() {
         command.contains("--seed 3") && command.contains("--set clip_eps=0.25"),
         "{command}"
     );
-    let out = std::env::temp_dir().join(format!("policylab-browser-rerun-{}", std::process::id()));
+    let scratch = common::scratch("browser-rerun");
+    let out = scratch.path().join("out");
     let mut args: Vec<&str> = command.split_whitespace().skip(1).collect();
     args.extend(["--out", out.to_str().unwrap()]);
     let rerun = Command::new(env!("CARGO_BIN_EXE_policylab"))

@@ -11,10 +11,12 @@ use std::time::{Duration, Instant};
 pub type Socket =
     tokio_tungstenite::WebSocketStream<tokio_tungstenite::MaybeTlsStream<tokio::net::TcpStream>>;
 
-/// A `policylab serve` process with its own data directory, killed when dropped. Its requests
-/// and sockets belong to one session, `session`, as a browser's would.
+/// A `policylab serve` process, killed when dropped, with the data directory it was given or one
+/// of its own, removed after it. Its requests and sockets belong to one session, `session`, as a
+/// browser's would.
 pub struct Server {
     child: Child,
+    own_data: Option<tempfile::TempDir>,
     pub base: String,
     pub data: PathBuf,
     pub session: String,
@@ -55,9 +57,13 @@ pub fn client_of(session: &str) -> reqwest::Client {
         .unwrap()
 }
 
-fn next_server() -> usize {
-    static COUNT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-    COUNT.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
+/// A new folder in the system's temporary directory, named after `what`, removed with
+/// everything in it when dropped, so that a run of the suite leaves nothing behind.
+pub fn scratch(what: &str) -> tempfile::TempDir {
+    tempfile::Builder::new()
+        .prefix(&format!("policylab-{what}-"))
+        .tempdir()
+        .expect("a folder in the temporary directory")
 }
 
 /// A response's status and JSON body (null when there is none).
@@ -103,12 +109,10 @@ impl Server {
 
     /// A server with extra `serve` arguments.
     pub fn start_with(extra: &[&str]) -> Server {
-        let data = std::env::temp_dir().join(format!(
-            "policylab-test-{}-{}",
-            std::process::id(),
-            next_server()
-        ));
-        Server::start_in_with(&data, extra)
+        let data = scratch("test");
+        let mut server = Server::start_in_with(data.path(), extra);
+        server.own_data = Some(data);
+        server
     }
 
     /// A server keeping its data in `data`, so a test can restart it on the same data.
@@ -155,6 +159,7 @@ impl Server {
         Server {
             base: base.trim_end_matches('/').to_string(),
             child,
+            own_data: None,
             data: data.to_path_buf(),
             session: session_of(data),
             instructor_token,
@@ -314,8 +319,9 @@ impl Server {
         Bundle::new(response.bytes().await.unwrap().to_vec())
     }
 
-    /// Sends SIGTERM and waits for the process to exit by itself.
-    pub fn terminate(mut self) {
+    /// Sends SIGTERM and waits for the process to exit by itself: the data directory it leaves,
+    /// kept until the answer is dropped.
+    pub fn terminate(mut self) -> LeftData {
         let _ = Command::new("kill")
             .args(["-TERM", &self.child.id().to_string()])
             .status();
@@ -327,7 +333,18 @@ impl Server {
             );
             std::thread::sleep(Duration::from_millis(50));
         }
+        LeftData {
+            path: self.data.clone(),
+            _removed_when_dropped: self.own_data.take(),
+        }
     }
+}
+
+/// A stopped server's data directory; one the server was started with of its own is removed
+/// when this is dropped.
+pub struct LeftData {
+    pub path: PathBuf,
+    _removed_when_dropped: Option<tempfile::TempDir>,
 }
 
 impl Drop for Server {

@@ -118,9 +118,9 @@ async fn session() -> Session {
     }
 }
 
-/// chromedriver on a port it binds itself (`--port=0`), read from what it prints. A start
-/// that ends before it names its port (seen once in a busy suite) is tried again.
-/// chromedriver, and the browsers it starts, with `temporary` as their temporary directory.
+/// chromedriver on a port it binds itself (`--port=0`), read from what it prints, with
+/// `temporary` as its and its browsers' temporary directory. A start that ends before it names
+/// its port (seen once in a busy suite) is tried again.
 fn chromedriver_on_a_free_port(temporary: &std::path::Path) -> (Child, u16) {
     (0..3)
         .find_map(|_| start_chromedriver(temporary))

@@ -11,9 +11,9 @@ use std::time::{Duration, Instant};
 pub type Socket =
     tokio_tungstenite::WebSocketStream<tokio_tungstenite::MaybeTlsStream<tokio::net::TcpStream>>;
 
-/// A `policylab serve` process, killed when dropped, with the data directory it was given or one
-/// of its own, removed after it. Its requests and sockets belong to one session, `session`, as a
-/// browser's would.
+/// A `policylab serve` process, killed when dropped. It keeps its data in the directory it was
+/// given, or else in one of its own that goes with it. Its requests and sockets belong to one
+/// session, `session`, as a browser's would.
 pub struct Server {
     child: Child,
     own_data: Option<tempfile::TempDir>,
@@ -340,8 +340,7 @@ impl Server {
     }
 }
 
-/// A stopped server's data directory; one the server was started with of its own is removed
-/// when this is dropped.
+/// A stopped server's data directory: one of the server's own is removed when this is dropped.
 pub struct LeftData {
     pub path: PathBuf,
     _removed_when_dropped: Option<tempfile::TempDir>,

@@ -315,7 +315,6 @@ async fn a_demonstration_played_key_by_key_over_the_websocket_saves_as_recorded(
     );
     let fresh = exchange(json!({"type": "reset"})).await;
     assert_eq!(fresh["steps"], 0);
-    drop(exchange);
     let file = json!({"env": "gridworld", "map": "small", "trajectories": [trajectory]});
     let (status, saved) = server.post("/api/demonstrations", file).await;
     assert_eq!(

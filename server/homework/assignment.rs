@@ -421,8 +421,11 @@ impl RunCheck {
                     kind.name, slowdown.vary
                 ));
             }
-            if !(slowdown.by > 1.0) {
-                return Err("slower_than_defaults.by: more than 1".into());
+            if slowdown.by.is_nan() || slowdown.by <= 1.0 {
+                return Err(format!(
+                    "slower_than_defaults.by: {} is not more than 1",
+                    slowdown.by
+                ));
             }
         }
         if self.reach.at_least.is_some() == self.reach.at_most.is_some() {
@@ -551,6 +554,16 @@ mod tests {
             ))
             .contains("params.clip")
         );
+        for by in ["1.0", "0.5", "nan"] {
+            let slowdown = error(&format!(
+                "{run}slower_than_defaults = {{ vary = \"clip_eps\", by = {by} }}\nreach = {{ scalar = \"return\", at_least = 475 }}"
+            ));
+            assert!(
+                slowdown.contains("slower_than_defaults.by: ")
+                    && slowdown.contains("is not more than 1"),
+                "by = {by}: {slowdown}"
+            );
+        }
         assert!(
             error("evidence = \"answer\"\ncompute = \"is\"\nvalue = \"/nothing\"\ntolerance = { relative = 0.01 }\nwhat = \"x\"")
                 .contains("value: the computation has no number at /nothing")

@@ -419,7 +419,7 @@ async fn ppo_lab_slider_over_decades_starts_at_a_small_step() {
 
 #[tokio::test]
 async fn ppo_lab_bundle_reruns_from_its_command_line_to_the_same_metrics() {
-    let (_turn, server, _driver, client) = session().await.parts();
+    let (_turn, server, driver, client) = session().await.parts();
     // The bundle the page downloads reruns, from its command line, to the same metrics.
     client
         .goto(
@@ -447,7 +447,7 @@ async fn ppo_lab_bundle_reruns_from_its_command_line_to_the_same_metrics() {
     .await;
     let short = short.as_str().unwrap().to_string();
     click(&client, "export").await;
-    let folder = _driver.downloads();
+    let folder = driver.downloads();
     let deadline = Instant::now() + Duration::from_secs(20);
     let zip = loop {
         let done = std::fs::read_dir(&folder)

@@ -90,10 +90,10 @@ impl<E: Env> VecEnv<E> {
     ) -> Result<(), EnvError> {
         assert_eq!(actions.len(), self.envs.len(), "one action per environment");
         outcomes.clear();
-        for i in 0..self.envs.len() {
+        for (i, &action) in actions.iter().enumerate() {
             let (env, rng) = (&mut self.envs[i], &mut self.rngs[i]);
             let out = &mut self.obs[i * self.obs_dim..(i + 1) * self.obs_dim];
-            let outcome = env.step(actions[i], rng)?;
+            let outcome = env.step(action, rng)?;
             self.running_return[i] += outcome.reward;
             self.running_length[i] += 1;
             if outcome.episode_ended() {

@@ -113,13 +113,13 @@ impl Rollout {
         let mut last_values = vec![0.0; n];
         learner.values(venv.obs(), n, &mut last_values);
         for t in 0..num_steps {
-            for e in 0..n {
+            for (e, &last_value) in last_values.iter().enumerate() {
                 let i = t * n + e;
                 if !self.episode_ended[i] {
                     self.next_values[i] = if t + 1 < num_steps {
                         self.values[i + n]
                     } else {
-                        last_values[e]
+                        last_value
                     };
                 }
             }
